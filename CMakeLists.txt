@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+# C is needed by VTK's MPI dependency (see docs/build.md).
+project(appear VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Data-driven appearance editing for image and 3D tools")
+
+option(APPEAR_WITH_OIIO     "Build the OpenImageIO image I/O, filters and the appear command" ON)
+option(APPEAR_WITH_OCIO     "Build the OpenColorIO manifold transforms" ON)
+option(APPEAR_WITH_OPENMESH "Build the OpenMesh scene adapter" ON)
+option(APPEAR_WITH_VTK      "Build the VTK module and viewer" ON)
+option(APPEAR_WITH_TESTS    "Build the unit and integration tests" ON)
+option(APPEAR_WITH_BENCH    "Build the benchmarks and accuracy-vs-time sweeps" ON)
+option(APPEAR_WERROR        "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(APPEAR_SANITIZE      "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(AppearWarnings)
+include(AppearDependencies)
+
+add_subdirectory(core)
+if(APPEAR_WITH_OCIO)
+  add_subdirectory(ocio)
+endif()
+add_subdirectory(plugins)
+if(APPEAR_WITH_VTK)
+  add_subdirectory(vtk)
+endif()
+
+if(APPEAR_WITH_TESTS OR APPEAR_WITH_BENCH)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

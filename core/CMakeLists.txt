@@ -1,0 +1,27 @@
+# Core: the science. No host SDK, no file formats, no printing (docs/architecture.md).
+# One target per component, each with an appear:: alias. Layering: util <- image <- color.
+# (The image container sits below colour so that colour's batch conversions take image views.)
+function(appear_core_component name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(appear_${name} ${ARG_SOURCES})
+  add_library(appear::${name} ALIAS appear_${name})
+  target_include_directories(appear_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  target_link_libraries(appear_${name} PUBLIC ${ARG_DEPENDS} PRIVATE appear::build_flags)
+endfunction()
+
+appear_core_component(util
+  SOURCES src/util/check.cpp src/util/parallel.cpp src/util/progress.cpp src/util/rng.cpp
+  DEPENDS TBB::tbb Threads::Threads)
+
+appear_core_component(image
+  SOURCES src/image/image.cpp src/image/sample.cpp src/image/resize.cpp
+          src/image/gaussian_blur.cpp src/image/bilateral_exact.cpp src/image/bilateral_lattice.cpp src/image/permutohedral.cpp
+          src/image/bilateral.cpp src/image/components.cpp src/image/metrics.cpp
+  DEPENDS appear::util)
+
+appear_core_component(color
+  SOURCES src/color/srgb.cpp src/color/xyz.cpp src/color/lab.cpp src/color/delta_e.cpp
+          src/color/adaptation.cpp src/color/angular_error.cpp src/color/lut3d.cpp
+          src/color/convert_image.cpp src/color/delta_e_image.cpp
+  DEPENDS appear::image appear::util Eigen3::Eigen)

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <iosfwd>
+
+#include <Eigen/Core>
+
+namespace appear {
+
+// Small colour value types in double precision (the scalar reference path). Batch conversions
+// over images use float and the same formulas (see convert_image.h).
+
+// Linear RGB with Rec.709 / sRGB primaries and D65 white unless a function says otherwise.
+struct Rgb {
+    double r = 0, g = 0, b = 0;
+};
+// CIE 1931 XYZ, Y = 1 for the reference white.
+struct Xyz {
+    double x = 0, y = 0, z = 0;
+};
+// CIELAB (L in [0, 100] for in-gamut colours), relative to the D65 white unless given another.
+struct Lab {
+    double L = 0, a = 0, b = 0;
+};
+// CIELCh(ab): chroma C = |(a, b)|, hue h in degrees in [0, 360).
+struct LCh {
+    double L = 0, C = 0, h = 0;
+};
+
+using Mat3 = Eigen::Matrix3d;
+
+std::ostream& operator<<(std::ostream& os, const Rgb& c);
+std::ostream& operator<<(std::ostream& os, const Xyz& c);
+std::ostream& operator<<(std::ostream& os, const Lab& c);
+std::ostream& operator<<(std::ostream& os, const LCh& c);
+
+}  // namespace appear

@@ -1,0 +1,67 @@
+#include <appear/color/adaptation.h>
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/LU>
+
+#include <appear/util/error.h>
+
+namespace appear {
+
+namespace {
+
+Mat3 coneMatrix(AdaptationMethod method) {
+    Mat3 m;
+    switch (method) {
+        case AdaptationMethod::XyzScaling: m.setIdentity(); break;
+        case AdaptationMethod::VonKries:
+            m << 0.40024, 0.70760, -0.08081, -0.22630, 1.16532, 0.04570, 0.0, 0.0, 0.91822;
+            break;
+        case AdaptationMethod::Bradford:
+            m << 0.8951, 0.2664, -0.1614, -0.7502, 1.7135, 0.0367, 0.0389, -0.0685, 1.0296;
+            break;
+    }
+    return m;
+}
+
+void requirePositive(const Eigen::Vector3d& v, const char* which, const Xyz& w) {
+    for (int i = 0; i < 3; ++i) {
+        if (!(v[i] > 0.0) || !std::isfinite(v[i])) {
+            std::ostringstream os;
+            os << "chromatic adaptation: the " << which << " white " << w
+               << " has a non-positive cone response";
+            throw InputError(os.str());
+        }
+    }
+}
+
+}  // namespace
+
+Mat3 adaptationMatrix(AdaptationMethod method, const Xyz& srcWhite, const Xyz& dstWhite) {
+    const Mat3 m = coneMatrix(method);
+    const Eigen::Vector3d src = m * Eigen::Vector3d(srcWhite.x, srcWhite.y, srcWhite.z);
+    const Eigen::Vector3d dst = m * Eigen::Vector3d(dstWhite.x, dstWhite.y, dstWhite.z);
+    requirePositive(src, "source", srcWhite);
+    requirePositive(dst, "destination", dstWhite);
+    const Eigen::Vector3d scale = dst.cwiseQuotient(src);
+    return m.inverse() * scale.asDiagonal() * m;
+}
+
+Xyz adapt(const Xyz& c, AdaptationMethod method, const Xyz& srcWhite, const Xyz& dstWhite) {
+    const Eigen::Vector3d v =
+        adaptationMatrix(method, srcWhite, dstWhite) * Eigen::Vector3d(c.x, c.y, c.z);
+    return {v.x(), v.y(), v.z()};
+}
+
+Rgb vonKriesRgb(const Rgb& c, const Rgb& src, const Rgb& dst) {
+    if (!(src.r > 0.0 && src.g > 0.0 && src.b > 0.0) || !std::isfinite(src.r + src.g + src.b)) {
+        std::ostringstream os;
+        os << "von Kries correction: the source illuminant " << src
+           << " must have three positive, finite channels";
+        throw InputError(os.str());
+    }
+    return {c.r * dst.r / src.r, c.g * dst.g / src.g, c.b * dst.b / src.b};
+}
+
+}  // namespace appear

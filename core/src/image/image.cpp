@@ -1,0 +1,86 @@
+#include <appear/image/image.h>
+
+#include <cmath>
+#include <string>
+
+#include <appear/util/check.h>
+#include <appear/util/error.h>
+
+namespace appear {
+
+ImageView ImageView::packed(float* data, int w, int h, int c) {
+    return {data, w, h, c, c, std::ptrdiff_t(w) * c};
+}
+
+ImageView ImageView::region(int x, int y, int w, int h) const {
+    APPEAR_CHECK(x >= 0 && y >= 0 && w >= 0 && h >= 0 && x + w <= width && y + h <= height);
+    return {pixel(x, y), w, h, channels, pixelStride, rowStride};
+}
+
+ConstImageView ConstImageView::packed(const float* data, int w, int h, int c) {
+    ConstImageView v;
+    v.data = data;
+    v.width = w;
+    v.height = h;
+    v.channels = c;
+    v.pixelStride = c;
+    v.rowStride = std::ptrdiff_t(w) * c;
+    return v;
+}
+
+ConstImageView ConstImageView::region(int x, int y, int w, int h) const {
+    APPEAR_CHECK(x >= 0 && y >= 0 && w >= 0 && h >= 0 && x + w <= width && y + h <= height);
+    ConstImageView v = *this;
+    v.data = pixel(x, y);
+    v.width = w;
+    v.height = h;
+    return v;
+}
+
+Image::Image(int width, int height, int channels, float fill)
+    : m_width(width), m_height(height), m_channels(channels) {
+    if (width < 0 || height < 0)
+        throw InputError("image size must not be negative, got " + std::to_string(width) + "x" +
+                         std::to_string(height));
+    if (channels < 1 || channels > 64)
+        throw InputError("image channel count must be in [1, 64], got " + std::to_string(channels));
+    m_data.assign(size_t(width) * size_t(height) * size_t(channels), fill);
+}
+
+Image Image::copyOf(ConstImageView v) {
+    Image img(v.width, v.height, v.channels);
+    for (int y = 0; y < v.height; ++y)
+        for (int x = 0; x < v.width; ++x)
+            for (int c = 0; c < v.channels; ++c) img.at(x, y, c) = v.at(x, y, c);
+    return img;
+}
+
+ImageView Image::view() { return ImageView::packed(m_data.data(), m_width, m_height, m_channels); }
+
+ConstImageView Image::view() const {
+    return ConstImageView::packed(m_data.data(), m_width, m_height, m_channels);
+}
+
+void requireSameSize(ConstImageView a, ConstImageView b, const char* what) {
+    if (a.width != b.width || a.height != b.height)
+        throw InputError(std::string(what) + ": image sizes differ (" + std::to_string(a.width) +
+                         "x" + std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" +
+                         std::to_string(b.height) + ")");
+}
+
+void requireChannels(ConstImageView v, int minChannels, const char* what) {
+    if (v.empty()) throw InputError(std::string(what) + ": the image is empty (0 pixels)");
+    if (v.channels < minChannels)
+        throw InputError(std::string(what) + ": needs at least " + std::to_string(minChannels) +
+                         " channels, the image has " + std::to_string(v.channels));
+}
+
+std::ptrdiff_t countNonFinite(ConstImageView v) {
+    std::ptrdiff_t n = 0;
+    for (int y = 0; y < v.height; ++y)
+        for (int x = 0; x < v.width; ++x)
+            for (int c = 0; c < v.channels; ++c) n += std::isfinite(v.at(x, y, c)) ? 0 : 1;
+    return n;
+}
+
+}  // namespace appear

@@ -1,0 +1,15 @@
+# One gtest binary per core component, named after it; every test is labelled "unit".
+function(appear_unit_test component)
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/*.cpp)
+  add_executable(appear_unit_${component} ${_sources})
+  target_link_libraries(appear_unit_${component} PRIVATE appear::${component}
+    GTest::gtest GTest::gtest_main appear::build_flags ${ARGN})
+  gtest_discover_tests(appear_unit_${component}
+    TEST_PREFIX "unit.${component}."
+    PROPERTIES LABELS unit
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+appear_unit_test(util)
+appear_unit_test(image)
+appear_unit_test(color)
