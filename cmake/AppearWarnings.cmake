@@ -4,7 +4,9 @@ add_library(appear::build_flags ALIAS appear_build_flags)
 target_compile_options(appear_build_flags INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
   -Wunused -Woverloaded-virtual -Wconversion -Wno-sign-conversion
-  -Wformat=2 -Wimplicit-fallthrough)
+  -Wformat=2 -Wimplicit-fallthrough
+  # GCC 12 reports false -Wrestrict positives inside libstdc++ for "literal" + std::string (PR 105329).
+  -Wno-restrict)
 if(APPEAR_WERROR)
   target_compile_options(appear_build_flags INTERFACE -Werror)
 endif()

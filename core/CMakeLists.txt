@@ -11,17 +11,23 @@ function(appear_core_component name)
 endfunction()
 
 appear_core_component(util
-  SOURCES src/util/check.cpp src/util/parallel.cpp src/util/progress.cpp src/util/rng.cpp
+  SOURCES src/util/build_info.cpp src/util/check.cpp src/util/parallel.cpp src/util/progress.cpp src/util/rng.cpp
   DEPENDS TBB::tbb Threads::Threads)
+
+target_compile_definitions(appear_util PRIVATE APPEAR_VERSION_STRING="${PROJECT_VERSION}")
+# Eigen is only in build_info.cpp's private headers for util.
+target_link_libraries(appear_util PRIVATE Eigen3::Eigen)
 
 appear_core_component(image
   SOURCES src/image/image.cpp src/image/sample.cpp src/image/resize.cpp
           src/image/gaussian_blur.cpp src/image/bilateral_exact.cpp src/image/bilateral_lattice.cpp src/image/permutohedral.cpp
-          src/image/bilateral.cpp src/image/components.cpp src/image/metrics.cpp
+          src/image/bilateral.cpp src/image/colormap.cpp src/image/components.cpp src/image/metrics.cpp
+          src/image/tonemap.cpp
   DEPENDS appear::util)
 
 appear_core_component(color
   SOURCES src/color/srgb.cpp src/color/xyz.cpp src/color/lab.cpp src/color/delta_e.cpp
           src/color/adaptation.cpp src/color/angular_error.cpp src/color/lut3d.cpp
           src/color/convert_image.cpp src/color/delta_e_image.cpp
+          src/color/reference_data.cpp src/color/self_check.cpp
   DEPENDS appear::image appear::util Eigen3::Eigen)

@@ -65,3 +65,30 @@ Rgb vonKriesRgb(const Rgb& c, const Rgb& src, const Rgb& dst) {
 }
 
 }  // namespace appear
+
+#include <appear/util/parallel.h>
+
+namespace appear {
+
+void vonKriesRgbImage(ConstImageView src, ImageView dst, const Rgb& srcIll, const Rgb& dstIll,
+                      int nthreads) {
+    requireChannels(src, 3, "von Kries correction");
+    requireChannels(dst, 3, "von Kries correction");
+    requireSameSize(src, dst, "von Kries correction");
+    const Rgb unit = vonKriesRgb({1, 1, 1}, srcIll, dstIll);  // validates the illuminant
+    const float gain[3] = {float(unit.r), float(unit.g), float(unit.b)};
+    const int extra = std::min(src.channels, dst.channels);
+    parallelFor(
+        0, src.height,
+        [&](int64_t y) {
+            for (int x = 0; x < src.width; ++x) {
+                const float* s = src.pixel(x, int(y));
+                float* d = dst.pixel(x, int(y));
+                for (int c = 3; c < extra; ++c) d[c] = s[c];
+                for (int c = 0; c < 3; ++c) d[c] = s[c] * gain[c];
+            }
+        },
+        nthreads);
+}
+
+}  // namespace appear

@@ -23,3 +23,13 @@ Xyz adapt(const Xyz& c, AdaptationMethod method, const Xyz& srcWhite, const Xyz&
 Rgb vonKriesRgb(const Rgb& c, const Rgb& srcIlluminant, const Rgb& dstIlluminant = {1, 1, 1});
 
 }  // namespace appear
+
+#include <appear/image/image.h>
+
+namespace appear {
+
+// The batch form of vonKriesRgb over the first three channels (others copied); dst may be src.
+void vonKriesRgbImage(ConstImageView src, ImageView dst, const Rgb& srcIlluminant,
+                      const Rgb& dstIlluminant = {1, 1, 1}, int nthreads = 0);
+
+}  // namespace appear

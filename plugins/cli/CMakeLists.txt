@@ -1,0 +1,20 @@
+# The appear command: thin verbs over core and the host packages, one file per verb.
+add_executable(appear
+  main.cpp progress_bar.cpp text_output.cpp html_report.cpp sample_manifest.cpp
+  demo_samples.cpp demo_checks.cpp
+  verb_version.cpp verb_color.cpp verb_diff.cpp verb_demo.cpp)
+target_link_libraries(appear PRIVATE appear::oiio appear::color appear::image appear::util
+  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO
+  appear::build_flags)
+if(APPEAR_WITH_OCIO)
+  target_link_libraries(appear PRIVATE PkgConfig::OCIO)
+  target_compile_definitions(appear PRIVATE APPEAR_HAVE_OCIO=1)
+endif()
+if(APPEAR_WITH_VTK)
+  target_link_libraries(appear PRIVATE VTK::CommonCore)
+  target_compile_definitions(appear PRIVATE APPEAR_HAVE_VTK=1)
+endif()
+if(APPEAR_WITH_OPENMESH)
+  target_link_libraries(appear PRIVATE OpenMeshCore)
+  target_compile_definitions(appear PRIVATE APPEAR_HAVE_OPENMESH=1)
+endif()

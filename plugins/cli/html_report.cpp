@@ -1,0 +1,37 @@
+#include "html_report.h"
+
+namespace appear::cli {
+
+std::string htmlEscape(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (char c : text) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+std::string htmlPage(const std::string& title, const std::string& body) {
+    return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
+           htmlEscape(title) +
+           "</title>\n<style>\n"
+           "body{font-family:system-ui,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}\n"
+           "h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}\n"
+           "table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #ddd;padding:3px 8px;"
+           "text-align:right;font-variant-numeric:tabular-nums}th{background:#f4f4f4}\n"
+           "td.l,th.l{text-align:left}.pass{color:#07641d;font-weight:bold}.fail{color:#b00;font-weight:bold}\n"
+           ".thumbs{display:flex;flex-wrap:wrap;gap:6px}.thumbs figure{margin:0;text-align:center;font-size:.75em}\n"
+           ".thumbs img{background:repeating-conic-gradient(#ddd 0 25%,#fff 0 50%) 0 0/16px 16px;"
+           "border:1px solid #ccc;max-width:160px;max-height:160px}\n"
+           "figure.big img{max-width:320px;max-height:320px}code{background:#f4f4f4;padding:0 3px}\n"
+           "</style></head><body>\n" +
+           body + "\n</body></html>\n";
+}
+
+}  // namespace appear::cli

@@ -1,0 +1,46 @@
+// appear: data-driven appearance editing from the command line. See `appear --help`.
+
+#include <cstdio>
+#include <exception>
+
+#include <fmt/core.h>
+
+#include <appear/util/build_info.h>
+#include <appear/util/error.h>
+
+#include "verbs.h"
+
+int main(int argc, char** argv) {
+    using appear::cli::ExitCode;
+    CLI::App app{"appear: data-driven appearance editing (colour manifolds, subspaces, "
+                 "radiance caching, light-field painting, material transfer).\n"
+                 "Run `appear VERB --help` for a verb's options and examples.",
+                 "appear"};
+    app.set_version_flag("--version", appear::appearVersion());
+    app.require_subcommand(1);
+    app.footer(
+        "Examples:\n"
+        "  appear version\n"
+        "  appear color delta-e --lab 50 2.6772 -79.7751 50 0 -82.7485\n"
+        "  appear diff before.png after.png -o delta.exr --json\n"
+        "  appear demo --out report/\n"
+        "Exit codes: 0 ok, 1 failure (bad input, unwritable output), 2 usage error.");
+    ExitCode exit;
+    addVersionVerb(app, exit);
+    addColorVerb(app, exit);
+    addDiffVerb(app, exit);
+    addDemoVerb(app, exit);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    } catch (const appear::InputError& e) {
+        fmt::print(stderr, "appear: {}\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "appear: internal error: {}\n", e.what());
+        return 1;
+    }
+    return exit.value;
+}

@@ -1,0 +1,19 @@
+#pragma once
+
+// Every verb registers itself on the top-level app; its callback runs the verb and stores the
+// exit code (0 ok, 1 failure; usage errors are CLI11's and exit 2).
+
+#include <CLI/CLI.hpp>
+
+namespace appear::cli {
+
+struct ExitCode {
+    int value = 0;
+};
+
+void addVersionVerb(CLI::App& app, ExitCode& exit);
+void addColorVerb(CLI::App& app, ExitCode& exit);
+void addDiffVerb(CLI::App& app, ExitCode& exit);
+void addDemoVerb(CLI::App& app, ExitCode& exit);
+
+}  // namespace appear::cli

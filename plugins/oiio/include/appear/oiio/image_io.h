@@ -1,0 +1,54 @@
+#pragma once
+
+#include <string>
+
+#include <appear/image/image.h>
+
+namespace appear::oiio {
+
+// How stored pixel values relate to light.
+enum class ColorEncoding {
+    Auto,    // integer formats (8/16-bit PNG, JPEG, TIFF...) are sRGB-encoded; float ones linear
+    Linear,  // values are linear light
+    Srgb,    // values are sRGB-encoded
+};
+
+// Parses "auto" | "linear" | "srgb"; throws InputError naming `what` otherwise.
+ColorEncoding parseColorEncoding(const std::string& text, const std::string& what);
+
+struct ReadOptions {
+    ColorEncoding encoding = ColorEncoding::Auto;
+    // Non-finite pixels are bad input unless this is set (then they are kept as they are).
+    bool allowNonFinite = false;
+};
+
+// An image read from a file: linear RGB or RGBA with straight (unassociated) alpha.
+struct LoadedImage {
+    Image image;             // 3 channels, or 4 when the file has alpha
+    bool hasAlpha = false;
+    bool decodedFromSrgb = false;
+    std::string format;      // OIIO's format name, e.g. "png", "openexr"
+    std::string storedType;  // per-channel storage, e.g. "uint8", "half"
+};
+
+// Reads any format OpenImageIO reads. Grey becomes RGB, grey+alpha RGBA. Throws InputError
+// naming the file for a missing, unreadable, truncated, empty or unknown-format file, and for
+// NaN/Inf pixels (unless allowed).
+LoadedImage readImage(const std::string& path, const ReadOptions& options = {});
+
+struct WriteOptions {
+    ColorEncoding encoding = ColorEncoding::Auto;  // Auto: sRGB for integer storage
+    // "" picks by format: half for EXR, float for HDR/PFM, uint16 for TIFF, uint8 otherwise.
+    std::string dataType;
+};
+
+// Writes a linear image of 1 (grey), 2 (grey + alpha), 3 (RGB) or 4 (RGBA, straight alpha) channels to any format
+// OpenImageIO writes, chosen by the extension. Atomic: the pixels go to a temporary file in the
+// same folder that is renamed over `path` only once complete, so a failure (bad folder, full
+// disk) leaves no partial file. Throws InputError naming the file; refuses non-finite pixels.
+void writeImage(const std::string& path, ConstImageView image, const WriteOptions& options = {});
+
+// Whether OpenImageIO has a writer for this file name's extension.
+bool canWriteFormat(const std::string& path);
+
+}  // namespace appear::oiio

@@ -1,0 +1,200 @@
+#include <appear/oiio/image_io.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <random>
+
+#include <OpenImageIO/imageio.h>
+
+#include <appear/color/convert_image.h>
+#include <appear/color/srgb.h>
+#include <appear/util/error.h>
+
+namespace appear::oiio {
+
+namespace fs = std::filesystem;
+using OIIO::ImageInput;
+using OIIO::ImageOutput;
+using OIIO::ImageSpec;
+using OIIO::TypeDesc;
+
+ColorEncoding parseColorEncoding(const std::string& text, const std::string& what) {
+    if (text == "auto") return ColorEncoding::Auto;
+    if (text == "linear") return ColorEncoding::Linear;
+    if (text == "srgb") return ColorEncoding::Srgb;
+    throw InputError(what + ": unknown colour encoding '" + text +
+                     "' (expected auto, linear or srgb)");
+}
+
+namespace {
+
+bool isFloatType(TypeDesc t) {
+    return t.basetype == TypeDesc::FLOAT || t.basetype == TypeDesc::HALF ||
+           t.basetype == TypeDesc::DOUBLE;
+}
+
+std::string oiioError(const std::string& specific) {
+    std::string e = specific.empty() ? OIIO::geterror() : specific;
+    while (!e.empty() && (e.back() == '\n' || e.back() == ' ')) e.pop_back();
+    return e.empty() ? "unknown OpenImageIO error" : e;
+}
+
+}  // namespace
+
+LoadedImage readImage(const std::string& path, const ReadOptions& options) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+    if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not an image");
+    if (::access(path.c_str(), R_OK) != 0) throw InputError(path + ": not readable (permission denied)");
+
+    ImageSpec config;
+    // Straight colours: OIIO would otherwise premultiply PNG/TIFF alpha on read.
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = ImageInput::open(path, &config);
+    if (!in) throw InputError(path + ": cannot read as an image: " + oiioError(""));
+    const ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        throw InputError(path + ": the image is empty (" + std::to_string(spec.width) + "x" +
+                         std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) +
+                         " channels)");
+    const int w = spec.width, h = spec.height, nc = spec.nchannels;
+    std::vector<float> raw(size_t(w) * size_t(h) * size_t(nc));
+    if (!in->read_image(0, 0, 0, nc, TypeDesc::FLOAT, raw.data()))
+        throw InputError(path + ": cannot read pixels (truncated or corrupt?): " +
+                         oiioError(in->geterror()));
+    in->close();
+
+    LoadedImage out;
+    out.format = in->format_name();
+    out.storedType = spec.format.c_str();
+    int alpha = spec.alpha_channel;
+    if (alpha < 0 && (nc == 2 || nc == 4)) alpha = nc - 1;  // GA / RGBA without the tag
+    out.hasAlpha = alpha >= 0;
+    const int colourChannels = nc - (out.hasAlpha ? 1 : 0);
+    Image img(w, h, out.hasAlpha ? 4 : 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float* s = &raw[(size_t(y) * size_t(w) + size_t(x)) * size_t(nc)];
+            float* d = img.pixel(x, y);
+            for (int c = 0; c < 3; ++c) d[c] = s[colourChannels >= 3 ? c : 0];
+            if (out.hasAlpha) d[3] = s[alpha];
+        }
+
+    const std::ptrdiff_t bad = countNonFinite(img);
+    if (bad > 0 && !options.allowNonFinite)
+        throw InputError(path + ": " + std::to_string(bad) +
+                         " pixel values are NaN or infinite (not a valid image here)");
+
+    bool srgb = options.encoding == ColorEncoding::Srgb;
+    if (options.encoding == ColorEncoding::Auto) {
+        const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
+        srgb = !isFloatType(spec.format) && cs != "Linear" && cs != "linear";
+    }
+    if (srgb) srgbDecodeImage(img, img);
+    out.decodedFromSrgb = srgb;
+    out.image = std::move(img);
+    return out;
+}
+
+bool canWriteFormat(const std::string& path) {
+    auto out = ImageOutput::create(path);
+    OIIO::geterror();  // clear the message of a failed lookup
+    return out != nullptr;
+}
+
+namespace {
+
+TypeDesc chooseDataType(const std::string& formatName, const std::string& requested,
+                        const std::string& path) {
+    if (requested == "uint8") return TypeDesc::UINT8;
+    if (requested == "uint16") return TypeDesc::UINT16;
+    if (requested == "half") return TypeDesc::HALF;
+    if (requested == "float") return TypeDesc::FLOAT;
+    if (!requested.empty())
+        throw InputError(path + ": unknown data type '" + requested +
+                         "' (expected uint8, uint16, half or float)");
+    if (formatName == "openexr") return TypeDesc::HALF;
+    if (formatName == "hdr" || formatName == "pfm") return TypeDesc::FLOAT;
+    if (formatName == "tiff") return TypeDesc::UINT16;
+    return TypeDesc::UINT8;
+}
+
+std::string temporarySibling(const fs::path& target) {
+    std::random_device rd;
+    const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(rd() % 1000000u);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    return (dir / ("." + target.filename().string() + ".tmp-" + tag)).string();
+}
+
+}  // namespace
+
+void writeImage(const std::string& path, ConstImageView image, const WriteOptions& options) {
+    if (image.empty()) throw InputError(path + ": refusing to write an empty image");
+    if (image.channels > 4) throw InputError(path + ": writer takes 1 to 4 channels (Y, YA, RGB, RGBA)");
+    const std::ptrdiff_t bad = countNonFinite(image);
+    if (bad > 0)
+        throw InputError(path + ": refusing to write " + std::to_string(bad) +
+                         " NaN or infinite pixel values");
+
+    auto out = ImageOutput::create(path);
+    if (!out) throw InputError(path + ": no image writer for this file extension: " + oiioError(""));
+    const std::string formatName = out->format_name();
+    const TypeDesc type = chooseDataType(formatName, options.dataType, path);
+    const int colour = image.channels >= 3 ? 3 : 1;
+    const bool keepAlpha = (image.channels == 4 || image.channels == 2) && out->supports("alpha");
+    const int nc = colour + (keepAlpha ? 1 : 0);
+
+    bool srgb = options.encoding == ColorEncoding::Srgb;
+    if (options.encoding == ColorEncoding::Auto) srgb = !isFloatType(type);
+    Image pixels(image.width, image.height, nc);
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            for (int c = 0; c < nc; ++c) pixels.at(x, y, c) = image.at(x, y, c);
+    if (srgb) {
+        if (colour == 3) {
+            srgbEncodeImage(pixels, pixels);
+        } else {
+            for (int y = 0; y < pixels.height(); ++y)
+                for (int x = 0; x < pixels.width(); ++x) pixels.at(x, y, 0) = srgbEncodeF(pixels.at(x, y, 0));
+        }
+    }
+
+    ImageSpec spec(image.width, image.height, nc, type);
+    if (keepAlpha) spec.alpha_channel = colour;
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    spec.attribute("oiio:ColorSpace", srgb ? "sRGB" : "Linear");
+    spec.attribute("Software", "appear");
+
+    // Devices and pipes (e.g. /dev/full, /dev/stdout) cannot be renamed over: write directly.
+    std::error_code ec;
+    const bool special = fs::exists(path, ec) && !fs::is_regular_file(path, ec);
+    const fs::path target(path);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    if (!special && !fs::is_directory(dir, ec))
+        throw InputError(path + ": cannot write: folder " + dir.string() + " does not exist");
+    const std::string tmp = special ? path : temporarySibling(target);
+    auto fail = [&](const std::string& what) {
+        if (!special) fs::remove(tmp, ec);
+        throw InputError(path + ": cannot write: " + what);
+    };
+    if (!out->open(tmp, spec)) fail(oiioError(out->geterror()));
+    if (!out->write_image(TypeDesc::FLOAT, pixels.data())) {
+        const std::string e = oiioError(out->geterror());
+        out->close();
+        fail(e);
+    }
+    if (!out->close()) fail(oiioError(out->geterror()));
+    if (!special) {
+        // close() may not report a full disk on every format; check the size on disk too.
+        if (fs::file_size(tmp, ec) == 0 || ec) fail("the written file is empty (disk full?)");
+        fs::rename(tmp, path, ec);
+        if (ec) fail("cannot move the finished file into place: " + ec.message());
+    }
+}
+
+}  // namespace appear::oiio

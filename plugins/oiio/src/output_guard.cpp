@@ -1,0 +1,23 @@
+#include <appear/oiio/output_guard.h>
+
+#include <filesystem>
+#include <system_error>
+
+#include <appear/util/error.h>
+
+namespace appear::oiio {
+
+void requireNotAnInput(const std::string& output, const std::vector<std::string>& inputs,
+                       bool inPlace) {
+    if (inPlace) return;
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::exists(output, ec)) return;
+    for (const std::string& in : inputs) {
+        if (fs::equivalent(output, in, ec))
+            throw InputError(output + ": refusing to overwrite an input file (pass --in-place "
+                                      "to replace it)");
+    }
+}
+
+}  // namespace appear::oiio
