@@ -21,6 +21,16 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Where scripts/fetch-samples puts the real sample data (tests that need it skip without it).
+if(DEFINED ENV{APPEAR_CACHE})
+  set(_samples_default "$ENV{APPEAR_CACHE}/samples")
+elseif(DEFINED ENV{XDG_CACHE_HOME})
+  set(_samples_default "$ENV{XDG_CACHE_HOME}/appear/samples")
+else()
+  set(_samples_default "$ENV{HOME}/.cache/appear/samples")
+endif()
+set(APPEAR_SAMPLES_DIR "${_samples_default}" CACHE PATH "Folder with the fetched samples' manifest.json")
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AppearWarnings)
 include(AppearDependencies)

@@ -1,0 +1,23 @@
+# Integration tests: the built `appear` and the real OpenImageIO tools (oiiotool, iinfo, idiff)
+# on real files. Scripts exit 77 to skip (missing sample data, no permission to mount), which
+# ctest reports as skipped, never as passed.
+find_program(OIIOTOOL oiiotool REQUIRED)
+find_program(IINFO iinfo REQUIRED)
+find_program(IDIFF idiff REQUIRED)
+
+set(_env "APPEAR=$<TARGET_FILE:appear>" "APPEAR_SAMPLES=${APPEAR_SAMPLES_DIR}"
+         "APPEAR_SOURCE=${PROJECT_SOURCE_DIR}")
+file(GLOB _scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh)
+foreach(_script ${_scripts})
+  get_filename_component(_name ${_script} NAME_WE)
+  add_test(NAME integration.${_name} COMMAND bash ${_script})
+  set_tests_properties(integration.${_name} PROPERTIES LABELS integration
+    ENVIRONMENT "${_env}" SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
+
+add_executable(appear_integration_oiio oiio_io_test.cpp)
+target_link_libraries(appear_integration_oiio PRIVATE appear::oiio appear::color
+  OpenImageIO::OpenImageIO GTest::gtest GTest::gtest_main appear::build_flags)
+gtest_discover_tests(appear_integration_oiio TEST_PREFIX "integration.oiio."
+  PROPERTIES LABELS integration ENVIRONMENT "APPEAR_SAMPLES=${APPEAR_SAMPLES_DIR}"
+  DISCOVERY_TIMEOUT 60)

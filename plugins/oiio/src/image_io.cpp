@@ -7,11 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <random>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <appear/color/convert_image.h>
+#include <appear/oiio/atomic_file.h>
 #include <appear/color/srgb.h>
 #include <appear/util/error.h>
 
@@ -64,7 +65,9 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
                          " channels)");
     const int w = spec.width, h = spec.height, nc = spec.nchannels;
     std::vector<float> raw(size_t(w) * size_t(h) * size_t(nc));
-    if (!in->read_image(0, 0, 0, nc, TypeDesc::FLOAT, raw.data()))
+    // Some readers (JPEG) fill a truncated file with grey and only record an error message, so
+    // has_error() is checked as well as the return value.
+    if (!in->read_image(0, 0, 0, nc, TypeDesc::FLOAT, raw.data()) || in->has_error())
         throw InputError(path + ": cannot read pixels (truncated or corrupt?): " +
                          oiioError(in->geterror()));
     in->close();
@@ -124,13 +127,6 @@ TypeDesc chooseDataType(const std::string& formatName, const std::string& reques
     return TypeDesc::UINT8;
 }
 
-std::string temporarySibling(const fs::path& target) {
-    std::random_device rd;
-    const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(rd() % 1000000u);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    return (dir / ("." + target.filename().string() + ".tmp-" + tag)).string();
-}
-
 }  // namespace
 
 void writeImage(const std::string& path, ConstImageView image, const WriteOptions& options) {
@@ -145,7 +141,8 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
     if (!out) throw InputError(path + ": no image writer for this file extension: " + oiioError(""));
     const std::string formatName = out->format_name();
     const TypeDesc type = chooseDataType(formatName, options.dataType, path);
-    const int colour = image.channels >= 3 ? 3 : 1;
+    // Radiance HDR stores RGB only: grey is written as three equal channels there.
+    const int colour = image.channels >= 3 || formatName == "hdr" ? 3 : 1;
     const bool keepAlpha = (image.channels == 4 || image.channels == 2) && out->supports("alpha");
     const int nc = colour + (keepAlpha ? 1 : 0);
 
@@ -154,7 +151,10 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
     Image pixels(image.width, image.height, nc);
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x)
-            for (int c = 0; c < nc; ++c) pixels.at(x, y, c) = image.at(x, y, c);
+            for (int c = 0; c < nc; ++c) {
+                const int from = c < colour ? (image.channels >= 3 ? c : 0) : image.channels - 1;
+                pixels.at(x, y, c) = image.at(x, y, from);
+            }
     if (srgb) {
         if (colour == 3) {
             srgbEncodeImage(pixels, pixels);
@@ -170,16 +170,32 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
     spec.attribute("oiio:ColorSpace", srgb ? "sRGB" : "Linear");
     spec.attribute("Software", "appear");
 
-    // Devices and pipes (e.g. /dev/full, /dev/stdout) cannot be renamed over: write directly.
+    // Formats whose in-memory writer was verified here; TIFF's claims support but writes files
+    // without required tags through a proxy (OIIO 2.4), so it takes the file path below.
+    const bool memoryEncoder = out->supports("ioproxy") &&
+        (formatName == "png" || formatName == "jpeg" || formatName == "openexr" || formatName == "hdr");
+    if (memoryEncoder) {
+        // Encode in memory, then write the bytes ourselves: OIIO's writers do not all report
+        // a full disk (PNG silently truncates), our writer checks every write and fsync.
+        std::vector<unsigned char> encoded;
+        OIIO::Filesystem::IOVecOutput memory(encoded);
+        if (!out->set_ioproxy(&memory) || !out->open(path, spec) ||
+            !out->write_image(TypeDesc::FLOAT, pixels.data()) || !out->close())
+            throw InputError(path + ": cannot encode: " + oiioError(out->geterror()));
+        writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(encoded.data()),
+                                               encoded.size()));
+        return;
+    }
+    // Formats that only write to files: a temporary sibling, read back in full before the
+    // rename, so a truncated file is never put in place.
     std::error_code ec;
-    const bool special = fs::exists(path, ec) && !fs::is_regular_file(path, ec);
     const fs::path target(path);
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    if (!special && !fs::is_directory(dir, ec))
+    if (!fs::is_directory(dir, ec))
         throw InputError(path + ": cannot write: folder " + dir.string() + " does not exist");
-    const std::string tmp = special ? path : temporarySibling(target);
+    const std::string tmp = temporarySibling(path);
     auto fail = [&](const std::string& what) {
-        if (!special) fs::remove(tmp, ec);
+        fs::remove(tmp, ec);
         throw InputError(path + ": cannot write: " + what);
     };
     if (!out->open(tmp, spec)) fail(oiioError(out->geterror()));
@@ -189,12 +205,14 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
         fail(e);
     }
     if (!out->close()) fail(oiioError(out->geterror()));
-    if (!special) {
-        // close() may not report a full disk on every format; check the size on disk too.
-        if (fs::file_size(tmp, ec) == 0 || ec) fail("the written file is empty (disk full?)");
-        fs::rename(tmp, path, ec);
-        if (ec) fail("cannot move the finished file into place: " + ec.message());
+    {
+        auto check = ImageInput::open(tmp);
+        std::vector<float> back(pixels.values().size());
+        if (!check || !check->read_image(0, 0, 0, nc, TypeDesc::FLOAT, back.data()))
+            fail("the written file does not read back (disk full?)");
     }
+    fs::rename(tmp, path, ec);
+    if (ec) fail("cannot move the finished file into place: " + ec.message());
 }
 
 }  // namespace appear::oiio

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace appear::oiio {
+
+// Writes bytes to path atomically: a temporary sibling is written, flushed to disk (fsync) with
+// every error checked, then renamed over path. On any failure (missing folder, permission, full
+// disk) the temporary is removed and InputError names path and the reason; path is untouched.
+// An existing non-regular target (a device such as /dev/full, a pipe) is written directly.
+void writeFileAtomic(const std::string& path, std::string_view bytes);
+
+// A fresh temporary name beside path (same folder, hidden, unique per process and call).
+std::string temporarySibling(const std::string& path);
+
+}  // namespace appear::oiio

@@ -1,0 +1,79 @@
+# Bad input: one clear message naming the file, exit 1, no partial output, inputs untouched.
+source "$(dirname "$0")/lib.sh"
+apple=$(need_sample apple.jpg)
+cp "$apple" "$T/a.jpg"
+before=$(sha256sum "$T/a.jpg" | cut -d' ' -f1)
+out="$T/out.d" && mkdir "$out"
+
+check_clean() {
+  no_temporaries "$out"
+  [[ -z "$(ls -A "$out")" ]] || fail "partial output left: $(ls -A "$out")"
+  [[ $(sha256sum "$T/a.jpg" | cut -d' ' -f1) == "$before" ]] || fail "input was modified"
+}
+
+run 1 "$APPEAR" diff "$T/missing.png" "$T/a.jpg" -o "$out/m.exr"
+stderr_has "$T/missing.png: no such file"; check_clean
+
+run 1 "$APPEAR" diff "$T" "$T/a.jpg" -o "$out/m.exr"
+stderr_has "is a folder"; check_clean
+
+head -c 2000 "$T/a.jpg" >"$T/truncated.jpg"
+run 1 "$APPEAR" diff "$T/truncated.jpg" "$T/a.jpg" -o "$out/m.exr"
+stderr_has "$T/truncated.jpg"; check_clean
+
+oiiotool "$T/a.jpg" -o "$T/a.png"
+head -c 3000 "$T/a.png" >"$T/truncated.png"
+run 1 "$APPEAR" diff "$T/truncated.png" "$T/a.png" -o "$out/m.exr"
+stderr_has "$T/truncated.png"; check_clean
+
+echo "not an image" >"$T/text.png"
+run 1 "$APPEAR" diff "$T/text.png" "$T/a.jpg" -o "$out/m.exr"
+stderr_has "$T/text.png"; check_clean
+
+: >"$T/empty.exr"
+run 1 "$APPEAR" diff "$T/empty.exr" "$T/a.jpg" -o "$out/m.exr"
+stderr_has "$T/empty.exr"; check_clean
+
+echo "P3 0 0 255" >"$T/zero.ppm"
+run 1 "$APPEAR" diff "$T/zero.ppm" "$T/a.jpg"
+stderr_has "$T/zero.ppm"; check_clean
+
+printf 'data' >"$T/unknown.xyz123"
+run 1 "$APPEAR" diff "$T/unknown.xyz123" "$T/a.jpg"
+stderr_has "$T/unknown.xyz123"; check_clean
+pass "missing, folder, truncated, non-image, empty, zero-size and unknown-format inputs"
+
+oiiotool --pattern constant:color=0,0.5,1 8x8 3 --powc -1 --mulc 0 -d float -o "$T/nan.exr"
+oiiotool --pattern constant:color=0,0.5,1 8x8 3 -d float -o "$T/ok.exr"
+run 1 "$APPEAR" diff "$T/nan.exr" "$T/ok.exr" -o "$out/m.exr"
+stderr_has "$T/nan.exr: 64 pixel values are NaN or infinite"; check_clean
+pass "NaN/Inf pixels"
+
+run 1 "$APPEAR" diff "$T/a.jpg" "$T/a.jpg" -o "$T/no/such/folder/m.exr"
+stderr_has "$T/no/such/folder/m.exr"; stderr_has "does not exist"; check_clean
+run 1 "$APPEAR" diff "$T/a.jpg" "$T/a.jpg" -o "$out/m.unknownext"
+stderr_has "$out/m.unknownext"; check_clean
+run 1 "$APPEAR" diff "$T/a.jpg" "$apple" -o "$T/a.jpg"
+stderr_has "refusing to overwrite an input"; check_clean
+run 1 "$APPEAR" demo --out "$T/a.jpg/report"
+stderr_has "$T/a.jpg/report"; check_clean
+pass "unwritable outputs and input protection"
+
+# A full disk: a 64 KiB tmpfs, which a 512x512 float map cannot fit.
+mkdir "$T/full"
+if ! mount -t tmpfs -o size=64k tmpfs "$T/full" 2>/dev/null; then
+  skip "cannot mount a tmpfs here (needs root) for the disk-full case; the other cases passed"
+fi
+baboon=$(need_sample baboon.jpg)
+orange=$(need_sample orange.jpg)
+for ext in exr png tif; do
+  run 1 "$APPEAR" diff "$baboon" "$orange" -o "$T/full/map.$ext"
+  stderr_has "$T/full/map.$ext: cannot write"
+  # Files encoded in memory report the OS error; TIFF's own writer reports its failed scanline.
+  [[ $ext == tif ]] || stderr_has "No space left on device"
+  [[ -z "$(ls -A "$T/full")" ]] || fail "disk-full write left $(ls -A "$T/full")"
+done
+run 1 "$APPEAR" demo --out "$T/full/report" --thumbs 3
+[[ ! -e "$T/full/report/index.html" ]] || fail "a failed demo must not leave an index.html"
+no_temporaries "$T/full"
+pass "disk full: clear message, no partial file"

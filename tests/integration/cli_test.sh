@@ -1,0 +1,39 @@
+# The appear command: help, versions, exit codes, the color verb.
+source "$(dirname "$0")/lib.sh"
+
+run 0 "$APPEAR" --help
+stdout_has "demo"
+stdout_has "Exit codes"
+for verb in version color diff demo; do
+  run 0 "$APPEAR" $verb --help
+  stdout_has "Example"
+done
+pass "help for every verb, with examples"
+
+run 0 "$APPEAR" version
+for lib in OpenImageIO OpenColorIO VTK OpenMesh Eigen oneTBB CLI11 fmt; do stdout_has "$lib"; done
+run 0 "$APPEAR" version --json
+/usr/bin/python3 -c "import json; d=json.load(open('$T/out')); assert 'OpenImageIO' in d['libraries']" ||
+  fail "version --json"
+pass "version lists every linked library"
+
+run 2 "$APPEAR"
+run 2 "$APPEAR" no-such-verb
+run 2 "$APPEAR" color delta-e --lab 1 2 3
+run 2 "$APPEAR" color convert --from nope --to lab 1 2 3
+run 2 "$APPEAR" diff only-one.png
+pass "usage errors exit 2"
+
+run 0 "$APPEAR" color delta-e --lab 50 2.6772 -79.7751 50 0 -82.7485
+[[ "$(cat "$T/out")" == "2.0425" ]] || fail "delta-e printed $(cat "$T/out")"
+run 0 "$APPEAR" color delta-e --srgb255 128 128 128 128 128 128
+[[ "$(cat "$T/out")" == "0.0000" ]] || fail "identical colours"
+run 0 "$APPEAR" color delta-e --formula 76 --lab 50 0 0 53 4 0
+[[ "$(cat "$T/out")" == "5.0000" ]] || fail "CIE76"
+run 0 "$APPEAR" color convert --from srgb255 --to lab 255 255 255
+read -r L a b <"$T/out"
+/usr/bin/python3 -c "assert abs($L-100)<1e-4 and abs($a)<1e-4 and abs($b)<1e-4" || fail "white is $L $a $b"
+run 0 "$APPEAR" color convert --from lab --to srgb255 53.389 0 0
+read -r r g b <"$T/out"
+/usr/bin/python3 -c "assert abs($r-127.5)<0.1 and abs($r-$g)<1e-3" || fail "mid grey is $r $g $b"
+pass "color verb values"
