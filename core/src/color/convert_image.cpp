@@ -86,7 +86,7 @@ struct LabConstants {
         white[0] = float(w.x);
         white[1] = float(w.y);
         white[2] = float(w.z);
-        // Folding 1/white into the matrix saves three multiplies per pixel.
+        // Reciprocals of the white, so the per-pixel kernel multiplies instead of dividing.
         for (int c = 0; c < 3; ++c) invWhite[c] = float(1.0 / (c == 0 ? w.x : c == 1 ? w.y : w.z));
     }
 };
@@ -103,6 +103,12 @@ inline void xyzToLabKernel(const float xyz[3], const float invWhite[3], float ou
     out[0] = 116.0f * fy - 16.0f;
     out[1] = 500.0f * (fx - fy);
     out[2] = 200.0f * (fy - fz);
+}
+
+inline void linearToLabKernel(const LabConstants& k, const float rgb[3], float out[3]) {
+    float xyz[3];
+    mul(k.toXyz, rgb, xyz);
+    xyzToLabKernel(xyz, k.invWhite, out);
 }
 
 }  // namespace
@@ -133,11 +139,8 @@ void xyzToLinearRgbImage(ConstImageView src, ImageView dst, int nthreads) {
 
 void linearRgbToLabImage(ConstImageView src, ImageView dst, int nthreads) {
     const LabConstants& k = labConstants();
-    forEachPixel(src, dst, nthreads, "RGB to Lab", [&k](const float in[3], float* out) {
-        float xyz[3];
-        mul(k.toXyz, in, xyz);
-        xyzToLabKernel(xyz, k.invWhite, out);
-    });
+    forEachPixel(src, dst, nthreads, "RGB to Lab",
+                 [&k](const float in[3], float* out) { linearToLabKernel(k, in, out); });
 }
 
 void srgbToLabImage(ConstImageView src, ImageView dst, int nthreads) {
@@ -145,9 +148,7 @@ void srgbToLabImage(ConstImageView src, ImageView dst, int nthreads) {
     forEachPixel(src, dst, nthreads, "sRGB to Lab", [&k](const float in[3], float* out) {
         const float lin[3] = {detail::srgbDecodeTable(in[0]), detail::srgbDecodeTable(in[1]),
                               detail::srgbDecodeTable(in[2])};
-        float xyz[3];
-        mul(k.toXyz, lin, xyz);
-        xyzToLabKernel(xyz, k.invWhite, out);
+        linearToLabKernel(k, lin, out);
     });
 }
 
