@@ -31,3 +31,7 @@ appear_core_component(color
           src/color/convert_image.cpp src/color/delta_e_image.cpp
           src/color/reference_data.cpp src/color/self_check.cpp
   DEPENDS appear::image appear::util Eigen3::Eigen)
+
+appear_core_component(manifold
+  SOURCES src/manifold/histogram.cpp
+  DEPENDS appear::color appear::image appear::util)
