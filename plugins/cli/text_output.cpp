@@ -7,16 +7,11 @@
 #include <cstring>
 #include <filesystem>
 
-#include <appear/oiio/atomic_file.h>
 #include <appear/util/error.h>
 
 namespace appear::cli {
 
 namespace fs = std::filesystem;
-
-void writeTextFileAtomic(const std::string& path, const std::string& text) {
-    oiio::writeFileAtomic(path, text);
-}
 
 void makeOutputFolder(const std::string& path) {
     std::error_code ec;

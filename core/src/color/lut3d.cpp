@@ -15,6 +15,12 @@ Lut3D::Lut3D(int size, const Rgb& domainMin, const Rgb& domainMax)
         throw InputError("3D LUT size must be in [2, 256], got " + std::to_string(size));
     if (!(domainMax.r > domainMin.r && domainMax.g > domainMin.g && domainMax.b > domainMin.b))
         throw InputError("3D LUT domain must have max > min on every axis");
+    const double lo[3] = {domainMin.r, domainMin.g, domainMin.b};
+    const double hi[3] = {domainMax.r, domainMax.g, domainMax.b};
+    for (int k = 0; k < 3; ++k) {
+        m_lo[k] = lo[k];
+        m_scale[k] = double(size - 1) / (hi[k] - lo[k]);
+    }
     m_table.resize(3 * size_t(size) * size_t(size) * size_t(size));
     for (int b = 0; b < size; ++b)
         for (int g = 0; g < size; ++g)
@@ -53,13 +59,11 @@ void Lut3D::setEntry(int r, int g, int b, const Rgb& v) {
 }
 
 void Lut3D::applyFloat(const float in[3], float out[3], LutInterpolation interpolation) const {
-    const double lo[3] = {m_min.r, m_min.g, m_min.b};
-    const double hi[3] = {m_max.r, m_max.g, m_max.b};
     const float last = float(m_size - 1);
     int i0[3];
     float f[3];
     for (int k = 0; k < 3; ++k) {
-        float t = float((double(in[k]) - lo[k]) / (hi[k] - lo[k])) * last;
+        float t = float((double(in[k]) - m_lo[k]) * m_scale[k]);
         // NaN fails the first test and lands on 0; documented in the header.
         t = t > 0.0f ? (t < last ? t : last) : 0.0f;
         int i = int(t);

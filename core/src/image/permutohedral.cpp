@@ -23,31 +23,15 @@ public:
     // The vertex index of key, inserting it if absent.
     int32_t findOrInsert(const int32_t* key) {
         if (2 * (m_count + 1) > m_slots.size()) rehash(2 * m_slots.size());
-        size_t s = hash(key) & (m_slots.size() - 1);
-        for (;;) {
-            const int32_t v = m_slots[s];
-            if (v < 0) {
-                m_slots[s] = int32_t(m_count);
-                m_keys.insert(m_keys.end(), key, key + m_d);
-                return int32_t(m_count++);
-            }
-            if (std::memcmp(&m_keys[size_t(v) * size_t(m_d)], key, sizeof(int32_t) * size_t(m_d)) == 0)
-                return v;
-            s = (s + 1) & (m_slots.size() - 1);
-        }
+        const size_t s = probe(key);
+        if (m_slots[s] >= 0) return m_slots[s];
+        m_slots[s] = int32_t(m_count);
+        m_keys.insert(m_keys.end(), key, key + m_d);
+        return int32_t(m_count++);
     }
 
     // The vertex index of key, or -1. Thread-safe once inserts are done.
-    int32_t find(const int32_t* key) const {
-        size_t s = hash(key) & (m_slots.size() - 1);
-        for (;;) {
-            const int32_t v = m_slots[s];
-            if (v < 0) return -1;
-            if (std::memcmp(&m_keys[size_t(v) * size_t(m_d)], key, sizeof(int32_t) * size_t(m_d)) == 0)
-                return v;
-            s = (s + 1) & (m_slots.size() - 1);
-        }
-    }
+    int32_t find(const int32_t* key) const { return m_slots[probe(key)]; }
 
     size_t size() const { return m_count; }
     const int32_t* key(size_t v) const { return &m_keys[v * size_t(m_d)]; }
@@ -62,6 +46,17 @@ private:
         size_t h = 0;
         for (int i = 0; i < m_d; ++i) h = (h + size_t(uint32_t(key[i]))) * 2531011u;
         return h ^ (h >> 17);
+    }
+    // The slot holding key, or the empty slot where it would go (linear probing).
+    size_t probe(const int32_t* key) const {
+        size_t s = hash(key) & (m_slots.size() - 1);
+        for (;;) {
+            const int32_t v = m_slots[s];
+            if (v < 0 || std::memcmp(&m_keys[size_t(v) * size_t(m_d)], key,
+                                     sizeof(int32_t) * size_t(m_d)) == 0)
+                return s;
+            s = (s + 1) & (m_slots.size() - 1);
+        }
     }
     void rehash(size_t slots) {
         m_slots.assign(slots, -1);

@@ -14,11 +14,23 @@ namespace appear::oiio {
 
 namespace fs = std::filesystem;
 
+namespace {
+fs::path parentFolder(const std::string& path) {
+    const fs::path target(path);
+    return target.has_parent_path() ? target.parent_path() : fs::path(".");
+}
+}  // namespace
+
+void requireOutputFolder(const std::string& path) {
+    std::error_code ec;
+    if (!fs::is_directory(parentFolder(path), ec))
+        throw InputError(path + ": cannot write: folder " + parentFolder(path).string() +
+                         " does not exist");
+}
+
 std::string temporarySibling(const std::string& path) {
     static std::atomic<unsigned> counter{0};
-    const fs::path target(path);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    return (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+    return (parentFolder(path) / ("." + fs::path(path).filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
                    std::to_string(counter++)))
         .string();
 }
@@ -51,10 +63,7 @@ void writeFileAtomic(const std::string& path, std::string_view bytes) {
         if (err) throw InputError(path + ": cannot write: " + std::strerror(err));
         return;
     }
-    const fs::path target(path);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    if (!fs::is_directory(dir, ec))
-        throw InputError(path + ": cannot write: folder " + dir.string() + " does not exist");
+    requireOutputFolder(path);
     const std::string tmp = temporarySibling(path);
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
     if (fd < 0) throw InputError(path + ": cannot write: " + std::strerror(errno));

@@ -188,11 +188,8 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
     }
     // Formats that only write to files: a temporary sibling, read back in full before the
     // rename, so a truncated file is never put in place.
+    requireOutputFolder(path);
     std::error_code ec;
-    const fs::path target(path);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    if (!fs::is_directory(dir, ec))
-        throw InputError(path + ": cannot write: folder " + dir.string() + " does not exist");
     const std::string tmp = temporarySibling(path);
     auto fail = [&](const std::string& what) {
         fs::remove(tmp, ec);

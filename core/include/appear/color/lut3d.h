@@ -48,6 +48,8 @@ private:
 
     int m_size;
     Rgb m_min, m_max;
+    double m_lo[3];     // domain minimum per axis
+    double m_scale[3];  // (size - 1) / (max - min) per axis: input -> grid coordinate
     std::vector<float> m_table;
 };
 

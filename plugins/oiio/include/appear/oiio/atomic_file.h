@@ -11,6 +11,9 @@ namespace appear::oiio {
 // An existing non-regular target (a device such as /dev/full, a pipe) is written directly.
 void writeFileAtomic(const std::string& path, std::string_view bytes);
 
+// Throws InputError naming path unless the folder it would be written into exists.
+void requireOutputFolder(const std::string& path);
+
 // A fresh temporary name beside path (same folder, hidden, unique per process and call).
 std::string temporarySibling(const std::string& path);
 
