@@ -12,6 +12,7 @@ endfunction()
 
 appear_core_component(util
   SOURCES src/util/build_info.cpp src/util/check.cpp src/util/parallel.cpp src/util/progress.cpp src/util/rng.cpp
+          src/util/statistics.cpp
   DEPENDS TBB::tbb Threads::Threads)
 
 target_compile_definitions(appear_util PRIVATE APPEAR_VERSION_STRING="${PROJECT_VERSION}")
@@ -33,5 +34,7 @@ appear_core_component(color
   DEPENDS appear::image appear::util Eigen3::Eigen)
 
 appear_core_component(manifold
-  SOURCES src/manifold/histogram.cpp
-  DEPENDS appear::color appear::image appear::util)
+  SOURCES src/manifold/histogram.cpp src/manifold/manifold.cpp src/manifold/projection.cpp
+          src/manifold/reduce.cpp src/manifold/reduce_pca.cpp src/manifold/reduce_mds.cpp src/manifold/reduce_som.cpp
+          src/manifold/top_eigen.cpp src/manifold/quality.cpp src/manifold/synthetic.cpp
+  DEPENDS appear::color appear::image appear::util Eigen3::Eigen)

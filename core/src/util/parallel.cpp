@@ -32,9 +32,34 @@ void parallelForRange(int64_t begin, int64_t end,
         tbb::parallel_for(tbb::blocked_range<int64_t>(begin, end, static_cast<size_t>(grain)),
                           [&](const tbb::blocked_range<int64_t>& r) { body(r.begin(), r.end()); });
     };
+    // Inside a ThreadArena (or any arena) the caller's arena already caps concurrency.
+    if (tbb::this_task_arena::current_thread_index() != tbb::task_arena::not_initialized &&
+        tbb::this_task_arena::max_concurrency() <= threads) {
+        run();
+        return;
+    }
     // An arena per call caps concurrency without touching any global scheduler state.
     tbb::task_arena arena(threads);
     arena.execute(run);
+}
+
+struct ThreadArena::Impl {
+    tbb::task_arena arena;
+    explicit Impl(int n) : arena(n) {}
+};
+
+ThreadArena::ThreadArena(int nthreads) : m_threads(resolveThreadCount(nthreads)) {
+    if (m_threads > 1) m_impl = std::make_unique<Impl>(m_threads);
+}
+
+ThreadArena::~ThreadArena() = default;
+
+void ThreadArena::run(const std::function<void()>& fn) {
+    if (!m_impl) {
+        fn();
+        return;
+    }
+    m_impl->arena.execute(fn);
 }
 
 void parallelFor(int64_t begin, int64_t end, const std::function<void(int64_t)>& body,

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <appear/color/lut3d.h>
+#include <appear/color/types.h>
+#include <appear/manifold/manifold.h>
+
+namespace appear {
+
+// The nearest manifold colour to a query (the thesis's alpha_f).
+struct Projection {
+    Rgb coords;            // f(t) in the manifold's source space
+    Lab lab;               // f(t) in CIELAB
+    double t[2] = {0, 0};  // manifold coordinates in [0, 1] (t[1] = 0 for a curve)
+    double deltaE = 0;     // CIEDE2000 between the query and f(t)
+};
+
+struct ProjectionParams {
+    // Samples of f per grid segment for the coarse search (1D: 4, 2D: 2 per cell side).
+    int samplesPerSegment1D = 4;
+    int samplesPerSegment2D = 2;
+    // How many separate basins (local minima of the coarse CIELAB distance) are refined.
+    int basins = 3;
+    // The refinement stops when the bracket in t is narrower than this.
+    double tolerance = 1e-5;
+
+    void validate() const;
+    std::string toString() const;
+};
+
+// Finds alpha_f(c) on the continuous manifold f, by CIEDE2000.
+//
+// Method: the distance in CIELAB to a dense sampling of f finds the basins (local minima, so
+// that both branches of a fold are considered), the best `basins` of them are refined on the
+// continuous f by CIEDE2000 (golden section along a curve, compass search on a patch) and the
+// best refined one wins; ties go to the smaller t. The result is a local minimum of ΔE00 to
+// within `tolerance` in t; tests/unit/manifold/projection_test.cpp checks it against a brute
+// force over 64 samples per segment: never more than 0.01 ΔE00 worse.
+class ManifoldProjector {
+public:
+    explicit ManifoldProjector(const Manifold& manifold, const ProjectionParams& params = {});
+
+    Projection project(const Lab& query) const;
+    Projection projectLinear(const Rgb& linear) const;
+    const Manifold& manifold() const { return m_manifold; }
+
+private:
+    double distanceAt(const Lab& q, double t1, double t2) const;
+    void refine1D(const Lab& q, double& t, double spacing) const;
+    void refine2D(const Lab& q, double& t1, double& t2, double spacing) const;
+
+    Manifold m_manifold;
+    ProjectionParams m_params;
+    int m_sw = 0, m_sh = 1;                // dense sample grid
+    std::vector<float> m_L, m_a, m_b;      // dense samples of f in CIELAB, t1 fastest
+};
+
+// alpha_f tabulated for bulk use: sRGB-encoded input in [0, 1]^3 -> sRGB-encoded nearest
+// manifold colour. Built in parallel.
+Lut3D projectionLut(const ManifoldProjector& projector, int size, int nthreads = 0);
+
+// How far the table is from the exact projection, in CIEDE2000, over `samples` random colours
+// of the cube (seeded).
+struct LutAccuracy {
+    double mean = 0, p95 = 0, max = 0;
+    int samples = 0;
+};
+LutAccuracy projectionLutAccuracy(const Lut3D& lut, const ManifoldProjector& projector,
+                                  LutInterpolation interpolation, int samples = 20000,
+                                  uint64_t seed = 1, int nthreads = 0);
+
+}  // namespace appear
