@@ -23,12 +23,14 @@ int main(int argc, char** argv) {
         "  appear version\n"
         "  appear color delta-e --lab 50 2.6772 -79.7751 50 0 -82.7485\n"
         "  appear diff before.png after.png -o delta.exr --json\n"
+        "  appear manifold build fruit/ --class fruit --dim 1 -o fruit.cmf\n"
         "  appear demo --out report/\n"
         "Exit codes: 0 ok, 1 failure (bad input, unwritable output), 2 usage error.");
     ExitCode exit;
     addVersionVerb(app, exit);
     addColorVerb(app, exit);
     addDiffVerb(app, exit);
+    addManifoldVerb(app, exit);
     addDemoVerb(app, exit);
     try {
         app.parse(argc, argv);

@@ -4,7 +4,7 @@
 
 #include <fmt/core.h>
 
-#include <appear/oiio/atomic_file.h>
+#include <appear/files/atomic_file.h>
 #include <appear/util/build_info.h>
 
 #include "demo_sections.h"
@@ -42,9 +42,9 @@ int runDemo(const DemoOptions& o) {
     body += samplesSection(ctx);
 
     ctx.report["appear"] = appearVersion();
-    oiio::writeFileAtomic(ctx.outDir + "/report.json", ctx.report.dump(2) + "\n");
+    files::writeFileAtomic(ctx.outDir + "/report.json", ctx.report.dump(2) + "\n");
     const std::string index = ctx.outDir + "/index.html";
-    oiio::writeFileAtomic(index, htmlPage("appear demo report", body));
+    files::writeFileAtomic(index, htmlPage("appear demo report", body));
     fmt::print("report: {}\n", std::filesystem::absolute(index).lexically_normal().string());
     return 0;
 }

@@ -11,7 +11,7 @@
 #include <appear/image/colormap.h>
 #include <appear/image/metrics.h>
 #include <appear/oiio/image_io.h>
-#include <appear/oiio/output_guard.h>
+#include <appear/files/output_guard.h>
 #include <appear/util/error.h>
 
 #include "verbs.h"
@@ -41,7 +41,7 @@ int runDiff(const DiffOptions& o) {
     const oiio::LoadedImage b = oiio::readImage(o.b, ro);
     requireSameSize(a.image, b.image, (o.a + " vs " + o.b).c_str());
     if (!o.out.empty()) {
-        oiio::requireNotAnInput(o.out, {o.a, o.b}, false);
+        files::requireNotAnInput(o.out, {o.a, o.b}, false);
         if (!oiio::canWriteFormat(o.out))
             throw InputError(o.out + ": no image writer for this file extension");
     }

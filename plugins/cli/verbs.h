@@ -15,5 +15,6 @@ void addVersionVerb(CLI::App& app, ExitCode& exit);
 void addColorVerb(CLI::App& app, ExitCode& exit);
 void addDiffVerb(CLI::App& app, ExitCode& exit);
 void addDemoVerb(CLI::App& app, ExitCode& exit);
+void addManifoldVerb(CLI::App& app, ExitCode& exit);
 
 }  // namespace appear::cli

@@ -12,7 +12,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <appear/color/convert_image.h>
-#include <appear/oiio/atomic_file.h>
+#include <appear/files/atomic_file.h>
 #include <appear/color/srgb.h>
 #include <appear/util/error.h>
 
@@ -182,15 +182,15 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
         if (!out->set_ioproxy(&memory) || !out->open(path, spec) ||
             !out->write_image(TypeDesc::FLOAT, pixels.data()) || !out->close())
             throw InputError(path + ": cannot encode: " + oiioError(out->geterror()));
-        writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(encoded.data()),
+        files::writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(encoded.data()),
                                                encoded.size()));
         return;
     }
     // Formats that only write to files: a temporary sibling, read back in full before the
     // rename, so a truncated file is never put in place.
-    requireOutputFolder(path);
+    files::requireOutputFolder(path);
     std::error_code ec;
-    const std::string tmp = temporarySibling(path);
+    const std::string tmp = files::temporarySibling(path);
     auto fail = [&](const std::string& what) {
         fs::remove(tmp, ec);
         throw InputError(path + ": cannot write: " + what);

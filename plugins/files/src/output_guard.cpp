@@ -1,11 +1,11 @@
-#include <appear/oiio/output_guard.h>
+#include <appear/files/output_guard.h>
 
 #include <filesystem>
 #include <system_error>
 
 #include <appear/util/error.h>
 
-namespace appear::oiio {
+namespace appear::files {
 
 void requireNotAnInput(const std::string& output, const std::vector<std::string>& inputs,
                        bool inPlace) {
@@ -20,4 +20,4 @@ void requireNotAnInput(const std::string& output, const std::vector<std::string>
     }
 }
 
-}  // namespace appear::oiio
+}  // namespace appear::files

@@ -3,7 +3,7 @@
 #include <string>
 #include <string_view>
 
-namespace appear::oiio {
+namespace appear::files {
 
 // Writes bytes to path atomically: a temporary sibling is written, flushed to disk (fsync) with
 // every error checked, then renamed over path. On any failure (missing folder, permission, full
@@ -17,4 +17,4 @@ void requireOutputFolder(const std::string& path);
 // A fresh temporary name beside path (same folder, hidden, unique per process and call).
 std::string temporarySibling(const std::string& path);
 
-}  // namespace appear::oiio
+}  // namespace appear::files

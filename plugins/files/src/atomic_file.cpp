@@ -1,4 +1,4 @@
-#include <appear/oiio/atomic_file.h>
+#include <appear/files/atomic_file.h>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 
 #include <appear/util/error.h>
 
-namespace appear::oiio {
+namespace appear::files {
 
 namespace fs = std::filesystem;
 
@@ -81,4 +81,4 @@ void writeFileAtomic(const std::string& path, std::string_view bytes) {
     }
 }
 
-}  // namespace appear::oiio
+}  // namespace appear::files

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <appear/image/bilateral.h>
+#include <appear/image/image.h>
+#include <appear/manifold/histogram.h>
+
+namespace appear {
+
+// The thesis's background removal for weakly supervised images (§7.2.1): bilateral blur,
+// neighbours connected when their CIEDE2000 difference is below a threshold, and every
+// component touching the image border is background. Conservative by design: it may drop some
+// object pixels but rarely keeps background.
+struct BackgroundParams {
+    // The image is analysed at most this many pixels on its long side (the mask is scaled back
+    // by nearest neighbour): the decision is about regions, not pixels, and this keeps a
+    // 1 MPixel image to a few tens of milliseconds.
+    int workingSize = 256;
+    double sigmaSpatial = 2.0;  // bilateral, pixels at the working size
+    double sigmaRange = 0.1;    // bilateral, linear RGB units
+    double threshold = 2.0;     // CIEDE2000 between neighbours to connect them (the thesis gives
+                                // none; docs/manifolds.md shows the fraction removed per sample)
+
+    void validate() const;
+    std::string toString() const;
+};
+
+// 1 = object (kept), 0 = background, per pixel of `linearRgb` (y * width + x).
+std::vector<uint8_t> removeBackground(ConstImageView linearRgb, const BackgroundParams& params = {},
+                                      int nthreads = 0);
+
+// Straight alpha as the mask of a strongly supervised image: alpha >= 0.5 is kept.
+std::vector<uint8_t> alphaMask(ConstImageView rgba);
+
+struct ImageSamples {
+    int64_t pixels = 0;      // in the image
+    int64_t kept = 0;        // after the mask
+    int64_t nonFinite = 0;   // NaN/Inf pixels, never sampled
+    int64_t drawn = 0;       // samples added to the histogram
+    double removedFraction() const { return pixels > 0 ? 1.0 - double(kept) / double(pixels) : 0.0; }
+};
+
+// Adds `samples` colour samples of one image to the histogram (thesis §7.2.1: k random samples
+// over the collection, so each image is given k / images): drawn uniformly with replacement
+// among the kept, finite pixels, with a generator seeded by (seed, imageIndex) so a shard of a
+// collection draws exactly what the whole run would. An image with fewer kept pixels than its
+// share contributes each pixel once, weighted share / kept, so every image weighs the same.
+// `mask` may be empty (keep all). Pixels are linear Rec.709 RGB.
+ImageSamples addImageSamples(Histogram3& histogram, ConstImageView linearRgb, const std::vector<uint8_t>& mask,
+                             int64_t samples, uint64_t seed, uint64_t imageIndex);
+
+}  // namespace appear

@@ -1,0 +1,126 @@
+#include <appear/manifold/acquire.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <appear/color/convert_image.h>
+#include <appear/color/delta_e.h>
+#include <appear/image/components.h>
+#include <appear/image/resize.h>
+#include <appear/util/error.h>
+#include <appear/util/rng.h>
+
+namespace appear {
+
+void BackgroundParams::validate() const {
+    if (workingSize < 16 || workingSize > 8192) throw InputError("background removal: working size must be in [16, 8192]");
+    if (!(sigmaSpatial > 0 && sigmaSpatial <= 64) || !(sigmaRange > 0 && sigmaRange <= 10))
+        throw InputError("background removal: bilateral sigmas must be in (0, 64] px and (0, 10]");
+    if (!(threshold > 0 && threshold <= 100)) throw InputError("background removal: threshold must be in (0, 100] CIEDE2000");
+}
+
+std::string BackgroundParams::toString() const {
+    std::ostringstream os;
+    os << "background(working=" << workingSize << "px, bilateral " << sigmaSpatial << "px/" << sigmaRange
+       << ", threshold=" << threshold << " dE00)";
+    return os.str();
+}
+
+std::vector<uint8_t> removeBackground(ConstImageView src, const BackgroundParams& p, int nthreads) {
+    p.validate();
+    requireChannels(src, 3, "background removal");
+    const int w = src.width, h = src.height;
+    std::vector<uint8_t> keep(size_t(w) * size_t(h), 0);
+    if (src.empty()) return keep;
+    const double scale = std::min(1.0, double(p.workingSize) / double(std::max(w, h)));
+    const int sw = std::max(1, int(std::lround(w * scale))), sh = std::max(1, int(std::lround(h * scale)));
+    // Work on RGB only, with non-finite values zeroed (they are never sampled anyway).
+    Image rgb(w, h, 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const float v = src.at(x, y, c);
+                rgb.at(x, y, c) = std::isfinite(v) ? v : 0.0f;
+            }
+    Image small = (sw == w && sh == h) ? std::move(rgb) : resize(rgb, sw, sh, nthreads);
+    BilateralParams bp;
+    bp.sigmaSpatial = p.sigmaSpatial;
+    bp.sigmaRange = p.sigmaRange;
+    const Image blurred = bilateralFilter(small, bp, nthreads);
+    Image lab(sw, sh, 3);
+    linearRgbToLabImage(blurred, lab, nthreads);
+    auto labAt = [&](int64_t i) {
+        const float* px = lab.data() + 3 * i;
+        return Lab{px[0], px[1], px[2]};
+    };
+    const Components comp = connectedComponents(
+        sw, sh, [&](int64_t a, int64_t b) { return deltaE2000(labAt(a), labAt(b)) < p.threshold; });
+    std::vector<uint8_t> border(size_t(comp.count), 0);
+    for (int x = 0; x < sw; ++x) {
+        border[size_t(comp.labels[size_t(x)])] = 1;
+        border[size_t(comp.labels[size_t(sh - 1) * size_t(sw) + size_t(x)])] = 1;
+    }
+    for (int y = 0; y < sh; ++y) {
+        border[size_t(comp.labels[size_t(y) * size_t(sw)])] = 1;
+        border[size_t(comp.labels[size_t(y) * size_t(sw) + size_t(sw - 1)])] = 1;
+    }
+    for (int y = 0; y < h; ++y) {
+        const int yy = std::min(sh - 1, int(double(y) * sh / h));
+        for (int x = 0; x < w; ++x) {
+            const int xx = std::min(sw - 1, int(double(x) * sw / w));
+            keep[size_t(y) * size_t(w) + size_t(x)] = border[size_t(comp.labels[size_t(yy) * size_t(sw) + size_t(xx)])] ? 0 : 1;
+        }
+    }
+    return keep;
+}
+
+std::vector<uint8_t> alphaMask(ConstImageView rgba) {
+    requireChannels(rgba, 4, "alpha mask");
+    std::vector<uint8_t> keep(size_t(rgba.width) * size_t(rgba.height));
+    for (int y = 0; y < rgba.height; ++y)
+        for (int x = 0; x < rgba.width; ++x) keep[size_t(y) * size_t(rgba.width) + size_t(x)] = rgba.at(x, y, 3) >= 0.5f;
+    return keep;
+}
+
+ImageSamples addImageSamples(Histogram3& hist, ConstImageView img, const std::vector<uint8_t>& mask, int64_t samples,
+                             uint64_t seed, uint64_t imageIndex) {
+    requireChannels(img, 3, "acquisition");
+    if (samples < 1) throw InputError("acquisition: samples per image must be >= 1");
+    const int64_t n = img.pixelCount();
+    if (!mask.empty() && int64_t(mask.size()) != n) throw InputError("acquisition: mask size differs from the image");
+    ImageSamples r;
+    r.pixels = n;
+    std::vector<int64_t> kept;
+    kept.reserve(size_t(n));
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const int64_t i = int64_t(y) * img.width + x;
+            if (!mask.empty() && !mask[size_t(i)]) continue;
+            const float* px = img.pixel(x, y);
+            if (!std::isfinite(px[0]) || !std::isfinite(px[1]) || !std::isfinite(px[2])) {
+                ++r.nonFinite;
+                continue;
+            }
+            kept.push_back(i);
+        }
+    r.kept = int64_t(kept.size());
+    if (kept.empty()) return r;
+    auto addPixel = [&](int64_t i, double weight) {
+        const float* px = img.pixel(int(i % img.width), int(i / img.width));
+        hist.add(toSourceSpace(hist.space(), {px[0], px[1], px[2]}), weight);
+    };
+    if (r.kept <= samples) {
+        const double weight = double(samples) / double(r.kept);
+        for (int64_t i : kept) addPixel(i, weight);
+        r.drawn = r.kept;
+    } else {
+        // One stream per image: the same image index draws the same pixels in any shard.
+        Rng rng(seed, 2 * imageIndex + 1);
+        for (int64_t s = 0; s < samples; ++s) addPixel(kept[size_t(rng.uniformInt(uint32_t(kept.size())))], 1.0);
+        r.drawn = samples;
+    }
+    return r;
+}
+
+}  // namespace appear

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace appear::cli {
+
+// Expands command-line inputs into files, in a stable order: a file is itself; a folder gives
+// its image files (sorted by name, not recursive); @list.txt (or a .txt/.lst file) gives one
+// path per line (blank lines and # comments skipped, relative paths taken from the list's
+// folder). Throws InputError naming anything missing or empty.
+std::vector<std::string> expandInputs(const std::vector<std::string>& args);
+
+// "--shard i/N": this process takes inputs i, i + N, i + 2N, ... (0-based i < N).
+struct Shard {
+    int index = 0, count = 1;
+};
+Shard parseShard(const std::string& text);
+std::vector<size_t> shardIndices(size_t total, const Shard& shard);
+
+}  // namespace appear::cli

@@ -1,0 +1,106 @@
+#include "manifold_acquire.h"
+
+#include <filesystem>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <appear/oiio/image_io.h>
+#include <appear/util/error.h>
+#include <appear/util/parallel.h>
+
+#include "progress_bar.h"
+
+namespace appear::cli {
+
+void addAcquireOptions(CLI::App* cmd, AcquireOptions& o) {
+    cmd->add_option("--space", o.space, "Source space the lattice covers")
+        ->check(CLI::IsMember({"lab", "srgb", "linear"}))->capture_default_str();
+    cmd->add_option("--bins", o.bins, "Lattice bins per axis (8..64)")->check(CLI::Range(8, 64))->capture_default_str();
+    cmd->add_option("--samples", o.samples, "Colour samples k over the whole collection")
+        ->check(CLI::Range(int64_t(1), int64_t(1) << 40))->capture_default_str();
+    cmd->add_option("--seed", o.seed, "Seed of the sampling")->capture_default_str();
+    cmd->add_option("--mask", o.mask,
+                    "Which pixels count: auto (alpha if the image has one, else background removal), "
+                    "alpha, background (always remove the background), none")
+        ->check(CLI::IsMember({"auto", "alpha", "background", "none"}))->capture_default_str();
+    cmd->add_flag_function("--auto-mask", [&o](int64_t) { o.mask = "background"; }, "Same as --mask background");
+    cmd->add_option("--masks-out", o.maskDir, "Write each image's mask here as NAME.mask.png");
+    cmd->add_option("--bg-threshold", o.background.threshold, "Background removal: CIEDE2000 linking neighbours")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    cmd->add_option("--bg-size", o.background.workingSize, "Background removal: working size (long side, px)")
+        ->check(CLI::Range(16, 8192))->capture_default_str();
+    cmd->add_option("--shard", o.shard, "Take only shard i of N of the inputs (i/N, 0-based)");
+    cmd->add_option("--threads", o.threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+}
+
+AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
+    const std::vector<std::string> all = expandInputs(o.inputs);
+    const Shard shard = o.shard.empty() ? Shard{} : parseShard(o.shard);
+    const std::vector<size_t> mine = shardIndices(all.size(), shard);
+    if (!o.maskDir.empty() && !std::filesystem::is_directory(o.maskDir))
+        throw InputError(o.maskDir + ": the --masks-out folder does not exist");
+    const SourceSpace space = parseSourceSpace(o.space);
+    o.background.validate();
+    // k over the collection: every image, in every shard, gets the same share.
+    const int64_t perImage = std::max<int64_t>(1, o.samples / int64_t(all.size()));
+
+    AcquireResult result;
+    result.file.histogram = Histogram3(space, o.bins);
+    result.file.settings = fmt::format("space={} bins={} samples={} images={} seed={} mask={} {}", o.space, o.bins,
+                                       o.samples, all.size(), o.seed, o.mask, o.background.toString());
+    const ProgressCallback progress = showProgress ? terminalProgress() : ProgressCallback{};
+    // Images are read and sampled in parallel, a few at a time, into per-image histograms that
+    // are added in input order: the result does not depend on the thread count, and memory stays
+    // at a few lattices whatever the collection's size.
+    const size_t chunk = size_t(2 * resolveThreadCount(o.threads));
+    std::vector<Histogram3> parts(chunk, Histogram3(space, o.bins));
+    std::vector<nlohmann::json> reports(chunk);
+    std::vector<std::string> errors(chunk);
+    ProgressCounter counter(progress, "sampling images", int64_t(mine.size()));
+    for (size_t first = 0; first < mine.size(); first += chunk) {
+    const size_t count = std::min(chunk, mine.size() - first);
+    for (size_t j = 0; j < count; ++j) parts[j] = Histogram3(space, o.bins), errors[j].clear();
+    parallelFor(
+        0, int64_t(count),
+        [&](int64_t jj) {
+            const size_t j = size_t(jj);
+            const size_t index = mine[first + j];
+            const std::string& path = all[index];
+            try {
+                const oiio::LoadedImage img = oiio::readImage(path);
+                std::string used = o.mask;
+                if (used == "auto") used = img.hasAlpha ? "alpha" : "background";
+                if (used == "alpha" && !img.hasAlpha) throw InputError(path + ": --mask alpha, but the image has no alpha");
+                std::vector<uint8_t> mask;
+                if (used == "alpha") mask = alphaMask(img.image);
+                if (used == "background") mask = removeBackground(img.image, o.background, 1);
+                const ImageSamples s = addImageSamples(parts[j], img.image, mask, perImage, o.seed, index);
+                if (!o.maskDir.empty() && !mask.empty()) {
+                    Image m(img.image.width(), img.image.height(), 1);
+                    for (size_t i = 0; i < mask.size(); ++i) m.values()[i] = mask[i] ? 1.0f : 0.0f;
+                    const std::string name = std::filesystem::path(path).stem().string() + ".mask.png";
+                    oiio::writeImage((std::filesystem::path(o.maskDir) / name).string(), m, {oiio::ColorEncoding::Linear, "uint8"});
+                }
+                reports[j] = {{"path", path},         {"mask", used},
+                                      {"pixels", s.pixels},    {"kept", s.kept},
+                                      {"removed_fraction", s.removedFraction()}, {"samples", s.drawn}};
+            } catch (const InputError& e) {
+                errors[j] = e.what();
+            }
+            counter.add();
+        },
+        o.threads, 1);
+    for (size_t j = 0; j < count; ++j) {
+        if (!errors[j].empty()) throw InputError(errors[j]);
+        result.file.histogram.merge(parts[j]);
+        result.file.inputs.push_back(all[mine[first + j]]);
+        result.perImage.push_back(reports[j]);
+    }
+    }
+    counter.finish();
+    result.file.images = int64_t(mine.size());
+    return result;
+}
+
+}  // namespace appear::cli

@@ -1,0 +1,42 @@
+#pragma once
+
+// Acquisition for `appear manifold histogram|build`: reads images, masks them and samples them
+// into a histogram (the science is core's acquire/histogram; this file only moves data).
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <appear/files/histogram_file.h>
+#include <appear/manifold/acquire.h>
+
+#include "input_list.h"
+
+namespace appear::cli {
+
+enum class MaskMode { Auto, Alpha, Background, None };
+
+struct AcquireOptions {
+    std::vector<std::string> inputs;  // as given (files, folders, lists)
+    std::string space = "lab";
+    int bins = 16;
+    int64_t samples = 4000000;  // k over the whole collection (thesis: millions)
+    uint64_t seed = 1;
+    std::string mask = "auto";  // auto: alpha if present, else background removal
+    std::string maskDir;        // write the masks used here (PNG), optional
+    BackgroundParams background;
+    std::string shard;          // "i/N" or empty
+    int threads = 0;
+};
+
+struct AcquireResult {
+    files::HistogramFile file;
+    nlohmann::json perImage = nlohmann::json::array();
+};
+
+void addAcquireOptions(CLI::App* cmd, AcquireOptions& o);
+AcquireResult acquire(const AcquireOptions& o, bool showProgress);
+
+}  // namespace appear::cli

@@ -1,0 +1,207 @@
+// appear manifold: learn colour manifolds from images (thesis ch. 7) and use them.
+//   histogram  sample images into a (shardable) histogram file
+//   merge      add histogram shards
+//   build      images or histograms -> .cmf manifold
+//   inspect    a .cmf's metadata, quality against a histogram, pictures
+//   palette    equally spaced colours (PNG swatches or a GIMP .gpl palette)
+
+#include <chrono>
+#include <filesystem>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <appear/files/cmf_format.h>
+#include <appear/files/output_guard.h>
+#include <appear/manifold/reduce.h>
+#include <appear/util/error.h>
+
+#include "manifold_acquire.h"
+#include "manifold_verbs.h"
+#include "progress_bar.h"
+#include "verbs.h"
+
+namespace appear::cli {
+
+namespace {
+
+bool isHistogramFile(const std::string& path) { return std::filesystem::path(path).extension() == ".cmh"; }
+
+void requireExtension(const std::string& path, const char* ext, const char* what) {
+    if (std::filesystem::path(path).extension() != ext)
+        throw InputError(path + ": " + what + " must end in " + ext);
+}
+
+// Merges histogram files; all must come from the same acquisition settings.
+files::HistogramFile mergeHistograms(const std::vector<std::string>& paths) {
+    files::HistogramFile total = files::readHistogram(paths.at(0));
+    for (size_t i = 1; i < paths.size(); ++i) {
+        const files::HistogramFile f = files::readHistogram(paths[i]);
+        if (f.settings != total.settings)
+            throw InputError(paths[i] + ": made with different settings than " + paths[0] + " ('" + f.settings +
+                             "' vs '" + total.settings + "')");
+        total.histogram.merge(f.histogram);
+        total.inputs.insert(total.inputs.end(), f.inputs.begin(), f.inputs.end());
+        total.images += f.images;
+    }
+    return total;
+}
+
+struct HistogramOptions {
+    AcquireOptions acquire;
+    std::string out;
+    bool json = false;
+};
+
+int runHistogram(const HistogramOptions& o) {
+    requireExtension(o.out, ".cmh", "the histogram output");
+    files::requireNotAnInput(o.out, expandInputs(o.acquire.inputs), false);
+    const AcquireResult r = acquire(o.acquire, !o.json);
+    files::writeHistogram(o.out, r.file);
+    if (o.json) {
+        fmt::print("{}\n", nlohmann::json({{"output", o.out},
+                                            {"images", r.file.images},
+                                            {"total_weight", r.file.histogram.totalWeight()},
+                                            {"out_of_range_weight", r.file.histogram.outOfRangeWeight()},
+                                            {"per_image", r.perImage}})
+                               .dump(2));
+    } else {
+        fmt::print("{}: {} images, {:.0f} samples\n", o.out, r.file.images, r.file.histogram.totalWeight());
+    }
+    return 0;
+}
+
+struct MergeOptions {
+    std::vector<std::string> shards;
+    std::string out;
+};
+
+int runMerge(const MergeOptions& o) {
+    requireExtension(o.out, ".cmh", "the merged output");
+    files::requireNotAnInput(o.out, o.shards, false);
+    const files::HistogramFile total = mergeHistograms(o.shards);
+    files::writeHistogram(o.out, total);
+    fmt::print("{}: {} shards, {} images, {:.0f} samples\n", o.out, o.shards.size(), total.images,
+               total.histogram.totalWeight());
+    return 0;
+}
+
+struct BuildOptions {
+    AcquireOptions acquire;
+    std::string className, method = "som", out, somInit = "mds";
+    int dim = 1;
+    double keep = 0.15;
+    double smoothness = 0;  // 0: the thesis default for the dimension
+    double minRadius = 0;   // 0: the default for the dimension
+    int steps = 0;
+    bool json = false;
+};
+
+int runBuild(const BuildOptions& o) {
+    requireExtension(o.out, ".cmf", "the manifold output");
+    const auto t0 = std::chrono::steady_clock::now();
+    files::HistogramFile hist;
+    const bool fromHistograms = std::all_of(o.acquire.inputs.begin(), o.acquire.inputs.end(), isHistogramFile);
+    if (fromHistograms) {
+        files::requireNotAnInput(o.out, o.acquire.inputs, false);
+        hist = mergeHistograms(o.acquire.inputs);
+    } else {
+        files::requireNotAnInput(o.out, expandInputs(o.acquire.inputs), false);
+        hist = acquire(o.acquire, !o.json).file;
+    }
+    DensityParams dp;
+    dp.keepFraction = o.keep;
+    const CompactColors colours = compactColors(hist.histogram, dp);
+    ReductionParams rp;
+    rp.method = parseReductionMethod(o.method);
+    rp.dim = o.dim;
+    rp.som.init = parseSomInit(o.somInit);
+    if (o.smoothness > 0) (o.dim == 1 ? rp.mds.smoothness1D : rp.mds.smoothness2D) = o.smoothness;
+    if (o.minRadius > 0) (o.dim == 1 ? rp.som.minRadius1D : rp.som.minRadius2D) = o.minRadius;
+    if (o.steps > 0) (o.dim == 1 ? rp.som.steps1D : rp.som.steps2D) = o.steps;
+    rp.som.seed = o.acquire.seed;
+    Manifold m = reduce(colours, rp, o.acquire.threads, o.json ? ProgressCallback{} : terminalProgress());
+    m.info().className = o.className;
+    m.info().parameters.insert(m.info().parameters.begin(),
+                               {{"bins", std::to_string(hist.histogram.bins())},
+                                {"keep", fmt::format("{}", o.keep)},
+                                {"colours", std::to_string(colours.points.size())}});
+    m.info().provenance.insert(m.info().provenance.begin(),
+                               {fmt::format("appear manifold build, {} inputs", hist.images), hist.settings});
+    files::writeCmf(o.out, m);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto bytes = std::filesystem::file_size(o.out);
+    if (o.json) {
+        fmt::print("{}\n", nlohmann::json({{"output", o.out},
+                                            {"class", o.className},
+                                            {"method", o.method},
+                                            {"dim", o.dim},
+                                            {"images", hist.images},
+                                            {"kept_colours", colours.points.size()},
+                                            {"bytes", bytes},
+                                            {"seconds", seconds}})
+                               .dump(2));
+    } else {
+        fmt::print("{}: {} {}D manifold of '{}' from {} images ({} colours kept), {} bytes, {:.2f} s\n", o.out,
+                   o.method, o.dim, o.className, hist.images, colours.points.size(), bytes, seconds);
+    }
+    return 0;
+}
+
+}  // namespace
+
+void addManifoldVerb(CLI::App& app, ExitCode& exit) {
+    auto* verb = app.add_subcommand("manifold", "Learn colour manifolds of a class from images (thesis ch. 7) and use them");
+    verb->require_subcommand(1);
+    verb->footer(
+        "Examples:\n"
+        "  appear manifold build fruit/*.png --class fruit --dim 1 --method som -o fruit.cmf\n"
+        "  appear manifold histogram photos/ --shard 0/4 -o part0.cmh   (one per machine)\n"
+        "  appear manifold merge part*.cmh -o all.cmh\n"
+        "  appear manifold build all.cmh --class sky --dim 2 -o sky.cmf\n"
+        "  appear manifold inspect fruit.cmf --histogram all.cmh --strip fruit.png --json\n"
+        "  appear manifold palette fruit.cmf -n 8 -o fruit.gpl");
+
+    {
+        auto o = std::make_shared<HistogramOptions>();
+        auto* cmd = verb->add_subcommand("histogram", "Sample images into a histogram file (.cmh), e.g. one shard of a collection");
+        cmd->add_option("inputs", o->acquire.inputs, "Images, folders or list files (@list.txt)")->required();
+        cmd->add_option("-o,--output", o->out, "Histogram file to write (.cmh)")->required();
+        addAcquireOptions(cmd, o->acquire);
+        cmd->add_flag("--json", o->json, "Report per image as JSON on stdout");
+        cmd->footer("Examples:\n  appear manifold histogram photos/ -o all.cmh\n"
+                    "  appear manifold histogram @list.txt --shard 3/16 -o shard3.cmh --masks-out masks/");
+        cmd->callback([o, &exit] { exit.value = runHistogram(*o); });
+    }
+    {
+        auto o = std::make_shared<MergeOptions>();
+        auto* cmd = verb->add_subcommand("merge", "Add histogram shards made with the same settings");
+        cmd->add_option("shards", o->shards, "Histogram files (.cmh)")->required();
+        cmd->add_option("-o,--output", o->out, "Merged histogram (.cmh)")->required();
+        cmd->footer("Example:\n  appear manifold merge shard*.cmh -o all.cmh");
+        cmd->callback([o, &exit] { exit.value = runMerge(*o); });
+    }
+    {
+        auto o = std::make_shared<BuildOptions>();
+        auto* cmd = verb->add_subcommand("build", "Build a manifold (.cmf) from images or histogram files");
+        cmd->add_option("inputs", o->acquire.inputs, "Images, folders, list files, or .cmh histograms")->required();
+        cmd->add_option("--class", o->className, "Class name stored in the file (banana, skin, sky...)")->required();
+        cmd->add_option("--dim", o->dim, "1 (curve, slider) or 2 (patch)")->check(CLI::IsMember({1, 2}))->capture_default_str();
+        cmd->add_option("--method", o->method, "Reduction")->check(CLI::IsMember({"som", "mds", "pca"}))->capture_default_str();
+        cmd->add_option("--keep", o->keep, "Fraction alpha of the densest bins kept")->check(CLI::Range(0.001, 1.0))->capture_default_str();
+        cmd->add_option("--smoothness", o->smoothness, "MDS s_m (default 7.5 for 1D, 3.5 for 2D)")->check(CLI::PositiveNumber);
+        cmd->add_option("--min-radius", o->minRadius, "SOM r0 in nodes (default 15 for 1D, 10 for 2D)")->check(CLI::PositiveNumber);
+        cmd->add_option("--steps", o->steps, "SOM training steps t (default 4000 for 1D, 2000 for 2D)")->check(CLI::PositiveNumber);
+        cmd->add_option("--som-init", o->somInit, "SOM start")->check(CLI::IsMember({"mds", "pca", "random"}))->capture_default_str();
+        cmd->add_option("-o,--output", o->out, "Manifold file to write (.cmf)")->required();
+        addAcquireOptions(cmd, o->acquire);
+        cmd->add_flag("--json", o->json, "Report as JSON on stdout");
+        cmd->footer("Examples:\n  appear manifold build bananas/ --class banana -o banana.cmf\n"
+                    "  appear manifold build skin/*.png --class skin --dim 2 --method mds --space lab -o skin.cmf\n"
+                    "  appear manifold build all.cmh --class sky --method pca -o sky-pca.cmf");
+        cmd->callback([o, &exit] { exit.value = runBuild(*o); });
+    }
+    addManifoldViewVerbs(*verb, exit);
+}
+
+}  // namespace appear::cli

@@ -1,0 +1,175 @@
+// appear manifold inspect | palette: look at a manifold file.
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <appear/color/srgb.h>
+#include <appear/files/atomic_file.h>
+#include <appear/files/cmf_format.h>
+#include <appear/files/histogram_file.h>
+#include <appear/files/output_guard.h>
+#include <appear/manifold/palette.h>
+#include <appear/manifold/quality.h>
+#include <appear/oiio/image_io.h>
+#include <appear/util/error.h>
+
+#include "manifold_verbs.h"
+
+namespace appear::cli {
+
+namespace {
+
+// 8-bit sRGB for palettes: out-of-gamut manifold colours are clamped to [0, 255] (a palette
+// file holds displayable colours only).
+std::array<int, 3> srgb8(const Rgb& linear) {
+    const Rgb e = srgbEncode(linear);
+    auto q = [](double v) { return int(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+    return {q(e.r), q(e.g), q(e.b)};
+}
+
+struct InspectOptions {
+    std::string path, histogram, strip;
+    double keep = 0.15;
+    bool json = false;
+    int threads = 0;
+};
+
+int runInspect(const InspectOptions& o) {
+    const Manifold m = files::readCmf(o.path);
+    if (!o.strip.empty()) {
+        files::requireNotAnInput(o.strip, {o.path, o.histogram}, false);
+        if (!oiio::canWriteFormat(o.strip)) throw InputError(o.strip + ": no image writer for this file extension");
+    }
+    nlohmann::json j = {{"file", o.path},
+                        {"bytes", std::filesystem::file_size(o.path)},
+                        {"class", m.info().className},
+                        {"method", toString(m.info().method)},
+                        {"space", toString(m.space())},
+                        {"dim", m.dim()},
+                        {"grid", {m.width(), m.height()}},
+                        {"provenance", m.info().provenance}};
+    for (const auto& [k, v] : m.info().parameters) j["parameters"][k] = v;
+    if (!o.histogram.empty()) {
+        const files::HistogramFile h = files::readHistogram(o.histogram);
+        if (h.histogram.space() != m.space())
+            throw InputError(o.histogram + ": histogram is in " + toString(h.histogram.space()) + ", the manifold in " +
+                             toString(m.space()));
+        DensityParams dp;
+        dp.keepFraction = o.keep;
+        const ManifoldQuality q = measureQuality(m, compactColors(h.histogram, dp), {}, o.threads);
+        j["quality"] = {{"coverage_mean_de00", q.coverageMean}, {"coverage_p95_de00", q.coverageP95},
+                        {"turning_angle_deg", q.turningAngleDeg}, {"second_difference", q.secondDifference},
+                        {"density_correlation", q.densityCorrelation}, {"colours", q.colours}};
+    }
+    if (!o.strip.empty()) {
+        const Image pic = m.dim() == 1 ? renderManifold(m, 512, 64) : renderManifold(m, 256, 256);
+        oiio::writeImage(o.strip, pic);
+        j["picture"] = o.strip;
+    }
+    if (o.json) {
+        fmt::print("{}\n", j.dump(2));
+        return 0;
+    }
+    fmt::print("{}: '{}' {} {}D manifold in {}, {}x{} nodes, {} bytes\n", o.path, m.info().className,
+               toString(m.info().method), m.dim(), toString(m.space()), m.width(), m.height(), j["bytes"].get<size_t>());
+    for (const auto& [k, v] : m.info().parameters) fmt::print("  {} = {}\n", k, v);
+    for (const auto& p : m.info().provenance) fmt::print("  from: {}\n", p);
+    if (j.contains("quality")) {
+        const auto& q = j["quality"];
+        fmt::print("  coverage     mean {:.3f}  p95 {:.3f} CIEDE2000 over {} colours\n", q["coverage_mean_de00"].get<double>(),
+                   q["coverage_p95_de00"].get<double>(), q["colours"].get<int>());
+        fmt::print("  smoothness   turning angle {:.2f} deg, second difference {:.3f}\n",
+                   q["turning_angle_deg"].get<double>(), q["second_difference"].get<double>());
+        fmt::print("  density      Spearman {:.3f} (density vs slider length)\n", q["density_correlation"].get<double>());
+    }
+    return 0;
+}
+
+struct PaletteOptions {
+    std::string path, out;
+    int n = 8;
+    bool json = false;
+};
+
+int runPalette(const PaletteOptions& o) {
+    const Manifold m = files::readCmf(o.path);
+    const std::string ext = std::filesystem::path(o.out).extension().string();
+    if (ext != ".gpl" && !oiio::canWriteFormat(o.out))
+        throw InputError(o.out + ": write a GIMP palette (.gpl) or an image (.png, .tif, ...)");
+    files::requireNotAnInput(o.out, {o.path}, false);
+    const std::vector<PaletteEntry> pal = equalArcLengthPalette(m, o.n);
+    const int cols = o.n, rows = int(pal.size()) / o.n;
+    if (ext == ".gpl") {
+        std::string text = fmt::format("GIMP Palette\nName: {} ({} {}D)\nColumns: {}\n#\n", m.info().className,
+                                       toString(m.info().method), m.dim(), cols);
+        for (size_t i = 0; i < pal.size(); ++i) {
+            const auto c = srgb8(pal[i].linear);
+            text += fmt::format("{:3d} {:3d} {:3d}\t{} t={:.3f}{}\n", c[0], c[1], c[2], m.info().className, pal[i].t[0],
+                                m.dim() == 2 ? fmt::format(",{:.3f}", pal[i].t[1]) : "");
+        }
+        files::writeFileAtomic(o.out, text);
+    } else {
+        constexpr int kSwatch = 48;
+        Image img(cols * kSwatch, rows * kSwatch, 3);
+        for (int r = 0; r < rows; ++r)
+            for (int c = 0; c < cols; ++c) {
+                const Rgb& v = pal[size_t((rows - 1 - r) * cols + c)].linear;  // t2 upward
+                for (int y = 0; y < kSwatch; ++y)
+                    for (int x = 0; x < kSwatch; ++x) {
+                        float* px = img.pixel(c * kSwatch + x, r * kSwatch + y);
+                        px[0] = float(v.r), px[1] = float(v.g), px[2] = float(v.b);
+                    }
+            }
+        oiio::writeImage(o.out, img);
+    }
+    if (o.json) {
+        nlohmann::json a = nlohmann::json::array();
+        for (const auto& e : pal) {
+            const auto c = srgb8(e.linear);
+            a.push_back({{"t", {e.t[0], e.t[1]}}, {"srgb8", c}, {"lab", {e.lab.L, e.lab.a, e.lab.b}}});
+        }
+        fmt::print("{}\n", nlohmann::json({{"output", o.out}, {"colours", a}}).dump(2));
+    } else {
+        for (const auto& e : pal) {
+            const auto c = srgb8(e.linear);
+            fmt::print("#{:02x}{:02x}{:02x} ", c[0], c[1], c[2]);
+        }
+        fmt::print("\n{}: {} colours\n", o.out, pal.size());
+    }
+    return 0;
+}
+
+}  // namespace
+
+void addManifoldViewVerbs(CLI::App& verb, ExitCode& exit) {
+    {
+        auto o = std::make_shared<InspectOptions>();
+        auto* cmd = verb.add_subcommand("inspect", "Show a manifold file; with --histogram, its coverage, smoothness and density preservation");
+        cmd->add_option("manifold", o->path, "Manifold file (.cmf)")->required();
+        cmd->add_option("--histogram", o->histogram, "Histogram (.cmh) whose kept colours the quality is measured on");
+        cmd->add_option("--keep", o->keep, "Fraction of the densest bins kept for the quality")->check(CLI::Range(0.001, 1.0))->capture_default_str();
+        cmd->add_option("--strip", o->strip, "Write the manifold as a picture (strip or patch)");
+        cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+        cmd->add_flag("--json", o->json, "Report as JSON on stdout");
+        cmd->footer("Examples:\n  appear manifold inspect banana.cmf\n"
+                    "  appear manifold inspect banana.cmf --histogram bananas.cmh --strip banana.png --json");
+        cmd->callback([o, &exit] { exit.value = runInspect(*o); });
+    }
+    {
+        auto o = std::make_shared<PaletteOptions>();
+        auto* cmd = verb.add_subcommand("palette", "Colours equally spaced in perceptual arc length (2D: an n x n grid)");
+        cmd->add_option("manifold", o->path, "Manifold file (.cmf)")->required();
+        cmd->add_option("-n,--count", o->n, "Colours (per side for a 2D manifold)")->check(CLI::Range(1, 256))->capture_default_str();
+        cmd->add_option("-o,--output", o->out, "GIMP palette (.gpl) or swatch image (.png, ...)")->required();
+        cmd->add_flag("--json", o->json, "List the colours as JSON on stdout");
+        cmd->footer("Examples:\n  appear manifold palette banana.cmf -n 8 -o banana.gpl\n"
+                    "  appear manifold palette sky.cmf -n 6 -o sky-swatches.png");
+        cmd->callback([o, &exit] { exit.value = runPalette(*o); });
+    }
+}
+
+}  // namespace appear::cli
