@@ -29,5 +29,7 @@ endfunction()
 
 appear_bench(color)
 appear_bench(image)
+appear_bench(manifold)
+target_link_libraries(appear_bench_manifold PRIVATE appear::manifold)
 appear_sweep(bilateral)
 appear_sweep(lut3d)

@@ -5,7 +5,7 @@
 #include <numeric>
 
 #include <appear/color/convert_image.h>
-#include <appear/color/delta_e.h>
+#include <appear/color/delta_e_fast.h>
 #include <appear/util/parallel.h>
 #include <appear/util/rng.h>
 
@@ -43,7 +43,6 @@ struct SomGrid {
     int w = 0, h = 1;
     std::vector<double> nodes;   // source-space coordinates, 3 per node
     std::vector<float> L, a, b;  // the nodes in CIELAB, structure of arrays for the search
-    std::vector<double> lab;     // the same in double for CIEDE2000
     std::vector<float> packed;   // scratch for the batch conversion
     size_t size() const { return size_t(w) * size_t(h); }
     void sync() {
@@ -60,23 +59,21 @@ struct SomGrid {
             else
                 srgbToLabImage(src, dst, 1);
         }
-        lab.resize(3 * n);
-        for (size_t k = 0; k < n; ++k) {
-            L[k] = packed[3 * k], a[k] = packed[3 * k + 1], b[k] = packed[3 * k + 2];
-            for (int c = 0; c < 3; ++c) lab[3 * k + size_t(c)] = double(packed[3 * k + size_t(c)]);
-        }
+        for (size_t k = 0; k < n; ++k) L[k] = packed[3 * k], a[k] = packed[3 * k + 1], b[k] = packed[3 * k + 2];
     }
 };
 
-// Best-matching node of one colour: CIELAB distance to all nodes, then CIEDE2000 among the
-// `candidates` nearest (0: CIEDE2000 over all nodes).
-int bestMatch(const SomGrid& g, const Lab& p, int candidates) {
+// Best-matching node of one colour: CIELAB distance to all nodes (a loop the compiler
+// vectorises), then CIEDE2000 among the `candidates` nearest (0: CIEDE2000 over all nodes,
+// the reference). The ranking uses deltaE2000Fast (within 2e-3 of the reference).
+int bestMatch(const SomGrid& g, const Lab& p, int candidates, std::vector<float>& dist) {
     const size_t n = g.size();
+    const float pL = float(p.L), pa = float(p.a), pb = float(p.b);
     if (candidates == 0) {
         int best = 0;
-        double bd = INFINITY;
+        float bd = INFINITY;
         for (size_t k = 0; k < n; ++k) {
-            const double d = deltaE2000(p, {g.lab[3 * k], g.lab[3 * k + 1], g.lab[3 * k + 2]});
+            const float d = deltaE2000Fast(pL, pa, pb, g.L[k], g.a[k], g.b[k]);
             if (d < bd) bd = d, best = int(k);
         }
         return best;
@@ -86,22 +83,46 @@ int bestMatch(const SomGrid& g, const Lab& p, int candidates) {
     float bestD[kMax] = {};
     int bestK[kMax] = {};
     for (int i = 0; i < c; ++i) bestD[i] = INFINITY, bestK[i] = 0;
-    const float pL = float(p.L), pa = float(p.a), pb = float(p.b);
-    for (size_t k = 0; k < n; ++k) {
-        const float dL = g.L[k] - pL, da = g.a[k] - pa, db = g.b[k] - pb;
-        const float d = dL * dL + da * da + db * db;
-        if (d >= bestD[c - 1]) continue;
-        int i = c - 1;
-        while (i > 0 && bestD[i - 1] > d) bestD[i] = bestD[i - 1], bestK[i] = bestK[i - 1], --i;
-        bestD[i] = d, bestK[i] = int(k);
+    const float* L = g.L.data();
+    const float* A = g.a.data();
+    const float* B = g.b.data();
+    if (c == 2) {
+        // The default: one pass keeping the two nearest, without a scratch array.
+        float d0 = INFINITY, d1 = INFINITY;
+        int k0 = 0, k1 = 0;
+        for (size_t k = 0; k < n; ++k) {
+            const float dL = L[k] - pL, da = A[k] - pa, db = B[k] - pb;
+            const float d = dL * dL + da * da + db * db;
+            if (d < d1) {
+                if (d < d0) {
+                    d1 = d0, k1 = k0, d0 = d, k0 = int(k);
+                } else {
+                    d1 = d, k1 = int(k);
+                }
+            }
+        }
+        bestK[0] = k0, bestK[1] = k1, bestD[0] = d0, bestD[1] = d1;
+    } else {
+        dist.resize(n);
+        float* d = dist.data();
+        for (size_t k = 0; k < n; ++k) {
+            const float dL = L[k] - pL, da = A[k] - pa, db = B[k] - pb;
+            d[k] = dL * dL + da * da + db * db;
+        }
+        for (size_t k = 0; k < n; ++k) {
+            if (d[k] >= bestD[c - 1]) continue;
+            int i = c - 1;
+            while (i > 0 && bestD[i - 1] > d[k]) bestD[i] = bestD[i - 1], bestK[i] = bestK[i - 1], --i;
+            bestD[i] = d[k], bestK[i] = int(k);
+        }
     }
     if (c == 1) return bestK[0];
     int best = bestK[0];
-    double bd = INFINITY;
+    float bd = INFINITY;
     for (int i = 0; i < c; ++i) {
         const size_t k = size_t(bestK[i]);
-        const double d = deltaE2000(p, {g.lab[3 * k], g.lab[3 * k + 1], g.lab[3 * k + 2]});
-        if (d < bd) bd = d, best = bestK[i];
+        const float e = deltaE2000Fast(pL, pa, pb, g.L[k], g.a[k], g.b[k]);
+        if (e < bd) bd = e, best = bestK[i];
     }
     return best;
 }
@@ -158,85 +179,109 @@ Manifold reduceSom(const CompactColors& colours, const ReductionParams& params, 
         sp.init == SomInit::Random ? std::max(sigmaEnd, 0.5 * double(std::max(g.w, g.h))) : sigmaEnd;
     const int s = sp.batch;
     Rng rng(sp.seed, 11);
-    std::vector<size_t> batch(static_cast<size_t>(s));
-    std::vector<int> bmu(static_cast<size_t>(s));
+    std::vector<int> drawn(colours.points.size(), 0);  // per colour, this step
+    // The batch's distinct colours with their multiplicity: a BMU search per distinct colour.
+    std::vector<std::pair<size_t, int>> distinct;
+    std::vector<int> bmu;
     std::vector<double> kernel(size_t(std::max(g.w, g.h)));
+    double kernelSigma = -1;
+    int reach = 0;  // kernel is zero beyond 3 sigma
     // Per-BMU sums: count and colour sum at each node that won at least once this step.
     std::vector<double> hitCount(n), hitSum(3 * n);
     std::vector<int> hitNodes;
     hitNodes.reserve(size_t(s));
-    // 2D update is separable: first along t1 into rows, then along t2.
+    // Neighbourhood-weighted sums per node; a patch's are separable (rows first, then columns).
+    std::vector<double> accCount(n, 0.0), accSum(3 * n, 0.0);
     std::vector<double> rowCount, rowSum;
     if (!curve) rowCount.assign(n, 0.0), rowSum.assign(3 * n, 0.0);
     // Small steps: keep one arena for the whole run, and only split work that is big enough.
     ThreadArena arena(nthreads);
-    const int64_t searchGrain = std::max<int64_t>(1, int64_t(65536 / std::max<size_t>(n, 1)));
+    // About 4k node distances per task: below that the dispatch costs more than it saves.
+    const int64_t searchGrain = std::max<int64_t>(1, int64_t(4096 / std::max<size_t>(n, 1)));
     arena.run([&] {
         for (int step = 0; step < steps; ++step) {
             const double f = steps > 1 ? double(step) / double(steps - 1) : 1.0;
             const double sigma = sigmaStart * std::pow(sigmaEnd / sigmaStart, f);
-            for (size_t d = 0; d < kernel.size(); ++d)
-                kernel[d] = double(d) <= 3 * sigma ? std::exp(-double(d * d) / (2 * sigma * sigma)) : 0.0;
+            if (sigma != kernelSigma) {
+                kernelSigma = sigma;
+                reach = std::min(int(kernel.size()) - 1, int(3 * sigma));
+                for (size_t d = 0; d < kernel.size(); ++d)
+                    kernel[d] = int(d) <= reach ? std::exp(-double(d * d) / (2 * sigma * sigma)) : 0.0;
+            }
             const double eta = 0.9 * std::pow(0.05 / 0.9, f);
 
-            for (int i = 0; i < s; ++i) batch[size_t(i)] = sampler.draw(rng);
+            distinct.clear();
+            for (int i = 0; i < s; ++i) {
+                const size_t c = sampler.draw(rng);
+                if (drawn[c] == 0) distinct.push_back({c, 0});
+                ++drawn[c];
+            }
+            for (auto& [c, k] : distinct) k = drawn[c], drawn[c] = 0;
+            bmu.resize(distinct.size());
             parallelFor(
-                0, s, [&](int64_t i) { bmu[size_t(i)] = bestMatch(g, lab[batch[size_t(i)]], sp.bmuCandidates); },
+                0, int64_t(distinct.size()),
+                [&](int64_t i) {
+                    thread_local std::vector<float> scratch;
+                    bmu[size_t(i)] = bestMatch(g, lab[distinct[size_t(i)].first], sp.bmuCandidates, scratch);
+                },
                 arena.threads(), searchGrain);
 
             hitNodes.clear();
-            for (int i = 0; i < s; ++i) {
-                const size_t m = size_t(bmu[size_t(i)]);
+            for (size_t i = 0; i < distinct.size(); ++i) {
+                const size_t m = size_t(bmu[i]);
                 if (hitCount[m] == 0) hitNodes.push_back(int(m));
-                const Rgb& p = colours.points[batch[size_t(i)]];
-                hitCount[m] += 1, hitSum[3 * m] += p.r, hitSum[3 * m + 1] += p.g, hitSum[3 * m + 2] += p.b;
+                const Rgb& p = colours.points[distinct[i].first];
+                const double k = distinct[i].second;
+                hitCount[m] += k, hitSum[3 * m] += k * p.r, hitSum[3 * m + 1] += k * p.g, hitSum[3 * m + 2] += k * p.b;
             }
-            auto updateNode = [&](size_t k, double hk, const double* mk) {
+            auto updateNode = [&](size_t k) {
+                const double hk = accCount[k];
                 if (!(hk > 0)) return;
                 const double rate = eta * std::min(1.0, hk);
-                for (int c = 0; c < 3; ++c) g.nodes[3 * k + size_t(c)] += rate * (mk[c] / hk - g.nodes[3 * k + size_t(c)]);
+                for (size_t c = 0; c < 3; ++c) g.nodes[3 * k + c] += rate * (accSum[3 * k + c] / hk - g.nodes[3 * k + c]);
+                accCount[k] = 0;
+                for (size_t c = 0; c < 3; ++c) accSum[3 * k + c] = 0;
             };
             if (curve) {
-                for (size_t k = 0; k < n; ++k) {
-                    double hk = 0, mk[3] = {0, 0, 0};
-                    for (int m : hitNodes) {
-                        const double w = kernel[size_t(std::abs(int(k) - m))];
-                        if (w == 0) continue;
-                        hk += w * hitCount[size_t(m)];
-                        for (int c = 0; c < 3; ++c) mk[c] += w * hitSum[3 * size_t(m) + size_t(c)];
+                // Scatter each hit over the nodes within reach.
+                for (int m : hitNodes) {
+                    const double cnt = hitCount[size_t(m)];
+                    const double* sum = &hitSum[3 * size_t(m)];
+                    for (int k = std::max(0, m - reach); k <= std::min(g.w - 1, m + reach); ++k) {
+                        const double w = kernel[size_t(std::abs(k - m))];
+                        accCount[size_t(k)] += w * cnt;
+                        for (size_t c = 0; c < 3; ++c) accSum[3 * size_t(k) + c] += w * sum[c];
                     }
-                    updateNode(k, hk, mk);
                 }
+                for (size_t k = 0; k < n; ++k) updateNode(k);
             } else {
-                // Along t1: spread each hit over its row.
+                // Along t1: spread each hit over its row, within reach.
                 std::vector<int> rows;
                 for (int m : hitNodes) {
                     const int mi = m % g.w, mj = m / g.w;
-                    for (int i = 0; i < g.w; ++i) {
+                    for (int i = std::max(0, mi - reach); i <= std::min(g.w - 1, mi + reach); ++i) {
                         const double w = kernel[size_t(std::abs(i - mi))];
-                        if (w == 0) continue;
                         const size_t k = size_t(mj) * size_t(g.w) + size_t(i);
                         rowCount[k] += w * hitCount[size_t(m)];
-                        for (int c = 0; c < 3; ++c) rowSum[3 * k + size_t(c)] += w * hitSum[3 * size_t(m) + size_t(c)];
+                        for (size_t c = 0; c < 3; ++c) rowSum[3 * k + c] += w * hitSum[3 * size_t(m) + c];
                     }
                     if (std::find(rows.begin(), rows.end(), mj) == rows.end()) rows.push_back(mj);
                 }
-                // Along t2: every node gathers from the rows that received anything.
+                // Along t2: every node gathers from the rows within reach that received anything.
                 parallelForRange(
                     0, int64_t(n),
                     [&](int64_t b, int64_t e) {
                         for (int64_t kk = b; kk < e; ++kk) {
                             const size_t k = size_t(kk);
                             const int ki = int(k % size_t(g.w)), kj = int(k / size_t(g.w));
-                            double hk = 0, mk[3] = {0, 0, 0};
                             for (int r : rows) {
+                                if (std::abs(kj - r) > reach) continue;
                                 const double w = kernel[size_t(std::abs(kj - r))];
-                                if (w == 0) continue;
                                 const size_t src = size_t(r) * size_t(g.w) + size_t(ki);
-                                hk += w * rowCount[src];
-                                for (int c = 0; c < 3; ++c) mk[c] += w * rowSum[3 * src + size_t(c)];
+                                accCount[k] += w * rowCount[src];
+                                for (size_t c = 0; c < 3; ++c) accSum[3 * k + c] += w * rowSum[3 * src + c];
                             }
-                            updateNode(k, hk, mk);
+                            updateNode(k);
                         }
                     },
                     arena.threads(), 256);

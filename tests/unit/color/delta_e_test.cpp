@@ -1,4 +1,6 @@
 #include <appear/color/delta_e.h>
+#include <appear/color/delta_e_fast.h>
+#include <appear/util/rng.h>
 
 #include <appear/color/reference_data.h>
 
@@ -44,6 +46,35 @@ TEST(DeltaE2000, IsFiniteOnAchromaticAndExtremeInputs) {
 }
 
 TEST(DeltaE76, IsEuclidean) { EXPECT_DOUBLE_EQ(deltaE76({50, 0, 0}, {53, 4, 0}), 5.0); }
+
+}  // namespace
+}  // namespace appear
+
+
+namespace appear {
+namespace {
+
+TEST(DeltaE2000Fast, StaysWithinTwoThousandthsOfTheReference) {
+    Rng rng(3);
+    double worst = 0;
+    auto check = [&](const Lab& x, const Lab& y) {
+        const double ref = deltaE2000(x, y);
+        const double fast = deltaE2000Fast(float(x.L), float(x.a), float(x.b), float(y.L), float(y.a), float(y.b));
+        worst = std::max(worst, std::abs(ref - fast));
+    };
+    for (int i = 0; i < 200000; ++i) {
+        const Lab x{100 * rng.uniformDouble(), 256 * rng.uniformDouble() - 128, 256 * rng.uniformDouble() - 128};
+        // Near pairs (what a best-matching-unit search compares) and far pairs.
+        const double r = i % 2 ? 5.0 : 100.0;
+        const Lab y{x.L + r * (rng.uniformDouble() - 0.5), x.a + r * (rng.uniformDouble() - 0.5),
+                    x.b + r * (rng.uniformDouble() - 0.5)};
+        check(x, y);
+    }
+    for (const auto& p : sharma2005TestPairs()) check(p.a, p.b);
+    check({50, 0, 0}, {50, 0, 0});
+    check({50, 0, 0}, {60, 0, 0});
+    EXPECT_LT(worst, 2e-3);
+}
 
 }  // namespace
 }  // namespace appear
