@@ -5,6 +5,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(PkgConfig REQUIRED)
 
+# plugins/files (always built): the manifold and histogram file formats.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
+
 if(APPEAR_WITH_OIIO)
   find_package(OpenImageIO 2.4 CONFIG REQUIRED)
   # Debian's OpenImageIO target lists /usr/include/opencv4, which does not exist unless
@@ -13,7 +17,6 @@ if(APPEAR_WITH_OIIO)
   list(FILTER _oiio_inc EXCLUDE REGEX "opencv4")
   set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc}")
   find_package(CLI11 2 CONFIG REQUIRED)
-  find_package(nlohmann_json 3 REQUIRED)
   find_package(fmt REQUIRED)
 endif()
 

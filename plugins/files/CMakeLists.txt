@@ -1,6 +1,5 @@
 # Files without a host SDK: atomic writes, output guards, the .cmf manifold format and the
 # histogram shard format. No mathematics here: values are converted and validated, never computed.
-find_package(ZLIB REQUIRED)
 add_library(appear_files src/atomic_file.cpp src/output_guard.cpp src/cmf_format.cpp src/histogram_file.cpp)
 add_library(appear::files ALIAS appear_files)
 target_include_directories(appear_files PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

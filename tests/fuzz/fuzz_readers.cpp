@@ -1,0 +1,31 @@
+// libFuzzer target: the .cmf and histogram readers must either return a valid value or throw
+// InputError for any bytes; never crash, hang, read out of bounds or hit undefined behaviour.
+// The first byte picks the reader (even: .cmf, odd: histogram JSON).
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include <appear/files/cmf_format.h>
+#include <appear/files/histogram_file.h>
+#include <appear/util/error.h>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    if (size == 0) return 0;
+    const std::string bytes(reinterpret_cast<const char*>(data + 1), size - 1);
+    try {
+        if (data[0] % 2 == 0) {
+            const appear::Manifold m = appear::files::decodeCmf(bytes, "fuzz");
+            // Whatever parses is a usable manifold: finite everywhere, and re-encodes.
+            const appear::Rgb c = m.evaluate(0.5, 0.5);
+            if (!std::isfinite(c.r + c.g + c.b)) __builtin_trap();
+            (void)appear::files::encodeCmf(m);
+        } else {
+            const appear::files::HistogramFile f = appear::files::decodeHistogram(bytes, "fuzz");
+            (void)appear::files::encodeHistogram(f);
+        }
+    } catch (const appear::InputError&) {
+    }
+    return 0;
+}
