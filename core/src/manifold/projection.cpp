@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <appear/color/delta_e.h>
+#include <appear/color/delta_e_fast.h>
 #include <appear/color/lab.h>
 #include <appear/color/srgb.h>
 #include <appear/util/error.h>
@@ -109,11 +110,10 @@ Projection ManifoldProjector::project(const Lab& query) const {
     if (!std::isfinite(q.L) || !std::isfinite(q.a) || !std::isfinite(q.b)) q = {0, 0, 0};
     const size_t n = m_L.size();
     std::vector<float> d(n);
+    // The coarse distance is CIEDE2000 too (single precision): CIELAB distance would rank the
+    // basins differently where CIEDE2000 compresses chroma, and miss the nearest one.
     const float qL = float(q.L), qa = float(q.a), qb = float(q.b);
-    for (size_t k = 0; k < n; ++k) {
-        const float dL = m_L[k] - qL, da = m_a[k] - qa, db = m_b[k] - qb;
-        d[k] = dL * dL + da * da + db * db;
-    }
+    for (size_t k = 0; k < n; ++k) d[k] = deltaE2000Fast(qL, qa, qb, m_L[k], m_a[k], m_b[k]);
     // Basins: samples that are no farther than any grid neighbour (plateaus keep the first).
     std::vector<std::pair<float, size_t>> minima;
     for (int j = 0; j < m_sh; ++j)

@@ -18,9 +18,9 @@ struct Projection {
 };
 
 struct ProjectionParams {
-    // Samples of f per grid segment for the coarse search (1D: 4, 2D: 2 per cell side).
+    // Samples of f per grid segment for the coarse search (1D: 4, 2D: 1 per cell side).
     int samplesPerSegment1D = 4;
-    int samplesPerSegment2D = 2;
+    int samplesPerSegment2D = 1;
     // How many separate basins (local minima of the coarse CIELAB distance) are refined.
     int basins = 3;
     // The refinement stops when the bracket in t is narrower than this.
@@ -32,8 +32,8 @@ struct ProjectionParams {
 
 // Finds alpha_f(c) on the continuous manifold f, by CIEDE2000.
 //
-// Method: the distance in CIELAB to a dense sampling of f finds the basins (local minima, so
-// that both branches of a fold are considered), the best `basins` of them are refined on the
+// Method: CIEDE2000 (single precision) to a dense sampling of f finds the basins (local minima,
+// so that both branches of a fold are considered), the best `basins` of them are refined on the
 // continuous f by CIEDE2000 (golden section along a curve, compass search on a patch) and the
 // best refined one wins; ties go to the smaller t. The result is a local minimum of ΔE00 to
 // within `tolerance` in t; tests/unit/manifold/projection_test.cpp checks it against a brute

@@ -1,0 +1,156 @@
+// Numerically hard inputs: each gives a documented result or a clear error, never NaN.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <appear/manifold/acquire.h>
+#include <appear/manifold/palette.h>
+#include <appear/manifold/projection.h>
+#include <appear/manifold/quality.h>
+#include <appear/manifold/reduce.h>
+#include <appear/util/error.h>
+
+namespace appear {
+namespace {
+
+void expectFinite(const Manifold& m, const std::string& what) {
+    for (const Rgb& c : m.nodes()) ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)) << what;
+    for (double d : m.density()) ASSERT_TRUE(std::isfinite(d) && d >= 0 && d <= 1) << what;
+    for (double t : {0.0, 0.37, 1.0}) {
+        const Lab l = m.evaluateLab(t, t);
+        ASSERT_TRUE(std::isfinite(l.L) && std::isfinite(l.a) && std::isfinite(l.b)) << what;
+    }
+}
+
+CompactColors fromColours(const std::vector<Rgb>& labColours, const std::vector<double>& weights = {}) {
+    Histogram3 h(SourceSpace::Lab, 16);
+    for (size_t i = 0; i < labColours.size(); ++i) h.add(labColours[i], weights.empty() ? 1.0 : weights[i]);
+    DensityParams dp;
+    dp.keepFraction = 1;
+    return compactColors(h, dp);
+}
+
+// Every method and dimension, on one input.
+void forAll(const CompactColors& c, const std::function<void(const Manifold&, const std::string&)>& check) {
+    for (int dim : {1, 2})
+        for (ReductionMethod method : {ReductionMethod::Pca, ReductionMethod::Mds, ReductionMethod::Som}) {
+            ReductionParams p;
+            p.method = method;
+            p.dim = dim;
+            p.som.steps1D = p.som.steps2D = 300;
+            const std::string what = std::string(toString(method)) + " " + std::to_string(dim) + "D";
+            const Manifold m = reduce(c, p);
+            expectFinite(m, what);
+            check(m, what);
+        }
+}
+
+TEST(HardCases, ASingleColourGivesAConstantManifold) {
+    const CompactColors c = fromColours({{60, 20, 30}});
+    forAll(c, [](const Manifold& m, const std::string& what) {
+        for (const Rgb& n : m.nodes()) {
+            EXPECT_NEAR(n.r, 60, 0.01) << what;
+            EXPECT_NEAR(n.g, 20, 0.01) << what;
+            EXPECT_NEAR(n.b, 30, 0.01) << what;
+        }
+        const ManifoldQuality q = measureQuality(m, fromColours({{60, 20, 30}}));
+        EXPECT_LT(q.coverageMean, 0.01) << what;
+        EXPECT_EQ(q.turningAngleDeg, 0.0) << what;  // no direction, no angle
+        EXPECT_EQ(equalArcLengthPalette(m, 4).size(), m.dim() == 1 ? 4u : 16u);
+    });
+}
+
+TEST(HardCases, TwoColoursAreBothReachedUnlessMdsSeesTwoComponents) {
+    // Neighbouring lattice cells: one component, every method reaches both colours.
+    const CompactColors near = fromColours({{40, 0, 10}, {46, 0, 10}});
+    forAll(near, [&](const Manifold& m, const std::string& what) { EXPECT_LT(measureQuality(m, near).coverageMean, 1.0) << what; });
+    // Far apart: PCA and SOM span both; MDS's graph has two components and keeps one (the
+    // documented rule), so it is a constant manifold at one colour and says so.
+    const CompactColors far = fromColours({{30, -20, 10}, {70, 20, 40}});
+    forAll(far, [&](const Manifold& m, const std::string& what) {
+        const ManifoldQuality q = measureQuality(m, far);
+        if (m.info().method == ReductionMethod::Mds) {
+            EXPECT_NE(m.info().provenance.front().find("1 of 2 colours"), std::string::npos) << what;
+        } else {
+            EXPECT_LT(q.coverageMean, 1.0) << what;
+        }
+    });
+}
+
+TEST(HardCases, ColoursOnAPlaneAndMoreDimensionsThanColours) {
+    std::vector<Rgb> plane;
+    for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j) plane.push_back({50, -40 + 10.0 * i, -40 + 10.0 * j});  // L constant
+    forAll(fromColours(plane), [](const Manifold&, const std::string&) {});
+}
+
+TEST(HardCases, ADisconnectedLatticeKeepsTheLargestPartForMdsAndSaysSo) {
+    std::vector<Rgb> c;
+    for (int i = 0; i < 10; ++i) c.push_back({20 + 3.0 * i, 0, 0});  // 10 colours
+    for (int i = 0; i < 4; ++i) c.push_back({80, 60 + 8.0 * i, 60});  // 4 far away
+    ReductionParams p;
+    p.method = ReductionMethod::Mds;
+    const Manifold m = reduce(fromColours(c), p);
+    expectFinite(m, "mds");
+    ASSERT_FALSE(m.info().provenance.empty());
+    EXPECT_NE(m.info().provenance.front().find("largest connected component"), std::string::npos);
+    for (const Rgb& n : m.nodes()) EXPECT_LT(n.r, 60) << "a node from the dropped component";
+}
+
+TEST(HardCases, AnExtremelySkewedDensityIsClampedAndStaysFinite) {
+    std::vector<Rgb> c;
+    std::vector<double> w;
+    for (int i = 0; i < 20; ++i) c.push_back({30 + 2.5 * i, 10, -10}), w.push_back(i == 3 ? 1e12 : 1e-6);
+    const CompactColors cc = fromColours(c, w);
+    for (double d : cc.density) EXPECT_TRUE(d >= 0.1 && d <= 2.0);
+    forAll(cc, [](const Manifold&, const std::string&) {});
+}
+
+TEST(HardCases, NonFiniteQueriesAndPixelsNeverProduceNaN) {
+    const Manifold m = reduce(fromColours({{30, 0, 0}, {60, 10, 10}, {90, 0, 20}}), ReductionParams{});
+    const ManifoldProjector proj(m);
+    for (const Lab q : {Lab{NAN, 0, 0}, Lab{INFINITY, 0, 0}, Lab{50, -INFINITY, NAN}, Lab{1e30, 1e30, -1e30}}) {
+        const Projection p = proj.project(q);
+        EXPECT_TRUE(std::isfinite(p.t[0]) && std::isfinite(p.lab.L) && std::isfinite(p.coords.r));
+    }
+    Image img(8, 8, 3, 0.5f);
+    img.at(1, 1, 0) = NAN;
+    img.at(2, 2, 1) = INFINITY;
+    Histogram3 h(SourceSpace::Lab, 16);
+    const ImageSamples s = addImageSamples(h, img, {}, 1000, 1, 0);
+    EXPECT_EQ(s.nonFinite, 2);
+    EXPECT_EQ(s.kept, 62);
+    EXPECT_EQ(h.outOfRangeWeight(), 0.0);
+    const std::vector<uint8_t> mask = removeBackground(img);
+    EXPECT_EQ(mask.size(), 64u);
+}
+
+TEST(HardCases, AllPixelsMaskedGiveAnEmptyHistogramThatCannotBeReduced) {
+    Image img(16, 16, 3, 0.3f);
+    Histogram3 h(SourceSpace::Lab, 16);
+    const ImageSamples s = addImageSamples(h, img, std::vector<uint8_t>(256, 0), 1000, 1, 0);
+    EXPECT_EQ(s.kept, 0);
+    EXPECT_EQ(s.drawn, 0);
+    EXPECT_DOUBLE_EQ(s.removedFraction(), 1.0);
+    EXPECT_THROW(compactColors(h), InputError);
+}
+
+TEST(HardCases, BadParametersAreInputErrors) {
+    const CompactColors c = fromColours({{50, 0, 0}, {60, 0, 0}});
+    ReductionParams p;
+    p.dim = 3;
+    EXPECT_THROW(reduce(c, p), InputError);
+    p = {};
+    p.dim = 2;
+    p.som.minRadius2D = 20;  // > h/2 = 16: the thesis's own bound
+    EXPECT_THROW(reduce(c, p), InputError);
+    p = {};
+    p.som.batch = 0;
+    EXPECT_THROW(reduce(c, p), InputError);
+    EXPECT_THROW(reduce(CompactColors{}, ReductionParams{}), InputError);
+    EXPECT_THROW(equalArcLengthPalette(reduce(c, ReductionParams{}), 0), InputError);
+}
+
+}  // namespace
+}  // namespace appear
