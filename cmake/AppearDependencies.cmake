@@ -8,6 +8,8 @@ find_package(PkgConfig REQUIRED)
 # plugins/files (always built): the manifold and histogram file formats.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 if(APPEAR_WITH_OIIO)
   find_package(OpenImageIO 2.4 CONFIG REQUIRED)

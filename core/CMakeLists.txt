@@ -30,7 +30,7 @@ appear_core_component(color
   SOURCES src/color/srgb.cpp src/color/xyz.cpp src/color/lab.cpp src/color/delta_e.cpp src/color/delta_e_fast.cpp
           src/color/adaptation.cpp src/color/angular_error.cpp src/color/lut3d.cpp
           src/color/convert_image.cpp src/color/delta_e_image.cpp
-          src/color/reference_data.cpp src/color/self_check.cpp
+          src/color/reference_data.cpp src/color/spectral.cpp src/color/self_check.cpp
   DEPENDS appear::image appear::util Eigen3::Eigen)
 
 appear_core_component(manifold

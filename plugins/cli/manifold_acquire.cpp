@@ -1,10 +1,17 @@
 #include "manifold_acquire.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <regex>
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <appear/color/lab.h>
+#include <appear/color/spectral.h>
+#include <appear/color/srgb.h>
+#include <appear/files/colour_csv.h>
+#include <appear/files/spectra_mat.h>
 #include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
@@ -12,6 +19,57 @@
 #include "progress_bar.h"
 
 namespace appear::cli {
+
+namespace {
+
+bool hasExtension(const std::string& path, const char* ext) {
+    std::string e = std::filesystem::path(path).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return e == ext;
+}
+
+// A colour list file as one input: its colours in linear RGB.
+ImageSamples sampleColourList(Histogram3& h, const std::string& path, int64_t share) {
+    const files::ColourList list = files::readColourCsv(path);
+    std::vector<Rgb> linear;
+    for (const Rgb& c : list.values)
+        linear.push_back(list.space == files::ColourList::Space::Lab ? labToLinearRgb({c.r, c.g, c.b}) : srgbDecode(c));
+    return addColourSamples(h, linear, list.weights, share);
+}
+
+// Measured reflectances as one input, rendered under the chosen illuminant and observer.
+ImageSamples sampleSpectra(Histogram3& h, const std::string& path, const AcquireOptions& o, int64_t share) {
+    const SpectralSet set = files::readSpectralMat(path);
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    std::string illum = o.illuminant.empty() ? (folder / "spd_D65.mat").string() : o.illuminant;
+    size_t column = 0;
+    if (const size_t colon = illum.rfind(':'); colon != std::string::npos && colon > 1) {
+        column = size_t(std::stoul(illum.substr(colon + 1)));
+        illum = illum.substr(0, colon);
+    }
+    const std::string observer = o.observer.empty() ? (folder / "T_xyz1931.mat").string() : o.observer;
+    const SpectralSet light = files::readSpectralMat(illum);
+    const SpectralSet sens = files::readSpectralMat(observer);
+    if (column >= light.spectra.size())
+        throw InputError(illum + ": has " + std::to_string(light.spectra.size()) + " spectra, column " + std::to_string(column) + " asked");
+    const bool cie = std::filesystem::path(observer).filename().string().rfind("T_xyz", 0) == 0;
+    std::vector<Rgb> linear;
+    std::regex want;
+    try {
+        want = std::regex(o.label.empty() ? std::string(".") : o.label, std::regex::icase | std::regex::ECMAScript);
+    } catch (const std::regex_error& e) {
+        throw InputError("--label '" + o.label + "': not a regular expression (" + e.what() + ")");
+    }
+    for (size_t i = 0; i < set.spectra.size(); ++i) {
+        const std::string label = i < set.labels.size() ? set.labels[i] : "";
+        if (!o.label.empty() && !std::regex_search(label, want)) continue;
+        linear.push_back(cie ? reflectanceToLinearRgb(set, i, light, column, sens) : renderReflectance(set, i, light, column, sens));
+    }
+    if (linear.empty()) throw InputError(path + ": no spectrum's label matches '" + o.label + "'");
+    return addColourSamples(h, linear, std::vector<double>(linear.size(), 1.0), share);
+}
+
+}  // namespace
 
 void addAcquireOptions(CLI::App* cmd, AcquireOptions& o) {
     cmd->add_option("--space", o.space, "Source space the lattice covers")
@@ -30,6 +88,10 @@ void addAcquireOptions(CLI::App* cmd, AcquireOptions& o) {
         ->check(CLI::PositiveNumber)->capture_default_str();
     cmd->add_option("--bg-size", o.background.workingSize, "Background removal: working size (long side, px)")
         ->check(CLI::Range(16, 8192))->capture_default_str();
+    cmd->add_option("--label", o.label, "Spectra (.mat inputs): keep those whose label matches this regular expression (any case), e.g. '^skin'");
+    cmd->add_option("--illuminant", o.illuminant, "Spectra: illuminant spd_*.mat[:column] (default spd_D65.mat beside the input)");
+    cmd->add_option("--observer", o.observer,
+                    "Spectra: T_*.mat sensitivities, CIE matching functions (T_xyz*) or a camera (default T_xyz1931.mat beside the input)");
     cmd->add_option("--shard", o.shard, "Take only shard i of N of the inputs (i/N, 0-based)");
     cmd->add_option("--threads", o.threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
 }
@@ -68,6 +130,14 @@ AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
             const size_t index = mine[first + j];
             const std::string& path = all[index];
             try {
+                if (hasExtension(path, ".csv") || hasExtension(path, ".mat")) {
+                    const bool csv = hasExtension(path, ".csv");
+                    const ImageSamples s = csv ? sampleColourList(parts[j], path, perImage) : sampleSpectra(parts[j], path, o, perImage);
+                    reports[j] = {{"path", path}, {"kind", csv ? "colour list" : "spectra"}, {"colours", s.kept},
+                                  {"skipped", s.nonFinite}};
+                    counter.add();
+                    return;
+                }
                 const oiio::LoadedImage img = oiio::readImage(path);
                 std::string used = o.mask;
                 if (used == "auto") used = img.hasAlpha ? "alpha" : "background";

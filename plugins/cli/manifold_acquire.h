@@ -28,6 +28,10 @@ struct AcquireOptions {
     std::string maskDir;        // write the masks used here (PNG), optional
     BackgroundParams background;
     std::string shard;          // "i/N" or empty
+    // Measured reflectances (.mat inputs): which spectra, under what light, seen by whom.
+    std::string label;          // regular expression over the spectra's labels, any case; "" = all
+    std::string illuminant;     // spd_*.mat[:column]; default spd_D65.mat beside the spectra
+    std::string observer;       // T_*.mat: CIE matching functions or a camera; default T_xyz1931.mat
     int threads = 0;
 };
 

@@ -66,7 +66,7 @@ int runHistogram(const HistogramOptions& o) {
                                             {"per_image", r.perImage}})
                                .dump(2));
     } else {
-        fmt::print("{}: {} images, {:.0f} samples\n", o.out, r.file.images, r.file.histogram.totalWeight());
+        fmt::print("{}: {} inputs, {:.0f} samples\n", o.out, r.file.images, r.file.histogram.totalWeight());
     }
     return 0;
 }
@@ -81,7 +81,7 @@ int runMerge(const MergeOptions& o) {
     files::requireNotAnInput(o.out, o.shards, false);
     const files::HistogramFile total = mergeHistograms(o.shards);
     files::writeHistogram(o.out, total);
-    fmt::print("{}: {} shards, {} images, {:.0f} samples\n", o.out, o.shards.size(), total.images,
+    fmt::print("{}: {} shards, {} inputs, {:.0f} samples\n", o.out, o.shards.size(), total.images,
                total.histogram.totalWeight());
     return 0;
 }
@@ -142,7 +142,7 @@ int runBuild(const BuildOptions& o) {
                                             {"seconds", seconds}})
                                .dump(2));
     } else {
-        fmt::print("{}: {} {}D manifold of '{}' from {} images ({} colours kept), {} bytes, {:.2f} s\n", o.out,
+        fmt::print("{}: {} {}D manifold of '{}' from {} inputs ({} colours kept), {} bytes, {:.2f} s\n", o.out,
                    o.method, o.dim, o.className, hist.images, colours.points.size(), bytes, seconds);
     }
     return 0;

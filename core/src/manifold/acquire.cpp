@@ -123,4 +123,32 @@ ImageSamples addImageSamples(Histogram3& hist, ConstImageView img, const std::ve
     return r;
 }
 
+ImageSamples addColourSamples(Histogram3& hist, const std::vector<Rgb>& linear, const std::vector<double>& weights,
+                              int64_t share) {
+    if (linear.size() != weights.size()) throw InputError("acquisition: colours and weights differ in number");
+    if (share < 1) throw InputError("acquisition: samples per input must be >= 1");
+    ImageSamples r;
+    r.pixels = int64_t(linear.size());
+    double total = 0;
+    for (size_t i = 0; i < linear.size(); ++i) {
+        const Rgb& c = linear[i];
+        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !(weights[i] >= 0) ||
+            !std::isfinite(weights[i])) {
+            ++r.nonFinite;
+            continue;
+        }
+        total += weights[i];
+    }
+    if (!(total > 0)) return r;
+    for (size_t i = 0; i < linear.size(); ++i) {
+        const Rgb& c = linear[i];
+        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !(weights[i] > 0) ||
+            !std::isfinite(weights[i]))
+            continue;
+        hist.add(toSourceSpace(hist.space(), c), weights[i] * double(share) / total);
+        ++r.kept, ++r.drawn;
+    }
+    return r;
+}
+
 }  // namespace appear

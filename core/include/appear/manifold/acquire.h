@@ -52,4 +52,10 @@ struct ImageSamples {
 ImageSamples addImageSamples(Histogram3& histogram, ConstImageView linearRgb, const std::vector<uint8_t>& mask,
                              int64_t samples, uint64_t seed, uint64_t imageIndex);
 
+// Adds a list of colours (linear Rec.709) with weights >= 0 to the histogram as one input of
+// the collection: the weights are scaled so that the list weighs `share`, like one image.
+// Non-finite colours are skipped and counted.
+ImageSamples addColourSamples(Histogram3& histogram, const std::vector<Rgb>& linear, const std::vector<double>& weights,
+                              int64_t share);
+
 }  // namespace appear
