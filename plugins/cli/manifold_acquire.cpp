@@ -12,6 +12,7 @@
 #include <appear/color/srgb.h>
 #include <appear/files/colour_csv.h>
 #include <appear/files/spectra_mat.h>
+#include <appear/manifold/family.h>
 #include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
@@ -92,6 +93,11 @@ void addAcquireOptions(CLI::App* cmd, AcquireOptions& o) {
     cmd->add_option("--illuminant", o.illuminant, "Spectra: illuminant spd_*.mat[:column] (default spd_D65.mat beside the input)");
     cmd->add_option("--observer", o.observer,
                     "Spectra: T_*.mat sensitivities, CIE matching functions (T_xyz*) or a camera (default T_xyz1931.mat beside the input)");
+    cmd->add_option("--region", o.region, "Pixels considered: all, or top (the upper half: the sky of an environment map)")
+        ->check(CLI::IsMember({"all", "top"}))->capture_default_str();
+    cmd->add_option("--exposure", o.exposure,
+                    "auto: float (HDR) images are scaled so their 99th percentile luminance is 1; none: as stored")
+        ->check(CLI::IsMember({"auto", "none"}))->capture_default_str();
     cmd->add_option("--shard", o.shard, "Take only shard i of N of the inputs (i/N, 0-based)");
     cmd->add_option("--threads", o.threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
 }
@@ -109,8 +115,9 @@ AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
 
     AcquireResult result;
     result.file.histogram = Histogram3(space, o.bins);
-    result.file.settings = fmt::format("space={} bins={} samples={} images={} seed={} mask={} {}", o.space, o.bins,
-                                       o.samples, all.size(), o.seed, o.mask, o.background.toString());
+    result.file.settings = fmt::format("space={} bins={} samples={} images={} seed={} mask={} region={} exposure={} {}",
+                                       o.space, o.bins, o.samples, all.size(), o.seed, o.mask, o.region, o.exposure,
+                                       o.background.toString());
     const ProgressCallback progress = showProgress ? terminalProgress() : ProgressCallback{};
     // Images are read and sampled in parallel, a few at a time, into per-image histograms that
     // are added in input order: the result does not depend on the thread count, and memory stays
@@ -138,13 +145,21 @@ AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
                     counter.add();
                     return;
                 }
-                const oiio::LoadedImage img = oiio::readImage(path);
+                oiio::LoadedImage img = oiio::readImage(path);
+                const bool floatStorage = img.storedType == "half" || img.storedType == "float" || img.storedType == "double";
+                double exposure = 1.0;
+                if (o.exposure == "auto" && floatStorage) exposure = exposeToPercentile(img.image, 0.99);
                 std::string used = o.mask;
                 if (used == "auto") used = img.hasAlpha ? "alpha" : "background";
                 if (used == "alpha" && !img.hasAlpha) throw InputError(path + ": --mask alpha, but the image has no alpha");
                 std::vector<uint8_t> mask;
                 if (used == "alpha") mask = alphaMask(img.image);
                 if (used == "background") mask = removeBackground(img.image, o.background, 1);
+                if (o.region == "top") {
+                    const std::vector<uint8_t> top = topRowsMask(img.image.width(), img.image.height(), 0.5);
+                    if (mask.empty()) mask = top;
+                    else for (size_t i = 0; i < mask.size(); ++i) mask[i] = uint8_t(mask[i] && top[i]);
+                }
                 const ImageSamples s = addImageSamples(parts[j], img.image, mask, perImage, o.seed, index);
                 if (!o.maskDir.empty() && !mask.empty()) {
                     Image m(img.image.width(), img.image.height(), 1);
@@ -154,7 +169,8 @@ AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
                 }
                 reports[j] = {{"path", path},         {"mask", used},
                                       {"pixels", s.pixels},    {"kept", s.kept},
-                                      {"removed_fraction", s.removedFraction()}, {"samples", s.drawn}};
+                                      {"removed_fraction", s.removedFraction()}, {"samples", s.drawn},
+                                      {"exposure_scale", exposure}};
             } catch (const InputError& e) {
                 errors[j] = e.what();
             }

@@ -88,12 +88,8 @@ int runMerge(const MergeOptions& o) {
 
 struct BuildOptions {
     AcquireOptions acquire;
-    std::string className, method = "som", out, somInit = "mds";
-    int dim = 1;
-    double keep = 0.15;
-    double smoothness = 0;  // 0: the thesis default for the dimension
-    double minRadius = 0;   // 0: the default for the dimension
-    int steps = 0;
+    ReduceOptions reduce;
+    std::string out;
     bool json = false;
 };
 
@@ -109,41 +105,24 @@ int runBuild(const BuildOptions& o) {
         files::requireNotAnInput(o.out, expandInputs(o.acquire.inputs), false);
         hist = acquire(o.acquire, !o.json).file;
     }
-    DensityParams dp;
-    dp.keepFraction = o.keep;
-    const CompactColors colours = compactColors(hist.histogram, dp);
-    ReductionParams rp;
-    rp.method = parseReductionMethod(o.method);
-    rp.dim = o.dim;
-    rp.som.init = parseSomInit(o.somInit);
-    if (o.smoothness > 0) (o.dim == 1 ? rp.mds.smoothness1D : rp.mds.smoothness2D) = o.smoothness;
-    if (o.minRadius > 0) (o.dim == 1 ? rp.som.minRadius1D : rp.som.minRadius2D) = o.minRadius;
-    if (o.steps > 0) (o.dim == 1 ? rp.som.steps1D : rp.som.steps2D) = o.steps;
-    rp.som.seed = o.acquire.seed;
-    Manifold m = reduce(colours, rp, o.acquire.threads, o.json ? ProgressCallback{} : terminalProgress());
-    m.info().className = o.className;
-    m.info().parameters.insert(m.info().parameters.begin(),
-                               {{"bins", std::to_string(hist.histogram.bins())},
-                                {"keep", fmt::format("{}", o.keep)},
-                                {"colours", std::to_string(colours.points.size())}});
-    m.info().provenance.insert(m.info().provenance.begin(),
-                               {fmt::format("appear manifold build, {} inputs", hist.images), hist.settings});
+    size_t kept = 0;
+    const Manifold m = reduceHistogram(hist, o.reduce, o.acquire.seed, o.acquire.threads, !o.json, &kept);
     files::writeCmf(o.out, m);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto bytes = std::filesystem::file_size(o.out);
     if (o.json) {
         fmt::print("{}\n", nlohmann::json({{"output", o.out},
-                                            {"class", o.className},
-                                            {"method", o.method},
-                                            {"dim", o.dim},
-                                            {"images", hist.images},
-                                            {"kept_colours", colours.points.size()},
+                                            {"class", o.reduce.className},
+                                            {"method", o.reduce.method},
+                                            {"dim", o.reduce.dim},
+                                            {"inputs", hist.images},
+                                            {"kept_colours", kept},
                                             {"bytes", bytes},
                                             {"seconds", seconds}})
                                .dump(2));
     } else {
         fmt::print("{}: {} {}D manifold of '{}' from {} inputs ({} colours kept), {} bytes, {:.2f} s\n", o.out,
-                   o.method, o.dim, o.className, hist.images, colours.points.size(), bytes, seconds);
+                   o.reduce.method, o.reduce.dim, o.reduce.className, hist.images, kept, bytes, seconds);
     }
     return 0;
 }
@@ -185,14 +164,7 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
         auto o = std::make_shared<BuildOptions>();
         auto* cmd = verb->add_subcommand("build", "Build a manifold (.cmf) from images or histogram files");
         cmd->add_option("inputs", o->acquire.inputs, "Images, folders, list files, or .cmh histograms")->required();
-        cmd->add_option("--class", o->className, "Class name stored in the file (banana, skin, sky...)")->required();
-        cmd->add_option("--dim", o->dim, "1 (curve, slider) or 2 (patch)")->check(CLI::IsMember({1, 2}))->capture_default_str();
-        cmd->add_option("--method", o->method, "Reduction")->check(CLI::IsMember({"som", "mds", "pca"}))->capture_default_str();
-        cmd->add_option("--keep", o->keep, "Fraction alpha of the densest bins kept")->check(CLI::Range(0.001, 1.0))->capture_default_str();
-        cmd->add_option("--smoothness", o->smoothness, "MDS s_m (default 7.5 for 1D, 3.5 for 2D)")->check(CLI::PositiveNumber);
-        cmd->add_option("--min-radius", o->minRadius, "SOM r0 in nodes (default 15 for 1D, 10 for 2D)")->check(CLI::PositiveNumber);
-        cmd->add_option("--steps", o->steps, "SOM training steps t (default 4000 for 1D, 2000 for 2D)")->check(CLI::PositiveNumber);
-        cmd->add_option("--som-init", o->somInit, "SOM start")->check(CLI::IsMember({"mds", "pca", "random"}))->capture_default_str();
+        addReduceOptions(cmd, o->reduce);
         cmd->add_option("-o,--output", o->out, "Manifold file to write (.cmf)")->required();
         addAcquireOptions(cmd, o->acquire);
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
@@ -202,6 +174,7 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
         cmd->callback([o, &exit] { exit.value = runBuild(*o); });
     }
     addManifoldViewVerbs(*verb, exit);
+    addManifoldFamilyVerbs(*verb, exit);
 }
 
 }  // namespace appear::cli

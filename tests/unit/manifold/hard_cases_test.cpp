@@ -154,3 +154,37 @@ TEST(HardCases, BadParametersAreInputErrors) {
 
 }  // namespace
 }  // namespace appear
+
+#include <appear/manifold/family.h>
+
+namespace appear {
+namespace {
+
+TEST(Family, InterpolatesBetweenMembersAndClampsAtTheEnds) {
+    auto line = [](double L) {
+        return Manifold(SourceSpace::Lab, 1, 2, 1, {{L, 0, 0}, {L, 40, 40}}, {1, 1});
+    };
+    const ManifoldFamily f({0.5, 0.0}, {line(60), line(20)});  // unsorted on purpose
+    EXPECT_EQ(f.params().front(), 0.0);
+    EXPECT_TRUE(f.at(-1) == f.members().front());
+    EXPECT_TRUE(f.at(0.5) == f.members().back());
+    EXPECT_NEAR(f.at(0.25).node(0).r, 40, 0.01);
+    EXPECT_NEAR(f.at(0.25).node(1).g, 40, 0.01);
+    EXPECT_THROW(ManifoldFamily({0, 0}, {line(1), line(2)}), InputError);
+    EXPECT_THROW(ManifoldFamily({0, 1}, {line(1), Manifold(SourceSpace::Lab, 1, 3, 1, {{1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, {1, 1, 1})}),
+                 InputError);
+    EXPECT_THROW(ManifoldFamily({NAN}, {line(1)}), InputError);
+}
+
+TEST(Family, ExposureMakesHdrMapsShareALattice) {
+    Image img(10, 10, 3, 40.0f);
+    img.at(0, 0, 0) = NAN;
+    const double scale = exposeToPercentile(img, 0.99);
+    EXPECT_NEAR(scale, 1.0 / 40.0, 1e-6);
+    EXPECT_NEAR(img.at(5, 5, 1), 1.0f, 1e-5);
+    Image black(4, 4, 3, 0.0f);
+    EXPECT_EQ(exposeToPercentile(black), 1.0);
+}
+
+}  // namespace
+}  // namespace appear

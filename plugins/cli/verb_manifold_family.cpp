@@ -1,0 +1,115 @@
+// appear manifold family | family-at: parametrised families of manifolds (thesis §7.4.1).
+
+#include <filesystem>
+
+#include <fmt/core.h>
+
+#include <appear/files/atomic_file.h>
+#include <appear/files/cmf_format.h>
+#include <appear/files/family_file.h>
+#include <appear/files/output_guard.h>
+#include <appear/manifold/family.h>
+#include <appear/oiio/image_io.h>
+#include <appear/util/error.h>
+
+#include "manifold_acquire.h"
+#include "manifold_verbs.h"
+
+namespace appear::cli {
+
+namespace {
+
+struct FamilyOptions {
+    AcquireOptions acquire;
+    ReduceOptions reduce;
+    std::vector<std::string> members;  // "T:input[,input...]"
+    std::string out, picture;
+};
+
+int runFamily(const FamilyOptions& o) {
+    const std::filesystem::path index(o.out);
+    if (index.extension() != ".json") throw InputError(o.out + ": the family index must end in .json");
+    if (!o.picture.empty() && !oiio::canWriteFormat(o.picture)) throw InputError(o.picture + ": no image writer for this extension");
+    files::requireOutputFolder(o.out);
+    std::vector<files::FamilyMemberEntry> entries;
+    std::vector<double> ts;
+    std::vector<Manifold> ms;
+    for (size_t i = 0; i < o.members.size(); ++i) {
+        const std::string& spec = o.members[i];
+        const size_t colon = spec.find(':');
+        char* end = nullptr;
+        const double t = colon == std::string::npos ? NAN : std::strtod(spec.substr(0, colon).c_str(), &end);
+        if (colon == std::string::npos || !std::isfinite(t) || *end != '\0')
+            throw InputError("--member '" + spec + "': expected T:INPUT[,INPUT...], e.g. 0.25:sunrise.exr");
+        AcquireOptions a = o.acquire;
+        a.inputs.clear();
+        std::string rest = spec.substr(colon + 1);
+        for (size_t p = 0; p <= rest.size();) {
+            const size_t q = std::min(rest.find(',', p), rest.size());
+            if (q > p) a.inputs.push_back(rest.substr(p, q - p));
+            p = q + 1;
+        }
+        files::requireNotAnInput(o.out, expandInputs(a.inputs), false);
+        const AcquireResult r = acquire(a, false);
+        Manifold m = reduceHistogram(r.file, o.reduce, a.seed, a.threads, false);
+        m.info().provenance.push_back(fmt::format("family member t = {}", t));
+        files::FamilyMemberEntry e;
+        e.t = t;
+        e.file = index.stem().string() + "-" + std::to_string(i) + ".cmf";
+        e.inputs = r.file.inputs;
+        files::writeCmf((index.parent_path() / e.file).string(), m);
+        fmt::print("member t = {}: {} inputs -> {}\n", t, r.file.images, e.file);
+        entries.push_back(e);
+        ts.push_back(t);
+        ms.push_back(std::move(m));
+    }
+    const ManifoldFamily family(ts, ms);  // validates before the index is written
+    files::writeFileAtomic(o.out, files::encodeFamily(o.reduce.className, entries));
+    if (!o.picture.empty()) oiio::writeImage(o.picture, renderFamily(family, 256, 128));
+    fmt::print("{}: family of {} members\n", o.out, entries.size());
+    return 0;
+}
+
+struct AtOptions {
+    std::string family, out;
+    double t = 0;
+};
+
+int runAt(const AtOptions& o) {
+    if (std::filesystem::path(o.out).extension() != ".cmf") throw InputError(o.out + ": the output must end in .cmf");
+    files::requireNotAnInput(o.out, {o.family}, false);
+    const ManifoldFamily family = files::readFamily(o.family);
+    files::writeCmf(o.out, family.at(o.t));
+    fmt::print("{}: the family at t = {}\n", o.out, o.t);
+    return 0;
+}
+
+}  // namespace
+
+void addManifoldFamilyVerbs(CLI::App& verb, ExitCode& exit) {
+    {
+        auto o = std::make_shared<FamilyOptions>();
+        auto* cmd = verb.add_subcommand("family", "Build a family of manifolds, one per parameter value (time of day, season...)");
+        cmd->add_option("--member", o->members, "T:INPUT[,INPUT...] (repeat per member)")->required();
+        cmd->add_option("-o,--output", o->out, "Family index (.json); members are written beside it")->required();
+        cmd->add_option("--picture", o->picture, "Write the family as a picture (parameter across, manifold down)");
+        addReduceOptions(cmd, o->reduce);
+        addAcquireOptions(cmd, o->acquire);
+        cmd->footer("Example (sky over a day, from equirectangular environment maps):\n"
+                    "  appear manifold family --class sky --method mds --mask none --region top \\\n"
+                    "    --member 0:night.exr --member 0.25:sunrise.exr --member 0.5:courtyard.exr --member 0.75:sunset.exr \\\n"
+                    "    -o sky.json --picture sky-family.png");
+        cmd->callback([o, &exit] { exit.value = runFamily(*o); });
+    }
+    {
+        auto o = std::make_shared<AtOptions>();
+        auto* cmd = verb.add_subcommand("family-at", "Interpolate a family's manifold at a parameter value");
+        cmd->add_option("family", o->family, "Family index (.json)")->required();
+        cmd->add_option("--at", o->t, "Parameter value")->required();
+        cmd->add_option("-o,--output", o->out, "Manifold to write (.cmf)")->required();
+        cmd->footer("Example:\n  appear manifold family-at sky.json --at 0.6 -o sky-afternoon.cmf");
+        cmd->callback([o, &exit] { exit.value = runAt(*o); });
+    }
+}
+
+}  // namespace appear::cli
