@@ -12,6 +12,7 @@
 #include <appear/files/cmf_format.h>
 #include <appear/files/histogram_file.h>
 #include <appear/files/output_guard.h>
+#include <appear/manifold/cube_view.h>
 #include <appear/manifold/palette.h>
 #include <appear/manifold/quality.h>
 #include <appear/oiio/image_io.h>
@@ -32,7 +33,7 @@ std::array<int, 3> srgb8(const Rgb& linear) {
 }
 
 struct InspectOptions {
-    std::string path, histogram, strip;
+    std::string path, histogram, strip, cube;
     double keep = 0.15;
     bool json = false;
     int threads = 0;
@@ -40,10 +41,12 @@ struct InspectOptions {
 
 int runInspect(const InspectOptions& o) {
     const Manifold m = files::readCmf(o.path);
-    if (!o.strip.empty()) {
-        files::requireNotAnInput(o.strip, {o.path, o.histogram}, false);
-        if (!oiio::canWriteFormat(o.strip)) throw InputError(o.strip + ": no image writer for this file extension");
+    for (const std::string& pic : {o.strip, o.cube}) {
+        if (pic.empty()) continue;
+        files::requireNotAnInput(pic, {o.path, o.histogram}, false);
+        if (!oiio::canWriteFormat(pic)) throw InputError(pic + ": no image writer for this file extension");
     }
+    CompactColors colours;
     nlohmann::json j = {{"file", o.path},
                         {"bytes", std::filesystem::file_size(o.path)},
                         {"class", m.info().className},
@@ -60,7 +63,8 @@ int runInspect(const InspectOptions& o) {
                              toString(m.space()));
         DensityParams dp;
         dp.keepFraction = o.keep;
-        const ManifoldQuality q = measureQuality(m, compactColors(h.histogram, dp), {}, o.threads);
+        colours = compactColors(h.histogram, dp);
+        const ManifoldQuality q = measureQuality(m, colours, {}, o.threads);
         j["quality"] = {{"coverage_mean_de00", q.coverageMean}, {"coverage_p95_de00", q.coverageP95},
                         {"turning_angle_deg", q.turningAngleDeg}, {"second_difference", q.secondDifference},
                         {"density_correlation", q.densityCorrelation}, {"colours", q.colours}};
@@ -69,6 +73,10 @@ int runInspect(const InspectOptions& o) {
         const Image pic = m.dim() == 1 ? renderManifold(m, 512, 64) : renderManifold(m, 256, 256);
         oiio::writeImage(o.strip, pic);
         j["picture"] = o.strip;
+    }
+    if (!o.cube.empty()) {
+        oiio::writeImage(o.cube, renderCubeView(colours.points.empty() ? nullptr : &colours, &m));
+        j["cube"] = o.cube;
     }
     if (o.json) {
         fmt::print("{}\n", j.dump(2));
@@ -153,10 +161,11 @@ void addManifoldViewVerbs(CLI::App& verb, ExitCode& exit) {
         cmd->add_option("--histogram", o->histogram, "Histogram (.cmh) whose kept colours the quality is measured on");
         cmd->add_option("--keep", o->keep, "Fraction of the densest bins kept for the quality")->check(CLI::Range(0.001, 1.0))->capture_default_str();
         cmd->add_option("--strip", o->strip, "Write the manifold as a picture (strip or patch)");
+        cmd->add_option("--cube", o->cube, "Write the manifold (and the histogram's kept colours) in the RGB cube as a picture");
         cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
         cmd->footer("Examples:\n  appear manifold inspect banana.cmf\n"
-                    "  appear manifold inspect banana.cmf --histogram bananas.cmh --strip banana.png --json");
+                    "  appear manifold inspect banana.cmf --histogram bananas.cmh --strip banana.png --cube banana-rgb.png --json");
         cmd->callback([o, &exit] { exit.value = runInspect(*o); });
     }
     {
