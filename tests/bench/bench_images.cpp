@@ -1,5 +1,6 @@
 #include "bench_images.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -56,6 +57,40 @@ Image benchPhoto(int size, std::string* source) {
 #endif
     if (source) *source = "synthetic texture (samples not fetched)";
     return synthetic(size);
+}
+
+std::vector<Image> benchSampleImages(const std::string& suffix, int max, std::string* source) {
+    std::vector<Image> out;
+#ifdef APPEAR_BENCH_HAVE_OIIO
+    std::string root;
+    if (const char* s = std::getenv("APPEAR_SAMPLES"); s && *s) root = s;
+    else if (const char* h = std::getenv("HOME")) root = std::string(h) + "/.cache/appear/samples";
+    std::error_code ec;
+    if (root.empty() || !std::filesystem::is_directory(root, ec)) return out;
+    std::string folder;
+    for (auto it = std::filesystem::recursive_directory_iterator(root, ec);
+         it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+        const std::string p = it->path().generic_string();
+        if (it->is_directory(ec) && p.size() >= suffix.size() && p.compare(p.size() - suffix.size(), suffix.size(), suffix) == 0) {
+            folder = p;
+            break;
+        }
+    }
+    if (folder.empty()) return out;
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(folder, ec))
+        if (e.path().extension() == ".png") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    for (const std::string& f : files) {
+        if (int(out.size()) >= max) break;
+        oiio::LoadedImage img = oiio::readImage(f);
+        if (img.hasAlpha) out.push_back(std::move(img.image));
+    }
+    if (source) *source = folder + " (" + std::to_string(out.size()) + " images)";
+#else
+    (void)suffix, (void)max, (void)source;
+#endif
+    return out;
 }
 
 }  // namespace appear::bench
