@@ -42,10 +42,18 @@ private:
         while (p < n) p <<= 1;
         return p;
     }
+    // Keys are small and all congruent modulo d + 1, so a weak mix leaves the low bits (the
+    // slot) structured and the probes long: combine with a 64-bit multiplier and finish with the
+    // splitmix64 finaliser, which spreads every input bit over the low bits.
     size_t hash(const int32_t* key) const {
-        size_t h = 0;
-        for (int i = 0; i < m_d; ++i) h = (h + size_t(uint32_t(key[i]))) * 2531011u;
-        return h ^ (h >> 17);
+        uint64_t h = 0x9e3779b97f4a7c15ull;
+        for (int i = 0; i < m_d; ++i) h = (h ^ uint64_t(uint32_t(key[i]))) * 0x100000001b3ull + 0x9e3779b97f4a7c15ull;
+        h ^= h >> 30;
+        h *= 0xbf58476d1ce4e5b9ull;
+        h ^= h >> 27;
+        h *= 0x94d049bb133111ebull;
+        h ^= h >> 31;
+        return size_t(h);
     }
     // The slot holding key, or the empty slot where it would go (linear probing).
     size_t probe(const int32_t* key) const {

@@ -35,15 +35,16 @@ std::vector<uint8_t> removeBackground(ConstImageView src, const BackgroundParams
     if (src.empty()) return keep;
     const double scale = std::min(1.0, double(p.workingSize) / double(std::max(w, h)));
     const int sw = std::max(1, int(std::lround(w * scale))), sh = std::max(1, int(std::lround(h * scale)));
-    // Work on RGB only, with non-finite values zeroed (they are never sampled anyway).
-    Image rgb(w, h, 3);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
+    // Downscale first (the full-resolution image is never copied), then zero non-finite values
+    // (they are never sampled anyway) and keep RGB only.
+    const Image scaled = (sw == w && sh == h) ? Image::copyOf(src) : resize(src, sw, sh, nthreads);
+    Image small(sw, sh, 3);
+    for (int y = 0; y < sh; ++y)
+        for (int x = 0; x < sw; ++x)
             for (int c = 0; c < 3; ++c) {
-                const float v = src.at(x, y, c);
-                rgb.at(x, y, c) = std::isfinite(v) ? v : 0.0f;
+                const float v = scaled.at(x, y, c);
+                small.at(x, y, c) = std::isfinite(v) ? v : 0.0f;
             }
-    Image small = (sw == w && sh == h) ? std::move(rgb) : resize(rgb, sw, sh, nthreads);
     BilateralParams bp;
     bp.sigmaSpatial = p.sigmaSpatial;
     bp.sigmaRange = p.sigmaRange;
@@ -91,35 +92,47 @@ ImageSamples addImageSamples(Histogram3& hist, ConstImageView img, const std::ve
     if (!mask.empty() && int64_t(mask.size()) != n) throw InputError("acquisition: mask size differs from the image");
     ImageSamples r;
     r.pixels = n;
-    std::vector<int64_t> kept;
-    kept.reserve(size_t(n));
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            const int64_t i = int64_t(y) * img.width + x;
-            if (!mask.empty() && !mask[size_t(i)]) continue;
-            const float* px = img.pixel(x, y);
-            if (!std::isfinite(px[0]) || !std::isfinite(px[1]) || !std::isfinite(px[2])) {
-                ++r.nonFinite;
-                continue;
-            }
-            kept.push_back(i);
-        }
-    r.kept = int64_t(kept.size());
-    if (kept.empty()) return r;
+    auto usable = [&](int64_t i) {
+        if (!mask.empty() && !mask[size_t(i)]) return false;
+        const float* px = img.pixel(int(i % img.width), int(i / img.width));
+        return std::isfinite(px[0]) && std::isfinite(px[1]) && std::isfinite(px[2]);
+    };
+    for (int64_t i = 0; i < n; ++i) {
+        if (!mask.empty() && !mask[size_t(i)]) continue;
+        if (usable(i)) ++r.kept;
+        else ++r.nonFinite;
+    }
+    if (r.kept == 0) return r;
     auto addPixel = [&](int64_t i, double weight) {
         const float* px = img.pixel(int(i % img.width), int(i / img.width));
         hist.add(toSourceSpace(hist.space(), {px[0], px[1], px[2]}), weight);
     };
     if (r.kept <= samples) {
         const double weight = double(samples) / double(r.kept);
-        for (int64_t i : kept) addPixel(i, weight);
+        for (int64_t i = 0; i < n; ++i)
+            if (usable(i)) addPixel(i, weight);
         r.drawn = r.kept;
-    } else {
-        // One stream per image: the same image index draws the same pixels in any shard.
-        Rng rng(seed, 2 * imageIndex + 1);
-        for (int64_t s = 0; s < samples; ++s) addPixel(kept[size_t(rng.uniformInt(uint32_t(kept.size())))], 1.0);
-        r.drawn = samples;
+        return r;
     }
+    // One stream per image: the same image index draws the same pixels in any shard.
+    Rng rng(seed, 2 * imageIndex + 1);
+    if (r.kept * 4 >= n) {
+        // Mostly usable: draw pixels and redraw the unusable ones (uniform over the usable
+        // pixels, without a list of them: a 1 MPixel image would need 8 MB for it).
+        for (int64_t s = 0; s < samples;) {
+            const int64_t i = int64_t(rng.uniformDouble() * double(n)) % n;
+            if (!usable(i)) continue;
+            addPixel(i, 1.0);
+            ++s;
+        }
+    } else {
+        std::vector<int64_t> kept;
+        kept.reserve(size_t(r.kept));
+        for (int64_t i = 0; i < n; ++i)
+            if (usable(i)) kept.push_back(i);
+        for (int64_t s = 0; s < samples; ++s) addPixel(kept[size_t(rng.uniformInt(uint32_t(kept.size())))], 1.0);
+    }
+    r.drawn = samples;
     return r;
 }
 

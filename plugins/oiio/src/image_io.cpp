@@ -64,14 +64,6 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
                          std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) +
                          " channels)");
     const int w = spec.width, h = spec.height, nc = spec.nchannels;
-    std::vector<float> raw(size_t(w) * size_t(h) * size_t(nc));
-    // Some readers (JPEG) fill a truncated file with grey and only record an error message, so
-    // has_error() is checked as well as the return value.
-    if (!in->read_image(0, 0, 0, nc, TypeDesc::FLOAT, raw.data()) || in->has_error())
-        throw InputError(path + ": cannot read pixels (truncated or corrupt?): " +
-                         oiioError(in->geterror()));
-    in->close();
-
     LoadedImage out;
     out.format = in->format_name();
     out.storedType = spec.format.c_str();
@@ -80,13 +72,24 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
     out.hasAlpha = alpha >= 0;
     const int colourChannels = nc - (out.hasAlpha ? 1 : 0);
     Image img(w, h, out.hasAlpha ? 4 : 3);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const float* s = &raw[(size_t(y) * size_t(w) + size_t(x)) * size_t(nc)];
-            float* d = img.pixel(x, y);
-            for (int c = 0; c < 3; ++c) d[c] = s[colourChannels >= 3 ? c : 0];
-            if (out.hasAlpha) d[3] = s[alpha];
-        }
+    // RGB and RGBA with alpha last (nearly every file) are read straight into the image; other
+    // layouts go through a scratch buffer and are rearranged.
+    const bool direct = (nc == 3 && !out.hasAlpha) || (nc == 4 && alpha == 3);
+    std::vector<float> raw(direct ? 0 : size_t(w) * size_t(h) * size_t(nc));
+    // Some readers (JPEG) fill a truncated file with grey and only record an error message, so
+    // has_error() is checked as well as the return value.
+    if (!in->read_image(0, 0, 0, nc, TypeDesc::FLOAT, direct ? img.data() : raw.data()) || in->has_error())
+        throw InputError(path + ": cannot read pixels (truncated or corrupt?): " +
+                         oiioError(in->geterror()));
+    in->close();
+    if (!direct)
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const float* s = &raw[(size_t(y) * size_t(w) + size_t(x)) * size_t(nc)];
+                float* d = img.pixel(x, y);
+                for (int c = 0; c < 3; ++c) d[c] = s[colourChannels >= 3 ? c : 0];
+                if (out.hasAlpha) d[3] = s[alpha];
+            }
 
     const std::ptrdiff_t bad = countNonFinite(img);
     if (bad > 0 && !options.allowNonFinite)

@@ -17,8 +17,8 @@ namespace appear {
 struct BackgroundParams {
     // The image is analysed at most this many pixels on its long side (the mask is scaled back
     // by nearest neighbour): the decision is about regions, not pixels, and this keeps a
-    // 1 MPixel image to a few tens of milliseconds.
-    int workingSize = 256;
+    // 1 MPixel image to a few tens of milliseconds (tests/bench/acquire_bench.sh).
+    int workingSize = 128;
     double sigmaSpatial = 2.0;  // bilateral, pixels at the working size
     double sigmaRange = 0.1;    // bilateral, linear RGB units
     double threshold = 2.0;     // CIEDE2000 between neighbours to connect them (the thesis gives
