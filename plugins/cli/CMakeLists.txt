@@ -1,7 +1,7 @@
 # The appear command: thin verbs over core and the host packages, one file per verb.
 add_executable(appear
   main.cpp progress_bar.cpp text_output.cpp html_report.cpp sample_manifest.cpp
-  demo_samples.cpp demo_checks.cpp
+  demo_samples.cpp demo_checks.cpp demo_manifolds.cpp
   verb_version.cpp verb_color.cpp verb_diff.cpp verb_demo.cpp
   input_list.cpp manifold_acquire.cpp manifold_reduce.cpp verb_manifold.cpp verb_manifold_view.cpp
   verb_manifold_family.cpp)

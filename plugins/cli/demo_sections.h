@@ -29,5 +29,6 @@ std::string samplesSection(DemoContext& ctx);
 std::string colorChecksSection(DemoContext& ctx);
 std::string deltaEExampleSection(DemoContext& ctx);
 std::string benchSection(DemoContext& ctx);
+std::string manifoldSection(DemoContext& ctx);
 
 }  // namespace appear::cli

@@ -38,6 +38,7 @@ int runDemo(const DemoOptions& o) {
                        ": data-driven appearance editing. Each capability adds its section here.</p>\n";
     body += colorChecksSection(ctx);
     body += deltaEExampleSection(ctx);
+    body += manifoldSection(ctx);
     body += benchSection(ctx);
     body += samplesSection(ctx);
 

@@ -17,6 +17,17 @@ if [[ $(json_get "$T/report/report.json" "['samples']['fetched']") == True ]]; t
   [[ ${#images[@]} -ge 10 ]] || fail "expected thumbnails, found ${#images[@]} images"
   grep -q "tuxpaint-stamps-default" "$T/report/index.html" || fail "samples table"
   grep -q "GPL-2.0-or-later" "$T/report/index.html" || fail "licences"
+  # Manifolds of at least four real classes; every metric finite; on every class the SOM curve
+  # covers the colours better than the PCA line (the thesis's finding).
+  /usr/bin/python3 -c "
+import json, math; rows = json.load(open('$T/report/report.json'))['manifolds']
+classes = {r['class'] for r in rows}
+assert len(classes) >= 4, classes
+for r in rows: assert all(math.isfinite(r[k]) for k in ('coverage_mean', 'coverage_p95', 'turning_angle_deg', 'density_spearman')), r
+for c in classes:
+    cov = {r['method']: r['coverage_mean'] for r in rows if r['class'] == c and r['dim'] == 1}
+    assert cov['som'] < cov['pca'], (c, cov)" || fail "manifold table: $(json_get "$T/report/report.json" "['manifolds']")"
+  ls "$T"/report/manifolds/*.cmf >/dev/null || fail "no manifold files in the report"
 fi
 for img in "${images[@]}"; do iinfo "$img" >/dev/null || fail "iinfo cannot open $img"; done
 pass "report with ${#images[@]} images, all readable by iinfo"
