@@ -1,6 +1,9 @@
 // Mini-batch self-organising map with CIEDE2000 best-matching units (thesis §7.2.3).
 
 #include <algorithm>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <cmath>
 #include <numeric>
 
@@ -15,25 +18,38 @@ namespace appear::detail {
 
 namespace {
 
-// Draws colour indices in proportion to density (inverse CDF by binary search).
+// Draws colour indices in proportion to density in O(1): Walker's alias method (one uniform
+// number picks a column and decides between its own index and its alias).
 class DensitySampler {
 public:
-    explicit DensitySampler(const std::vector<double>& density) : m_cdf(density.size()) {
-        double acc = 0;
-        for (size_t i = 0; i < density.size(); ++i) m_cdf[i] = acc += std::max(0.0, density[i]);
+    explicit DensitySampler(const std::vector<double>& density) : m_prob(density.size()), m_alias(density.size()) {
+        const size_t n = density.size();
+        double total = 0;
+        for (double d : density) total += std::max(0.0, d);
+        std::vector<double> scaled(n);
         // All-zero density (clampLow = 0 and nothing dense): uniform.
-        if (!(acc > 0))
-            for (size_t i = 0; i < density.size(); ++i) m_cdf[i] = acc = double(i + 1);
-        m_total = acc;
+        for (size_t i = 0; i < n; ++i) scaled[i] = total > 0 ? std::max(0.0, density[i]) * double(n) / total : 1.0;
+        std::vector<size_t> small, large;
+        for (size_t i = 0; i < n; ++i) (scaled[i] < 1.0 ? small : large).push_back(i);
+        while (!small.empty() && !large.empty()) {
+            const size_t s = small.back(), l = large.back();
+            small.pop_back();
+            m_prob[s] = scaled[s], m_alias[s] = l;
+            scaled[l] -= 1.0 - scaled[s];
+            if (scaled[l] < 1.0) large.pop_back(), small.push_back(l);
+        }
+        for (size_t i : large) m_prob[i] = 1.0, m_alias[i] = i;
+        for (size_t i : small) m_prob[i] = 1.0, m_alias[i] = i;  // rounding leftovers
     }
     size_t draw(Rng& rng) const {
-        const double u = rng.uniformDouble() * m_total;
-        return std::min(m_cdf.size() - 1, size_t(std::upper_bound(m_cdf.begin(), m_cdf.end(), u) - m_cdf.begin()));
+        const double u = rng.uniformDouble() * double(m_prob.size());
+        const size_t column = std::min(m_prob.size() - 1, size_t(u));
+        return u - double(column) < m_prob[column] ? column : m_alias[column];
     }
 
 private:
-    std::vector<double> m_cdf;
-    double m_total = 0;
+    std::vector<double> m_prob;
+    std::vector<size_t> m_alias;
 };
 
 // The map trains in the source space (as the thesis's SOM does); only the best-matching-unit
@@ -87,19 +103,49 @@ int bestMatch(const SomGrid& g, const Lab& p, int candidates, std::vector<float>
     const float* A = g.a.data();
     const float* B = g.b.data();
     if (c == 2) {
-        // The default: one pass keeping the two nearest, without a scratch array.
-        float d0 = INFINITY, d1 = INFINITY;
+        // The default: the two nearest in one pass, four nodes at a time (SSE2, part of every
+        // x86-64), each lane keeping its own best two, merged at the end.
         int k0 = 0, k1 = 0;
-        for (size_t k = 0; k < n; ++k) {
+        float d0 = INFINITY, d1 = INFINITY;
+        size_t k = 0;
+#if defined(__SSE2__)
+        const __m128 qL = _mm_set1_ps(pL), qa = _mm_set1_ps(pa), qb = _mm_set1_ps(pb);
+        __m128 b0 = _mm_set1_ps(INFINITY), b1 = b0;
+        __m128i i0 = _mm_setzero_si128(), i1 = i0, idx = _mm_setr_epi32(0, 1, 2, 3);
+        const __m128i four = _mm_set1_epi32(4);
+        for (; k + 4 <= n; k += 4) {
+            const __m128 dL = _mm_sub_ps(_mm_loadu_ps(L + k), qL);
+            const __m128 da = _mm_sub_ps(_mm_loadu_ps(A + k), qa);
+            const __m128 db = _mm_sub_ps(_mm_loadu_ps(B + k), qb);
+            const __m128 d = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dL, dL), _mm_mul_ps(da, da)), _mm_mul_ps(db, db));
+            const __m128 lt0 = _mm_cmplt_ps(d, b0);  // new best: old best becomes second
+            const __m128 lt1 = _mm_cmplt_ps(d, b1);  // new second (when not best)
+            const __m128i m0 = _mm_castps_si128(lt0), m1 = _mm_castps_si128(lt1);
+            b1 = _mm_or_ps(_mm_and_ps(lt0, b0), _mm_andnot_ps(lt0, _mm_or_ps(_mm_and_ps(lt1, d), _mm_andnot_ps(lt1, b1))));
+            i1 = _mm_or_si128(_mm_and_si128(m0, i0), _mm_andnot_si128(m0, _mm_or_si128(_mm_and_si128(m1, idx), _mm_andnot_si128(m1, i1))));
+            b0 = _mm_or_ps(_mm_and_ps(lt0, d), _mm_andnot_ps(lt0, b0));
+            i0 = _mm_or_si128(_mm_and_si128(m0, idx), _mm_andnot_si128(m0, i0));
+            idx = _mm_add_epi32(idx, four);
+        }
+        alignas(16) float lb0[4], lb1[4];
+        alignas(16) int32_t li0[4], li1[4];
+        _mm_store_ps(lb0, b0), _mm_store_ps(lb1, b1);
+        _mm_store_si128(reinterpret_cast<__m128i*>(li0), i0), _mm_store_si128(reinterpret_cast<__m128i*>(li1), i1);
+        auto offer = [&](float d, int kk) {
+            // Ties keep the smaller index, as the scalar scan does.
+            if (d < d0 || (d == d0 && kk < k0)) d1 = d0, k1 = k0, d0 = d, k0 = kk;
+            else if (d < d1 || (d == d1 && kk < k1)) d1 = d, k1 = kk;
+        };
+        for (int lane = 0; lane < 4; ++lane) offer(lb0[lane], li0[lane]), offer(lb1[lane], li1[lane]);
+#else
+        auto offer = [&](float d, int kk) {
+            if (d < d0) d1 = d0, k1 = k0, d0 = d, k0 = kk;
+            else if (d < d1) d1 = d, k1 = kk;
+        };
+#endif
+        for (; k < n; ++k) {
             const float dL = L[k] - pL, da = A[k] - pa, db = B[k] - pb;
-            const float d = dL * dL + da * da + db * db;
-            if (d < d1) {
-                if (d < d0) {
-                    d1 = d0, k1 = k0, d0 = d, k0 = int(k);
-                } else {
-                    d1 = d, k1 = int(k);
-                }
-            }
+            offer(dL * dL + da * da + db * db, int(k));
         }
         bestK[0] = k0, bestK[1] = k1, bestD[0] = d0, bestD[1] = d1;
     } else {
