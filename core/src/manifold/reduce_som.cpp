@@ -109,44 +109,50 @@ int bestMatch(const SomGrid& g, const Lab& p, int candidates, std::vector<float>
         float d0 = INFINITY, d1 = INFINITY;
         size_t k = 0;
 #if defined(__SSE2__)
+        // Distances first (independent, throughput-bound), then two minimum passes: shorter
+        // dependency chains than keeping the best two per lane.
+        dist.resize(n);
+        float* d = dist.data();
         const __m128 qL = _mm_set1_ps(pL), qa = _mm_set1_ps(pa), qb = _mm_set1_ps(pb);
-        __m128 b0 = _mm_set1_ps(INFINITY), b1 = b0;
-        __m128i i0 = _mm_setzero_si128(), i1 = i0, idx = _mm_setr_epi32(0, 1, 2, 3);
-        const __m128i four = _mm_set1_epi32(4);
         for (; k + 4 <= n; k += 4) {
             const __m128 dL = _mm_sub_ps(_mm_loadu_ps(L + k), qL);
             const __m128 da = _mm_sub_ps(_mm_loadu_ps(A + k), qa);
             const __m128 db = _mm_sub_ps(_mm_loadu_ps(B + k), qb);
-            const __m128 d = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dL, dL), _mm_mul_ps(da, da)), _mm_mul_ps(db, db));
-            const __m128 lt0 = _mm_cmplt_ps(d, b0);  // new best: old best becomes second
-            const __m128 lt1 = _mm_cmplt_ps(d, b1);  // new second (when not best)
-            const __m128i m0 = _mm_castps_si128(lt0), m1 = _mm_castps_si128(lt1);
-            b1 = _mm_or_ps(_mm_and_ps(lt0, b0), _mm_andnot_ps(lt0, _mm_or_ps(_mm_and_ps(lt1, d), _mm_andnot_ps(lt1, b1))));
-            i1 = _mm_or_si128(_mm_and_si128(m0, i0), _mm_andnot_si128(m0, _mm_or_si128(_mm_and_si128(m1, idx), _mm_andnot_si128(m1, i1))));
-            b0 = _mm_or_ps(_mm_and_ps(lt0, d), _mm_andnot_ps(lt0, b0));
-            i0 = _mm_or_si128(_mm_and_si128(m0, idx), _mm_andnot_si128(m0, i0));
-            idx = _mm_add_epi32(idx, four);
+            _mm_storeu_ps(d + k, _mm_add_ps(_mm_add_ps(_mm_mul_ps(dL, dL), _mm_mul_ps(da, da)), _mm_mul_ps(db, db)));
         }
-        alignas(16) float lb0[4], lb1[4];
-        alignas(16) int32_t li0[4], li1[4];
-        _mm_store_ps(lb0, b0), _mm_store_ps(lb1, b1);
-        _mm_store_si128(reinterpret_cast<__m128i*>(li0), i0), _mm_store_si128(reinterpret_cast<__m128i*>(li1), i1);
-        auto offer = [&](float d, int kk) {
-            // Ties keep the smaller index, as the scalar scan does.
-            if (d < d0 || (d == d0 && kk < k0)) d1 = d0, k1 = k0, d0 = d, k0 = kk;
-            else if (d < d1 || (d == d1 && kk < k1)) d1 = d, k1 = kk;
+        for (; k < n; ++k) {
+            const float dL = L[k] - pL, da = A[k] - pa, db = B[k] - pb;
+            d[k] = dL * dL + da * da + db * db;
+        }
+        // The smallest value, then its first index (ties: the smaller index, as a scalar scan).
+        auto argmin = [&](float& best) {
+            __m128 m = _mm_set1_ps(INFINITY);
+            size_t j = 0;
+            for (; j + 4 <= n; j += 4) m = _mm_min_ps(m, _mm_loadu_ps(d + j));
+            alignas(16) float lanes[4];
+            _mm_store_ps(lanes, m);
+            best = std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3]));
+            for (; j < n; ++j) best = std::min(best, d[j]);
+            for (size_t i = 0; i < n; ++i)
+                if (d[i] == best) return int(i);
+            return 0;
         };
-        for (int lane = 0; lane < 4; ++lane) offer(lb0[lane], li0[lane]), offer(lb1[lane], li1[lane]);
+        k0 = argmin(d0);
+        const float keep = d[k0];
+        d[k0] = INFINITY;
+        k1 = argmin(d1);
+        d[k0] = keep;
+        if (n < 2) k1 = k0, d1 = d0;
 #else
         auto offer = [&](float d, int kk) {
             if (d < d0) d1 = d0, k1 = k0, d0 = d, k0 = kk;
             else if (d < d1) d1 = d, k1 = kk;
         };
-#endif
         for (; k < n; ++k) {
             const float dL = L[k] - pL, da = A[k] - pa, db = B[k] - pb;
             offer(dL * dL + da * da + db * db, int(k));
         }
+#endif
         bestK[0] = k0, bestK[1] = k1, bestD[0] = d0, bestD[1] = d1;
     } else {
         dist.resize(n);
