@@ -113,6 +113,28 @@ inline void linearToLabKernel(const LabConstants& k, const float rgb[3], float o
 
 }  // namespace
 
+void srgb8ToLinearImage(const uint8_t* src, int srcChannels, int alphaChannel, ImageView dst, int nthreads) {
+    if (srcChannels < 1 || srcChannels > 4 || dst.channels < 3) throw InputError("srgb8ToLinearImage: bad channel counts");
+    static const std::array<float, 256> table = [] {
+        std::array<float, 256> t{};
+        for (int i = 0; i < 256; ++i) t[size_t(i)] = float(srgbDecode(double(i) / 255.0));
+        return t;
+    }();
+    const int colour = srcChannels - (alphaChannel >= 0 ? 1 : 0);
+    parallelFor(
+        0, dst.height,
+        [&](int64_t y) {
+            const uint8_t* row = src + size_t(y) * size_t(dst.width) * size_t(srcChannels);
+            for (int x = 0; x < dst.width; ++x) {
+                const uint8_t* s = row + size_t(x) * size_t(srcChannels);
+                float* d = dst.pixel(x, int(y));
+                for (int c = 0; c < 3; ++c) d[c] = table[s[colour >= 3 ? c : 0]];
+                if (dst.channels >= 4) d[3] = alphaChannel >= 0 ? float(s[alphaChannel]) / 255.0f : 1.0f;
+            }
+        },
+        nthreads, 16);
+}
+
 void srgbDecodeImage(ConstImageView src, ImageView dst, int nthreads) {
     forEachPixel(src, dst, nthreads, "sRGB decode", [](const float in[3], float* out) {
         for (int c = 0; c < 3; ++c) out[c] = detail::srgbDecodeTable(in[c]);

@@ -8,6 +8,7 @@
 #include <appear/color/delta_e.h>
 #include <appear/image/components.h>
 #include <appear/image/resize.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/rng.h>
 
@@ -48,6 +49,10 @@ std::vector<uint8_t> removeBackground(ConstImageView src, const BackgroundParams
     BilateralParams bp;
     bp.sigmaSpatial = p.sigmaSpatial;
     bp.sigmaRange = p.sigmaRange;
+    // At a few pixels of sigma the exact filter on a 2-sigma window is cheaper than the lattice
+    // (whose vertices then outnumber the pixels) and exact.
+    bp.method = BilateralMethod::Exact;
+    bp.truncate = 2.0;
     const Image blurred = bilateralFilter(small, bp, nthreads);
     Image lab(sw, sh, 3);
     linearRgbToLabImage(blurred, lab, nthreads);
@@ -92,47 +97,72 @@ ImageSamples addImageSamples(Histogram3& hist, ConstImageView img, const std::ve
     if (!mask.empty() && int64_t(mask.size()) != n) throw InputError("acquisition: mask size differs from the image");
     ImageSamples r;
     r.pixels = n;
-    auto usable = [&](int64_t i) {
-        if (!mask.empty() && !mask[size_t(i)]) return false;
-        const float* px = img.pixel(int(i % img.width), int(i / img.width));
+    const int w = img.width;
+    auto finiteAt = [&](int x, int y) {
+        const float* px = img.pixel(x, y);
         return std::isfinite(px[0]) && std::isfinite(px[1]) && std::isfinite(px[2]);
     };
-    for (int64_t i = 0; i < n; ++i) {
-        if (!mask.empty() && !mask[size_t(i)]) continue;
-        if (usable(i)) ++r.kept;
-        else ++r.nonFinite;
+    for (int y = 0; y < img.height; ++y) {
+        const uint8_t* m = mask.empty() ? nullptr : &mask[size_t(y) * size_t(w)];
+        for (int x = 0; x < w; ++x) {
+            if (m && !m[x]) continue;
+            if (finiteAt(x, y)) ++r.kept;
+            else ++r.nonFinite;
+        }
     }
     if (r.kept == 0) return r;
-    auto addPixel = [&](int64_t i, double weight) {
-        const float* px = img.pixel(int(i % img.width), int(i / img.width));
-        hist.add(toSourceSpace(hist.space(), {px[0], px[1], px[2]}), weight);
+    // The chosen pixels are gathered and converted to the source space in one batch (the
+    // single-precision table-driven conversion: a scalar one per sample would dominate).
+    const int64_t count = std::min(r.kept, samples);
+    std::vector<float> picked(3 * size_t(count));
+    std::vector<double> weights(static_cast<size_t>(count));
+    size_t filled = 0;
+    auto pick = [&](int x, int y, double weight) {
+        const float* px = img.pixel(x, y);
+        float* dst = &picked[3 * filled];
+        dst[0] = px[0], dst[1] = px[1], dst[2] = px[2];
+        weights[filled++] = weight;
+    };
+    auto usable = [&](int64_t i) {
+        const int x = int(i % w), y = int(i / w);
+        return (mask.empty() || mask[size_t(i)]) && finiteAt(x, y);
     };
     if (r.kept <= samples) {
         const double weight = double(samples) / double(r.kept);
-        for (int64_t i = 0; i < n; ++i)
-            if (usable(i)) addPixel(i, weight);
-        r.drawn = r.kept;
-        return r;
-    }
-    // One stream per image: the same image index draws the same pixels in any shard.
-    Rng rng(seed, 2 * imageIndex + 1);
-    if (r.kept * 4 >= n) {
-        // Mostly usable: draw pixels and redraw the unusable ones (uniform over the usable
-        // pixels, without a list of them: a 1 MPixel image would need 8 MB for it).
-        for (int64_t s = 0; s < samples;) {
-            const int64_t i = int64_t(rng.uniformDouble() * double(n)) % n;
-            if (!usable(i)) continue;
-            addPixel(i, 1.0);
-            ++s;
-        }
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < w; ++x)
+                if ((mask.empty() || mask[size_t(y) * size_t(w) + size_t(x)]) && finiteAt(x, y)) pick(x, y, weight);
     } else {
-        std::vector<int64_t> kept;
-        kept.reserve(size_t(r.kept));
-        for (int64_t i = 0; i < n; ++i)
-            if (usable(i)) kept.push_back(i);
-        for (int64_t s = 0; s < samples; ++s) addPixel(kept[size_t(rng.uniformInt(uint32_t(kept.size())))], 1.0);
+        // One stream per image: the same image index draws the same pixels in any shard.
+        Rng rng(seed, 2 * imageIndex + 1);
+        if (r.kept * 4 >= n) {
+            // Mostly usable: draw pixels and redraw the unusable ones (uniform over the usable
+            // pixels, without a list of them: a 1 MPixel image would need 8 MB for it).
+            for (int64_t s = 0; s < samples;) {
+                const int64_t i = int64_t(rng.uniformDouble() * double(n)) % n;
+                if (!usable(i)) continue;
+                pick(int(i % w), int(i / w), 1.0);
+                ++s;
+            }
+        } else {
+            std::vector<int64_t> kept;
+            kept.reserve(size_t(r.kept));
+            for (int y = 0; y < img.height; ++y)
+                for (int x = 0; x < w; ++x)
+                    if ((mask.empty() || mask[size_t(y) * size_t(w) + size_t(x)]) && finiteAt(x, y))
+                        kept.push_back(int64_t(y) * w + x);
+            for (int64_t s = 0; s < samples; ++s) {
+                const int64_t i = kept[size_t(rng.uniformInt(uint32_t(kept.size())))];
+                pick(int(i % w), int(i / w), 1.0);
+            }
+        }
     }
-    r.drawn = samples;
+    APPEAR_CHECK_EQ(filled, size_t(count));
+    const ImageView batch = ImageView::packed(picked.data(), int(count), 1, 3);
+    if (hist.space() == SourceSpace::Lab) linearRgbToLabImage(batch, batch, 1);
+    if (hist.space() == SourceSpace::SrgbEncoded) srgbEncodeImage(batch, batch, 1);
+    for (size_t i = 0; i < filled; ++i) hist.add({picked[3 * i], picked[3 * i + 1], picked[3 * i + 2]}, weights[i]);
+    r.drawn = count;
     return r;
 }
 

@@ -71,37 +71,44 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
     if (alpha < 0 && (nc == 2 || nc == 4)) alpha = nc - 1;  // GA / RGBA without the tag
     out.hasAlpha = alpha >= 0;
     const int colourChannels = nc - (out.hasAlpha ? 1 : 0);
-    Image img(w, h, out.hasAlpha ? 4 : 3);
-    // RGB and RGBA with alpha last (nearly every file) are read straight into the image; other
-    // layouts go through a scratch buffer and are rearranged.
-    const bool direct = (nc == 3 && !out.hasAlpha) || (nc == 4 && alpha == 3);
-    std::vector<float> raw(direct ? 0 : size_t(w) * size_t(h) * size_t(nc));
-    // Some readers (JPEG) fill a truncated file with grey and only record an error message, so
-    // has_error() is checked as well as the return value.
-    if (!in->read_image(0, 0, 0, nc, TypeDesc::FLOAT, direct ? img.data() : raw.data()) || in->has_error())
-        throw InputError(path + ": cannot read pixels (truncated or corrupt?): " +
-                         oiioError(in->geterror()));
-    in->close();
-    if (!direct)
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                const float* s = &raw[(size_t(y) * size_t(w) + size_t(x)) * size_t(nc)];
-                float* d = img.pixel(x, y);
-                for (int c = 0; c < 3; ++c) d[c] = s[colourChannels >= 3 ? c : 0];
-                if (out.hasAlpha) d[3] = s[alpha];
-            }
-
-    const std::ptrdiff_t bad = countNonFinite(img);
-    if (bad > 0 && !options.allowNonFinite)
-        throw InputError(path + ": " + std::to_string(bad) +
-                         " pixel values are NaN or infinite (not a valid image here)");
-
     bool srgb = options.encoding == ColorEncoding::Srgb;
     if (options.encoding == ColorEncoding::Auto) {
         const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
         srgb = !isFloatType(spec.format) && cs != "Linear" && cs != "linear";
     }
-    if (srgb) srgbDecodeImage(img, img);
+    Image img(w, h, out.hasAlpha ? 4 : 3);
+    // Some readers (JPEG) fill a truncated file with grey and only record an error message, so
+    // has_error() is checked as well as the return value.
+    auto readInto = [&](TypeDesc type, void* buffer) {
+        if (!in->read_image(0, 0, 0, nc, type, buffer) || in->has_error())
+            throw InputError(path + ": cannot read pixels (truncated or corrupt?): " + oiioError(in->geterror()));
+        in->close();
+    };
+    if (srgb && spec.format == TypeDesc::UINT8) {
+        // 8-bit sRGB (most photographs): bytes straight to linear through a table, no float copy.
+        std::vector<uint8_t> bytes(size_t(w) * size_t(h) * size_t(nc));
+        readInto(TypeDesc::UINT8, bytes.data());
+        srgb8ToLinearImage(bytes.data(), nc, alpha, img);
+    } else {
+        // RGB and RGBA with alpha last are read straight into the image; other layouts go
+        // through a scratch buffer and are rearranged.
+        const bool direct = (nc == 3 && !out.hasAlpha) || (nc == 4 && alpha == 3);
+        std::vector<float> raw(direct ? 0 : size_t(w) * size_t(h) * size_t(nc));
+        readInto(TypeDesc::FLOAT, direct ? img.data() : raw.data());
+        if (!direct)
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const float* s = &raw[(size_t(y) * size_t(w) + size_t(x)) * size_t(nc)];
+                    float* d = img.pixel(x, y);
+                    for (int c = 0; c < 3; ++c) d[c] = s[colourChannels >= 3 ? c : 0];
+                    if (out.hasAlpha) d[3] = s[alpha];
+                }
+        const std::ptrdiff_t bad = countNonFinite(img);
+        if (bad > 0 && !options.allowNonFinite)
+            throw InputError(path + ": " + std::to_string(bad) +
+                             " pixel values are NaN or infinite (not a valid image here)");
+        if (srgb) srgbDecodeImage(img, img);
+    }
     out.decodedFromSrgb = srgb;
     out.image = std::move(img);
     return out;
