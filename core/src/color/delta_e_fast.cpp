@@ -42,37 +42,57 @@ float deltaE2000Fast(float L1, float a1, float b1, float L2, float a2, float b2)
     const float g = 0.5f * (1.0f - std::sqrt(m7 / (m7 + k25Pow7)));
     const float ap1 = (1.0f + g) * a1, ap2 = (1.0f + g) * a2;
     const float cp1 = std::sqrt(ap1 * ap1 + b1 * b1), cp2 = std::sqrt(ap2 * ap2 + b2 * b2);
-    const float hp1 = hueDegreesFast(b1, ap1), hp2 = hueDegreesFast(b2, ap2);
     const float dL = L2 - L1, dC = cp2 - cp1, cProduct = cp1 * cp2;
-    float dh = 0.0f;
+    // Hue difference without angles (eqs. 10-11): 2 sqrt(C1 C2) sin(dh / 2) is sqrt(C1 C2) times
+    // the distance between the two unit hue vectors (no cancellation for close hues), signed
+    // like sin(dh), the cross product.
+    float ux, uy, dH = 0.0f;
     if (cProduct != 0.0f) {
-        dh = hp2 - hp1;
-        if (dh > 180.0f) dh -= 360.0f;
-        else if (dh < -180.0f) dh += 360.0f;
+        const float i1 = 1.0f / cp1, i2 = 1.0f / cp2;
+        const float x1 = ap1 * i1, y1 = b1 * i1, x2 = ap2 * i2, y2 = b2 * i2;
+        const float chord = std::sqrt((x1 - x2) * (x1 - x2) + (y1 - y2) * (y1 - y2));
+        dH = std::copysign(std::sqrt(cProduct) * chord, x1 * y2 - x2 * y1);
+        // Mean hue (eq. 14) is the bisector of the shorter arc between the two hues: the
+        // direction of the sum of their unit vectors.
+        ux = x1 + x2, uy = y1 + y2;
+    } else {
+        // With one achromatic colour it is the other's hue.
+        ux = ap1 + ap2, uy = b1 + b2;
     }
-    const float dH = 2.0f * std::sqrt(cProduct) * std::sin(0.5f * dh * kDeg);
     const float lMean = 0.5f * (L1 + L2), cMean = 0.5f * (cp1 + cp2);
-    float hMean = hp1 + hp2;
-    if (cProduct != 0.0f) {
+    const float un = std::sqrt(ux * ux + uy * uy);
+    float c = 1.0f, s = 0.0f, hMean = 0.0f;
+    if (cProduct != 0.0f && un < 0.5f) {
+        // Hues more than about 150 degrees apart: the short sum vector would lose precision, so
+        // the mean comes from the two angles as eq. 14 writes it.
+        const float hp1 = hueDegreesFast(b1, ap1), hp2 = hueDegreesFast(b2, ap2);
+        hMean = hp1 + hp2;
         if (std::fabs(hp1 - hp2) <= 180.0f) hMean *= 0.5f;
         else if (hMean < 360.0f) hMean = 0.5f * (hMean + 360.0f);
         else hMean = 0.5f * (hMean - 360.0f);
+        c = std::cos(hMean * kDeg), s = std::sin(hMean * kDeg);
+    } else if (un > 1e-12f) {
+        c = ux / un, s = uy / un;
+        hMean = hueDegreesFast(uy, ux);
     }
     // T from cos/sin of the mean hue: cos(x - 30), cos 2x, cos(3x + 6), cos(4x - 63).
-    const float x = hMean * kDeg, c = std::cos(x), s = std::sin(x);
     const float c2 = 2 * c * c - 1, s2 = 2 * s * c;
     const float c3 = c * (4 * c * c - 3), s3 = s * (3 - 4 * s * s);
     const float c4 = 2 * c2 * c2 - 1, s4 = 2 * s2 * c2;
     const float t = 1.0f - 0.17f * (c * 0.8660254f + s * 0.5f) + 0.24f * c2 +
                     0.32f * (c3 * 0.9945219f - s3 * 0.1045285f) - 0.20f * (c4 * 0.4539905f + s4 * 0.8910065f);
-    const float q = (hMean - 275.0f) / 25.0f;
-    const float dTheta = 30.0f * std::exp(-q * q);
-    const float cm7 = pow7(cMean);
-    const float rC = 2.0f * std::sqrt(cm7 / (cm7 + k25Pow7));
+    // The rotation term lives near a hue of 275 degrees; beyond 4.5 widths (exp(-20) ~ 2e-9) it
+    // is below single precision and skipped.
+    const float q = (hMean - 275.0f) * 0.04f;
+    float rT = 0.0f;
+    if (q * q < 20.0f) {
+        const float dTheta = 30.0f * std::exp(-q * q);
+        const float cm7 = pow7(cMean);
+        rT = -std::sin(2.0f * dTheta * kDeg) * 2.0f * std::sqrt(cm7 / (cm7 + k25Pow7));
+    }
     const float l50 = (lMean - 50.0f) * (lMean - 50.0f);
     const float sL = 1.0f + 0.015f * l50 / std::sqrt(20.0f + l50);
     const float sC = 1.0f + 0.045f * cMean, sH = 1.0f + 0.015f * cMean * t;
-    const float rT = -std::sin(2.0f * dTheta * kDeg) * rC;
     const float tl = dL / sL, tc = dC / sC, th = dH / sH;
     return std::sqrt(std::max(0.0f, tl * tl + tc * tc + th * th + rT * tc * th));
 }

@@ -248,8 +248,9 @@ Manifold reduceSom(const CompactColors& colours, const ReductionParams& params, 
     if (!curve) rowCount.assign(n, 0.0), rowSum.assign(3 * n, 0.0);
     // Small steps: keep one arena for the whole run, and only split work that is big enough.
     ThreadArena arena(nthreads);
-    // About 4k node distances per task: below that the dispatch costs more than it saves.
-    const int64_t searchGrain = std::max<int64_t>(1, int64_t(4096 / std::max<size_t>(n, 1)));
+    // About 16k node distances per task: below that (a 1D map's step) the dispatch costs more
+    // than it saves (bench_manifold: 46.6 ms serial vs 47.8 ms split in two).
+    const int64_t searchGrain = std::max<int64_t>(1, int64_t(16384 / std::max<size_t>(n, 1)));
     arena.run([&] {
         for (int step = 0; step < steps; ++step) {
             const double f = steps > 1 ? double(step) / double(steps - 1) : 1.0;
