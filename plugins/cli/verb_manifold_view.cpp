@@ -14,6 +14,7 @@
 #include <appear/files/output_guard.h>
 #include <appear/manifold/cube_view.h>
 #include <appear/manifold/palette.h>
+#include <appear/manifold/projection.h>
 #include <appear/manifold/quality.h>
 #include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
@@ -33,13 +34,78 @@ std::array<int, 3> srgb8(const Rgb& linear) {
 }
 
 struct InspectOptions {
+    std::vector<std::string> paths;
     std::string path, histogram, strip, cube;
     double keep = 0.15;
+    int lut = 0;  // > 0: report the accuracy of a lut^3 projection table
     bool json = false;
     int threads = 0;
 };
 
+nlohmann::json inspectOne(const InspectOptions& o);
+
+// Several manifolds: one row each, side by side (e.g. PCA, MDS and SOM of one class).
+int runInspectMany(const InspectOptions& o) {
+    if (!o.strip.empty() || !o.cube.empty()) throw InputError("--strip and --cube take one manifold at a time");
+    nlohmann::json rows = nlohmann::json::array();
+    for (const std::string& path : o.paths) {
+        InspectOptions one = o;
+        one.path = path;
+        rows.push_back(inspectOne(one));
+    }
+    if (o.json) {
+        fmt::print("{}\n", rows.dump(2));
+        return 0;
+    }
+    const bool quality = !o.histogram.empty();
+    fmt::print("{:<28} {:<10} {:<4} {:>3} {:>9}", "file", "class", "how", "dim", "bytes");
+    if (quality) fmt::print(" {:>9} {:>9} {:>8} {:>8}", "cov mean", "cov p95", "turn deg", "density");
+    fmt::print("\n");
+    for (const auto& r : rows) {
+        fmt::print("{:<28} {:<10} {:<4} {:>3} {:>9}", std::filesystem::path(r["file"].get<std::string>()).filename().string(),
+                   r["class"].get<std::string>(), r["method"].get<std::string>(), r["dim"].get<int>(), r["bytes"].get<size_t>());
+        if (quality) {
+            const auto& q = r["quality"];
+            fmt::print(" {:>9.3f} {:>9.3f} {:>8.2f} {:>8.3f}", q["coverage_mean_de00"].get<double>(), q["coverage_p95_de00"].get<double>(),
+                       q["turning_angle_deg"].get<double>(), q["density_correlation"].get<double>());
+        }
+        fmt::print("\n");
+    }
+    return 0;
+}
+
 int runInspect(const InspectOptions& o) {
+    if (o.paths.size() > 1) return runInspectMany(o);
+    InspectOptions one = o;
+    one.path = o.paths.at(0);
+    const nlohmann::json j = inspectOne(one);
+    if (o.json) {
+        fmt::print("{}\n", j.dump(2));
+        return 0;
+    }
+    fmt::print("{}: '{}' {} {}D manifold in {}, {}x{} nodes, {} bytes\n", one.path, j["class"].get<std::string>(),
+               j["method"].get<std::string>(), j["dim"].get<int>(), j["space"].get<std::string>(), j["grid"][0].get<int>(),
+               j["grid"][1].get<int>(), j["bytes"].get<size_t>());
+    if (j.contains("parameters"))
+        for (const auto& [k, v] : j["parameters"].items()) fmt::print("  {} = {}\n", k, v.get<std::string>());
+    for (const auto& p : j["provenance"]) fmt::print("  from: {}\n", p.get<std::string>());
+    if (j.contains("quality")) {
+        const auto& q = j["quality"];
+        fmt::print("  coverage     mean {:.3f}  p95 {:.3f} CIEDE2000 over {} colours\n", q["coverage_mean_de00"].get<double>(),
+                   q["coverage_p95_de00"].get<double>(), q["colours"].get<int>());
+        fmt::print("  smoothness   turning angle {:.2f} deg, second difference {:.3f}\n",
+                   q["turning_angle_deg"].get<double>(), q["second_difference"].get<double>());
+        fmt::print("  density      Spearman {:.3f} (density vs slider length)\n", q["density_correlation"].get<double>());
+    }
+    if (j.contains("lut"))
+        for (const auto& [k, v] : j["lut"].items())
+            if (v.is_object())
+                fmt::print("  {}^3 table {:<11} vs exact projection: mean {:.3f}  p95 {:.3f}  max {:.3f} CIEDE2000\n",
+                           j["lut"]["size"].get<int>(), k, v["mean"].get<double>(), v["p95"].get<double>(), v["max"].get<double>());
+    return 0;
+}
+
+nlohmann::json inspectOne(const InspectOptions& o) {
     const Manifold m = files::readCmf(o.path);
     for (const std::string& pic : {o.strip, o.cube}) {
         if (pic.empty()) continue;
@@ -78,24 +144,22 @@ int runInspect(const InspectOptions& o) {
         oiio::writeImage(o.cube, renderCubeView(colours.points.empty() ? nullptr : &colours, &m));
         j["cube"] = o.cube;
     }
-    if (o.json) {
-        fmt::print("{}\n", j.dump(2));
-        return 0;
+    if (o.lut > 0) {
+        const ManifoldProjector projector(m);
+        const Lut3D table = projectionLut(projector, o.lut, o.threads);
+        nlohmann::json lut = {{"size", o.lut}, {"domain", "sRGB-encoded [0,1]^3"}};
+        for (auto [name, interp] : {std::pair{"trilinear", LutInterpolation::Trilinear}, std::pair{"tetrahedral", LutInterpolation::Tetrahedral}}) {
+            const LutAccuracy a = projectionLutAccuracy(table, projector, interp, 20000, 1, o.threads);
+            lut[name] = {{"mean", a.mean}, {"p95", a.p95}, {"max", a.max}, {"samples", a.samples}};
+        }
+        j["lut"] = lut;
     }
-    fmt::print("{}: '{}' {} {}D manifold in {}, {}x{} nodes, {} bytes\n", o.path, m.info().className,
-               toString(m.info().method), m.dim(), toString(m.space()), m.width(), m.height(), j["bytes"].get<size_t>());
-    for (const auto& [k, v] : m.info().parameters) fmt::print("  {} = {}\n", k, v);
-    for (const auto& p : m.info().provenance) fmt::print("  from: {}\n", p);
-    if (j.contains("quality")) {
-        const auto& q = j["quality"];
-        fmt::print("  coverage     mean {:.3f}  p95 {:.3f} CIEDE2000 over {} colours\n", q["coverage_mean_de00"].get<double>(),
-                   q["coverage_p95_de00"].get<double>(), q["colours"].get<int>());
-        fmt::print("  smoothness   turning angle {:.2f} deg, second difference {:.3f}\n",
-                   q["turning_angle_deg"].get<double>(), q["second_difference"].get<double>());
-        fmt::print("  density      Spearman {:.3f} (density vs slider length)\n", q["density_correlation"].get<double>());
-    }
-    return 0;
+    return j;
 }
+
+}  // namespace
+
+namespace {
 
 struct PaletteOptions {
     std::string path, out;
@@ -157,14 +221,16 @@ void addManifoldViewVerbs(CLI::App& verb, ExitCode& exit) {
     {
         auto o = std::make_shared<InspectOptions>();
         auto* cmd = verb.add_subcommand("inspect", "Show a manifold file; with --histogram, its coverage, smoothness and density preservation");
-        cmd->add_option("manifold", o->path, "Manifold file (.cmf)")->required();
+        cmd->add_option("manifolds", o->paths, "Manifold files (.cmf); several give a side-by-side table")->required();
+        cmd->add_option("--lut", o->lut, "Also report the error of an N^3 table of the projection (e.g. 33)")->check(CLI::Range(2, 129));
         cmd->add_option("--histogram", o->histogram, "Histogram (.cmh) whose kept colours the quality is measured on");
         cmd->add_option("--keep", o->keep, "Fraction of the densest bins kept for the quality")->check(CLI::Range(0.001, 1.0))->capture_default_str();
         cmd->add_option("--strip", o->strip, "Write the manifold as a picture (strip or patch)");
         cmd->add_option("--cube", o->cube, "Write the manifold (and the histogram's kept colours) in the RGB cube as a picture");
         cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
-        cmd->footer("Examples:\n  appear manifold inspect banana.cmf\n"
+        cmd->footer("Examples:\n  appear manifold inspect banana.cmf --lut 33\n"
+                    "  appear manifold inspect banana-pca.cmf banana-mds.cmf banana-som.cmf --histogram bananas.cmh\n"
                     "  appear manifold inspect banana.cmf --histogram bananas.cmh --strip banana.png --cube banana-rgb.png --json");
         cmd->callback([o, &exit] { exit.value = runInspect(*o); });
     }

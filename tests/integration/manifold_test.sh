@@ -44,6 +44,16 @@ assert q['coverage_mean_de00'] < 30, q" || fail "$m $d: $(cat "$T/out")"
 done
 pass "pca/mds/som x 1D/2D build and inspect"
 
+# The three reductions side by side, and the projection table's reported error.
+run 0 "$APPEAR" manifold inspect "$T/pca1.cmf" "$T/mds1.cmf" "$T/som1.cmf" --histogram "$T/merged.cmh"
+[[ $(grep -cE '^(pca|mds|som)1\.cmf' "$T/out") == 3 ]] || fail "side-by-side table: $(cat "$T/out")"
+run 0 "$APPEAR" manifold inspect "$T/som1.cmf" --lut 17 --json
+/usr/bin/python3 -c "
+import json, math; l = json.load(open('$T/out'))['lut']
+assert l['size'] == 17 and all(math.isfinite(l[k][s]) for k in ('trilinear', 'tetrahedral') for s in ('mean', 'p95', 'max')), l
+assert l['tetrahedral']['mean'] < 5, l" || fail "lut accuracy: $(cat "$T/out")"
+pass "side-by-side inspect and LUT accuracy"
+
 # Palettes: GIMP format with n entries, and a swatch image.
 run 0 "$APPEAR" manifold palette "$T/som1.cmf" -n 8 -o "$T/p.gpl"
 [[ $(head -1 "$T/p.gpl") == "GIMP Palette" ]] || fail "not a GIMP palette"
