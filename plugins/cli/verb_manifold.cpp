@@ -74,6 +74,7 @@ int runHistogram(const HistogramOptions& o) {
 struct MergeOptions {
     std::vector<std::string> shards;
     std::string out;
+    bool json = false;
 };
 
 int runMerge(const MergeOptions& o) {
@@ -81,8 +82,13 @@ int runMerge(const MergeOptions& o) {
     files::requireNotAnInput(o.out, o.shards, false);
     const files::HistogramFile total = mergeHistograms(o.shards);
     files::writeHistogram(o.out, total);
-    fmt::print("{}: {} shards, {} inputs, {:.0f} samples\n", o.out, o.shards.size(), total.images,
-               total.histogram.totalWeight());
+    if (o.json)
+        fmt::print("{}\n", nlohmann::json({{"output", o.out}, {"shards", o.shards.size()}, {"inputs", total.images},
+                                            {"total_weight", total.histogram.totalWeight()}})
+                               .dump(2));
+    else
+        fmt::print("{}: {} shards, {} inputs, {:.0f} samples\n", o.out, o.shards.size(), total.images,
+                   total.histogram.totalWeight());
     return 0;
 }
 
@@ -157,6 +163,7 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
         auto* cmd = verb->add_subcommand("merge", "Add histogram shards made with the same settings");
         cmd->add_option("shards", o->shards, "Histogram files (.cmh)")->required();
         cmd->add_option("-o,--output", o->out, "Merged histogram (.cmh)")->required();
+        cmd->add_flag("--json", o->json, "Report as JSON on stdout");
         cmd->footer("Example:\n  appear manifold merge shard*.cmh -o all.cmh");
         cmd->callback([o, &exit] { exit.value = runMerge(*o); });
     }

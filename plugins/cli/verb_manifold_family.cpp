@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
@@ -24,6 +25,7 @@ struct FamilyOptions {
     ReduceOptions reduce;
     std::vector<std::string> members;  // "T:input[,input...]"
     std::string out, picture;
+    bool json = false;
 };
 
 int runFamily(const FamilyOptions& o) {
@@ -57,16 +59,38 @@ int runFamily(const FamilyOptions& o) {
         e.t = t;
         e.file = index.stem().string() + "-" + std::to_string(i) + ".cmf";
         e.inputs = r.file.inputs;
-        files::writeCmf((index.parent_path() / e.file).string(), m);
-        fmt::print("member t = {}: {} inputs -> {}\n", t, r.file.images, e.file);
+        if (!o.json) fmt::print("member t = {}: {} inputs -> {}\n", t, r.file.images, e.file);
         entries.push_back(e);
         ts.push_back(t);
         ms.push_back(std::move(m));
     }
-    const ManifoldFamily family(ts, ms);  // validates before the index is written
-    files::writeFileAtomic(o.out, files::encodeFamily(o.reduce.className, entries));
-    if (!o.picture.empty()) oiio::writeImage(o.picture, renderFamily(family, 256, 128));
-    fmt::print("{}: family of {} members\n", o.out, entries.size());
+    const ManifoldFamily family(ts, ms);  // validates before anything is written
+    // Everything is built before the first file is written, and a failed write removes what this
+    // run wrote: a family is complete or absent.
+    std::vector<std::string> written;
+    try {
+        for (size_t i = 0; i < entries.size(); ++i) {
+            const std::string path = (index.parent_path() / entries[i].file).string();
+            files::writeCmf(path, ms[i]);
+            written.push_back(path);
+        }
+        if (!o.picture.empty()) {
+            oiio::writeImage(o.picture, renderFamily(family, 256, 128));
+            written.push_back(o.picture);
+        }
+        files::writeFileAtomic(o.out, files::encodeFamily(o.reduce.className, entries));
+    } catch (...) {
+        std::error_code ec;
+        for (const std::string& w : written) std::filesystem::remove(w, ec);
+        throw;
+    }
+    if (o.json) {
+        nlohmann::json members = nlohmann::json::array();
+        for (const auto& e : entries) members.push_back({{"t", e.t}, {"file", e.file}, {"inputs", e.inputs.size()}});
+        fmt::print("{}\n", nlohmann::json({{"output", o.out}, {"members", members}}).dump(2));
+    } else {
+        fmt::print("{}: family of {} members\n", o.out, entries.size());
+    }
     return 0;
 }
 
@@ -93,6 +117,7 @@ void addManifoldFamilyVerbs(CLI::App& verb, ExitCode& exit) {
         cmd->add_option("--member", o->members, "T:INPUT[,INPUT...] (repeat per member)")->required();
         cmd->add_option("-o,--output", o->out, "Family index (.json); members are written beside it")->required();
         cmd->add_option("--picture", o->picture, "Write the family as a picture (parameter across, manifold down)");
+        cmd->add_flag("--json", o->json, "Report as JSON on stdout");
         addReduceOptions(cmd, o->reduce);
         addAcquireOptions(cmd, o->acquire);
         cmd->footer("Example (sky over a day, from equirectangular environment maps):\n"

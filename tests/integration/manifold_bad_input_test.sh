@@ -32,6 +32,9 @@ run 1 "$APPEAR" manifold merge "$T/good.cmh" "$T/other.cmh" -o "$out/m.cmh"; std
 printf 'L,a,b\n50,x,3\n' >"$T/bad.csv"; run 1 "$APPEAR" manifold build "$T/bad.csv" --class x -o "$out/m.cmf"; stderr_has "$T/bad.csv:2"; check_clean
 printf 'name,value\n' >"$T/nohdr.csv"; run 1 "$APPEAR" manifold build "$T/nohdr.csv" --class x -o "$out/m.cmf"; stderr_has "header"; check_clean
 echo "junk" >"$T/junk.mat"; run 1 "$APPEAR" manifold build "$T/junk.mat" --class x -o "$out/m.cmf"; stderr_has "$T/junk.mat"; check_clean
+run 1 "$APPEAR" manifold family --class x --member "$T/lemon.png" -o "$out/f.json"; stderr_has "expected T:INPUT"; check_clean
+run 1 "$APPEAR" manifold family --class x --member "0:$T/lemon.png" --member "1:$T/missing.png" -o "$out/f.json"; stderr_has "$T/missing.png"; check_clean
+run 1 "$APPEAR" manifold family --class x --member "0:$T/lemon.png" -o "$out/f.txt"; stderr_has "must end in .json"; check_clean
 echo '{}' >"$T/fam.json"; run 1 "$APPEAR" manifold family-at "$T/fam.json" --at 0 -o "$out/m.cmf"; stderr_has "$T/fam.json"; check_clean
 if vrhel=$(find "${APPEAR_SAMPLES:-/nonexistent}" -name sur_vrhel.mat 2>/dev/null | head -1) && [[ -n "$vrhel" ]]; then
   run 1 "$APPEAR" manifold build "$vrhel" --label '^nothing-like-this' --class x -o "$out/m.cmf"; stderr_has "no spectrum's label matches"; check_clean
