@@ -4,6 +4,7 @@
 // with the quality table.
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include <fmt/core.h>
@@ -13,7 +14,10 @@
 #include <appear/manifold/family.h>
 #include <appear/manifold/palette.h>
 #include <appear/manifold/quality.h>
+#include <appear/manifold/projection.h>
 #include <appear/manifold/reduce.h>
+#include <appear/manifold/synthetic.h>
+#include <appear/util/statistics.h>
 #include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
 
@@ -83,6 +87,53 @@ std::vector<DemoClass> demoClasses(const DemoContext& ctx) {
         out.push_back(c);
     }
     return out;
+}
+
+// Thesis Fig. 7.9 / 7.11: colours on known curves, where the answer is known.
+std::string analyticSection(const std::string& dir, DemoContext& ctx) {
+    std::string html =
+        "<h3>Analytical checks</h3><p>Colours on a helix (the first half four times denser) and on a closed loop "
+        "in linear RGB, every bin kept. Spearman &rho; between the true curve parameter and the manifold "
+        "coordinate of each colour's projection (|&rho;| = 1: the curve is recovered in order); coverage as "
+        "above. MDS cannot embed the loop's geodesic distances on an interval and folds it; the SOM follows "
+        "it.</p>\n<table><tr><th>shape</th><th>method</th><th>|&rho;|</th><th>coverage mean &Delta;E00</th></tr>\n";
+    std::string pics = "<div class=thumbs>";
+    nlohmann::json rows = nlohmann::json::array();
+    for (auto [shape, varying] : {std::pair{SyntheticShape::Helix, true}, std::pair{SyntheticShape::Circle, false}}) {
+        const auto samples = syntheticColours(shape, 20000, varying, 5);
+        Histogram3 h(SourceSpace::LinearRgb, 16);
+        for (const auto& c : samples) h.add(c.rgb);
+        DensityParams dp;
+        dp.keepFraction = 1.0;
+        const CompactColors colours = compactColors(h, dp);
+        for (ReductionMethod method : {ReductionMethod::Mds, ReductionMethod::Som}) {
+            ReductionParams p;
+            p.method = method;
+            const Manifold m = reduce(colours, p, ctx.threads);
+            const ManifoldProjector proj(m);
+            std::vector<double> t, u;
+            for (size_t i = 0; i < samples.size(); i += 20) t.push_back(proj.projectLinear(samples[i].rgb).t[0]), u.push_back(samples[i].param);
+            const double rho = std::abs(spearman(t, u));
+            const ManifoldQuality q = measureQuality(m, colours, {}, ctx.threads);
+            const std::string stem = std::string("analytic-") + toString(shape) + "-" + toString(method);
+            CubeViewParams cv;
+            cv.size = 256;
+            cv.maxDiscRadius = 5;
+            cv.elevation = 65;  // the loop lies nearly in the red-green plane: look from above
+            oiio::writeImage(dir + "/" + stem + ".png", renderCubeView(&colours, &m, cv));
+            // A loop has no first colour: the order of its parameter says nothing there.
+            const bool cyclic = shape == SyntheticShape::Circle;
+            html += fmt::format("<tr><td>{}{}</td><td>{}</td><td>{}</td><td>{:.2f}</td></tr>\n", toString(shape),
+                                varying ? " (varying density)" : "", toString(method),
+                                cyclic ? std::string("n/a (cyclic)") : fmt::format("{:.4f}", rho), q.coverageMean);
+            pics += "<figure><img src=\"manifolds/" + stem + ".png\"><figcaption>" + toString(shape) + ", " +
+                    toString(method) + "</figcaption></figure>";
+            rows.push_back({{"shape", toString(shape)}, {"method", toString(method)}, {"spearman_abs", rho},
+                            {"coverage_mean", q.coverageMean}});
+        }
+    }
+    ctx.report["manifold_analytic"] = rows;
+    return html + "</table>\n" + pics + "</div>\n";
 }
 
 }  // namespace
@@ -205,6 +256,7 @@ std::string manifoldSection(DemoContext& ctx) {
                 "right, each column is the manifold at that time (<code>appear manifold family</code>).</p>"
                 "<figure class=big><img src=\"manifolds/sky-family.png\"></figure>\n";
     }
+    html += analyticSection(dir, ctx);
     ctx.report["manifolds"] = report;
     return html;
 }
