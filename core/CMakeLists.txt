@@ -28,7 +28,7 @@ appear_core_component(image
 
 appear_core_component(color
   SOURCES src/color/srgb.cpp src/color/xyz.cpp src/color/lab.cpp src/color/delta_e.cpp src/color/delta_e_fast.cpp
-          src/color/adaptation.cpp src/color/angular_error.cpp src/color/lut3d.cpp
+          src/color/adaptation.cpp src/color/angular_error.cpp src/color/lut3d.cpp src/color/shaper.cpp
           src/color/convert_image.cpp src/color/delta_e_image.cpp
           src/color/reference_data.cpp src/color/spectral.cpp src/color/self_check.cpp
   DEPENDS appear::image appear::util Eigen3::Eigen)
@@ -37,4 +37,5 @@ appear_core_component(manifold
   SOURCES src/manifold/histogram.cpp src/manifold/manifold.cpp src/manifold/projection.cpp
           src/manifold/reduce.cpp src/manifold/reduce_pca.cpp src/manifold/reduce_mds.cpp src/manifold/reduce_som.cpp
           src/manifold/top_eigen.cpp src/manifold/quality.cpp src/manifold/synthetic.cpp src/manifold/acquire.cpp src/manifold/palette.cpp src/manifold/family.cpp src/manifold/cube_view.cpp
+          src/manifold/chart.cpp src/manifold/look.cpp
   DEPENDS appear::color appear::image appear::util Eigen3::Eigen)

@@ -1,0 +1,46 @@
+#include <appear/color/shaper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <appear/color/srgb.h>
+#include <appear/util/error.h>
+
+namespace appear {
+
+void HdrShaper::validate() const {
+    if (stops < 0 || stops > 16) throw InputError("shaper: stops must be in [0, 16], got " + std::to_string(stops));
+    if (!(sdrFraction > 0 && sdrFraction <= 1))
+        throw InputError("shaper: the display-range fraction must be in (0, 1]");
+    if (stops == 0 && sdrFraction != 1)
+        throw InputError("shaper: with 0 stops of highlights the display range must take the whole table (fraction 1)");
+    if (stops > 0 && sdrFraction == 1)
+        throw InputError("shaper: highlights need a share of the table (fraction < 1)");
+}
+
+double HdrShaper::maxLinear() const { return std::ldexp(1.0, stops); }
+
+double HdrShaper::encode(double x) const {
+    if (!(x > 0)) return 0.0;  // negatives, zero and NaN
+    if (x <= 1) return sdrFraction * srgbEncode(x);
+    if (stops == 0) return 1.0;
+    const double e = sdrFraction + (1 - sdrFraction) * std::log2(x) / double(stops);
+    return std::min(e, 1.0);
+}
+
+double HdrShaper::decode(double e) const {
+    if (!(e > 0)) return 0.0;
+    e = std::min(e, 1.0);
+    if (e <= sdrFraction) return srgbDecode(e / sdrFraction);
+    return std::exp2((e - sdrFraction) / (1 - sdrFraction) * double(stops));
+}
+
+std::string HdrShaper::toString() const {
+    std::ostringstream os;
+    os << "sRGB curve on [0, 1] over " << sdrFraction << " of the range, log2 up to 2^" << stops << " = "
+       << maxLinear();
+    return os.str();
+}
+
+}  // namespace appear
