@@ -16,5 +16,6 @@ void addColorVerb(CLI::App& app, ExitCode& exit);
 void addDiffVerb(CLI::App& app, ExitCode& exit);
 void addDemoVerb(CLI::App& app, ExitCode& exit);
 void addManifoldVerb(CLI::App& app, ExitCode& exit);
+void addOcioVerb(CLI::App& app, ExitCode& exit);  // only with OpenColorIO
 
 }  // namespace appear::cli

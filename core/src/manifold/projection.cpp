@@ -103,7 +103,7 @@ void ManifoldProjector::refine2D(const Lab& q, double& t1, double& t2, double sp
     }
 }
 
-Projection ManifoldProjector::project(const Lab& query) const {
+std::vector<Projection> ManifoldProjector::projectBasins(const Lab& query) const {
     Lab q = query;
     // Non-finite queries have no nearest colour: they are projected as black (documented in
     // docs/cmf.md and the header); the distance is then reported against black.
@@ -136,27 +136,29 @@ Projection ManifoldProjector::project(const Lab& query) const {
     std::sort(minima.begin(), minima.end());
     if (minima.size() > size_t(m_params.basins)) minima.resize(size_t(m_params.basins));
 
-    Projection best;
-    best.deltaE = std::numeric_limits<double>::infinity();
+    std::vector<Projection> out;
     for (const auto& [dist, k] : minima) {
-        double t1 = double(k % size_t(m_sw)) / double(m_sw - 1);
-        double t2 = m_sh > 1 ? double(k / size_t(m_sw)) / double(m_sh - 1) : 0.0;
+        Projection p;
+        p.t[0] = double(k % size_t(m_sw)) / double(m_sw - 1);
+        p.t[1] = m_sh > 1 ? double(k / size_t(m_sw)) / double(m_sh - 1) : 0.0;
         if (m_manifold.dim() == 1)
-            refine1D(q, t1, 1.0 / double(m_sw - 1));
+            refine1D(q, p.t[0], 1.0 / double(m_sw - 1));
         else
-            refine2D(q, t1, t2, 1.0 / double(std::max(m_sw, m_sh) - 1));
-        const double e = distanceAt(q, t1, t2);
-        const bool better = e < best.deltaE || (e == best.deltaE && (t1 < best.t[0] || (t1 == best.t[0] && t2 < best.t[1])));
-        if (better) {
-            best.deltaE = e;
-            best.t[0] = t1;
-            best.t[1] = t2;
-        }
+            refine2D(q, p.t[0], p.t[1], 1.0 / double(std::max(m_sw, m_sh) - 1));
+        p.deltaE = distanceAt(q, p.t[0], p.t[1]);
+        p.coords = m_manifold.evaluate(p.t[0], p.t[1]);
+        p.lab = m_manifold.evaluateLab(p.t[0], p.t[1]);
+        out.push_back(p);
     }
-    best.coords = m_manifold.evaluate(best.t[0], best.t[1]);
-    best.lab = m_manifold.evaluateLab(best.t[0], best.t[1]);
-    return best;
+    // Nearest first; ties go to the smaller t.
+    std::sort(out.begin(), out.end(), [](const Projection& a, const Projection& b) {
+        if (a.deltaE != b.deltaE) return a.deltaE < b.deltaE;
+        return a.t[0] != b.t[0] ? a.t[0] < b.t[0] : a.t[1] < b.t[1];
+    });
+    return out;
 }
+
+Projection ManifoldProjector::project(const Lab& query) const { return projectBasins(query).front(); }
 
 Projection ManifoldProjector::projectLinear(const Rgb& linear) const {
     return project(linearRgbToLab(linear));

@@ -30,8 +30,9 @@ const Manifold& curve() {
     return m;
 }
 
-LookParams project(double strength, double radius = 0, bool keepLightness = false) {
+LookParams project(double strength, double radius = 0, bool keepLightness = false, double tieSoftness = 0) {
     LookParams p;
+    p.tieSoftness = tieSoftness;
     p.style = LookStyle::Project;
     p.strength = strength;
     p.radius = radius;
@@ -95,6 +96,36 @@ TEST(Look, TheRadiusLeavesUnrelatedColoursAloneAndFadesContinuously) {
     }
     EXPECT_GT(fading, 10);
     EXPECT_LT(maxStep, 0.5);
+}
+
+TEST(Look, TieSoftnessChangesOnlyColoursNearATieAndMakesTheTieContinuous) {
+    const ManifoldLook hard(curve(), project(1)), soft(curve(), project(1, 0, false, 1.0));
+    const ManifoldProjector projector(curve());
+    Rng rng(21);
+    int clear = 0;
+    for (int i = 0; i < 200; ++i) {
+        const Rgb c{rng.uniformDouble(), rng.uniformDouble(), rng.uniformDouble()};
+        const auto basins = projector.projectBasins(linearRgbToLab(c));
+        if (basins.size() > 1 && basins[1].deltaE - basins[0].deltaE < 30) continue;
+        ++clear;  // no rival within 30 softness: exp(-30) is nothing
+        EXPECT_LT(dE(hard.apply(c), soft.apply(c)), 1e-6);
+    }
+    EXPECT_GT(clear, 10);
+    // Across a tie the hard look jumps and the soft one does not: walk a segment between two
+    // colours that project to different turns of the helix.
+    const Rgb a = curve().evaluateLinear(0.2), b = curve().evaluateLinear(0.8);
+    double hardJump = 0, softJump = 0;
+    Rgb prevHard = hard.apply(a), prevSoft = soft.apply(a);
+    for (int k = 1; k <= 500; ++k) {
+        const double s = k / 500.0;
+        const Rgb c{a.r + s * (b.r - a.r), a.g + s * (b.g - a.g), a.b + s * (b.b - a.b)};
+        const Rgb h = hard.apply(c), o = soft.apply(c);
+        hardJump = std::max(hardJump, dE(h, prevHard));
+        softJump = std::max(softJump, dE(o, prevSoft));
+        prevHard = h, prevSoft = o;
+    }
+    EXPECT_GT(hardJump, 5.0);
+    EXPECT_LT(softJump, 0.5 * hardJump);
 }
 
 TEST(Look, HardInputsGiveFiniteOutputForEveryStyle) {

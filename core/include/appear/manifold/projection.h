@@ -43,6 +43,9 @@ public:
     explicit ManifoldProjector(const Manifold& manifold, const ProjectionParams& params = {});
 
     Projection project(const Lab& query) const;
+    // Every refined basin (up to params.basins local minima, both branches of a fold), nearest
+    // first; project() is the first of them.
+    std::vector<Projection> projectBasins(const Lab& query) const;
     Projection projectLinear(const Rgb& linear) const;
     const Manifold& manifold() const { return m_manifold; }
 

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <appear/color/lut3d.h>
+#include <appear/color/shaper.h>
+#include <appear/manifold/look.h>
+
+namespace appear {
+
+// A manifold look tabulated for hosts that apply 3D lookup tables (OpenColorIO's Lut3D, .cube).
+//
+// Colour styles (project, shift): input and output both go through the HDR shaper, so the table
+// spans scene-linear 0 .. shaper.maxLinear() and an identity stays an identity (colours the look
+// leaves alone come back exactly, whatever the table's size). Encode: shaper in, coordinates out
+// (unencoded). Decode: coordinates in over `domainMin .. domainMax`, linear colour out.
+struct LookTable {
+    bool shaperIn = true;   // the table's input is shaper.encode(linear); else it spans domainMin..Max
+    bool shaperOut = true;  // the table's output is shaper-encoded; else it is the value itself
+    HdrShaper shaper;
+    Lut3D table{2};
+
+    // Applies the tabulated look to one scene-linear colour (or coordinate triple), as a host
+    // applying the same pieces does.
+    Rgb apply(const Rgb& c, LutInterpolation interpolation) const;
+};
+
+// The coordinate box a decode table covers: t in [0, 1] and offsets of +-0.5 (+-50 CIELAB
+// units, kChartOffsetScale) for a curve; t1, t2 in [0, 1] and the same offset for a patch.
+void decodeDomain(int manifoldDim, Rgb& lo, Rgb& hi);
+
+// Evaluates the look at every node (size in [3, 129], in parallel). The shaper's display-range
+// fraction is rounded so that linear 1.0 falls on a node (table.shaper holds the one used).
+LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int size, int nthreads = 0);
+
+}  // namespace appear

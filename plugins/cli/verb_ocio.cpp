@@ -1,0 +1,310 @@
+// appear ocio: manifold looks for colour pipelines. bake (CLF / .cube + config.ocio for stock
+// OpenColorIO), config (the same looks added to a copy of a studio config), apply (the direct
+// ManifoldTransform on images, for comparison and for pipelines without OCIO).
+
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+#include <sstream>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <appear/files/atomic_file.h>
+#include <appear/files/cmf_format.h>
+#include <appear/files/output_guard.h>
+#include <appear/oiio/image_io.h>
+#include <appear/ocio/Bake.h>
+#include <appear/ocio/Config.h>
+#include <appear/ocio/ManifoldTransform.h>
+#include <appear/util/error.h>
+#include <appear/util/parallel.h>
+#include <appear/util/timer.h>
+
+#include "input_list.h"
+#include "verbs.h"
+
+namespace appear::cli {
+namespace {
+
+namespace fs = std::filesystem;
+namespace OCIO = OCIO_NAMESPACE;
+
+struct LookOptions {
+    std::string style = "project";
+    double strength = 1.0, radius = 10.0, shift = 0.0, shift2 = 0.0, tieSoftness = 1.0;
+    bool keepLightness = false;
+};
+
+void addLookOptions(CLI::App* cmd, LookOptions& o) {
+    cmd->add_option("--style", o.style, "project | shift | encode | decode")
+        ->check(CLI::IsMember({"project", "shift", "encode", "decode"}))->capture_default_str();
+    cmd->add_option("--strength", o.strength, "project: fraction of the way to the manifold, 0..1")
+        ->capture_default_str();
+    cmd->add_flag("--keep-lightness", o.keepLightness, "project: move chroma and hue only");
+    cmd->add_option("--radius", o.radius,
+                    "project/shift: only colours within this CIEDE2000 distance change (fading from radius/2; 0 = all). "
+                    "Larger radii pull colours farther from the manifold, which a baked table follows less closely")
+        ->capture_default_str();
+    cmd->add_option("--tie-softness", o.tieSoftness,
+                    "project: CIEDE2000 over which near-tied targets at a fold are blended (0 = nearest only)")
+        ->capture_default_str();
+    cmd->add_option("--shift", o.shift, "shift: delta t along the manifold, -1..1")->capture_default_str();
+    cmd->add_option("--shift2", o.shift2, "shift: delta t2 (2D manifolds)")->capture_default_str();
+}
+
+// Runs an OCIO call, turning its exceptions into the CLI's bad-input errors.
+template <class F>
+auto ocioCall(const std::string& what, F&& f) {
+    try {
+        return f();
+    } catch (const OCIO::Exception& e) {
+        throw InputError(what + ": " + e.what());
+    }
+}
+
+ocio::ManifoldTransformRcPtr makeTransform(const std::string& path, const LookOptions& o) {
+    auto t = ocio::ManifoldTransform::Create();
+    t->setManifold(files::readCmf(path));
+    t->setSrc(path.c_str());
+    t->setStyle(ocio::ManifoldStyleFromString(o.style.c_str()));
+    t->setStrength(o.strength);
+    t->setKeepLightness(o.keepLightness);
+    t->setRadius(o.radius);
+    t->setTieSoftness(o.tieSoftness);
+    const double dt[2] = {o.shift, o.shift2};
+    t->setShift(dt);
+    ocioCall(path, [&] { t->validate(); });
+    return t;
+}
+
+std::string safeName(const std::string& s) {
+    std::string out;
+    for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+    return out.empty() ? "manifold" : out;
+}
+
+std::string lookName(const ocio::ManifoldTransform& t, const std::string& path) {
+    const std::string cls = t.getManifold().info().className;
+    return safeName(cls.empty() ? fs::path(path).stem().string() : cls) + "_" + ocio::ManifoldStyleToString(t.getStyle());
+}
+
+// Files to write, all prepared in memory first, so a failure writes nothing.
+struct PendingFile {
+    std::string path, bytes;
+};
+
+void writeAll(const std::vector<PendingFile>& files) {
+    std::vector<std::string> written;
+    try {
+        for (const PendingFile& f : files) {
+            files::writeFileAtomic(f.path, f.bytes);
+            written.push_back(f.path);
+        }
+    } catch (...) {
+        std::error_code ec;
+        for (const std::string& p : written) fs::remove(p, ec);
+        throw;
+    }
+}
+
+struct BakeVerbOptions {
+    std::vector<std::string> manifolds;
+    LookOptions look;
+    int size = 65, shaperSize = 4096, stops = 4, threads = 0;
+    std::string interp = "tetrahedral", outDir, base, linearSpace;
+    std::vector<std::string> formats = {"clf", "cube"};
+    bool json = false;
+};
+
+int runBake(const BakeVerbOptions& o, bool withBase) {
+    if (o.outDir.empty()) throw InputError("-o/--out-dir: give the folder to write the LUTs and config.ocio into");
+    std::error_code ec;
+    if (!fs::is_directory(o.outDir, ec)) throw InputError(o.outDir + ": the output folder does not exist");
+    ocio::BakeOptions bo;
+    bo.size = o.size;
+    bo.shaperSize = o.shaperSize;
+    bo.shaper.stops = o.stops;
+    bo.shaper.sdrFraction = o.stops == 0 ? 1.0 : 0.85;
+    bo.interpolation = o.interp == "trilinear" ? OCIO::INTERP_LINEAR : OCIO::INTERP_TETRAHEDRAL;
+    bo.nthreads = o.threads;
+    ocioCall("bake", [&] { bo.validate(); });
+    OCIO::ConstConfigRcPtr base;
+    if (withBase) {
+        base = ocioCall(o.base, [&] { return OCIO::Config::CreateFromFile(o.base.c_str()); });
+        ocioCall(o.base, [&] { base->validate(); });
+    }
+    const bool wantCube = std::find(o.formats.begin(), o.formats.end(), "cube") != o.formats.end();
+    std::vector<PendingFile> pending;
+    std::vector<ocio::BakedLook> looks;
+    nlohmann::json report = nlohmann::json::array();
+    for (const std::string& path : o.manifolds) {
+        auto t = makeTransform(path, o.look);
+        if (t->getStyle() == ocio::MANIFOLD_STYLE_DECODE) {
+            // Bake decode as the inverse of an encode look: one coordinates space, both ways.
+            t->setStyle(ocio::MANIFOLD_STYLE_ENCODE);
+        }
+        const std::string name = lookName(*t, path);
+        Timer timer;
+        const LookTable table = ocioCall(path, [&] { return ocio::TabulateTransform(*t, bo); });
+        const std::string desc = fmt::format("{} ({} {}D): {}", t->getManifold().info().className,
+                                             toString(t->getManifold().info().method), t->getManifold().dim(),
+                                             t->resolvedParams().toString());
+        auto group = ocio::TableToTransforms(table, bo, desc);
+        ocio::BakedLook look{name, name + ".clf", desc, t->getStyle() != ocio::MANIFOLD_STYLE_ENCODE, ""};
+        pending.push_back({o.outDir + "/" + look.file, ocioCall(name, [&] { return ocio::WriteCLF(group); })});
+        if (t->getStyle() == ocio::MANIFOLD_STYLE_ENCODE) {
+            auto inv = t->createEditableCopy();
+            inv->setStyle(ocio::MANIFOLD_STYLE_DECODE);
+            const LookTable back = ocioCall(path, [&] { return ocio::TabulateTransform(*inv, bo); });
+            look.inverseFile = lookName(*inv, path) + ".clf";
+            pending.push_back({o.outDir + "/" + look.inverseFile,
+                               ocioCall(name, [&] { return ocio::WriteCLF(ocio::TableToTransforms(back, bo, desc)); })});
+        }
+        if (wantCube && look.colourToColour)
+            pending.push_back({o.outDir + "/" + name + ".cube", ocio::WriteResolveCube(table, bo, desc)});
+        report.push_back({{"manifold", path}, {"look", name}, {"style", ocio::ManifoldStyleToString(t->getStyle())},
+                          {"size", o.size}, {"seconds", timer.seconds()}});
+        looks.push_back(look);
+        fmt::print(stderr, "bake: {} -> {} ({}^3, {:.1f} s)\n", path, name, o.size, timer.seconds());
+    }
+    OCIO::ConfigRcPtr cfg = ocioCall(withBase ? o.base : "config", [&] {
+        return withBase ? ocio::AddManifoldLooks(base, looks, o.linearSpace) : ocio::CreateManifoldConfig(looks);
+    });
+    if (withBase) {
+        // The base's own relative LUT paths resolve against its folder: keep them reachable.
+        const fs::path baseDir = fs::absolute(o.base).parent_path();
+        std::string paths = ".";
+        for (int i = 0; i < base->getNumSearchPaths(); ++i) {
+            fs::path p = base->getSearchPath(i);
+            paths += ":" + (p.is_absolute() ? p : baseDir / p).lexically_normal().string();
+        }
+        cfg->setSearchPath(paths.c_str());
+    }
+    std::ostringstream os;
+    cfg->serialize(os);
+    const std::string cfgPath = o.outDir + "/config.ocio";
+    if (withBase) files::requireNotAnInput(cfgPath, {o.base}, false);
+    pending.push_back({cfgPath, os.str()});
+    writeAll(pending);
+    if (o.json) {
+        fmt::print("{}\n", nlohmann::json{{"config", cfgPath}, {"looks", report}}.dump(2));
+    } else {
+        fmt::print("wrote {} ({} look{}) and {} LUT file{} in {}\n", cfgPath, looks.size(), looks.size() == 1 ? "" : "s",
+                   pending.size() - 1, pending.size() == 2 ? "" : "s", o.outDir);
+    }
+    return 0;
+}
+
+struct ApplyVerbOptions {
+    std::string manifold;
+    std::vector<std::string> inputs;
+    LookOptions look;
+    std::string outDir, out, suffix, dataType;
+    int jobs = 1, threads = 0;
+};
+
+int runApply(const ApplyVerbOptions& o) {
+    auto t = makeTransform(o.manifold, o.look);
+    const auto processor = ocioCall(o.manifold, [&] { return t->getProcessor(); });
+    const std::vector<std::string> inputs = expandInputs(o.inputs);
+    if (o.out.empty() == o.outDir.empty()) throw InputError("give either -o FILE (one input) or --out-dir DIR");
+    if (!o.out.empty() && inputs.size() != 1) throw InputError("-o takes one input; use --out-dir for several");
+    std::error_code ec;
+    if (!o.outDir.empty() && !fs::is_directory(o.outDir, ec))
+        throw InputError(o.outDir + ": the output folder does not exist");
+    std::mutex mutex;
+    std::vector<std::string> failures;
+    std::atomic<int> done{0};
+    const int jobs = std::max(1, o.jobs);
+    const int threadsPerJob = o.threads == 0 ? 0 : std::max(1, o.threads / jobs);
+    parallelFor(
+        0, int64_t(inputs.size()),
+        [&](int64_t i) {
+            const std::string& in = inputs[size_t(i)];
+            try {
+                const std::string out = !o.out.empty() ? o.out
+                    : o.outDir + "/" + fs::path(in).stem().string() + o.suffix + fs::path(in).extension().string();
+                files::requireNotAnInput(out, inputs, false);
+                oiio::ReadOptions ro;
+                ro.allowNonFinite = true;  // the transform's finite-input policy handles them
+                oiio::LoadedImage img = oiio::readImage(in, ro);
+                OCIO::PackedImageDesc desc(img.image.data(), img.image.width(), img.image.height(), img.image.channels());
+                ocioCall(in, [&] { processor->apply(desc, threadsPerJob); });
+                oiio::WriteOptions wo;
+                wo.dataType = o.dataType;
+                oiio::writeImage(out, img.image, wo);
+                const int n = ++done;
+                std::lock_guard lock(mutex);
+                fmt::print(stderr, "apply: [{}/{}] {} -> {}\n", n, inputs.size(), in, out);
+            } catch (const std::exception& e) {
+                std::lock_guard lock(mutex);
+                failures.push_back(in + ": " + e.what());
+                fmt::print(stderr, "apply: {}: {}\n", in, e.what());
+            }
+        },
+        jobs);
+    fmt::print("apply: {} of {} image{} done, {} failed\n", inputs.size() - failures.size(), inputs.size(),
+               inputs.size() == 1 ? "" : "s", failures.size());
+    return failures.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+void addOcioVerb(CLI::App& app, ExitCode& exit) {
+    auto* ocioCmd = app.add_subcommand("ocio", "Manifold looks for OpenColorIO pipelines: bake, config, apply");
+    ocioCmd->require_subcommand(1);
+
+    auto bake = std::make_shared<BakeVerbOptions>();
+    for (bool withBase : {false, true}) {
+        auto* cmd = withBase ? ocioCmd->add_subcommand("config", "Add manifold looks to a copy of an existing config")
+                             : ocioCmd->add_subcommand("bake", "Bake manifold looks into CLF/.cube files and a config.ocio");
+        auto o = withBase ? std::make_shared<BakeVerbOptions>() : bake;
+        cmd->add_option("manifolds", o->manifolds, ".cmf files")->required()->check(CLI::ExistingFile);
+        addLookOptions(cmd, o->look);
+        cmd->add_option("--size", o->size, "3D LUT nodes per axis (3..129)")->capture_default_str();
+        cmd->add_option("--interp", o->interp, "tetrahedral | trilinear")
+            ->check(CLI::IsMember({"tetrahedral", "trilinear"}))->capture_default_str();
+        cmd->add_option("--stops", o->stops, "HDR headroom of the shaper: stops above 1.0 (0 = display range only)")
+            ->capture_default_str();
+        cmd->add_option("--shaper-size", o->shaperSize, "1D shaper entries")->capture_default_str();
+        cmd->add_option("--format", o->formats, "clf and/or cube")->delimiter(',')
+            ->check(CLI::IsMember({"clf", "cube"}))->capture_default_str();
+        cmd->add_option("-o,--out-dir", o->outDir, "Folder for the LUTs and config.ocio (must exist)")->required();
+        cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+        cmd->add_flag("--json", o->json, "Print a JSON report");
+        if (withBase) {
+            cmd->add_option("--base", o->base, "The config to extend (left untouched)")->required()->check(CLI::ExistingFile);
+            cmd->add_option("--linear-space", o->linearSpace,
+                            "The base's scene-linear Rec.709 colour space (default: its scene_linear role)");
+            cmd->footer("Examples:\n  appear ocio config banana.cmf --base studio/config.ocio -o out/\n"
+                        "  appear ocio config sky.cmf --style shift --shift 0.2 --base studio.ocio "
+                        "--linear-space 'lin_rec709' -o out/");
+        } else {
+            cmd->footer("Examples:\n  appear ocio bake banana.cmf --style project --strength 0.7 -o looks/\n"
+                        "  appear ocio bake banana.cmf --style shift --shift 0.2 --radius 15 --size 33 -o looks/\n"
+                        "  ociocheck --iconfig looks/config.ocio\n"
+                        "  ocioconvert in.exr 'Linear Rec.709' out.exr banana_project");
+        }
+        cmd->callback([o, withBase, &exit] { exit.value = runBake(*o, withBase); });
+    }
+
+    auto a = std::make_shared<ApplyVerbOptions>();
+    auto* apply = ocioCmd->add_subcommand("apply", "Apply a manifold look directly (exact ManifoldTransform) to images");
+    apply->add_option("manifold", a->manifold, ".cmf file")->required()->check(CLI::ExistingFile);
+    apply->add_option("inputs", a->inputs, "Images, folders or @lists")->required();
+    addLookOptions(apply, a->look);
+    apply->add_option("-o,--out", a->out, "Output image (one input)");
+    apply->add_option("--out-dir", a->outDir, "Output folder (many inputs; same names)");
+    apply->add_option("--suffix", a->suffix, "Added to output file names in --out-dir");
+    apply->add_option("--type", a->dataType, "Output storage: uint8, uint16, half, float (default: by format)")
+        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
+    apply->add_option("--jobs", a->jobs, "Images processed at once")->check(CLI::PositiveNumber)->capture_default_str();
+    apply->add_option("--threads", a->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+    apply->footer("Examples:\n  appear ocio apply banana.cmf photo.exr --strength 0.7 -o graded.exr\n"
+                  "  appear ocio apply banana.cmf shots/ --style shift --shift 0.2 --out-dir graded/ --jobs 2\n"
+                  "Continues past a bad image and exits 1 if any failed.");
+    apply->callback([a, &exit] { exit.value = runApply(*a); });
+}
+
+}  // namespace appear::cli
