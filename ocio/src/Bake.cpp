@@ -90,8 +90,9 @@ std::string WriteResolveCube(const LookTable& table, const BakeOptions& options,
     if (!table.shaperIn)
         throw OCIO::Exception("bake: a .cube cannot hold a decode table (its input is not a colour); use CLF");
     const HdrShaper& shaper = table.shaper;
-    std::string out = fmt::format("TITLE \"{}\"\n# appear manifold look; 1D shaper over 0..{} then a {}^3 table\n",
-                                  title, shaper.maxLinear(), table.table.size());
+    // Resolve's flavour (1D shaper + 3D table in one file); OCIO's reader takes no TITLE there.
+    std::string out = fmt::format("# {}\n# appear manifold look: 1D shaper over 0..{} then a {}^3 table\n", title,
+                                  shaper.maxLinear(), table.table.size());
     const int n = options.shaperSize;
     out += fmt::format("LUT_1D_SIZE {}\nLUT_1D_INPUT_RANGE 0.0 {:.6f}\nLUT_3D_SIZE {}\nLUT_3D_INPUT_RANGE 0.0 1.0\n", n,
                        shaper.maxLinear(), table.table.size());

@@ -59,7 +59,7 @@ LookParams ManifoldTransform::resolvedParams() const {
     p.strength = m_strength;
     p.keepLightness = m_keepLightness;
     p.radius = m_radius;
-    p.tieSoftness = m_tieSoftness;
+    p.softness = m_softness;
     const double sign = inverse && m_style == MANIFOLD_STYLE_SHIFT ? -1.0 : 1.0;
     p.shift[0] = sign * m_shift[0], p.shift[1] = sign * m_shift[1];
     return p;
@@ -84,7 +84,7 @@ std::string ManifoldTransform::getCacheID() const {
     std::ostringstream os;
     os << "appear.manifold:" << std::hex << fingerprint(m_manifold) << std::dec << ":" << ManifoldStyleToString(m_style)
        << ":" << (m_direction == OCIO::TRANSFORM_DIR_INVERSE ? "inv" : "fwd") << ":s" << m_strength << ":k"
-       << m_keepLightness << ":r" << m_radius << ":ts" << m_tieSoftness << ":dt" << m_shift[0] << "," << m_shift[1];
+       << m_keepLightness << ":r" << m_radius << ":ts" << m_softness << ":dt" << m_shift[0] << "," << m_shift[1];
     return os.str();
 }
 
@@ -104,7 +104,7 @@ std::ostream& operator<<(std::ostream& os, const ManifoldTransform& t) {
     double dt[2];
     t.getShift(dt);
     os << ", strength=" << t.getStrength() << ", keepLightness=" << (t.getKeepLightness() ? "true" : "false")
-       << ", radius=" << t.getRadius() << ", tieSoftness=" << t.getTieSoftness() << ", shift=" << dt[0] << " " << dt[1] << ">";
+       << ", radius=" << t.getRadius() << ", softness=" << t.getSoftness() << ", shift=" << dt[0] << " " << dt[1] << ">";
     return os;
 }
 

@@ -32,7 +32,7 @@ namespace OCIO = OCIO_NAMESPACE;
 
 struct LookOptions {
     std::string style = "project";
-    double strength = 1.0, radius = 10.0, shift = 0.0, shift2 = 0.0, tieSoftness = 1.0;
+    double strength = 1.0, radius = 10.0, shift = 0.0, shift2 = 0.0, softness = 1.0;
     bool keepLightness = false;
 };
 
@@ -46,8 +46,9 @@ void addLookOptions(CLI::App* cmd, LookOptions& o) {
                     "project/shift: only colours within this CIEDE2000 distance change (fading from radius/2; 0 = all). "
                     "Larger radii pull colours farther from the manifold, which a baked table follows less closely")
         ->capture_default_str();
-    cmd->add_option("--tie-softness", o.tieSoftness,
-                    "project: CIEDE2000 over which near-tied targets at a fold are blended (0 = nearest only)")
+    cmd->add_option("--softness", o.softness,
+                    "project: CIEDE2000 over which nearly equally near parts of the manifold are blended, so the look "
+                    "is smooth (0 = the exact nearest colour, which jumps at ties)")
         ->capture_default_str();
     cmd->add_option("--shift", o.shift, "shift: delta t along the manifold, -1..1")->capture_default_str();
     cmd->add_option("--shift2", o.shift2, "shift: delta t2 (2D manifolds)")->capture_default_str();
@@ -71,7 +72,7 @@ ocio::ManifoldTransformRcPtr makeTransform(const std::string& path, const LookOp
     t->setStrength(o.strength);
     t->setKeepLightness(o.keepLightness);
     t->setRadius(o.radius);
-    t->setTieSoftness(o.tieSoftness);
+    t->setSoftness(o.softness);
     const double dt[2] = {o.shift, o.shift2};
     t->setShift(dt);
     ocioCall(path, [&] { t->validate(); });

@@ -30,8 +30,8 @@ LookStyle parseLookStyle(const std::string& text) {
 void LookParams::validate(int manifoldDim) const {
     if (!(strength >= 0 && strength <= 1))
         throw InputError("look: strength must be in [0, 1], got " + std::to_string(strength));
-    if (!(tieSoftness >= 0 && tieSoftness <= 100))
-        throw InputError("look: the tie softness must be in [0, 100] CIEDE2000, got " + std::to_string(tieSoftness));
+    if (!(softness >= 0 && softness <= 100))
+        throw InputError("look: the softness must be in [0, 100] CIEDE2000, got " + std::to_string(softness));
     if (!(radius >= 0 && std::isfinite(radius)))
         throw InputError("look: the radius must be a finite CIEDE2000 distance >= 0 (0 = no limit), got " +
                          std::to_string(radius));
@@ -74,19 +74,14 @@ double ManifoldLook::weight(double distance) const {
 }
 
 Lab ManifoldLook::project(const Lab& c) const {
-    const std::vector<Projection> basins = m_projector.projectBasins(c);
-    const double nearest = basins.front().deltaE;
-    // The (soft) target: the nearest colour, blended with near-ties (see LookParams).
-    double sum = 0;
-    Lab target{0, 0, 0};
-    for (const Projection& p : basins) {
-        const double gap = p.deltaE - nearest;
-        const double k = m_params.tieSoftness > 0 ? std::exp(-gap / m_params.tieSoftness) : (gap == 0 ? 1.0 : 0.0);
-        if (k < 1e-12) continue;
-        sum += k;
-        target.L += k * p.lab.L, target.a += k * p.lab.a, target.b += k * p.lab.b;
+    Lab target;
+    double nearest = 0;
+    if (m_params.softness > 0) {
+        target = m_projector.softNearest(c, m_params.softness, nearest);
+    } else {
+        const Projection p = m_projector.project(c);
+        target = p.lab, nearest = p.deltaE;
     }
-    target.L /= sum, target.a /= sum, target.b /= sum;  // sum >= 1: the nearest has weight 1
     const double w = m_params.strength * weight(nearest);
     Lab out{c.L + w * (target.L - c.L), c.a + w * (target.a - c.a), c.b + w * (target.b - c.b)};
     if (m_params.keepLightness) out.L = c.L;

@@ -160,6 +160,30 @@ std::vector<Projection> ManifoldProjector::projectBasins(const Lab& query) const
 
 Projection ManifoldProjector::project(const Lab& query) const { return projectBasins(query).front(); }
 
+Lab ManifoldProjector::softNearest(const Lab& query, double softness, double& nearestDeltaE) const {
+    Lab q = query;
+    if (!std::isfinite(q.L) || !std::isfinite(q.a) || !std::isfinite(q.b)) q = {0, 0, 0};
+    const size_t n = m_L.size();
+    std::vector<float> d(n);
+    const float qL = float(q.L), qa = float(q.a), qb = float(q.b);
+    float dmin = std::numeric_limits<float>::infinity();
+    for (size_t k = 0; k < n; ++k) {
+        d[k] = deltaE2000Fast(qL, qa, qb, m_L[k], m_a[k], m_b[k]);
+        dmin = std::min(dmin, d[k]);
+    }
+    nearestDeltaE = dmin;
+    // Long sum of many small weights: double. The nearest sample has weight 1, so sum >= 1.
+    double sum = 0, L = 0, a = 0, b = 0;
+    const double inv = 1.0 / softness;
+    for (size_t k = 0; k < n; ++k) {
+        const double gap = double(d[k] - dmin) * inv;
+        if (gap > 30) continue;  // exp(-30) ~ 1e-13
+        const double w = std::exp(-gap);
+        sum += w, L += w * m_L[k], a += w * m_a[k], b += w * m_b[k];
+    }
+    return {L / sum, a / sum, b / sum};
+}
+
 Projection ManifoldProjector::projectLinear(const Rgb& linear) const {
     return project(linearRgbToLab(linear));
 }

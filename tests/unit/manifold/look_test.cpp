@@ -30,9 +30,9 @@ const Manifold& curve() {
     return m;
 }
 
-LookParams project(double strength, double radius = 0, bool keepLightness = false, double tieSoftness = 0) {
+LookParams project(double strength, double radius = 0, bool keepLightness = false, double softness = 0) {
     LookParams p;
-    p.tieSoftness = tieSoftness;
+    p.softness = softness;
     p.style = LookStyle::Project;
     p.strength = strength;
     p.radius = radius;
@@ -98,19 +98,24 @@ TEST(Look, TheRadiusLeavesUnrelatedColoursAloneAndFadesContinuously) {
     EXPECT_LT(maxStep, 0.5);
 }
 
-TEST(Look, TieSoftnessChangesOnlyColoursNearATieAndMakesTheTieContinuous) {
+TEST(Look, SoftnessStaysCloseToTheNearestColourNearTheManifoldAndMakesTiesContinuous) {
     const ManifoldLook hard(curve(), project(1)), soft(curve(), project(1, 0, false, 1.0));
     const ManifoldProjector projector(curve());
+    // Near the manifold (where a radius-limited look acts) the soft target is within a fraction
+    // of a CIEDE2000 unit of the nearest colour: the bias grows with distance as the basin of
+    // the distance widens (about curvature x distance x softness).
     Rng rng(21);
-    int clear = 0;
-    for (int i = 0; i < 200; ++i) {
-        const Rgb c{rng.uniformDouble(), rng.uniformDouble(), rng.uniformDouble()};
-        const auto basins = projector.projectBasins(linearRgbToLab(c));
-        if (basins.size() > 1 && basins[1].deltaE - basins[0].deltaE < 30) continue;
-        ++clear;  // no rival within 30 softness: exp(-30) is nothing
-        EXPECT_LT(dE(hard.apply(c), soft.apply(c)), 1e-6);
+    double worstNear = 0;
+    int near = 0;
+    for (int i = 0; i < 400 && near < 40; ++i) {
+        const Rgb on = curve().evaluateLinear(rng.uniformDouble());
+        const Rgb c{on.r + 0.04 * (rng.uniformDouble() - 0.5), on.g + 0.04 * (rng.uniformDouble() - 0.5), on.b};
+        if (projector.projectLinear(c).deltaE > 5) continue;
+        ++near;
+        worstNear = std::max(worstNear, dE(hard.apply(c), soft.apply(c)));
     }
-    EXPECT_GT(clear, 10);
+    EXPECT_GT(near, 20);
+    EXPECT_LT(worstNear, 0.5);
     // Across a tie the hard look jumps and the soft one does not: walk a segment between two
     // colours that project to different turns of the helix.
     const Rgb a = curve().evaluateLinear(0.2), b = curve().evaluateLinear(0.8);

@@ -33,12 +33,11 @@ struct LookParams {
     // at full effect up to radius / 2 and fading smoothly (a cubic) to none at the radius, so
     // the look stays continuous. 0 = no limit.
     double radius = 0.0;
-    // Project: where two parts of the manifold are almost equally near (the medial axis of a
-    // fold), the nearest colour jumps from one to the other. Their targets are blended with
-    // weights exp(-(dE_i - dE_min) / tieSoftness), so the look is continuous across the tie and
-    // a baked table can follow it; colours more than a few tieSoftness nearer one part get
-    // exactly its nearest colour. 0 = always the nearest alone (discontinuous at ties).
-    double tieSoftness = 1.0;
+    // Project: the target is ManifoldProjector::softNearest with this softness (CIEDE2000): the
+    // nearest manifold colour, except that where two parts of the manifold are almost equally
+    // near (a fold, a wiggle) their colours are blended, so the look is smooth everywhere and a
+    // baked table follows it. 0 = the exact nearest colour (jumps at ties).
+    double softness = 1.0;
     // Shift: delta t along the manifold (t[1] only for a patch).
     double shift[2] = {0, 0};
 

@@ -47,6 +47,12 @@ public:
     // first; project() is the first of them.
     std::vector<Projection> projectBasins(const Lab& query) const;
     Projection projectLinear(const Rgb& linear) const;
+    // A soft nearest colour: the mean of the dense samples of f weighted by
+    // exp(-(dE_k - dE_min) / softness). Unlike the nearest colour it is a smooth function of the
+    // query everywhere (no jump where two parts of the manifold are equally near, nor where a new
+    // local minimum appears), within about curvature x softness^2 of f. `nearestDeltaE` gets
+    // dE_min, the CIEDE2000 to the nearest dense sample (continuous in the query).
+    Lab softNearest(const Lab& query, double softness, double& nearestDeltaE) const;
     const Manifold& manifold() const { return m_manifold; }
 
 private:

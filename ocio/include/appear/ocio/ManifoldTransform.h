@@ -58,9 +58,9 @@ public:
     // CIEDE2000 radius limiting PROJECT and SHIFT (0 = none).
     double getRadius() const noexcept { return m_radius; }
     void setRadius(double r) noexcept { m_radius = r; }
-    // PROJECT: blend of near-tied targets at folds, in CIEDE2000 (0 = nearest only; see LookParams).
-    double getTieSoftness() const noexcept { return m_tieSoftness; }
-    void setTieSoftness(double s) noexcept { m_tieSoftness = s; }
+    // PROJECT: softness of the nearest colour, CIEDE2000 (0 = exact nearest; see LookParams).
+    double getSoftness() const noexcept { return m_softness; }
+    void setSoftness(double s) noexcept { m_softness = s; }
     // SHIFT's delta t (the second value only for a 2D manifold).
     void getShift(double (&dt)[2]) const noexcept { dt[0] = m_shift[0], dt[1] = m_shift[1]; }
     void setShift(const double (&dt)[2]) noexcept { m_shift[0] = dt[0], m_shift[1] = dt[1]; }
@@ -86,7 +86,7 @@ private:
     double m_strength = 1.0;
     bool m_keepLightness = false;
     double m_radius = 0.0;
-    double m_tieSoftness = 1.0;
+    double m_softness = 1.0;
     double m_shift[2] = {0, 0};
 };
 
