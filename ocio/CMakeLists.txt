@@ -4,3 +4,10 @@ add_library(appear_ocio src/ManifoldTransform.cpp src/ManifoldProcessor.cpp src/
 add_library(appear::ocio ALIAS appear_ocio)
 target_include_directories(appear_ocio PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(appear_ocio PUBLIC appear::manifold appear::color PkgConfig::OCIO PRIVATE fmt::fmt appear::build_flags)
+
+# The GPU path: OCIO's GLSL run headless through OSMesa (a separate target: only what needs GL
+# links it).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_library(appear_ocio_gpu src/GpuApply.cpp)
+add_library(appear::ocio_gpu ALIAS appear_ocio_gpu)
+target_link_libraries(appear_ocio_gpu PUBLIC appear::ocio PkgConfig::OCIO PRIVATE PkgConfig::OSMESA appear::build_flags)

@@ -6,8 +6,14 @@
 
 namespace appear::ocio {
 
-ManifoldProcessor::ManifoldProcessor(const ManifoldTransform& t)
-    : m_look(t.getManifold(), t.resolvedParams()), m_cacheId(t.getCacheID()) {}
+ManifoldProcessor::ManifoldProcessor(const ManifoldTransform& t, ManifoldProcessorQuality quality, int tableSize,
+                                     int nthreads)
+    : m_look(t.getManifold(), t.resolvedParams()), m_cacheId(t.getCacheID()) {
+    if (quality == MANIFOLD_PROCESSOR_TABLE) {
+        m_table = std::make_unique<PackedLookTable>(tabulateLook(m_look, HdrShaper{}, tableSize, nthreads));
+        m_cacheId += ":table" + std::to_string(tableSize);
+    }
+}
 
 void ManifoldProcessor::apply(OCIO::ImageDesc& img, int nthreads) const {
     auto* packed = dynamic_cast<OCIO::PackedImageDesc*>(&img);
@@ -21,10 +27,18 @@ void ManifoldProcessor::apply(OCIO::ImageDesc& img, int nthreads) const {
         packed->getYStrideBytes() != pixelBytes * packed->getWidth() || packed->getChannelOrder() != (channels == 3 ? OCIO::CHANNEL_ORDERING_RGB : OCIO::CHANNEL_ORDERING_RGBA))
         throw OCIO::Exception("ManifoldProcessor: only tightly packed RGB / RGBA images are supported");
     auto* data = static_cast<float*>(packed->getData());
-    m_look.apply(data, size_t(packed->getWidth()) * size_t(packed->getHeight()), int(channels), nthreads);
+    const size_t pixels = size_t(packed->getWidth()) * size_t(packed->getHeight());
+    if (m_table)
+        m_table->apply(data, pixels, int(channels), nthreads);
+    else
+        m_look.apply(data, pixels, int(channels), nthreads);
 }
 
 void ManifoldProcessor::applyRGB(float* pixel) const {
+    if (m_table) {
+        m_table->apply(pixel, 1, 3, 1);
+        return;
+    }
     const Rgb out = m_look.apply(Rgb{pixel[0], pixel[1], pixel[2]});
     pixel[0] = float(out.r), pixel[1] = float(out.g), pixel[2] = float(out.b);
 }

@@ -88,9 +88,14 @@ std::string ManifoldTransform::getCacheID() const {
     return os.str();
 }
 
-ConstManifoldProcessorRcPtr ManifoldTransform::getProcessor() const {
+ConstManifoldProcessorRcPtr ManifoldTransform::getProcessor(ManifoldProcessorQuality quality, int tableSize,
+                                                            int nthreads) const {
     validate();
-    return std::make_shared<const ManifoldProcessor>(*this);
+    try {
+        return std::make_shared<const ManifoldProcessor>(*this, quality, tableSize, nthreads);
+    } catch (const InputError& e) {
+        throw OCIO::Exception(e.what());
+    }
 }
 
 std::ostream& operator<<(std::ostream& os, const ManifoldTransform& t) {

@@ -201,13 +201,16 @@ struct ApplyVerbOptions {
     std::string manifold;
     std::vector<std::string> inputs;
     LookOptions look;
-    std::string outDir, out, suffix, dataType;
-    int jobs = 1, threads = 0;
+    std::string outDir, out, suffix, dataType, quality = "exact";
+    int jobs = 1, threads = 0, tableSize = 65;
 };
 
 int runApply(const ApplyVerbOptions& o) {
     auto t = makeTransform(o.manifold, o.look);
-    const auto processor = ocioCall(o.manifold, [&] { return t->getProcessor(); });
+    const auto processor = ocioCall(o.manifold, [&] {
+        return t->getProcessor(o.quality == "table" ? ocio::MANIFOLD_PROCESSOR_TABLE : ocio::MANIFOLD_PROCESSOR_EXACT,
+                               o.tableSize, o.threads);
+    });
     const std::vector<std::string> inputs = expandInputs(o.inputs);
     if (o.out.empty() == o.outDir.empty()) throw InputError("give either -o FILE (one input) or --out-dir DIR");
     if (!o.out.empty() && inputs.size() != 1) throw InputError("-o takes one input; use --out-dir for several");
@@ -300,10 +303,17 @@ void addOcioVerb(CLI::App& app, ExitCode& exit) {
     apply->add_option("--suffix", a->suffix, "Added to output file names in --out-dir");
     apply->add_option("--type", a->dataType, "Output storage: uint8, uint16, half, float (default: by format)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
+    apply->add_option("--quality", a->quality,
+                      "exact: the look per pixel (reference); table: tabulated once, ~600x faster, "
+                      "mean error ~0.1 CIEDE2000 at 65 (docs/ocio.md)")
+        ->check(CLI::IsMember({"exact", "table"}))->capture_default_str();
+    apply->add_option("--table-size", a->tableSize, "Table nodes per axis for --quality table (3..129)")
+        ->capture_default_str();
     apply->add_option("--jobs", a->jobs, "Images processed at once")->check(CLI::PositiveNumber)->capture_default_str();
     apply->add_option("--threads", a->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
     apply->footer("Examples:\n  appear ocio apply banana.cmf photo.exr --strength 0.7 -o graded.exr\n"
                   "  appear ocio apply banana.cmf shots/ --style shift --shift 0.2 --out-dir graded/ --jobs 2\n"
+                  "  appear ocio apply banana.cmf plate.exr --quality table --type float -o plate.graded.exr\n"
                   "Continues past a bad image and exits 1 if any failed.");
     apply->callback([a, &exit] { exit.value = runApply(*a); });
 }

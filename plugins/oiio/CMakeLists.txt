@@ -4,3 +4,9 @@ add_library(appear::oiio ALIAS appear_oiio)
 target_include_directories(appear_oiio PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(appear_oiio PUBLIC appear::image appear::files PRIVATE appear::color OpenImageIO::OpenImageIO
   appear::build_flags)
+
+# cmf.imageio.so: the OIIO format plugin for .cmf (stock iinfo / oiiotool / iv read manifolds).
+add_library(cmf_imageio MODULE src/cmf_imageio.cpp)
+set_target_properties(cmf_imageio PROPERTIES PREFIX "" OUTPUT_NAME "cmf.imageio" CXX_VISIBILITY_PRESET hidden)
+target_link_libraries(cmf_imageio PRIVATE appear::files appear::manifold appear::color OpenImageIO::OpenImageIO
+  appear::build_flags)

@@ -6,7 +6,7 @@ find_program(IINFO iinfo REQUIRED)
 find_program(IDIFF idiff REQUIRED)
 
 set(_env "APPEAR=$<TARGET_FILE:appear>" "APPEAR_SAMPLES=${APPEAR_SAMPLES_DIR}"
-         "APPEAR_SOURCE=${PROJECT_SOURCE_DIR}")
+         "APPEAR_SOURCE=${PROJECT_SOURCE_DIR}" "APPEAR_OIIO_PLUGINS=$<TARGET_FILE_DIR:cmf_imageio>")
 file(GLOB _scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh)
 foreach(_script ${_scripts})
   get_filename_component(_name ${_script} NAME_WE)

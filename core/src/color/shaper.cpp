@@ -4,10 +4,22 @@
 #include <cmath>
 #include <sstream>
 
-#include <appear/color/srgb.h>
 #include <appear/util/error.h>
 
 namespace appear {
+namespace {
+// CIE 1976 lightness L*(Y) / 100 with the exact rational constants (continuous at the joint).
+constexpr double kEpsilon = 216.0 / 24389.0, kKappa = 24389.0 / 27.0;
+double lightness(double y) { return y > kEpsilon ? 1.16 * std::cbrt(y) - 0.16 : kKappa * y / 100.0; }
+double lightnessInverse(double l) {
+    const double L = 100.0 * l;
+    if (L > 8.0) {
+        const double f = (L + 16.0) / 116.0;
+        return f * f * f;
+    }
+    return L / kKappa;
+}
+}  // namespace
 
 void HdrShaper::validate() const {
     if (stops < 0 || stops > 16) throw InputError("shaper: stops must be in [0, 16], got " + std::to_string(stops));
@@ -23,7 +35,7 @@ double HdrShaper::maxLinear() const { return std::ldexp(1.0, stops); }
 
 double HdrShaper::encode(double x) const {
     if (!(x > 0)) return 0.0;  // negatives, zero and NaN
-    if (x <= 1) return sdrFraction * srgbEncode(x);
+    if (x <= 1) return sdrFraction * lightness(x);
     if (stops == 0) return 1.0;
     const double e = sdrFraction + (1 - sdrFraction) * std::log2(x) / double(stops);
     return std::min(e, 1.0);
@@ -32,13 +44,13 @@ double HdrShaper::encode(double x) const {
 double HdrShaper::decode(double e) const {
     if (!(e > 0)) return 0.0;
     e = std::min(e, 1.0);
-    if (e <= sdrFraction) return srgbDecode(e / sdrFraction);
+    if (e <= sdrFraction) return lightnessInverse(e / sdrFraction);
     return std::exp2((e - sdrFraction) / (1 - sdrFraction) * double(stops));
 }
 
 std::string HdrShaper::toString() const {
     std::ostringstream os;
-    os << "sRGB curve on [0, 1] over " << sdrFraction << " of the range, log2 up to 2^" << stops << " = "
+    os << "CIE L* on [0, 1] over " << sdrFraction << " of the range, log2 up to 2^" << stops << " = "
        << maxLinear();
     return os.str();
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include <appear/util/error.h>
+#include <appear/util/parallel.h>
 
 namespace appear {
 
@@ -23,6 +24,52 @@ Rgb LookTable::apply(const Rgb& input, LutInterpolation interpolation) const {
     return shaperOut ? Rgb{shaper.decode(out.r), shaper.decode(out.g), shaper.decode(out.b)} : out;
 }
 
+PackedLookTable::PackedLookTable(LookTable table, LutInterpolation interpolation, int shaperEntries)
+    : m_table(std::move(table)), m_interpolation(interpolation) {
+    if (shaperEntries < 16 || shaperEntries > 65536) throw InputError("look table: shaper entries must be in [16, 65536]");
+    const HdrShaper& s = m_table.shaper;
+    const size_t n = size_t(shaperEntries);
+    m_forward.resize(n), m_inverse.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        const double u = double(i) / double(n - 1);
+        m_forward[i] = float(s.encode(u * s.maxLinear()));
+        m_inverse[i] = float(s.decode(u));
+    }
+    m_forwardScale = float(double(n - 1) / s.maxLinear());
+    m_inverseScale = float(n - 1);
+}
+
+namespace {
+// Linear interpolation in a table over [0, (n - 1) / scale]; NaN and negatives read entry 0.
+inline float lookup(const std::vector<float>& t, float scale, float x) {
+    float u = x * scale;
+    const float last = float(t.size() - 1);
+    u = u > 0.0f ? (u < last ? u : last) : 0.0f;
+    size_t i = size_t(u);
+    if (i >= t.size() - 1) i = t.size() - 2;
+    const float f = u - float(i);
+    return t[i] + f * (t[i + 1] - t[i]);
+}
+}  // namespace
+
+void PackedLookTable::applyPixel(float* p) const {
+    float in[3];
+    for (int k = 0; k < 3; ++k) in[k] = m_table.shaperIn ? lookup(m_forward, m_forwardScale, p[k]) : p[k];
+    m_table.table.applyFloat(in, p, m_interpolation);
+    if (m_table.shaperOut)
+        for (int k = 0; k < 3; ++k) p[k] = lookup(m_inverse, m_inverseScale, p[k]);
+}
+
+void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthreads) const {
+    if (channels != 3 && channels != 4) throw InputError("look table: packed buffers must have 3 or 4 channels");
+    parallelForRange(
+        0, int64_t(pixels),
+        [&](int64_t b, int64_t e) {
+            for (int64_t i = b; i < e; ++i) applyPixel(data + size_t(i) * size_t(channels));
+        },
+        nthreads, 4096);
+}
+
 LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int size, int nthreads) {
     shaper.validate();
     if (size < 3 || size > 129)
@@ -32,7 +79,8 @@ LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int si
     t.shaper = shaper;
     // The shaper's knee (linear 1.0, where the sRGB curve meets the log segment) goes on a
     // table node: a cell straddling the kink would interpolate across it (on a fruit manifold at
-    // 65^3 the max error over a photo fell from 2.4 to 2.1 CIEDE2000, the mean from 0.11 to 0.05).
+    // 65^3, with the sRGB-curve shaper of the time, the max error over a photo fell from 2.4 to 2.1
+    // CIEDE2000 and the mean from 0.11 to 0.05).
     if (shaper.stops > 0) {
         const double nodes = std::round(shaper.sdrFraction * double(size - 1));
         t.shaper.sdrFraction = std::clamp(nodes, 1.0, double(size - 2)) / double(size - 1);

@@ -37,6 +37,8 @@ public:
     const std::vector<float>& table() const { return m_table; }
 
     Rgb apply(const Rgb& c, LutInterpolation interpolation) const;
+    // The float inner loop: one colour (in and out may alias).
+    void applyFloat(const float in[3], float out[3], LutInterpolation interpolation) const;
     // Applies the table to the first three channels of every pixel, in place.
     void apply(ImageView image, LutInterpolation interpolation, int nthreads = 0) const;
 
@@ -44,7 +46,6 @@ private:
     size_t index(int r, int g, int b) const {
         return 3 * ((size_t(b) * size_t(m_size) + size_t(g)) * size_t(m_size) + size_t(r));
     }
-    void applyFloat(const float in[3], float out[3], LutInterpolation interpolation) const;
 
     int m_size;
     Rgb m_min, m_max;

@@ -6,13 +6,16 @@ namespace appear {
 
 // A 1D shaper that lets a 3D lookup table over [0, 1]^3 cover scene-linear HDR values.
 //
-// e(x) = f * srgbEncode(x)                              for 0 <= x <= 1
+// e(x) = f * L*(x) / 100                               for 0 <= x <= 1
 //        f + (1 - f) * log2(x) / stops                  for 1 < x <= 2^stops
-// with f = sdrFraction. The display range keeps most of the table's nodes (f = 0.85 gives a 65^3
-// table 55 intervals over [0, 1], where a plain sRGB-encoded table has 64) and `stops` stops of
-// highlights above 1 share the rest, so HDR input does not clamp at the cube's edge. Below 0 and
-// above 2^stops the shaper clamps (a baked table cannot extrapolate; the direct transform does).
-// NaN encodes as 0. decode() is the exact inverse on [0, 1].
+// with f = sdrFraction and L* the CIE 1976 lightness of x taken as a luminance. The display range
+// keeps most of the table's nodes (f = 0.85 gives a 65^3 table 55 intervals over [0, 1]) spaced
+// evenly in lightness, so a table cell spans about as many CIEDE2000 units in the shadows as in
+// the highlights (an sRGB-curve shaper had cells twice as wide in lightness near black: the max
+// error of a baked fruit look over the photographs was 1.66 with it and 1.30 with L*, at 65^3);
+// `stops` stops of highlights above 1 share the rest, so HDR input does not clamp at the cube's
+// edge. Below 0 and above 2^stops the shaper clamps (a baked table cannot extrapolate; the direct
+// transform does). NaN encodes as 0. decode() is the exact inverse on [0, 1].
 struct HdrShaper {
     int stops = 4;              // 2^4 = 16: highlights up to 16 x diffuse white
     double sdrFraction = 0.85;  // share of the encoded range given to [0, 1]

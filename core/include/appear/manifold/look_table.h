@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstddef>
+#include <vector>
+
 #include <appear/color/lut3d.h>
 #include <appear/color/shaper.h>
 #include <appear/manifold/look.h>
@@ -21,6 +24,26 @@ struct LookTable {
     // Applies the tabulated look to one scene-linear colour (or coordinate triple), as a host
     // applying the same pieces does.
     Rgb apply(const Rgb& c, LutInterpolation interpolation) const;
+};
+
+// A LookTable prepared for bulk float work, as a host applying the baked pieces does: the shaper
+// and its inverse as 1D tables with linear interpolation (`shaperEntries`, like the baked
+// Lut1D), the 3D table in float. Applies in place to packed RGB / RGBA floats, in parallel;
+// NaN reads as 0 and values clamp to the table's range, so every output is finite.
+class PackedLookTable {
+public:
+    explicit PackedLookTable(LookTable table, LutInterpolation interpolation = LutInterpolation::Tetrahedral,
+                             int shaperEntries = 4096);
+    void apply(float* data, size_t pixels, int channels, int nthreads = 0) const;
+    const LookTable& table() const { return m_table; }
+
+private:
+    void applyPixel(float* p) const;
+
+    LookTable m_table;
+    LutInterpolation m_interpolation;
+    std::vector<float> m_forward, m_inverse;  // shaper.encode over [0, max], shaper.decode over [0, 1]
+    float m_forwardScale = 0, m_inverseScale = 0;
 };
 
 // The coordinate box a decode table covers: t in [0, 1] and offsets of +-0.5 (+-50 CIELAB

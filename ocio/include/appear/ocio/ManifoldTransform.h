@@ -12,6 +12,7 @@
 #include <OpenColorIO/OpenColorIO.h>
 
 #include <appear/manifold/look.h>
+#include <appear/manifold/look_table.h>
 #include <appear/manifold/manifold.h>
 
 namespace appear::ocio {
@@ -27,6 +28,14 @@ enum ManifoldStyle {
 const char* ManifoldStyleToString(ManifoldStyle style);
 // Throws OCIO::Exception for an unknown name (lists the valid ones).
 ManifoldStyle ManifoldStyleFromString(const char* name);
+
+// EXACT evaluates the look per pixel (the reference); TABLE tabulates it once (tableSize^3 with
+// the HDR shaper, as a bake does) and interpolates, for bulk work: docs/ocio.md has the
+// accuracy and speed of both.
+enum ManifoldProcessorQuality {
+    MANIFOLD_PROCESSOR_EXACT = 0,
+    MANIFOLD_PROCESSOR_TABLE,
+};
 
 class ManifoldTransform;
 using ManifoldTransformRcPtr = std::shared_ptr<ManifoldTransform>;
@@ -73,8 +82,10 @@ public:
     // The core look this transform runs, direction resolved (validate() first).
     LookParams resolvedParams() const;
 
-    // A processor that applies the transform; throws OCIO::Exception if validate() does.
-    ConstManifoldProcessorRcPtr getProcessor() const;
+    // A processor that applies the transform; throws OCIO::Exception if validate() does. A
+    // TABLE processor is built in parallel (nthreads, 0 = all cores).
+    ConstManifoldProcessorRcPtr getProcessor(ManifoldProcessorQuality quality = MANIFOLD_PROCESSOR_EXACT,
+                                             int tableSize = 65, int nthreads = 0) const;
 
 private:
     ManifoldTransform() = default;
@@ -96,7 +107,7 @@ std::ostream& operator<<(std::ostream& os, const ManifoldTransform& t);
 // OCIO's CPUProcessor::apply. Scene-linear Rec.709 in and out for the colour styles.
 class ManifoldProcessor {
 public:
-    explicit ManifoldProcessor(const ManifoldTransform& t);
+    ManifoldProcessor(const ManifoldTransform& t, ManifoldProcessorQuality quality, int tableSize, int nthreads);
 
     // 32-bit float, 3 or 4 channels, packed (OCIO::PackedImageDesc with default strides);
     // throws OCIO::Exception otherwise. nthreads 0 = all cores.
@@ -107,6 +118,7 @@ public:
 
 private:
     ManifoldLook m_look;
+    std::unique_ptr<PackedLookTable> m_table;  // TABLE quality only
     std::string m_cacheId;
 };
 
