@@ -30,5 +30,6 @@ std::string colorChecksSection(DemoContext& ctx);
 std::string deltaEExampleSection(DemoContext& ctx);
 std::string benchSection(DemoContext& ctx);
 std::string manifoldSection(DemoContext& ctx);
+std::string ocioSection(DemoContext& ctx);  // only with OpenColorIO
 
 }  // namespace appear::cli

@@ -39,6 +39,9 @@ int runDemo(const DemoOptions& o) {
     body += colorChecksSection(ctx);
     body += deltaEExampleSection(ctx);
     body += manifoldSection(ctx);
+#ifdef APPEAR_HAVE_OCIO
+    body += ocioSection(ctx);
+#endif
     body += benchSection(ctx);
     body += samplesSection(ctx);
 
