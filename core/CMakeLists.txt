@@ -39,3 +39,7 @@ appear_core_component(manifold
           src/manifold/top_eigen.cpp src/manifold/quality.cpp src/manifold/synthetic.cpp src/manifold/acquire.cpp src/manifold/palette.cpp src/manifold/family.cpp src/manifold/cube_view.cpp
           src/manifold/chart.cpp src/manifold/look.cpp src/manifold/look_table.cpp
   DEPENDS appear::color appear::image appear::util Eigen3::Eigen)
+
+appear_core_component(balance
+  SOURCES src/balance/baselines.cpp
+  DEPENDS appear::manifold appear::color appear::image appear::util)
