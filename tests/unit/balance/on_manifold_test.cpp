@@ -1,0 +1,128 @@
+#include <appear/balance/on_manifold.h>
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include <appear/balance/baselines.h>
+#include <appear/color/angular_error.h>
+#include <appear/manifold/reduce.h>
+#include <appear/util/error.h>
+#include <appear/util/rng.h>
+
+namespace appear {
+namespace {
+
+// A "skin-like" class: warm, moderately saturated colours over a range of shading and hue
+// (a band in the RGB cube), and its 1D SOM manifold.
+Rgb classColour(double t, double shade) {
+    return {shade * (0.55 + 0.25 * t), shade * (0.35 + 0.15 * t), shade * (0.25 + 0.05 * t)};
+}
+
+const Manifold& classManifold() {
+    static const Manifold m = [] {
+        Histogram3 h(SourceSpace::LinearRgb, 16);
+        Rng rng(2);
+        for (int i = 0; i < 20000; ++i) {
+            const Rgb c = classColour(rng.uniformDouble(), 0.3 + 0.7 * rng.uniformDouble());
+            h.add(c);
+        }
+        ReductionParams p;
+        p.method = ReductionMethod::Som;
+        return reduce(compactColors(h, DensityParams{}), p, 2);
+    }();
+    return m;
+}
+
+const OnManifoldClass& classTable() {
+    static const OnManifoldClass c(classManifold(), OnManifoldParams{}, 2);
+    return c;
+}
+
+// An image: the class in the middle (mask), a grey-ish background around, all lit by `l`, noise.
+Image scene(const Rgb& l, std::vector<uint8_t>& mask, uint64_t seed = 3) {
+    const int w = 80, h = 60;
+    Image img(w, h, 3);
+    mask.assign(size_t(w * h), 0);
+    Rng rng(seed);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const size_t i = size_t(y) * size_t(w) + size_t(x);
+            const bool in = std::hypot(x - 40.0, y - 30.0) < 22;
+            Rgb c = in ? classColour(double(x) / w, 0.35 + 0.6 * double(y) / h)
+                       : Rgb{0.2 + 0.3 * rng.uniformDouble(), 0.25, 0.2 + 0.4 * rng.uniformDouble()};
+            mask[i] = in ? 1 : 0;
+            const double noise = 0.005 * (rng.uniformDouble() - 0.5);
+            img.values()[3 * i] = float(c.r * l.r + noise);
+            img.values()[3 * i + 1] = float(c.g * l.g + noise);
+            img.values()[3 * i + 2] = float(c.b * l.b + noise);
+        }
+    return img;
+}
+
+TEST(OnManifold, RecoversACastWhereGreyWorldIsFooledByTheClassColour) {
+    for (const Rgb& l : {Rgb{1, 1, 1}, Rgb{1.25, 1.0, 0.6}, Rgb{0.75, 1.0, 1.3}}) {
+        std::vector<uint8_t> mask;
+        const Image img = scene(l, mask);
+        const OnManifoldEstimate e = estimateOnManifold(img, {{&classTable(), mask}}, 2);
+        ASSERT_FALSE(e.fallback);
+        const double err = angularErrorDegrees(e.illuminant, l);
+        const double grey = angularErrorDegrees(estimateBaseline(img, mask, BaselineMethod::GreyWorld).illuminant, l);
+        EXPECT_LT(err, 2.0) << l;
+        EXPECT_LT(err, 0.5 * grey) << l;
+        EXPECT_GT(e.confidence, 0.0);
+        EXPECT_LE(e.confidence, 1.0);
+    }
+}
+
+TEST(OnManifold, AnImageAlreadyOnTheManifoldComesOutWhite) {
+    std::vector<uint8_t> mask;
+    const Image img = scene({1, 1, 1}, mask);
+    const OnManifoldEstimate e = estimateOnManifold(img, {{&classTable(), mask}}, 2);
+    EXPECT_LT(angularErrorDegrees(e.illuminant, {1, 1, 1}), 2.0);
+}
+
+TEST(OnManifold, HardCasesFallBackOrStayFinite) {
+    std::vector<uint8_t> mask;
+    Image img = scene({1.2, 1.0, 0.7}, mask);
+    // Empty mask, a mask of saturated pixels, of black pixels: fallback with a reason.
+    const std::vector<uint8_t> empty(mask.size(), 0);
+    EXPECT_TRUE(estimateOnManifold(img, {{&classTable(), empty}}, 2).fallback);
+    Image sat(8, 8, 3, 1.0f), black(8, 8, 3, 0.0f), nan(8, 8, 3, std::numeric_limits<float>::quiet_NaN());
+    for (const Image* i : {&sat, &black, &nan}) {
+        const OnManifoldEstimate e = estimateOnManifold(*i, {{&classTable(), {}}}, 2);
+        EXPECT_TRUE(e.fallback);
+        EXPECT_FALSE(e.reason.empty());
+        EXPECT_DOUBLE_EQ(e.illuminant.r, 1.0);
+    }
+    // A tiny mask (one pixel), a grey image, an illuminant with a zero channel, HDR: finite.
+    std::vector<uint8_t> one(mask.size(), 0);
+    one[size_t(30 * 80 + 40)] = 1;
+    Image grey(16, 16, 3, 0.4f);
+    Image zero = scene({1.0, 1.0, 0.0}, mask);
+    Image hdr = scene({12.0, 10.0, 8.0}, mask);
+    for (const OnManifoldEstimate& e :
+         {estimateOnManifold(img, {{&classTable(), one}}, 2), estimateOnManifold(grey, {{&classTable(), {}}}, 2),
+          estimateOnManifold(zero, {{&classTable(), mask}}, 2), estimateOnManifold(hdr, {{&classTable(), mask}}, 2)}) {
+        EXPECT_TRUE(std::isfinite(e.illuminant.r) && std::isfinite(e.illuminant.g) && std::isfinite(e.illuminant.b));
+        EXPECT_TRUE(std::isfinite(e.cost));
+        EXPECT_GE(e.confidence, 0.0);
+        EXPECT_LE(e.confidence, 1.0);
+    }
+    EXPECT_TRUE(estimateOnManifold(img, {}, 2).fallback);
+    EXPECT_THROW(estimateOnManifold(img, {{&classTable(), std::vector<uint8_t>(5, 1)}}, 2), InputError);
+}
+
+TEST(OnManifold, TwoClassesInOneImageShareTheIlluminant) {
+    std::vector<uint8_t> mask;
+    const Rgb l{1.2, 1.0, 0.7};
+    const Image img = scene(l, mask);
+    std::vector<uint8_t> left(mask.size(), 0), right(mask.size(), 0);
+    for (size_t i = 0; i < mask.size(); ++i) (i % 80 < 40 ? left : right)[i] = mask[i];
+    const OnManifoldEstimate e = estimateOnManifold(img, {{&classTable(), left}, {&classTable(), right}}, 2);
+    EXPECT_LT(angularErrorDegrees(e.illuminant, l), 2.0);
+}
+
+}  // namespace
+}  // namespace appear
