@@ -41,5 +41,5 @@ appear_core_component(manifold
   DEPENDS appear::color appear::image appear::util Eigen3::Eigen)
 
 appear_core_component(balance
-  SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp
+  SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp src/balance/evaluation.cpp
   DEPENDS appear::manifold appear::color appear::image appear::util)

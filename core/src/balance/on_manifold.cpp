@@ -81,8 +81,12 @@ OnManifoldClass::OnManifoldClass(const Manifold& manifold, const OnManifoldParam
             const size_t r = i % size_t(t.n), g = (i / size_t(t.n)) % size_t(t.n), b = i / (size_t(t.n) * size_t(t.n));
             const Rgb c{t.shaper.decode(double(r) * inv), t.shaper.decode(double(g) * inv), t.shaper.decode(double(b) * inv)};
             double d = 0;
-            projector.softNearest(linearRgbToLab(c), 1.0, d);
-            t.grid[i] = float(d);
+            const Lab lab = linearRgbToLab(c);
+            projector.softNearest(lab, 1.0, d);
+            // Relative to lightness (as at L* = 50): dividing by a brighter illuminant darkens
+            // every pixel toward black, where a class's shading lines meet, and would shrink plain
+            // distances for any wrong chromaticity; relative ones do not.
+            t.grid[i] = float(d * 50.0 / std::max(lab.L, 10.0));
         },
         nthreads, 64);
     t.encode.resize(4096);
