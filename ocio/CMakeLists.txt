@@ -3,7 +3,7 @@
 add_library(appear_ocio src/ManifoldTransform.cpp src/ManifoldProcessor.cpp src/Bake.cpp src/Config.cpp)
 add_library(appear::ocio ALIAS appear_ocio)
 target_include_directories(appear_ocio PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(appear_ocio PUBLIC appear::manifold appear::color PkgConfig::OCIO PRIVATE fmt::fmt appear::build_flags)
+target_link_libraries(appear_ocio PUBLIC appear::manifold appear::balance appear::color PkgConfig::OCIO PRIVATE fmt::fmt appear::build_flags)
 
 # The GPU path: OCIO's GLSL run headless through OSMesa (a separate target: only what needs GL
 # links it).

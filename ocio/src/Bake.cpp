@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <appear/balance/baselines.h>
 #include <appear/util/error.h>
 
 namespace appear::ocio {
@@ -77,6 +78,17 @@ OCIO::GroupTransformRcPtr TableToTransforms(const LookTable& table, const BakeOp
         }
         group->appendTransform(inverse);
     }
+    return group;
+}
+
+OCIO::GroupTransformRcPtr WhiteBalanceToTransforms(const Rgb& illuminant, const std::string& description) {
+    const Rgb l = normaliseIlluminant(illuminant);
+    auto group = OCIO::GroupTransform::Create();
+    group->getFormatMetadata().addChildElement(OCIO::METADATA_DESCRIPTION, description.c_str());
+    auto m = OCIO::MatrixTransform::Create();
+    const double mat[16] = {1 / l.r, 0, 0, 0, 0, 1 / l.g, 0, 0, 0, 0, 1 / l.b, 0, 0, 0, 0, 1};
+    m->setMatrix(mat);
+    group->appendTransform(m);
     return group;
 }
 

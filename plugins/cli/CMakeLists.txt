@@ -5,11 +5,11 @@ add_executable(appear
   verb_version.cpp verb_color.cpp verb_diff.cpp verb_demo.cpp
   input_list.cpp manifold_acquire.cpp manifold_reduce.cpp verb_manifold.cpp verb_manifold_view.cpp
   verb_manifold_family.cpp)
-target_link_libraries(appear PRIVATE appear::oiio appear::files appear::manifold appear::color appear::image appear::util
+target_link_libraries(appear PRIVATE appear::oiio appear::files appear::balance appear::manifold appear::color appear::image appear::util
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO
   appear::build_flags)
 if(APPEAR_WITH_OCIO)
-  target_sources(appear PRIVATE verb_ocio.cpp demo_ocio.cpp)
+  target_sources(appear PRIVATE verb_ocio.cpp demo_ocio.cpp verb_wb.cpp)
   target_link_libraries(appear PRIVATE appear::ocio PkgConfig::OCIO)
   target_compile_definitions(appear PRIVATE APPEAR_HAVE_OCIO=1)
 endif()

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     addManifoldVerb(app, exit);
 #ifdef APPEAR_HAVE_OCIO
     addOcioVerb(app, exit);
+    addWbVerb(app, exit);
 #endif
     addDemoVerb(app, exit);
     try {

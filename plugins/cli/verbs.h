@@ -17,5 +17,6 @@ void addDiffVerb(CLI::App& app, ExitCode& exit);
 void addDemoVerb(CLI::App& app, ExitCode& exit);
 void addManifoldVerb(CLI::App& app, ExitCode& exit);
 void addOcioVerb(CLI::App& app, ExitCode& exit);  // only with OpenColorIO
+void addWbVerb(CLI::App& app, ExitCode& exit);    // only with OpenColorIO (writes CLF)
 
 }  // namespace appear::cli

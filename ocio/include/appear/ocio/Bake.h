@@ -31,6 +31,10 @@ LookTable TabulateTransform(const ManifoldTransform& t, const BakeOptions& optio
 OCIO::GroupTransformRcPtr TableToTransforms(const LookTable& table, const BakeOptions& options,
                                             const std::string& description);
 
+// A white-balance correction (von Kries: RGB divided by the illuminant normalised to unit
+// luminance) as a CLF Matrix op, for pipelines that apply the estimate without appear.
+OCIO::GroupTransformRcPtr WhiteBalanceToTransforms(const Rgb& illuminant, const std::string& description);
+
 // CLF text through OCIO's GroupTransform::write.
 std::string WriteCLF(const OCIO::ConstGroupTransformRcPtr& group);
 // Resolve .cube text (LUT_1D_SIZE / LUT_1D_INPUT_RANGE shaper, then LUT_3D_SIZE). A .cube has

@@ -1,0 +1,272 @@
+// appear wb: white balance by the on-manifold assumption (thesis §7.4.2) or a classic baseline,
+// over many images; writes the corrected images, optionally the correction as CLF for OpenColorIO
+// pipelines, and a report. `appear wb evaluate` runs the spectral ground-truth evaluation.
+
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <appear/balance/baselines.h>
+#include <appear/balance/evaluation.h>
+#include <appear/balance/on_manifold.h>
+#include <appear/files/atomic_file.h>
+#include <appear/files/cmf_format.h>
+#include <appear/files/output_guard.h>
+#include <appear/files/spectra_mat.h>
+#include <appear/oiio/image_io.h>
+#include <appear/ocio/Bake.h>
+#include <appear/util/error.h>
+#include <appear/util/parallel.h>
+#include <appear/util/timer.h>
+
+#include "input_list.h"
+#include "verbs.h"
+
+namespace appear::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ClassSpec {
+    std::string cmf, masks;  // masks: "auto" (alpha if any, else all), "all", or a folder
+};
+
+ClassSpec parseClass(const std::string& text) {
+    const size_t eq = text.find('=');
+    ClassSpec c{text.substr(0, eq), eq == std::string::npos ? "auto" : text.substr(eq + 1)};
+    if (c.cmf.empty() || c.masks.empty()) throw InputError("--class '" + text + "': expected M.cmf or M.cmf=MASKS");
+    return c;
+}
+
+struct WbOptions {
+    std::vector<std::string> inputs, classes;
+    std::string method = "on-manifold", fallback = "grey-world", out, outDir, suffix, dataType, shard;
+    bool clf = false, json = false;
+    int jobs = 1, threads = 0;
+};
+
+// The mask of one class in one image, or empty for the whole image.
+std::vector<uint8_t> classMask(const ClassSpec& c, const std::string& image, const Image& img) {
+    if (c.masks == "all") return {};
+    if (c.masks == "auto") {
+        if (img.channels() < 4) return {};
+        std::vector<uint8_t> m(size_t(img.width()) * size_t(img.height()));
+        for (size_t i = 0; i < m.size(); ++i) m[i] = img.data()[4 * i + 3] >= 0.5f ? 1 : 0;
+        return m;
+    }
+    const fs::path stem = fs::path(image).stem();
+    for (const char* ext : {".png", ".tif", ".tiff", ".exr", ".jpg"}) {
+        const fs::path p = fs::path(c.masks) / (stem.string() + ext);
+        std::error_code ec;
+        if (!fs::exists(p, ec)) continue;
+        const oiio::LoadedImage m = oiio::readImage(p.string());
+        if (m.image.width() != img.width() || m.image.height() != img.height())
+            throw InputError(p.string() + ": the mask is " + std::to_string(m.image.width()) + "x" +
+                             std::to_string(m.image.height()) + ", the image " + std::to_string(img.width()) + "x" +
+                             std::to_string(img.height()));
+        std::vector<uint8_t> out(size_t(img.width()) * size_t(img.height()));
+        for (size_t i = 0; i < out.size(); ++i) out[i] = m.image.data()[size_t(m.image.channels()) * i] >= 0.5f ? 1 : 0;
+        return out;
+    }
+    throw InputError(image + ": no mask named " + stem.string() + ".png (or .tif, .exr, .jpg) in " + c.masks);
+}
+
+int runWb(const WbOptions& o) {
+    if (o.out.empty() == o.outDir.empty()) throw InputError("give either -o FILE (one input) or --out-dir DIR");
+    std::vector<std::string> inputs = expandInputs(o.inputs);
+    if (!o.shard.empty()) {
+        std::vector<std::string> mine;
+        for (size_t i : shardIndices(inputs.size(), parseShard(o.shard))) mine.push_back(inputs[i]);
+        inputs = mine;
+    }
+    if (!o.out.empty() && inputs.size() != 1) throw InputError("-o takes one input; use --out-dir for several");
+    std::error_code ec;
+    if (!o.outDir.empty() && !fs::is_directory(o.outDir, ec)) throw InputError(o.outDir + ": the output folder does not exist");
+    const bool onManifold = o.method == "on-manifold";
+    const BaselineMethod fallback = parseBaselineMethod(o.fallback);
+    const BaselineMethod baseline = onManifold ? fallback : parseBaselineMethod(o.method);
+    if (onManifold && o.classes.empty()) throw InputError("--method on-manifold needs at least one --class M.cmf");
+    std::vector<ClassSpec> specs;
+    std::vector<std::unique_ptr<OnManifoldClass>> tables;
+    for (const std::string& c : o.classes) {
+        specs.push_back(parseClass(c));
+        tables.push_back(std::make_unique<OnManifoldClass>(files::readCmf(specs.back().cmf), OnManifoldParams{}, o.threads));
+    }
+    std::mutex mutex;
+    std::vector<std::string> failures;
+    nlohmann::json report = nlohmann::json::array();
+    std::atomic<int> done{0};
+    parallelFor(
+        0, int64_t(inputs.size()),
+        [&](int64_t k) {
+            const std::string& in = inputs[size_t(k)];
+            try {
+                const std::string out = !o.out.empty() ? o.out
+                    : o.outDir + "/" + fs::path(in).stem().string() + o.suffix + fs::path(in).extension().string();
+                files::requireNotAnInput(out, inputs, false);
+                oiio::LoadedImage img = oiio::readImage(in);
+                Timer timer;
+                nlohmann::json row = {{"image", in}, {"output", out}};
+                Rgb l{1, 1, 1};
+                bool usedFallback = !onManifold;
+                if (onManifold) {
+                    std::vector<ClassPixels> cp;
+                    for (size_t c = 0; c < specs.size(); ++c) cp.push_back({tables[c].get(), classMask(specs[c], in, img.image)});
+                    const OnManifoldEstimate e = estimateOnManifold(img.image, cp, o.threads);
+                    row["class_pixels"] = e.usedPixels;
+                    if (e.fallback) {
+                        usedFallback = true;
+                        row["fallback_reason"] = e.reason;
+                    } else {
+                        l = e.illuminant;
+                        row["confidence"] = e.confidence;
+                        row["cost"] = e.cost;
+                    }
+                }
+                if (usedFallback) {
+                    const IlluminantEstimate e = estimateBaseline(img.image, {}, baseline, {}, o.threads);
+                    l = e.illuminant;
+                    if (e.fallback) row["fallback_reason"] = "no usable pixel: left as is";
+                }
+                row["method"] = usedFallback ? toString(baseline) : "on-manifold";
+                const Rgb n = normaliseIlluminant(l);
+                row["illuminant"] = {n.r, n.g, n.b};
+                correctIlluminant(img.image, n, o.threads);
+                oiio::WriteOptions wo;
+                wo.dataType = o.dataType;
+                oiio::writeImage(out, img.image, wo);
+                if (o.clf) {
+                    const std::string clf = fs::path(out).replace_extension(".wb.clf").string();
+                    files::writeFileAtomic(clf, ocio::WriteCLF(ocio::WhiteBalanceToTransforms(
+                                                    n, "appear wb of " + fs::path(in).filename().string())));
+                    row["clf"] = clf;
+                }
+                row["seconds"] = timer.seconds();
+                std::lock_guard lock(mutex);
+                report.push_back(row);
+                fmt::print(stderr, "wb: [{}/{}] {} -> {} ({}, illuminant {:.3f} {:.3f} {:.3f})\n", ++done, inputs.size(), in,
+                           out, row["method"].get<std::string>(), n.r, n.g, n.b);
+            } catch (const std::exception& e) {
+                std::lock_guard lock(mutex);
+                failures.push_back(in + ": " + e.what());
+                fmt::print(stderr, "wb: {}: {}\n", in, e.what());
+            }
+        },
+        std::max(1, o.jobs));
+    if (o.json) fmt::print("{}\n", nlohmann::json{{"images", report}, {"failed", failures}}.dump(2));
+    fmt::print(o.json ? stderr : stdout, "wb: {} of {} image{} done, {} failed\n", inputs.size() - failures.size(),
+               inputs.size(), inputs.size() == 1 ? "" : "s", failures.size());
+    return failures.empty() ? 0 : 1;
+}
+
+struct EvalOptions {
+    std::string spectra, label = "skin", background = "sur_nickerson.mat", illuminants = "spd_houser.mat",
+                camera = "T_DCS200.mat", canonical = "spd_D65.mat", csv;
+    int scenes = 200, dim = 1, threads = 0;
+    uint64_t seed = 1;
+    bool json = false;
+};
+
+int runEvaluate(const EvalOptions& o) {
+    auto read = [&](const std::string& name) { return files::readSpectralMat((fs::path(o.spectra) / name).string()); };
+    const SpectralSet all = read("sur_vrhel.mat");
+    SpectralSet cls;
+    cls.start = all.start, cls.step = all.step, cls.count = all.count;
+    for (size_t i = 0; i < all.spectra.size(); ++i) {
+        std::string l = i < all.labels.size() ? all.labels[i] : "";
+        std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        if (l.find(o.label) != std::string::npos) cls.spectra.push_back(all.spectra[i]), cls.labels.push_back(all.labels[i]);
+    }
+    if (cls.spectra.size() < 2) throw InputError("sur_vrhel.mat: fewer than two spectra labelled '" + o.label + "'");
+    EvaluationParams ep;
+    ep.scenes = o.scenes;
+    ep.seed = o.seed;
+    ep.reduction.dim = o.dim;
+    Timer timer;
+    const Evaluation ev = evaluateWhiteBalance(cls, read(o.background), read(o.illuminants), read(o.canonical), read(o.camera), ep,
+                                               o.threads);
+    std::string csv = "method,mean,median,trimean,best25,worst25,max\n";
+    nlohmann::json methods = nlohmann::json::array();
+    for (const MethodErrors& m : ev.methods) {
+        const AngularErrorStats& s = m.stats;
+        csv += fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", m.method, s.mean, s.median, s.trimean, s.best25,
+                           s.worst25, s.max);
+        methods.push_back({{"method", m.method}, {"mean", s.mean}, {"median", s.median}, {"trimean", s.trimean},
+                           {"best25", s.best25}, {"worst25", s.worst25}, {"max", s.max}});
+    }
+    if (!o.csv.empty()) files::writeFileAtomic(o.csv, csv);
+    if (o.json) {
+        fmt::print("{}\n", nlohmann::json{{"class", o.label}, {"train", ev.trainReflectances}, {"test", ev.testReflectances},
+                                          {"illuminants", ev.illuminants}, {"scenes", ev.scenes}, {"methods", methods},
+                                          {"seconds", timer.seconds()}}
+                               .dump(2));
+        return 0;
+    }
+    fmt::print("white balance on spectral ground truth: '{}' ({} train / {} test reflectances), {} scenes under {} "
+               "measured illuminants, angular error in degrees ({:.1f} s)\n",
+               o.label, ev.trainReflectances, ev.testReflectances, ev.scenes, ev.illuminants, timer.seconds());
+    fmt::print("  {:<22} {:>7} {:>7} {:>7} {:>7} {:>8} {:>7}\n", "method", "mean", "median", "trimean", "best25", "worst25", "max");
+    for (const MethodErrors& m : ev.methods)
+        fmt::print("  {:<22} {:7.2f} {:7.2f} {:7.2f} {:7.2f} {:8.2f} {:7.2f}\n", m.method, m.stats.mean, m.stats.median,
+                   m.stats.trimean, m.stats.best25, m.stats.worst25, m.stats.max);
+    return 0;
+}
+
+}  // namespace
+
+void addWbVerb(CLI::App& app, ExitCode& exit) {
+    auto* cmd = app.add_subcommand("wb", "White balance by the on-manifold assumption or a classic method");
+    auto o = std::make_shared<WbOptions>();
+    cmd->add_option("inputs", o->inputs, "Images, folders or @lists");
+    cmd->add_option("--class", o->classes,
+                    "A class manifold and its pixels: M.cmf (alpha as mask, or the whole image), M.cmf=all, or "
+                    "M.cmf=DIR (masks named like the images); repeat for several classes");
+    cmd->add_option("--method", o->method,
+                    "on-manifold, grey-world, white-patch, robust-white-patch, shades-of-grey, grey-edge-1, grey-edge-2")
+        ->check(CLI::IsMember({"on-manifold", "grey-world", "white-patch", "robust-white-patch", "shades-of-grey",
+                               "grey-edge-1", "grey-edge-2"}))
+        ->capture_default_str();
+    cmd->add_option("--fallback", o->fallback, "The method used when an image has no usable class pixel")
+        ->check(CLI::IsMember({"grey-world", "white-patch", "robust-white-patch", "shades-of-grey", "grey-edge-1", "grey-edge-2"}))
+        ->capture_default_str();
+    cmd->add_option("-o,--out", o->out, "Output image (one input)");
+    cmd->add_option("--out-dir", o->outDir, "Output folder (same names)");
+    cmd->add_option("--suffix", o->suffix, "Added to output names in --out-dir");
+    cmd->add_option("--type", o->dataType, "Output storage: uint8, uint16, half, float (default: by format)")
+        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
+    cmd->add_flag("--clf", o->clf, "Also write the correction as OUT.wb.clf (a CLF matrix for OpenColorIO)");
+    cmd->add_option("--shard", o->shard, "Process only shard i/N of the inputs (array jobs)");
+    cmd->add_option("--jobs", o->jobs, "Images processed at once")->check(CLI::PositiveNumber)->capture_default_str();
+    cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--json", o->json, "Print a JSON report (illuminant, method, confidence per image)");
+    cmd->footer("Examples:\n  appear wb portrait.png --class skin.cmf=masks/ -o balanced.png --clf\n"
+                "  appear wb shots/ --class skin.cmf --class banana.cmf=banana-masks/ --out-dir balanced/ --jobs 2\n"
+                "  appear wb shots/ --method grey-world --out-dir gw/ --json\n"
+                "  appear wb evaluate --spectra ~/.cache/appear/samples/.../PsychColorimetricMatFiles --label skin\n"
+                "Continues past a bad image and exits 1 if any failed.");
+    cmd->callback([o, cmd, &exit] {
+        if (cmd->get_subcommands().empty()) exit.value = runWb(*o);
+    });
+
+    auto e = std::make_shared<EvalOptions>();
+    auto* ev = cmd->add_subcommand("evaluate", "Angular error of every method on spectral ground truth (psychtoolbox data)");
+    ev->add_option("--spectra", e->spectra, "Folder of the psychtoolbox .mat files (sur_vrhel, spd_houser, T_DCS200...)")
+        ->required()->check(CLI::ExistingDirectory);
+    ev->add_option("--label", e->label, "Class: sur_vrhel spectra whose label contains this (case-insensitive)")->capture_default_str();
+    ev->add_option("--background", e->background, "Background reflectances")->capture_default_str();
+    ev->add_option("--illuminants", e->illuminants, "Measured illuminants")->capture_default_str();
+    ev->add_option("--camera", e->camera, "Camera sensitivities")->capture_default_str();
+    ev->add_option("--canonical", e->canonical, "Illuminant the class manifold is learnt under")->capture_default_str();
+    ev->add_option("--scenes", e->scenes, "Test scenes")->check(CLI::PositiveNumber)->capture_default_str();
+    ev->add_option("--dim", e->dim, "Manifold dimension")->check(CLI::Range(1, 2))->capture_default_str();
+    ev->add_option("--seed", e->seed, "Seed of the split, illuminants and scenes")->capture_default_str();
+    ev->add_option("--csv", e->csv, "Write the table as CSV");
+    ev->add_option("--threads", e->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+    ev->add_flag("--json", e->json, "Print a JSON report");
+    ev->callback([e, &exit] { exit.value = runEvaluate(*e); });
+}
+
+}  // namespace appear::cli

@@ -1,0 +1,34 @@
+#pragma once
+
+// White balance as OpenImageIO filters, in ImageBufAlgo's style: `bool f(ImageBuf& dst, const
+// ImageBuf& src, ..., ROI roi = {}, int nthreads = 0)` with errors on dst (or src for the
+// estimators, which write nothing) and false, plus the value-returning form. Pixels are taken as
+// linear RGB (the first three channels); further channels pass through. The science is
+// core/balance.
+
+#include <utility>
+#include <vector>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include <appear/balance/baselines.h>
+#include <appear/balance/on_manifold.h>
+
+namespace appear::oiio {
+
+// dst = src / illuminant (von Kries, the illuminant normalised to unit luminance), in `roi`.
+bool whiteBalance(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const Rgb& illuminant, OIIO::ROI roi = {},
+                  int nthreads = 0);
+OIIO::ImageBuf whiteBalance(const OIIO::ImageBuf& src, const Rgb& illuminant, OIIO::ROI roi = {}, int nthreads = 0);
+
+// A classic estimate over `roi`, of the pixels where `mask` (one channel, same size; null = all)
+// is >= 0.5.
+bool estimateIlluminant(IlluminantEstimate& out, const OIIO::ImageBuf& src, const OIIO::ImageBuf* mask,
+                        BaselineMethod method, const BaselineParams& params = {}, OIIO::ROI roi = {}, int nthreads = 0);
+
+// The on-manifold estimate from one or more classes, each with its mask (null = the whole image).
+bool estimateIlluminantOnManifold(OnManifoldEstimate& out, const OIIO::ImageBuf& src,
+                                  const std::vector<std::pair<const OnManifoldClass*, const OIIO::ImageBuf*>>& classes,
+                                  OIIO::ROI roi = {}, int nthreads = 0);
+
+}  // namespace appear::oiio

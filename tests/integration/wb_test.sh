@@ -1,0 +1,51 @@
+# appear wb: a photograph with a known linear cast is corrected and its correction written as CLF
+# (applied by stock ociochecklut); the spectral evaluation runs; bad input is refused cleanly.
+# (The accuracy figures are in the evaluation, tests/unit/balance and docs; this is the tool.)
+source "$(dirname "$0")/lib.sh"
+lemon=$(need_sample lemon.png)
+vrhel=$(need_sample sur_vrhel.mat)
+"$APPEAR" manifold build "$lemon" --class lemon --keep 1 -o "$T/lemon.cmf" >/dev/null
+oiiotool "$lemon" -d float --colorconvert sRGB linear -o "$T/lin.exr" 2>/dev/null
+oiiotool "$T/lin.exr" --mulc 1.3,1,0.6,1 -o "$T/cast.exr"
+before=$(sha256sum "$T/cast.exr")
+mkdir "$T/result"
+"$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf" --out-dir "$T/result" --clf --json >"$T/wb.json" 2>/dev/null
+[[ -s "$T/result/cast.exr" && -s "$T/result/cast.wb.clf" ]] || fail "wb did not write the image and the CLF"
+[[ $(sha256sum "$T/cast.exr") == "$before" ]] || fail "the input was modified"
+method=$(json_get "$T/wb.json" "['images'][0]['method']")
+[[ $method == on-manifold ]] || fail "method $method"
+# The CLF applies the reported correction: white under the estimated illuminant becomes grey.
+read -r r g b < <(json_get "$T/wb.json" "['images'][0]['illuminant']" | tr -d '[],')
+out=$(ociochecklut "$T/result/cast.wb.clf" "$r" "$g" "$b" | tail -1)
+/usr/bin/python3 -c "import sys; v=[float(x) for x in '$out'.split()]; sys.exit(0 if max(v)-min(v) < 1e-4 else 1)" ||
+  fail "the CLF does not undo the estimated illuminant: $out"
+pass "wb corrects a cast photograph and writes a CLF stock OCIO applies"
+
+"$APPEAR" wb "$T/cast.exr" --method grey-world -o "$T/gw.exr" >/dev/null 2>&1
+[[ -s "$T/gw.exr" ]] || fail "grey world wrote nothing"
+# No class pixel (a mask folder with an empty mask): the fallback is used and reported.
+mkdir "$T/masks"
+w=$(iinfo "$T/cast.exr" | sed 's/.*: *\([0-9]*\) x *\([0-9]*\).*/\1x\2/')
+oiiotool --pattern constant:color=0 "$w" 1 -d uint8 -o "$T/masks/cast.png"
+"$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf=$T/masks" -o "$T/fb.exr" --json >"$T/fb.json" 2>/dev/null
+[[ $(json_get "$T/fb.json" "['images'][0]['method']") == grey-world ]] || fail "no fallback: $(cat "$T/fb.json")"
+pass "an empty class mask falls back to grey world"
+
+"$APPEAR" wb evaluate --spectra "$(dirname "$vrhel")" --label skin --scenes 6 --csv "$T/eval.csv" >"$T/eval.txt"
+grep -q "on-manifold" "$T/eval.txt" || fail "evaluation table: $(cat "$T/eval.txt")"
+[[ $(wc -l <"$T/eval.csv") == 9 ]] || fail "evaluation CSV: $(cat "$T/eval.csv")"
+pass "the spectral ground-truth evaluation runs"
+
+# Bad input: a message naming it, exit 1, nothing written; a bad file among good ones is reported.
+mkdir "$T/bad"
+run 1 "$APPEAR" wb "$T/cast.exr" --class "$T/missing.cmf" --out-dir "$T/bad"; stderr_has "$T/missing.cmf"
+run 1 "$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf=$T/nomasks" --out-dir "$T/bad"; stderr_has "no mask named cast"
+run 1 "$APPEAR" wb "$T/cast.exr" --out-dir "$T/bad"; stderr_has "needs at least one --class"
+run 1 "$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf" --out-dir "$T/nowhere"; stderr_has "$T/nowhere"
+run 2 "$APPEAR" wb "$T/cast.exr" --method purple --out-dir "$T/bad"
+[[ -z "$(ls -A "$T/bad")" ]] || fail "partial output: $(ls -A "$T/bad")"
+echo "junk" >"$T/broken.exr"
+run 1 "$APPEAR" wb "$T/cast.exr" "$T/broken.exr" --class "$T/lemon.cmf" --out-dir "$T/bad"
+stderr_has "$T/broken.exr"; stdout_has "1 of 2 images done, 1 failed"
+run 1 "$APPEAR" wb evaluate --spectra "$T" --label skin; stderr_has "sur_vrhel.mat"
+pass "appear wb refuses bad input cleanly"
