@@ -145,37 +145,72 @@ IlluminantEstimate estimateBaseline(ConstImageView img, const std::vector<uint8_
         return finish(e, flat ? 0 : int64_t(values.size() / 3));
     }
 
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x)
-            if (use[size_t(y) * size_t(img.width) + size_t(x)]) {
-                const float* p = img.pixel(x, y);
-                values.insert(values.end(), {std::max(p[0], 0.0f), std::max(p[1], 0.0f), std::max(p[2], 0.0f)});
-            }
-    const size_t n = values.size() / 3;
+    if (method == BaselineMethod::RobustWhitePatch) {
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x)
+                if (use[size_t(y) * size_t(img.width) + size_t(x)]) {
+                    const float* p = img.pixel(x, y);
+                    values.insert(values.end(), {std::max(p[0], 0.0f), std::max(p[1], 0.0f), std::max(p[2], 0.0f)});
+                }
+        const size_t n = values.size() / 3;
+        if (n == 0) return finish(e, 0);
+        std::vector<float> ch(n);
+        for (int k = 0; k < 3; ++k) {
+            for (size_t i = 0; i < n; ++i) ch[i] = values[3 * i + size_t(k)];
+            const size_t at = std::min(n - 1, size_t(bp.percentile * double(n - 1) + 0.5));
+            std::nth_element(ch.begin(), ch.begin() + long(at), ch.end());
+            e[k] = ch[at];
+        }
+        return finish(e, int64_t(n));
+    }
+    // Grey world, white patch, shades of grey: one pass per row in parallel (sums in double),
+    // rows combined in order so the result does not depend on the thread count. Shades of grey
+    // divides by the channel maxima first (a second pass) so that v^p cannot overflow.
+    struct Row {
+        double sum[3] = {0, 0, 0}, max[3] = {0, 0, 0};
+        int64_t n = 0;
+    };
+    std::vector<Row> rows(size_t(img.height));
+    auto pass = [&](const double* scale) {
+        parallelFor(
+            0, img.height,
+            [&](int64_t y) {
+                Row r;
+                for (int x = 0; x < img.width; ++x) {
+                    if (!use[size_t(y) * size_t(img.width) + size_t(x)]) continue;
+                    const float* p = img.pixel(x, int(y));
+                    ++r.n;
+                    for (int k = 0; k < 3; ++k) {
+                        const double v = std::max(double(p[k]), 0.0);
+                        r.max[k] = std::max(r.max[k], v);
+                        r.sum[k] += scale ? (scale[k] > 0 ? std::pow(v / scale[k], bp.minkowski) : 0.0) : v;
+                    }
+                }
+                rows[size_t(y)] = r;
+            },
+            nthreads, 16);
+    };
+    auto total = [&](Row& t) {
+        t = Row{};
+        for (const Row& r : rows) {
+            t.n += r.n;
+            for (int k = 0; k < 3; ++k) t.sum[k] += r.sum[k], t.max[k] = std::max(t.max[k], r.max[k]);
+        }
+    };
+    Row t;
+    pass(nullptr);
+    total(t);
+    const int64_t n = t.n;
     if (n == 0) return finish(e, 0);
-    switch (method) {
-        case BaselineMethod::GreyWorld: {
-            for (size_t i = 0; i < n; ++i)
-                for (int k = 0; k < 3; ++k) e[k] += values[3 * i + size_t(k)];
-            for (double& v : e) v /= double(n);
-            break;
-        }
-        case BaselineMethod::WhitePatch:
-            for (size_t i = 0; i < n; ++i)
-                for (int k = 0; k < 3; ++k) e[k] = std::max(e[k], double(values[3 * i + size_t(k)]));
-            break;
-        case BaselineMethod::RobustWhitePatch: {
-            std::vector<float> ch(n);
-            for (int k = 0; k < 3; ++k) {
-                for (size_t i = 0; i < n; ++i) ch[i] = values[3 * i + size_t(k)];
-                const size_t at = std::min(n - 1, size_t(bp.percentile * double(n - 1) + 0.5));
-                std::nth_element(ch.begin(), ch.begin() + long(at), ch.end());
-                e[k] = ch[at];
-            }
-            break;
-        }
-        case BaselineMethod::ShadesOfGrey: minkowski(values, bp.minkowski, e); break;
-        default: break;
+    if (method == BaselineMethod::GreyWorld) {
+        for (int k = 0; k < 3; ++k) e[k] = t.sum[k] / double(n);
+    } else if (method == BaselineMethod::WhitePatch) {
+        for (int k = 0; k < 3; ++k) e[k] = t.max[k];
+    } else {
+        const double vmax[3] = {t.max[0], t.max[1], t.max[2]};
+        pass(vmax);
+        total(t);
+        for (int k = 0; k < 3; ++k) e[k] = vmax[k] > 0 ? vmax[k] * std::pow(t.sum[k] / double(n), 1.0 / bp.minkowski) : 0.0;
     }
     return finish(e, int64_t(n));
 }
