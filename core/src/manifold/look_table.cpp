@@ -93,9 +93,11 @@ LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int si
     t.table = Lut3D::fromFunction(
         size,
         [&](const Rgb& node) {
-            const Rgb x = t.shaperIn ? Rgb{shaper.decode(node.r), shaper.decode(node.g), shaper.decode(node.b)} : node;
+            // The node-aligned shaper, the one a host applies around the table.
+            const HdrShaper& s = t.shaper;
+            const Rgb x = t.shaperIn ? Rgb{s.decode(node.r), s.decode(node.g), s.decode(node.b)} : node;
             const Rgb y = look.apply(x);
-            return t.shaperOut ? Rgb{shaper.encode(y.r), shaper.encode(y.g), shaper.encode(y.b)} : y;
+            return t.shaperOut ? Rgb{s.encode(y.r), s.encode(y.g), s.encode(y.b)} : y;
         },
         lo, hi, nthreads);
     return t;
