@@ -8,6 +8,17 @@
 #include <appear/util/error.h>
 
 namespace appear::ocio {
+namespace {
+
+// A shaper table as OCIO's Lut1D (the same value in all three channels).
+OCIO::Lut1DTransformRcPtr lut1d(const ShaperTable& t) {
+    const auto& v = t.values();
+    auto lut = OCIO::Lut1DTransform::Create(static_cast<unsigned long>(v.size()), false);
+    for (size_t i = 0; i < v.size(); ++i) lut->setValue(static_cast<unsigned long>(i), v[i], v[i], v[i]);
+    return lut;
+}
+
+}  // namespace
 
 void BakeOptions::validate() const {
     if (size < 3 || size > 129)
@@ -35,19 +46,13 @@ OCIO::GroupTransformRcPtr TableToTransforms(const LookTable& table, const BakeOp
     auto group = OCIO::GroupTransform::Create();
     group->getFormatMetadata().addChildElement(OCIO::METADATA_DESCRIPTION, description.c_str());
     const HdrShaper& shaper = table.shaper;
-    const auto n = static_cast<unsigned long>(options.shaperSize);
     if (table.shaperIn) {
         // Range first: OCIO's Lut1D reads [0, 1]; the range scales 0..max onto it and clamps.
         auto range = OCIO::RangeTransform::Create();
         range->setMinInValue(0), range->setMaxInValue(shaper.maxLinear());
         range->setMinOutValue(0), range->setMaxOutValue(1);
         group->appendTransform(range);
-        auto forward = OCIO::Lut1DTransform::Create(n, false);
-        for (unsigned long i = 0; i < n; ++i) {
-            const auto e = float(shaper.encode(double(i) / double(n - 1) * shaper.maxLinear()));
-            forward->setValue(i, e, e, e);
-        }
-        group->appendTransform(forward);
+        group->appendTransform(lut1d(ShaperTable(shaper, false, options.shaperSize)));
     } else {
         // Coordinates: an affine map of the table's domain onto [0, 1]^3.
         auto m = OCIO::MatrixTransform::Create();
@@ -71,22 +76,17 @@ OCIO::GroupTransformRcPtr TableToTransforms(const LookTable& table, const BakeOp
             }
     group->appendTransform(lut);
     if (table.shaperOut) {
-        auto inverse = OCIO::Lut1DTransform::Create(n, false);
-        for (unsigned long i = 0; i < n; ++i) {
-            const auto x = float(shaper.decode(double(i) / double(n - 1)));
-            inverse->setValue(i, x, x, x);
-        }
-        group->appendTransform(inverse);
+        group->appendTransform(lut1d(ShaperTable(shaper, true, options.shaperSize)));
     }
     return group;
 }
 
 OCIO::GroupTransformRcPtr WhiteBalanceToTransforms(const Rgb& illuminant, const std::string& description) {
-    const Rgb l = normaliseIlluminant(illuminant);
+    const Rgb g = correctionGains(illuminant);
     auto group = OCIO::GroupTransform::Create();
     group->getFormatMetadata().addChildElement(OCIO::METADATA_DESCRIPTION, description.c_str());
     auto m = OCIO::MatrixTransform::Create();
-    const double mat[16] = {1 / l.r, 0, 0, 0, 0, 1 / l.g, 0, 0, 0, 0, 1 / l.b, 0, 0, 0, 0, 1};
+    const double mat[16] = {g.r, 0, 0, 0, 0, g.g, 0, 0, 0, 0, g.b, 0, 0, 0, 0, 1};
     m->setMatrix(mat);
     group->appendTransform(m);
     return group;
@@ -108,10 +108,8 @@ std::string WriteResolveCube(const LookTable& table, const BakeOptions& options,
     const int n = options.shaperSize;
     out += fmt::format("LUT_1D_SIZE {}\nLUT_1D_INPUT_RANGE 0.0 {:.6f}\nLUT_3D_SIZE {}\nLUT_3D_INPUT_RANGE 0.0 1.0\n", n,
                        shaper.maxLinear(), table.table.size());
-    for (int i = 0; i < n; ++i) {
-        const double e = shaper.encode(double(i) / double(n - 1) * shaper.maxLinear());
-        out += fmt::format("{:.7f} {:.7f} {:.7f}\n", e, e, e);
-    }
+    const ShaperTable forward(shaper, false, n);
+    for (float e : forward.values()) out += fmt::format("{:.7f} {:.7f} {:.7f}\n", e, e, e);
     const int size = table.table.size();
     auto value = [&](double v) { return table.shaperOut ? shaper.decode(v) : v; };
     for (int b = 0; b < size; ++b)

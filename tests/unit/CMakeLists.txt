@@ -4,6 +4,7 @@ function(appear_unit_test component)
   add_executable(appear_unit_${component} ${_sources})
   target_link_libraries(appear_unit_${component} PRIVATE appear::${component}
     GTest::gtest GTest::gtest_main appear::build_flags ${ARGN})
+  target_include_directories(appear_unit_${component} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   gtest_discover_tests(appear_unit_${component}
     TEST_PREFIX "unit.${component}."
     PROPERTIES LABELS unit

@@ -15,18 +15,13 @@ const char* kNames[] = {"grey-world", "white-patch", "robust-white-patch", "shad
 // Rec.709 luminance weights: the normalisation that keeps grey's brightness.
 double luminance(const Rgb& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
 
-bool usable(const float* p, const BaselineParams& bp) {
-    for (int k = 0; k < 3; ++k)
-        if (!std::isfinite(p[k]) || p[k] >= bp.clip) return false;
-    return p[0] > bp.dark || p[1] > bp.dark || p[2] > bp.dark;
-}
 
 std::vector<uint8_t> usableMask(ConstImageView img, const std::vector<uint8_t>& mask, const BaselineParams& bp) {
     std::vector<uint8_t> use(size_t(img.width) * size_t(img.height));
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
             const size_t i = size_t(y) * size_t(img.width) + size_t(x);
-            use[i] = (mask.empty() || mask[i]) && usable(img.pixel(x, y), bp) ? 1 : 0;
+            use[i] = (mask.empty() || mask[i]) && usableForIlluminant(img.pixel(x, y), bp.clip, bp.dark) ? 1 : 0;
         }
     return use;
 }
@@ -59,6 +54,12 @@ void minkowski(const std::vector<float>& v, double p, double e[3]) {
 
 }  // namespace
 
+bool usableForIlluminant(const float* p, double clip, double dark) {
+    for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(p[k]) || p[k] >= clip) return false;
+    return p[0] > dark || p[1] > dark || p[2] > dark;
+}
+
 const char* toString(BaselineMethod m) { return kNames[int(m)]; }
 
 BaselineMethod parseBaselineMethod(const std::string& text) {
@@ -88,9 +89,14 @@ Rgb normaliseIlluminant(const Rgb& l) {
     return {c[0] / y, c[1] / y, c[2] / y};
 }
 
-void correctIlluminant(ImageView img, const Rgb& illuminant, int nthreads) {
+Rgb correctionGains(const Rgb& illuminant) {
     const Rgb l = normaliseIlluminant(illuminant);
-    const float g[3] = {float(1 / l.r), float(1 / l.g), float(1 / l.b)};
+    return {1 / l.r, 1 / l.g, 1 / l.b};
+}
+
+void correctIlluminant(ImageView img, const Rgb& illuminant, int nthreads) {
+    const Rgb gains = correctionGains(illuminant);
+    const float g[3] = {float(gains.r), float(gains.g), float(gains.b)};
     parallelFor(
         0, img.height,
         [&](int64_t y) {

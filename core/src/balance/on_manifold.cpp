@@ -32,20 +32,11 @@ struct OnManifoldClass::Table {
     HdrShaper shaper;
     int n = 0;
     std::vector<float> grid;  // n^3, red fastest
-    std::vector<float> encode;
-    float encodeScale = 0;
+    std::unique_ptr<ShaperTable> encode;
 
     float lookup(const float c[3]) const {
         float u[3];
-        for (int k = 0; k < 3; ++k) {
-            float x = c[k] * encodeScale;
-            const float last = float(encode.size() - 1);
-            x = x > 0 ? (x < last ? x : last) : 0.0f;  // NaN -> 0
-            size_t i = size_t(x);
-            if (i >= encode.size() - 1) i = encode.size() - 2;
-            const float f = x - float(i);
-            u[k] = (encode[i] + f * (encode[i + 1] - encode[i])) * float(n - 1);
-        }
+        for (int k = 0; k < 3; ++k) u[k] = (*encode)(c[k]) * float(n - 1);
         int i0[3];
         float f[3];
         for (int k = 0; k < 3; ++k) {
@@ -89,10 +80,7 @@ OnManifoldClass::OnManifoldClass(const Manifold& manifold, const OnManifoldParam
             t.grid[i] = float(d * 50.0 / std::max(lab.L, 10.0));
         },
         nthreads, 64);
-    t.encode.resize(4096);
-    for (size_t i = 0; i < t.encode.size(); ++i)
-        t.encode[i] = float(t.shaper.encode(double(i) / double(t.encode.size() - 1) * t.shaper.maxLinear()));
-    t.encodeScale = float(double(t.encode.size() - 1) / t.shaper.maxLinear());
+    t.encode = std::make_unique<ShaperTable>(t.shaper, false);
 }
 
 OnManifoldClass::~OnManifoldClass() = default;
@@ -118,9 +106,7 @@ Sampled sample(ConstImageView img, const ClassPixels& c, const OnManifoldParams&
             const size_t i = size_t(y) * size_t(img.width) + size_t(x);
             if (!c.mask.empty() && !c.mask[i]) continue;
             const float* q = img.pixel(x, y);
-            bool ok = true;
-            for (int k = 0; k < 3; ++k) ok = ok && std::isfinite(q[k]) && q[k] < p.clip;
-            if (!ok || !(q[0] > p.dark || q[1] > p.dark || q[2] > p.dark)) continue;
+            if (!usableForIlluminant(q, p.clip, p.dark)) continue;
             ++s.usable;
             if (s.px.size() < 3 * want) {
                 s.px.insert(s.px.end(), {std::max(q[0], 0.0f), std::max(q[1], 0.0f), std::max(q[2], 0.0f)});

@@ -55,4 +55,25 @@ std::string HdrShaper::toString() const {
     return os.str();
 }
 
+ShaperTable::ShaperTable(const HdrShaper& shaper, bool inverse, int entries) {
+    if (entries < 16 || entries > 65536) throw InputError("shaper table: entries must be in [16, 65536]");
+    const size_t n = size_t(entries);
+    m_values.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        const double u = double(i) / double(n - 1);
+        m_values[i] = float(inverse ? shaper.decode(u) : shaper.encode(u * shaper.maxLinear()));
+    }
+    m_scale = float(double(n - 1) / (inverse ? 1.0 : shaper.maxLinear()));
+}
+
+float ShaperTable::operator()(float x) const {
+    float u = x * m_scale;
+    const float last = float(m_values.size() - 1);
+    u = u > 0.0f ? (u < last ? u : last) : 0.0f;  // NaN fails the first test
+    size_t i = size_t(u);
+    if (i >= m_values.size() - 1) i = m_values.size() - 2;
+    const float f = u - float(i);
+    return m_values[i] + f * (m_values[i + 1] - m_values[i]);
+}
+
 }  // namespace appear

@@ -29,8 +29,8 @@ void checkBits(int b, const char* what) {
 
 }  // namespace
 
-void ChartBits::validate(int dim) const {
-    checkBits(t[0], "t1"), checkBits(t[1], "t2"), checkBits(offset[0], "offset"), checkBits(offset[1], "offset");
+void ChromaBits::validate(int dim) const {
+    checkBits(t[0], "t1"), checkBits(t[1], "t2"), checkBits(residual[0], "residual"), checkBits(residual[1], "residual");
     if (t[0] == 0) throw InputError("compression: t1 needs at least one bit");
     if (dim == 1 && t[1] != 0) throw InputError("compression: a curve has no t2");
 }
@@ -77,15 +77,14 @@ struct ChromaSamples {
 
 }  // namespace
 
-ChartCodes encodeWithChart(ConstImageView img, const ManifoldChart& chart, const ChartBits& bits, int nthreads) {
-    const Manifold& m = chart.manifold();
+ChromaCodes encodeChroma(ConstImageView img, const Manifold& m, const ChromaBits& bits, int nthreads) {
     bits.validate(m.dim());
     if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
-    ChartCodes out;
+    ChromaCodes out;
     out.width = img.width, out.height = img.height, out.bits = bits;
     const size_t n = size_t(img.width) * size_t(img.height);
     out.lightness.resize(n);
-    const int b[4] = {bits.t[0], bits.t[1], bits.offset[0], bits.offset[1]};
+    const int b[4] = {bits.t[0], bits.t[1], bits.residual[0], bits.residual[1]};
     out.codes.resize(4);
     for (int k = 0; k < 4; ++k)
         if (b[k] > 0) out.codes[size_t(k)].resize(n);
@@ -142,10 +141,9 @@ ChartCodes encodeWithChart(ConstImageView img, const ManifoldChart& chart, const
     return out;
 }
 
-Image decodeWithChart(const ChartCodes& codes, const ManifoldChart& chart, int nthreads) {
-    const Manifold& m = chart.manifold();
+Image decodeChroma(const ChromaCodes& codes, const Manifold& m, int nthreads) {
     Image out(codes.width, codes.height, 3);
-    const int b[4] = {codes.bits.t[0], codes.bits.t[1], codes.bits.offset[0], codes.bits.offset[1]};
+    const int b[4] = {codes.bits.t[0], codes.bits.t[1], codes.bits.residual[0], codes.bits.residual[1]};
     parallelFor(
         0, codes.height,
         [&](int64_t y) {

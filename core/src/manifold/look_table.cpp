@@ -25,39 +25,17 @@ Rgb LookTable::apply(const Rgb& input, LutInterpolation interpolation) const {
 }
 
 PackedLookTable::PackedLookTable(LookTable table, LutInterpolation interpolation, int shaperEntries)
-    : m_table(std::move(table)), m_interpolation(interpolation) {
-    if (shaperEntries < 16 || shaperEntries > 65536) throw InputError("look table: shaper entries must be in [16, 65536]");
-    const HdrShaper& s = m_table.shaper;
-    const size_t n = size_t(shaperEntries);
-    m_forward.resize(n), m_inverse.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-        const double u = double(i) / double(n - 1);
-        m_forward[i] = float(s.encode(u * s.maxLinear()));
-        m_inverse[i] = float(s.decode(u));
-    }
-    m_forwardScale = float(double(n - 1) / s.maxLinear());
-    m_inverseScale = float(n - 1);
-}
-
-namespace {
-// Linear interpolation in a table over [0, (n - 1) / scale]; NaN and negatives read entry 0.
-inline float lookup(const std::vector<float>& t, float scale, float x) {
-    float u = x * scale;
-    const float last = float(t.size() - 1);
-    u = u > 0.0f ? (u < last ? u : last) : 0.0f;
-    size_t i = size_t(u);
-    if (i >= t.size() - 1) i = t.size() - 2;
-    const float f = u - float(i);
-    return t[i] + f * (t[i + 1] - t[i]);
-}
-}  // namespace
+    : m_table(std::move(table)),
+      m_interpolation(interpolation),
+      m_forward(m_table.shaper, false, shaperEntries),
+      m_inverse(m_table.shaper, true, shaperEntries) {}
 
 void PackedLookTable::applyPixel(float* p) const {
     float in[3];
-    for (int k = 0; k < 3; ++k) in[k] = m_table.shaperIn ? lookup(m_forward, m_forwardScale, p[k]) : p[k];
+    for (int k = 0; k < 3; ++k) in[k] = m_table.shaperIn ? m_forward(p[k]) : p[k];
     m_table.table.applyFloat(in, p, m_interpolation);
     if (m_table.shaperOut)
-        for (int k = 0; k < 3; ++k) p[k] = lookup(m_inverse, m_inverseScale, p[k]);
+        for (int k = 0; k < 3; ++k) p[k] = m_inverse(p[k]);
 }
 
 void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthreads) const {

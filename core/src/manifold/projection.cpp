@@ -103,17 +103,23 @@ void ManifoldProjector::refine2D(const Lab& q, double& t1, double& t2, double sp
     }
 }
 
-std::vector<Projection> ManifoldProjector::projectBasins(const Lab& query) const {
+Lab ManifoldProjector::coarseDistances(const Lab& query, std::vector<float>& d) const {
     Lab q = query;
     // Non-finite queries have no nearest colour: they are projected as black (documented in
     // docs/cmf.md and the header); the distance is then reported against black.
     if (!std::isfinite(q.L) || !std::isfinite(q.a) || !std::isfinite(q.b)) q = {0, 0, 0};
-    const size_t n = m_L.size();
-    std::vector<float> d(n);
     // The coarse distance is CIEDE2000 too (single precision): CIELAB distance would rank the
     // basins differently where CIEDE2000 compresses chroma, and miss the nearest one.
+    const size_t n = m_L.size();
+    d.resize(n);
     const float qL = float(q.L), qa = float(q.a), qb = float(q.b);
     for (size_t k = 0; k < n; ++k) d[k] = deltaE2000Fast(qL, qa, qb, m_L[k], m_a[k], m_b[k]);
+    return q;
+}
+
+std::vector<Projection> ManifoldProjector::projectBasins(const Lab& query) const {
+    std::vector<float> d;
+    const Lab q = coarseDistances(query, d);
     // Basins: samples that are no farther than any grid neighbour (plateaus keep the first).
     std::vector<std::pair<float, size_t>> minima;
     for (int j = 0; j < m_sh; ++j)
@@ -161,16 +167,10 @@ std::vector<Projection> ManifoldProjector::projectBasins(const Lab& query) const
 Projection ManifoldProjector::project(const Lab& query) const { return projectBasins(query).front(); }
 
 Lab ManifoldProjector::softNearest(const Lab& query, double softness, double& nearestDeltaE) const {
-    Lab q = query;
-    if (!std::isfinite(q.L) || !std::isfinite(q.a) || !std::isfinite(q.b)) q = {0, 0, 0};
-    const size_t n = m_L.size();
-    std::vector<float> d(n);
-    const float qL = float(q.L), qa = float(q.a), qb = float(q.b);
-    float dmin = std::numeric_limits<float>::infinity();
-    for (size_t k = 0; k < n; ++k) {
-        d[k] = deltaE2000Fast(qL, qa, qb, m_L[k], m_a[k], m_b[k]);
-        dmin = std::min(dmin, d[k]);
-    }
+    std::vector<float> d;
+    coarseDistances(query, d);
+    const size_t n = d.size();
+    const float dmin = *std::min_element(d.begin(), d.end());
     nearestDeltaE = dmin;
     // Long sum of many small weights: double. The nearest sample has weight 1, so sum >= 1.
     double sum = 0, L = 0, a = 0, b = 0;

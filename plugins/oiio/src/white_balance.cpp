@@ -53,10 +53,10 @@ bool whiteBalance(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const Rgb& ill
         dst.errorfmt("white balance: {} has {} channel(s); RGB is needed", src.name(), src.nchannels());
         return false;
     }
-    const Rgb l = normaliseIlluminant(illuminant);
+    const Rgb g = correctionGains(illuminant);
     // Per-channel gains through ImageBufAlgo::mul (the host's own loop, its ROI and threads).
     std::vector<float> gains(size_t(src.nchannels()), 1.0f);
-    gains[0] = float(1 / l.r), gains[1] = float(1 / l.g), gains[2] = float(1 / l.b);
+    gains[0] = float(g.r), gains[1] = float(g.g), gains[2] = float(g.b);
     if (!OIIO::ImageBufAlgo::mul(dst, src, gains, roi, nthreads)) {
         if (!dst.has_error()) dst.errorfmt("white balance: the correction failed");
         return false;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "synthetic_manifold.h"
+
 #include <appear/color/lab.h>
 #include <appear/manifold/reduce.h>
 #include <appear/manifold/synthetic.h>
@@ -12,16 +14,8 @@
 namespace appear {
 namespace {
 
-Manifold synthetic(int dim, ReductionMethod method = ReductionMethod::Som) {
-    Histogram3 h(SourceSpace::LinearRgb, 16);
-    for (const auto& s : syntheticColours(dim == 1 ? SyntheticShape::Helix : SyntheticShape::SwissRoll, 20000, false, 3))
-        h.add(s.rgb);
-    DensityParams dp;
-    dp.keepFraction = 1;
-    ReductionParams p;
-    p.dim = dim;
-    p.method = method;
-    return reduce(compactColors(h, dp), p, 2);
+Manifold synthetic(int dim) {
+    return test::syntheticManifold(dim == 1 ? SyntheticShape::Helix : SyntheticShape::SwissRoll, dim, ReductionMethod::Som, 2);
 }
 
 double distance(const Lab& a, const Lab& b) { return std::hypot(a.L - b.L, a.a - b.a, a.b - b.b); }

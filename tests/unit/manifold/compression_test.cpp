@@ -48,10 +48,9 @@ double meanDeltaE(const Image& a, const Image& b) {
 
 TEST(Compression, ManyBitsReproduceTheImageAndLightnessIsKeptExactly) {
     Fixture f;
-    const ManifoldChart chart(f.manifold);
-    ChartBits bits;
-    bits.t[0] = 16, bits.offset[0] = 16, bits.offset[1] = 16;
-    const Image back = decodeWithChart(encodeWithChart(f.image, chart, bits, 2), chart, 2);
+    ChromaBits bits;
+    bits.t[0] = 16, bits.residual[0] = 16, bits.residual[1] = 16;
+    const Image back = decodeChroma(encodeChroma(f.image, f.manifold, bits, 2), f.manifold, 2);
     EXPECT_LT(meanDeltaE(back, f.image), 0.01);
     const float* p = back.data() + 3 * 500;
     const float* q = f.image.data() + 3 * 500;
@@ -60,24 +59,23 @@ TEST(Compression, ManyBitsReproduceTheImageAndLightnessIsKeptExactly) {
 
 TEST(Compression, HardInputsStayFiniteAndBadBitsAreRefused) {
     Fixture f;
-    const ManifoldChart chart(f.manifold);
     Image img(4, 2, 3);
     const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
     const float values[24] = {0, 0, 0, 1, 1, 1, nan, 0.5f, 0.5f, inf, 0, 0, 16, 16, 16, -0.2f, 0.3f, 0.1f, 0.5f, 0.2f, 0.1f, 0.01f, 0.01f, 0.01f};
     std::copy(values, values + 24, img.data());
-    ChartBits bits;
-    bits.offset[0] = 4;
-    const Image back = decodeWithChart(encodeWithChart(img, chart, bits, 1), chart, 1);
+    ChromaBits bits;
+    bits.residual[0] = 4;
+    const Image back = decodeChroma(encodeChroma(img, f.manifold, bits, 1), f.manifold, 1);
     for (float v : back.values()) EXPECT_TRUE(std::isfinite(v));
     const Image lab = quantizeLabChroma(img, 3, 3), rgb = quantizeSrgb(img, 3);
     for (float v : lab.values()) EXPECT_TRUE(std::isfinite(v));
     for (float v : rgb.values()) EXPECT_TRUE(std::isfinite(v));
-    ChartBits bad;
+    ChromaBits bad;
     bad.t[1] = 3;  // a curve has no t2
-    EXPECT_THROW(encodeWithChart(img, chart, bad), InputError);
-    bad = ChartBits{};
+    EXPECT_THROW(encodeChroma(img, f.manifold, bad), InputError);
+    bad = ChromaBits{};
     bad.t[0] = 17;
-    EXPECT_THROW(encodeWithChart(img, chart, bad), InputError);
+    EXPECT_THROW(encodeChroma(img, f.manifold, bad), InputError);
     EXPECT_THROW(quantizeSrgb(img, 0), InputError);
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "synthetic_manifold.h"
+
 #include <appear/color/delta_e.h>
 #include <appear/color/lab.h>
 #include <appear/manifold/reduce.h>
@@ -15,18 +17,8 @@
 namespace appear {
 namespace {
 
-Manifold helixCurve() {
-    Histogram3 h(SourceSpace::LinearRgb, 16);
-    for (const auto& s : syntheticColours(SyntheticShape::Helix, 20000, false, 3)) h.add(s.rgb);
-    DensityParams dp;
-    dp.keepFraction = 1;
-    ReductionParams p;
-    p.method = ReductionMethod::Som;
-    return reduce(compactColors(h, dp), p, 2);
-}
-
 const Manifold& curve() {
-    static const Manifold m = helixCurve();
+    static const Manifold m = test::syntheticManifold(SyntheticShape::Helix, 1, ReductionMethod::Som, 2);
     return m;
 }
 

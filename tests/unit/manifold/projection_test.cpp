@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "synthetic_manifold.h"
+
 #include <appear/color/delta_e.h>
 #include <appear/color/lab.h>
 #include <appear/manifold/palette.h>
@@ -15,15 +17,7 @@ namespace appear {
 namespace {
 
 Manifold helix(int dim) {
-    Histogram3 h(SourceSpace::LinearRgb, 16);
-    for (const auto& s : syntheticColours(dim == 1 ? SyntheticShape::Helix : SyntheticShape::SwissRoll, 20000, false, 3))
-        h.add(s.rgb);
-    DensityParams dp;
-    dp.keepFraction = 1;
-    ReductionParams p;
-    p.dim = dim;
-    p.method = ReductionMethod::Mds;
-    return reduce(compactColors(h, dp), p);
+    return test::syntheticManifold(dim == 1 ? SyntheticShape::Helix : SyntheticShape::SwissRoll, dim, ReductionMethod::Mds);
 }
 
 // The brute force: CIEDE2000 to f at 64 samples per grid segment (8 per cell side in 2D).

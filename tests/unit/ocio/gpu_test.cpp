@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "synthetic_manifold.h"
+
 #include <appear/manifold/reduce.h>
 #include <appear/manifold/synthetic.h>
 #include <appear/ocio/Bake.h>
@@ -13,14 +15,8 @@ namespace appear::ocio {
 namespace {
 
 TEST(GpuPath, OsmesaRunsOcioGlslOfABakedLookAndMatchesTheCpuProcessor) {
-    Histogram3 h(SourceSpace::LinearRgb, 16);
-    for (const auto& s : syntheticColours(SyntheticShape::Helix, 20000, false, 3)) h.add(s.rgb);
-    DensityParams dp;
-    dp.keepFraction = 1;
-    ReductionParams p;
-    p.method = ReductionMethod::Mds;
     auto t = ManifoldTransform::Create();
-    t->setManifold(reduce(compactColors(h, dp), p, 2));
+    t->setManifold(test::syntheticManifold(SyntheticShape::Helix, 1, ReductionMethod::Mds, 2));
     t->setStrength(0.7);
     t->setRadius(10);
     BakeOptions o;

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "synthetic_manifold.h"
+
 #include <appear/color/delta_e.h>
 #include <appear/color/lab.h>
 #include <appear/ocio/Bake.h>
@@ -20,13 +22,7 @@ namespace {
 
 const Manifold& curve() {
     static const Manifold m = [] {
-        Histogram3 h(SourceSpace::LinearRgb, 16);
-        for (const auto& s : syntheticColours(SyntheticShape::Sine, 20000, false, 3)) h.add(s.rgb);
-        DensityParams dp;
-        dp.keepFraction = 1;
-        ReductionParams p;
-        p.method = ReductionMethod::Mds;
-        Manifold out = reduce(compactColors(h, dp), p, 2);
+        Manifold out = test::syntheticManifold(SyntheticShape::Sine, 1, ReductionMethod::Mds, 2);
         out.info().className = "sine";
         return out;
     }();

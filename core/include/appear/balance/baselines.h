@@ -37,6 +37,10 @@ struct BaselineParams {
     void validate() const;  // throws InputError naming the parameter
 };
 
+// Whether a pixel says anything about the illuminant: finite, no channel at or above `clip`
+// (saturated), not all channels at or below `dark`.
+bool usableForIlluminant(const float* rgb, double clip, double dark);
+
 // Why an estimate could not use the image as given; the caller decides what to do.
 struct IlluminantEstimate {
     Rgb illuminant{1, 1, 1};  // unit luminance; white when nothing was usable
@@ -51,6 +55,10 @@ IlluminantEstimate estimateBaseline(ConstImageView linear, const std::vector<uin
 // Normalises an illuminant to unit Rec.709 luminance; non-positive or non-finite channels are
 // raised to a floor of 1e-6 of the largest (a zero channel would divide by zero when correcting).
 Rgb normaliseIlluminant(const Rgb& l);
+
+// The von Kries gains that undo an illuminant: 1 / normaliseIlluminant(l) per channel (finite for
+// every input). What correctIlluminant multiplies by, and what a host's matrix or multiply holds.
+Rgb correctionGains(const Rgb& illuminant);
 
 // Von Kries correction: every pixel's RGB divided by the (normalised) illuminant, in place;
 // alpha and further channels untouched.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace appear {
 
@@ -25,6 +26,20 @@ struct HdrShaper {
     double encode(double linear) const;
     double decode(double encoded) const;
     std::string toString() const;
+};
+
+// One direction of a shaper as a float 1D table with linear interpolation, as a host's Lut1D
+// applies it: encode over [0, maxLinear], or decode (inverse) over [0, 1]. NaN and values below
+// the range read the first entry, values above it the last, so every output is finite.
+class ShaperTable {
+public:
+    ShaperTable(const HdrShaper& shaper, bool inverse, int entries = 4096);  // entries in [16, 65536]
+    float operator()(float x) const;
+    const std::vector<float>& values() const { return m_values; }
+
+private:
+    std::vector<float> m_values;
+    float m_scale = 0;  // input -> table index
 };
 
 }  // namespace appear

@@ -42,8 +42,7 @@ private:
 
     LookTable m_table;
     LutInterpolation m_interpolation;
-    std::vector<float> m_forward, m_inverse;  // shaper.encode over [0, max], shaper.decode over [0, 1]
-    float m_forwardScale = 0, m_inverseScale = 0;
+    ShaperTable m_forward, m_inverse;
 };
 
 // The coordinate box a decode table covers: t in [0, 1] and offsets of +-0.5 (+-50 CIELAB

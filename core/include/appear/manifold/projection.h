@@ -56,6 +56,9 @@ public:
     const Manifold& manifold() const { return m_manifold; }
 
 private:
+    // CIEDE2000 (single precision) from the query to every dense sample; returns the query as
+    // used (non-finite queries become black).
+    Lab coarseDistances(const Lab& query, std::vector<float>& d) const;
     double distanceAt(const Lab& q, double t1, double t2) const;
     void refine1D(const Lab& q, double& t, double spacing) const;
     void refine2D(const Lab& q, double& t1, double& t2, double spacing) const;
