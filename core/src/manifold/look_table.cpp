@@ -56,9 +56,8 @@ LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int si
     LookTable t;
     t.shaper = shaper;
     // The shaper's knee (linear 1.0, where the sRGB curve meets the log segment) goes on a
-    // table node: a cell straddling the kink would interpolate across it (on a fruit manifold at
-    // 65^3, with the sRGB-curve shaper of the time, the max error over a photo fell from 2.4 to 2.1
-    // CIEDE2000 and the mean from 0.11 to 0.05).
+    // table node: a cell straddling the kink would interpolate across it (measured on a fruit
+    // manifold at 65^3 with the sRGB-curve shaper of the time: max error over a photo 2.4 -> 2.1).
     if (shaper.stops > 0) {
         const double nodes = std::round(shaper.sdrFraction * double(size - 1));
         t.shaper.sdrFraction = std::clamp(nodes, 1.0, double(size - 2)) / double(size - 1);
