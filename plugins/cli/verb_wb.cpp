@@ -12,6 +12,7 @@
 #include <appear/balance/baselines.h>
 #include <appear/balance/evaluation.h>
 #include <appear/balance/on_manifold.h>
+#include <appear/manifold/acquire.h>
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
 #include <appear/files/output_guard.h>
@@ -51,12 +52,7 @@ struct WbOptions {
 // The mask of one class in one image, or empty for the whole image.
 std::vector<uint8_t> classMask(const ClassSpec& c, const std::string& image, const Image& img) {
     if (c.masks == "all") return {};
-    if (c.masks == "auto") {
-        if (img.channels() < 4) return {};
-        std::vector<uint8_t> m(size_t(img.width()) * size_t(img.height()));
-        for (size_t i = 0; i < m.size(); ++i) m[i] = img.data()[4 * i + 3] >= 0.5f ? 1 : 0;
-        return m;
-    }
+    if (c.masks == "auto") return img.channels() < 4 ? std::vector<uint8_t>{} : alphaMask(img);
     const fs::path stem = fs::path(image).stem();
     for (const char* ext : {".png", ".tif", ".tiff", ".exr", ".jpg"}) {
         const fs::path p = fs::path(c.masks) / (stem.string() + ext);
