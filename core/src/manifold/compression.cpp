@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <string>
 
-#include <appear/color/lab.h>
+#include <appear/color/convert_image.h>
 #include <appear/color/srgb.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
@@ -12,190 +13,359 @@
 namespace appear {
 namespace {
 
-// Uniform quantiser of [lo, hi] onto 2^bits levels (the end points are levels).
-uint16_t quantize(double v, double lo, double hi, int bits) {
-    const double levels = double((1u << bits) - 1);
-    const double u = std::isfinite(v) ? std::clamp((v - lo) / (hi - lo), 0.0, 1.0) : 0.0;
-    return uint16_t(std::lround(u * levels));
-}
-double dequantize(uint16_t q, double lo, double hi, int bits) {
-    const double levels = double((1u << bits) - 1);
-    return lo + (hi - lo) * double(q) / levels;
-}
+// Uniform quantiser of [lo, hi] onto 2^bits levels, the end points being levels (mid-tread, so a
+// constant coordinate is reproduced exactly). Values outside are clamped; NaN codes as lo.
+struct Quantizer {
+    double lo = 0, hi = 1;
+    int bits = 0;
+    double levels() const { return double((1u << bits) - 1); }
+    uint16_t code(double v) const {
+        const double u = std::isfinite(v) ? std::clamp((v - lo) / (hi - lo), 0.0, 1.0) : 0.0;
+        return uint16_t(u * levels() + 0.5);  // u >= 0: truncation rounds to nearest
+    }
+    double value(uint16_t q) const { return lo + (hi - lo) * double(q) / levels(); }
+    double round(double v) const { return value(code(v)); }
+};
 
 void checkBits(int b, const char* what) {
     if (b < 0 || b > 16) throw InputError(std::string("compression: ") + what + " bits must be in [0, 16], got " + std::to_string(b));
 }
 
-}  // namespace
+bool inRange(std::span<const uint8_t> mask, size_t i) { return mask.empty() || mask[i] != 0; }
 
-void ChromaBits::validate(int dim) const {
-    checkBits(t[0], "t1"), checkBits(t[1], "t2"), checkBits(residual[0], "residual"), checkBits(residual[1], "residual");
-    if (t[0] == 0) throw InputError("compression: t1 needs at least one bit");
-    if (dim == 1 && t[1] != 0) throw InputError("compression: a curve has no t2");
+void checkMask(std::span<const uint8_t> mask, size_t n) {
+    if (!mask.empty() && mask.size() != n)
+        throw InputError("compression: the range mask has " + std::to_string(mask.size()) + " entries for " + std::to_string(n) + " pixels");
 }
 
-namespace {
-
-// CIELAB chroma relative to lightness, (a, b) / (L + 16): under pure shading of a colour (a
-// scale of its linear RGB) L + 16, a and b all scale by the same cube root, so this is what a
-// class's colours share at every lightness.
-constexpr double kLightnessOffset = 16.0;
-
-struct Normalised {
-    double a, b;
-};
-Normalised normalise(const Lab& c) {
-    const double s = 1.0 / std::max(c.L + kLightnessOffset, 1.0);
-    return {c.a * s, c.b * s};
-}
-
-// The manifold's dense samples in normalised chroma, and their coordinates.
-struct ChromaSamples {
-    std::vector<Normalised> chroma;
-    std::vector<double> t1, t2;
-    explicit ChromaSamples(const Manifold& m) {
-        const int per = m.dim() == 1 ? 8 : 2;
-        const int w = (m.width() - 1) * per + 1, h = m.dim() == 1 ? 1 : (m.height() - 1) * per + 1;
-        for (int j = 0; j < h; ++j)
-            for (int i = 0; i < w; ++i) {
-                const double u = double(i) / double(w - 1), v = h > 1 ? double(j) / double(h - 1) : 0.0;
-                chroma.push_back(normalise(m.evaluateLab(u, v)));
-                t1.push_back(u), t2.push_back(v);
-            }
+// A running range of finite values, kept twice: over the mask's pixels and over all pixels
+// (used when the mask selects none).
+struct Span2 {
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    void add(double v, bool in) {
+        if (!std::isfinite(v)) return;
+        lo[1] = std::min(lo[1], v), hi[1] = std::max(hi[1], v);
+        if (in) lo[0] = std::min(lo[0], v), hi[0] = std::max(hi[0], v);
     }
-    size_t nearest(const Normalised& q) const {
-        size_t best = 0;
-        double bd = 1e300;
-        for (size_t k = 0; k < chroma.size(); ++k) {
-            const double da = chroma[k].a - q.a, db = chroma[k].b - q.b, d = da * da + db * db;
-            if (d < bd) bd = d, best = k;
-        }
-        return best;
+    void merge(const Span2& o) {
+        for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], o.lo[k]), hi[k] = std::max(hi[k], o.hi[k]);
+    }
+    // A constant coordinate gets a tiny positive width so that the quantiser's division stays
+    // defined; no finite value at all gives [0, 1e-9].
+    Quantizer quantizer(int bits) const {
+        const int k = lo[0] <= hi[0] ? 0 : 1;
+        double a = lo[k], b = hi[k];
+        if (a > b) a = b = 0;
+        if (!(b > a)) b = a + 1e-9;
+        return {a, b, bits};
     }
 };
 
-}  // namespace
+// Spans of the five coordinates, merged over the chunks of a parallel loop.
+struct Spans {
+    Span2 of[kChromaCoordinates];
+    void merge(const Spans& o) {
+        for (int k = 0; k < kChromaCoordinates; ++k) of[k].merge(o.of[k]);
+    }
+};
 
-ChromaCodes encodeChroma(ConstImageView img, const Manifold& m, const ChromaBits& bits, int nthreads) {
-    bits.validate(m.dim());
-    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
-    ChromaCodes out;
-    out.width = img.width, out.height = img.height, out.bits = bits;
-    const size_t n = size_t(img.width) * size_t(img.height);
-    out.lightness.resize(n);
-    const int b[4] = {bits.t[0], bits.t[1], bits.residual[0], bits.residual[1]};
-    out.codes.resize(4);
-    for (int k = 0; k < 4; ++k)
-        if (b[k] > 0) out.codes[size_t(k)].resize(n);
-    const ChromaSamples samples(m);
-    // Per pixel: lightness, normalised chroma and the manifold position that predicts it best.
-    std::vector<Normalised> q(n);
-    std::vector<double> pos[2] = {std::vector<double>(n), std::vector<double>(n)};
+// Runs body(begin, end, spans) over chunks of [0, n) in parallel and merges the chunks' spans.
+template <class Body>
+Spans parallelSpans(int64_t n, int nthreads, const Body& body) {
+    Spans total;
+    std::mutex m;
+    parallelForRange(
+        0, n,
+        [&](int64_t b, int64_t e) {
+            Spans local;
+            body(b, e, local);
+            const std::lock_guard<std::mutex> lock(m);
+            total.merge(local);
+        },
+        nthreads, 16384);
+    return total;
+}
+
+
+// Lightness and chroma of every pixel, non-finite ones as black.
+Image toLab(ConstImageView img, int nthreads) {
+    Image lab(img.width, img.height, 3);
+    linearRgbToLabImage(img, lab.view(), nthreads);
     parallelFor(
         0, img.height,
         [&](int64_t y) {
             for (int x = 0; x < img.width; ++x) {
-                const float* p = img.pixel(x, int(y));
-                Lab lab = linearRgbToLab({p[0], p[1], p[2]});
-                if (!std::isfinite(lab.L) || !std::isfinite(lab.a) || !std::isfinite(lab.b)) lab = {0, 0, 0};
-                const size_t i = size_t(y) * size_t(img.width) + size_t(x);
-                out.lightness[i] = float(lab.L);
-                q[i] = normalise(lab);
-                const size_t k = samples.nearest(q[i]);
-                pos[0][i] = samples.t1[k], pos[1][i] = samples.t2[k];
+                const float* src = img.pixel(x, int(y));
+                float* p = lab.data() + 3 * (size_t(y) * size_t(img.width) + size_t(x));
+                if (!(std::isfinite(src[0]) && std::isfinite(src[1]) && std::isfinite(src[2]) && std::isfinite(p[0]) &&
+                      std::isfinite(p[1]) && std::isfinite(p[2])))
+                    p[0] = p[1] = p[2] = 0.0f;
             }
         },
         nthreads);
-    auto range = [&](int k, const std::vector<double>& v) {
-        double lo = 1e300, hi = -1e300;
-        for (double x : v) lo = std::min(lo, x), hi = std::max(hi, x);
-        if (!(hi > lo)) hi = lo + 1e-9;  // a constant coordinate
-        out.lo[k] = lo, out.hi[k] = hi;
-    };
-    // Positions first; the residual is taken against the manifold's chroma at the *quantised*
-    // position, as the decoder sees it (closed loop), so that quantisation error is not lost.
-    std::vector<double> tq[2] = {std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
-    for (int k = 0; k < 2; ++k) {
-        if (b[k] == 0) continue;
-        range(k, pos[k]);
-        for (size_t i = 0; i < n; ++i) {
-            out.codes[size_t(k)][i] = quantize(pos[k][i], out.lo[k], out.hi[k], b[k]);
-            tq[k][i] = dequantize(out.codes[size_t(k)][i], out.lo[k], out.hi[k], b[k]);
+    return lab;
+}
+
+}  // namespace
+
+void ChromaBits::validate(int dim) const {
+    checkBits(lightness, "lightness"), checkBits(t[0], "t1"), checkBits(t[1], "t2");
+    checkBits(residual[0], "residual"), checkBits(residual[1], "residual");
+    if (t[0] == 0) throw InputError("compression: t1 needs at least one bit");
+    if (dim == 1 && t[1] != 0) throw InputError("compression: a curve has no t2 (give t2 0 bits)");
+}
+
+int ChromaBits::of(int k) const {
+    const int all[kChromaCoordinates] = {lightness, t[0], t[1], residual[0], residual[1]};
+    return k >= 0 && k < kChromaCoordinates ? all[k] : 0;
+}
+
+namespace {
+
+// One image's coordinates before quantisation, per pixel (floats: 12 MPixel images): lightness,
+// the position of its nearest manifold point, and its relative chroma, which the residual pass
+// overwrites with the residual. Plus the spans of L, t1, t2.
+struct Analysis {
+    std::vector<float> L, t1, t2, c0, c1;
+    Spans spans;
+};
+
+Analysis analyse(ConstImageView img, const ChromaCoordinates& coords, std::span<const uint8_t> mask, int nthreads) {
+    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
+    const size_t n = size_t(img.width) * size_t(img.height);
+    checkMask(mask, n);
+    Analysis a;
+    a.L.resize(n), a.t1.resize(n), a.c0.resize(n), a.c1.resize(n);
+    if (coords.dim() == 2) a.t2.resize(n);
+    // Row by row, through a small CIELAB buffer (a whole-image one would be 144 MB at 12 MPixel).
+    std::mutex m;
+    parallelForRange(
+        0, img.height,
+        [&](int64_t y0, int64_t y1) {
+            Spans sp;
+            Image rowLab(img.width, 1, 3);
+            for (int64_t y = y0; y < y1; ++y) {
+                const ConstImageView row = img.region(0, int(y), img.width, 1);
+                linearRgbToLabImage(row, rowLab.view(), 1);
+                for (int x = 0; x < img.width; ++x) {
+                    const size_t i = size_t(y) * size_t(img.width) + size_t(x);
+                    float* p = rowLab.data() + 3 * size_t(x);
+                    const float* src = row.pixel(x, 0);
+                    if (!(std::isfinite(src[0]) && std::isfinite(src[1]) && std::isfinite(src[2]) && std::isfinite(p[0]) &&
+                          std::isfinite(p[1]) && std::isfinite(p[2])))
+                        p[0] = p[1] = p[2] = 0.0f;  // non-finite input codes as black
+                    const RelativeChroma q = relativeChroma(Lab{p[0], p[1], p[2]});
+                    double t[2];
+                    coords.nearest(q, t);
+                    const bool in = inRange(mask, i);
+                    a.L[i] = p[0], a.t1[i] = float(t[0]), a.c0[i] = float(q.a), a.c1[i] = float(q.b);
+                    sp.of[kCodeLightness].add(p[0], in), sp.of[kCodeT1].add(a.t1[i], in);
+                    if (!a.t2.empty()) a.t2[i] = float(t[1]), sp.of[kCodeT2].add(a.t2[i], in);
+                }
+            }
+            const std::lock_guard<std::mutex> lock(m);
+            a.spans.merge(sp);
+        },
+        nthreads, 8);
+    return a;
+}
+
+// The position as the decoder sees it, and the residual against the manifold there in the local
+// frame: overwrites a.c0, a.c1 and returns their spans. Fills the L and position codes on the
+// way when `codes` is given.
+Spans residuals(Analysis& a, const ChromaCoordinates& coords, const Quantizer quant[], std::span<const uint8_t> mask,
+                ChromaCodes* codes, int nthreads) {
+    return parallelSpans(int64_t(a.L.size()), nthreads, [&](int64_t b, int64_t e, Spans& sp) {
+        for (int64_t ii = b; ii < e; ++ii) {
+            const size_t i = size_t(ii);
+            const uint16_t c1 = quant[kCodeT1].code(a.t1[i]);
+            const uint16_t c2 = quant[kCodeT2].bits > 0 ? quant[kCodeT2].code(a.t2[i]) : 0;
+            if (codes) {
+                if (quant[kCodeLightness].bits > 0) codes->codes[kCodeLightness][i] = quant[kCodeLightness].code(a.L[i]);
+                codes->codes[kCodeT1][i] = c1;
+                if (quant[kCodeT2].bits > 0) codes->codes[kCodeT2][i] = c2;
+            }
+            const double tq[2] = {quant[kCodeT1].value(c1), quant[kCodeT2].bits > 0 ? quant[kCodeT2].value(c2) : 0.0};
+            const RelativeChroma on = coords.at(tq);
+            RelativeChroma e0, e1;
+            coords.frame(tq, e0, e1);
+            const double da = a.c0[i] - on.a, db = a.c1[i] - on.b;
+            a.c0[i] = float(da * e0.a + db * e0.b), a.c1[i] = float(da * e1.a + db * e1.b);
+            const bool in = inRange(mask, i);
+            sp.of[kCodeResidual0].add(a.c0[i], in), sp.of[kCodeResidual1].add(a.c1[i], in);
         }
+    });
+}
+
+}  // namespace
+
+ChromaRanges fitChromaRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
+                             const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads) {
+    bits.validate(coords.dim());
+    if (images.empty() || masks.size() != images.size()) throw InputError("compression: fitting ranges needs images, one mask each");
+    // Positions over all images first: the residuals depend on the quantised positions.
+    Spans first;
+    for (size_t k = 0; k < images.size(); ++k) first.merge(analyse(images[k], coords, masks[k], nthreads).spans);
+    Quantizer q[kChromaCoordinates];
+    for (int k = 0; k < 3; ++k) q[k] = first.of[k].quantizer(std::max(bits.of(k), 1));
+    q[kCodeT2].bits = bits.t[1];
+    Spans second;
+    for (size_t k = 0; k < images.size(); ++k) {
+        Analysis a = analyse(images[k], coords, masks[k], nthreads);
+        second.merge(residuals(a, coords, q, masks[k], nullptr, nthreads));
     }
-    std::vector<double> residual[2] = {std::vector<double>(n), std::vector<double>(n)};
+    for (int k = 3; k < kChromaCoordinates; ++k) q[k] = second.of[k].quantizer(1);
+    ChromaRanges r;
+    for (int k = 0; k < kChromaCoordinates; ++k) r.lo[k] = q[k].lo, r.hi[k] = q[k].hi;
+    return r;
+}
+
+ChromaCodes encodeChroma(ConstImageView img, const ChromaCoordinates& coords, const ChromaBits& bits,
+                         std::span<const uint8_t> mask, int nthreads, const ChromaRanges* fixed) {
+    bits.validate(coords.dim());
+    Analysis a = analyse(img, coords, mask, nthreads);
+    const size_t n = a.L.size();
+    ChromaCodes out;
+    out.width = img.width, out.height = img.height, out.bits = bits;
+    for (int k = 0; k < kChromaCoordinates; ++k)
+        if (out.bitsOf(k) > 0) out.codes[k].resize(n);
+    auto quantizerFor = [&](int k, const Span2& span) {
+        if (!fixed) return span.quantizer(out.bitsOf(k));
+        const bool ok = std::isfinite(fixed->lo[k]) && std::isfinite(fixed->hi[k]) && fixed->hi[k] > fixed->lo[k];
+        if (!ok) throw InputError("compression: a fixed range is empty or not finite");
+        return Quantizer{fixed->lo[k], fixed->hi[k], out.bitsOf(k)};
+    };
+    // Lightness and positions first; then the residual against the manifold at the quantised
+    // position, which is what the decoder will see.
+    if (bits.lightness == 0) out.lightness = a.L;
+    Quantizer quant[kChromaCoordinates];
+    for (int k = 0; k < 3; ++k)
+        if (out.bitsOf(k) > 0) quant[k] = quantizerFor(k, a.spans.of[k]);
+    const Spans second = residuals(a, coords, quant, mask, &out, nthreads);
+    const int c0 = kCodeResidual0, c1 = kCodeResidual1;
+    if (out.bitsOf(c0) > 0) quant[c0] = quantizerFor(c0, second.of[c0]);
+    if (out.bitsOf(c1) > 0) quant[c1] = quantizerFor(c1, second.of[c1]);
+    if (out.bitsOf(c0) > 0 || out.bitsOf(c1) > 0)
+        parallelForRange(
+            0, int64_t(n),
+            [&](int64_t b, int64_t e) {
+                for (int64_t i = b; i < e; ++i) {
+                    if (out.bitsOf(c0) > 0) out.codes[c0][size_t(i)] = quant[c0].code(a.c0[size_t(i)]);
+                    if (out.bitsOf(c1) > 0) out.codes[c1][size_t(i)] = quant[c1].code(a.c1[size_t(i)]);
+                }
+            },
+            nthreads, 16384);
+    for (int k = 0; k < kChromaCoordinates; ++k) out.ranges.lo[k] = quant[k].lo, out.ranges.hi[k] = quant[k].hi;
+    return out;
+}
+
+Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, int nthreads) {
+    codes.bits.validate(coords.dim());
+    const size_t n = size_t(codes.width) * size_t(codes.height);
+    for (int k = 0; k < kChromaCoordinates; ++k) {
+        const size_t expected = codes.bitsOf(k) > 0 ? n : 0;
+        if (codes.codes[k].size() != expected) throw InputError("compression: the codes do not match the image size");
+    }
+    if (codes.bits.lightness == 0 && codes.lightness.size() != n) throw InputError("compression: the lightness does not match the image size");
+    Quantizer quant[kChromaCoordinates];
+    for (int k = 0; k < kChromaCoordinates; ++k) {
+        const double lo = codes.ranges.lo[k], hi = codes.ranges.hi[k];
+        const bool ok = std::isfinite(lo) && std::isfinite(hi) && hi > lo;
+        quant[k] = {ok ? lo : 0.0, ok ? hi : 1.0, codes.bitsOf(k)};
+    }
+    auto value = [&](int k, size_t i) { return codes.bitsOf(k) > 0 ? quant[k].value(codes.codes[k][i]) : 0.0; };
+    Image lab(codes.width, codes.height, 3);
     parallelFor(
         0, int64_t(n),
         [&](int64_t ii) {
             const size_t i = size_t(ii);
-            const Normalised on = normalise(m.evaluateLab(tq[0][i], tq[1][i]));
-            residual[0][i] = q[i].a - on.a, residual[1][i] = q[i].b - on.b;
-        },
-        nthreads, 1024);
-    for (int k = 2; k < 4; ++k) {
-        if (b[k] == 0) continue;
-        range(k, residual[k - 2]);
-        for (size_t i = 0; i < n; ++i) out.codes[size_t(k)][i] = quantize(residual[k - 2][i], out.lo[k], out.hi[k], b[k]);
-    }
-    return out;
-}
-
-Image decodeChroma(const ChromaCodes& codes, const Manifold& m, int nthreads) {
-    Image out(codes.width, codes.height, 3);
-    const int b[4] = {codes.bits.t[0], codes.bits.t[1], codes.bits.residual[0], codes.bits.residual[1]};
-    parallelFor(
-        0, codes.height,
-        [&](int64_t y) {
-            for (int x = 0; x < codes.width; ++x) {
-                const size_t i = size_t(y) * size_t(codes.width) + size_t(x);
-                double v[4] = {0, 0, 0, 0};
-                for (int k = 0; k < 4; ++k)
-                    if (b[k] > 0) v[k] = dequantize(codes.codes[size_t(k)][i], codes.lo[k], codes.hi[k], b[k]);
-                const Normalised on = normalise(m.evaluateLab(v[0], v[1]));
-                const double L = codes.lightness[i], s = std::max(L + kLightnessOffset, 1.0);
-                const Rgb rgb = labToLinearRgb({L, (on.a + v[2]) * s, (on.b + v[3]) * s});
-                float* p = out.data() + 3 * i;
-                p[0] = float(rgb.r), p[1] = float(rgb.g), p[2] = float(rgb.b);
-            }
-        },
-        nthreads);
-    return out;
-}
-
-Image quantizeLabChroma(ConstImageView img, int bitsA, int bitsB, int nthreads) {
-    checkBits(bitsA, "a"), checkBits(bitsB, "b");
-    const size_t n = size_t(img.width) * size_t(img.height);
-    std::vector<Lab> lab(n);
-    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            const float* p = img.pixel(x, y);
-            Lab c = linearRgbToLab({p[0], p[1], p[2]});
-            if (!std::isfinite(c.L) || !std::isfinite(c.a) || !std::isfinite(c.b)) c = {0, 0, 0};
-            lab[size_t(y) * size_t(img.width) + size_t(x)] = c;
-            lo[0] = std::min(lo[0], c.a), hi[0] = std::max(hi[0], c.a), lo[1] = std::min(lo[1], c.b), hi[1] = std::max(hi[1], c.b);
-        }
-    for (int k = 0; k < 2; ++k)
-        if (!(hi[k] > lo[k])) hi[k] = lo[k] + 1;  // a flat channel: any range reproduces it
-    Image out(img.width, img.height, 3);
-    parallelFor(
-        0, int64_t(n),
-        [&](int64_t i) {
-            Lab c = lab[size_t(i)];
-            c.a = bitsA > 0 ? dequantize(quantize(c.a, lo[0], hi[0], bitsA), lo[0], hi[0], bitsA) : 0.5 * (lo[0] + hi[0]);
-            c.b = bitsB > 0 ? dequantize(quantize(c.b, lo[1], hi[1], bitsB), lo[1], hi[1], bitsB) : 0.5 * (lo[1] + hi[1]);
-            const Rgb rgb = labToLinearRgb(c);
-            float* p = out.data() + 3 * size_t(i);
-            p[0] = float(rgb.r), p[1] = float(rgb.g), p[2] = float(rgb.b);
+            const double Lraw = codes.bits.lightness > 0 ? value(kCodeLightness, i) : double(codes.lightness[i]);
+            const double L = std::isfinite(Lraw) ? Lraw : 0.0;
+            const double tq[2] = {value(kCodeT1, i), value(kCodeT2, i)};
+            const RelativeChroma on = coords.at(tq);
+            RelativeChroma e0, e1;
+            coords.frame(tq, e0, e1);
+            const double r0 = value(kCodeResidual0, i), r1 = value(kCodeResidual1, i);
+            const double s = relativeChromaScale(L);
+            float* p = lab.data() + 3 * i;
+            p[0] = float(L), p[1] = float((on.a + r0 * e0.a + r1 * e1.a) * s), p[2] = float((on.b + r0 * e0.b + r1 * e1.b) * s);
         },
         nthreads, 4096);
+    Image out(codes.width, codes.height, 3);
+    labToLinearRgbImage(lab.view(), out.view(), nthreads);
+    for (float& v : out.values())
+        if (!std::isfinite(v)) v = 0.0f;
+    return out;
+}
+
+namespace {
+
+// The spans of L, a and b over an image's masked pixels (in of[0..2]).
+Spans labSpans(const Image& lab, std::span<const uint8_t> mask, int nthreads) {
+    return parallelSpans(lab.pixelCount(), nthreads, [&](int64_t b, int64_t e, Spans& sp) {
+        for (int64_t i = b; i < e; ++i)
+            for (int c = 0; c < 3; ++c) sp.of[c].add(lab.data()[3 * i + c], inRange(mask, size_t(i)));
+    });
+}
+
+}  // namespace
+
+LabRanges fitLabRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks, int nthreads) {
+    if (images.empty() || masks.size() != images.size()) throw InputError("compression: fitting ranges needs images, one mask each");
+    Spans all;
+    for (size_t k = 0; k < images.size(); ++k) {
+        if (images[k].channels < 3) throw InputError("compression: the image needs three colour channels");
+        checkMask(masks[k], size_t(images[k].width) * size_t(images[k].height));
+        all.merge(labSpans(toLab(images[k], nthreads), masks[k], nthreads));
+    }
+    LabRanges r;
+    for (int c = 0; c < 3; ++c) {
+        const Quantizer q = all.of[c].quantizer(1);
+        r.lo[c] = q.lo, r.hi[c] = q.hi;
+    }
+    return r;
+}
+
+Image quantizeLabChroma(ConstImageView img, int lightnessBits, int bitsA, int bitsB, std::span<const uint8_t> mask, int nthreads,
+                        const LabRanges* fixed) {
+    checkBits(lightnessBits, "lightness"), checkBits(bitsA, "a"), checkBits(bitsB, "b");
+    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
+    checkMask(mask, size_t(img.width) * size_t(img.height));
+    Image lab = toLab(img, nthreads);
+    const int bits[3] = {lightnessBits, bitsA, bitsB};
+    const Spans spans = fixed ? Spans{} : labSpans(lab, mask, nthreads);
+    Quantizer qz[3];
+    for (int k = 0; k < 3; ++k) {
+        qz[k] = spans.of[k].quantizer(std::max(bits[k], 1));
+        if (fixed) {
+            if (!(std::isfinite(fixed->lo[k]) && std::isfinite(fixed->hi[k]) && fixed->hi[k] > fixed->lo[k]))
+                throw InputError("compression: a fixed CIELAB range is empty or not finite");
+            qz[k].lo = fixed->lo[k], qz[k].hi = fixed->hi[k];
+        }
+    }
+    parallelForRange(
+        0, lab.pixelCount(),
+        [&](int64_t b, int64_t e) {
+            for (int64_t i = b; i < e; ++i)
+                for (int k = 0; k < 3; ++k) {
+                    if (k == 0 && bits[0] == 0) continue;  // lightness kept
+                    float& v = lab.data()[3 * i + k];
+                    v = float(bits[k] > 0 ? qz[k].round(v) : 0.5 * (qz[k].lo + qz[k].hi));  // 0 bits: the middle
+                }
+        },
+        nthreads, 16384);
+    Image out(img.width, img.height, 3);
+    labToLinearRgbImage(lab.view(), out.view(), nthreads);
+    for (float& v : out.values())
+        if (!std::isfinite(v)) v = 0.0f;
     return out;
 }
 
 Image quantizeSrgb(ConstImageView img, int bitsPerChannel, int nthreads) {
     checkBits(bitsPerChannel, "RGB");
     if (bitsPerChannel == 0) throw InputError("compression: RGB needs at least one bit per channel");
+    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
+    const Quantizer qz{0.0, 1.0, bitsPerChannel};
     Image out(img.width, img.height, 3);
     parallelFor(
         0, img.height,
@@ -203,8 +373,7 @@ Image quantizeSrgb(ConstImageView img, int bitsPerChannel, int nthreads) {
             for (int x = 0; x < img.width; ++x) {
                 const float* p = img.pixel(x, int(y));
                 float* o = out.data() + 3 * (size_t(y) * size_t(img.width) + size_t(x));
-                for (int k = 0; k < 3; ++k)
-                    o[k] = float(srgbDecode(dequantize(quantize(srgbEncode(double(p[k])), 0, 1, bitsPerChannel), 0, 1, bitsPerChannel)));
+                for (int k = 0; k < 3; ++k) o[k] = float(srgbDecode(qz.round(srgbEncode(double(p[k])))));
             }
         },
         nthreads);

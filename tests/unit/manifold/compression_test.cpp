@@ -50,33 +50,147 @@ TEST(Compression, ManyBitsReproduceTheImageAndLightnessIsKeptExactly) {
     Fixture f;
     ChromaBits bits;
     bits.t[0] = 16, bits.residual[0] = 16, bits.residual[1] = 16;
-    const Image back = decodeChroma(encodeChroma(f.image, f.manifold, bits, 2), f.manifold, 2);
+    const ChromaCoordinates coords(f.manifold);
+    const Image back = decodeChroma(encodeChroma(f.image, coords, bits, {}, 2), coords, 2);
     EXPECT_LT(meanDeltaE(back, f.image), 0.01);
     const float* p = back.data() + 3 * 500;
     const float* q = f.image.data() + 3 * 500;
     EXPECT_NEAR(linearRgbToLab({p[0], p[1], p[2]}).L, linearRgbToLab({q[0], q[1], q[2]}).L, 1e-3);
 }
 
-TEST(Compression, HardInputsStayFiniteAndBadBitsAreRefused) {
+TEST(ChromaCoordinates, TheTableAndRefinementFindTheNearestPointAndTheFrameRebuildsTheColour) {
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    // Brute force over a dense resampling of the same polyline.
+    std::vector<RelativeChroma> dense;
+    for (int k = 0; k <= 20000; ++k) {
+        const double t[2] = {-0.2 + 1.4 * k / 20000.0, 0};
+        dense.push_back(coords.at(t));
+    }
+    Rng rng(3);
+    int agree = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const RelativeChroma q{rng.uniformDouble() * 1.6 - 0.3, rng.uniformDouble() * 1.6 - 0.3};
+        double t[2];
+        coords.nearest(q, t);
+        const RelativeChroma on = coords.at(t);
+        double best = 1e300;
+        for (const RelativeChroma& d : dense) best = std::min(best, std::hypot(d.a - q.a, d.b - q.b));
+        const double got = std::hypot(on.a - q.a, on.b - q.b);
+        if (got <= best + 1e-3) ++agree;
+        // Residual in the frame at t, and back: exact whatever t is.
+        RelativeChroma e0, e1;
+        coords.frame(t, e0, e1);
+        EXPECT_NEAR(e0.a * e0.a + e0.b * e0.b, 1.0, 1e-12);
+        EXPECT_NEAR(e0.a * e1.a + e0.b * e1.b, 0.0, 1e-12);
+        const double r0 = (q.a - on.a) * e0.a + (q.b - on.b) * e0.b, r1 = (q.a - on.a) * e1.a + (q.b - on.b) * e1.b;
+        EXPECT_NEAR(on.a + r0 * e0.a + r1 * e1.a, q.a, 1e-12);
+        EXPECT_NEAR(on.b + r0 * e0.b + r1 * e1.b, q.b, 1e-12);
+    }
+    // The documented exception is the medial axis of a fold, where a local nearest point is kept.
+    EXPECT_GE(agree, 1960) << "table + refinement found the global nearest point for " << agree << " of 2000";
+}
+
+TEST(Compression, NoResidualBitsPutEveryColourOnTheManifoldAtItsLightness) {
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    ChromaBits bits;
+    bits.t[0] = 8, bits.residual[0] = 0;
+    const ChromaCodes codes = encodeChroma(f.image, coords, bits, {}, 2);
+    EXPECT_TRUE(codes.codes[kCodeResidual0].empty());
+    const Image back = decodeChroma(codes, coords, 2);
+    for (int64_t i = 0; i < back.pixelCount(); i += 97) {
+        const float* p = back.data() + 3 * i;
+        const RelativeChroma got = relativeChroma(linearRgbToLab({p[0], p[1], p[2]}));
+        const double t[2] = {codes.ranges.lo[kCodeT1] + (codes.ranges.hi[kCodeT1] - codes.ranges.lo[kCodeT1]) *
+                                                            codes.codes[kCodeT1][size_t(i)] / 255.0,
+                             0};
+        const RelativeChroma on = coords.at(t);
+        EXPECT_NEAR(got.a, on.a, 1e-3) << i;
+        EXPECT_NEAR(got.b, on.b, 1e-3) << i;
+    }
+}
+
+TEST(Compression, OnClassContentFewManifoldBitsBeatCielabAtTheSameBits) {
+    // The image's colours are the class's (a ramp of hues under shading), so their relative
+    // chroma lies on the manifold: 6 bits along it do better than 3 + 3 bits of a and b over
+    // the image's own ranges.
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    ChromaBits bits;
+    bits.t[0] = 6, bits.residual[0] = 0;
+    const double manifold = meanDeltaE(decodeChroma(encodeChroma(f.image, coords, bits, {}, 2), coords, 2), f.image);
+    const double lab = meanDeltaE(quantizeLabChroma(f.image, 0, 3, 3, {}, 2), f.image);
+    EXPECT_LT(manifold, lab) << "manifold " << manifold << " vs CIELAB " << lab;
+}
+
+TEST(Compression, ClassRangesNeedNoSideInformationAndClampWhatLiesOutside) {
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    ChromaBits bits;
+    bits.lightness = 8, bits.t[0] = 6, bits.residual[0] = 3;
+    const ChromaRanges ranges = fitChromaRanges({f.image.view()}, {std::span<const uint8_t>{}}, coords, bits, 2);
+    const ChromaCodes own = encodeChroma(f.image, coords, bits, {}, 2);
+    const ChromaCodes fixed = encodeChroma(f.image, coords, bits, {}, 2, &ranges);
+    // Fitted on the image alone, the class ranges are the image's own.
+    for (int k = 0; k < kChromaCoordinates; ++k)
+        if (bits.of(k) > 0) {
+            EXPECT_NEAR(fixed.ranges.lo[k], own.ranges.lo[k], 1e-9) << k;
+        }
+    EXPECT_EQ(fixed.codes[kCodeT1], own.codes[kCodeT1]);
+    // A green the class never had is clamped to the ranges, finite and no error thrown.
+    Image green(2, 1, 3);
+    green.at(0, 0, 1) = 0.5f, green.at(1, 0, 0) = 0.4f, green.at(1, 0, 1) = 0.3f, green.at(1, 0, 2) = 0.1f;
+    const Image back = decodeChroma(encodeChroma(green, coords, bits, {}, 1, &ranges), coords, 1);
+    for (float v : back.values()) EXPECT_TRUE(std::isfinite(v));
+    ChromaRanges empty;
+    EXPECT_THROW(encodeChroma(green, coords, bits, {}, 1, &empty), InputError);
+    // The CIELAB baseline with the ICC encoding's range and with a class range.
+    const LabRanges icc = labEncodingRanges(), fitted = fitLabRanges({f.image.view()}, {std::span<const uint8_t>{}});
+    const double atIcc = meanDeltaE(quantizeLabChroma(f.image, 0, 4, 4, {}, 1, &icc), f.image);
+    const double atClass = meanDeltaE(quantizeLabChroma(f.image, 0, 4, 4, {}, 1, &fitted), f.image);
+    EXPECT_LT(atClass, atIcc);
+}
+
+TEST(Compression, HardInputsStayFiniteAndBadInputIsRefused) {
     Fixture f;
     Image img(4, 2, 3);
     const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
     const float values[24] = {0, 0, 0, 1, 1, 1, nan, 0.5f, 0.5f, inf, 0, 0, 16, 16, 16, -0.2f, 0.3f, 0.1f, 0.5f, 0.2f, 0.1f, 0.01f, 0.01f, 0.01f};
     std::copy(values, values + 24, img.data());
+    const ChromaCoordinates coords(f.manifold);
+    for (int lightness : {0, 6}) {
+        ChromaBits bits;
+        bits.lightness = lightness, bits.residual[0] = 4, bits.residual[1] = 2;
+        const Image back = decodeChroma(encodeChroma(img, coords, bits, {}, 1), coords, 1);
+        for (float v : back.values()) EXPECT_TRUE(std::isfinite(v));
+    }
+    // A grey image: every pixel sits at the neutral point, far from the class; still exact
+    // lightness and finite.
+    Image grey(8, 8, 3, 0.18f);
     ChromaBits bits;
-    bits.residual[0] = 4;
-    const Image back = decodeChroma(encodeChroma(img, f.manifold, bits, 1), f.manifold, 1);
+    const Image back = decodeChroma(encodeChroma(grey, coords, bits, {}, 1), coords, 1);
     for (float v : back.values()) EXPECT_TRUE(std::isfinite(v));
-    const Image lab = quantizeLabChroma(img, 3, 3), rgb = quantizeSrgb(img, 3);
+    EXPECT_LT(meanDeltaE(back, grey), 0.5);
+    const Image lab = quantizeLabChroma(img, 0, 3, 3), rgb = quantizeSrgb(img, 3);
     for (float v : lab.values()) EXPECT_TRUE(std::isfinite(v));
     for (float v : rgb.values()) EXPECT_TRUE(std::isfinite(v));
     ChromaBits bad;
     bad.t[1] = 3;  // a curve has no t2
-    EXPECT_THROW(encodeChroma(img, f.manifold, bad), InputError);
+    EXPECT_THROW(encodeChroma(img, coords, bad), InputError);
     bad = ChromaBits{};
     bad.t[0] = 17;
-    EXPECT_THROW(encodeChroma(img, f.manifold, bad), InputError);
+    EXPECT_THROW(encodeChroma(img, coords, bad), InputError);
+    bad = ChromaBits{};
+    bad.t[0] = 0;
+    EXPECT_THROW(encodeChroma(img, coords, bad), InputError);
+    const std::vector<uint8_t> shortMask(3, 1);
+    EXPECT_THROW(encodeChroma(img, coords, ChromaBits{}, shortMask), InputError);
+    EXPECT_THROW(quantizeLabChroma(img, 0, 3, 3, shortMask), InputError);
     EXPECT_THROW(quantizeSrgb(img, 0), InputError);
+    ChromaCodes truncated = encodeChroma(img, coords, ChromaBits{});
+    truncated.codes[kCodeT1].pop_back();
+    EXPECT_THROW(decodeChroma(truncated, coords), InputError);
 }
 
 }  // namespace

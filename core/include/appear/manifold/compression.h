@@ -1,52 +1,87 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <appear/image/image.h>
-#include <appear/manifold/manifold.h>
+#include <appear/manifold/chroma_coords.h>
 
 namespace appear {
 
-// Colour compression in manifold coordinates (thesis §7.4.2): CIELAB lightness is kept as it is
-// and the chroma is sent as a position t (t1, t2) on the manifold plus a residual, each
-// quantised to a few bits over the image's range (0 bits drops a coordinate). The chroma is
-// taken relative to lightness, (a, b) / (L + 16), which pure shading leaves unchanged; t is the
-// manifold sample whose relative chroma is nearest, and the residual is taken against the
-// manifold at the quantised t (closed loop), so nothing the decoder cannot see is assumed.
-// Uniform CIELAB and sRGB quantisation at the same bits are the baselines.
+// Colour compression in manifold coordinates (thesis §7.4.2). CIELAB lightness is kept (exactly,
+// or quantised with `lightness` bits); the chroma, taken relative to lightness
+// (RelativeChroma), is sent as the manifold position t of its nearest point plus a residual in
+// the local frame there (ChromaCoordinates: across and along a curve, a and b for a patch), each
+// coordinate quantised uniformly to a few bits over the image's own range of it (0 bits drops a
+// coordinate: a curve with no residual bits reduces every colour to the class's 1D colour at
+// that lightness). The residual is taken against the manifold at the *quantised* t (closed
+// loop), so the position's quantisation error is what the residual codes, and nothing the
+// decoder cannot see is assumed.
 //
-// Status (issue 5, in progress): correct and finite (tests/unit/manifold/compression_test.cpp),
-// but not yet better than uniform CIELAB at equal bits on a synthetic class: at 4+3+3 bits the
-// mean CIEDE2000 was 0.37 against 0.19 for CIELAB 5+5 (docs/balance.md has the next steps).
+// When it beats uniform CIELAB at equal bits: when the chroma fills a thin, curved band along the
+// spends its levels on the band's bounding box, the manifold on the band (t along it, at the
+// density the manifold learnt; the residual across it, over the band's width).
+
+// The coded coordinates, in this order in ChromaCodes.
+enum ChromaCoordinate { kCodeLightness = 0, kCodeT1, kCodeT2, kCodeResidual0, kCodeResidual1, kChromaCoordinates };
 
 struct ChromaBits {
-    int t[2] = {6, 0};       // t1 (and t2 for a patch); 0..16 bits each
-    int residual[2] = {0, 0};  // the relative-chroma residual, delta a and delta b; 0..16 bits each
+    int lightness = 0;         // 0: kept as is (float); 1..16: uniform over the image's range
+    int t[2] = {6, 0};         // t1 (and t2 for a patch); t1 >= 1
+    int residual[2] = {4, 0};  // curve: across, along; patch: a, b
     void validate(int manifoldDim) const;  // throws InputError
     int chromaBits() const { return t[0] + t[1] + residual[0] + residual[1]; }
+    int of(int coordinate) const;  // bits of a ChromaCoordinate
+    // Bits per pixel of the codes (a kept lightness counts as 32, a float).
+    int totalBits() const { return chromaBits() + (lightness > 0 ? lightness : 32); }
 };
 
-// Codes for one image: lightness as is, and one code per coordinate per pixel, each coordinate
-// quantised uniformly over the image's own range of it (side information, like the CIELAB
-// baseline's a and b ranges, not counted in the bits).
+// The quantisers' ranges, per coordinate (ChromaCoordinate order).
+struct ChromaRanges {
+    double lo[kChromaCoordinates] = {}, hi[kChromaCoordinates] = {};
+};
+
+// Codes for one image: one code per coordinate per pixel (none for a 0-bit coordinate), and each
+// coordinate's range in this image (side information, like the CIELAB baseline's ranges, not
+// counted in the bits).
 struct ChromaCodes {
     int width = 0, height = 0;
     ChromaBits bits;
-    std::vector<float> lightness;                 // CIELAB L per pixel
-    std::vector<std::vector<uint16_t>> codes;     // t1, t2, delta a, delta b (empty when 0 bits)
-    double lo[4] = {0, 0, 0, 0}, hi[4] = {1, 1, 0, 0};  // each coordinate's range in this image
+    std::vector<float> lightness;  // CIELAB L per pixel when bits.lightness == 0
+    std::vector<uint16_t> codes[kChromaCoordinates];
+    ChromaRanges ranges;
+    int bitsOf(int coordinate) const { return bits.of(coordinate); }
 };
 
-// Encodes a linear RGB image (first three channels). Parallel over rows.
-ChromaCodes encodeChroma(ConstImageView linear, const Manifold& manifold, const ChromaBits& bits, int nthreads = 0);
-// Decodes to linear RGB (3 channels).
-Image decodeChroma(const ChromaCodes& codes, const Manifold& manifold, int nthreads = 0);
+// Encodes a linear RGB image (first three channels). The quantisers' ranges are either the
+// image's own (`fixed` null: found over the pixels `rangeMask` selects, one byte per pixel,
+// non-zero = in, or empty for all, e.g. the class's opaque pixels; sent as side information) or
+// fixed for a whole class (`fixed`, from fitChromaRanges over training images: no side
+// information). Pixels outside a range are clamped to it. Non-finite pixels code as black.
+ChromaCodes encodeChroma(ConstImageView linear, const ChromaCoordinates& coords, const ChromaBits& bits,
+                         std::span<const uint8_t> rangeMask = {}, int nthreads = 0, const ChromaRanges* fixed = nullptr);
+// Decodes to linear RGB (3 channels); finite for any codes.
+Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, int nthreads = 0);
 
-// Baselines at a bit budget: CIELAB with lightness kept and a, b quantised uniformly over the
-// image's own range of each (the range is side information, not counted), and sRGB-encoded
-// R, G, B quantised uniformly over [0, 1] with `bitsPerChannel` each.
-Image quantizeLabChroma(ConstImageView linear, int bitsA, int bitsB, int nthreads = 0);
+// A class coder's ranges: each coordinate's range over the masked pixels of all the images
+// (masks may be empty = all pixels), the residuals taken at the positions quantised with
+// these bits, as encodeChroma will.
+ChromaRanges fitChromaRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
+                             const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads = 0);
+
+// Baselines at the same budget. CIELAB: lightness as in ChromaBits, a and b quantised uniformly
+// over a range: the image's own (`fixed` null; over rangeMask's pixels), or a fixed one such as
+// labEncodingRanges() (the ICC 8-bit CIELAB encoding's [-128, 127], what "uniform CIELAB
+// quantisation" means without side information) or a class's. sRGB: encoded R, G, B quantised
+// uniformly over [0, 1] with `bitsPerChannel` each (1..16).
+struct LabRanges {
+    double lo[3] = {0, -128, -128}, hi[3] = {100, 127, 127};
+};
+inline LabRanges labEncodingRanges() { return {}; }
+LabRanges fitLabRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks, int nthreads = 0);
+Image quantizeLabChroma(ConstImageView linear, int lightnessBits, int bitsA, int bitsB,
+                        std::span<const uint8_t> rangeMask = {}, int nthreads = 0, const LabRanges* fixed = nullptr);
 Image quantizeSrgb(ConstImageView linear, int bitsPerChannel, int nthreads = 0);
 
 }  // namespace appear
