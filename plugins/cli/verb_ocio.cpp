@@ -2,9 +2,7 @@
 // OpenColorIO), config (the same looks added to a copy of a studio config), apply (the direct
 // ManifoldTransform on images, for comparison and for pipelines without OCIO).
 
-#include <atomic>
 #include <filesystem>
-#include <mutex>
 #include <sstream>
 
 #include <fmt/core.h>
@@ -21,7 +19,7 @@
 #include <appear/util/parallel.h>
 #include <appear/util/timer.h>
 
-#include "input_list.h"
+#include "batch.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -199,58 +197,30 @@ int runBake(const BakeVerbOptions& o, bool withBase) {
 
 struct ApplyVerbOptions {
     std::string manifold;
-    std::vector<std::string> inputs;
+    BatchOptions batch;
     LookOptions look;
-    std::string outDir, out, suffix, dataType, quality = "exact";
-    int jobs = 1, threads = 0, tableSize = 65;
+    std::string dataType, quality = "exact";
+    int tableSize = 65;
 };
 
 int runApply(const ApplyVerbOptions& o) {
     auto t = makeTransform(o.manifold, o.look);
     const auto processor = ocioCall(o.manifold, [&] {
         return t->getProcessor(o.quality == "table" ? ocio::MANIFOLD_PROCESSOR_TABLE : ocio::MANIFOLD_PROCESSOR_EXACT,
-                               o.tableSize, o.threads);
+                               o.tableSize, o.batch.threads);
     });
-    const std::vector<std::string> inputs = expandInputs(o.inputs);
-    if (o.out.empty() == o.outDir.empty()) throw InputError("give either -o FILE (one input) or --out-dir DIR");
-    if (!o.out.empty() && inputs.size() != 1) throw InputError("-o takes one input; use --out-dir for several");
-    std::error_code ec;
-    if (!o.outDir.empty() && !fs::is_directory(o.outDir, ec))
-        throw InputError(o.outDir + ": the output folder does not exist");
-    std::mutex mutex;
-    std::vector<std::string> failures;
-    std::atomic<int> done{0};
-    const int jobs = std::max(1, o.jobs);
-    const int threadsPerJob = o.threads == 0 ? 0 : std::max(1, o.threads / jobs);
-    parallelFor(
-        0, int64_t(inputs.size()),
-        [&](int64_t i) {
-            const std::string& in = inputs[size_t(i)];
-            try {
-                const std::string out = !o.out.empty() ? o.out
-                    : o.outDir + "/" + fs::path(in).stem().string() + o.suffix + fs::path(in).extension().string();
-                files::requireNotAnInput(out, inputs, false);
-                oiio::ReadOptions ro;
-                ro.allowNonFinite = true;  // the transform's finite-input policy handles them
-                oiio::LoadedImage img = oiio::readImage(in, ro);
-                OCIO::PackedImageDesc desc(img.image.data(), img.image.width(), img.image.height(), img.image.channels());
-                ocioCall(in, [&] { processor->apply(desc, threadsPerJob); });
-                oiio::WriteOptions wo;
-                wo.dataType = o.dataType;
-                oiio::writeImage(out, img.image, wo);
-                const int n = ++done;
-                std::lock_guard lock(mutex);
-                fmt::print(stderr, "apply: [{}/{}] {} -> {}\n", n, inputs.size(), in, out);
-            } catch (const std::exception& e) {
-                std::lock_guard lock(mutex);
-                failures.push_back(in + ": " + e.what());
-                fmt::print(stderr, "apply: {}: {}\n", in, e.what());
-            }
-        },
-        jobs);
-    fmt::print("apply: {} of {} image{} done, {} failed\n", inputs.size() - failures.size(), inputs.size(),
-               inputs.size() == 1 ? "" : "s", failures.size());
-    return failures.empty() ? 0 : 1;
+    const int threadsPerJob = o.batch.threadsPerJob();
+    return runBatch("apply", o.batch, "", [&](const std::string& in, const std::string& out) {
+        oiio::ReadOptions ro;
+        ro.allowNonFinite = true;  // the transform's finite-input policy handles them
+        oiio::LoadedImage img = oiio::readImage(in, ro);
+        OCIO::PackedImageDesc desc(img.image.data(), img.image.width(), img.image.height(), img.image.channels());
+        ocioCall(in, [&] { processor->apply(desc, threadsPerJob); });
+        oiio::WriteOptions wo;
+        wo.dataType = o.dataType;
+        oiio::writeImage(out, img.image, wo);
+        return BatchResult{};
+    });
 }
 
 }  // namespace
@@ -296,11 +266,8 @@ void addOcioVerb(CLI::App& app, ExitCode& exit) {
     auto a = std::make_shared<ApplyVerbOptions>();
     auto* apply = ocioCmd->add_subcommand("apply", "Apply a manifold look directly (exact ManifoldTransform) to images");
     apply->add_option("manifold", a->manifold, ".cmf file")->required()->check(CLI::ExistingFile);
-    apply->add_option("inputs", a->inputs, "Images, folders or @lists")->required();
+    addBatchOptions(apply, a->batch);
     addLookOptions(apply, a->look);
-    apply->add_option("-o,--out", a->out, "Output image (one input)");
-    apply->add_option("--out-dir", a->outDir, "Output folder (many inputs; same names)");
-    apply->add_option("--suffix", a->suffix, "Added to output file names in --out-dir");
     apply->add_option("--type", a->dataType, "Output storage: uint8, uint16, half, float (default: by format)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
     apply->add_option("--quality", a->quality,
@@ -309,8 +276,6 @@ void addOcioVerb(CLI::App& app, ExitCode& exit) {
         ->check(CLI::IsMember({"exact", "table"}))->capture_default_str();
     apply->add_option("--table-size", a->tableSize, "Table nodes per axis for --quality table (3..129)")
         ->capture_default_str();
-    apply->add_option("--jobs", a->jobs, "Images processed at once")->check(CLI::PositiveNumber)->capture_default_str();
-    apply->add_option("--threads", a->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
     apply->footer("Examples:\n  appear ocio apply banana.cmf photo.exr --strength 0.7 -o graded.exr\n"
                   "  appear ocio apply banana.cmf shots/ --style shift --shift 0.2 --out-dir graded/ --jobs 2\n"
                   "  appear ocio apply banana.cmf plate.exr --quality table --type float -o plate.graded.exr\n"

@@ -2,9 +2,7 @@
 // over many images; writes the corrected images, optionally the correction as CLF for OpenColorIO
 // pipelines, and a report. `appear wb evaluate` runs the spectral ground-truth evaluation.
 
-#include <atomic>
 #include <filesystem>
-#include <mutex>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -15,15 +13,13 @@
 #include <appear/manifold/acquire.h>
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
-#include <appear/files/output_guard.h>
 #include <appear/files/spectra_mat.h>
 #include <appear/oiio/image_io.h>
 #include <appear/ocio/Bake.h>
 #include <appear/util/error.h>
-#include <appear/util/parallel.h>
 #include <appear/util/timer.h>
 
-#include "input_list.h"
+#include "batch.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -43,10 +39,10 @@ ClassSpec parseClass(const std::string& text) {
 }
 
 struct WbOptions {
-    std::vector<std::string> inputs, classes;
-    std::string method = "on-manifold", fallback = "grey-world", out, outDir, suffix, dataType, shard;
-    bool clf = false, json = false;
-    int jobs = 1, threads = 0;
+    BatchOptions batch;
+    std::vector<std::string> classes;
+    std::string method = "on-manifold", fallback = "grey-world", dataType;
+    bool clf = false;
 };
 
 // The mask of one class in one image, or empty for the whole image.
@@ -71,91 +67,58 @@ std::vector<uint8_t> classMask(const ClassSpec& c, const std::string& image, con
 }
 
 int runWb(const WbOptions& o) {
-    if (o.out.empty() == o.outDir.empty()) throw InputError("give either -o FILE (one input) or --out-dir DIR");
-    std::vector<std::string> inputs = expandInputs(o.inputs);
-    if (!o.shard.empty()) {
-        std::vector<std::string> mine;
-        for (size_t i : shardIndices(inputs.size(), parseShard(o.shard))) mine.push_back(inputs[i]);
-        inputs = mine;
-    }
-    if (!o.out.empty() && inputs.size() != 1) throw InputError("-o takes one input; use --out-dir for several");
-    std::error_code ec;
-    if (!o.outDir.empty() && !fs::is_directory(o.outDir, ec)) throw InputError(o.outDir + ": the output folder does not exist");
     const bool onManifold = o.method == "on-manifold";
     const BaselineMethod fallback = parseBaselineMethod(o.fallback);
     const BaselineMethod baseline = onManifold ? fallback : parseBaselineMethod(o.method);
     if (onManifold && o.classes.empty()) throw InputError("--method on-manifold needs at least one --class M.cmf");
+    const int threads = o.batch.threadsPerJob();
     std::vector<ClassSpec> specs;
     std::vector<std::unique_ptr<OnManifoldClass>> tables;
     for (const std::string& c : o.classes) {
         specs.push_back(parseClass(c));
-        tables.push_back(std::make_unique<OnManifoldClass>(files::readCmf(specs.back().cmf), OnManifoldParams{}, o.threads));
+        tables.push_back(std::make_unique<OnManifoldClass>(files::readCmf(specs.back().cmf), OnManifoldParams{}, o.batch.threads));
     }
-    std::mutex mutex;
-    std::vector<std::string> failures;
-    nlohmann::json report = nlohmann::json::array();
-    std::atomic<int> done{0};
-    parallelFor(
-        0, int64_t(inputs.size()),
-        [&](int64_t k) {
-            const std::string& in = inputs[size_t(k)];
-            try {
-                const std::string out = !o.out.empty() ? o.out
-                    : o.outDir + "/" + fs::path(in).stem().string() + o.suffix + fs::path(in).extension().string();
-                files::requireNotAnInput(out, inputs, false);
-                oiio::LoadedImage img = oiio::readImage(in);
-                Timer timer;
-                nlohmann::json row = {{"image", in}, {"output", out}};
-                Rgb l{1, 1, 1};
-                bool usedFallback = !onManifold;
-                if (onManifold) {
-                    std::vector<ClassPixels> cp;
-                    for (size_t c = 0; c < specs.size(); ++c) cp.push_back({tables[c].get(), classMask(specs[c], in, img.image)});
-                    const OnManifoldEstimate e = estimateOnManifold(img.image, cp, o.threads);
-                    row["class_pixels"] = e.usedPixels;
-                    if (e.fallback) {
-                        usedFallback = true;
-                        row["fallback_reason"] = e.reason;
-                    } else {
-                        l = e.illuminant;
-                        row["confidence"] = e.confidence;
-                        row["cost"] = e.cost;
-                    }
-                }
-                if (usedFallback) {
-                    const IlluminantEstimate e = estimateBaseline(img.image, {}, baseline, {}, o.threads);
-                    l = e.illuminant;
-                    if (e.fallback) row["fallback_reason"] = "no usable pixel: left as is";
-                }
-                row["method"] = usedFallback ? toString(baseline) : "on-manifold";
-                const Rgb n = normaliseIlluminant(l);
-                row["illuminant"] = {n.r, n.g, n.b};
-                correctIlluminant(img.image, n, o.threads);
-                oiio::WriteOptions wo;
-                wo.dataType = o.dataType;
-                oiio::writeImage(out, img.image, wo);
-                if (o.clf) {
-                    const std::string clf = fs::path(out).replace_extension(".wb.clf").string();
-                    files::writeFileAtomic(clf, ocio::WriteCLF(ocio::WhiteBalanceToTransforms(
-                                                    n, "appear wb of " + fs::path(in).filename().string())));
-                    row["clf"] = clf;
-                }
-                row["seconds"] = timer.seconds();
-                std::lock_guard lock(mutex);
-                report.push_back(row);
-                fmt::print(stderr, "wb: [{}/{}] {} -> {} ({}, illuminant {:.3f} {:.3f} {:.3f})\n", ++done, inputs.size(), in,
-                           out, row["method"].get<std::string>(), n.r, n.g, n.b);
-            } catch (const std::exception& e) {
-                std::lock_guard lock(mutex);
-                failures.push_back(in + ": " + e.what());
-                fmt::print(stderr, "wb: {}: {}\n", in, e.what());
+    return runBatch("wb", o.batch, "", [&](const std::string& in, const std::string& out) {
+        oiio::LoadedImage img = oiio::readImage(in);
+        Timer timer;
+        BatchResult r;
+        Rgb l{1, 1, 1};
+        bool usedFallback = !onManifold;
+        if (onManifold) {
+            std::vector<ClassPixels> cp;
+            for (size_t c = 0; c < specs.size(); ++c) cp.push_back({tables[c].get(), classMask(specs[c], in, img.image)});
+            const OnManifoldEstimate e = estimateOnManifold(img.image, cp, threads);
+            r.row["class_pixels"] = e.usedPixels;
+            if (e.fallback) {
+                usedFallback = true;
+                r.row["fallback_reason"] = e.reason;
+            } else {
+                l = e.illuminant;
+                r.row["confidence"] = e.confidence;
+                r.row["cost"] = e.cost;
             }
-        },
-        std::max(1, o.jobs));
-    if (o.json) fmt::print("{}\n", nlohmann::json{{"images", report}, {"failed", failures}}.dump(2));
-    fmt::print(o.json ? stderr : stdout, "wb: {} of {} image{} done, {} failed\n", inputs.size() - failures.size(),
-               inputs.size(), inputs.size() == 1 ? "" : "s", failures.size());
-    return failures.empty() ? 0 : 1;
+        }
+        if (usedFallback) {
+            const IlluminantEstimate e = estimateBaseline(img.image, {}, baseline, {}, threads);
+            l = e.illuminant;
+            if (e.fallback) r.row["fallback_reason"] = "no usable pixel: left as is";
+        }
+        r.row["method"] = usedFallback ? toString(baseline) : "on-manifold";
+        const Rgb n = normaliseIlluminant(l);
+        r.row["illuminant"] = {n.r, n.g, n.b};
+        correctIlluminant(img.image, n, threads);
+        oiio::WriteOptions wo;
+        wo.dataType = o.dataType;
+        oiio::writeImage(out, img.image, wo);
+        if (o.clf) {
+            const std::string clf = fs::path(out).replace_extension(".wb.clf").string();
+            files::writeFileAtomic(clf, ocio::WriteCLF(ocio::WhiteBalanceToTransforms(n, "appear wb of " + fs::path(in).filename().string())));
+            r.row["clf"] = clf;
+        }
+        r.row["seconds"] = timer.seconds();
+        r.summary = fmt::format("{}, illuminant {:.3f} {:.3f} {:.3f}", r.row["method"].get<std::string>(), n.r, n.g, n.b);
+        return r;
+    });
 }
 
 struct EvalOptions {
@@ -216,7 +179,7 @@ int runEvaluate(const EvalOptions& o) {
 void addWbVerb(CLI::App& app, ExitCode& exit) {
     auto* cmd = app.add_subcommand("wb", "White balance by the on-manifold assumption or a classic method");
     auto o = std::make_shared<WbOptions>();
-    cmd->add_option("inputs", o->inputs, "Images, folders or @lists");
+    addBatchOptions(cmd, o->batch, false);
     cmd->add_option("--class", o->classes,
                     "A class manifold and its pixels: M.cmf (alpha as mask, or the whole image), M.cmf=all, or "
                     "M.cmf=DIR (masks named like the images); repeat for several classes");
@@ -228,16 +191,9 @@ void addWbVerb(CLI::App& app, ExitCode& exit) {
     cmd->add_option("--fallback", o->fallback, "The method used when an image has no usable class pixel")
         ->check(CLI::IsMember({"grey-world", "white-patch", "robust-white-patch", "shades-of-grey", "grey-edge-1", "grey-edge-2"}))
         ->capture_default_str();
-    cmd->add_option("-o,--out", o->out, "Output image (one input)");
-    cmd->add_option("--out-dir", o->outDir, "Output folder (same names)");
-    cmd->add_option("--suffix", o->suffix, "Added to output names in --out-dir");
     cmd->add_option("--type", o->dataType, "Output storage: uint8, uint16, half, float (default: by format)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
     cmd->add_flag("--clf", o->clf, "Also write the correction as OUT.wb.clf (a CLF matrix for OpenColorIO)");
-    cmd->add_option("--shard", o->shard, "Process only shard i/N of the inputs (array jobs)");
-    cmd->add_option("--jobs", o->jobs, "Images processed at once")->check(CLI::PositiveNumber)->capture_default_str();
-    cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
-    cmd->add_flag("--json", o->json, "Print a JSON report (illuminant, method, confidence per image)");
     cmd->footer("Examples:\n  appear wb portrait.png --class skin.cmf=masks/ -o balanced.png --clf\n"
                 "  appear wb shots/ --class skin.cmf --class banana.cmf=banana-masks/ --out-dir balanced/ --jobs 2\n"
                 "  appear wb shots/ --method grey-world --out-dir gw/ --json\n"

@@ -1,0 +1,46 @@
+#pragma once
+
+// The batch frame every image verb shares (issue 5, point 6): inputs as files, folders or @lists;
+// -o for one input or --out-dir for many; --suffix; --shard i/N for array-job schedulers; --jobs
+// images at once; a progress line per image; a bad file is reported and skipped; a summary at the
+// end, and exit 1 if any failed; never an input overwritten; --json for a report.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+namespace appear::cli {
+
+struct BatchOptions {
+    std::vector<std::string> inputs;
+    std::string out, outDir, suffix, shard;
+    int jobs = 1, threads = 0;
+    bool json = false;
+    // Threads for each image's own work: --threads shared among the --jobs (0 = all cores).
+    int threadsPerJob() const;
+};
+
+// Registers the options above on a verb (inputs positional; required unless the verb has
+// subcommands of its own, which a required positional would shadow).
+void addBatchOptions(CLI::App* cmd, BatchOptions& o, bool inputsRequired = true);
+
+// What one image's work returns: the output written, the report row's fields and a few words
+// for the progress line.
+struct BatchResult {
+    nlohmann::json row = nlohmann::json::object();
+    std::string summary;
+};
+
+// Runs `process(input, output)` for every input of this shard, `jobs` at once. The output is -o,
+// or --out-dir/STEM SUFFIX EXT with EXT `extension` (empty: the input's own). Prints
+// "<verb>: [k/N] in -> out (summary)" per image to stderr and a summary line, plus with --json a
+// report {"images": [...], "failed": [...]} on stdout (`extra` merged into it). Returns the exit
+// code. Throws InputError for a usage problem found before any image is touched.
+int runBatch(const std::string& verb, const BatchOptions& o, const std::string& extension,
+             const std::function<BatchResult(const std::string& input, const std::string& output)>& process,
+             const nlohmann::json& extra = nlohmann::json::object());
+
+}  // namespace appear::cli
