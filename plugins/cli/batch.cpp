@@ -37,7 +37,7 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
              const std::function<BatchResult(const std::string&, const std::string&)>& process, const nlohmann::json& extra) {
     if (o.inputs.empty()) throw InputError("no input images given");
     if (o.out.empty() == o.outDir.empty()) throw InputError("give either -o FILE (one input) or --out-dir DIR");
-    const std::vector<std::string> all = expandInputs(o.inputs);
+    const std::vector<std::string> all = expandInputs(o.inputs, o.inputExtensions);
     std::vector<std::string> inputs;
     if (o.shard.empty()) inputs = all;
     else

@@ -19,6 +19,7 @@ struct BatchOptions {
     std::string out, outDir, suffix, shard;
     int jobs = 1, threads = 0;
     bool json = false;
+    std::vector<std::string> inputExtensions;  // what a folder gives (empty: images)
     // Threads for each image's own work: --threads shared among the --jobs (0 = all cores).
     int threadsPerJob() const;
 };

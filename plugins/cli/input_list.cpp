@@ -12,9 +12,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool isImageName(const fs::path& p) {
+bool isImageName(const fs::path& p, const std::vector<std::string>& extensions) {
     std::string e = p.extension().string();
     std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (!extensions.empty()) return std::find(extensions.begin(), extensions.end(), e) != extensions.end();
     for (const char* x : {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".hdr", ".bmp", ".tga", ".ppm", ".pfm",
                           ".webp", ".gif", ".dpx", ".psd"})
         if (e == x) return true;
@@ -39,7 +40,7 @@ void readList(const fs::path& list, std::vector<std::string>& out) {
 
 }  // namespace
 
-std::vector<std::string> expandInputs(const std::vector<std::string>& args) {
+std::vector<std::string> expandInputs(const std::vector<std::string>& args, const std::vector<std::string>& extensions) {
     std::vector<std::string> out;
     for (const std::string& a : args) {
         if (!a.empty() && a[0] == '@') {
@@ -52,7 +53,7 @@ std::vector<std::string> expandInputs(const std::vector<std::string>& args) {
         if (fs::is_directory(p, ec)) {
             std::vector<std::string> files;
             for (const auto& e : fs::directory_iterator(p))
-                if (e.is_regular_file() && isImageName(e.path())) files.push_back(e.path().string());
+                if (e.is_regular_file() && isImageName(e.path(), extensions)) files.push_back(e.path().string());
             if (files.empty()) throw InputError(a + ": the folder holds no image files");
             std::sort(files.begin(), files.end());
             out.insert(out.end(), files.begin(), files.end());

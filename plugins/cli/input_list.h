@@ -8,8 +8,9 @@ namespace appear::cli {
 // Expands command-line inputs into files, in a stable order: a file is itself; a folder gives
 // its image files (sorted by name, not recursive); @list.txt (or a .txt/.lst file) gives one
 // path per line (blank lines and # comments skipped, relative paths taken from the list's
-// folder). Throws InputError naming anything missing or empty.
-std::vector<std::string> expandInputs(const std::vector<std::string>& args);
+// folder). `extensions` (lower case, with the dot) replaces the image extensions a folder is
+// filtered by, e.g. {".apc"}. Throws InputError naming anything missing or empty.
+std::vector<std::string> expandInputs(const std::vector<std::string>& args, const std::vector<std::string>& extensions = {});
 
 // "--shard i/N": this process takes inputs i, i + N, i + 2N, ... (0-based i < N).
 struct Shard {

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
     addColorVerb(app, exit);
     addDiffVerb(app, exit);
     addManifoldVerb(app, exit);
+    addCompressVerbs(app, exit);
 #ifdef APPEAR_HAVE_OCIO
     addOcioVerb(app, exit);
     addWbVerb(app, exit);

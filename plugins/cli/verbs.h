@@ -16,6 +16,7 @@ void addColorVerb(CLI::App& app, ExitCode& exit);
 void addDiffVerb(CLI::App& app, ExitCode& exit);
 void addDemoVerb(CLI::App& app, ExitCode& exit);
 void addManifoldVerb(CLI::App& app, ExitCode& exit);
+void addCompressVerbs(CLI::App& app, ExitCode& exit);  // compress, decompress
 void addOcioVerb(CLI::App& app, ExitCode& exit);  // only with OpenColorIO
 void addWbVerb(CLI::App& app, ExitCode& exit);    // only with OpenColorIO (writes CLF)
 

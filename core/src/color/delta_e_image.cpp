@@ -33,12 +33,16 @@ Image deltaE2000Map(ConstImageView a, ConstImageView b, int nthreads) {
     return map;
 }
 
-DeltaEStats summarizeDeltaE(ConstImageView map) {
+DeltaEStats summarizeDeltaE(ConstImageView map, std::span<const uint8_t> mask) {
+    if (!mask.empty() && mask.size() != size_t(map.pixelCount()))
+        throw InputError("summarizeDeltaE: the mask has " + std::to_string(mask.size()) + " entries for " +
+                         std::to_string(map.pixelCount()) + " pixels");
     std::vector<float> v;
     v.reserve(size_t(map.pixelCount()));
     for (int y = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x)
-            if (std::isfinite(map.at(x, y, 0))) v.push_back(map.at(x, y, 0));
+            if ((mask.empty() || mask[size_t(y) * size_t(map.width) + size_t(x)]) && std::isfinite(map.at(x, y, 0)))
+                v.push_back(map.at(x, y, 0));
     DeltaEStats s;
     if (v.empty()) return s;
     double sum = 0;

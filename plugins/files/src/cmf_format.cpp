@@ -12,56 +12,22 @@
 #include <appear/files/histogram_file.h>
 #include <appear/util/error.h>
 
+#include "byte_io.h"
+
 namespace appear::files {
 
 namespace {
+
+using detail::crcOf;
+using detail::putU16;
+using detail::putU32;
+using detail::Reader;
 
 // PNG-style signature: a high byte and CR LF / ^Z / LF catch 7-bit and text-mode transfers.
 constexpr char kMagic[8] = {'\x89', 'C', 'M', 'F', '\r', '\n', '\x1a', '\n'};
 constexpr uint32_t kMaxMeta = 65536;
 constexpr uint32_t kMaxPayload = 16u << 20;
 constexpr size_t kMaxFile = 16u << 20;
-
-void putU16(std::string& s, uint16_t v) {
-    s.push_back(char(v & 0xff));
-    s.push_back(char(v >> 8));
-}
-void putU32(std::string& s, uint32_t v) {
-    for (int i = 0; i < 4; ++i) s.push_back(char((v >> (8 * i)) & 0xff));
-}
-
-class Reader {
-public:
-    Reader(std::string_view bytes, const std::string& what) : m_b(bytes), m_what(what) {}
-    [[noreturn]] void fail(const std::string& m) const { throw InputError(m_what + ": " + m); }
-    std::string_view take(size_t n, const char* field) {
-        if (m_b.size() - m_pos < n) fail(std::string("truncated (") + field + ")");
-        const std::string_view v = m_b.substr(m_pos, n);
-        m_pos += n;
-        return v;
-    }
-    uint16_t u16(const char* field) {
-        const auto v = take(2, field);
-        return uint16_t(uint8_t(v[0]) | (uint8_t(v[1]) << 8));
-    }
-    uint32_t u32(const char* field) {
-        const auto v = take(4, field);
-        uint32_t r = 0;
-        for (int i = 0; i < 4; ++i) r |= uint32_t(uint8_t(v[size_t(i)])) << (8 * i);
-        return r;
-    }
-    size_t pos() const { return m_pos; }
-    size_t remaining() const { return m_b.size() - m_pos; }
-
-private:
-    std::string_view m_b;
-    const std::string& m_what;
-    size_t m_pos = 0;
-};
-
-uint32_t crcOf(std::string_view bytes) {
-    return uint32_t(crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size())));
-}
 
 // Planar, delta-coded 16-bit channels (L, a, b / R, G, B, density): smooth grids become runs of
 // small numbers that deflate well.

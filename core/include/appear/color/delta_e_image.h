@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstdint>
+#include <span>
+
 #include <appear/image/image.h>
 
 namespace appear {
@@ -12,6 +15,8 @@ Image deltaE2000Map(ConstImageView a, ConstImageView b, int nthreads = 0);
 struct DeltaEStats {
     double mean = 0, p95 = 0, max = 0;
 };
-DeltaEStats summarizeDeltaE(ConstImageView map);
+// Over the pixels `mask` selects (one byte per pixel, non-zero = in; empty = all); non-finite
+// values are skipped. All zero when nothing is selected.
+DeltaEStats summarizeDeltaE(ConstImageView map, std::span<const uint8_t> mask = {});
 
 }  // namespace appear

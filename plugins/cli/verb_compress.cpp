@@ -1,0 +1,160 @@
+// appear compress / decompress: chroma compression in a class manifold's coordinates (thesis
+// §7.4.2). compress writes one .apc file per image (the codes, the manifold that decodes them,
+// and 8-bit alpha when the image has one) and reports the bits and the round trip's CIEDE2000;
+// decompress turns .apc files back into images.
+
+#include <filesystem>
+
+#include <fmt/core.h>
+
+#include <appear/color/delta_e_image.h>
+#include <appear/files/chroma_file.h>
+#include <appear/files/cmf_format.h>
+#include <appear/manifold/acquire.h>
+#include <appear/manifold/compression.h>
+#include <appear/oiio/image_io.h>
+#include <appear/util/error.h>
+#include <appear/util/timer.h>
+
+#include "batch.h"
+#include "verbs.h"
+
+namespace appear::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompressOptions {
+    BatchOptions batch;
+    std::string manifold;
+    int tBits = 6, t2Bits = 0, lightnessBits = 0;
+    std::vector<int> residualBits = {4, 0};
+};
+
+ChromaBits bitsOf(const CompressOptions& o) {
+    if (o.residualBits.size() > 2) throw InputError("--residual-bits takes one or two widths (across[,along] or a[,b])");
+    ChromaBits b;
+    b.lightness = o.lightnessBits, b.t[0] = o.tBits, b.t[1] = o.t2Bits;
+    b.residual[0] = o.residualBits.empty() ? 0 : o.residualBits[0];
+    b.residual[1] = o.residualBits.size() > 1 ? o.residualBits[1] : 0;
+    return b;
+}
+
+// 8-bit alpha: the straight alpha channel rounded (the format keeps it at 8 bits).
+std::vector<uint8_t> alphaBytes(const Image& img) {
+    std::vector<uint8_t> a(size_t(img.pixelCount()));
+    for (size_t i = 0; i < a.size(); ++i) {
+        const float v = img.data()[4 * i + 3];
+        a[i] = uint8_t(v >= 1.0f ? 255 : v > 0.0f ? int(v * 255.0f + 0.5f) : 0);
+    }
+    return a;
+}
+
+// RGB (and alpha, if stored) as the image a decoder hands back.
+Image withAlpha(const Image& rgb, const std::vector<uint8_t>& alpha) {
+    if (alpha.empty()) return rgb;
+    Image out(rgb.width(), rgb.height(), 4);
+    for (int64_t i = 0; i < rgb.pixelCount(); ++i) {
+        for (int c = 0; c < 3; ++c) out.data()[4 * i + c] = rgb.data()[3 * i + c];
+        out.data()[4 * i + 3] = float(alpha[size_t(i)]) / 255.0f;
+    }
+    return out;
+}
+
+int runCompress(const CompressOptions& o) {
+    const Manifold m = files::readCmf(o.manifold);
+    const ChromaBits bits = bitsOf(o);
+    bits.validate(m.dim());
+    const ChromaCoordinates coords(m);
+    const int threads = o.batch.threadsPerJob();
+    const nlohmann::json settings = {{"manifold", o.manifold},
+                                     {"bits", {{"lightness", bits.lightness}, {"t1", bits.t[0]}, {"t2", bits.t[1]},
+                                               {"residual", {bits.residual[0], bits.residual[1]}}}},
+                                     {"chroma_bits_per_pixel", bits.chromaBits()},
+                                     {"bits_per_pixel", bits.totalBits()}};
+    return runBatch(
+        "compress", o.batch, ".apc",
+        [&](const std::string& in, const std::string& out) {
+            const oiio::LoadedImage img = oiio::readImage(in);
+            Timer timer;
+            files::ChromaFile f;
+            const std::vector<uint8_t> mask = img.hasAlpha ? alphaMask(img.image) : std::vector<uint8_t>{};
+            f.codes = encodeChroma(img.image, coords, bits, mask, threads);
+            f.manifold = m;
+            if (img.hasAlpha) f.alpha = alphaBytes(img.image);
+            const double seconds = timer.seconds();
+            files::writeChromaFile(out, f);
+            // What the decoder will see, against the input (over the opaque pixels): the price of
+            // these bits.
+            const DeltaEStats s = summarizeDeltaE(deltaE2000Map(img.image, decodeChroma(f.codes, coords, threads), threads), mask);
+            std::error_code ec;
+            const double bytes = double(fs::file_size(out, ec));
+            const double pixels = double(img.image.pixelCount());
+            BatchResult r;
+            r.row = {{"width", img.image.width()},        {"height", img.image.height()},
+                     {"file_bytes", bytes},               {"file_bits_per_pixel", 8.0 * bytes / pixels},
+                     {"mean_de00", s.mean},               {"p95_de00", s.p95},
+                     {"max_de00", s.max},                 {"encode_seconds", seconds}};
+            r.summary = fmt::format("{:.2f} bits/pixel on disk, mean dE00 {:.2f}", 8.0 * bytes / pixels, s.mean);
+            return r;
+        },
+        settings);
+}
+
+struct DecompressOptions {
+    BatchOptions batch;
+    std::string ext = ".png", dataType;
+};
+
+int runDecompress(const DecompressOptions& o) {
+    std::string ext = o.ext;
+    if (ext.empty() || ext[0] != '.') ext = "." + ext;
+    if (!oiio::canWriteFormat("x" + ext)) throw InputError("--ext " + o.ext + ": OpenImageIO has no writer for that format");
+    const int threads = o.batch.threadsPerJob();
+    return runBatch("decompress", o.batch, ext, [&](const std::string& in, const std::string& out) {
+        const files::ChromaFile f = files::readChromaFile(in);
+        const ChromaCoordinates coords(f.manifold);
+        const Image img = withAlpha(decodeChroma(f.codes, coords, threads), f.alpha);
+        oiio::WriteOptions wo;
+        wo.dataType = o.dataType;
+        oiio::writeImage(out, img, wo);
+        BatchResult r;
+        r.row = {{"width", img.width()}, {"height", img.height()}, {"class", f.manifold.info().className}};
+        return r;
+    });
+}
+
+}  // namespace
+
+void addCompressVerbs(CLI::App& app, ExitCode& exit) {
+    auto* c = app.add_subcommand("compress", "Compress images' chroma in a class manifold's coordinates (.apc files)");
+    auto o = std::make_shared<CompressOptions>();
+    addBatchOptions(c, o->batch);
+    c->add_option("--class", o->manifold, "The class manifold (.cmf) whose coordinates code the chroma")->required()->check(CLI::ExistingFile);
+    c->add_option("--t-bits", o->tBits, "Bits of the position along the manifold (t1), 1..16")->capture_default_str();
+    c->add_option("--t2-bits", o->t2Bits, "Bits of t2 (a 2D manifold only), 0..16")->capture_default_str();
+    c->add_option("--residual-bits", o->residualBits,
+                  "Bits of the residual: across[,along] the curve (a[,b] for a patch), 0..16 each; 0 drops it")
+        ->delimiter(',')
+        ->capture_default_str();
+    c->add_option("--lightness-bits", o->lightnessBits, "Bits of CIELAB L, 1..16; 0 keeps it exactly (32-bit float)")
+        ->capture_default_str();
+    c->footer("Examples:\n  appear compress banana.png --class fruit.cmf --t-bits 6 --residual-bits 4 -o banana.apc\n"
+              "  appear compress shots/ --class fruit.cmf --t-bits 8 --residual-bits 0 --out-dir small/ --jobs 2 --json\n"
+              "  appear decompress small/ --out-dir back/ --ext .exr\n"
+              "Reports the bits per pixel on disk and the round trip's CIEDE2000 per image. Continues past a bad image\n"
+              "and exits 1 if any failed. Inputs are never overwritten.");
+    c->callback([o, &exit] { exit.value = runCompress(*o); });
+
+    auto* d = app.add_subcommand("decompress", "Turn .apc files back into images");
+    auto od = std::make_shared<DecompressOptions>();
+    od->batch.inputExtensions = {".apc"};
+    addBatchOptions(d, od->batch);
+    d->add_option("--ext", od->ext, "Output format in --out-dir, by extension")->capture_default_str();
+    d->add_option("--type", od->dataType, "Output storage: uint8, uint16, half, float (default: by format)")
+        ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
+    d->footer("Examples:\n  appear decompress banana.apc -o banana.png\n  appear decompress small/ --out-dir back/ --ext .exr --jobs 2");
+    d->callback([od, &exit] { exit.value = runDecompress(*od); });
+}
+
+}  // namespace appear::cli

@@ -1,0 +1,73 @@
+#pragma once
+
+// Little-endian byte writing and bounds-checked reading shared by the binary formats (.cmf,
+// .apc): private to plugins/files.
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <string_view>
+
+#include <zlib.h>
+
+#include <appear/util/error.h>
+
+namespace appear::files::detail {
+
+inline void putU16(std::string& s, uint16_t v) {
+    s.push_back(char(v & 0xff));
+    s.push_back(char(v >> 8));
+}
+inline void putU32(std::string& s, uint32_t v) {
+    for (int i = 0; i < 4; ++i) s.push_back(char((v >> (8 * i)) & 0xff));
+}
+inline void putF64(std::string& s, double v) {
+    uint64_t u;
+    std::memcpy(&u, &v, 8);
+    for (int i = 0; i < 8; ++i) s.push_back(char((u >> (8 * i)) & 0xff));
+}
+
+inline uint32_t crcOf(std::string_view bytes) {
+    return uint32_t(crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size())));
+}
+
+// Reads fields in order; every shortfall throws InputError naming the source and the field.
+class Reader {
+public:
+    Reader(std::string_view bytes, const std::string& what) : m_b(bytes), m_what(what) {}
+    [[noreturn]] void fail(const std::string& m) const { throw InputError(m_what + ": " + m); }
+    std::string_view take(size_t n, const char* field) {
+        if (m_b.size() - m_pos < n) fail(std::string("truncated (") + field + ")");
+        const std::string_view v = m_b.substr(m_pos, n);
+        m_pos += n;
+        return v;
+    }
+    uint8_t u8(const char* field) { return uint8_t(take(1, field)[0]); }
+    uint16_t u16(const char* field) {
+        const auto v = take(2, field);
+        return uint16_t(uint8_t(v[0]) | (uint8_t(v[1]) << 8));
+    }
+    uint32_t u32(const char* field) {
+        const auto v = take(4, field);
+        uint32_t r = 0;
+        for (int i = 0; i < 4; ++i) r |= uint32_t(uint8_t(v[size_t(i)])) << (8 * i);
+        return r;
+    }
+    double f64(const char* field) {
+        const auto v = take(8, field);
+        uint64_t u = 0;
+        for (int i = 0; i < 8; ++i) u |= uint64_t(uint8_t(v[size_t(i)])) << (8 * i);
+        double d;
+        std::memcpy(&d, &u, 8);
+        return d;
+    }
+    size_t pos() const { return m_pos; }
+    size_t remaining() const { return m_b.size() - m_pos; }
+
+private:
+    std::string_view m_b;
+    const std::string& m_what;
+    size_t m_pos = 0;
+};
+
+}  // namespace appear::files::detail

@@ -1,0 +1,185 @@
+#include <appear/files/chroma_file.h>
+
+#include <cmath>
+#include <cstring>
+
+#include <zlib.h>
+
+#include <appear/files/atomic_file.h>
+#include <appear/files/cmf_format.h>
+#include <appear/files/histogram_file.h>
+#include <appear/util/error.h>
+
+#include "byte_io.h"
+
+namespace appear::files {
+
+namespace {
+
+using detail::crcOf;
+using detail::putF64;
+using detail::putU16;
+using detail::putU32;
+using detail::Reader;
+
+constexpr char kMagic[8] = {'\x89', 'A', 'P', 'C', '\r', '\n', '\x1a', '\n'};
+constexpr uint16_t kFlagAlpha = 1;
+constexpr uint32_t kMaxSide = 65536;
+constexpr uint64_t kMaxPixels = uint64_t(1) << 28;  // 268 MPixel
+constexpr size_t kMaxFile = size_t(4) << 30;
+
+// Bits of the codes, LSB first, each code `bits` wide, the stream padded to a whole byte.
+void packCodes(std::string& out, const std::vector<uint16_t>& codes, int bits) {
+    uint64_t acc = 0;
+    int have = 0;
+    for (uint16_t c : codes) {
+        acc |= uint64_t(c) << have;
+        have += bits;
+        while (have >= 8) out.push_back(char(acc & 0xff)), acc >>= 8, have -= 8;
+    }
+    if (have > 0) out.push_back(char(acc & 0xff));
+}
+
+void unpackCodes(std::string_view in, size_t& pos, std::vector<uint16_t>& codes, size_t n, int bits) {
+    codes.resize(n);
+    uint64_t acc = 0;
+    int have = 0;
+    const uint64_t mask = (uint64_t(1) << bits) - 1;
+    for (size_t i = 0; i < n; ++i) {
+        while (have < bits) acc |= uint64_t(uint8_t(in[pos++])) << have, have += 8;
+        codes[i] = uint16_t(acc & mask);
+        acc >>= bits, have -= bits;
+    }
+}
+
+size_t packedBytes(size_t n, int bits) { return (n * size_t(bits) + 7) / 8; }
+
+// The payload's exact size for these settings: lightness floats, packed codes, alpha bytes.
+size_t payloadSize(size_t n, const ChromaBits& bits, bool alpha) {
+    size_t s = bits.lightness == 0 ? 4 * n : 0;
+    for (int k = 0; k < kChromaCoordinates; ++k)
+        if (bits.of(k) > 0) s += packedBytes(n, bits.of(k));
+    return s + (alpha ? n : 0);
+}
+
+}  // namespace
+
+std::string encodeChromaFile(const ChromaFile& f) {
+    const ChromaCodes& c = f.codes;
+    const size_t n = size_t(c.width) * size_t(c.height);
+    if (c.width <= 0 || c.height <= 0 || uint32_t(c.width) > kMaxSide || uint32_t(c.height) > kMaxSide || n > kMaxPixels)
+        throw InputError("apc: the image size " + std::to_string(c.width) + "x" + std::to_string(c.height) + " is not supported");
+    c.bits.validate(f.manifold.dim());
+    if (!f.alpha.empty() && f.alpha.size() != n) throw InputError("apc: the alpha does not match the image size");
+    std::string raw;
+    raw.reserve(payloadSize(n, c.bits, !f.alpha.empty()));
+    if (c.bits.lightness == 0) {
+        if (c.lightness.size() != n) throw InputError("apc: the lightness does not match the image size");
+        for (float v : c.lightness) {
+            uint32_t u;
+            std::memcpy(&u, &v, 4);
+            putU32(raw, u);
+        }
+    }
+    for (int k = 0; k < kChromaCoordinates; ++k) {
+        if (c.bitsOf(k) == 0) continue;
+        if (c.codes[k].size() != n) throw InputError("apc: the codes do not match the image size");
+        packCodes(raw, c.codes[k], c.bitsOf(k));
+    }
+    raw.append(reinterpret_cast<const char*>(f.alpha.data()), f.alpha.size());
+
+    uLongf packedSize = compressBound(uLong(raw.size()));
+    std::string packed(packedSize, '\0');
+    if (compress2(reinterpret_cast<Bytef*>(packed.data()), &packedSize, reinterpret_cast<const Bytef*>(raw.data()),
+                  uLong(raw.size()), 6) != Z_OK)
+        throw InputError("apc: compression failed");
+    packed.resize(packedSize);
+
+    const std::string cmf = encodeCmf(f.manifold);
+    std::string out(kMagic, sizeof kMagic);
+    putU16(out, uint16_t(kApcVersion));
+    putU16(out, f.alpha.empty() ? 0 : kFlagAlpha);
+    putU32(out, uint32_t(c.width)), putU32(out, uint32_t(c.height));
+    for (int k = 0; k < kChromaCoordinates; ++k) out.push_back(char(c.bitsOf(k)));
+    for (int k = 0; k < kChromaCoordinates; ++k) putF64(out, c.ranges.lo[k]), putF64(out, c.ranges.hi[k]);
+    putU32(out, uint32_t(cmf.size()));
+    out += cmf;
+    putU32(out, uint32_t(packed.size()));
+    out += packed;
+    putU32(out, crcOf(out));
+    return out;
+}
+
+ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
+    Reader r(bytes, what);
+    if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) r.fail("not an .apc file (bad signature)");
+    r.take(sizeof kMagic, "signature");
+    const uint16_t version = r.u16("version");
+    if (version != kApcVersion)
+        r.fail("format version " + std::to_string(version) + " is not supported (this build reads version " +
+               std::to_string(kApcVersion) + ")");
+    const uint16_t flags = r.u16("flags");
+    if (flags & ~kFlagAlpha) r.fail("unknown flags set");
+    ChromaFile f;
+    ChromaCodes& c = f.codes;
+    const uint32_t w = r.u32("width"), h = r.u32("height");
+    if (w == 0 || h == 0 || w > kMaxSide || h > kMaxSide || uint64_t(w) * h > kMaxPixels)
+        r.fail("image size " + std::to_string(w) + "x" + std::to_string(h) + " out of range");
+    c.width = int(w), c.height = int(h);
+    int bits[kChromaCoordinates];
+    for (int& b : bits) b = r.u8("bits");
+    c.bits.lightness = bits[kCodeLightness], c.bits.t[0] = bits[kCodeT1], c.bits.t[1] = bits[kCodeT2];
+    c.bits.residual[0] = bits[kCodeResidual0], c.bits.residual[1] = bits[kCodeResidual1];
+    for (int k = 0; k < kChromaCoordinates; ++k) {
+        c.ranges.lo[k] = r.f64("range"), c.ranges.hi[k] = r.f64("range");
+        if (bits[k] > 0 && !(std::isfinite(c.ranges.lo[k]) && std::isfinite(c.ranges.hi[k]) && c.ranges.hi[k] > c.ranges.lo[k]))
+            r.fail("the range of coordinate " + std::to_string(k) + " is empty or not finite");
+    }
+    const uint32_t cmfSize = r.u32("manifold length");
+    const std::string_view cmf = r.take(cmfSize, "manifold");
+    const uint32_t packedSize = r.u32("payload length");
+    const std::string_view packed = r.take(packedSize, "payload");
+    const size_t crcPos = r.pos();
+    const uint32_t crc = r.u32("checksum");
+    if (r.remaining() != 0) r.fail(std::to_string(r.remaining()) + " unexpected bytes after the checksum");
+    if (crc != crcOf(bytes.substr(0, crcPos))) r.fail("checksum mismatch (the file is damaged)");
+    f.manifold = decodeCmf(cmf, what + " (embedded manifold)");
+    try {
+        c.bits.validate(f.manifold.dim());
+    } catch (const InputError& e) {
+        r.fail(e.what());
+    }
+
+    const size_t n = size_t(w) * size_t(h);
+    const bool alpha = flags & kFlagAlpha;
+    // Deflate never shrinks data more than ~1032:1: a payload too short for the size the header
+    // claims is damage, refused before allocating for it.
+    const size_t expected = payloadSize(n, c.bits, alpha);
+    if (expected > 1100 * size_t(packed.size()) + 1024) r.fail("the payload is too short for a " + std::to_string(w) + "x" + std::to_string(h) + " image");
+    std::string raw(expected, '\0');
+    uLongf rawSize = uLongf(raw.size());
+    if (uncompress(reinterpret_cast<Bytef*>(raw.data()), &rawSize, reinterpret_cast<const Bytef*>(packed.data()), uLong(packed.size())) !=
+            Z_OK ||
+        rawSize != raw.size())
+        r.fail("the payload does not inflate to the codes of a " + std::to_string(w) + "x" + std::to_string(h) + " image");
+    size_t pos = 0;
+    if (c.bits.lightness == 0) {
+        c.lightness.resize(n);
+        for (size_t i = 0; i < n; ++i, pos += 4) {
+            uint32_t u = 0;
+            for (int b = 0; b < 4; ++b) u |= uint32_t(uint8_t(raw[pos + size_t(b)])) << (8 * b);
+            std::memcpy(&c.lightness[i], &u, 4);
+            if (!std::isfinite(c.lightness[i])) r.fail("a lightness value is not finite");
+        }
+    }
+    for (int k = 0; k < kChromaCoordinates; ++k)
+        if (c.bitsOf(k) > 0) unpackCodes(raw, pos, c.codes[k], n, c.bitsOf(k));
+    if (alpha) f.alpha.assign(raw.begin() + std::ptrdiff_t(pos), raw.end());
+    return f;
+}
+
+void writeChromaFile(const std::string& path, const ChromaFile& f) { writeFileAtomic(path, encodeChromaFile(f)); }
+
+ChromaFile readChromaFile(const std::string& path) { return decodeChromaFile(readSmallFile(path, kMaxFile), path); }
+
+}  // namespace appear::files

@@ -1,0 +1,84 @@
+#include <appear/files/chroma_file.h>
+
+#include <gtest/gtest.h>
+
+#include <appear/files/cmf_format.h>
+#include <appear/manifold/reduce.h>
+#include <appear/manifold/synthetic.h>
+#include <appear/util/error.h>
+#include <appear/util/rng.h>
+
+namespace appear {
+namespace {
+
+Manifold curve(int dim = 1) {
+    Histogram3 h(SourceSpace::Lab, 16);
+    for (const auto& s : syntheticColours(SyntheticShape::Helix, 4000, true, 5)) h.add(toSourceSpace(SourceSpace::Lab, s.rgb));
+    ReductionParams p;
+    p.method = ReductionMethod::Som;
+    p.dim = dim;
+    p.som.steps1D = p.som.steps2D = 200;
+    return reduce(compactColors(h, DensityParams{}), p);
+}
+
+Image photo(int w, int h) {
+    Image img(w, h, 3);
+    Rng rng(9);
+    for (float& v : img.values()) v = float(0.05 + 0.9 * rng.uniformDouble());
+    return img;
+}
+
+TEST(ChromaFile, RoundTripsCodesRangesLightnessAndAlpha) {
+    for (int lightness : {0, 9})
+        for (int dim : {1, 2}) {
+            files::ChromaFile f;
+            f.manifold = curve(dim);
+            ChromaBits bits;
+            bits.lightness = lightness, bits.t[0] = 5, bits.t[1] = dim == 2 ? 3 : 0, bits.residual[0] = 7, bits.residual[1] = dim == 2 ? 2 : 1;
+            f.codes = encodeChroma(photo(37, 23), ChromaCoordinates(f.manifold), bits, {}, 1);
+            for (int i = 0; i < 37 * 23; ++i) f.alpha.push_back(uint8_t(i * 7));
+            const std::string bytes = files::encodeChromaFile(f);
+            const files::ChromaFile back = files::decodeChromaFile(bytes);
+            EXPECT_TRUE(back.manifold == f.manifold);
+            EXPECT_EQ(back.codes.width, 37);
+            EXPECT_EQ(back.codes.lightness, f.codes.lightness);
+            for (int k = 0; k < kChromaCoordinates; ++k) {
+                EXPECT_EQ(back.codes.codes[k], f.codes.codes[k]) << k;
+                EXPECT_EQ(back.codes.bitsOf(k), f.codes.bitsOf(k)) << k;
+                EXPECT_EQ(back.codes.ranges.lo[k], f.codes.ranges.lo[k]) << k;
+                EXPECT_EQ(back.codes.ranges.hi[k], f.codes.ranges.hi[k]) << k;
+            }
+            EXPECT_EQ(back.alpha, f.alpha);
+            EXPECT_EQ(files::encodeChromaFile(back), bytes);
+        }
+}
+
+TEST(ChromaFile, DamageIsRefusedWithTheReason) {
+    files::ChromaFile f;
+    f.manifold = curve();
+    f.codes = encodeChroma(photo(16, 8), ChromaCoordinates(f.manifold), ChromaBits{}, {}, 1);
+    const std::string good = files::encodeChromaFile(f);
+    auto refused = [](const std::string& bytes, const std::string& reason) {
+        try {
+            (void)files::decodeChromaFile(bytes, "x.apc");
+        } catch (const InputError& e) {
+            return std::string(e.what()).find(reason) != std::string::npos && std::string(e.what()).find("x.apc") == 0;
+        }
+        return false;
+    };
+    EXPECT_TRUE(refused(good.substr(0, good.size() - 9), "truncated"));
+    EXPECT_TRUE(refused("PNG" + good, "bad signature"));
+    std::string future = good;
+    future[8] = 2;
+    EXPECT_TRUE(refused(future, "format version 2"));
+    std::string flipped = good;
+    flipped[good.size() - 20] ^= 0x55;
+    EXPECT_TRUE(refused(flipped, "checksum mismatch"));
+    EXPECT_TRUE(refused(good + "z", "unexpected bytes"));
+    // Codes that do not fit the image are refused on writing too.
+    f.codes.codes[kCodeT1].pop_back();
+    EXPECT_THROW(files::encodeChromaFile(f), InputError);
+}
+
+}  // namespace
+}  // namespace appear
