@@ -1,0 +1,191 @@
+#include <appear/manifold/recolour.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <appear/color/convert_image.h>
+#include <appear/image/components.h>
+#include <appear/util/error.h>
+#include <appear/util/parallel.h>
+#include <appear/util/rng.h>
+
+namespace appear {
+
+namespace {
+
+size_t pixelsOf(const ChromaLayers& l) { return size_t(l.width) * size_t(l.height); }
+
+void checkSize(size_t got, size_t n, const char* what) {
+    if (got != 0 && got != n)
+        throw InputError(std::string("recolour: ") + what + " has " + std::to_string(got) + " entries for " + std::to_string(n) + " pixels");
+}
+
+}  // namespace
+
+ChromaLayers analyseChroma(ConstImageView img, const ChromaCoordinates& coords, int nthreads) {
+    if (img.channels < 3) throw InputError("recolour: the image needs three colour channels");
+    ChromaLayers l;
+    l.width = img.width, l.height = img.height;
+    const size_t n = pixelsOf(l);
+    l.L.resize(n), l.t1.resize(n), l.t2.resize(n), l.r0.resize(n), l.r1.resize(n);
+    parallelForRange(
+        0, img.height,
+        [&](int64_t y0, int64_t y1) {
+            Image lab(img.width, 1, 3);
+            for (int64_t y = y0; y < y1; ++y) {
+                const ConstImageView row = img.region(0, int(y), img.width, 1);
+                linearRgbToLabImage(row, lab.view(), 1);
+                for (int x = 0; x < img.width; ++x) {
+                    const float* src = row.pixel(x, 0);
+                    const float* p = lab.data() + 3 * size_t(x);
+                    const bool finite = std::isfinite(src[0]) && std::isfinite(src[1]) && std::isfinite(src[2]) &&
+                                        std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+                    const Lab c = finite ? Lab{p[0], p[1], p[2]} : Lab{0, 0, 0};
+                    const RelativeChroma q = relativeChroma(c);
+                    double t[2];
+                    coords.nearest(q, t);
+                    const RelativeChroma on = coords.at(t);
+                    RelativeChroma e0, e1;
+                    coords.frame(t, e0, e1);
+                    const double da = q.a - on.a, db = q.b - on.b;
+                    const size_t i = size_t(y) * size_t(img.width) + size_t(x);
+                    l.L[i] = float(c.L), l.t1[i] = float(t[0]), l.t2[i] = float(t[1]);
+                    l.r0[i] = float(da * e0.a + db * e0.b), l.r1[i] = float(da * e1.a + db * e1.b);
+                }
+            }
+        },
+        nthreads, 8);
+    return l;
+}
+
+Image recolour(const ChromaLayers& l, const ChromaCoordinates& coords, std::span<const float> shift, int nthreads) {
+    const size_t n = pixelsOf(l);
+    checkSize(shift.size(), n, "the shift");
+    Image lab(l.width, l.height, 3);
+    parallelForRange(
+        0, int64_t(n),
+        [&](int64_t b, int64_t e) {
+            for (int64_t ii = b; ii < e; ++ii) {
+                const size_t i = size_t(ii);
+                const double s = shift.empty() || !std::isfinite(shift[i]) ? 0.0 : double(shift[i]);
+                // A pixel that is not moved keeps its own position, even beyond the ends.
+                const double t1 = s == 0.0 ? double(l.t1[i]) : std::clamp(double(l.t1[i]) + s, 0.0, 1.0);
+                const double t[2] = {t1, l.t2[i]};
+                const RelativeChroma on = coords.at(t);
+                RelativeChroma e0, e1;
+                coords.frame(t, e0, e1);
+                const double k = relativeChromaScale(l.L[i]);
+                float* p = lab.data() + 3 * i;
+                p[0] = l.L[i];
+                p[1] = float((on.a + l.r0[i] * e0.a + l.r1[i] * e1.a) * k);
+                p[2] = float((on.b + l.r0[i] * e0.b + l.r1[i] * e1.b) * k);
+            }
+        },
+        nthreads, 16384);
+    Image out(l.width, l.height, 3);
+    labToLinearRgbImage(lab.view(), out.view(), nthreads);
+    for (float& v : out.values())
+        if (!std::isfinite(v)) v = 0.0f;
+    return out;
+}
+
+double medianPosition(const ChromaLayers& l, std::span<const float> weight) {
+    checkSize(weight.size(), pixelsOf(l), "the weight");
+    std::vector<float> t;
+    for (size_t i = 0; i < l.t1.size(); ++i)
+        if ((weight.empty() || weight[i] >= 0.5f) && std::isfinite(l.t1[i])) t.push_back(l.t1[i]);
+    if (t.empty())
+        for (float v : l.t1)
+            if (std::isfinite(v)) t.push_back(v);
+    if (t.empty()) return 0.5;  // an empty image: the manifold's middle
+    std::nth_element(t.begin(), t.begin() + std::ptrdiff_t(t.size() / 2), t.end());
+    return t[t.size() / 2];
+}
+
+std::vector<double> galleryPositions(int n) {
+    if (n < 1 || n > 1024) throw InputError("recolour: a gallery has 1..1024 recolourings, got " + std::to_string(n));
+    std::vector<double> p;
+    for (int k = 0; k < n; ++k) p.push_back((k + 0.5) / n);
+    return p;
+}
+
+std::vector<float> regionShift(const ChromaLayers& l, std::span<const float> weight, double target) {
+    checkSize(weight.size(), pixelsOf(l), "the weight");
+    if (!std::isfinite(target)) throw InputError("recolour: the target position is not finite");
+    const double from = medianPosition(l, weight);
+    std::vector<float> s(pixelsOf(l));
+    for (size_t i = 0; i < s.size(); ++i) {
+        const double w = weight.empty() ? 1.0 : std::clamp(std::isfinite(weight[i]) ? double(weight[i]) : 0.0, 0.0, 1.0);
+        s[i] = float(w * (target - from));
+    }
+    return s;
+}
+
+Segments segmentByPosition(const ChromaLayers& l, std::span<const uint8_t> mask, int bins, double minFraction) {
+    const size_t n = pixelsOf(l);
+    checkSize(mask.size(), n, "the mask");
+    if (bins < 1 || bins > 64) throw InputError("recolour: segmentation bins must be in [1, 64], got " + std::to_string(bins));
+    auto in = [&](size_t i) { return mask.empty() || mask[i] != 0; };
+    // Quantile bin edges of t1 over the masked pixels.
+    std::vector<float> sorted;
+    for (size_t i = 0; i < n; ++i)
+        if (in(i)) sorted.push_back(l.t1[i]);
+    Segments s;
+    s.labels.assign(n, -1);
+    if (sorted.empty()) return s;
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<float> edges;
+    for (int b = 1; b < bins; ++b) edges.push_back(sorted[sorted.size() * size_t(b) / size_t(bins)]);
+    std::vector<int> bin(n, 0);
+    for (size_t i = 0; i < n; ++i) bin[i] = int(std::upper_bound(edges.begin(), edges.end(), l.t1[i]) - edges.begin());
+    ComponentLabeler labeler(l.width, l.height, Connectivity::Four);
+    const Components c = labeler.label([&](int64_t i) { return in(size_t(i)); },
+                                       [&](int64_t i, int64_t j) { return bin[size_t(i)] == bin[size_t(j)]; });
+    // Large components are segments of their own; the small ones of each bin share one.
+    const double minSize = std::max(1.0, minFraction * double(sorted.size()));
+    std::vector<int32_t> segmentOf(size_t(c.count), -1);
+    std::map<int, int32_t> binSegment;
+    for (size_t i = 0; i < n; ++i) {
+        const int32_t comp = c.labels[i];
+        if (comp < 0) continue;
+        if (segmentOf[size_t(comp)] < 0) {
+            if (double(c.sizes[size_t(comp)]) >= minSize) segmentOf[size_t(comp)] = s.count++;
+            else {
+                auto it = binSegment.find(bin[i]);
+                if (it == binSegment.end()) it = binSegment.emplace(bin[i], s.count++).first;
+                segmentOf[size_t(comp)] = it->second;
+            }
+        }
+        s.labels[i] = segmentOf[size_t(comp)];
+    }
+    return s;
+}
+
+std::vector<float> stylizeShifts(const ChromaLayers& l, std::span<const int32_t> labels, int32_t count, uint64_t seed) {
+    const size_t n = pixelsOf(l);
+    if (labels.size() != n) throw InputError("recolour: the labels have " + std::to_string(labels.size()) + " entries for " + std::to_string(n) + " pixels");
+    if (count < 0) throw InputError("recolour: negative segment count");
+    // Each segment's median position, then a new one drawn per segment in label order.
+    std::vector<std::vector<float>> positions(static_cast<size_t>(count));
+    for (size_t i = 0; i < n; ++i)
+        if (labels[i] >= 0) {
+            if (labels[i] >= count) throw InputError("recolour: label " + std::to_string(labels[i]) + " >= the segment count");
+            positions[size_t(labels[i])].push_back(l.t1[i]);
+        }
+    Rng rng(seed);
+    std::vector<float> shiftOf(size_t(count), 0.0f);
+    for (int32_t k = 0; k < count; ++k) {
+        const double target = rng.uniformDouble();
+        std::vector<float>& p = positions[size_t(k)];
+        if (p.empty()) continue;
+        std::nth_element(p.begin(), p.begin() + std::ptrdiff_t(p.size() / 2), p.end());
+        shiftOf[size_t(k)] = float(target - double(p[p.size() / 2]));
+    }
+    std::vector<float> s(n, 0.0f);
+    for (size_t i = 0; i < n; ++i)
+        if (labels[i] >= 0) s[i] = shiftOf[size_t(labels[i])];
+    return s;
+}
+
+}  // namespace appear

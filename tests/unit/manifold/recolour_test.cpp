@@ -1,0 +1,122 @@
+#include <appear/manifold/recolour.h>
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include <appear/color/delta_e.h>
+#include <appear/color/lab.h>
+#include <appear/manifold/reduce.h>
+#include <appear/util/error.h>
+#include <appear/util/rng.h>
+
+namespace appear {
+namespace {
+
+// A warm class (a hue ramp under shading) and an image: the left half one class colour, the right
+// half another, both with shading texture.
+Rgb classColour(double t, double shade) { return {shade * (0.6 + 0.3 * t), shade * (0.25 + 0.5 * t), shade * (0.1 + 0.1 * t)}; }
+
+struct Fixture {
+    Manifold manifold;
+    Image image{48, 32, 3};
+    Fixture() {
+        Histogram3 h(SourceSpace::LinearRgb, 16);
+        Rng rng(1);
+        for (int i = 0; i < 20000; ++i) h.add(classColour(rng.uniformDouble(), 0.3 + 0.7 * rng.uniformDouble()));
+        ReductionParams p;
+        p.method = ReductionMethod::Som;
+        manifold = reduce(compactColors(h, DensityParams{}), p, 2);
+        for (int y = 0; y < 32; ++y)
+            for (int x = 0; x < 48; ++x) {
+                const Rgb c = classColour(x < 24 ? 0.15 : 0.85, 0.4 + 0.5 * ((x * 7 + y * 3) % 11) / 10.0);
+                float* px = image.data() + 3 * (size_t(y) * 48 + size_t(x));
+                px[0] = float(c.r), px[1] = float(c.g), px[2] = float(c.b);
+            }
+    }
+};
+
+Lab labAt(const Image& img, int64_t i) {
+    const float* p = img.data() + 3 * i;
+    return linearRgbToLab({p[0], p[1], p[2]});
+}
+
+TEST(Recolour, NoShiftGivesTheImageBack) {
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    const ChromaLayers l = analyseChroma(f.image, coords, 2);
+    const Image back = recolour(l, coords, {}, 2);
+    double worst = 0;
+    for (int64_t i = 0; i < back.pixelCount(); ++i) worst = std::max(worst, deltaE2000(labAt(back, i), labAt(f.image, i)));
+    EXPECT_LT(worst, 0.01);
+}
+
+TEST(Recolour, ARegionMovesToItsTargetKeepingLightnessAndTheRestStaysExactly) {
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    const ChromaLayers l = analyseChroma(f.image, coords, 2);
+    std::vector<float> weight(size_t(f.image.pixelCount()), 0.0f);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 24; ++x) weight[size_t(y) * 48 + size_t(x)] = 1.0f;  // the left half
+    const double before = medianPosition(l, weight);
+    const double target = before > 0.5 ? 0.1 : 0.9;
+    const Image out = recolour(l, coords, regionShift(l, weight, target), 2);
+    const ChromaLayers after = analyseChroma(out, coords, 2);
+    EXPECT_NEAR(medianPosition(after, weight), target, 0.03);
+    for (int64_t i = 0; i < out.pixelCount(); ++i) {
+        EXPECT_NEAR(labAt(out, i).L, labAt(f.image, i).L, 1e-3) << i;  // shading and texture survive
+        if (weight[size_t(i)] == 0.0f) {
+            EXPECT_LT(deltaE2000(labAt(out, i), labAt(f.image, i)), 0.01) << i;
+        }
+    }
+    const std::vector<double> g = galleryPositions(4);
+    ASSERT_EQ(g.size(), 4u);
+    EXPECT_DOUBLE_EQ(g[0], 0.125);
+    EXPECT_DOUBLE_EQ(g[3], 0.875);
+    EXPECT_THROW(galleryPositions(0), InputError);
+}
+
+TEST(Recolour, StylizationSegmentsByPositionAndIsSeeded) {
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    const ChromaLayers l = analyseChroma(f.image, coords, 2);
+    const Segments s = segmentByPosition(l, {}, 2, 0.01);
+    ASSERT_GE(s.count, 2);
+    EXPECT_NE(s.labels[0], s.labels[47]);  // the two halves are different segments
+    const std::vector<float> a = stylizeShifts(l, s.labels, s.count, 7), b = stylizeShifts(l, s.labels, s.count, 7),
+                             c = stylizeShifts(l, s.labels, s.count, 8);
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a, c);
+    // Every pixel of a segment moves by the same amount; unlabelled pixels do not move.
+    std::vector<int32_t> labels = s.labels;
+    labels[5] = -1;
+    const std::vector<float> d = stylizeShifts(l, labels, s.count, 7);
+    EXPECT_EQ(d[5], 0.0f);
+    EXPECT_EQ(d[0], d[1]);
+    labels[6] = s.count;  // out of range
+    EXPECT_THROW(stylizeShifts(l, labels, s.count, 7), InputError);
+}
+
+TEST(Recolour, HardInputsStayFinite) {
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    Image img(3, 2, 3);
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const float v[18] = {nan, 0, 0, inf, 1, 1, 0, 0, 0, 0.18f, 0.18f, 0.18f, 16, 16, 16, 0.5f, 0.01f, 0.3f};
+    std::copy(v, v + 18, img.data());
+    const ChromaLayers l = analyseChroma(img, coords, 1);
+    std::vector<float> weight = {nan, 1, 1, 1, 1, 0.5f};
+    for (double target : {0.0, 1.0, 0.5}) {
+        const Image out = recolour(l, coords, regionShift(l, weight, target), 1);
+        for (float x : out.values()) EXPECT_TRUE(std::isfinite(x));
+    }
+    EXPECT_THROW(regionShift(l, weight, std::numeric_limits<double>::quiet_NaN()), InputError);
+    EXPECT_THROW(recolour(l, coords, std::vector<float>(5, 0.0f)), InputError);
+    const Segments s = segmentByPosition(l, std::vector<uint8_t>(6, 0), 3, 0.01);  // an empty mask
+    EXPECT_EQ(s.count, 0);
+    EXPECT_THROW(segmentByPosition(l, {}, 0, 0.01), InputError);
+}
+
+}  // namespace
+}  // namespace appear
