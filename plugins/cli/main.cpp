@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
     addDiffVerb(app, exit);
     addManifoldVerb(app, exit);
     addCompressVerbs(app, exit);
+    addRecolourVerbs(app, exit);
 #ifdef APPEAR_HAVE_OCIO
     addOcioVerb(app, exit);
     addWbVerb(app, exit);

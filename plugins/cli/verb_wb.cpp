@@ -20,6 +20,7 @@
 #include <appear/util/timer.h>
 
 #include "batch.h"
+#include "class_mask.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -45,27 +46,6 @@ struct WbOptions {
     bool clf = false;
 };
 
-// The mask of one class in one image, or empty for the whole image.
-std::vector<uint8_t> classMask(const ClassSpec& c, const std::string& image, const Image& img) {
-    if (c.masks == "all") return {};
-    if (c.masks == "auto") return img.channels() < 4 ? std::vector<uint8_t>{} : alphaMask(img);
-    const fs::path stem = fs::path(image).stem();
-    for (const char* ext : {".png", ".tif", ".tiff", ".exr", ".jpg"}) {
-        const fs::path p = fs::path(c.masks) / (stem.string() + ext);
-        std::error_code ec;
-        if (!fs::exists(p, ec)) continue;
-        const oiio::LoadedImage m = oiio::readImage(p.string());
-        if (m.image.width() != img.width() || m.image.height() != img.height())
-            throw InputError(p.string() + ": the mask is " + std::to_string(m.image.width()) + "x" +
-                             std::to_string(m.image.height()) + ", the image " + std::to_string(img.width()) + "x" +
-                             std::to_string(img.height()));
-        std::vector<uint8_t> out(size_t(img.width()) * size_t(img.height()));
-        for (size_t i = 0; i < out.size(); ++i) out[i] = m.image.data()[size_t(m.image.channels()) * i] >= 0.5f ? 1 : 0;
-        return out;
-    }
-    throw InputError(image + ": no mask named " + stem.string() + ".png (or .tif, .exr, .jpg) in " + c.masks);
-}
-
 int runWb(const WbOptions& o) {
     const bool onManifold = o.method == "on-manifold";
     const BaselineMethod fallback = parseBaselineMethod(o.fallback);
@@ -86,7 +66,7 @@ int runWb(const WbOptions& o) {
         bool usedFallback = !onManifold;
         if (onManifold) {
             std::vector<ClassPixels> cp;
-            for (size_t c = 0; c < specs.size(); ++c) cp.push_back({tables[c].get(), classMask(specs[c], in, img.image)});
+            for (size_t c = 0; c < specs.size(); ++c) cp.push_back({tables[c].get(), readClassMask(specs[c].masks, in, img.image)});
             const OnManifoldEstimate e = estimateOnManifold(img.image, cp, threads);
             r.row["class_pixels"] = e.usedPixels;
             if (e.fallback) {

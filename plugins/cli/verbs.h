@@ -17,6 +17,7 @@ void addDiffVerb(CLI::App& app, ExitCode& exit);
 void addDemoVerb(CLI::App& app, ExitCode& exit);
 void addManifoldVerb(CLI::App& app, ExitCode& exit);
 void addCompressVerbs(CLI::App& app, ExitCode& exit);  // compress, decompress
+void addRecolourVerbs(CLI::App& app, ExitCode& exit);  // suggest, stylize
 void addOcioVerb(CLI::App& app, ExitCode& exit);  // only with OpenColorIO
 void addWbVerb(CLI::App& app, ExitCode& exit);    // only with OpenColorIO (writes CLF)
 

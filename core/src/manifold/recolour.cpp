@@ -14,6 +14,8 @@ namespace appear {
 
 namespace {
 
+constexpr double kMaxScale = 8.0;  // the largest chroma scale one shift may apply
+
 size_t pixelsOf(const ChromaLayers& l) { return size_t(l.width) * size_t(l.height); }
 
 void checkSize(size_t got, size_t n, const char* what) {
@@ -28,7 +30,7 @@ ChromaLayers analyseChroma(ConstImageView img, const ChromaCoordinates& coords, 
     ChromaLayers l;
     l.width = img.width, l.height = img.height;
     const size_t n = pixelsOf(l);
-    l.L.resize(n), l.t1.resize(n), l.t2.resize(n), l.r0.resize(n), l.r1.resize(n);
+    l.L.resize(n), l.t1.resize(n), l.t2.resize(n), l.qa.resize(n), l.qb.resize(n);
     parallelForRange(
         0, img.height,
         [&](int64_t y0, int64_t y1) {
@@ -45,13 +47,9 @@ ChromaLayers analyseChroma(ConstImageView img, const ChromaCoordinates& coords, 
                     const RelativeChroma q = relativeChroma(c);
                     double t[2];
                     coords.nearest(q, t);
-                    const RelativeChroma on = coords.at(t);
-                    RelativeChroma e0, e1;
-                    coords.frame(t, e0, e1);
-                    const double da = q.a - on.a, db = q.b - on.b;
                     const size_t i = size_t(y) * size_t(img.width) + size_t(x);
                     l.L[i] = float(c.L), l.t1[i] = float(t[0]), l.t2[i] = float(t[1]);
-                    l.r0[i] = float(da * e0.a + db * e0.b), l.r1[i] = float(da * e1.a + db * e1.b);
+                    l.qa[i] = float(q.a), l.qb[i] = float(q.b);
                 }
             }
         },
@@ -59,27 +57,38 @@ ChromaLayers analyseChroma(ConstImageView img, const ChromaCoordinates& coords, 
     return l;
 }
 
-Image recolour(const ChromaLayers& l, const ChromaCoordinates& coords, std::span<const float> shift, int nthreads) {
+Image recolour(const ChromaLayers& l, const ChromaCoordinates& coords, const Moves& moves, int nthreads) {
     const size_t n = pixelsOf(l);
-    checkSize(shift.size(), n, "the shift");
+    checkSize(moves.from.size(), n, "the moves");
+    if (moves.from.size() != moves.to.size()) throw InputError("recolour: the moves' from and to differ in size");
     Image lab(l.width, l.height, 3);
     parallelForRange(
         0, int64_t(n),
         [&](int64_t b, int64_t e) {
             for (int64_t ii = b; ii < e; ++ii) {
                 const size_t i = size_t(ii);
-                const double s = shift.empty() || !std::isfinite(shift[i]) ? 0.0 : double(shift[i]);
-                // A pixel that is not moved keeps its own position, even beyond the ends.
-                const double t1 = s == 0.0 ? double(l.t1[i]) : std::clamp(double(l.t1[i]) + s, 0.0, 1.0);
-                const double t[2] = {t1, l.t2[i]};
-                const RelativeChroma on = coords.at(t);
-                RelativeChroma e0, e1;
-                coords.frame(t, e0, e1);
+                double qa = l.qa[i], qb = l.qb[i];
+                const bool moved = !moves.from.empty() && std::isfinite(moves.from[i]) && std::isfinite(moves.to[i]) &&
+                                   moves.from[i] != moves.to[i];
+                if (moved) {
+                    const double from[2] = {moves.from[i], l.t2[i]};  // as found, even beyond the ends
+                    const double to[2] = {std::clamp(double(moves.to[i]), 0.0, 1.0), l.t2[i]};
+                    const RelativeChroma c0 = coords.at(from), c1 = coords.at(to);
+                    const double n0 = c0.a * c0.a + c0.b * c0.b;
+                    if (n0 > 1e-6) {
+                        // z1 / z0 as complex numbers, its modulus clamped to kMaxScale.
+                        double ra = (c1.a * c0.a + c1.b * c0.b) / n0, rb = (c1.b * c0.a - c1.a * c0.b) / n0;
+                        const double m = std::sqrt(ra * ra + rb * rb);
+                        if (m > kMaxScale) ra *= kMaxScale / m, rb *= kMaxScale / m;
+                        const double na = qa * ra - qb * rb, nb = qa * rb + qb * ra;
+                        qa = na, qb = nb;
+                    } else {
+                        qa += c1.a - c0.a, qb += c1.b - c0.b;
+                    }
+                }
                 const double k = relativeChromaScale(l.L[i]);
                 float* p = lab.data() + 3 * i;
-                p[0] = l.L[i];
-                p[1] = float((on.a + l.r0[i] * e0.a + l.r1[i] * e1.a) * k);
-                p[2] = float((on.b + l.r0[i] * e0.b + l.r1[i] * e1.b) * k);
+                p[0] = l.L[i], p[1] = float(qa * k), p[2] = float(qb * k);
             }
         },
         nthreads, 16384);
@@ -110,16 +119,16 @@ std::vector<double> galleryPositions(int n) {
     return p;
 }
 
-std::vector<float> regionShift(const ChromaLayers& l, std::span<const float> weight, double target) {
+Moves regionMoves(const ChromaLayers& l, std::span<const float> weight, double target) {
     checkSize(weight.size(), pixelsOf(l), "the weight");
     if (!std::isfinite(target)) throw InputError("recolour: the target position is not finite");
-    const double from = medianPosition(l, weight);
-    std::vector<float> s(pixelsOf(l));
-    for (size_t i = 0; i < s.size(); ++i) {
+    const float from = float(medianPosition(l, weight));
+    Moves m{std::vector<float>(pixelsOf(l), from), std::vector<float>(pixelsOf(l), from)};
+    for (size_t i = 0; i < m.to.size(); ++i) {
         const double w = weight.empty() ? 1.0 : std::clamp(std::isfinite(weight[i]) ? double(weight[i]) : 0.0, 0.0, 1.0);
-        s[i] = float(w * (target - from));
+        m.to[i] = float(from + w * (target - from));
     }
-    return s;
+    return m;
 }
 
 Segments segmentByPosition(const ChromaLayers& l, std::span<const uint8_t> mask, int bins, double minFraction) {
@@ -162,7 +171,7 @@ Segments segmentByPosition(const ChromaLayers& l, std::span<const uint8_t> mask,
     return s;
 }
 
-std::vector<float> stylizeShifts(const ChromaLayers& l, std::span<const int32_t> labels, int32_t count, uint64_t seed) {
+Moves stylizeMoves(const ChromaLayers& l, std::span<const int32_t> labels, int32_t count, uint64_t seed) {
     const size_t n = pixelsOf(l);
     if (labels.size() != n) throw InputError("recolour: the labels have " + std::to_string(labels.size()) + " entries for " + std::to_string(n) + " pixels");
     if (count < 0) throw InputError("recolour: negative segment count");
@@ -174,18 +183,18 @@ std::vector<float> stylizeShifts(const ChromaLayers& l, std::span<const int32_t>
             positions[size_t(labels[i])].push_back(l.t1[i]);
         }
     Rng rng(seed);
-    std::vector<float> shiftOf(size_t(count), 0.0f);
+    std::vector<float> from(size_t(count), 0.0f), to(size_t(count), 0.0f);
     for (int32_t k = 0; k < count; ++k) {
-        const double target = rng.uniformDouble();
+        to[size_t(k)] = float(rng.uniformDouble());
         std::vector<float>& p = positions[size_t(k)];
         if (p.empty()) continue;
         std::nth_element(p.begin(), p.begin() + std::ptrdiff_t(p.size() / 2), p.end());
-        shiftOf[size_t(k)] = float(target - double(p[p.size() / 2]));
+        from[size_t(k)] = p[p.size() / 2];
     }
-    std::vector<float> s(n, 0.0f);
+    Moves m{std::vector<float>(n, 0.0f), std::vector<float>(n, 0.0f)};
     for (size_t i = 0; i < n; ++i)
-        if (labels[i] >= 0) s[i] = shiftOf[size_t(labels[i])];
-    return s;
+        if (labels[i] >= 0) m.from[i] = from[size_t(labels[i])], m.to[i] = to[size_t(labels[i])];
+    return m;
 }
 
 }  // namespace appear

@@ -61,9 +61,23 @@ TEST(Recolour, ARegionMovesToItsTargetKeepingLightnessAndTheRestStaysExactly) {
         for (int x = 0; x < 24; ++x) weight[size_t(y) * 48 + size_t(x)] = 1.0f;  // the left half
     const double before = medianPosition(l, weight);
     const double target = before > 0.5 ? 0.1 : 0.9;
-    const Image out = recolour(l, coords, regionShift(l, weight, target), 2);
+    const Image out = recolour(l, coords, regionMoves(l, weight, target), 2);
+    // The region takes the manifold's colour at the target as it had the one at its reference
+    // position: each pixel's hue offset and chroma ratio to it are kept (one similarity of the
+    // chroma plane for the whole region).
     const ChromaLayers after = analyseChroma(out, coords, 2);
-    EXPECT_NEAR(medianPosition(after, weight), target, 0.03);
+    const double ref[2] = {before, 0}, tt[2] = {target, 0};
+    const RelativeChroma c0 = coords.at(ref), c1 = coords.at(tt);
+    auto hue = [](double a, double b) { return std::atan2(b, a) * 180.0 / M_PI; };
+    for (size_t i = 0; i < weight.size(); i += 37)
+        if (weight[i] == 1.0f) {
+            const double was = std::remainder(hue(l.qa[i], l.qb[i]) - hue(c0.a, c0.b), 360.0);
+            const double is = std::remainder(hue(after.qa[i], after.qb[i]) - hue(c1.a, c1.b), 360.0);
+            EXPECT_NEAR(is, was, 0.1) << i;
+            EXPECT_NEAR(std::hypot(after.qa[i], after.qb[i]) / std::hypot(c1.a, c1.b),
+                        std::hypot(l.qa[i], l.qb[i]) / std::hypot(c0.a, c0.b), 2e-3)
+                << i;
+        }
     for (int64_t i = 0; i < out.pixelCount(); ++i) {
         EXPECT_NEAR(labAt(out, i).L, labAt(f.image, i).L, 1e-3) << i;  // shading and texture survive
         if (weight[size_t(i)] == 0.0f) {
@@ -84,18 +98,18 @@ TEST(Recolour, StylizationSegmentsByPositionAndIsSeeded) {
     const Segments s = segmentByPosition(l, {}, 2, 0.01);
     ASSERT_GE(s.count, 2);
     EXPECT_NE(s.labels[0], s.labels[47]);  // the two halves are different segments
-    const std::vector<float> a = stylizeShifts(l, s.labels, s.count, 7), b = stylizeShifts(l, s.labels, s.count, 7),
-                             c = stylizeShifts(l, s.labels, s.count, 8);
-    EXPECT_EQ(a, b);
-    EXPECT_NE(a, c);
-    // Every pixel of a segment moves by the same amount; unlabelled pixels do not move.
+    const Moves a = stylizeMoves(l, s.labels, s.count, 7), b = stylizeMoves(l, s.labels, s.count, 7), c = stylizeMoves(l, s.labels, s.count, 8);
+    EXPECT_EQ(a.to, b.to);
+    EXPECT_NE(a.to, c.to);
+    // Every pixel of a segment moves alike; unlabelled pixels do not move.
     std::vector<int32_t> labels = s.labels;
     labels[5] = -1;
-    const std::vector<float> d = stylizeShifts(l, labels, s.count, 7);
-    EXPECT_EQ(d[5], 0.0f);
-    EXPECT_EQ(d[0], d[1]);
+    const Moves d = stylizeMoves(l, labels, s.count, 7);
+    EXPECT_EQ(d.from[5], d.to[5]);
+    EXPECT_EQ(d.to[0], d.to[1]);
+    EXPECT_EQ(d.from[0], d.from[1]);
     labels[6] = s.count;  // out of range
-    EXPECT_THROW(stylizeShifts(l, labels, s.count, 7), InputError);
+    EXPECT_THROW(stylizeMoves(l, labels, s.count, 7), InputError);
 }
 
 TEST(Recolour, HardInputsStayFinite) {
@@ -108,11 +122,11 @@ TEST(Recolour, HardInputsStayFinite) {
     const ChromaLayers l = analyseChroma(img, coords, 1);
     std::vector<float> weight = {nan, 1, 1, 1, 1, 0.5f};
     for (double target : {0.0, 1.0, 0.5}) {
-        const Image out = recolour(l, coords, regionShift(l, weight, target), 1);
+        const Image out = recolour(l, coords, regionMoves(l, weight, target), 1);
         for (float x : out.values()) EXPECT_TRUE(std::isfinite(x));
     }
-    EXPECT_THROW(regionShift(l, weight, std::numeric_limits<double>::quiet_NaN()), InputError);
-    EXPECT_THROW(recolour(l, coords, std::vector<float>(5, 0.0f)), InputError);
+    EXPECT_THROW(regionMoves(l, weight, std::numeric_limits<double>::quiet_NaN()), InputError);
+    EXPECT_THROW(recolour(l, coords, Moves{std::vector<float>(5, 0.0f), std::vector<float>(5, 0.0f)}), InputError);
     const Segments s = segmentByPosition(l, std::vector<uint8_t>(6, 0), 3, 0.01);  // an empty mask
     EXPECT_EQ(s.count, 0);
     EXPECT_THROW(segmentByPosition(l, {}, 0, 0.01), InputError);

@@ -1,0 +1,24 @@
+#pragma once
+
+// A contact sheet: tiles laid out in a grid on a transparent background, each with an optional
+// colour swatch strip under it (the colour a recolouring aimed at). Layout only: pixels are
+// copied, never computed.
+
+#include <optional>
+#include <vector>
+
+#include <appear/color/types.h>
+#include <appear/image/image.h>
+
+namespace appear::cli {
+
+struct SheetTile {
+    ConstImageView image;        // 3 (opaque) or 4 channels, linear
+    std::optional<Rgb> swatch;   // linear colour of the strip under the tile
+};
+
+// Cells are as large as the largest tile; `columns` per row (>= 1), `gap` pixels between cells.
+// RGBA, linear.
+Image contactSheet(const std::vector<SheetTile>& tiles, int columns, int gap = 6, int swatchHeight = 10);
+
+}  // namespace appear::cli
