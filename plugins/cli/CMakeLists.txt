@@ -9,7 +9,7 @@ target_link_libraries(appear PRIVATE appear::oiio appear::files appear::balance 
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO
   appear::build_flags)
 if(APPEAR_WITH_OCIO)
-  target_sources(appear PRIVATE verb_ocio.cpp demo_ocio.cpp verb_wb.cpp)
+  target_sources(appear PRIVATE verb_ocio.cpp demo_ocio.cpp verb_wb.cpp demo_balance.cpp)
   target_link_libraries(appear PRIVATE appear::ocio PkgConfig::OCIO)
   target_compile_definitions(appear PRIVATE APPEAR_HAVE_OCIO=1)
 endif()

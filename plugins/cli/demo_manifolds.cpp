@@ -38,18 +38,8 @@ struct DemoClass {
     AcquireOptions acquire;
 };
 
-// The folder of the first sample whose relative path contains `needle`.
-std::string sampleFolder(const DemoContext& ctx, const std::string& needle) {
-    for (const SampleFile& f : ctx.samples->files)
-        if (f.relative.find(needle) != std::string::npos) return fs::path(f.path).parent_path().string();
-    return "";
-}
-
-std::string samplePath(const DemoContext& ctx, const std::string& name) {
-    for (const SampleFile& f : ctx.samples->files)
-        if (fs::path(f.relative).filename() == name) return f.path;
-    return "";
-}
+std::string sampleFolder(const DemoContext& ctx, const std::string& needle) { return ctx.samples->folderOf(needle); }
+std::string samplePath(const DemoContext& ctx, const std::string& name) { return ctx.samples->pathOf(name); }
 
 std::vector<DemoClass> demoClasses(const DemoContext& ctx) {
     std::vector<DemoClass> out;

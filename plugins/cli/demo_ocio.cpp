@@ -101,9 +101,7 @@ std::string ocioSection(DemoContext& ctx) {
             "<th>&Delta;E00 map</th><th>mean / max &Delta;E00</th></tr>\n";
     const auto processor = t->getProcessor();
     for (const std::string name : {"Apricot_whole.png", "Cherry_Stella.png", "Strawberry2.png", "Banana.png"}) {
-        std::string src;
-        for (const SampleFile& f : ctx.samples->files)
-            if (fs::path(f.relative).filename() == name) src = f.path;
+        const std::string src = ctx.samples->pathOf(name);
         if (src.empty()) continue;
         const std::string stem = fs::path(name).stem().string(), base = dir + "/" + stem;
         // Alpha dropped by the stock oiiotool first (OCIO tools and appear treat it differently).

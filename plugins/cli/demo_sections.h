@@ -30,6 +30,7 @@ std::string colorChecksSection(DemoContext& ctx);
 std::string deltaEExampleSection(DemoContext& ctx);
 std::string benchSection(DemoContext& ctx);
 std::string manifoldSection(DemoContext& ctx);
-std::string ocioSection(DemoContext& ctx);  // only with OpenColorIO
+std::string ocioSection(DemoContext& ctx);     // only with OpenColorIO
+std::string balanceSection(DemoContext& ctx);  // only with OpenColorIO (the CLF of wb)
 
 }  // namespace appear::cli

@@ -1,5 +1,9 @@
 #include "html_report.h"
 
+#include <algorithm>
+
+#include <fmt/core.h>
+
 namespace appear::cli {
 
 std::string htmlEscape(const std::string& text) {
@@ -32,6 +36,28 @@ std::string htmlPage(const std::string& title, const std::string& body) {
            "figure.big img{max-width:320px;max-height:320px}code{background:#f4f4f4;padding:0 3px}\n"
            "</style></head><body>\n" +
            body + "\n</body></html>\n";
+}
+
+std::string svgBarChart(const std::vector<std::pair<std::string, double>>& bars, const std::string& unit,
+                        const std::vector<std::string>& highlight) {
+    const int rowH = 18, labelW = 150, barW = 260, h = rowH * int(bars.size()) + 6;
+    double top = 0;
+    for (const auto& b : bars) top = std::max(top, b.second);
+    if (!(top > 0)) top = 1;
+    std::string svg = fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-size=\"11\" "
+                                  "font-family=\"sans-serif\">",
+                                  labelW + barW + 70, h);
+    for (size_t i = 0; i < bars.size(); ++i) {
+        const int y = 3 + rowH * int(i);
+        const double v = bars[i].second > 0 ? bars[i].second : 0;
+        const bool hi = std::find(highlight.begin(), highlight.end(), bars[i].first) != highlight.end();
+        svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>", labelW - 6, y + 12, htmlEscape(bars[i].first));
+        svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{:.1f}\" height=\"{}\" fill=\"{}\"/>", labelW, y + 2, barW * v / top,
+                           rowH - 5, hi ? "#c0392b" : "#5b84b1");
+        svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\">{:.2f}{}</text>", labelW + barW * v / top + 4, y + 12, bars[i].second,
+                           htmlEscape(unit));
+    }
+    return svg + "</svg>";
 }
 
 }  // namespace appear::cli

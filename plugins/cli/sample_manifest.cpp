@@ -47,4 +47,16 @@ std::optional<SampleManifest> readSampleManifest(const std::string& folder) {
     return m;
 }
 
+std::string SampleManifest::pathOf(const std::string& fileName) const {
+    for (const SampleFile& f : files)
+        if (std::filesystem::path(f.relative).filename() == fileName) return f.path;
+    return "";
+}
+
+std::string SampleManifest::folderOf(const std::string& needle) const {
+    for (const SampleFile& f : files)
+        if (f.relative.find(needle) != std::string::npos) return std::filesystem::path(f.path).parent_path().string();
+    return "";
+}
+
 }  // namespace appear::cli

@@ -16,6 +16,10 @@ struct SampleFile {
 struct SampleManifest {
     std::string root;
     std::vector<SampleFile> files;
+    // The absolute path of the first file with this file name, or "".
+    std::string pathOf(const std::string& fileName) const;
+    // The folder of the first file whose relative path contains `needle`, or "".
+    std::string folderOf(const std::string& needle) const;
 };
 
 // The samples folder: $APPEAR_SAMPLES, else ${XDG_CACHE_HOME:-~/.cache}/appear/samples.

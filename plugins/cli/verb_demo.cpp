@@ -41,6 +41,7 @@ int runDemo(const DemoOptions& o) {
     body += manifoldSection(ctx);
 #ifdef APPEAR_HAVE_OCIO
     body += ocioSection(ctx);
+    body += balanceSection(ctx);
 #endif
     body += benchSection(ctx);
     body += samplesSection(ctx);

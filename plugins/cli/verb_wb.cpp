@@ -112,13 +112,7 @@ struct EvalOptions {
 int runEvaluate(const EvalOptions& o) {
     auto read = [&](const std::string& name) { return files::readSpectralMat((fs::path(o.spectra) / name).string()); };
     const SpectralSet all = read("sur_vrhel.mat");
-    SpectralSet cls;
-    cls.start = all.start, cls.step = all.step, cls.count = all.count;
-    for (size_t i = 0; i < all.spectra.size(); ++i) {
-        std::string l = i < all.labels.size() ? all.labels[i] : "";
-        std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-        if (l.find(o.label) != std::string::npos) cls.spectra.push_back(all.spectra[i]), cls.labels.push_back(all.labels[i]);
-    }
+    const SpectralSet cls = spectraLabelled(all, o.label);
     if (cls.spectra.size() < 2) throw InputError("sur_vrhel.mat: fewer than two spectra labelled '" + o.label + "'");
     EvaluationParams ep;
     ep.scenes = o.scenes;

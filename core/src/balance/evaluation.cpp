@@ -1,6 +1,7 @@
 #include <appear/balance/evaluation.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include <appear/balance/baselines.h>
@@ -11,6 +12,23 @@
 #include <appear/util/rng.h>
 
 namespace appear {
+
+const std::vector<std::string>& evaluatedMethods() {
+    static const std::vector<std::string> names = {"grey-world", "grey-world (mask)", "white-patch", "robust-white-patch",
+                                                   "shades-of-grey", "grey-edge-1", "grey-edge-2", "on-manifold"};
+    return names;
+}
+
+std::vector<Rgb> estimateWithEveryMethod(ConstImageView img, const std::vector<uint8_t>& mask, const OnManifoldClass& om) {
+    return {estimateBaseline(img, {}, BaselineMethod::GreyWorld, {}, 1).illuminant,
+            estimateBaseline(img, mask, BaselineMethod::GreyWorld, {}, 1).illuminant,
+            estimateBaseline(img, {}, BaselineMethod::WhitePatch, {}, 1).illuminant,
+            estimateBaseline(img, {}, BaselineMethod::RobustWhitePatch, {}, 1).illuminant,
+            estimateBaseline(img, {}, BaselineMethod::ShadesOfGrey, {}, 1).illuminant,
+            estimateBaseline(img, {}, BaselineMethod::GreyEdge1, {}, 1).illuminant,
+            estimateBaseline(img, {}, BaselineMethod::GreyEdge2, {}, 1).illuminant,
+            estimateOnManifold(img, {{&om, mask}}, 1).illuminant};
+}
 
 Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg, const SpectralSet& illuminants,
                                 const SpectralSet& canonical, const SpectralSet& camera, const EvaluationParams& p,
@@ -48,8 +66,7 @@ Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg, c
     const CameraRenderer classCam(cls, illuminants, camera), bgCam(bg, illuminants, camera);
     std::vector<size_t> bgIdx(bg.spectra.size());
     std::iota(bgIdx.begin(), bgIdx.end(), size_t(0));
-    const std::vector<std::string> names = {"grey-world", "grey-world (mask)", "white-patch", "robust-white-patch",
-                                            "shades-of-grey", "grey-edge-1", "grey-edge-2", "on-manifold"};
+    const std::vector<std::string>& names = evaluatedMethods();
     ev.methods.resize(names.size());
     for (size_t m = 0; m < names.size(); ++m) ev.methods[m].method = names[m], ev.methods[m].errors.resize(size_t(p.scenes));
     std::vector<size_t> sceneIlluminant(size_t(p.scenes));
@@ -60,20 +77,54 @@ Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg, c
             SceneParams sp = p.scene;
             sp.seed = p.seed * 1000003 + uint64_t(s);
             const GroundTruthScene scene = composeScene(classCam, test, bgCam, bgIdx, sceneIlluminant[size_t(s)], sp);
-            auto err = [&](const Rgb& e) { return angularErrorDegrees(e, scene.illuminant); };
-            const size_t k = size_t(s);
-            ev.methods[0].errors[k] = err(estimateBaseline(scene.image, {}, BaselineMethod::GreyWorld).illuminant);
-            ev.methods[1].errors[k] = err(estimateBaseline(scene.image, scene.mask, BaselineMethod::GreyWorld).illuminant);
-            ev.methods[2].errors[k] = err(estimateBaseline(scene.image, {}, BaselineMethod::WhitePatch).illuminant);
-            ev.methods[3].errors[k] = err(estimateBaseline(scene.image, {}, BaselineMethod::RobustWhitePatch).illuminant);
-            ev.methods[4].errors[k] = err(estimateBaseline(scene.image, {}, BaselineMethod::ShadesOfGrey).illuminant);
-            ev.methods[5].errors[k] = err(estimateBaseline(scene.image, {}, BaselineMethod::GreyEdge1).illuminant);
-            ev.methods[6].errors[k] = err(estimateBaseline(scene.image, {}, BaselineMethod::GreyEdge2).illuminant);
-            ev.methods[7].errors[k] = err(estimateOnManifold(scene.image, {{&om, scene.mask}}, 1).illuminant);
+            const std::vector<Rgb> e = estimateWithEveryMethod(scene.image, scene.mask, om);
+            for (size_t m = 0; m < e.size(); ++m) ev.methods[m].errors[size_t(s)] = angularErrorDegrees(e[m], scene.illuminant);
         },
         nthreads);
     for (MethodErrors& m : ev.methods) m.stats = summarizeAngularErrors(m.errors);
     ev.scenes = p.scenes;
+    return ev;
+}
+
+Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos, const std::vector<std::vector<uint8_t>>& masks,
+                                 const Manifold& manifold, const std::vector<Rgb>& casts, const PhotoEvaluationParams& p,
+                                 int nthreads) {
+    if (photos.empty() || masks.size() != photos.size()) throw InputError("photograph evaluation: need photographs, one mask each");
+    if (casts.empty()) throw InputError("photograph evaluation: need at least one cast");
+    if (p.castsPerPhoto < 1) throw InputError("photograph evaluation: need at least one cast per photograph");
+    for (const Rgb& c : casts)
+        if (!(c.r > 0 && c.g > 0 && c.b > 0 && std::isfinite(c.r + c.g + c.b)))
+            throw InputError("photograph evaluation: casts must be positive and finite");
+    const OnManifoldClass om(manifold, p.onManifold, nthreads);
+    Evaluation ev;
+    ev.illuminants = int(casts.size());
+    const size_t runs = photos.size() * size_t(p.castsPerPhoto);
+    const std::vector<std::string>& names = evaluatedMethods();
+    ev.methods.resize(names.size());
+    for (size_t m = 0; m < names.size(); ++m) ev.methods[m].method = names[m], ev.methods[m].errors.resize(runs);
+    Rng rng(p.seed);
+    std::vector<size_t> castOf(runs);
+    for (size_t& c : castOf) c = rng.uniformInt(uint32_t(casts.size()));
+    parallelFor(
+        0, int64_t(runs),
+        [&](int64_t r) {
+            const ConstImageView src = photos[size_t(r) / size_t(p.castsPerPhoto)];
+            const Rgb cast = normaliseIlluminant(casts[castOf[size_t(r)]]);
+            Image img(src.width, src.height, 3);
+            for (int y = 0; y < src.height; ++y)
+                for (int x = 0; x < src.width; ++x) {
+                    const float* s = src.pixel(x, y);
+                    float* d = img.data() + 3 * (size_t(y) * size_t(src.width) + size_t(x));
+                    d[0] = float(s[0] * cast.r), d[1] = float(s[1] * cast.g), d[2] = float(s[2] * cast.b);
+                }
+            const std::vector<Rgb> e = estimateWithEveryMethod(img, masks[size_t(r) / size_t(p.castsPerPhoto)], om);
+            for (size_t m = 0; m < e.size(); ++m) ev.methods[m].errors[size_t(r)] = angularErrorDegrees(e[m], cast);
+        },
+        nthreads);
+    for (MethodErrors& m : ev.methods) m.stats = summarizeAngularErrors(m.errors);
+    ev.scenes = int(runs);
+    ev.testReflectances = int(photos.size());
+    ev.manifold = manifold;
     return ev;
 }
 

@@ -1,6 +1,7 @@
 #include <appear/color/spectral.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <appear/color/adaptation.h>
@@ -54,6 +55,20 @@ Rgb reflectanceToLinearRgb(const SpectralSet& r, size_t index, const SpectralSet
     const Rgb w = renderReflectance(perfect, 0, e, ei, cmfs);
     const Xyz adapted = adapt({xyz.r, xyz.g, xyz.b}, AdaptationMethod::Bradford, {w.r, w.g, w.b}, whiteD65());
     return xyzToLinearRgb(adapted);
+}
+
+SpectralSet spectraLabelled(const SpectralSet& all, const std::string& needle) {
+    auto lower = [](std::string t) {
+        std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        return t;
+    };
+    const std::string n = lower(needle);
+    SpectralSet out;
+    out.start = all.start, out.step = all.step, out.count = all.count;
+    for (size_t i = 0; i < all.spectra.size(); ++i)
+        if (i < all.labels.size() && lower(all.labels[i]).find(n) != std::string::npos)
+            out.spectra.push_back(all.spectra[i]), out.labels.push_back(all.labels[i]);
+    return out;
 }
 
 }  // namespace appear

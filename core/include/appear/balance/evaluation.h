@@ -39,8 +39,26 @@ struct Evaluation {
     Manifold manifold;             // the learnt class manifold
 };
 
+// The methods every evaluation runs, in this order, and their estimates for one image (mask: the
+// class pixels, for the masked grey world and the on-manifold estimate).
+const std::vector<std::string>& evaluatedMethods();
+std::vector<Rgb> estimateWithEveryMethod(ConstImageView linear, const std::vector<uint8_t>& mask, const OnManifoldClass& cls);
+
 Evaluation evaluateWhiteBalance(const SpectralSet& classReflectances, const SpectralSet& backgroundReflectances,
                                 const SpectralSet& illuminants, const SpectralSet& canonicalIlluminant,
                                 const SpectralSet& camera, const EvaluationParams& params, int nthreads = 0);
+
+// Real photographs with known casts (issue 5): each photograph (linear RGB, taken as white-
+// balanced; its class mask, e.g. its alpha) is multiplied channel-wise by `castsPerPhoto` casts
+// drawn (seeded) from `casts` (illuminant colours, e.g. measured illuminants through a camera),
+// and every method estimates the cast. The class manifold must come from other photographs.
+struct PhotoEvaluationParams {
+    int castsPerPhoto = 4;
+    uint64_t seed = 1;
+    OnManifoldParams onManifold;
+};
+Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos, const std::vector<std::vector<uint8_t>>& masks,
+                                 const Manifold& manifold, const std::vector<Rgb>& casts, const PhotoEvaluationParams& params,
+                                 int nthreads = 0);
 
 }  // namespace appear

@@ -16,6 +16,9 @@ struct SpectralSet {
     std::vector<std::string> labels;           // per spectrum, may be empty
 };
 
+// The spectra whose label contains `needle`, case-insensitively (e.g. "skin" of Vrhel's set).
+SpectralSet spectraLabelled(const SpectralSet& all, const std::string& needle);
+
 // Value of spectrum i at wavelength nm by linear interpolation; 0 outside the sampled range.
 double spectralValue(const SpectralSet& set, size_t i, double nm);
 
