@@ -15,8 +15,8 @@ foreach(_script ${_scripts})
     ENVIRONMENT "${_env}" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
 
-add_executable(appear_integration_oiio oiio_io_test.cpp oiio_wb_test.cpp)
-target_link_libraries(appear_integration_oiio PRIVATE appear::oiio appear::color
+add_executable(appear_integration_oiio oiio_io_test.cpp oiio_wb_test.cpp oiio_filters_test.cpp)
+target_link_libraries(appear_integration_oiio PRIVATE appear::oiio appear::manifold appear::color
   OpenImageIO::OpenImageIO GTest::gtest GTest::gtest_main appear::build_flags)
 gtest_discover_tests(appear_integration_oiio TEST_PREFIX "integration.oiio."
   PROPERTIES LABELS integration ENVIRONMENT "APPEAR_SAMPLES=${APPEAR_SAMPLES_DIR}"

@@ -4,46 +4,17 @@
 
 #include <appear/util/error.h>
 
+#include "imagebuf_access.h"
+
 namespace appear::oiio {
 namespace {
 
-// The ROI's first three channels as a packed float core image.
-bool toImage(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out) {
-    if (src.nchannels() < 3) {
-        src.errorfmt("white balance: {} has {} channel(s); RGB is needed", src.name(), src.nchannels());
-        return false;
-    }
-    out = Image(roi.width(), roi.height(), 3);
-    OIIO::ROI rgb = roi;
-    rgb.chbegin = 0, rgb.chend = 3;
-    if (!src.get_pixels(rgb, OIIO::TypeDesc::FLOAT, out.data())) {
-        src.errorfmt("white balance: cannot read the pixels of {}", src.name());
-        return false;
-    }
-    return true;
-}
+using detail::resolve;
 
+bool toImage(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out) { return detail::readRgb(src, roi, out, "white balance"); }
 bool toMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<uint8_t>& out) {
-    out.clear();
-    if (!mask) return true;
-    if (mask->spec().width != src.spec().width || mask->spec().height != src.spec().height) {
-        src.errorfmt("white balance: the mask {} is {}x{}, the image {}x{}", mask->name(), mask->spec().width,
-                     mask->spec().height, src.spec().width, src.spec().height);
-        return false;
-    }
-    std::vector<float> m(size_t(roi.width()) * size_t(roi.height()));
-    OIIO::ROI one = roi;
-    one.chbegin = 0, one.chend = 1;
-    if (!mask->get_pixels(one, OIIO::TypeDesc::FLOAT, m.data())) {
-        src.errorfmt("white balance: cannot read the mask {}", mask->name());
-        return false;
-    }
-    out.resize(m.size());
-    for (size_t i = 0; i < m.size(); ++i) out[i] = m[i] >= 0.5f ? 1 : 0;  // NaN is outside
-    return true;
+    return detail::readMask(mask, src, roi, out, "white balance: the mask");
 }
-
-OIIO::ROI resolve(const OIIO::ImageBuf& src, OIIO::ROI roi) { return roi.defined() ? roi : src.roi(); }
 
 }  // namespace
 

@@ -1,0 +1,40 @@
+#pragma once
+
+// Compression, recolouring and stylization in a manifold's coordinates as OpenImageIO filters,
+// in ImageBufAlgo's style (see white_balance.h): `bool f(ImageBuf& dst, const ImageBuf& src, ...,
+// ROI roi = {}, int nthreads = 0)` with the error on dst and false, plus the value-returning form.
+// Pixels are linear RGB (the first three channels); alpha and further channels pass through. As
+// in ImageBufAlgo, an uninitialised dst becomes the ROI, and an existing one is written only inside
+// it. The science is core/manifold (compression.h, recolour.h).
+
+#include <cstdint>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include <appear/manifold/compression.h>
+#include <appear/manifold/recolour.h>
+
+namespace appear::oiio {
+
+// What the image looks like after compression at these bits: encode, then decode, in the ROI
+// (the quantisers' ranges are the ROI's own).
+bool chromaRoundTrip(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits,
+                     OIIO::ROI roi = {}, int nthreads = 0);
+OIIO::ImageBuf chromaRoundTrip(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits,
+                               OIIO::ROI roi = {}, int nthreads = 0);
+
+// A region (weights from the first channel of `weight`, same size as src, in [0, 1]; null = the
+// whole ROI) moved to manifold position `target`, keeping lightness and texture.
+bool recolourRegion(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, double target,
+                    const OIIO::ImageBuf* weight = nullptr, OIIO::ROI roi = {}, int nthreads = 0);
+OIIO::ImageBuf recolourRegion(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, double target,
+                              const OIIO::ImageBuf* weight = nullptr, OIIO::ROI roi = {}, int nthreads = 0);
+
+// Stylization: every segment to a new seeded manifold position. Segments are the distinct values
+// of `labels`' first channel (0 = keep; null = automatic, `bins` position bins within `mask`).
+bool stylize(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, uint64_t seed,
+             const OIIO::ImageBuf* labels = nullptr, int bins = 1, OIIO::ROI roi = {}, int nthreads = 0);
+OIIO::ImageBuf stylize(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, uint64_t seed,
+                       const OIIO::ImageBuf* labels = nullptr, int bins = 1, OIIO::ROI roi = {}, int nthreads = 0);
+
+}  // namespace appear::oiio

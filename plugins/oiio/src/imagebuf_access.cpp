@@ -1,0 +1,64 @@
+#include "imagebuf_access.h"
+
+#include <OpenImageIO/imagebufalgo.h>
+
+namespace appear::oiio::detail {
+
+bool readRgb(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out, const char* what) {
+    if (src.nchannels() < 3) {
+        src.errorfmt("{}: {} has {} channel(s); RGB is needed", what, src.name(), src.nchannels());
+        return false;
+    }
+    out = Image(roi.width(), roi.height(), 3);
+    OIIO::ROI rgb = roi;
+    rgb.chbegin = 0, rgb.chend = 3;
+    if (!src.get_pixels(rgb, OIIO::TypeDesc::FLOAT, out.data())) {
+        src.errorfmt("{}: cannot read the pixels of {}", what, src.name());
+        return false;
+    }
+    return true;
+}
+
+bool readChannel0(const OIIO::ImageBuf* buf, const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<float>& out, const char* what) {
+    out.clear();
+    if (!buf) return true;
+    if (buf->spec().width != src.spec().width || buf->spec().height != src.spec().height) {
+        src.errorfmt("{}: {} is {}x{}, the image {}x{}", what, buf->name(), buf->spec().width, buf->spec().height, src.spec().width,
+                     src.spec().height);
+        return false;
+    }
+    out.resize(size_t(roi.width()) * size_t(roi.height()));
+    OIIO::ROI one = roi;
+    one.chbegin = 0, one.chend = 1;
+    if (!buf->get_pixels(one, OIIO::TypeDesc::FLOAT, out.data())) {
+        src.errorfmt("{}: cannot read {}", what, buf->name());
+        return false;
+    }
+    return true;
+}
+
+bool readMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<uint8_t>& out, const char* what) {
+    std::vector<float> m;
+    if (!readChannel0(mask, src, roi, m, what)) return false;
+    out.resize(m.size());
+    for (size_t i = 0; i < m.size(); ++i) out[i] = m[i] >= 0.5f ? 1 : 0;  // NaN is outside
+    return true;
+}
+
+bool writeRgb(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, OIIO::ROI roi, const Image& rgb, const char* what) {
+    // As ImageBufAlgo does: an uninitialised dst becomes the ROI; an existing one is written only
+    // inside the ROI (all channels from src, then the colour).
+    if (&dst != &src && !OIIO::ImageBufAlgo::copy(dst, src, OIIO::TypeUnknown, roi)) {
+        if (!dst.has_error()) dst.errorfmt("{}: cannot copy {}", what, src.name());
+        return false;
+    }
+    OIIO::ROI three = roi;
+    three.chbegin = 0, three.chend = 3;
+    if (!dst.set_pixels(three, OIIO::TypeDesc::FLOAT, rgb.data())) {
+        dst.errorfmt("{}: cannot write the result", what);
+        return false;
+    }
+    return true;
+}
+
+}  // namespace appear::oiio::detail

@@ -1,0 +1,31 @@
+#pragma once
+
+// Moving pixels between OIIO ImageBufs and core images for the filters: private to plugins/oiio.
+// Errors go on the buffer named, as ImageBufAlgo does, and the functions return false.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include <appear/image/image.h>
+
+namespace appear::oiio::detail {
+
+inline OIIO::ROI resolve(const OIIO::ImageBuf& src, OIIO::ROI roi) { return roi.defined() ? roi : src.roi(); }
+
+// The ROI's first three channels as a packed float core image.
+bool readRgb(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out, const char* what);
+
+// A one-channel buffer of src's size, read over the ROI as floats; empty when `buf` is null.
+bool readChannel0(const OIIO::ImageBuf* buf, const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<float>& out, const char* what);
+
+// >= 0.5 is in (NaN is outside); empty when `mask` is null.
+bool readMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<uint8_t>& out, const char* what);
+
+// dst over the ROI = src with its first three channels replaced by `rgb` (further channels pass
+// through); an uninitialised dst becomes the ROI, as in ImageBufAlgo.
+bool writeRgb(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, OIIO::ROI roi, const Image& rgb, const char* what);
+
+}  // namespace appear::oiio::detail

@@ -1,0 +1,113 @@
+#include <appear/oiio/manifold_filters.h>
+
+#include <map>
+
+#include <appear/util/error.h>
+
+#include "imagebuf_access.h"
+
+namespace appear::oiio {
+
+using detail::resolve;
+
+namespace {
+
+// Runs a core step that may throw InputError; the message goes on dst.
+template <class F>
+bool guarded(OIIO::ImageBuf& dst, const char* what, const F& f) {
+    try {
+        f();
+        return true;
+    } catch (const InputError& e) {
+        dst.errorfmt("{}: {}", what, e.what());
+        return false;
+    }
+}
+
+// The segments of a label buffer: its distinct non-zero values, in order of value.
+Segments labelSegments(const std::vector<float>& v) {
+    std::map<float, int32_t> ids;
+    for (float x : v)
+        if (x != 0.0f && x == x) ids.emplace(x, 0);
+    Segments s;
+    for (auto& [value, id] : ids) id = s.count++;
+    s.labels.resize(v.size());
+    for (size_t i = 0; i < v.size(); ++i) s.labels[i] = v[i] != 0.0f && v[i] == v[i] ? ids[v[i]] : -1;
+    return s;
+}
+
+}  // namespace
+
+bool chromaRoundTrip(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits,
+                     OIIO::ROI roi, int nthreads) {
+    roi = resolve(src, roi);
+    Image rgb;
+    if (!detail::readRgb(src, roi, rgb, "chroma round trip")) {
+        dst.errorfmt("{}", src.geterror());
+        return false;
+    }
+    Image out;
+    if (!guarded(dst, "chroma round trip", [&] { out = decodeChroma(encodeChroma(rgb, coords, bits, {}, nthreads), coords, nthreads); }))
+        return false;
+    return detail::writeRgb(dst, src, roi, out, "chroma round trip");
+}
+
+OIIO::ImageBuf chromaRoundTrip(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits, OIIO::ROI roi,
+                               int nthreads) {
+    OIIO::ImageBuf dst;
+    chromaRoundTrip(dst, src, coords, bits, roi, nthreads);
+    return dst;
+}
+
+bool recolourRegion(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, double target,
+                    const OIIO::ImageBuf* weight, OIIO::ROI roi, int nthreads) {
+    roi = resolve(src, roi);
+    Image rgb;
+    std::vector<float> w;
+    if (!detail::readRgb(src, roi, rgb, "recolour") || !detail::readChannel0(weight, src, roi, w, "recolour: the weight")) {
+        dst.errorfmt("{}", src.geterror());
+        return false;
+    }
+    Image out;
+    if (!guarded(dst, "recolour", [&] {
+            const ChromaLayers l = analyseChroma(rgb, coords, nthreads);
+            out = recolour(l, coords, regionMoves(l, w, target), nthreads);
+        }))
+        return false;
+    return detail::writeRgb(dst, src, roi, out, "recolour");
+}
+
+OIIO::ImageBuf recolourRegion(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, double target, const OIIO::ImageBuf* weight,
+                              OIIO::ROI roi, int nthreads) {
+    OIIO::ImageBuf dst;
+    recolourRegion(dst, src, coords, target, weight, roi, nthreads);
+    return dst;
+}
+
+bool stylize(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, uint64_t seed,
+             const OIIO::ImageBuf* labels, int bins, OIIO::ROI roi, int nthreads) {
+    roi = resolve(src, roi);
+    Image rgb;
+    std::vector<float> lv;
+    if (!detail::readRgb(src, roi, rgb, "stylize") || !detail::readChannel0(labels, src, roi, lv, "stylize: the labels")) {
+        dst.errorfmt("{}", src.geterror());
+        return false;
+    }
+    Image out;
+    if (!guarded(dst, "stylize", [&] {
+            const ChromaLayers l = analyseChroma(rgb, coords, nthreads);
+            const Segments s = labels ? labelSegments(lv) : segmentByPosition(l, {}, bins);
+            out = recolour(l, coords, stylizeMoves(l, s.labels, s.count, seed), nthreads);
+        }))
+        return false;
+    return detail::writeRgb(dst, src, roi, out, "stylize");
+}
+
+OIIO::ImageBuf stylize(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, uint64_t seed, const OIIO::ImageBuf* labels, int bins,
+                       OIIO::ROI roi, int nthreads) {
+    OIIO::ImageBuf dst;
+    stylize(dst, src, coords, seed, labels, bins, roi, nthreads);
+    return dst;
+}
+
+}  // namespace appear::oiio

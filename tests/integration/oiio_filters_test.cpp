@@ -1,0 +1,94 @@
+// The OIIO manifold filters (compression round trip, recolouring, stylization) in ImageBufAlgo
+// style: ROI, alpha passing through, errors on the buffer and false.
+#include <appear/oiio/manifold_filters.h>
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <appear/color/lab.h>
+#include <appear/manifold/reduce.h>
+#include <appear/util/rng.h>
+
+namespace appear::oiio {
+namespace {
+
+Rgb classColour(double t, double shade) { return {shade * (0.6 + 0.3 * t), shade * (0.25 + 0.5 * t), shade * (0.1 + 0.1 * t)}; }
+
+Manifold classManifold() {
+    Histogram3 h(SourceSpace::LinearRgb, 16);
+    Rng rng(1);
+    for (int i = 0; i < 20000; ++i) h.add(classColour(rng.uniformDouble(), 0.3 + 0.7 * rng.uniformDouble()));
+    ReductionParams p;
+    p.method = ReductionMethod::Som;
+    return reduce(compactColors(h, DensityParams{}), p, 2);
+}
+
+OIIO::ImageBuf classImage() {
+    OIIO::ImageBuf img(OIIO::ImageSpec(32, 24, 4, OIIO::TypeDesc::FLOAT));
+    for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 32; ++x) {
+            const Rgb c = classColour(x < 16 ? 0.2 : 0.8, 0.4 + 0.02 * y);
+            const float px[4] = {float(c.r), float(c.g), float(c.b), 0.75f};
+            img.setpixel(x, y, px);
+        }
+    return img;
+}
+
+double lightness(const OIIO::ImageBuf& b, int x, int y) {
+    float p[4];
+    b.getpixel(x, y, p);
+    return linearRgbToLab({p[0], p[1], p[2]}).L;
+}
+
+TEST(OiioManifoldFilters, RoundTripRecolourAndStylizeKeepAlphaLightnessAndTheRoi) {
+    const ChromaCoordinates coords(classManifold());
+    const OIIO::ImageBuf src = classImage();
+    ChromaBits many;
+    many.t[0] = 16, many.residual[0] = 16, many.residual[1] = 16;
+    const OIIO::ImageBuf back = chromaRoundTrip(src, coords, many);
+    ASSERT_FALSE(back.has_error()) << back.geterror();
+    const auto cmp = OIIO::ImageBufAlgo::compare(back, src, 1e-3f, 1e-3f);
+    EXPECT_LT(cmp.maxerror, 1e-3);
+
+    const OIIO::ImageBuf moved = recolourRegion(src, coords, 0.95);
+    ASSERT_FALSE(moved.has_error()) << moved.geterror();
+    float a[4], b[4];
+    moved.getpixel(3, 3, a), src.getpixel(3, 3, b);
+    EXPECT_FLOAT_EQ(a[3], 0.75f);
+    EXPECT_NEAR(lightness(moved, 3, 3), lightness(src, 3, 3), 1e-3);
+    EXPECT_GT(std::abs(a[2] - b[2]) + std::abs(a[0] - b[0]), 1e-3);  // the colour changed
+
+    // An existing dst is written only inside the ROI.
+    OIIO::ImageBuf part = src;
+    ASSERT_TRUE(recolourRegion(part, src, coords, 0.95, nullptr, OIIO::ROI(0, 8, 0, 8)));
+    part.getpixel(20, 20, a), src.getpixel(20, 20, b);
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(a[c], b[c]);
+
+    const OIIO::ImageBuf s1 = stylize(src, coords, 3, nullptr, 2), s2 = stylize(src, coords, 3, nullptr, 2);
+    ASSERT_FALSE(s1.has_error()) << s1.geterror();
+    EXPECT_EQ(OIIO::ImageBufAlgo::compare(s1, s2, 0.0f, 0.0f).nfail, 0u);
+}
+
+TEST(OiioManifoldFilters, BadBuffersFailWithTheErrorOnDst) {
+    const ChromaCoordinates coords(classManifold());
+    const OIIO::ImageBuf grey(OIIO::ImageSpec(8, 8, 1, OIIO::TypeDesc::FLOAT));
+    OIIO::ImageBuf dst;
+    EXPECT_FALSE(recolourRegion(dst, grey, coords, 0.5));
+    EXPECT_NE(dst.geterror().find("RGB is needed"), std::string::npos);
+    const OIIO::ImageBuf src = classImage();
+    const OIIO::ImageBuf small(OIIO::ImageSpec(4, 4, 1, OIIO::TypeDesc::FLOAT));
+    OIIO::ImageBuf d2;
+    EXPECT_FALSE(stylize(d2, src, coords, 1, &small));
+    EXPECT_NE(d2.geterror().find("4x4"), std::string::npos);
+    ChromaBits bad;
+    bad.t[0] = 0;
+    OIIO::ImageBuf d3;
+    EXPECT_FALSE(chromaRoundTrip(d3, src, coords, bad));
+    EXPECT_NE(d3.geterror().find("t1 needs at least one bit"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace appear::oiio
