@@ -166,8 +166,8 @@ void ChromaCoordinates::nearest(const RelativeChroma& q, double t[2]) const {
         // segments of each other, t is smooth: interpolate it, then project exactly onto the
         // segment it falls in and its two neighbours. Elsewhere (near a fold's medial axis, or
         // outside the table) the exact search from the cell's nearest vertex.
-        const double u = (q.a + kTableRange) / (2.0 * kTableRange) * kTableSize;
-        const double v = (q.b + kTableRange) / (2.0 * kTableRange) * kTableSize;
+        constexpr double toCell = kTableSize / (2.0 * kTableRange);
+        const double u = (q.a + kTableRange) * toCell, v = (q.b + kTableRange) * toCell;
         if (u >= 0.0 && v >= 0.0 && u < kTableSize && v < kTableSize) {
             const int i = int(u), j = int(v);
             const double fu = u - i, fv = v - j;
@@ -216,9 +216,14 @@ void ChromaCoordinates::nearest(const RelativeChroma& q, double t[2]) const {
 void ChromaCoordinates::segmentOf(double t, int& k, double& f) const {
     // Vertices 1..m_w-2 are the samples at t = (j - 1) / (m_w - 3); 0 and m_w - 1 the continuations.
     const int s = m_w - 2;
-    if (t < 0.0 || !std::isfinite(t)) k = 0;
-    else if (t >= 1.0) k = m_w - 2;
-    else k = std::min(1 + int(t * double(s - 1)), s - 1);
+    if (t >= 0.0 && t < 1.0) {
+        // The curve proper: evenly spaced samples, so no search and no division.
+        const double x = t * double(s - 1);
+        const int j = std::min(int(x), s - 2);
+        k = 1 + j, f = x - double(j);
+        return;
+    }
+    k = t >= 1.0 ? m_w - 2 : 0;  // a continuation (NaN: the first)
     const double t0 = m_t1[size_t(k)], t1 = m_t1[size_t(k + 1)];
     f = std::isfinite(t) && t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
 }
@@ -256,6 +261,21 @@ void ChromaCoordinates::frame(const double t[2], RelativeChroma& e0, RelativeChr
     segmentOf(t[0], k, f);
     e1 = m_along[size_t(k)];
     e0 = {-e1.b, e1.a};  // across: the left normal
+}
+
+RelativeChroma ChromaCoordinates::atWithFrame(const double t[2], RelativeChroma& e0, RelativeChroma& e1) const {
+    if (m_dim == 2) {
+        e0 = {1, 0}, e1 = {0, 1};
+        return at(t);
+    }
+    int k;
+    double f;
+    segmentOf(t[0], k, f);
+    e1 = m_along[size_t(k)];
+    e0 = {-e1.b, e1.a};
+    const RelativeChroma& a = m_points[size_t(k)];
+    const RelativeChroma& b = m_points[size_t(k + 1)];
+    return {a.a + f * (b.a - a.a), a.b + f * (b.b - a.b)};
 }
 
 }  // namespace appear

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -20,8 +21,8 @@ struct Quantizer {
     int bits = 0;
     double levels() const { return double((1u << bits) - 1); }
     uint16_t code(double v) const {
-        const double u = std::isfinite(v) ? std::clamp((v - lo) / (hi - lo), 0.0, 1.0) : 0.0;
-        return uint16_t(u * levels() + 0.5);  // u >= 0: truncation rounds to nearest
+        const double u = std::isfinite(v) ? std::clamp((v - lo) * (levels() / (hi - lo)), 0.0, levels()) : 0.0;
+        return uint16_t(u + 0.5);  // u >= 0: truncation rounds to nearest
     }
     double value(uint16_t q) const { return lo + (hi - lo) * double(q) / levels(); }
     double round(double v) const { return value(code(v)); }
@@ -125,8 +126,22 @@ namespace {
 // One image's coordinates before quantisation, per pixel (floats: 12 MPixel images): lightness,
 // the position of its nearest manifold point, and its relative chroma, which the residual pass
 // overwrites with the residual. Plus the spans of L, t1, t2.
+// Uninitialised floats: every element is written before it is read, and zero-filling 5 x 48 MB
+// per 12 MPixel image was a tenth of the encoder's time.
+struct FloatBuffer {
+    std::unique_ptr<float[]> data;
+    size_t n = 0;
+    void allocate(size_t count) { data = std::make_unique_for_overwrite<float[]>(count), n = count; }
+    float& operator[](size_t i) { return data[i]; }
+    const float& operator[](size_t i) const { return data[i]; }
+    size_t size() const { return n; }
+    bool empty() const { return n == 0; }
+    const float* begin() const { return data.get(); }
+    const float* end() const { return data.get() + n; }
+};
+
 struct Analysis {
-    std::vector<float> L, t1, t2, c0, c1;
+    FloatBuffer L, t1, t2, c0, c1;
     Spans spans;
 };
 
@@ -135,8 +150,8 @@ Analysis analyse(ConstImageView img, const ChromaCoordinates& coords, std::span<
     const size_t n = size_t(img.width) * size_t(img.height);
     checkMask(mask, n);
     Analysis a;
-    a.L.resize(n), a.t1.resize(n), a.c0.resize(n), a.c1.resize(n);
-    if (coords.dim() == 2) a.t2.resize(n);
+    a.L.allocate(n), a.t1.allocate(n), a.c0.allocate(n), a.c1.allocate(n);
+    if (coords.dim() == 2) a.t2.allocate(n);
     // Row by row, through a small CIELAB buffer (a whole-image one would be 144 MB at 12 MPixel).
     std::mutex m;
     parallelForRange(
@@ -186,9 +201,8 @@ Spans residuals(Analysis& a, const ChromaCoordinates& coords, const Quantizer qu
                 if (quant[kCodeT2].bits > 0) codes->codes[kCodeT2][i] = c2;
             }
             const double tq[2] = {quant[kCodeT1].value(c1), quant[kCodeT2].bits > 0 ? quant[kCodeT2].value(c2) : 0.0};
-            const RelativeChroma on = coords.at(tq);
             RelativeChroma e0, e1;
-            coords.frame(tq, e0, e1);
+            const RelativeChroma on = coords.atWithFrame(tq, e0, e1);
             const double da = a.c0[i] - on.a, db = a.c1[i] - on.b;
             a.c0[i] = float(da * e0.a + db * e0.b), a.c1[i] = float(da * e1.a + db * e1.b);
             const bool in = inRange(mask, i);
@@ -237,7 +251,7 @@ ChromaCodes encodeChroma(ConstImageView img, const ChromaCoordinates& coords, co
     };
     // Lightness and positions first; then the residual against the manifold at the quantised
     // position, which is what the decoder will see.
-    if (bits.lightness == 0) out.lightness = a.L;
+    if (bits.lightness == 0) out.lightness.assign(a.L.begin(), a.L.end());
     Quantizer quant[kChromaCoordinates];
     for (int k = 0; k < 3; ++k)
         if (out.bitsOf(k) > 0) quant[k] = quantizerFor(k, a.spans.of[k]);
@@ -282,9 +296,8 @@ Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, in
             const double Lraw = codes.bits.lightness > 0 ? value(kCodeLightness, i) : double(codes.lightness[i]);
             const double L = std::isfinite(Lraw) ? Lraw : 0.0;
             const double tq[2] = {value(kCodeT1, i), value(kCodeT2, i)};
-            const RelativeChroma on = coords.at(tq);
             RelativeChroma e0, e1;
-            coords.frame(tq, e0, e1);
+            const RelativeChroma on = coords.atWithFrame(tq, e0, e1);
             const double r0 = value(kCodeResidual0, i), r1 = value(kCodeResidual1, i);
             const double s = relativeChromaScale(L);
             float* p = lab.data() + 3 * i;

@@ -52,6 +52,8 @@ public:
     RelativeChroma at(const double t[2]) const;
     // The residual axes at t: e0 and e1 (unit, orthogonal), as (a, b) pairs.
     void frame(const double t[2], RelativeChroma& e0, RelativeChroma& e1) const;
+    // Both at once (one segment lookup): what the coder's inner loops need.
+    RelativeChroma atWithFrame(const double t[2], RelativeChroma& e0, RelativeChroma& e1) const;
 
 private:
     // Curve: the vertex index of the segment holding t, and the fraction along it.
