@@ -9,6 +9,7 @@
 
 #include <appear/balance/baselines.h>
 #include <appear/balance/evaluation.h>
+#include <appear/color/adaptation.h>
 #include <appear/color/angular_error.h>
 #include <appear/color/delta_e_image.h>
 #include <appear/files/spectra_mat.h>
@@ -83,12 +84,10 @@ ClassPhotos readClassPhotos(const std::string& folder) {
     return c;
 }
 
-Image scaled(const Image& img, const Rgb& gains) {
-    Image out = img;
-    for (int64_t i = 0; i < out.pixelCount(); ++i) {
-        float* p = out.data() + size_t(out.channels()) * size_t(i);
-        p[0] = float(p[0] * gains.r), p[1] = float(p[1] * gains.g), p[2] = float(p[2] * gains.b);
-    }
+// The image under a cast: von Kries from white to it (alpha copied).
+Image scaled(const Image& img, const Rgb& cast) {
+    Image out(img.width(), img.height(), img.channels());
+    vonKriesRgbImage(img, out, {1, 1, 1}, cast);
     return out;
 }
 
@@ -203,12 +202,7 @@ std::string balanceSection(DemoContext& ctx) {
         const Image viaLab = quantizeLabChroma(lemon.image, 0, 2, 2, mask, ctx.threads);
         const double eM = summarizeDeltaE(deltaE2000Map(lemon.image, viaManifold, ctx.threads), mask).mean;
         const double eL = summarizeDeltaE(deltaE2000Map(lemon.image, viaLab, ctx.threads), mask).mean;
-        auto withAlpha = [&](const Image& rgb) {
-            Image out = lemon.image;
-            for (int64_t i = 0; i < out.pixelCount(); ++i)
-                for (int c = 0; c < 3; ++c) out.data()[4 * i + c] = rgb.data()[3 * i + c];
-            return out;
-        };
+        auto withAlpha = [&](const Image& rgb) { return withColourOf(lemon.image, rgb); };
         oiio::writeImage(dir + "/lemon.png", lemon.image);
         oiio::writeImage(dir + "/lemon_manifold4.png", withAlpha(viaManifold));
         oiio::writeImage(dir + "/lemon_lab4.png", withAlpha(viaLab));
@@ -232,10 +226,7 @@ std::string balanceSection(DemoContext& ctx) {
         std::vector<SheetTile> sheet = {{apple.image, std::nullopt}};
         const std::vector<double> targets = galleryPositions(8);
         for (double t : targets) {
-            Image rgb = recolour(l, coords, regionMoves(l, weight, t), ctx.threads), out = apple.image;
-            for (int64_t i = 0; i < out.pixelCount(); ++i)
-                for (int c = 0; c < 3; ++c) out.data()[4 * i + c] = rgb.data()[3 * i + c];
-            tiles.push_back(out);
+            tiles.push_back(withColourOf(apple.image, recolour(l, coords, regionMoves(l, weight, t), ctx.threads)));
         }
         for (size_t k = 0; k < tiles.size(); ++k) sheet.push_back({tiles[k], fruit.evaluateLinear(targets[k])});
         oiio::writeImage(dir + "/suggestions.png", contactSheet(sheet, 9));
@@ -245,10 +236,7 @@ std::string balanceSection(DemoContext& ctx) {
         std::vector<SheetTile> styled = {{lemon.image, std::nullopt}};
         std::vector<Image> variants;
         for (uint64_t seed = 1; seed <= 3; ++seed) {
-            Image rgb = recolour(ll, coords, stylizeMoves(ll, seg.labels, seg.count, seed), ctx.threads), out = lemon.image;
-            for (int64_t i = 0; i < out.pixelCount(); ++i)
-                for (int c = 0; c < 3; ++c) out.data()[4 * i + c] = rgb.data()[3 * i + c];
-            variants.push_back(out);
+            variants.push_back(withColourOf(lemon.image, recolour(ll, coords, stylizeMoves(ll, seg.labels, seg.count, seed), ctx.threads)));
         }
         for (const Image& v : variants) styled.push_back({v, std::nullopt});
         oiio::writeImage(dir + "/stylized.png", contactSheet(styled, 4));

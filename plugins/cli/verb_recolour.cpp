@@ -4,7 +4,6 @@
 // segment a new seeded position on the manifold (a hue permutation that stays plausible, Fig. 7.33).
 
 #include <filesystem>
-#include <map>
 
 #include <fmt/core.h>
 
@@ -24,15 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // The recoloured RGB with the input's alpha put back.
-Image withInputAlpha(const Image& rgb, const Image& input) {
-    if (input.channels() < 4) return rgb;
-    Image out(rgb.width(), rgb.height(), 4);
-    for (int64_t i = 0; i < rgb.pixelCount(); ++i) {
-        for (int c = 0; c < 3; ++c) out.data()[4 * i + c] = rgb.data()[3 * i + c];
-        out.data()[4 * i + 3] = input.data()[4 * i + 3];
-    }
-    return out;
-}
+Image withInputAlpha(const Image& rgb, const Image& input) { return withColourOf(input, rgb); }
 
 std::string numbered(const std::string& out, int k) {
     const fs::path p(out);
@@ -83,19 +74,9 @@ struct StylizeOptions {
     uint64_t seed = 1;
 };
 
-// A label image's distinct values as segment ids (0 and transparent pixels: not stylized).
+// A label image's distinct values as segments (0 and transparent pixels: not stylized).
 Segments readLabels(const std::string& folder, const std::string& image, const Image& img) {
-    const std::vector<float> v = readRegionWeights(folder, image, img);
-    std::map<float, int32_t> ids;
-    Segments s;
-    s.labels.assign(v.size(), -1);
-    for (size_t i = 0; i < v.size(); ++i) {
-        if (v[i] == 0.0f || (img.channels() == 4 && img.data()[4 * i + 3] < 0.5f)) continue;
-        auto it = ids.find(v[i]);
-        if (it == ids.end()) it = ids.emplace(v[i], s.count++).first;
-        s.labels[i] = it->second;
-    }
-    return s;
+    return segmentsFromLabels(readRegionWeights(folder, image, img), readClassMask("auto", image, img));
 }
 
 int runStylize(const StylizeOptions& o) {

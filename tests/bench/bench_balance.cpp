@@ -16,17 +16,8 @@ namespace {
 
 // 4000 x 3000: the 1 MPixel photograph tiled, under a warm cast.
 const Image& photo12() {
-    static const Image img = [] {
-        const Image tile = bench::benchPhoto(1000);
-        Image out(4000, 3000, 3);
-        for (int y = 0; y < 3000; ++y)
-            for (int x = 0; x < 4000; ++x) {
-                const float* s = tile.data() + (size_t(y % 1000) * 1000 + size_t(x % 1000)) * size_t(tile.channels());
-                float* d = out.data() + 3 * (size_t(y) * 4000 + size_t(x));
-                d[0] = s[0] * 1.2f, d[1] = s[1], d[2] = s[2] * 0.7f;
-            }
-        return out;
-    }();
+    static const double gains[3] = {1.2, 1.0, 0.7};
+    static const Image img = bench::benchPhoto12(gains);
     return img;
 }
 

@@ -59,6 +59,18 @@ Image benchPhoto(int size, std::string* source) {
     return synthetic(size);
 }
 
+Image benchPhoto12(const double gains[3]) {
+    const Image tile = benchPhoto(1000);
+    Image out(4000, 3000, 3);
+    for (int y = 0; y < 3000; ++y)
+        for (int x = 0; x < 4000; ++x) {
+            const float* s = tile.data() + (size_t(y % 1000) * 1000 + size_t(x % 1000)) * size_t(tile.channels());
+            float* d = out.data() + 3 * (size_t(y) * 4000 + size_t(x));
+            for (int c = 0; c < 3; ++c) d[c] = float(s[c] * gains[c]);
+        }
+    return out;
+}
+
 std::vector<Image> benchSampleImages(const std::string& suffix, int max, std::string* source) {
     std::vector<Image> out;
 #ifdef APPEAR_BENCH_HAVE_OIIO

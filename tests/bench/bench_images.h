@@ -12,6 +12,10 @@ namespace appear::bench {
 // deterministic synthetic texture (edges, gradients, noise). `source` says which was used.
 Image benchPhoto(int size, std::string* source = nullptr);
 
+// benchPhoto(1000) tiled 4 x 3 to 4000 x 3000 (12 MPixel, the issue budgets' size), each
+// channel multiplied by `gains` (a cast), 3 channels.
+Image benchPhoto12(const double gains[3]);
+
 // The images (RGBA, straight alpha) of one folder of the fetched samples whose path ends in
 // `folderSuffix` (e.g. "stamps/food/fruit"), sorted by name, at most `max`; empty if the samples
 // are not fetched or OIIO is not built.

@@ -16,6 +16,7 @@ foreach(_script ${_scripts})
 endforeach()
 
 add_executable(appear_integration_oiio oiio_io_test.cpp oiio_wb_test.cpp oiio_filters_test.cpp)
+target_include_directories(appear_integration_oiio PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/support)
 target_link_libraries(appear_integration_oiio PRIVATE appear::oiio appear::manifold appear::color
   OpenImageIO::OpenImageIO GTest::gtest GTest::gtest_main appear::build_flags)
 gtest_discover_tests(appear_integration_oiio TEST_PREFIX "integration.oiio."

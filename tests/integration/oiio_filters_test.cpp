@@ -12,25 +12,18 @@
 #include <appear/manifold/reduce.h>
 #include <appear/util/rng.h>
 
+#include "warm_ramp.h"
+
 namespace appear::oiio {
 namespace {
 
-Rgb classColour(double t, double shade) { return {shade * (0.6 + 0.3 * t), shade * (0.25 + 0.5 * t), shade * (0.1 + 0.1 * t)}; }
-
-Manifold classManifold() {
-    Histogram3 h(SourceSpace::LinearRgb, 16);
-    Rng rng(1);
-    for (int i = 0; i < 20000; ++i) h.add(classColour(rng.uniformDouble(), 0.3 + 0.7 * rng.uniformDouble()));
-    ReductionParams p;
-    p.method = ReductionMethod::Som;
-    return reduce(compactColors(h, DensityParams{}), p, 2);
-}
+Manifold classManifold() { return test::warmRampManifold(); }
 
 OIIO::ImageBuf classImage() {
     OIIO::ImageBuf img(OIIO::ImageSpec(32, 24, 4, OIIO::TypeDesc::FLOAT));
     for (int y = 0; y < 24; ++y)
         for (int x = 0; x < 32; ++x) {
-            const Rgb c = classColour(x < 16 ? 0.2 : 0.8, 0.4 + 0.02 * y);
+            const Rgb c = test::warmRampColour(x < 16 ? 0.2 : 0.8, 0.4 + 0.02 * y);
             const float px[4] = {float(c.r), float(c.g), float(c.b), 0.75f};
             img.setpixel(x, y, px);
         }

@@ -68,6 +68,20 @@ void requireSameSize(ConstImageView a, ConstImageView b, const char* what) {
                          std::to_string(b.height) + ")");
 }
 
+Image withColourOf(ConstImageView base, ConstImageView rgb) {
+    requireSameSize(base, rgb, "withColourOf");
+    requireChannels(base, 3, "withColourOf");
+    requireChannels(rgb, 3, "withColourOf");
+    Image out = Image::copyOf(base);
+    for (int y = 0; y < base.height; ++y)
+        for (int x = 0; x < base.width; ++x) {
+            const float* s = rgb.pixel(x, y);
+            float* d = out.pixel(x, y);
+            d[0] = s[0], d[1] = s[1], d[2] = s[2];
+        }
+    return out;
+}
+
 void requireChannels(ConstImageView v, int minChannels, const char* what) {
     if (v.empty()) throw InputError(std::string(what) + ": the image is empty (0 pixels)");
     if (v.channels < minChannels)

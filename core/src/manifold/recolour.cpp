@@ -131,6 +131,21 @@ Moves regionMoves(const ChromaLayers& l, std::span<const float> weight, double t
     return m;
 }
 
+Segments segmentsFromLabels(std::span<const float> values, std::span<const uint8_t> mask) {
+    checkSize(mask.size(), values.size(), "the mask");
+    std::map<float, int32_t> ids;
+    Segments s;
+    s.labels.assign(values.size(), -1);
+    for (size_t i = 0; i < values.size(); ++i) {
+        const float v = values[i];
+        if (v == 0.0f || !std::isfinite(v) || (!mask.empty() && mask[i] == 0)) continue;
+        auto it = ids.find(v);
+        if (it == ids.end()) it = ids.emplace(v, s.count++).first;
+        s.labels[i] = it->second;
+    }
+    return s;
+}
+
 Segments segmentByPosition(const ChromaLayers& l, std::span<const uint8_t> mask, int bins, double minFraction) {
     const size_t n = pixelsOf(l);
     checkSize(mask.size(), n, "the mask");

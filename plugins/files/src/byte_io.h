@@ -27,6 +27,26 @@ inline void putF64(std::string& s, double v) {
     for (int i = 0; i < 8; ++i) s.push_back(char((u >> (8 * i)) & 0xff));
 }
 
+// zlib deflate of bytes; throws InputError naming `what` on failure.
+inline std::string deflateBytes(std::string_view raw, int level, const std::string& what) {
+    uLongf size = compressBound(uLong(raw.size()));
+    std::string packed(size, '\0');
+    if (compress2(reinterpret_cast<Bytef*>(packed.data()), &size, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size()), level) !=
+        Z_OK)
+        throw InputError(what + ": compression failed");
+    packed.resize(size);
+    return packed;
+}
+
+// Inflates into exactly `size` bytes; false when the data is damaged or inflates to another size.
+inline bool inflateExact(std::string_view packed, size_t size, std::string& raw) {
+    raw.assign(size, '\0');
+    uLongf got = uLongf(size);
+    return uncompress(reinterpret_cast<Bytef*>(raw.data()), &got, reinterpret_cast<const Bytef*>(packed.data()), uLong(packed.size())) ==
+               Z_OK &&
+           got == size;
+}
+
 inline uint32_t crcOf(std::string_view bytes) {
     return uint32_t(crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size())));
 }

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstring>
 
-#include <zlib.h>
 
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
@@ -88,12 +87,7 @@ std::string encodeChromaFile(const ChromaFile& f) {
     }
     raw.append(reinterpret_cast<const char*>(f.alpha.data()), f.alpha.size());
 
-    uLongf packedSize = compressBound(uLong(raw.size()));
-    std::string packed(packedSize, '\0');
-    if (compress2(reinterpret_cast<Bytef*>(packed.data()), &packedSize, reinterpret_cast<const Bytef*>(raw.data()),
-                  uLong(raw.size()), 6) != Z_OK)
-        throw InputError("apc: compression failed");
-    packed.resize(packedSize);
+    const std::string packed = detail::deflateBytes(raw, 6, "apc");
 
     const std::string cmf = encodeCmf(f.manifold);
     std::string out(kMagic, sizeof kMagic);
@@ -156,11 +150,8 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     // claims is damage, refused before allocating for it.
     const size_t expected = payloadSize(n, c.bits, alpha);
     if (expected > 1100 * size_t(packed.size()) + 1024) r.fail("the payload is too short for a " + std::to_string(w) + "x" + std::to_string(h) + " image");
-    std::string raw(expected, '\0');
-    uLongf rawSize = uLongf(raw.size());
-    if (uncompress(reinterpret_cast<Bytef*>(raw.data()), &rawSize, reinterpret_cast<const Bytef*>(packed.data()), uLong(packed.size())) !=
-            Z_OK ||
-        rawSize != raw.size())
+    std::string raw;
+    if (!detail::inflateExact(packed, expected, raw))
         r.fail("the payload does not inflate to the codes of a " + std::to_string(w) + "x" + std::to_string(h) + " image");
     size_t pos = 0;
     if (c.bits.lightness == 0) {

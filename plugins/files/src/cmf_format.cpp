@@ -6,7 +6,6 @@
 #include <cstring>
 
 #include <nlohmann/json.hpp>
-#include <zlib.h>
 
 #include <appear/files/atomic_file.h>
 #include <appear/files/histogram_file.h>
@@ -74,12 +73,7 @@ std::string encodeCmf(const Manifold& m) {
     if (metaText.size() > kMaxMeta) throw InputError("cmf: metadata exceeds 64 KiB (too much provenance?)");
 
     const std::string raw = gridBytes(m);
-    uLongf packedSize = compressBound(uLong(raw.size()));
-    std::string packed(packedSize, '\0');
-    if (compress2(reinterpret_cast<Bytef*>(packed.data()), &packedSize, reinterpret_cast<const Bytef*>(raw.data()),
-                  uLong(raw.size()), 9) != Z_OK)
-        throw InputError("cmf: compression failed");
-    packed.resize(packedSize);
+    const std::string packed = detail::deflateBytes(raw, 9, "cmf");
 
     std::string out(kMagic, sizeof kMagic);
     putU16(out, uint16_t(kCmfVersion));
@@ -150,11 +144,8 @@ Manifold decodeCmf(std::string_view bytes, const std::string& what) {
     }
 
     const size_t n = size_t(width) * size_t(height);
-    std::string raw(8 * n, '\0');
-    uLongf rawSize = uLongf(raw.size());
-    if (uncompress(reinterpret_cast<Bytef*>(raw.data()), &rawSize, reinterpret_cast<const Bytef*>(packed.data()),
-                   uLong(packed.size())) != Z_OK ||
-        rawSize != raw.size())
+    std::string raw;
+    if (!detail::inflateExact(packed, 8 * n, raw))
         r.fail("the grid does not inflate to " + std::to_string(width) + "x" + std::to_string(height) + " nodes");
     std::vector<Rgb> nodes(n);
     std::vector<double> density(n);

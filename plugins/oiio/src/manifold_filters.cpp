@@ -1,7 +1,5 @@
 #include <appear/oiio/manifold_filters.h>
 
-#include <map>
-
 #include <appear/util/error.h>
 
 #include "imagebuf_access.h"
@@ -22,18 +20,6 @@ bool guarded(OIIO::ImageBuf& dst, const char* what, const F& f) {
         dst.errorfmt("{}: {}", what, e.what());
         return false;
     }
-}
-
-// The segments of a label buffer: its distinct non-zero values, in order of value.
-Segments labelSegments(const std::vector<float>& v) {
-    std::map<float, int32_t> ids;
-    for (float x : v)
-        if (x != 0.0f && x == x) ids.emplace(x, 0);
-    Segments s;
-    for (auto& [value, id] : ids) id = s.count++;
-    s.labels.resize(v.size());
-    for (size_t i = 0; i < v.size(); ++i) s.labels[i] = v[i] != 0.0f && v[i] == v[i] ? ids[v[i]] : -1;
-    return s;
 }
 
 }  // namespace
@@ -96,7 +82,7 @@ bool stylize(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordin
     Image out;
     if (!guarded(dst, "stylize", [&] {
             const ChromaLayers l = analyseChroma(rgb, coords, nthreads);
-            const Segments s = labels ? labelSegments(lv) : segmentByPosition(l, {}, bins);
+            const Segments s = labels ? segmentsFromLabels(lv) : segmentByPosition(l, {}, bins);
             out = recolour(l, coords, stylizeMoves(l, s.labels, s.count, seed), nthreads);
         }))
         return false;

@@ -5,21 +5,17 @@
 #include <appear/util/error.h>
 #include <appear/util/rng.h>
 
+#include "warm_ramp.h"
+
 namespace appear {
 namespace {
 
 // A class (a hue ramp under shading), its manifold, and "photographs" of it: class colours on a
 // grey card background, so grey world over the whole image is fooled by the object and the
 // masked grey world by the class's own colour; the on-manifold assumption is not.
-Rgb classColour(double t, double shade) { return {shade * (0.6 + 0.3 * t), shade * (0.25 + 0.5 * t), shade * (0.1 + 0.1 * t)}; }
 
 TEST(PhotoEvaluation, OnClassPhotographsTheManifoldBeatsGreyWorldAndEveryMethodIsScored) {
-    Histogram3 h(SourceSpace::LinearRgb, 16);
-    Rng rng(2);
-    for (int i = 0; i < 20000; ++i) h.add(classColour(rng.uniformDouble(), 0.3 + 0.7 * rng.uniformDouble()));
-    ReductionParams rp;
-    rp.method = ReductionMethod::Som;
-    const Manifold m = reduce(compactColors(h, DensityParams{}), rp, 2);
+    const Manifold m = test::warmRampManifold(2);
     std::vector<Image> photos;
     std::vector<std::vector<uint8_t>> masks;
     for (int k = 0; k < 3; ++k) {
@@ -27,7 +23,7 @@ TEST(PhotoEvaluation, OnClassPhotographsTheManifoldBeatsGreyWorldAndEveryMethodI
         std::vector<uint8_t> mask(40 * 30, 0);
         for (int y = 5; y < 25; ++y)
             for (int x = 5; x < 35; ++x) {
-                const Rgb c = classColour(0.2 + 0.3 * k + 0.01 * x, 0.4 + 0.02 * y);
+                const Rgb c = test::warmRampColour(0.2 + 0.3 * k + 0.01 * x, 0.4 + 0.02 * y);
                 float* p = img.data() + 3 * (size_t(y) * 40 + size_t(x));
                 p[0] = float(c.r), p[1] = float(c.g), p[2] = float(c.b);
                 mask[size_t(y) * 40 + size_t(x)] = 1;

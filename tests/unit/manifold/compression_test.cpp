@@ -11,25 +11,21 @@
 #include <appear/util/error.h>
 #include <appear/util/rng.h>
 
+#include "warm_ramp.h"
+
 namespace appear {
 namespace {
 
-// Class colours: a warm ramp of hues with shading, and an image made of them.
-Rgb classColour(double t, double shade) { return {shade * (0.6 + 0.3 * t), shade * (0.25 + 0.5 * t), shade * (0.1 + 0.1 * t)}; }
+using test::warmRampColour;
 
+// The warm class's manifold and an image made of its colours.
 struct Fixture {
-    Manifold manifold;
+    Manifold manifold = test::warmRampManifold();
     Image image{64, 48, 3};
     Fixture() {
-        Histogram3 h(SourceSpace::LinearRgb, 16);
-        Rng rng(1);
-        for (int i = 0; i < 20000; ++i) h.add(classColour(rng.uniformDouble(), 0.3 + 0.7 * rng.uniformDouble()));
-        ReductionParams p;
-        p.method = ReductionMethod::Som;
-        manifold = reduce(compactColors(h, DensityParams{}), p, 2);
         for (int y = 0; y < 48; ++y)
             for (int x = 0; x < 64; ++x) {
-                const Rgb c = classColour(x / 63.0, 0.35 + 0.6 * y / 47.0);
+                const Rgb c = warmRampColour(x / 63.0, 0.35 + 0.6 * y / 47.0);
                 float* px = image.data() + 3 * (size_t(y) * 64 + size_t(x));
                 px[0] = float(c.r), px[1] = float(c.g), px[2] = float(c.b);
             }

@@ -11,26 +11,22 @@
 #include <appear/util/error.h>
 #include <appear/util/rng.h>
 
+#include "warm_ramp.h"
+
 namespace appear {
 namespace {
 
 // A warm class (a hue ramp under shading) and an image: the left half one class colour, the right
 // half another, both with shading texture.
-Rgb classColour(double t, double shade) { return {shade * (0.6 + 0.3 * t), shade * (0.25 + 0.5 * t), shade * (0.1 + 0.1 * t)}; }
+using test::warmRampColour;
 
 struct Fixture {
-    Manifold manifold;
+    Manifold manifold = test::warmRampManifold();
     Image image{48, 32, 3};
     Fixture() {
-        Histogram3 h(SourceSpace::LinearRgb, 16);
-        Rng rng(1);
-        for (int i = 0; i < 20000; ++i) h.add(classColour(rng.uniformDouble(), 0.3 + 0.7 * rng.uniformDouble()));
-        ReductionParams p;
-        p.method = ReductionMethod::Som;
-        manifold = reduce(compactColors(h, DensityParams{}), p, 2);
         for (int y = 0; y < 32; ++y)
             for (int x = 0; x < 48; ++x) {
-                const Rgb c = classColour(x < 24 ? 0.15 : 0.85, 0.4 + 0.5 * ((x * 7 + y * 3) % 11) / 10.0);
+                const Rgb c = warmRampColour(x < 24 ? 0.15 : 0.85, 0.4 + 0.5 * ((x * 7 + y * 3) % 11) / 10.0);
                 float* px = image.data() + 3 * (size_t(y) * 48 + size_t(x));
                 px[0] = float(c.r), px[1] = float(c.g), px[2] = float(c.b);
             }

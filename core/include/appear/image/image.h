@@ -93,6 +93,10 @@ void requireSameSize(ConstImageView a, ConstImageView b, const char* what);
 // Throws InputError (naming `what`) unless the view has at least `minChannels` channels and is
 // not empty.
 void requireChannels(ConstImageView v, int minChannels, const char* what);
+// A copy of `base` (any channels >= 3) with its first three channels taken from `rgb` (same size):
+// a filter's colour result put back with the input's alpha and further channels.
+Image withColourOf(ConstImageView base, ConstImageView rgb);
+
 // The number of non-finite (NaN or infinite) values in the view.
 std::ptrdiff_t countNonFinite(ConstImageView v);
 

@@ -59,6 +59,11 @@ struct Segments {
     std::vector<int32_t> labels;
     int32_t count = 0;
 };
+// Segments from a label image's values (one per pixel): each distinct non-zero finite value is a
+// segment, numbered in scan order of first appearance; 0, NaN and pixels outside `mask` (one byte
+// per pixel, empty = all) are -1.
+Segments segmentsFromLabels(std::span<const float> values, std::span<const uint8_t> mask = {});
+
 Segments segmentByPosition(const ChromaLayers& layers, std::span<const uint8_t> mask, int bins = 4, double minFraction = 0.01);
 
 // Stylization (hue permutation that stays on the manifold): each segment moves from its median
