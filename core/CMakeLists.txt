@@ -40,6 +40,14 @@ appear_core_component(manifold
           src/manifold/chart.cpp src/manifold/look.cpp src/manifold/look_table.cpp src/manifold/compression.cpp src/manifold/chroma_coords.cpp src/manifold/recolour.cpp
   DEPENDS appear::color appear::image appear::util Eigen3::Eigen)
 
+appear_core_component(subspace
+  SOURCES src/subspace/flow.cpp src/subspace/alignment_graph.cpp src/subspace/patch_match.cpp
+          src/subspace/flow_regularize.cpp src/subspace/pairwise_alignment.cpp src/subspace/canvas.cpp
+  DEPENDS appear::color appear::image appear::util Eigen3::Eigen)
+# The patch-matching kernels: vectorised square roots need no errno (inputs are sums of squares).
+set_source_files_properties(src/subspace/patch_match.cpp src/subspace/alignment_graph.cpp
+  PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+
 appear_core_component(balance
   SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp src/balance/evaluation.cpp
   DEPENDS appear::manifold appear::color appear::image appear::util)

@@ -1,0 +1,71 @@
+#include <appear/subspace/flow.h>
+
+#include <cmath>
+#include <string>
+
+#include <appear/image/resize.h>
+#include <appear/image/sample.h>
+#include <appear/util/error.h>
+#include <appear/util/parallel.h>
+
+namespace appear {
+
+Image warpByFlow(ConstImageView src, const Flow& flow, int nthreads) {
+    if (src.width != flow.width() || src.height != flow.height())
+        throw InputError("warp: the image is " + std::to_string(src.width) + "x" + std::to_string(src.height) + " but the flow is " +
+                         std::to_string(flow.width()) + "x" + std::to_string(flow.height()));
+    Image out(flow.width(), flow.height(), src.channels);
+    parallelFor(
+        0, flow.height(),
+        [&](int64_t y) {
+            for (int x = 0; x < flow.width(); ++x)
+                sampleBilinear(src, x + 0.5 + flow.dx(x, int(y)), double(y) + 0.5 + flow.dy(x, int(y)), out.pixel(x, int(y)));
+        },
+        nthreads, 8);
+    return out;
+}
+
+Flow composeFlows(const Flow& first, const Flow& second, int nthreads) {
+    if (first.empty() || second.empty()) throw InputError("flow composition: a flow is empty");
+    Flow out(first.width(), first.height());
+    const ConstImageView s = second.field.view();
+    parallelFor(
+        0, first.height(),
+        [&](int64_t y) {
+            for (int x = 0; x < first.width(); ++x) {
+                const double dx = first.dx(x, int(y)), dy = first.dy(x, int(y));
+                float d2[2];
+                sampleBilinear(s, x + 0.5 + dx, double(y) + 0.5 + dy, d2);
+                out.set(x, int(y), float(dx + d2[0]), float(dy + d2[1]));
+            }
+        },
+        nthreads, 8);
+    return out;
+}
+
+Flow resizeFlow(const Flow& flow, int width, int height, int nthreads) {
+    if (flow.empty()) throw InputError("flow resize: the flow is empty");
+    Flow out;
+    out.field = resize(flow.field.view(), width, height, nthreads);
+    const float sx = float(width) / float(flow.width()), sy = float(height) / float(flow.height());
+    float* v = out.field.data();
+    for (int64_t i = 0; i < out.field.pixelCount(); ++i) v[2 * i] *= sx, v[2 * i + 1] *= sy;
+    return out;
+}
+
+double meanEndPointError(const Flow& a, const Flow& b, std::span<const uint8_t> mask) {
+    if (a.width() != b.width() || a.height() != b.height()) throw InputError("end-point error: the flows differ in size");
+    const int64_t n = a.field.pixelCount();
+    if (!mask.empty() && int64_t(mask.size()) != n) throw InputError("end-point error: the mask does not match the flows");
+    double sum = 0;
+    int64_t count = 0;
+    for (int64_t i = 0; i < n; ++i) {
+        if (!mask.empty() && !mask[size_t(i)]) continue;
+        const double dx = double(a.field.data()[2 * i]) - b.field.data()[2 * i];
+        const double dy = double(a.field.data()[2 * i + 1]) - b.field.data()[2 * i + 1];
+        sum += std::sqrt(dx * dx + dy * dy), ++count;
+    }
+    return count ? sum / double(count) : 0.0;
+}
+
+}  // namespace appear
