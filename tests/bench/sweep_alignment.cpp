@@ -1,0 +1,107 @@
+// Alignment (issue 6, thesis §6.2.1) against known correspondences.
+//
+// 1. Ground truth of collection alignment: per base photograph (the samples' fruit, fish, birds,
+//    insects), a synthetic family of deformed and recoloured versions (makeSyntheticCollection)
+//    aligned (a) directly to the reference, (b) through the alignment graph, (c) through the
+//    graph without the confidence terms (no curvature factor, no agreement check). End-point
+//    error over the reference's object and success rate (mean error below 1% of the canvas).
+//    Writes alignment_ground_truth.csv.
+// 2. Accuracy vs time of one pairwise alignment (a neighbour pair of one family, known flow):
+//    search window, coarse-to-fine levels and patch size; the exhaustive single-level search is
+//    the reference the pyramid is compared with. Writes alignment_sweep.csv/.png.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <appear/subspace/alignment_ground_truth.h>
+#include <appear/subspace/canvas.h>
+#include <appear/util/timer.h>
+
+#include "bench_images.h"
+#include "sweep.h"
+
+using namespace appear;
+
+int main(int argc, char** argv) {
+    const bench::SweepOptions opt = bench::parseSweepOptions(argc, argv, "alignment: ground-truth end-point error and accuracy vs time");
+    const int size = opt.smoke ? 48 : opt.quick ? 128 : 256;
+    const std::vector<std::pair<std::string, std::string>> classes = {
+        {"fruit", "stamps/food/fruit"}, {"fish", "stamps/animals/fish"}, {"birds", "stamps/animals/birds"}, {"insects", "stamps/animals/insects"}};
+    const size_t useClasses = opt.smoke ? 1 : opt.quick ? 2 : classes.size();
+    std::vector<std::pair<std::string, Image>> bases;
+    for (size_t c = 0; c < useClasses; ++c) {
+        std::vector<Image> photos = bench::benchSampleImages(classes[c].second, 1);
+        if (photos.empty()) photos = {bench::benchPhoto(size)};
+        bases.emplace_back(classes[c].first, toCanvas(photos[0].view(), CanvasParams{size}));
+    }
+    std::filesystem::create_directories(opt.outDir);
+    SyntheticCollectionParams sp;
+    sp.images = opt.smoke ? 4 : opt.quick ? 8 : 12;
+    const double success = 0.01 * size;
+    std::ofstream gt(opt.outDir + "/alignment_ground_truth.csv");
+    gt << "class,variant,images,mean_epe_px,median_epe_px,success_rate,edges_aligned,seconds\n";
+    std::printf("%-8s %-22s %9s %9s %8s %7s\n", "class", "variant", "mean EPE", "median", "success", "time");
+    for (const auto& [name, canvas] : bases) {
+        const SyntheticCollection truth = makeSyntheticCollection(canvas.view(), sp, 2);
+        for (int v = 0; v < 3; ++v) {
+            CollectionParams cp;
+            cp.indirect = v != 0;
+            cp.pair.useCurvature = cp.pair.useAgreement = v != 2;
+            const char* label = v == 0 ? "direct" : v == 1 ? "graph (indirect)" : "graph, no confidence";
+            Timer t;
+            const CollectionAlignment al = alignCollection(truth.labs, cp, 2);
+            const double seconds = t.seconds();
+            const AlignmentScore s = scoreAlignment(al, truth, success, 2);
+            gt << name << "," << label << "," << truth.labs.size() << "," << s.mean << "," << s.median << "," << s.successRate << ","
+               << al.edgesAligned << "," << seconds << "\n";
+            std::printf("%-8s %-22s %9.2f %9.2f %7.0f%% %6.1fs\n", name.c_str(), label, s.mean, s.median, 100 * s.successRate, seconds);
+        }
+    }
+    std::printf("alignment ground truth: %s/alignment_ground_truth.csv\n", opt.outDir.c_str());
+
+    // 2. One neighbour pair with a known flow: what each accuracy knob costs.
+    SyntheticCollectionParams pairParams;
+    pairParams.images = 2, pairParams.deformation = 0.06, pairParams.hueTurn = 0.15, pairParams.lightnessScale = 0.05;
+    const SyntheticCollection pair = makeSyntheticCollection(bases[0].second.view(), pairParams, 2);
+    const Flow truthFlow = trueFlow(pair.deformation[0], pair.deformation[1], 2);
+    const std::vector<uint8_t>& object = pair.object[0];
+    PairwiseParams exhaustiveParams;
+    exhaustiveParams.levels = 1;
+    const PatchMatch exhaustive = matchPatches(pair.labs[0].view(), pair.labs[1].view(), exhaustiveParams, 2);
+    bench::Sweep sweep("alignment_sweep", "Pairwise alignment (" + std::to_string(size) + "^2, " + bases[0].first + "): error vs time",
+                       "mean end-point error against the true flow (px, object pixels)", opt);
+    auto run = [&](const std::string& family, const std::string& variant, const PairwiseParams& p) {
+        PairAlignment result;
+        sweep.measure(
+            family, variant, [&] { result = alignPair(pair.labs[1].view(), pair.labs[0].view(), p, 2); },
+            [&] { return meanEndPointError(result.ba, truthFlow, object); });
+        // Known only after the runs: how far the initial match is from the exhaustive one (the
+        // coarse-to-fine error) and from the truth.
+        sweep.rowsMutable().back().extra = {{"initial_match_vs_exhaustive_px", meanEndPointError(result.matchBa.flow, exhaustive.flow, object)},
+                                            {"initial_match_vs_truth_px", meanEndPointError(result.matchBa.flow, truthFlow, object)}};
+    };
+    for (int levels : {1, 2, 3, 4}) {
+        PairwiseParams p;
+        p.levels = levels;
+        run("levels", "levels=" + std::to_string(levels), p);
+    }
+    for (int r : {20, 40, 60, 80}) {
+        PairwiseParams p;
+        p.searchRadius = r / 256.0;
+        run("window", "r=" + std::to_string(r) + "/256", p);
+    }
+    for (int l : {2, 4, 8, 12}) {
+        PairwiseParams p;
+        p.patchRadius = l;
+        run("patch", "l=" + std::to_string(l), p);
+    }
+    for (int refine : {1, 2, 3}) {
+        PairwiseParams p;
+        p.refineRadius = refine;
+        run("refine", "refine=" + std::to_string(refine), p);
+    }
+    sweep.write();
+    return 0;
+}

@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <appear/color/convert_image.h>
+#include <appear/subspace/alignment_ground_truth.h>
+#include <appear/subspace/canvas.h>
+#include <appear/subspace/collection_alignment.h>
+#include <appear/util/error.h>
+
+#include "textured_lab.h"
+
+using namespace appear;
+
+namespace {
+
+// A textured object (an ellipse with alpha) on the canvas: the base of synthetic collections.
+Image texturedCanvas(int size, uint32_t seed) {
+    const Image lab = test::texturedLab(size, size, seed, 40);
+    Image rgb(size, size, 3);
+    labToLinearRgbImage(lab.view(), rgb.view(), 1);
+    Image rgba(size, size, 4);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const double u = (x + 0.5) / size - 0.5, v = (y + 0.5) / size - 0.5;
+            for (int c = 0; c < 3; ++c) rgba.at(x, y, c) = std::clamp(rgb.at(x, y, c), 0.0f, 1.0f);
+            rgba.at(x, y, 3) = u * u / 0.16 + v * v / 0.1 < 1 ? 1.0f : 0.0f;
+        }
+    return toCanvas(rgba.view(), CanvasParams{size});
+}
+
+CollectionParams smallParams() {
+    CollectionParams p;
+    p.pair.searchRadius = 0.2;
+    p.distanceSize = 32;
+    return p;
+}
+
+}  // namespace
+
+TEST(AlignCollection, OneImageIsItsOwnReference) {
+    const SyntheticCollection c = makeSyntheticCollection(texturedCanvas(48, 1).view(), SyntheticCollectionParams{1}, 2);
+    const CollectionAlignment al = alignCollection(c.labs, smallParams(), 2);
+    EXPECT_EQ(al.graph.reference, 0);
+    EXPECT_EQ(al.edgesAligned, 0);
+    EXPECT_TRUE(al.kept[0]);
+    EXPECT_LT(meanEndPointError(al.backward[0], Flow(48, 48)), 1e-9);
+}
+
+TEST(AlignCollection, IdenticalImagesAlignWithZeroFlowAndSsimOne) {
+    const Image lab = canvasLab(texturedCanvas(48, 2).view());
+    const CollectionAlignment al = alignCollection({lab, lab, lab}, smallParams(), 2);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_LT(meanEndPointError(al.backward[size_t(i)], Flow(48, 48)), 1e-4);
+        EXPECT_NEAR(al.ssim[size_t(i)], 1.0, 1e-6);
+    }
+}
+
+TEST(AlignCollection, GraphBeatsDirectAlignmentOnAFamily) {
+    SyntheticCollectionParams sp;
+    sp.images = 6, sp.deformation = 0.15, sp.hueTurn = 2.0;
+    const SyntheticCollection c = makeSyntheticCollection(texturedCanvas(64, 3).view(), sp, 2);
+    CollectionParams direct = smallParams(), graph = smallParams();
+    direct.indirect = false;
+    const AlignmentScore sd = scoreAlignment(alignCollection(c.labs, direct, 2), c, 1.0, 2);
+    const CollectionAlignment al = alignCollection(c.labs, graph, 2);
+    const AlignmentScore sg = scoreAlignment(al, c, 1.0, 2);
+    // The reference is inside the family, and the ends are reached through their neighbours.
+    EXPECT_NE(al.graph.reference, 0);
+    EXPECT_NE(al.graph.reference, 5);
+    EXPECT_GT(al.graph.pathToReference(0).size(), 2u);
+    EXPECT_LT(sg.mean, sd.mean);
+    for (double e : sg.endPointError) EXPECT_TRUE(std::isnan(e) || std::isfinite(e));
+}
+
+TEST(AlignCollection, TwoImagesAndBadInput) {
+    const SyntheticCollection c = makeSyntheticCollection(texturedCanvas(48, 4).view(), SyntheticCollectionParams{2}, 2);
+    const CollectionAlignment al = alignCollection(c.labs, smallParams(), 2);
+    EXPECT_EQ(al.edgesAligned, 1);
+    EXPECT_THROW(alignCollection({}, smallParams()), InputError);
+    EXPECT_THROW(alignCollection({c.labs[0], Image(40, 48, 3)}, smallParams()), InputError);
+    CollectionParams bad = smallParams();
+    bad.minSsim = 2;
+    EXPECT_THROW(alignCollection(c.labs, bad), InputError);
+}
+
+TEST(TrueFlow, InvertsTheDeformations) {
+    SyntheticCollectionParams sp;
+    sp.images = 3;
+    const SyntheticCollection c = makeSyntheticCollection(texturedCanvas(48, 5).view(), sp, 2);
+    // Going 0 -> 2 and back lands where it started.
+    const Flow there = trueFlow(c.deformation[0], c.deformation[2], 2), back = trueFlow(c.deformation[2], c.deformation[0], 2);
+    EXPECT_LT(meanEndPointError(composeFlows(there, back), Flow(48, 48)), 0.05);
+    EXPECT_LT(meanEndPointError(trueFlow(c.deformation[1], c.deformation[1], 2), Flow(48, 48)), 1e-4);
+}
