@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
             CollectionParams cp;
             cp.indirect = v != 0;
             cp.pair.useCurvature = cp.pair.useAgreement = v != 2;
-            const char* label = v == 0 ? "direct" : v == 1 ? "graph (indirect)" : "graph, no confidence";
+            const char* label = v == 0 ? "direct" : v == 1 ? "graph (indirect)" : "graph without confidence";
             Timer t;
             const CollectionAlignment al = alignCollection(truth.labs, cp, 2);
             const double seconds = t.seconds();

@@ -175,7 +175,9 @@ PatchMatch matchPatches(ConstImageView labB, ConstImageView labA, const Pairwise
     const std::vector<float> weights = detail::patchWeights(params.patchRadius, params.patchSigma);
     float wsum = 0;
     for (float v : weights) wsum += v;
-    const float weightNorm = 1.0f / (wsum * wsum);
+    // CIELAB in units of 100 (L in [0, 1]): the scale at which the thesis's w_mag = 0.1 weighs a
+    // flow across the whole window like a colour difference of 10 ΔE.
+    const float weightNorm = 1.0f / (wsum * wsum * float(kLabUnit));
     std::vector<Candidate> found;
     int cw = 0, ch = 0;
     std::vector<float> bestCost;

@@ -3,13 +3,15 @@
 #include <string>
 
 #include <appear/image/image.h>
+#include <appear/subspace/alignment_graph.h>
 #include <appear/subspace/flow.h>
 
 namespace appear {
 
 // Pairwise alignment of two images of one class (thesis §6.2.1). Every pixel x of b searches the
 // window [x − r, x + r] of a for the lowest E = E_dat + w_mag E_mag:
-//   E_dat = Σ_z w_s(z) ‖b(x + z) − a(y + z)‖ / Σ_z w_s(z) over the patch z in [-l, l]^2, CIELAB,
+//   E_dat = Σ_z w_s(z) ‖b(x + z) − a(y + z)‖ / Σ_z w_s(z) over the patch z in [-l, l]^2, CIELAB
+//           in units of kLabUnit (alignment_graph.h),
 //           w_s(z) = exp(−σ_s ‖z‖² / (2 l²)) (separable: a product of two 1D weights);
 //   E_mag = ‖x − y‖ / ‖r‖ (‖r‖ = the norm of the window's half-extent vector (r, r)).
 // Confidence c = κ × (1 − ‖Δ_ba(x) + Δ_ab(f(x))‖ / (2‖r‖))^γ, κ the curvature of E at the
