@@ -41,8 +41,8 @@ int main(int argc, char** argv) {
     sp.images = opt.smoke ? 4 : opt.quick ? 8 : 12;
     const double success = 0.01 * size;
     std::ofstream gt(opt.outDir + "/alignment_ground_truth.csv");
-    gt << "class,variant,images,mean_epe_px,median_epe_px,success_rate,edges_aligned,seconds\n";
-    std::printf("%-8s %-22s %9s %9s %8s %7s\n", "class", "variant", "mean EPE", "median", "success", "time");
+    gt << "class,variant,images,mean_epe_px,median_epe_px,success_rate,mean_hops,neighbour_distance_de,end_to_end_distance_de,seconds\n";
+    std::printf("%-8s %-26s %9s %9s %8s %5s %6s %6s %7s\n", "class", "variant", "mean EPE", "median", "success", "hops", "d(nb)", "d(end)", "time");
     for (const auto& [name, canvas] : bases) {
         const SyntheticCollection truth = makeSyntheticCollection(canvas.view(), sp, 2);
         for (int v = 0; v < 3; ++v) {
@@ -54,9 +54,18 @@ int main(int argc, char** argv) {
             const CollectionAlignment al = alignCollection(truth.labs, cp, 2);
             const double seconds = t.seconds();
             const AlignmentScore s = scoreAlignment(al, truth, success, 2);
-            gt << name << "," << label << "," << truth.labs.size() << "," << s.mean << "," << s.median << "," << s.successRate << ","
-               << al.edgesAligned << "," << seconds << "\n";
-            std::printf("%-8s %-22s %9.2f %9.2f %7.0f%% %6.1fs\n", name.c_str(), label, s.mean, s.median, 100 * s.successRate, seconds);
+            // How the graph routed, and the distances it saw: consecutive members of the family,
+            // and its two ends.
+            double hops = 0, neighbour = 0;
+            const size_t n = truth.labs.size();
+            for (size_t i = 0; i < n; ++i)
+                hops += double(cp.indirect ? al.graph.pathToReference(int(i)).size() - 1 : int(i) != al.graph.reference) / double(std::max<size_t>(n - 1, 1));
+            for (size_t i = 0; i + 1 < n; ++i) neighbour += (al.graph.edge[i][i + 1] - cp.epsilon) / double(n - 1);
+            const double ends = al.graph.edge[0][n - 1] - cp.epsilon;
+            gt << name << "," << label << "," << n << "," << s.mean << "," << s.median << "," << s.successRate << "," << hops << ","
+               << neighbour << "," << ends << "," << seconds << "\n";
+            std::printf("%-8s %-26s %9.2f %9.2f %7.0f%% %5.2f %6.2f %6.2f %6.1fs\n", name.c_str(), label, s.mean, s.median, 100 * s.successRate,
+                        hops, neighbour, ends, seconds);
         }
     }
     std::printf("alignment ground truth: %s/alignment_ground_truth.csv\n", opt.outDir.c_str());

@@ -70,7 +70,7 @@ double minPooledDistance(ConstImageView a, ConstImageView b, int s, int nthreads
         for (size_t i = 0; i < n; ++i) result[i] = std::min(result[i], p[i]);
     double sum = 0;
     for (float v : result) sum += double(v);
-    return sum / double(n) / kLabUnit;
+    return sum / double(n);
 }
 
 std::vector<int> AlignmentGraph::pathToReference(int image) const {

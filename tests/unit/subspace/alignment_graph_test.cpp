@@ -19,14 +19,14 @@ TEST(MinPooledDistance, ZeroForIdenticalAndSmallShifts) {
     EXPECT_LT(minPooledDistance(a.view(), b.view(), 1), 1e-4);
     // ... but not without pooling; and the distance is symmetric.
     const double d0 = minPooledDistance(a.view(), b.view(), 0);
-    EXPECT_GT(d0, 0.005);  // CIELAB / 100: half a ΔE
+    EXPECT_GT(d0, 0.5);  // ΔE
     EXPECT_NEAR(d0, minPooledDistance(b.view(), a.view(), 0), 1e-9);
     EXPECT_THROW(minPooledDistance(a.view(), test::texturedLab(40, 48, 3).view(), 1), InputError);
 }
 
 TEST(MinPooledDistance, GrowsWithAppearanceDifference) {
     const Image a = test::texturedLab(32, 32, 4), b = test::texturedLab(32, 32, 5);
-    EXPECT_GT(minPooledDistance(a.view(), b.view(), 1), minPooledDistance(a.view(), a.view(), 1) + 0.05);  // 5 ΔE
+    EXPECT_GT(minPooledDistance(a.view(), b.view(), 1), minPooledDistance(a.view(), a.view(), 1) + 5.0);  // ΔE
 }
 
 TEST(AlignmentGraph, ChainPicksTheMiddleAndShortcutsThroughNeighbours) {

@@ -6,14 +6,17 @@
 
 namespace appear {
 
-// The thesis's colour differences are CIELAB in units of 100 (L in [0, 1], a and b about
-// [-1, 1]): only at that scale do its constants make sense (ε = 0.1 on the graph's edges is a
-// mean difference of 10 ΔE; w_mag = 0.1 weighs a flow across the whole search window like
-// 10 ΔE of patch difference). Images are passed in plain CIELAB and scaled inside.
+// The thesis's constants imply two scales of CIELAB. Its patch data term must be in units of
+// 100 (L in [0, 1]) for w_mag = 0.1 to weigh anything: a flow across the whole window then
+// counts like 10 ΔE of patch difference (in plain units it would be a tie-breaker, and on flat
+// objects matches wander: measured, docs/subspace.md). Its graph's ε = 0.1, "a small constant to
+// penalise longer paths", is small only in plain ΔE: in units of 100 it would be 10 ΔE per hop,
+// more than the distance between most neighbours, and the graph would never route. So the data
+// term is scaled by kLabUnit and the image distance is plain ΔE.
 constexpr double kLabUnit = 100.0;
 
 // The image distance of the alignment graph (thesis §6.2.1): the mean over pixels x of
-//   min over y, z in [-s, s]^2 of ‖a(x + y) − b(x + z)‖ / kLabUnit,
+//   min over y, z in [-s, s]^2 of ‖a(x + y) − b(x + z)‖  (ΔE, plain CIELAB),
 // with a and b in CIELAB (3 channels, same size) and s in pixels (the thesis's s = 0.01 of the
 // image size). Small when the images differ by a deformation below s and look alike, large when
 // their colours or shapes differ. Edges clamp. Exact: the pair (y, z) is enumerated as
