@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     addManifoldVerb(app, exit);
     addCompressVerbs(app, exit);
     addRecolourVerbs(app, exit);
+    addSubspaceVerb(app, exit);
 #ifdef APPEAR_HAVE_OCIO
     addOcioVerb(app, exit);
     addWbVerb(app, exit);

@@ -5,7 +5,6 @@
 #include <limits>
 #include <random>
 
-#include <appear/image/sample.h>
 #include <appear/subspace/canvas.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
@@ -80,25 +79,8 @@ SyntheticCollection makeSyntheticCollection(ConstImageView base, const Synthetic
 
 Flow trueFlow(const Flow& from, const Flow& to, int nthreads) {
     if (from.width() != to.width() || from.height() != to.height()) throw InputError("true flow: the deformations differ in size");
-    Flow out(from.width(), from.height());
-    const ConstImageView t = to.field.view();
-    parallelFor(
-        0, from.height(),
-        [&](int64_t yy) {
-            const int y = int(yy);
-            for (int x = 0; x < from.width(); ++x) {
-                const double px = x + 0.5 + from.dx(x, y), py = y + 0.5 + from.dy(x, y);  // the base point
-                double qx = px, qy = py;
-                for (int it = 0; it < 30; ++it) {
-                    float d[2];
-                    sampleBilinear(t, qx, qy, d);
-                    qx = px - d[0], qy = py - d[1];
-                }
-                out.set(x, y, float(qx - (x + 0.5)), float(qy - (y + 0.5)));
-            }
-        },
-        nthreads, 8);
-    return out;
+    // y with y + D_to(y) = x + D_from(x): the inverse of D_to, at the base point x + D_from(x).
+    return composeFlows(from, invertFlow(to, 30, nthreads), nthreads);
 }
 
 AlignmentScore scoreAlignment(const CollectionAlignment& al, const SyntheticCollection& truth, double successPixels, int nthreads) {

@@ -43,6 +43,28 @@ Flow composeFlows(const Flow& first, const Flow& second, int nthreads) {
     return out;
 }
 
+Flow invertFlow(const Flow& flow, int iterations, int nthreads) {
+    if (flow.empty()) throw InputError("flow inversion: the flow is empty");
+    Flow out(flow.width(), flow.height());
+    const ConstImageView f = flow.field.view();
+    parallelFor(
+        0, flow.height(),
+        [&](int64_t yy) {
+            for (int x = 0; x < flow.width(); ++x) {
+                const double px = x + 0.5, py = double(yy) + 0.5;
+                double qx = px, qy = py;
+                for (int it = 0; it < iterations; ++it) {
+                    float d[2];
+                    sampleBilinear(f, qx, qy, d);
+                    qx = px - d[0], qy = py - d[1];
+                }
+                out.set(x, int(yy), float(qx - px), float(qy - py));
+            }
+        },
+        nthreads, 8);
+    return out;
+}
+
 Flow resizeFlow(const Flow& flow, int width, int height, int nthreads) {
     if (flow.empty()) throw InputError("flow resize: the flow is empty");
     Flow out;

@@ -200,10 +200,14 @@ PatchMatch matchPatches(ConstImageView labB, ConstImageView labA, const Pairwise
                         const Candidate& c = found[size_t(y) * size_t(fullW) + size_t(x)];
                         out.flow.set(x, y, float(c.dx), float(c.dy));
                         out.cost.at(x, y, 0) = c.cost;
-                        // Curvature from the four neighbours of the minimum (the pad covers R + 1).
-                        const float e0 = c.cost;
-                        const float kx = patchCost(lv, x, y, c.dx + 1, c.dy) + patchCost(lv, x, y, c.dx - 1, c.dy) - 2 * e0;
-                        const float ky = patchCost(lv, x, y, c.dx, c.dy + 1) + patchCost(lv, x, y, c.dx, c.dy - 1) - 2 * e0;
+                        // Curvature of the data term from the four neighbours of the minimum (the
+                        // pad covers R + 1). The magnitude term is left out: its cone has the same
+                        // curvature everywhere, so on a flat background it would make every pixel
+                        // look as reliable as a textured one and drown the object's flow in zeros.
+                        auto dat = [&](int dx, int dy) { return patchCost(lv, x, y, dx, dy) - lv.magnitude(dx, dy); };
+                        const float e0 = dat(c.dx, c.dy);
+                        const float kx = dat(c.dx + 1, c.dy) + dat(c.dx - 1, c.dy) - 2 * e0;
+                        const float ky = dat(c.dx, c.dy + 1) + dat(c.dx, c.dy - 1) - 2 * e0;
                         out.curvature.at(x, y, 0) = std::max(0.0f, kx + ky);
                     }
                 },

@@ -96,5 +96,6 @@ TEST(TrueFlow, InvertsTheDeformations) {
     // Going 0 -> 2 and back lands where it started.
     const Flow there = trueFlow(c.deformation[0], c.deformation[2], 2), back = trueFlow(c.deformation[2], c.deformation[0], 2);
     EXPECT_LT(meanEndPointError(composeFlows(there, back), Flow(48, 48)), 0.05);
-    EXPECT_LT(meanEndPointError(trueFlow(c.deformation[1], c.deformation[1], 2), Flow(48, 48)), 1e-4);
+    // To itself: the identity, up to the bilinear sampling of the inverse.
+    EXPECT_LT(meanEndPointError(trueFlow(c.deformation[1], c.deformation[1], 2), Flow(48, 48)), 1e-3);
 }

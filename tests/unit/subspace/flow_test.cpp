@@ -57,3 +57,15 @@ TEST(Flow, EndPointErrorOverMask) {
     EXPECT_THROW(meanEndPointError(a, Flow(3, 4)), InputError);
     EXPECT_THROW(warpByFlow(test::texturedLab(5, 5, 2).view(), a), InputError);
 }
+
+TEST(Flow, InverseUndoesASmoothFlowAndStaysFiniteOnFolds) {
+    Flow f(40, 40), fold(40, 40);
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x) {
+            f.set(x, y, float(2 * std::sin(0.1 * x + 0.05 * y)), float(1.5 * std::cos(0.08 * y)));
+            fold.set(x, y, float(30 * std::sin(0.5 * x)), 0.0f);  // gradient 15: folds over
+        }
+    EXPECT_LT(meanEndPointError(composeFlows(invertFlow(f), f), Flow(40, 40)), 0.01);
+    const Flow inv = invertFlow(fold);
+    for (float v : inv.field.values()) EXPECT_TRUE(std::isfinite(v));
+}

@@ -36,9 +36,9 @@ struct SyntheticCollection {
 // base: a working canvas (toCanvas, 4 channels). Deterministic for a seed.
 SyntheticCollection makeSyntheticCollection(ConstImageView baseCanvas, const SyntheticCollectionParams& params, int nthreads = 0);
 
-// The true flow from grid i into image j: x + D_i(x) = y + D_j(y), solved for y by fixed-point
-// iteration y <- x + D_i(x) − D_j(y) (a contraction while D_j's gradient stays below 1, as the
-// smooth fields here do; 30 iterations).
+// The true flow from grid i into image j: x + D_i(x) = y + D_j(y), solved for y through the
+// inverse of D_j (invertFlow: a contraction while D_j's gradient stays below 1, as the smooth
+// fields here do).
 Flow trueFlow(const Flow& deformationFrom, const Flow& deformationTo, int nthreads = 0);
 
 // End-point errors of a collection alignment against the truth, over the reference's object

@@ -33,6 +33,12 @@ Image warpByFlow(ConstImageView src, const Flow& flow, int nthreads = 0);
 // clamped). Composing fields, not re-warping images, keeps one resampling per path.
 Flow composeFlows(const Flow& first, const Flow& second, int nthreads = 0);
 
+// The inverse of a smooth flow: G with x + G(x) = y exactly where y + Δ(y) = x, found per pixel by
+// the fixed-point iteration y <- x − Δ(y) (Δ sampled bilinearly; `iterations` steps). It
+// converges while Δ's gradient stays below 1 (a fold-free deformation); elsewhere the result is
+// the last iterate, still finite.
+Flow invertFlow(const Flow& flow, int iterations = 30, int nthreads = 0);
+
 // The flow on a width x height grid of the same domain: displacements resampled (area-averaged
 // when shrinking, bicubic when growing) and scaled by the grid ratio per axis.
 Flow resizeFlow(const Flow& flow, int width, int height, int nthreads = 0);

@@ -14,8 +14,9 @@ namespace appear {
 //           in units of kLabUnit (alignment_graph.h),
 //           w_s(z) = exp(−σ_s ‖z‖² / (2 l²)) (separable: a product of two 1D weights);
 //   E_mag = ‖x − y‖ / ‖r‖ (‖r‖ = the norm of the window's half-extent vector (r, r)).
-// Confidence c = κ × (1 − ‖Δ_ba(x) + Δ_ab(f(x))‖ / (2‖r‖))^γ, κ the curvature of E at the
-// minimum (the sum of the two second differences), divided by its 90th percentile over the
+// Confidence c = κ × (1 − ‖Δ_ba(x) + Δ_ab(f(x))‖ / (2‖r‖))^γ, κ the curvature of E_dat at the
+// minimum of E (the sum of the two second differences; E_mag's curvature is the same at every
+// pixel and says nothing of a match's reliability), divided by its 90th percentile over the
 // image and clamped to 1 so that c lies in [0, 1]; c below the threshold is set to 0. The
 // confidence-guided blur then fills unreliable areas from reliable ones, and each 32x32
 // neighbourhood's flow is replaced by its closest rigid motion.

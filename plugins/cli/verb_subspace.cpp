@@ -1,0 +1,202 @@
+// appear subspace build | inspect: shape and colour subspaces of an image class (thesis ch. 6).
+
+#include <filesystem>
+#include <memory>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <appear/files/output_guard.h>
+#include <appear/files/subspace_file.h>
+#include <appear/image/colormap.h>
+#include <appear/oiio/image_io.h>
+#include <appear/subspace/canvas.h>
+#include <appear/subspace/collection_alignment.h>
+#include <appear/subspace/subspace.h>
+#include <appear/subspace/subspace_render.h>
+#include <appear/util/error.h>
+#include <appear/util/timer.h>
+
+#include "contact_sheet.h"
+#include "input_list.h"
+#include "progress_bar.h"
+#include "text_output.h"
+#include "verbs.h"
+
+namespace appear::cli {
+namespace {
+
+struct BuildOptions {
+    std::vector<std::string> inputs;
+    std::string out, sheet;
+    int size = 256, threads = 0;
+    SubspaceParams subspace;
+    CollectionParams alignment;
+    bool json = false;
+};
+
+// The SSIM legend colour of Fig. 6.12: good alignments dark, poor ones bright.
+Rgb ssimColour(double ssim) {
+    Image v(1, 1, 1, float(1.0 - ssim));
+    const Image c = falseColor(v.view(), 0.0, 1.0, 1);
+    return {c.data()[0], c.data()[1], c.data()[2]};
+}
+
+int runBuild(const BuildOptions& o) {
+    if (std::filesystem::path(o.out).extension() != ".subspace") throw InputError(o.out + ": the output must end in .subspace");
+    if (!o.sheet.empty() && !oiio::canWriteFormat(o.sheet)) throw InputError(o.sheet + ": no image writer for this extension");
+    const std::vector<std::string> inputs = expandInputs(o.inputs);
+    files::requireNotAnInput(o.out, inputs, false);
+    if (!o.sheet.empty()) files::requireNotAnInput(o.sheet, inputs, false);
+    o.subspace.validate(), o.alignment.validate();
+    CanvasParams canvas;
+    canvas.size = o.size;
+    std::vector<Image> canvases, labs;
+    for (const std::string& path : inputs) {
+        canvases.push_back(toCanvas(oiio::readImage(path).image.view(), canvas, o.threads));
+        labs.push_back(canvasLab(canvases.back().view(), canvas, o.threads));
+        if (!o.json) fmt::print(stderr, "read {} ({} of {})\n", path, canvases.size(), inputs.size());
+    }
+    Timer timer;
+    const CollectionAlignment al = alignCollection(labs, o.alignment, o.threads, o.json ? ProgressCallback{} : terminalProgress());
+    const Subspace s = buildSubspace(canvases, al, o.subspace, canvas.background, o.threads);
+    const double seconds = timer.seconds();
+    files::SubspaceFile file;
+    file.subspace = s;
+    file.record.images = inputs, file.record.kept = al.kept, file.record.ssim = al.ssim;
+    file.record.reference = al.graph.reference, file.record.alignment = o.alignment.toString();
+    if (!o.sheet.empty()) {
+        // One row per image: the input, the reference in its shape, the input in the reference's
+        // shape over a strip coloured by SSIM (Fig. 6.12).
+        std::vector<Image> keep;
+        std::vector<SheetTile> tiles;
+        for (size_t i = 0; i < canvases.size(); ++i) {
+            keep.push_back(warpByFlow(canvases[size_t(al.graph.reference)].view(), al.forward[i], o.threads));
+            keep.push_back(warpByFlow(canvases[i].view(), al.backward[i], o.threads));
+        }
+        for (size_t i = 0; i < canvases.size(); ++i) {
+            tiles.push_back({canvases[i].view(), std::nullopt});
+            tiles.push_back({keep[2 * i].view(), std::nullopt});
+            tiles.push_back({keep[2 * i + 1].view(), ssimColour(al.ssim[i])});
+        }
+        oiio::writeImage(o.sheet, contactSheet(tiles, 3).view());
+    }
+    files::writeSubspaceFile(o.out, file);
+    const VarianceExplained v10 = varianceExplained(s, 10), v20 = varianceExplained(s, 20), v30 = varianceExplained(s, 30);
+    size_t kept = 0;
+    for (bool k : al.kept) kept += k;
+    if (o.json) {
+        nlohmann::json images = nlohmann::json::array();
+        for (size_t i = 0; i < inputs.size(); ++i)
+            images.push_back({{"path", inputs[i]}, {"ssim", al.ssim[i]}, {"kept", bool(al.kept[i])}, {"reference", int(i) == al.graph.reference}});
+        auto ve = [](const VarianceExplained& v) { return nlohmann::json{{"total", v.total}, {"colour", v.colour}, {"deformation", v.deformation}}; };
+        fmt::print("{}\n", nlohmann::json({{"output", o.out}, {"images", images}, {"kept", kept}, {"basis_vectors", s.size()},
+                                           {"variance_explained", {{"m10", ve(v10)}, {"m20", ve(v20)}, {"m30", ve(v30)}}},
+                                           {"seconds", seconds}})
+                               .dump(2));
+    } else {
+        for (size_t i = 0; i < inputs.size(); ++i)
+            if (!al.kept[i]) fmt::print("left out (SSIM {:.2f} < {:.2f}): {}\n", al.ssim[i], o.alignment.minSsim, inputs[i]);
+        fmt::print("{}: {} of {} images, reference {}, {} basis vectors, {:.1f} s\n", o.out, kept, inputs.size(),
+                   inputs[size_t(al.graph.reference)], s.size(), seconds);
+        fmt::print("variance explained (colour / deformation): m=10 {:.0f}% / {:.0f}%, m=20 {:.0f}% / {:.0f}%, m=30 {:.0f}% / {:.0f}%\n",
+                   100 * v10.colour, 100 * v10.deformation, 100 * v20.colour, 100 * v20.deformation, 100 * v30.colour, 100 * v30.deformation);
+    }
+    return 0;
+}
+
+struct InspectOptions {
+    std::string file, outDir;
+    int directions = 6;
+    bool json = false;
+};
+
+int runInspect(const InspectOptions& o) {
+    const files::SubspaceFile f = files::readSubspaceFile(o.file);
+    const Subspace& s = f.subspace;
+    std::vector<std::string> written;
+    if (!o.outDir.empty()) {
+        makeOutputFolder(o.outDir);
+        const std::string mean = (std::filesystem::path(o.outDir) / "mean.png").string();
+        oiio::writeImage(mean, renderVector(s, s.mean).view());
+        written.push_back(mean);
+        // One row per direction: -2σ, the mean, +2σ.
+        std::vector<Image> pictures;
+        const int rows = std::min(o.directions, s.size());
+        for (int j = 0; j < rows; ++j)
+            for (double k : {-2.0, 0.0, 2.0}) pictures.push_back(renderVector(s, k == 0 ? s.mean : alongBasis(s, j, k)));
+        if (rows > 0) {
+            std::vector<SheetTile> tiles;
+            for (const Image& p : pictures) tiles.push_back({p.view(), std::nullopt});
+            const std::string basis = (std::filesystem::path(o.outDir) / "basis.png").string();
+            oiio::writeImage(basis, contactSheet(tiles, 3).view());
+            written.push_back(basis);
+        }
+    }
+    std::vector<int> ms;
+    for (int m : {1, 2, 5, 10, 20, 30})
+        if (m <= s.size() || m == 1) ms.push_back(m);
+    if (o.json) {
+        nlohmann::json table = nlohmann::json::array();
+        for (int m : ms) {
+            const VarianceExplained v = varianceExplained(s, m);
+            table.push_back({{"m", m}, {"total", v.total}, {"colour", v.colour}, {"deformation", v.deformation}});
+        }
+        fmt::print("{}\n", nlohmann::json({{"file", o.file}, {"resolution", s.resolution}, {"colour_weight", s.colourWeight},
+                                           {"basis_vectors", s.size()}, {"eigenvalues", s.eigenvalues}, {"variance_explained", table},
+                                           {"images", f.record.images}, {"kept", f.record.kept}, {"ssim", f.record.ssim},
+                                           {"reference", f.record.reference}, {"alignment", f.record.alignment}, {"written", written}})
+                               .dump(2));
+        return 0;
+    }
+    fmt::print("{}: {}x{} resolution, colour weight {}, {} basis vectors from {} images (reference {})\n", o.file, s.resolution,
+               s.resolution, s.colourWeight, s.size(), s.coordinates.size(),
+               f.record.images.empty() ? std::string("?") : f.record.images[size_t(f.record.reference)]);
+    fmt::print("{:>4} {:>8} {:>8} {:>12}\n", "m", "total", "colour", "deformation");
+    for (int m : ms) {
+        const VarianceExplained v = varianceExplained(s, m);
+        fmt::print("{:>4} {:>7.1f}% {:>7.1f}% {:>11.1f}%\n", m, 100 * v.total, 100 * v.colour, 100 * v.deformation);
+    }
+    for (const std::string& w : written) fmt::print("wrote {}\n", w);
+    return 0;
+}
+
+}  // namespace
+
+void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
+    auto* verb = app.add_subcommand("subspace", "Shape and colour subspaces of an image class (build, inspect)");
+    verb->require_subcommand(1);
+    {
+        auto o = std::make_shared<BuildOptions>();
+        auto* cmd = verb->add_subcommand("build", "Align a class's images automatically and learn its subspace of colour and shape");
+        cmd->add_option("inputs", o->inputs, "Images of one class (files, folders, @lists), centred on a plain or transparent background")
+            ->required();
+        cmd->add_option("-o,--output", o->out, "Subspace to write (.subspace)")->required();
+        cmd->add_option("--sheet", o->sheet, "Also write the alignments as a contact sheet (input, reference in its shape, input in the reference's shape over an SSIM strip)");
+        cmd->add_option("--size", o->size, "Working canvas, pixels per side")->capture_default_str()->check(CLI::Range(32, 1024));
+        cmd->add_option("--resolution", o->subspace.resolution, "Subspace resolution per side")->capture_default_str();
+        cmd->add_option("--colour-weight", o->subspace.colourWeight, "α: 1 colour only, 0 shape only")->capture_default_str();
+        cmd->add_option("--basis", o->subspace.basisVectors, "Basis vectors kept (m)")->capture_default_str();
+        cmd->add_option("--min-ssim", o->alignment.minSsim, "Leave out images whose alignment SSIM is below this")->capture_default_str();
+        cmd->add_option("--levels", o->alignment.pair.levels, "Coarse-to-fine levels of the pairwise search (1: exhaustive)")->capture_default_str();
+        cmd->add_option("--search-radius", o->alignment.pair.searchRadius, "Search window half-size, fraction of the canvas")->capture_default_str();
+        cmd->add_option("--threads", o->threads, "Threads (0: all cores)")->capture_default_str();
+        cmd->add_flag("--json", o->json, "Report as JSON on stdout");
+        cmd->footer("Examples:\n"
+                    "  appear subspace build fish/ -o fish.subspace --sheet fish-alignment.png\n"
+                    "  appear subspace build @pears.txt -o pears-colour.subspace --colour-weight 1 --json");
+        cmd->callback([o, &exit] { exit.value = runBuild(*o); });
+    }
+    {
+        auto o = std::make_shared<InspectOptions>();
+        auto* cmd = verb->add_subcommand("inspect", "Show a subspace: variance explained, and its mean and principal directions as pictures");
+        cmd->add_option("file", o->file, "Subspace (.subspace)")->required();
+        cmd->add_option("--out-dir", o->outDir, "Write mean.png and basis.png (rows: directions at -2σ, mean, +2σ) here");
+        cmd->add_option("--directions", o->directions, "Directions in basis.png")->capture_default_str()->check(CLI::Range(1, 50));
+        cmd->add_flag("--json", o->json, "Report as JSON on stdout");
+        cmd->footer("Example:\n  appear subspace inspect fish.subspace --out-dir fish-inspect");
+        cmd->callback([o, &exit] { exit.value = runInspect(*o); });
+    }
+}
+
+}  // namespace appear::cli
