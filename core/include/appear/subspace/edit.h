@@ -1,0 +1,54 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <appear/image/image.h>
+#include <appear/subspace/flow.h>
+#include <appear/subspace/subspace.h>
+
+namespace appear {
+
+// Subspace-constrained editing (thesis §6.3.1): the image vector v of an edited query (its
+// colour and deformation on the reference grid, with the user's strokes and moves written in),
+// and the closest point of the subspace in the weighted least-squares sense with the prior:
+//   min_x Σ_i k_i ‖W(v − mean)_i − Σ_j x_j b_{j,i}‖² + μ Σ_j x_j² / λ_j.
+// k: colour samples weigh 1 inside the query's alpha, strokeWeight (thesis 20) on stroke pixels,
+// 0 outside the alpha (and 0 off the strokes when colourising); deformation samples weigh 1
+// without moves, and with moves a Gaussian fall-off around each move's source (σ = falloff of
+// the canvas) over a floor of `moveFloor`. The colour and deformation weights are normalised
+// separately to sum to 1 (so neither block wins by its sample count).
+struct EditParams {
+    double prior = 0.1;          // μ (0: no prior; the minimum-norm solution when the data do not fix x)
+    double strokeWeight = 20;    // thesis
+    bool colourise = false;      // colour weight 0 off the strokes (colourising a grey image)
+    double falloff = 0.1;        // σ of the moves' weights, fraction of the canvas
+    double moveFloor = 0.01;     // deformation weight far from every move
+    void validate() const;
+    std::string toString() const;
+};
+
+// A move of the instance: the point `from` (canvas pixels of the query) should go to `to`.
+struct PointMove {
+    double fromX = 0, fromY = 0, toX = 0, toY = 0;
+};
+
+// The query as the subspace sees it, and what the user asked for, all on the reference grid at
+// the subspace's resolution.
+struct EditTarget {
+    std::vector<float> vector;          // 5n: the query's colour (strokes painted in) and deformation (moves applied)
+    std::vector<float> weight;          // 5n: k, normalised per block
+};
+
+// query: the query's canvas (RGBA, canvasSize²); toQuery: its alignment, on the reference grid
+// into the query (backward flow, canvas pixels); strokes: empty, or an RGBA canvas-sized image
+// whose alpha marks the stroke pixels and whose colour is the wanted colour (linear).
+EditTarget editTarget(const Subspace& subspace, const Image& query, const Flow& toQuery, const Image& strokes,
+                      const std::vector<PointMove>& moves, const EditParams& params, int nthreads = 0);
+
+// The coordinates x (subspace.size() values) of the closest plausible point. Solved from the
+// m x m normal equations in double by a complete orthogonal decomposition, so that μ = 0 with too
+// few constraints gives the minimum-norm x instead of a failure. Finite for any finite target.
+std::vector<float> solveEdit(const Subspace& subspace, const EditTarget& target, const EditParams& params);
+
+}  // namespace appear

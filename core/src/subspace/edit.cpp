@@ -1,0 +1,141 @@
+#include <appear/subspace/edit.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Dense>
+
+#include <appear/image/resize.h>
+#include <appear/image/sample.h>
+#include <appear/util/error.h>
+
+namespace appear {
+
+void EditParams::validate() const {
+    auto ok = [](double v) { return std::isfinite(v) && v >= 0; };
+    if (!ok(prior)) throw InputError("edit: the prior weight μ must be finite and >= 0");
+    if (!ok(strokeWeight) || strokeWeight == 0) throw InputError("edit: the stroke weight must be finite and > 0");
+    if (!ok(falloff) || falloff == 0 || falloff > 1) throw InputError("edit: the move fall-off must be in (0, 1] of the canvas");
+    if (!ok(moveFloor) || moveFloor > 1) throw InputError("edit: the move floor must be in [0, 1]");
+}
+
+std::string EditParams::toString() const {
+    std::ostringstream s;
+    s << "mu=" << prior << " stroke_weight=" << strokeWeight << " colourise=" << colourise << " falloff=" << falloff
+      << " floor=" << moveFloor;
+    return s.str();
+}
+
+namespace {
+
+// Normalises w[begin, end) to sum to 1 (left at zero when it sums to zero).
+void normalise(std::vector<float>& w, size_t begin, size_t end) {
+    double sum = 0;
+    for (size_t i = begin; i < end; ++i) sum += w[i];
+    if (!(sum > 0)) return;
+    for (size_t i = begin; i < end; ++i) w[i] = float(w[i] / sum);
+}
+
+}  // namespace
+
+EditTarget editTarget(const Subspace& s, const Image& query, const Flow& toQuery, const Image& strokes, const std::vector<PointMove>& moves,
+                      const EditParams& params, int nthreads) {
+    params.validate();
+    const int N = s.canvasSize, r = s.resolution, n = s.pixels();
+    if (query.width() != N || query.height() != N || query.channels() != 4) throw InputError("edit: the query must be an RGBA canvas of the subspace's size");
+    if (toQuery.width() != N || toQuery.height() != N) throw InputError("edit: the query's alignment does not match the canvas");
+    if (!strokes.empty() && (strokes.width() != N || strokes.height() != N || strokes.channels() != 4))
+        throw InputError("edit: the strokes must be an RGBA image of the canvas's size");
+    for (const PointMove& m : moves)
+        for (double v : {m.fromX, m.fromY, m.toX, m.toY})
+            if (!std::isfinite(v)) throw InputError("edit: a move has a non-finite coordinate");
+    EditTarget t;
+    std::vector<float> alpha;
+    t.vector = imageVector(query, toQuery, r, &alpha, nthreads);
+    t.weight.assign(size_t(s.dimension()), 0.0f);
+    // Colour: 1 inside the alpha; strokes paint their colour in at strokeWeight.
+    std::vector<float> strokeAlpha(size_t(n), 0.0f);
+    std::vector<float> strokeVector;
+    if (!strokes.empty()) strokeVector = imageVector(strokes, toQuery, r, &strokeAlpha, nthreads);
+    for (int i = 0; i < n; ++i) {
+        const float a = alpha[size_t(i)], sa = strokeAlpha[size_t(i)];
+        float w = params.colourise ? 0.0f : a;
+        if (sa > 0) {
+            for (int c = 0; c < 3; ++c) {
+                float& v = t.vector[size_t(3 * i + c)];
+                v = (1 - sa) * v + sa * strokeVector[size_t(3 * i + c)];
+            }
+            w = float(std::max(double(w), params.strokeWeight * sa));
+        }
+        for (int c = 0; c < 3; ++c) t.weight[size_t(3 * i + c)] = w;
+    }
+    // Where the query is transparent its colour is unknown: the mean's, at zero weight.
+    for (int i = 0; i < n; ++i)
+        if (alpha[size_t(i)] <= 0 && strokeAlpha[size_t(i)] <= 0)
+            for (int c = 0; c < 3; ++c) t.vector[size_t(3 * i + c)] = s.mean[size_t(3 * i + c)];
+    // Deformation: each move's source found on the reference grid (through the inverse of the
+    // alignment), its wanted displacement written there, weights falling off around it.
+    const size_t def = size_t(3 * n);
+    for (int i = 0; i < n; ++i) t.weight[def + size_t(2 * i)] = t.weight[def + size_t(2 * i + 1)] = moves.empty() ? 1.0f : float(params.moveFloor);
+    if (!moves.empty()) {
+        const Flow inverse = invertFlow(toQuery, 30, nthreads);
+        const double cell = double(N) / r;                 // canvas pixels per subspace sample
+        const double sigma = params.falloff * r;           // in samples
+        for (const PointMove& m : moves) {
+            float g[2];
+            sampleBilinear(inverse.field.view(), m.fromX, m.fromY, g);
+            const double rx = m.fromX + g[0], ry = m.fromY + g[1];  // the reference point that lands on `from`
+            // The sample nearest it; constraints outside the canvas clamp to its edge.
+            const int sx = std::clamp(int(rx / cell), 0, r - 1), sy = std::clamp(int(ry / cell), 0, r - 1);
+            const double cx = (sx + 0.5) * cell, cy = (sy + 0.5) * cell;
+            // Move the whole neighbourhood's deformation by the same offset, weighted by the fall-off.
+            const float* d = &t.vector[def + size_t(2 * (sy * r + sx))];
+            const double side = N;
+            const double offX = (m.toX - (cx + d[0] * side)) / side, offY = (m.toY - (cy + d[1] * side)) / side;
+            for (int y = 0; y < r; ++y)
+                for (int x = 0; x < r; ++x) {
+                    const double dd = double(x - sx) * (x - sx) + double(y - sy) * (y - sy);
+                    const double w = std::exp(-dd / (2 * sigma * sigma));
+                    const size_t k = def + size_t(2 * (y * r + x));
+                    t.vector[k] += float(w * offX), t.vector[k + 1] += float(w * offY);
+                    t.weight[k] = std::max(t.weight[k], float(w)), t.weight[k + 1] = std::max(t.weight[k + 1], float(w));
+                }
+        }
+    }
+    normalise(t.weight, 0, def), normalise(t.weight, def, t.weight.size());
+    return t;
+}
+
+std::vector<float> solveEdit(const Subspace& s, const EditTarget& t, const EditParams& params) {
+    params.validate();
+    const size_t d = size_t(s.dimension());
+    if (t.vector.size() != d || t.weight.size() != d) throw InputError("edit: the target does not match the subspace");
+    const int m = s.size();
+    std::vector<float> x(size_t(m), 0.0f);
+    if (m == 0) return x;
+    const size_t split = size_t(3 * s.pixels());
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m);
+    // Σ_i k_i b_ji b_li and Σ_i k_i b_ji W(v − mean)_i, in double.
+    for (size_t i = 0; i < d; ++i) {
+        const double k = t.weight[i];
+        if (k == 0) continue;
+        const double w = i < split ? s.colourWeight : 1.0 - s.colourWeight;
+        const double target = w * (double(t.vector[i]) - s.mean[i]);
+        for (int j = 0; j < m; ++j) {
+            const double bj = k * s.basis[size_t(j)][i];
+            rhs(j) += bj * target;
+            for (int l = j; l < m; ++l) A(j, l) += bj * s.basis[size_t(l)][i];
+        }
+    }
+    for (int j = 0; j < m; ++j) {
+        for (int l = 0; l < j; ++l) A(j, l) = A(l, j);
+        A(j, j) += params.prior / std::max(s.eigenvalues[size_t(j)], 1e-300);
+    }
+    const Eigen::VectorXd sol = A.completeOrthogonalDecomposition().solve(rhs);
+    for (int j = 0; j < m; ++j) x[size_t(j)] = std::isfinite(sol(j)) ? float(sol(j)) : 0.0f;
+    return x;
+}
+
+}  // namespace appear
