@@ -1,5 +1,7 @@
 // appear subspace build | inspect: shape and colour subspaces of an image class (thesis ch. 6).
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
@@ -12,8 +14,10 @@
 #include <appear/oiio/image_io.h>
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/collection_alignment.h>
+#include <appear/subspace/edit.h>
 #include <appear/subspace/subspace.h>
 #include <appear/subspace/subspace_render.h>
+#include <appear/subspace/transfer.h>
 #include <appear/util/error.h>
 #include <appear/util/timer.h>
 
@@ -161,6 +165,82 @@ int runInspect(const InspectOptions& o) {
     return 0;
 }
 
+struct EditOptions {
+    std::string query, subspace, strokes, out, guidance;
+    std::vector<std::string> moves;  // "FX,FY:TX,TY" in query pixels
+    EditParams edit;
+    bool shapeOnly = false, colourOnly = false, json = false;
+    int threads = 0;
+};
+
+PointMove parseMove(const std::string& text) {
+    PointMove m;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%lf,%lf:%lf,%lf%c", &m.fromX, &m.fromY, &m.toX, &m.toY, &tail) != 4)
+        throw InputError("--move '" + text + "': expected FX,FY:TX,TY in the query's pixels, e.g. 120,80:130,60");
+    return m;
+}
+
+int runEdit(const EditOptions& o) {
+    if (!oiio::canWriteFormat(o.out)) throw InputError(o.out + ": no image writer for this extension");
+    std::vector<std::string> inputs = {o.query, o.subspace};
+    if (!o.strokes.empty()) inputs.push_back(o.strokes);
+    files::requireNotAnInput(o.out, inputs, false);
+    if (!o.guidance.empty()) files::requireNotAnInput(o.guidance, inputs, false);
+    if (o.shapeOnly && o.colourOnly) throw InputError("--shape-only and --colour-only exclude each other");
+    std::vector<PointMove> moves;
+    for (const std::string& m : o.moves) moves.push_back(parseMove(m));
+    const files::SubspaceFile file = files::readSubspaceFile(o.subspace);
+    const Subspace& s = file.subspace;
+    const oiio::LoadedImage q = oiio::readImage(o.query);
+    const int w = q.image.width(), h = q.image.height();
+    Image strokes;
+    if (!o.strokes.empty()) {
+        const oiio::LoadedImage st = oiio::readImage(o.strokes);
+        if (st.image.width() != w || st.image.height() != h)
+            throw InputError(o.strokes + ": the strokes are " + std::to_string(st.image.width()) + "x" + std::to_string(st.image.height()) +
+                             " but the query is " + std::to_string(w) + "x" + std::to_string(h));
+        if (!st.hasAlpha) throw InputError(o.strokes + ": the strokes need an alpha channel (transparent where there is no stroke)");
+        strokes = st.image;
+    }
+    CanvasParams small, full;
+    small.size = s.canvasSize, full.size = std::max({w, h, s.canvasSize});
+    std::copy(s.background, s.background + 3, small.background), std::copy(s.background, s.background + 3, full.background);
+    // Moves from the query's pixels to the subspace's canvas.
+    const CanvasRegion rs = canvasRegion(w, h, small.size);
+    const double scale = double(rs.width) / w;
+    for (PointMove& m : moves)
+        m = {rs.x + m.fromX * scale, rs.y + m.fromY * scale, rs.x + m.toX * scale, rs.y + m.toY * scale};
+    Timer timer;
+    const Image queryCanvas = toCanvas(q.image.view(), small, o.threads);
+    const Flow toQuery = alignQuery(s, queryCanvas, PairwiseParams{}, o.threads);
+    const double alignSeconds = timer.seconds();
+    Timer solveTimer;
+    const EditTarget target = editTarget(s, queryCanvas, toQuery, strokes.empty() ? Image() : toCanvas(strokes.view(), small, o.threads),
+                                         moves, o.edit, o.threads);
+    const std::vector<float> x = solveEdit(s, target, o.edit);
+    const std::vector<float> guidance = reconstruct(s, x);
+    const double solveSeconds = solveTimer.seconds();
+    Timer transferTimer;
+    TransferParams tp;
+    tp.applyShape = !o.colourOnly, tp.applyColour = !o.shapeOnly;
+    const Image edited = transferEdit(s, toCanvas(q.image.view(), full, o.threads), toQuery, guidance, tp, o.threads);
+    const CanvasRegion rf = canvasRegion(w, h, full.size);
+    const double transferSeconds = transferTimer.seconds();
+    const Image cropped = Image::copyOf(edited.view().region(rf.x, rf.y, rf.width, rf.height));
+    if (!o.guidance.empty()) oiio::writeImage(o.guidance, renderVector(s, guidance, o.threads).view());
+    oiio::writeImage(o.out, cropped.view());  // RGBA: the query's alpha, moved with its shape
+    if (o.json) {
+        fmt::print("{}\n", nlohmann::json({{"output", o.out}, {"coordinates", x}, {"moves", moves.size()}, {"strokes", !o.strokes.empty()},
+                                           {"seconds", {{"align", alignSeconds}, {"solve", solveSeconds}, {"transfer", transferSeconds}}}})
+                               .dump(2));
+    } else {
+        fmt::print("{}: edited within {} ({} basis vectors; align {:.2f} s, solve {:.1f} ms, transfer {:.2f} s)\n", o.out, o.subspace,
+                   s.size(), alignSeconds, 1000 * solveSeconds, transferSeconds);
+    }
+    return 0;
+}
+
 }  // namespace
 
 void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
@@ -186,6 +266,27 @@ void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
                     "  appear subspace build fish/ -o fish.subspace --sheet fish-alignment.png\n"
                     "  appear subspace build @pears.txt -o pears-colour.subspace --colour-weight 1 --json");
         cmd->callback([o, &exit] { exit.value = runBuild(*o); });
+    }
+    {
+        auto o = std::make_shared<EditOptions>();
+        auto* cmd = verb->add_subcommand("edit", "Edit a new image of the class by colour strokes and point moves, kept plausible by the subspace");
+        cmd->add_option("query", o->query, "Image to edit (an instance of the class; alpha is used when present)")->required();
+        cmd->add_option("--subspace", o->subspace, "The class's subspace (.subspace)")->required();
+        cmd->add_option("--strokes", o->strokes, "Colour strokes: an RGBA image of the query's size, opaque where painted");
+        cmd->add_option("--move", o->moves, "FX,FY:TX,TY: the point (FX, FY) of the query should go to (TX, TY), in its pixels (repeat)");
+        cmd->add_option("--mu", o->edit.prior, "Weight of the prior μ (0: data only)")->capture_default_str();
+        cmd->add_option("--stroke-weight", o->edit.strokeWeight, "Weight of stroke pixels against the rest")->capture_default_str();
+        cmd->add_flag("--colourise", o->edit.colourise, "Only the strokes constrain colour (colourising a grey image)");
+        cmd->add_flag("--shape-only", o->shapeOnly, "Apply only the edit's shape (keep the query's colours)");
+        cmd->add_flag("--colour-only", o->colourOnly, "Apply only the edit's colour (keep the query's shape)");
+        cmd->add_option("--guidance", o->guidance, "Also write the subspace's guidance (the plausible instance it found)");
+        cmd->add_option("-o,--output", o->out, "Edited image")->required();
+        cmd->add_option("--threads", o->threads, "Threads (0: all cores)")->capture_default_str();
+        cmd->add_flag("--json", o->json, "Report as JSON on stdout");
+        cmd->footer("Examples:\n"
+                    "  appear subspace edit pear.png --subspace pears.subspace --strokes red-spot.png -o pear-red.png\n"
+                    "  appear subspace edit fish.png --subspace fish.subspace --move 200,90:210,60 --shape-only -o fish-bent.png");
+        cmd->callback([o, &exit] { exit.value = runEdit(*o); });
     }
     {
         auto o = std::make_shared<InspectOptions>();

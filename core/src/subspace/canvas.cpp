@@ -13,8 +13,8 @@ Image toCanvas(ConstImageView image, const CanvasParams& params, int nthreads) {
     if (image.empty() || image.channels < 3) throw InputError("canvas: the image is empty or has fewer than three channels");
     if (params.size < 8) throw InputError("canvas: the size must be at least 8 pixels");
     const int n = params.size;
-    const double scale = double(n) / std::max(image.width, image.height);
-    const int w = std::clamp(int(std::lround(image.width * scale)), 1, n), h = std::clamp(int(std::lround(image.height * scale)), 1, n);
+    const CanvasRegion region = canvasRegion(image.width, image.height, n);
+    const int w = region.width, h = region.height;
     // Premultiplied RGBA, so that resizing does not bleed hidden colours into the edge.
     Image pre(image.width, image.height, 4);
     for (int y = 0; y < image.height; ++y)
@@ -27,7 +27,7 @@ Image toCanvas(ConstImageView image, const CanvasParams& params, int nthreads) {
         }
     const Image small = resize(pre.view(), w, h, nthreads);
     Image out(n, n, 4);
-    const int ox = (n - w) / 2, oy = (n - h) / 2;
+    const int ox = region.x, oy = region.y;
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
             float* o = out.pixel(x, y);
@@ -38,6 +38,14 @@ Image toCanvas(ConstImageView image, const CanvasParams& params, int nthreads) {
             o[3] = a;
         }
     return out;
+}
+
+CanvasRegion canvasRegion(int width, int height, int size) {
+    const double scale = double(size) / std::max(std::max(width, height), 1);
+    CanvasRegion r;
+    r.width = std::clamp(int(std::lround(width * scale)), 1, size), r.height = std::clamp(int(std::lround(height * scale)), 1, size);
+    r.x = (size - r.width) / 2, r.y = (size - r.height) / 2;
+    return r;
 }
 
 Image canvasLab(ConstImageView canvas, const CanvasParams& params, int nthreads) {

@@ -8,6 +8,7 @@
 
 #include <appear/image/resize.h>
 #include <appear/image/sample.h>
+#include <appear/subspace/canvas.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -18,12 +19,13 @@ void EditParams::validate() const {
     if (!ok(strokeWeight) || strokeWeight == 0) throw InputError("edit: the stroke weight must be finite and > 0");
     if (!ok(falloff) || falloff == 0 || falloff > 1) throw InputError("edit: the move fall-off must be in (0, 1] of the canvas");
     if (!ok(moveFloor) || moveFloor > 1) throw InputError("edit: the move floor must be in [0, 1]");
+    if (!ok(shapeWeight)) throw InputError("edit: the shape weight must be finite and >= 0");
 }
 
 std::string EditParams::toString() const {
     std::ostringstream s;
     s << "mu=" << prior << " stroke_weight=" << strokeWeight << " colourise=" << colourise << " falloff=" << falloff
-      << " floor=" << moveFloor;
+      << " floor=" << moveFloor << " shape_weight=" << shapeWeight;
     return s.str();
 }
 
@@ -77,7 +79,7 @@ EditTarget editTarget(const Subspace& s, const Image& query, const Flow& toQuery
     // Deformation: each move's source found on the reference grid (through the inverse of the
     // alignment), its wanted displacement written there, weights falling off around it.
     const size_t def = size_t(3 * n);
-    for (int i = 0; i < n; ++i) t.weight[def + size_t(2 * i)] = t.weight[def + size_t(2 * i + 1)] = moves.empty() ? 1.0f : float(params.moveFloor);
+    for (int i = 0; i < n; ++i) t.weight[def + size_t(2 * i)] = t.weight[def + size_t(2 * i + 1)] = float(params.moveFloor);
     if (!moves.empty()) {
         const Flow inverse = invertFlow(toQuery, 30, nthreads);
         const double cell = double(N) / r;                 // canvas pixels per subspace sample
@@ -104,7 +106,22 @@ EditTarget editTarget(const Subspace& s, const Image& query, const Flow& toQuery
         }
     }
     normalise(t.weight, 0, def), normalise(t.weight, def, t.weight.size());
+    // Without moves the query's own shape weighs only shapeWeight against its colour: colour
+    // strokes may then change the shape as the class's correlations say (Fig. 6.16).
+    if (moves.empty())
+        for (size_t i = def; i < t.weight.size(); ++i) t.weight[i] *= float(params.shapeWeight);
     return t;
+}
+
+Flow alignQuery(const Subspace& s, const Image& query, const PairwiseParams& params, int nthreads) {
+    if (query.width() != s.canvasSize || query.height() != s.canvasSize || query.channels() != 4)
+        throw InputError("edit: the query must be an RGBA canvas of the subspace's size");
+    CanvasParams cp;
+    cp.size = s.canvasSize;
+    std::copy(s.background, s.background + 3, cp.background);
+    const Image ref = canvasLab(s.reference.view(), cp, nthreads), q = canvasLab(query.view(), cp, nthreads);
+    // a = the query, b = the reference: ba lies on the reference's grid and points into the query.
+    return alignPair(q.view(), ref.view(), params, nthreads).ba;
 }
 
 std::vector<float> solveEdit(const Subspace& s, const EditTarget& t, const EditParams& params) {

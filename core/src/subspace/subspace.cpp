@@ -57,7 +57,9 @@ std::vector<float> imageVector(const Image& canvas, const Flow& backward, int re
     const int n = resolution * resolution;
     std::vector<float> v(size_t(5 * n));
     if (alpha) alpha->assign(size_t(n), 0.0f);
-    const float side = float(canvas.width());
+    // The flow was resized to the subspace grid (displacements in its pixels): one canvas is
+    // `resolution` of them.
+    const float side = float(resolution);
     for (int i = 0; i < n; ++i) {
         const float* p = small.data() + 4 * i;
         const float a = std::clamp(p[3], 0.0f, 1.0f);

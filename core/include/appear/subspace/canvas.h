@@ -15,6 +15,12 @@ struct CanvasParams {
 };
 Image toCanvas(ConstImageView image, const CanvasParams& params = {}, int nthreads = 0);
 
+// Where toCanvas puts a width x height image on a canvas of `size`: the rectangle it covers.
+struct CanvasRegion {
+    int x = 0, y = 0, width = 0, height = 0;
+};
+CanvasRegion canvasRegion(int width, int height, int size);
+
 // The canvas as the alignment sees it: colour composited over the background, in CIELAB
 // (3 channels).
 Image canvasLab(ConstImageView canvas, const CanvasParams& params = {}, int nthreads = 0);

@@ -5,6 +5,7 @@
 
 #include <appear/image/image.h>
 #include <appear/subspace/flow.h>
+#include <appear/subspace/pairwise_alignment.h>
 #include <appear/subspace/subspace.h>
 
 namespace appear {
@@ -14,16 +15,26 @@ namespace appear {
 // and the closest point of the subspace in the weighted least-squares sense with the prior:
 //   min_x Σ_i k_i ‖W(v − mean)_i − Σ_j x_j b_{j,i}‖² + μ Σ_j x_j² / λ_j.
 // k: colour samples weigh 1 inside the query's alpha, strokeWeight (thesis 20) on stroke pixels,
-// 0 outside the alpha (and 0 off the strokes when colourising); deformation samples weigh 1
-// without moves, and with moves a Gaussian fall-off around each move's source (σ = falloff of
-// the canvas) over a floor of `moveFloor`. The colour and deformation weights are normalised
-// separately to sum to 1 (so neither block wins by its sample count).
+// 0 outside the alpha (and 0 off the strokes when colourising); deformation samples weigh a
+// Gaussian fall-off around each move's source (σ = falloff of the canvas) over a floor of
+// `moveFloor`. The colour and deformation weights are normalised separately to sum to 1 (so
+// neither block wins by its sample count); without moves the deformation block is then scaled
+// by shapeWeight.
 struct EditParams {
-    double prior = 0.1;          // μ (0: no prior; the minimum-norm solution when the data do not fix x)
+    // μ (0: no prior; the minimum-norm solution when the data do not fix x). Its scale follows
+    // from the normalised weights: the data term is a weighted mean squared difference (about
+    // 1e-4 for a 2% colour error at α = 0.5), and the prior of a typical training image is
+    // Σ x²/λ ≈ m. μ = 1e-5 lets a one-σ step cost about as much as a 1% colour error. The thesis
+    // gives no value; on the samples' fish, μ = 1e-3 washes every edit out to the mean.
+    double prior = 1e-5;
     double strokeWeight = 20;    // thesis
     bool colourise = false;      // colour weight 0 off the strokes (colourising a grey image)
     double falloff = 0.1;        // σ of the moves' weights, fraction of the canvas
-    double moveFloor = 0.01;     // deformation weight far from every move
+    double moveFloor = 0.01;     // deformation weight far from every move (before normalising)
+    // Without moves, the weight of the query's own shape against its colour (both blocks
+    // normalised to 1 first): small, so that colour strokes can change the shape through the
+    // class's correlations (colour and shape locked together, thesis Fig. 6.16); 1 holds it.
+    double shapeWeight = 0.05;
     void validate() const;
     std::string toString() const;
 };
@@ -45,6 +56,11 @@ struct EditTarget {
 // whose alpha marks the stroke pixels and whose colour is the wanted colour (linear).
 EditTarget editTarget(const Subspace& subspace, const Image& query, const Flow& toQuery, const Image& strokes,
                       const std::vector<PointMove>& moves, const EditParams& params, int nthreads = 0);
+
+// The query's alignment to the subspace's reference (the backward flow: reference grid into the
+// query, canvas pixels), by one pairwise alignment. The subspace file keeps the reference, not
+// the whole class, so a query is aligned directly rather than through the class's graph.
+Flow alignQuery(const Subspace& subspace, const Image& queryCanvas, const PairwiseParams& params, int nthreads = 0);
 
 // The coordinates x (subspace.size() values) of the closest plausible point. Solved from the
 // m x m normal equations in double by a complete orthogonal decomposition, so that μ = 0 with too

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <vector>
+
+#include <appear/image/image.h>
+#include <appear/subspace/colour_transfer.h>
+#include <appear/subspace/flow.h>
+#include <appear/subspace/subspace.h>
+
+namespace appear {
+
+// Transfer of a subspace guidance back to the query (thesis §6.3.1): the guidance's deformation
+// (reference -> edited instance) and colour are upsampled bicubically to the query canvas's
+// resolution; the deformation is made relative to the query's own shape (edited grid -> reference
+// -> query: the inverse of the new deformation composed with the query's alignment), the query is
+// warped by it once, and its colours are carried to the guidance's by the locally rigid colour
+// transfer, so the query's detail survives. applyShape / applyColour = false keep the query's
+// shape or colour (shape and colour edited independently).
+struct TransferParams {
+    bool applyShape = true, applyColour = true;
+    RigidColourParams colour;
+};
+
+// query: the query on a canvas of any size F (toCanvas at full resolution); toQuery: its
+// alignment on the subspace's canvas grid (canvasSize², canvas pixels), resized to F here.
+// Returns the edited canvas (RGBA, F²).
+Image transferEdit(const Subspace& subspace, const Image& query, const Flow& toQuery, const std::vector<float>& guidance,
+                   const TransferParams& params = {}, int nthreads = 0);
+
+}  // namespace appear

@@ -1,0 +1,135 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <appear/subspace/edit.h>
+#include <appear/subspace/subspace_render.h>
+#include <appear/subspace/transfer.h>
+#include <appear/util/error.h>
+
+using namespace appear;
+
+namespace {
+
+const float kWhite[3] = {1, 1, 1};
+
+Image disc(int size, float r, float g, float b, double radius = 0.3, double cx = 0.5) {
+    Image c(size, size, 4);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const double u = (x + 0.5) / size - cx, v = (y + 0.5) / size - 0.5;
+            const bool in = u * u + v * v < radius * radius;
+            float* p = c.pixel(x, y);
+            p[0] = in ? r : 1, p[1] = in ? g : 1, p[2] = in ? b : 1, p[3] = in ? 1.0f : 0.0f;
+        }
+    return c;
+}
+
+// A class of discs whose colour runs red -> green and whose position runs left -> right
+// together (colour and shape correlated), with known backward flows (a shift).
+struct Class {
+    std::vector<Image> canvases;
+    Subspace subspace;
+};
+Class discClass(int size = 48) {
+    Class c;
+    CollectionAlignment al;
+    const int n = 5;
+    al.graph = buildAlignmentGraph(std::vector<std::vector<double>>(n, std::vector<double>(n, 0.0)));
+    for (int k = 0; k < n; ++k) {
+        const double t = double(k) / (n - 1);
+        const double cx = 0.4 + 0.2 * t;
+        c.canvases.push_back(disc(size, float(0.9 - 0.8 * t), float(0.1 + 0.8 * t), 0.2f, 0.3, cx));
+        Flow f(size, size);  // reference (k = 0, centre 0.4) -> image k: a shift right
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) f.set(x, y, float((cx - 0.4) * size), 0.0f);
+        al.backward.push_back(f), al.forward.push_back(f);
+    }
+    al.kept.assign(n, true), al.ssim.assign(n, 1.0);
+    SubspaceParams p;
+    p.resolution = 8;
+    c.subspace = buildSubspace(c.canvases, al, p, kWhite, 2);
+    return c;
+}
+
+Flow shift(int size, float dx) {
+    Flow f(size, size);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) f.set(x, y, dx, 0.0f);
+    return f;
+}
+
+}  // namespace
+
+TEST(SolveEdit, ATrainingImageIsItsOwnClosestPoint) {
+    const Class c = discClass();
+    const EditTarget t = editTarget(c.subspace, c.canvases[2], shift(48, 0.1f * 48), Image(), {}, EditParams{}, 2);
+    const std::vector<float> x = solveEdit(c.subspace, t, EditParams{});
+    ASSERT_EQ(x.size(), c.subspace.coordinates[2].size());
+    // The main coordinate matches (the minor ones carry the edge samples' differences between
+    // the filled training vector and the query's, and the prior holds them near 0).
+    EXPECT_NEAR(x[0], c.subspace.coordinates[2][0], 0.05 * std::sqrt(c.subspace.eigenvalues[0]));
+    // The reconstruction reproduces the image where it is opaque.
+    std::vector<float> alpha;
+    const std::vector<float> v = imageVector(c.canvases[2], shift(48, 0.1f * 48), 8, &alpha);
+    const std::vector<float> r = reconstruct(c.subspace, x);
+    for (int i = 0; i < 64; ++i) {
+        if (alpha[size_t(i)] <= 0.99f) continue;
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(r[size_t(3 * i + k)], v[size_t(3 * i + k)], 0.03) << i;
+    }
+}
+
+TEST(SolveEdit, AGreenStrokeMovesTheDiscRightToo) {
+    // Colour and position are correlated in the class: painting the reference disc green makes
+    // the plausible result a green disc further right (colour and shape locked together).
+    const Class c = discClass();
+    Image strokes(48, 48, 4, 0.0f);
+    for (int y = 14; y < 34; ++y)
+        for (int x = 10; x < 28; ++x) strokes.at(x, y, 1) = 0.9f, strokes.at(x, y, 0) = 0.1f, strokes.at(x, y, 2) = 0.2f, strokes.at(x, y, 3) = 1;
+    const EditTarget t = editTarget(c.subspace, c.canvases[0], Flow(48, 48), strokes, {}, EditParams{}, 2);
+    const std::vector<float> v = reconstruct(c.subspace, solveEdit(c.subspace, t, EditParams{}));
+    const int centre = 4 * 8 + 3;  // inside the disc on the 8 x 8 grid
+    EXPECT_GT(v[size_t(3 * centre + 1)], 0.6f);  // green
+    EXPECT_GT(v[size_t(3 * 64 + 2 * centre)] * 48, 3.0f);  // moved right by several pixels
+}
+
+TEST(SolveEdit, HardCasesStayFinite) {
+    const Class c = discClass();
+    // Strokes entirely outside the query's alpha, a move from outside the canvas, μ = 0, and
+    // colourising with no stroke at all: documented, finite results.
+    Image strokes(48, 48, 4, 0.0f);
+    for (int x = 0; x < 48; ++x) strokes.at(x, 0, 0) = 1, strokes.at(x, 0, 3) = 1;
+    EditParams p;
+    p.prior = 0;
+    const std::vector<PointMove> moves = {{-30, -30, 200, 10}};
+    const EditTarget t = editTarget(c.subspace, c.canvases[1], Flow(48, 48), strokes, moves, p, 2);
+    for (float x : solveEdit(c.subspace, t, p)) EXPECT_TRUE(std::isfinite(x));
+    p.colourise = true;
+    const EditTarget none = editTarget(c.subspace, c.canvases[1], Flow(48, 48), Image(), {}, p, 2);
+    for (float x : solveEdit(c.subspace, none, p)) EXPECT_TRUE(std::isfinite(x));
+    PointMove bad{0, NAN, 1, 1};
+    EXPECT_THROW(editTarget(c.subspace, c.canvases[1], Flow(48, 48), Image(), {bad}, p, 2), InputError);
+    EditParams negative;
+    negative.prior = -1;
+    EXPECT_THROW(negative.validate(), InputError);
+}
+
+TEST(TransferEdit, MeanGuidanceRecolourKeepsShapeWhenAskedAndIsFinite) {
+    const Class c = discClass();
+    const std::vector<float> green = reconstruct(c.subspace, c.subspace.coordinates[4]);
+    TransferParams colourOnly;
+    colourOnly.applyShape = false;
+    // At twice the canvas resolution, as for a full-size query.
+    const Image query = disc(96, 0.9f, 0.1f, 0.2f, 0.3, 0.4);
+    const Image out = transferEdit(c.subspace, query, Flow(48, 48), green, colourOnly, 2);
+    ASSERT_EQ(out.width(), 96);
+    // Same alpha (shape kept), green inside.
+    EXPECT_EQ(out.at(38, 48, 3), 1.0f);
+    EXPECT_GT(out.at(38, 48, 1), 0.6f);
+    EXPECT_LT(out.at(38, 48, 0), 0.4f);
+    for (float v : out.values()) ASSERT_TRUE(std::isfinite(v));
+    // With the shape applied the disc moves right: its left edge becomes transparent.
+    const Image moved = transferEdit(c.subspace, query, Flow(48, 48), green, TransferParams{}, 2);
+    EXPECT_LT(moved.at(14, 48, 3), 0.5f);
+    EXPECT_GT(moved.at(60, 48, 3), 0.5f);
+}
