@@ -1,11 +1,19 @@
-// Pairwise alignment (issue 6, thesis §6.2.1): a 256 x 256 pair of the samples' fruit
-// photographs on the white working canvas, thesis parameters (r = 80 px, l = 8), the default
-// coarse-to-fine search against the exhaustive one, and the stages on their own.
+// Shape and colour subspaces (issue 6, thesis ch. 6): pairwise alignment of a 256 x 256 pair of
+// the samples' fruit photographs on the white working canvas, thesis parameters (r = 80 px,
+// l = 8), coarse-to-fine at 3 and 2 levels, and the stages on their own; an edit at 32 x 32
+// subspace resolution with m = 20; the transfer of an edit to a 1-MPixel query.
+
+#include <algorithm>
 
 #include <benchmark/benchmark.h>
 
+#include <appear/color/convert_image.h>
+
+#include <appear/subspace/alignment_ground_truth.h>
 #include <appear/subspace/canvas.h>
+#include <appear/subspace/edit.h>
 #include <appear/subspace/pairwise_alignment.h>
+#include <appear/subspace/transfer.h>
 
 #include "bench_images.h"
 
@@ -56,6 +64,77 @@ void BM_RegularizeStages256(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_RegularizeStages256)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A subspace with m = 20 at 32 x 32: 24 deformed and recoloured versions of a fish photograph
+// with their known deformations as the alignment (the edit's cost does not depend on how the
+// class was aligned).
+struct Class {
+    std::vector<Image> canvases;
+    SyntheticCollection family;
+    Subspace subspace;
+};
+const Class& class24() {
+    static const Class c = [] {
+        Class k;
+        std::vector<Image> photos = bench::benchSampleImages("stamps/animals/fish", 1);
+        if (photos.empty()) photos = {bench::benchPhoto(256)};
+        const Image base = toCanvas(photos[0].view());
+        SyntheticCollectionParams sp;
+        sp.images = 24;
+        k.family = makeSyntheticCollection(base.view(), sp, 2);
+        CollectionAlignment al;
+        al.graph = buildAlignmentGraph(std::vector<std::vector<double>>(24, std::vector<double>(24, 0.0)));
+        for (int i = 0; i < 24; ++i) {
+            Image canvas = base;  // the family's colours on the base's alpha, pulled through D_i
+            Image rgb(256, 256, 3);
+            labToLinearRgbImage(k.family.labs[size_t(i)].view(), rgb.view(), 2);
+            Image alpha = warpByFlow(base.view(), k.family.deformation[size_t(i)], 2);
+            for (int64_t p = 0; p < canvas.pixelCount(); ++p) {
+                for (int ch = 0; ch < 3; ++ch) canvas.data()[4 * p + ch] = std::clamp(rgb.data()[3 * p + ch], 0.0f, 1.0f);
+                canvas.data()[4 * p + 3] = alpha.data()[4 * p + 3];
+            }
+            k.canvases.push_back(std::move(canvas));
+            al.backward.push_back(trueFlow(k.family.deformation[0], k.family.deformation[size_t(i)], 2));
+            al.forward.push_back(Flow(256, 256));
+        }
+        al.kept.assign(24, true), al.ssim.assign(24, 1.0);
+        const float white[3] = {1, 1, 1};
+        k.subspace = buildSubspace(k.canvases, al, SubspaceParams{}, white, 2);
+        return k;
+    }();
+    return c;
+}
+
+void BM_EditSolve32(benchmark::State& state) {
+    const Class& c = class24();
+    Image strokes(256, 256, 4, 0.0f);
+    for (int y = 100; y < 140; ++y)
+        for (int x = 90; x < 150; ++x) strokes.at(x, y, 0) = 0.9f, strokes.at(x, y, 3) = 1.0f;
+    const std::vector<PointMove> moves = {{200, 120, 210, 100}};
+    const Flow toQuery = trueFlow(c.family.deformation[0], c.family.deformation[5], 2);
+    // Once per query; then every change of the strokes or moves is an edit.
+    const PreparedQuery query = prepareQuery(c.subspace, c.canvases[5], toQuery, 2);
+    for (auto _ : state) {
+        const EditTarget t = editTarget(c.subspace, query, strokes, moves, EditParams{}, 2);
+        benchmark::DoNotOptimize(reconstruct(c.subspace, solveEdit(c.subspace, t, EditParams{})));
+    }
+    state.counters["m"] = c.subspace.size();
+}
+BENCHMARK(BM_EditSolve32)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Transfer1M(benchmark::State& state) {
+    const Class& c = class24();
+    const std::vector<float> guidance = reconstruct(c.subspace, c.subspace.coordinates[9]);
+    const Flow toQuery = trueFlow(c.family.deformation[0], c.family.deformation[5], 2);
+    CanvasParams full;
+    full.size = 1024;
+    const Image query = toCanvas(c.canvases[5].view(), full, 2);
+    TransferParams tp;
+    tp.colour.step = int(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(transferEdit(c.subspace, query, toQuery, guidance, tp, 2));
+    state.SetItemsProcessed(state.iterations() * query.pixelCount());
+}
+BENCHMARK(BM_Transfer1M)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_SmokeAlignPair(benchmark::State& state) {
     PairwiseParams params;

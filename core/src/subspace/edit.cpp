@@ -41,25 +41,41 @@ void normalise(std::vector<float>& w, size_t begin, size_t end) {
 
 }  // namespace
 
+PreparedQuery prepareQuery(const Subspace& s, const Image& query, const Flow& toQuery, int nthreads) {
+    const int N = s.canvasSize;
+    if (query.width() != N || query.height() != N || query.channels() != 4) throw InputError("edit: the query must be an RGBA canvas of the subspace's size");
+    if (toQuery.width() != N || toQuery.height() != N) throw InputError("edit: the query's alignment does not match the canvas");
+    PreparedQuery q;
+    q.vector = imageVector(query, toQuery, s.resolution, &q.alpha, nthreads);
+    q.toQuery = toQuery;
+    q.fromQuery = invertFlow(toQuery, 30, nthreads);
+    return q;
+}
+
 EditTarget editTarget(const Subspace& s, const Image& query, const Flow& toQuery, const Image& strokes, const std::vector<PointMove>& moves,
                       const EditParams& params, int nthreads) {
     params.validate();
+    return editTarget(s, prepareQuery(s, query, toQuery, nthreads), strokes, moves, params, nthreads);
+}
+
+EditTarget editTarget(const Subspace& s, const PreparedQuery& query, const Image& strokes, const std::vector<PointMove>& moves,
+                      const EditParams& params, int nthreads) {
+    params.validate();
     const int N = s.canvasSize, r = s.resolution, n = s.pixels();
-    if (query.width() != N || query.height() != N || query.channels() != 4) throw InputError("edit: the query must be an RGBA canvas of the subspace's size");
-    if (toQuery.width() != N || toQuery.height() != N) throw InputError("edit: the query's alignment does not match the canvas");
+    if (query.vector.size() != size_t(s.dimension()) || query.alpha.size() != size_t(n)) throw InputError("edit: the query was prepared for another subspace");
     if (!strokes.empty() && (strokes.width() != N || strokes.height() != N || strokes.channels() != 4))
         throw InputError("edit: the strokes must be an RGBA image of the canvas's size");
     for (const PointMove& m : moves)
         for (double v : {m.fromX, m.fromY, m.toX, m.toY})
             if (!std::isfinite(v)) throw InputError("edit: a move has a non-finite coordinate");
     EditTarget t;
-    std::vector<float> alpha;
-    t.vector = imageVector(query, toQuery, r, &alpha, nthreads);
+    const std::vector<float>& alpha = query.alpha;
+    t.vector = query.vector;
     t.weight.assign(size_t(s.dimension()), 0.0f);
     // Colour: 1 inside the alpha; strokes paint their colour in at strokeWeight.
     std::vector<float> strokeAlpha(size_t(n), 0.0f);
     std::vector<float> strokeVector;
-    if (!strokes.empty()) strokeVector = imageVector(strokes, toQuery, r, &strokeAlpha, nthreads);
+    if (!strokes.empty()) strokeVector = imageVector(strokes, query.toQuery, r, &strokeAlpha, nthreads);
     for (int i = 0; i < n; ++i) {
         const float a = alpha[size_t(i)], sa = strokeAlpha[size_t(i)];
         float w = params.colourise ? 0.0f : a;
@@ -81,7 +97,7 @@ EditTarget editTarget(const Subspace& s, const Image& query, const Flow& toQuery
     const size_t def = size_t(3 * n);
     for (int i = 0; i < n; ++i) t.weight[def + size_t(2 * i)] = t.weight[def + size_t(2 * i + 1)] = float(params.moveFloor);
     if (!moves.empty()) {
-        const Flow inverse = invertFlow(toQuery, 30, nthreads);
+        const Flow& inverse = query.fromQuery;
         const double cell = double(N) / r;                 // canvas pixels per subspace sample
         const double sigma = params.falloff * r;           // in samples
         for (const PointMove& m : moves) {

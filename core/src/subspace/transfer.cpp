@@ -12,11 +12,15 @@ Image transferEdit(const Subspace& s, const Image& query, const Flow& toQuery, c
     const int F = query.width();
     if (query.height() != F || query.channels() != 4 || F < 8) throw InputError("transfer: the query must be a square RGBA canvas");
     if (toQuery.width() != s.canvasSize || toQuery.height() != s.canvasSize) throw InputError("transfer: the alignment does not match the subspace's canvas");
-    const Flow Q = resizeFlow(toQuery, F, F, nthreads);  // reference -> query, at F
-    const Flow D = params.applyShape ? vectorDeformation(s, guidance, F, nthreads) : Q;  // reference -> edited
-    const Flow toReference = invertFlow(D, 30, nthreads);  // edited -> reference
+    // The flows are smooth (the deformation is a bicubic upsampling of resolution² samples), so
+    // they are inverted and composed on the subspace's canvas grid and upsampled to F once: the
+    // inversion is 30 bilinear passes, (F / canvasSize)² times cheaper there.
+    const int N = s.canvasSize;
+    const Flow D = params.applyShape ? vectorDeformation(s, guidance, N, nthreads) : toQuery;  // reference -> edited
+    const Flow toReferenceN = invertFlow(D, 30, nthreads);                                     // edited -> reference
     // edited -> query: through the reference. Without a shape edit it is the identity exactly.
-    const Flow toSource = params.applyShape ? composeFlows(toReference, Q, nthreads) : Flow(F, F);
+    const Flow toSource = params.applyShape ? resizeFlow(composeFlows(toReferenceN, toQuery, nthreads), F, F, nthreads) : Flow(F, F);
+    const Flow toReference = resizeFlow(toReferenceN, F, F, nthreads);
     Image source = warpByFlow(query.view(), toSource, nthreads);
     if (!params.applyColour) return source;
     const Image colour = resize(vectorColour(s, guidance).view(), F, F, nthreads);

@@ -51,9 +51,22 @@ struct EditTarget {
     std::vector<float> weight;          // 5n: k, normalised per block
 };
 
-// query: the query's canvas (RGBA, canvasSize²); toQuery: its alignment, on the reference grid
-// into the query (backward flow, canvas pixels); strokes: empty, or an RGBA canvas-sized image
-// whose alpha marks the stroke pixels and whose colour is the wanted colour (linear).
+// What an interactive session computes once per query: its image vector and alpha on the
+// reference grid, its alignment and that alignment's inverse (to place moves). query: the
+// query's canvas (RGBA, canvasSize²); toQuery: its alignment, on the reference grid into the
+// query (backward flow, canvas pixels).
+struct PreparedQuery {
+    std::vector<float> vector, alpha;
+    Flow toQuery, fromQuery;
+};
+PreparedQuery prepareQuery(const Subspace& subspace, const Image& query, const Flow& toQuery, int nthreads = 0);
+
+// strokes: empty, or an RGBA canvas-sized image whose alpha marks the stroke pixels and whose
+// colour is the wanted colour (linear). Per edit: the strokes are pulled onto the reference grid,
+// the moves placed, the weights set.
+EditTarget editTarget(const Subspace& subspace, const PreparedQuery& query, const Image& strokes, const std::vector<PointMove>& moves,
+                      const EditParams& params, int nthreads = 0);
+// Both steps at once.
 EditTarget editTarget(const Subspace& subspace, const Image& query, const Flow& toQuery, const Image& strokes,
                       const std::vector<PointMove>& moves, const EditParams& params, int nthreads = 0);
 
