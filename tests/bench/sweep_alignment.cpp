@@ -9,6 +9,8 @@
 // 2. Accuracy vs time of one pairwise alignment (a neighbour pair of one family, known flow):
 //    search window, coarse-to-fine levels and patch size; the exhaustive single-level search is
 //    the reference the pyramid is compared with. Writes alignment_sweep.csv/.png.
+// 3. The time to build a class end to end (alignment and PCA) for 12, 25 and 50 images, one
+//    run each. Writes subspace_build.csv.
 
 #include <cmath>
 #include <cstdio>
@@ -17,6 +19,7 @@
 
 #include <appear/subspace/alignment_ground_truth.h>
 #include <appear/subspace/canvas.h>
+#include <appear/subspace/subspace.h>
 #include <appear/util/timer.h>
 
 #include "bench_images.h"
@@ -69,6 +72,29 @@ int main(int argc, char** argv) {
         }
     }
     std::printf("alignment ground truth: %s/alignment_ground_truth.csv\n", opt.outDir.c_str());
+
+    // 3. A class built end to end: distances, graph, pairwise
+    // alignments along the tree, SSIM, PCA, for a family of N versions of the first photograph.
+    {
+        std::ofstream build(opt.outDir + "/subspace_build.csv");
+        build << "images,seconds,basis_vectors,variance_m10_colour,variance_m10_deformation,variance_m20_colour,variance_m20_deformation\n";
+        const std::vector<int> sizes = opt.smoke ? std::vector<int>{4} : opt.quick ? std::vector<int>{8} : std::vector<int>{12, 25, 50};
+        for (int images : sizes) {
+            SyntheticCollectionParams fp;
+            fp.images = images;
+            const SyntheticCollection family = makeSyntheticCollection(bases[0].second.view(), fp, 2);
+            std::vector<Image> canvases(size_t(images), bases[0].second);  // the PCA's colour source: the base's alpha suffices for timing
+            Timer t;
+            const CollectionAlignment al = alignCollection(family.labs, CollectionParams{}, 2);
+            const float white[3] = {1, 1, 1};
+            const Subspace s = buildSubspace(canvases, al, SubspaceParams{}, white, 2);
+            const double seconds = t.seconds();
+            const VarianceExplained v10 = varianceExplained(s, 10), v20 = varianceExplained(s, 20);
+            build << images << "," << seconds << "," << s.size() << "," << v10.colour << "," << v10.deformation << "," << v20.colour << ","
+                  << v20.deformation << "\n";
+            std::printf("class of %d images built end to end in %.1f s (%d basis vectors)\n", images, seconds, s.size());
+        }
+    }
 
     // 2. One neighbour pair with a known flow: what each accuracy knob costs.
     SyntheticCollectionParams pairParams;
