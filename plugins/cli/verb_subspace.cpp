@@ -17,10 +17,12 @@
 #include <appear/subspace/edit.h>
 #include <appear/subspace/subspace.h>
 #include <appear/subspace/subspace_render.h>
+#include <appear/subspace/suggest.h>
 #include <appear/subspace/transfer.h>
 #include <appear/util/error.h>
 #include <appear/util/timer.h>
 
+#include "batch.h"
 #include "contact_sheet.h"
 #include "input_list.h"
 #include "progress_bar.h"
@@ -165,6 +167,75 @@ int runInspect(const InspectOptions& o) {
     return 0;
 }
 
+// A query on the subspace's canvas (for alignment and the solve) and on a canvas at its own
+// resolution (for the transfer), with where it sits on each.
+struct QueryCanvases {
+    Image small, full;
+    CanvasRegion onSmall, onFull;
+    int width = 0, height = 0;
+};
+
+QueryCanvases queryCanvases(const Subspace& s, const Image& image, int threads) {
+    QueryCanvases q;
+    q.width = image.width(), q.height = image.height();
+    CanvasParams small, full;
+    small.size = s.canvasSize, full.size = std::max({q.width, q.height, 8});  // the transfer works at the query's own resolution
+    std::copy(s.background, s.background + 3, small.background), std::copy(s.background, s.background + 3, full.background);
+    q.small = toCanvas(image.view(), small, threads), q.full = toCanvas(image.view(), full, threads);
+    q.onSmall = canvasRegion(q.width, q.height, small.size), q.onFull = canvasRegion(q.width, q.height, full.size);
+    return q;
+}
+
+// A guidance carried to the query at its own resolution, cut back to the query's frame.
+Image transferToQuery(const Subspace& s, const QueryCanvases& q, const Flow& toQuery, const std::vector<float>& guidance,
+                      const TransferParams& tp, int threads) {
+    const Image edited = transferEdit(s, q.full, toQuery, guidance, tp, threads);
+    return Image::copyOf(edited.view().region(q.onFull.x, q.onFull.y, q.onFull.width, q.onFull.height));
+}
+
+TransferParams transferFor(const std::string& what) {
+    TransferParams tp;
+    if (what == "colour") tp.applyShape = false;
+    else if (what == "shape") tp.applyColour = false;
+    else if (what != "both") throw InputError("--what '" + what + "': expected colour, shape or both");
+    return tp;
+}
+
+struct SuggestOptions {
+    BatchOptions batch;
+    std::string subspace, what = "both";
+    SuggestionParams params;
+};
+
+int runSuggest(const SuggestOptions& o) {
+    const TransferParams tp = transferFor(o.what);
+    o.params.validate();
+    const files::SubspaceFile file = files::readSubspaceFile(o.subspace);
+    const Subspace& s = file.subspace;
+    const int threads = o.batch.threadsPerJob();
+    return runBatch("subspace suggest", o.batch, ".png", [&](const std::string& in, const std::string& out) {
+        const oiio::LoadedImage img = oiio::readImage(in);
+        const QueryCanvases q = queryCanvases(s, img.image, threads);
+        const Flow toQuery = alignQuery(s, q.small, PairwiseParams{}, threads);
+        // The query's own coordinates: its projection, no strokes, no moves.
+        const std::vector<float> x = solveEdit(s, editTarget(s, q.small, toQuery, Image(), {}, EditParams{}, threads), EditParams{});
+        const std::vector<Suggestion> suggestions = suggest(s, x, o.params);
+        std::vector<Image> pictures;
+        for (const Suggestion& sg : suggestions) pictures.push_back(transferToQuery(s, q, toQuery, reconstruct(s, sg.coordinates), tp, threads));
+        std::vector<SheetTile> tiles = {{img.image.view(), std::nullopt}};
+        for (const Image& p : pictures) tiles.push_back({p.view(), std::nullopt});
+        oiio::writeImage(out, contactSheet(tiles, int(std::min<size_t>(tiles.size(), 5))).view());
+        BatchResult r;
+        r.row["suggestions"] = suggestions.size();
+        r.row["directions"] = suggestionDirections(s, o.params.varianceShare);
+        nlohmann::json steps = nlohmann::json::array();
+        for (const Suggestion& sg : suggestions) steps.push_back({{"direction", sg.direction}, {"step_sigma", sg.step}});
+        r.row["steps"] = steps;
+        r.summary = fmt::format("{} suggestions along {} directions ({})", suggestions.size(), r.row["directions"].get<int>(), o.what);
+        return r;
+    });
+}
+
 struct EditOptions {
     std::string query, subspace, strokes, out, guidance;
     std::vector<std::string> moves;  // "FX,FY:TX,TY" in query pixels
@@ -203,20 +274,18 @@ int runEdit(const EditOptions& o) {
         if (!st.hasAlpha) throw InputError(o.strokes + ": the strokes need an alpha channel (transparent where there is no stroke)");
         strokes = st.image;
     }
-    CanvasParams small, full;
-    small.size = s.canvasSize, full.size = std::max({w, h, s.canvasSize});
-    std::copy(s.background, s.background + 3, small.background), std::copy(s.background, s.background + 3, full.background);
     // Moves from the query's pixels to the subspace's canvas.
-    const CanvasRegion rs = canvasRegion(w, h, small.size);
-    const double scale = double(rs.width) / w;
+    const QueryCanvases qc = queryCanvases(s, q.image, o.threads);
+    const double scale = double(qc.onSmall.width) / w;
     for (PointMove& m : moves)
-        m = {rs.x + m.fromX * scale, rs.y + m.fromY * scale, rs.x + m.toX * scale, rs.y + m.toY * scale};
+        m = {qc.onSmall.x + m.fromX * scale, qc.onSmall.y + m.fromY * scale, qc.onSmall.x + m.toX * scale, qc.onSmall.y + m.toY * scale};
     Timer timer;
-    const Image queryCanvas = toCanvas(q.image.view(), small, o.threads);
-    const Flow toQuery = alignQuery(s, queryCanvas, PairwiseParams{}, o.threads);
+    const Flow toQuery = alignQuery(s, qc.small, PairwiseParams{}, o.threads);
     const double alignSeconds = timer.seconds();
     Timer solveTimer;
-    const EditTarget target = editTarget(s, queryCanvas, toQuery, strokes.empty() ? Image() : toCanvas(strokes.view(), small, o.threads),
+    CanvasParams strokeCanvas;
+    strokeCanvas.size = s.canvasSize;
+    const EditTarget target = editTarget(s, qc.small, toQuery, strokes.empty() ? Image() : toCanvas(strokes.view(), strokeCanvas, o.threads),
                                          moves, o.edit, o.threads);
     const std::vector<float> x = solveEdit(s, target, o.edit);
     const std::vector<float> guidance = reconstruct(s, x);
@@ -224,10 +293,8 @@ int runEdit(const EditOptions& o) {
     Timer transferTimer;
     TransferParams tp;
     tp.applyShape = !o.colourOnly, tp.applyColour = !o.shapeOnly;
-    const Image edited = transferEdit(s, toCanvas(q.image.view(), full, o.threads), toQuery, guidance, tp, o.threads);
-    const CanvasRegion rf = canvasRegion(w, h, full.size);
+    const Image cropped = transferToQuery(s, qc, toQuery, guidance, tp, o.threads);
     const double transferSeconds = transferTimer.seconds();
-    const Image cropped = Image::copyOf(edited.view().region(rf.x, rf.y, rf.width, rf.height));
     if (!o.guidance.empty()) oiio::writeImage(o.guidance, renderVector(s, guidance, o.threads).view());
     oiio::writeImage(o.out, cropped.view());  // RGBA: the query's alpha, moved with its shape
     if (o.json) {
@@ -287,6 +354,19 @@ void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
                     "  appear subspace edit pear.png --subspace pears.subspace --strokes red-spot.png -o pear-red.png\n"
                     "  appear subspace edit fish.png --subspace fish.subspace --move 200,90:210,60 --shape-only -o fish-bent.png");
         cmd->callback([o, &exit] { exit.value = runEdit(*o); });
+    }
+    {
+        auto o = std::make_shared<SuggestOptions>();
+        auto* cmd = verb->add_subcommand("suggest", "Suggest plausible alternatives of images of the class along its main directions (a gallery per image)");
+        addBatchOptions(cmd, o->batch);
+        cmd->add_option("--subspace", o->subspace, "The class's subspace (.subspace)")->required();
+        cmd->add_option("--what", o->what, "What the suggestions change: colour, shape or both")->capture_default_str();
+        cmd->add_option("--share", o->params.varianceShare, "Directions: the fewest covering this share of the variance")->capture_default_str();
+        cmd->add_option("--radius-scale", o->params.radiusScale, "Sphere radius, relative to the most extreme training image")->capture_default_str();
+        cmd->footer("Examples:\n"
+                    "  appear subspace suggest fish.png --subspace fish.subspace -o fish-ideas.png\n"
+                    "  appear subspace suggest photos/ --subspace pears.subspace --what colour --out-dir ideas --jobs 2");
+        cmd->callback([o, &exit] { exit.value = runSuggest(*o); });
     }
     {
         auto o = std::make_shared<InspectOptions>();

@@ -30,6 +30,27 @@ grep -q "deformation" "$T/i.txt" || fail "inspect table: $(cat "$T/i.txt")"
 [[ $(sha256sum "$fish"/*.png) == "$before" ]] || fail "an input was modified"
 pass "inspect: the variance table and pictures of the mean and directions"
 
+# Edits: strokes recolour the query, a move changes its shape; the output has the query's size.
+striped="$fish/stripedfish.png"
+size=$(iinfo "$striped" | sed 's/.*: *\([0-9]*\) x *\([0-9]*\).*/\1x\2/')
+oiiotool --create "$size" 4 --box:color=1,0.1,0,1:fill=1 40,35,80,60 -d uint8 -o "$T/strokes.png"
+"$APPEAR" subspace edit "$striped" --subspace "$T/fish.subspace" --strokes "$T/strokes.png" --guidance "$T/guide.png" -o "$T/red.png" --json \
+  >"$T/e.json" 2>"$T/e.err" || fail "edit: $(cat "$T/e.err")"
+iinfo "$T/red.png" | grep -q "$(echo "$size" | sed 's/x/ x */')" || fail "the edit is not the query's size: $(iinfo "$T/red.png")"
+"$APPEAR" diff "$striped" "$T/red.png" --json >"$T/d.json" 2>/dev/null || true
+/usr/bin/python3 -c "import sys; sys.exit(0 if $(json_get "$T/d.json" "['delta_e00']['mean']") > 3 else 1)" || fail "the strokes changed nothing: $(cat "$T/d.json")"
+"$APPEAR" subspace edit "$striped" --subspace "$T/fish.subspace" --move 120,50:120,20 --shape-only -o "$T/moved.png" >/dev/null 2>&1 || fail "move"
+"$APPEAR" diff "$striped" "$T/moved.png" --json >"$T/m.json" 2>/dev/null || true
+/usr/bin/python3 -c "import sys; sys.exit(0 if $(json_get "$T/m.json" "['delta_e00']['mean']") > 0.5 else 1)" || fail "the move changed nothing"
+pass "edit: strokes recolour (mean dE00 $(json_get "$T/d.json" "['delta_e00']['mean']")), a move reshapes"
+
+mkdir "$T/ideas"
+"$APPEAR" subspace suggest "$striped" "$clown" --subspace "$T/fish.subspace" --out-dir "$T/ideas" --json >"$T/s.json" 2>/dev/null || fail "suggest"
+n=$(json_get "$T/s.json" "['images'][0]['suggestions']")
+(( n >= 2 )) || fail "suggestions: $(cat "$T/s.json")"
+[[ -s "$T/ideas/stripedfish.png" && -s "$T/ideas/clownfish.png" ]] || fail "no galleries"
+pass "suggest: $n suggestions per query, a gallery each"
+
 mkdir "$T/bad"
 run 1 "$APPEAR" subspace build "$fish" --size 64 -o "$T/bad/x.cmf"; stderr_has "must end in .subspace"
 run 1 "$APPEAR" subspace build "$T/missing" -o "$T/bad/x.subspace"; stderr_has "$T/missing"
@@ -45,6 +66,14 @@ run 1 "$APPEAR" subspace inspect "$T/bad/cut.subspace"; stderr_has "$T/bad/cut.s
 cp "$clown" "$T/bad/png.subspace"
 run 1 "$APPEAR" subspace inspect "$T/bad/png.subspace"; stderr_has "bad signature"
 run 1 "$APPEAR" subspace inspect "$T/bad/none.subspace"; stderr_has "$T/bad/none.subspace"
+run 1 "$APPEAR" subspace edit "$striped" --subspace "$T/fish.subspace" --move 1,2:3 -o "$T/bad/e.png"; stderr_has "--move '1,2:3'"
+run 1 "$APPEAR" subspace edit "$striped" --subspace "$T/fish.subspace" --strokes "$clown" -o "$T/bad/e.png"; stderr_has "$clown"
+run 1 "$APPEAR" subspace edit "$striped" --subspace "$T/bad/cut.subspace" -o "$T/bad/e.png"; stderr_has "truncated"
+mkdir "$T/ideas2"
+run 1 "$APPEAR" subspace suggest "$striped" "$T/bad/broken.png" --subspace "$T/fish.subspace" --out-dir "$T/ideas2"; stdout_has "1 failed"
+stderr_has "$T/bad/broken.png"
+[[ -s "$T/ideas2/stripedfish.png" && ! -e "$T/ideas2/broken.png" ]] || fail "suggest did not go past the bad file: $(ls "$T/ideas2")"
+[[ ! -e "$T/bad/e.png" ]] || fail "a failed edit wrote its output"
 cmp -s "$clown" "$T/bad/copy.png" || fail "the input named as output was overwritten"
 no_temporaries "$T"
 pass "bad input: named, exit 1 (usage 2), nothing written"
