@@ -12,6 +12,7 @@
 #include <appear/files/subspace_file.h>
 #include <appear/image/colormap.h>
 #include <appear/oiio/image_io.h>
+#include <appear/subspace/baselines.h>
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/collection_alignment.h>
 #include <appear/subspace/edit.h>
@@ -237,7 +238,7 @@ int runSuggest(const SuggestOptions& o) {
 }
 
 struct EditOptions {
-    std::string query, subspace, strokes, out, guidance;
+    std::string query, subspace, strokes, out, guidance, baseline;
     std::vector<std::string> moves;  // "FX,FY:TX,TY" in query pixels
     EditParams edit;
     bool shapeOnly = false, colourOnly = false, json = false;
@@ -258,6 +259,7 @@ int runEdit(const EditOptions& o) {
     if (!o.strokes.empty()) inputs.push_back(o.strokes);
     files::requireNotAnInput(o.out, inputs, false);
     if (!o.guidance.empty()) files::requireNotAnInput(o.guidance, inputs, false);
+    if (!o.baseline.empty()) files::requireNotAnInput(o.baseline, inputs, false);
     if (o.shapeOnly && o.colourOnly) throw InputError("--shape-only and --colour-only exclude each other");
     std::vector<PointMove> moves;
     for (const std::string& m : o.moves) moves.push_back(parseMove(m));
@@ -295,6 +297,18 @@ int runEdit(const EditOptions& o) {
     tp.applyShape = !o.colourOnly, tp.applyColour = !o.shapeOnly;
     const Image cropped = transferToQuery(s, qc, toQuery, guidance, tp, o.threads);
     const double transferSeconds = transferTimer.seconds();
+    if (!o.baseline.empty()) {
+        // The common approach on the same input: strokes spread edge-aware (domain transform),
+        // then the moves as a rigid MLS deformation, at the query's resolution.
+        Image common = asRgba(q.image.view());
+        if (!strokes.empty()) common = propagateStrokes(common.view(), strokes.view(), StrokePropagationParams{}, o.threads);
+        if (!o.moves.empty()) {
+            std::vector<PointMove> inQuery;
+            for (const std::string& m : o.moves) inQuery.push_back(parseMove(m));
+            common = warpByFlow(common.view(), rigidMlsFlow(w, h, inQuery, o.threads), o.threads);
+        }
+        oiio::writeImage(o.baseline, common.view());
+    }
     if (!o.guidance.empty()) oiio::writeImage(o.guidance, renderVector(s, guidance, o.threads).view());
     oiio::writeImage(o.out, cropped.view());  // RGBA: the query's alpha, moved with its shape
     if (o.json) {
@@ -347,6 +361,7 @@ void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
         cmd->add_flag("--shape-only", o->shapeOnly, "Apply only the edit's shape (keep the query's colours)");
         cmd->add_flag("--colour-only", o->colourOnly, "Apply only the edit's colour (keep the query's shape)");
         cmd->add_option("--guidance", o->guidance, "Also write the subspace's guidance (the plausible instance it found)");
+        cmd->add_option("--baseline", o->baseline, "Also write the common approach for comparison: strokes spread edge-aware (domain transform), moves as a rigid MLS deformation");
         cmd->add_option("-o,--output", o->out, "Edited image")->required();
         cmd->add_option("--threads", o->threads, "Threads (0: all cores)")->capture_default_str();
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");

@@ -68,6 +68,19 @@ void requireSameSize(ConstImageView a, ConstImageView b, const char* what) {
                          std::to_string(b.height) + ")");
 }
 
+Image asRgba(ConstImageView v) {
+    requireChannels(v, 3, "asRgba");
+    Image out(v.width, v.height, 4);
+    for (int y = 0; y < v.height; ++y)
+        for (int x = 0; x < v.width; ++x) {
+            const float* p = v.pixel(x, y);
+            float* o = out.pixel(x, y);
+            for (int c = 0; c < 3; ++c) o[c] = p[c];
+            o[3] = v.channels >= 4 ? p[3] : 1.0f;
+        }
+    return out;
+}
+
 Image withColourOf(ConstImageView base, ConstImageView rgb) {
     requireSameSize(base, rgb, "withColourOf");
     requireChannels(base, 3, "withColourOf");

@@ -96,6 +96,8 @@ void requireChannels(ConstImageView v, int minChannels, const char* what);
 // A copy of `base` (any channels >= 3) with its first three channels taken from `rgb` (same size):
 // a filter's colour result put back with the input's alpha and further channels.
 Image withColourOf(ConstImageView base, ConstImageView rgb);
+// The view as RGBA: its own alpha when it has a fourth channel, opaque otherwise.
+Image asRgba(ConstImageView v);
 
 // The number of non-finite (NaN or infinite) values in the view.
 std::ptrdiff_t countNonFinite(ConstImageView v);

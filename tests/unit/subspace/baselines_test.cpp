@@ -1,0 +1,43 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <appear/subspace/baselines.h>
+#include <appear/util/error.h>
+
+using namespace appear;
+
+TEST(RigidMls, IdentityTranslationAndRotation) {
+    EXPECT_EQ(meanEndPointError(rigidMlsFlow(20, 20, {}), Flow(20, 20)), 0.0);
+    // One move: a translation everywhere (backward: the output samples the source 3 px left).
+    const Flow t = rigidMlsFlow(20, 20, {{5.5, 5.5, 8.5, 5.5}});
+    EXPECT_NEAR(t.dx(15, 2), -3.0f, 1e-5);
+    EXPECT_NEAR(t.dy(15, 2), 0.0f, 1e-5);
+    // Two moves of a quarter turn about (10.5, 10.5): (20.5, 10.5) -> (10.5, 20.5) keeps the
+    // centre; the output point (10.5, 15.5) comes from the source point (15.5, 10.5).
+    const Flow r = rigidMlsFlow(32, 32, {{10.5, 10.5, 10.5, 10.5}, {20.5, 10.5, 10.5, 20.5}});
+    EXPECT_NEAR(10.5 + r.dx(10, 15), 15.5, 1e-4);
+    EXPECT_NEAR(15.5 + r.dy(10, 15), 10.5, 1e-4);
+    // On a control point the map is exact.
+    EXPECT_NEAR(10.5 + r.dx(10, 20), 20.5, 1e-6);
+    EXPECT_THROW(rigidMlsFlow(4, 4, {{NAN, 0, 0, 0}}), InputError);
+}
+
+TEST(PropagateStrokes, NoStrokeKeepsTheQueryAndAStrokeColoursItsRegion) {
+    const int w = 48, h = 24;
+    Image q(w, h, 4), strokes(w, h, 4, 0.0f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float v = x < 24 ? 0.3f : 0.7f;  // two grey regions
+            q.at(x, y, 0) = q.at(x, y, 1) = q.at(x, y, 2) = v, q.at(x, y, 3) = 1;
+        }
+    const Image same = propagateStrokes(q.view(), strokes.view());
+    for (int64_t i = 0; i < same.pixelCount(); ++i)
+        for (int c = 0; c < 4; ++c) ASSERT_NEAR(same.data()[4 * i + c], q.data()[4 * i + c], 1e-4);
+    for (int y = 8; y < 16; ++y)
+        for (int x = 4; x < 10; ++x) strokes.at(x, y, 0) = 0.8f, strokes.at(x, y, 1) = 0.1f, strokes.at(x, y, 2) = 0.1f, strokes.at(x, y, 3) = 1;
+    const Image red = propagateStrokes(q.view(), strokes.view());
+    EXPECT_GT(red.at(18, 12, 0), red.at(18, 12, 1) + 0.05f);  // the stroke's region turns red
+    EXPECT_LT(std::abs(red.at(40, 12, 0) - red.at(40, 12, 1)), 0.05f);  // across the edge, grey
+    for (float v : red.values()) EXPECT_TRUE(std::isfinite(v));
+}
