@@ -32,5 +32,6 @@ std::string benchSection(DemoContext& ctx);
 std::string manifoldSection(DemoContext& ctx);
 std::string ocioSection(DemoContext& ctx);     // only with OpenColorIO
 std::string balanceSection(DemoContext& ctx);  // only with OpenColorIO (the CLF of wb)
+std::string subspaceSection(DemoContext& ctx);
 
 }  // namespace appear::cli

@@ -1,6 +1,9 @@
 #include "html_report.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include <fmt/core.h>
 
@@ -58,6 +61,27 @@ std::string svgBarChart(const std::vector<std::pair<std::string, double>>& bars,
                            htmlEscape(unit));
     }
     return svg + "</svg>";
+}
+
+std::string csvTable(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return "";
+    std::string line, html = "<table>";
+    bool header = true;
+    while (std::getline(in, line)) {
+        html += "<tr>";
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) {
+            char* end = nullptr;
+            const double v = std::strtod(cell.c_str(), &end);
+            const bool number = !header && !cell.empty() && end && *end == '\0';
+            const std::string text = number ? fmt::format("{:.3g}", v) : htmlEscape(cell);
+            html += header ? "<th>" + text + "</th>" : (number ? "<td>" : "<td class=l>") + text + "</td>";
+        }
+        html += "</tr>\n";
+        header = false;
+    }
+    return html + "</table>\n";
 }
 
 }  // namespace appear::cli

@@ -19,4 +19,8 @@ std::string htmlPage(const std::string& title, const std::string& body);
 std::string svgBarChart(const std::vector<std::pair<std::string, double>>& bars, const std::string& unit,
                         const std::vector<std::string>& highlight = {});
 
+// A CSV file (first line the header, comma-separated, no quoting) as an HTML table, numbers
+// shown with 3 significant digits; "" when the file cannot be read.
+std::string csvTable(const std::string& path);
+
 }  // namespace appear::cli

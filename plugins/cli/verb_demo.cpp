@@ -43,6 +43,7 @@ int runDemo(const DemoOptions& o) {
     body += ocioSection(ctx);
     body += balanceSection(ctx);
 #endif
+    body += subspaceSection(ctx);
     body += benchSection(ctx);
     body += samplesSection(ctx);
 

@@ -1,0 +1,191 @@
+// The demo's section for shape and colour subspaces (issue 6, thesis ch. 6): a class built from
+// the samples' fish (one held out as the query), its alignment sheet and variance table, an edit
+// by strokes and one by a move next to the common approaches, suggestions, and the ground-truth
+// and accuracy-vs-time figures of the alignment sweep.
+
+#include <algorithm>
+#include <filesystem>
+
+#include <fmt/core.h>
+
+#include <appear/image/colormap.h>
+#include <appear/oiio/image_io.h>
+#include <appear/subspace/baselines.h>
+#include <appear/subspace/canvas.h>
+#include <appear/subspace/collection_alignment.h>
+#include <appear/subspace/edit.h>
+#include <appear/subspace/subspace.h>
+#include <appear/subspace/subspace_render.h>
+#include <appear/subspace/suggest.h>
+#include <appear/subspace/transfer.h>
+#include <appear/util/timer.h>
+
+#include "contact_sheet.h"
+#include "demo_sections.h"
+#include "html_report.h"
+#include "text_output.h"
+
+namespace appear::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string figure(const std::string& src, const std::string& caption) {
+    return "<figure class=big><img src=\"" + htmlEscape(src) + "\"><figcaption>" + caption + "</figcaption></figure>";
+}
+
+// The query at its own resolution, edited through the subspace (cut back to its frame).
+Image edited(const Subspace& s, const Image& query, const Flow& toQuery, const std::vector<float>& guidance, const TransferParams& tp,
+             int threads) {
+    CanvasParams full;
+    full.size = std::max(query.width(), query.height());
+    const Image out = transferEdit(s, toCanvas(query.view(), full, threads), toQuery, guidance, tp, threads);
+    const CanvasRegion r = canvasRegion(query.width(), query.height(), full.size);
+    return Image::copyOf(out.view().region(r.x, r.y, r.width, r.height));
+}
+
+}  // namespace
+
+std::string subspaceSection(DemoContext& ctx) {
+    if (!ctx.samples) return "";
+    const std::string fishDir = ctx.samples->folderOf("stamps/animals/fish/");
+    if (fishDir.empty()) return "";
+    std::vector<fs::path> files;
+    // The folder also holds a lobster, a seahorse and a shrimp: not fish in one pose, which the
+    // method assumes (the thesis removed such outliers from its classes by hand too).
+    for (const auto& e : fs::directory_iterator(fishDir)) {
+        const std::string stem = e.path().stem().string();
+        if (e.path().extension() == ".png" && stem != "lobster" && stem != "seahorse" && stem != "shrimp") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.size() < 4) return "";
+    const std::string dir = ctx.outDir + "/subspace";
+    makeOutputFolder(dir);
+    if (ctx.progress) ctx.progress(0.0, "subspace: aligning the fish");
+    // The query is held out of the class.
+    const auto queryIt = std::find_if(files.begin(), files.end(), [](const fs::path& p) { return p.stem() == "stripedfish"; });
+    const fs::path queryPath = queryIt != files.end() ? *queryIt : files.back();
+    std::vector<std::string> names;
+    std::vector<Image> canvases, labs;
+    for (const fs::path& f : files) {
+        if (f == queryPath) continue;
+        canvases.push_back(toCanvas(oiio::readImage(f.string()).image.view(), CanvasParams{}, ctx.threads));
+        labs.push_back(canvasLab(canvases.back().view(), CanvasParams{}, ctx.threads));
+        names.push_back(f.stem().string());
+    }
+    Timer timer;
+    const CollectionAlignment al = alignCollection(labs, CollectionParams{}, ctx.threads);
+    const float white[3] = {1, 1, 1};
+    const Subspace s = buildSubspace(canvases, al, SubspaceParams{}, white, ctx.threads);
+    const double buildSeconds = timer.seconds();
+    nlohmann::json report;
+    report["class"] = names;
+    report["reference"] = names[size_t(al.graph.reference)];
+    report["build_seconds"] = buildSeconds;
+    std::string html = fmt::format(
+        "<h2>Shape and colour subspaces (thesis ch. 6)</h2>\n<p>{} photographs of the samples' <code>animals/fish</code> "
+        "(fish only: the lobster, seahorse and shrimp left out; the stripedfish held out as the query) aligned automatically: min-pooled image distances, the alignment graph, "
+        "pairwise alignments along its shortest-path tree (patch search, curvature and agreement confidence, "
+        "confidence-guided blur, locally rigid regularisation), then a PCA of colour and deformation at 32&times;32 "
+        "(<code>appear subspace build</code>). Built in {:.1f} s on this machine; reference: {}.</p>\n",
+        names.size(), buildSeconds, htmlEscape(names[size_t(al.graph.reference)]));
+    // Alignment sheet: input, reference in its shape, input in the reference's shape over SSIM.
+    {
+        std::vector<Image> keep;
+        for (size_t i = 0; i < canvases.size(); ++i) {
+            keep.push_back(warpByFlow(canvases[size_t(al.graph.reference)].view(), al.forward[i], ctx.threads));
+            keep.push_back(warpByFlow(canvases[i].view(), al.backward[i], ctx.threads));
+        }
+        std::vector<SheetTile> tiles;
+        for (size_t i = 0; i < canvases.size(); ++i) {
+            const Image v(1, 1, 1, float(1.0 - al.ssim[i]));
+            const Image c = falseColor(v.view(), 0.0, 1.0, 1);
+            tiles.push_back({canvases[i].view(), std::nullopt});
+            tiles.push_back({keep[2 * i].view(), std::nullopt});
+            tiles.push_back({keep[2 * i + 1].view(), Rgb{c.data()[0], c.data()[1], c.data()[2]}});
+        }
+        oiio::writeImage(dir + "/alignment.png", contactSheet(tiles, 6).view());
+        html += "<p>Alignments (like Fig. 6.12): per image, the input, the reference in its shape (forward), the input in the "
+                "reference's shape (backward) over a strip coloured by SSIM (dark: close to the reference).</p>\n"
+                "<figure class=big><img src=\"subspace/alignment.png\" style=\"max-width:100%;max-height:none\"></figure>\n";
+    }
+    html += "<table><tr><th>m</th><th>colour</th><th>deformation</th></tr>\n";
+    for (int m : {1, 2, 5, 10}) {
+        const VarianceExplained v = varianceExplained(s, m);
+        html += fmt::format("<tr><td>{}</td><td>{:.1f}%</td><td>{:.1f}%</td></tr>\n", m, 100 * v.colour, 100 * v.deformation);
+        report["variance_explained"].push_back({{"m", m}, {"colour", v.colour}, {"deformation", v.deformation}});
+    }
+    html += fmt::format("</table>\n<p>Variance explained by the first m of {} basis vectors (a class of {} has at most {}; "
+                        "the thesis's 87/97/99% and 72/85/93% are for classes of 29 to 72 photographs).</p>\n",
+                        s.size(), names.size(), names.size() - 1);
+
+    // Edits of the held-out query, next to the common approaches.
+    if (ctx.progress) ctx.progress(0.5, "subspace: edits and suggestions");
+    const oiio::LoadedImage q = oiio::readImage(queryPath.string());
+    const Image query = asRgba(q.image.view());
+    const Image queryCanvas = toCanvas(query.view(), CanvasParams{}, ctx.threads);
+    const Flow toQuery = alignQuery(s, queryCanvas, PairwiseParams{}, ctx.threads);
+    const int w = query.width(), h = query.height();
+    // A red stroke across the middle of the body; a move lifting the tail a little.
+    Image strokes(w, h, 4, 0.0f);
+    for (int y = h * 2 / 5; y < h * 3 / 5; ++y)
+        for (int x = w * 3 / 10; x < w * 6 / 10; ++x) strokes.at(x, y, 0) = 0.9f, strokes.at(x, y, 1) = 0.12f, strokes.at(x, y, 2) = 0.05f, strokes.at(x, y, 3) = 1;
+    const PointMove moveInQuery{0.08 * w, 0.45 * h, 0.08 * w, 0.30 * h};
+    const CanvasRegion rs = canvasRegion(w, h, s.canvasSize);
+    const double k = double(rs.width) / w;
+    const PointMove moveOnCanvas{rs.x + moveInQuery.fromX * k, rs.y + moveInQuery.fromY * k, rs.x + moveInQuery.toX * k, rs.y + moveInQuery.toY * k};
+    const PreparedQuery prepared = prepareQuery(s, queryCanvas, toQuery, ctx.threads);
+    const EditTarget strokeTarget = editTarget(s, prepared, toCanvas(strokes.view(), CanvasParams{}, ctx.threads), {}, EditParams{}, ctx.threads);
+    const EditTarget moveTarget = editTarget(s, prepared, Image(), {moveOnCanvas}, EditParams{}, ctx.threads);
+    TransferParams colourOnly, shapeOnly;
+    colourOnly.applyShape = false, shapeOnly.applyColour = false;
+    const Image byStrokes = edited(s, query, toQuery, reconstruct(s, solveEdit(s, strokeTarget, EditParams{})), colourOnly, ctx.threads);
+    const Image byMove = edited(s, query, toQuery, reconstruct(s, solveEdit(s, moveTarget, EditParams{})), shapeOnly, ctx.threads);
+    const Image commonColour = propagateStrokes(query.view(), strokes.view(), StrokePropagationParams{}, ctx.threads);
+    const Image commonShape = warpByFlow(query.view(), rigidMlsFlow(w, h, {moveInQuery}, ctx.threads), ctx.threads);
+    oiio::writeImage(dir + "/query.png", query.view());
+    oiio::writeImage(dir + "/strokes.png", strokes.view());
+    oiio::writeImage(dir + "/edit-strokes.png", byStrokes.view());
+    oiio::writeImage(dir + "/common-strokes.png", commonColour.view());
+    oiio::writeImage(dir + "/edit-move.png", byMove.view());
+    oiio::writeImage(dir + "/common-move.png", commonShape.view());
+    html += "<h3>Edits of a new fish</h3>\n<p>Colour: a red stroke; the subspace edit (colour applied, shape kept) against "
+            "the common approach, an edge-aware spread of the stroke by the domain transform (Gastal &amp; Oliveira 2011). "
+            "Shape: one move lifting the tail; the subspace edit (shape applied) against a rigid MLS deformation (Schaefer "
+            "et al. 2006) with the same move (<code>appear subspace edit --baseline</code>).</p>\n<div class=thumbs>" +
+            figure("subspace/query.png", "query") + figure("subspace/strokes.png", "stroke") +
+            figure("subspace/edit-strokes.png", "subspace edit") + figure("subspace/common-strokes.png", "domain transform") +
+            figure("subspace/edit-move.png", "subspace edit, tail lifted") + figure("subspace/common-move.png", "rigid MLS") + "</div>\n";
+
+    // Suggestions for the query.
+    const std::vector<float> x = solveEdit(s, editTarget(s, prepared, Image(), {}, EditParams{}, ctx.threads), EditParams{});
+    std::vector<Image> ideas;
+    for (const Suggestion& sg : suggest(s, x)) ideas.push_back(edited(s, query, toQuery, reconstruct(s, sg.coordinates), TransferParams{}, ctx.threads));
+    std::vector<SheetTile> tiles = {{query.view(), std::nullopt}};
+    for (const Image& i : ideas) tiles.push_back({i.view(), std::nullopt});
+    oiio::writeImage(dir + "/suggestions.png", contactSheet(tiles, 5).view());
+    report["suggestions"] = ideas.size();
+    html += fmt::format("<p>{} suggestions (colour and shape) along the fewest directions covering 70% of the variance, on "
+                        "the sphere of the most extreme training fish (<code>appear subspace suggest</code>):</p>\n"
+                        "<figure class=big><img src=\"subspace/suggestions.png\" style=\"max-width:100%;max-height:none\"></figure>\n",
+                        ideas.size());
+
+    // The sweep's figures, when scripts/bench has run.
+    const std::string gt = ctx.benchDir.empty() ? "" : csvTable(ctx.benchDir + "/alignment_ground_truth.csv");
+    if (gt.empty()) {
+        html += "<p>The alignment ground truth and accuracy-vs-time figures appear here after <code>scripts/bench</code>.</p>\n";
+    } else {
+        html += "<h3>Alignment against known flows</h3>\n<p>Families of deformed and recoloured versions of one photograph per "
+                "class, so the true flow is known (<code>appear_sweep_alignment</code>): mean end-point error (pixels) over the "
+                "reference's object, success = mean error under 1% of the canvas; hops = mean path length in the graph; "
+                "d(nb), d(end) = image distances of neighbours and of the family's ends (&Delta;E).</p>\n" + gt +
+                "<p>Accuracy against time of one pairwise alignment (levels, search window, patch, refine radius): "
+                "<a href=\"bench/alignment_sweep.png\">alignment_sweep.png</a>, <a href=\"bench/alignment_sweep.csv\">CSV</a>; a "
+                "class built end to end: </p>\n" + csvTable(ctx.benchDir + "/subspace_build.csv");
+    }
+    ctx.report["subspace"] = report;
+    if (ctx.progress) ctx.progress(1.0, "subspace: done");
+    return html;
+}
+
+}  // namespace appear::cli
