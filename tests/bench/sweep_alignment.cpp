@@ -11,6 +11,8 @@
 //    the reference the pyramid is compared with. Writes alignment_sweep.csv/.png.
 // 3. The time to build a class end to end (alignment and PCA) for 12, 25 and 50 images, one
 //    run each. Writes subspace_build.csv.
+// 4. The variance explained by m = 10 / 20 / 30 basis vectors on real classes (the samples'
+//    fruit and birds). Writes subspace_variance.csv.
 
 #include <cmath>
 #include <cstdio>
@@ -73,6 +75,44 @@ int main(int argc, char** argv) {
     }
     std::printf("alignment ground truth: %s/alignment_ground_truth.csv\n", opt.outDir.c_str());
 
+    // Parts 2 and 3 use the fish (textured) when it is there: the apricot is a flat disc whose
+    // interior no patch can match (part 1 shows it).
+    const Image& pairBase = bases.size() > 1 ? bases[1].second : bases[0].second;
+    const std::string pairName = bases.size() > 1 ? bases[1].first : bases[0].first;
+
+    // 4. The variance-explained table on real classes (the thesis's m = 10 / 20 / 30): each
+    //    class's photographs aligned and their subspace built, as `appear subspace build` does.
+    {
+        std::ofstream ve(opt.outDir + "/subspace_variance.csv");
+        ve << "class,images,kept,basis_vectors,m,colour,deformation,build_seconds\n";
+        const std::vector<std::pair<std::string, std::string>> real = opt.smoke ? std::vector<std::pair<std::string, std::string>>{}
+                                                                      : opt.quick ? std::vector<std::pair<std::string, std::string>>{{"fruit", "stamps/food/fruit"}}
+                                                                                  : std::vector<std::pair<std::string, std::string>>{
+                                                                                        {"fruit", "stamps/food/fruit"}, {"birds", "stamps/animals/birds"}};
+        for (const auto& [name, folder] : real) {
+            const std::vector<Image> photos = bench::benchSampleImages(folder, opt.quick ? 8 : 64);
+            if (photos.size() < 3) continue;
+            std::vector<Image> canvases, labs;
+            for (const Image& p : photos) canvases.push_back(toCanvas(p.view(), CanvasParams{size})), labs.push_back(canvasLab(canvases.back().view(), CanvasParams{size}));
+            Timer t;
+            const CollectionAlignment al = alignCollection(labs, CollectionParams{}, 2);
+            const float white[3] = {1, 1, 1};
+            SubspaceParams sp30;
+            sp30.basisVectors = 30;
+            const Subspace s = buildSubspace(canvases, al, sp30, white, 2);
+            const double seconds = t.seconds();
+            size_t kept = 0;
+            for (bool k : al.kept) kept += k;
+            for (int m : {10, 20, 30}) {
+                const VarianceExplained v = varianceExplained(s, m);
+                ve << name << "," << photos.size() << "," << kept << "," << s.size() << "," << m << "," << v.colour << "," << v.deformation << ","
+                   << seconds << "\n";
+                std::printf("%s (%zu photographs, %zu kept): m = %d explains %.1f%% of colour, %.1f%% of deformation\n", name.c_str(),
+                            photos.size(), kept, m, 100 * v.colour, 100 * v.deformation);
+            }
+        }
+    }
+
     // 3. A class built end to end: distances, graph, pairwise
     // alignments along the tree, SSIM, PCA, for a family of N versions of the first photograph.
     {
@@ -82,8 +122,8 @@ int main(int argc, char** argv) {
         for (int images : sizes) {
             SyntheticCollectionParams fp;
             fp.images = images;
-            const SyntheticCollection family = makeSyntheticCollection(bases[0].second.view(), fp, 2);
-            std::vector<Image> canvases(size_t(images), bases[0].second);  // the PCA's colour source: the base's alpha suffices for timing
+            const SyntheticCollection family = makeSyntheticCollection(pairBase.view(), fp, 2);
+            std::vector<Image> canvases(size_t(images), pairBase);  // the PCA's colour source: the base's alpha suffices for timing
             Timer t;
             const CollectionAlignment al = alignCollection(family.labs, CollectionParams{}, 2);
             const float white[3] = {1, 1, 1};
@@ -99,13 +139,13 @@ int main(int argc, char** argv) {
     // 2. One neighbour pair with a known flow: what each accuracy knob costs.
     SyntheticCollectionParams pairParams;
     pairParams.images = 2, pairParams.deformation = 0.06, pairParams.hueTurn = 0.15, pairParams.lightnessScale = 0.05;
-    const SyntheticCollection pair = makeSyntheticCollection(bases[0].second.view(), pairParams, 2);
+    const SyntheticCollection pair = makeSyntheticCollection(pairBase.view(), pairParams, 2);
     const Flow truthFlow = trueFlow(pair.deformation[0], pair.deformation[1], 2);
     const std::vector<uint8_t>& object = pair.object[0];
     PairwiseParams exhaustiveParams;
     exhaustiveParams.levels = 1;
     const PatchMatch exhaustive = matchPatches(pair.labs[0].view(), pair.labs[1].view(), exhaustiveParams, 2);
-    bench::Sweep sweep("alignment_sweep", "Pairwise alignment (" + std::to_string(size) + "^2, " + bases[0].first + "): error vs time",
+    bench::Sweep sweep("alignment_sweep", "Pairwise alignment (" + std::to_string(size) + "^2, " + pairName + "): error vs time",
                        "mean end-point error against the true flow (px, object pixels)", opt);
     auto run = [&](const std::string& family, const std::string& variant, const PairwiseParams& p) {
         PairAlignment result;
