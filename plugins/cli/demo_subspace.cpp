@@ -8,7 +8,6 @@
 
 #include <fmt/core.h>
 
-#include <appear/image/colormap.h>
 #include <appear/oiio/image_io.h>
 #include <appear/subspace/baselines.h>
 #include <appear/subspace/canvas.h>
@@ -20,6 +19,7 @@
 #include <appear/subspace/transfer.h>
 #include <appear/util/timer.h>
 
+#include "alignment_sheet.h"
 #include "contact_sheet.h"
 #include "demo_sections.h"
 #include "html_report.h"
@@ -32,16 +32,6 @@ namespace fs = std::filesystem;
 
 std::string figure(const std::string& src, const std::string& caption) {
     return "<figure class=big><img src=\"" + htmlEscape(src) + "\"><figcaption>" + caption + "</figcaption></figure>";
-}
-
-// The query at its own resolution, edited through the subspace (cut back to its frame).
-Image edited(const Subspace& s, const Image& query, const Flow& toQuery, const std::vector<float>& guidance, const TransferParams& tp,
-             int threads) {
-    CanvasParams full;
-    full.size = std::max(query.width(), query.height());
-    const Image out = transferEdit(s, toCanvas(query.view(), full, threads), toQuery, guidance, tp, threads);
-    const CanvasRegion r = canvasRegion(query.width(), query.height(), full.size);
-    return Image::copyOf(out.view().region(r.x, r.y, r.width, r.height));
 }
 
 }  // namespace
@@ -89,26 +79,10 @@ std::string subspaceSection(DemoContext& ctx) {
         "confidence-guided blur, locally rigid regularisation), then a PCA of colour and deformation at 32&times;32 "
         "(<code>appear subspace build</code>). Built in {:.1f} s on this machine; reference: {}.</p>\n",
         names.size(), buildSeconds, htmlEscape(names[size_t(al.graph.reference)]));
-    // Alignment sheet: input, reference in its shape, input in the reference's shape over SSIM.
-    {
-        std::vector<Image> keep;
-        for (size_t i = 0; i < canvases.size(); ++i) {
-            keep.push_back(warpByFlow(canvases[size_t(al.graph.reference)].view(), al.forward[i], ctx.threads));
-            keep.push_back(warpByFlow(canvases[i].view(), al.backward[i], ctx.threads));
-        }
-        std::vector<SheetTile> tiles;
-        for (size_t i = 0; i < canvases.size(); ++i) {
-            const Image v(1, 1, 1, float(1.0 - al.ssim[i]));
-            const Image c = falseColor(v.view(), 0.0, 1.0, 1);
-            tiles.push_back({canvases[i].view(), std::nullopt});
-            tiles.push_back({keep[2 * i].view(), std::nullopt});
-            tiles.push_back({keep[2 * i + 1].view(), Rgb{c.data()[0], c.data()[1], c.data()[2]}});
-        }
-        oiio::writeImage(dir + "/alignment.png", contactSheet(tiles, 6).view());
-        html += "<p>Alignments (like Fig. 6.12): per image, the input, the reference in its shape (forward), the input in the "
-                "reference's shape (backward) over a strip coloured by SSIM (dark: close to the reference).</p>\n"
-                "<figure class=big><img src=\"subspace/alignment.png\" style=\"max-width:100%;max-height:none\"></figure>\n";
-    }
+    oiio::writeImage(dir + "/alignment.png", alignmentSheet(canvases, al, 2, ctx.threads).view());
+    html += "<p>Alignments (like Fig. 6.12): per image, the input, the reference in its shape (forward), the input in the "
+            "reference's shape (backward) over a strip coloured by SSIM (dark: close to the reference).</p>\n"
+            "<figure class=big><img src=\"subspace/alignment.png\" style=\"max-width:100%;max-height:none\"></figure>\n";
     html += "<table><tr><th>m</th><th>colour</th><th>deformation</th></tr>\n";
     for (int m : {1, 2, 5, 10}) {
         const VarianceExplained v = varianceExplained(s, m);
@@ -123,7 +97,7 @@ std::string subspaceSection(DemoContext& ctx) {
     if (ctx.progress) ctx.progress(0.5, "subspace: edits and suggestions");
     const oiio::LoadedImage q = oiio::readImage(queryPath.string());
     const Image query = asRgba(q.image.view());
-    const Image queryCanvas = toCanvas(query.view(), CanvasParams{}, ctx.threads);
+    const Image queryCanvas = toCanvas(query.view(), s.canvasParams(), ctx.threads);
     const Flow toQuery = alignQuery(s, queryCanvas, PairwiseParams{}, ctx.threads);
     const int w = query.width(), h = query.height();
     // A red stroke across the middle of the body; a move lifting the tail a little.
@@ -131,16 +105,13 @@ std::string subspaceSection(DemoContext& ctx) {
     for (int y = h * 2 / 5; y < h * 3 / 5; ++y)
         for (int x = w * 3 / 10; x < w * 6 / 10; ++x) strokes.at(x, y, 0) = 0.9f, strokes.at(x, y, 1) = 0.12f, strokes.at(x, y, 2) = 0.05f, strokes.at(x, y, 3) = 1;
     const PointMove moveInQuery{0.08 * w, 0.45 * h, 0.08 * w, 0.30 * h};
-    const CanvasRegion rs = canvasRegion(w, h, s.canvasSize);
-    const double k = double(rs.width) / w;
-    const PointMove moveOnCanvas{rs.x + moveInQuery.fromX * k, rs.y + moveInQuery.fromY * k, rs.x + moveInQuery.toX * k, rs.y + moveInQuery.toY * k};
     const PreparedQuery prepared = prepareQuery(s, queryCanvas, toQuery, ctx.threads);
-    const EditTarget strokeTarget = editTarget(s, prepared, toCanvas(strokes.view(), CanvasParams{}, ctx.threads), {}, EditParams{}, ctx.threads);
-    const EditTarget moveTarget = editTarget(s, prepared, Image(), {moveOnCanvas}, EditParams{}, ctx.threads);
+    const EditTarget strokeTarget = editTarget(s, prepared, toCanvas(strokes.view(), s.canvasParams(), ctx.threads), {}, EditParams{}, ctx.threads);
+    const EditTarget moveTarget = editTarget(s, prepared, Image(), movesOnCanvas({moveInQuery}, w, h, s.canvasSize), EditParams{}, ctx.threads);
     TransferParams colourOnly, shapeOnly;
     colourOnly.applyShape = false, shapeOnly.applyColour = false;
-    const Image byStrokes = edited(s, query, toQuery, reconstruct(s, solveEdit(s, strokeTarget, EditParams{})), colourOnly, ctx.threads);
-    const Image byMove = edited(s, query, toQuery, reconstruct(s, solveEdit(s, moveTarget, EditParams{})), shapeOnly, ctx.threads);
+    const Image byStrokes = transferToImage(s, query.view(), toQuery, reconstruct(s, solveEdit(s, strokeTarget, EditParams{})), colourOnly, ctx.threads);
+    const Image byMove = transferToImage(s, query.view(), toQuery, reconstruct(s, solveEdit(s, moveTarget, EditParams{})), shapeOnly, ctx.threads);
     const Image commonColour = propagateStrokes(query.view(), strokes.view(), StrokePropagationParams{}, ctx.threads);
     const Image commonShape = warpByFlow(query.view(), rigidMlsFlow(w, h, {moveInQuery}, ctx.threads), ctx.threads);
     oiio::writeImage(dir + "/query.png", query.view());
@@ -160,7 +131,7 @@ std::string subspaceSection(DemoContext& ctx) {
     // Suggestions for the query.
     const std::vector<float> x = solveEdit(s, editTarget(s, prepared, Image(), {}, EditParams{}, ctx.threads), EditParams{});
     std::vector<Image> ideas;
-    for (const Suggestion& sg : suggest(s, x)) ideas.push_back(edited(s, query, toQuery, reconstruct(s, sg.coordinates), TransferParams{}, ctx.threads));
+    for (const Suggestion& sg : suggest(s, x)) ideas.push_back(transferToImage(s, query.view(), toQuery, reconstruct(s, sg.coordinates), TransferParams{}, ctx.threads));
     std::vector<SheetTile> tiles = {{query.view(), std::nullopt}};
     for (const Image& i : ideas) tiles.push_back({i.view(), std::nullopt});
     oiio::writeImage(dir + "/suggestions.png", contactSheet(tiles, 5).view());

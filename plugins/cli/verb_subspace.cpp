@@ -10,7 +10,6 @@
 
 #include <appear/files/output_guard.h>
 #include <appear/files/subspace_file.h>
-#include <appear/image/colormap.h>
 #include <appear/oiio/image_io.h>
 #include <appear/subspace/baselines.h>
 #include <appear/subspace/canvas.h>
@@ -23,6 +22,7 @@
 #include <appear/util/error.h>
 #include <appear/util/timer.h>
 
+#include "alignment_sheet.h"
 #include "batch.h"
 #include "contact_sheet.h"
 #include "input_list.h"
@@ -41,13 +41,6 @@ struct BuildOptions {
     CollectionParams alignment;
     bool json = false;
 };
-
-// The SSIM legend colour of Fig. 6.12: good alignments dark, poor ones bright.
-Rgb ssimColour(double ssim) {
-    Image v(1, 1, 1, float(1.0 - ssim));
-    const Image c = falseColor(v.view(), 0.0, 1.0, 1);
-    return {c.data()[0], c.data()[1], c.data()[2]};
-}
 
 int runBuild(const BuildOptions& o) {
     if (std::filesystem::path(o.out).extension() != ".subspace") throw InputError(o.out + ": the output must end in .subspace");
@@ -72,22 +65,7 @@ int runBuild(const BuildOptions& o) {
     file.subspace = s;
     file.record.images = inputs, file.record.kept = al.kept, file.record.ssim = al.ssim;
     file.record.reference = al.graph.reference, file.record.alignment = o.alignment.toString();
-    if (!o.sheet.empty()) {
-        // One row per image: the input, the reference in its shape, the input in the reference's
-        // shape over a strip coloured by SSIM (Fig. 6.12).
-        std::vector<Image> keep;
-        std::vector<SheetTile> tiles;
-        for (size_t i = 0; i < canvases.size(); ++i) {
-            keep.push_back(warpByFlow(canvases[size_t(al.graph.reference)].view(), al.forward[i], o.threads));
-            keep.push_back(warpByFlow(canvases[i].view(), al.backward[i], o.threads));
-        }
-        for (size_t i = 0; i < canvases.size(); ++i) {
-            tiles.push_back({canvases[i].view(), std::nullopt});
-            tiles.push_back({keep[2 * i].view(), std::nullopt});
-            tiles.push_back({keep[2 * i + 1].view(), ssimColour(al.ssim[i])});
-        }
-        oiio::writeImage(o.sheet, contactSheet(tiles, 3).view());
-    }
+    if (!o.sheet.empty()) oiio::writeImage(o.sheet, alignmentSheet(canvases, al, 1, o.threads).view());
     files::writeSubspaceFile(o.out, file);
     const VarianceExplained v10 = varianceExplained(s, 10), v20 = varianceExplained(s, 20), v30 = varianceExplained(s, 30);
     size_t kept = 0;
@@ -168,32 +146,6 @@ int runInspect(const InspectOptions& o) {
     return 0;
 }
 
-// A query on the subspace's canvas (for alignment and the solve) and on a canvas at its own
-// resolution (for the transfer), with where it sits on each.
-struct QueryCanvases {
-    Image small, full;
-    CanvasRegion onSmall, onFull;
-    int width = 0, height = 0;
-};
-
-QueryCanvases queryCanvases(const Subspace& s, const Image& image, int threads) {
-    QueryCanvases q;
-    q.width = image.width(), q.height = image.height();
-    CanvasParams small, full;
-    small.size = s.canvasSize, full.size = std::max({q.width, q.height, 8});  // the transfer works at the query's own resolution
-    std::copy(s.background, s.background + 3, small.background), std::copy(s.background, s.background + 3, full.background);
-    q.small = toCanvas(image.view(), small, threads), q.full = toCanvas(image.view(), full, threads);
-    q.onSmall = canvasRegion(q.width, q.height, small.size), q.onFull = canvasRegion(q.width, q.height, full.size);
-    return q;
-}
-
-// A guidance carried to the query at its own resolution, cut back to the query's frame.
-Image transferToQuery(const Subspace& s, const QueryCanvases& q, const Flow& toQuery, const std::vector<float>& guidance,
-                      const TransferParams& tp, int threads) {
-    const Image edited = transferEdit(s, q.full, toQuery, guidance, tp, threads);
-    return Image::copyOf(edited.view().region(q.onFull.x, q.onFull.y, q.onFull.width, q.onFull.height));
-}
-
 TransferParams transferFor(const std::string& what) {
     TransferParams tp;
     if (what == "colour") tp.applyShape = false;
@@ -216,13 +168,13 @@ int runSuggest(const SuggestOptions& o) {
     const int threads = o.batch.threadsPerJob();
     return runBatch("subspace suggest", o.batch, ".png", [&](const std::string& in, const std::string& out) {
         const oiio::LoadedImage img = oiio::readImage(in);
-        const QueryCanvases q = queryCanvases(s, img.image, threads);
-        const Flow toQuery = alignQuery(s, q.small, PairwiseParams{}, threads);
+        const Image canvas = toCanvas(img.image.view(), s.canvasParams(), threads);
+        const Flow toQuery = alignQuery(s, canvas, PairwiseParams{}, threads);
         // The query's own coordinates: its projection, no strokes, no moves.
-        const std::vector<float> x = solveEdit(s, editTarget(s, q.small, toQuery, Image(), {}, EditParams{}, threads), EditParams{});
+        const std::vector<float> x = solveEdit(s, editTarget(s, canvas, toQuery, Image(), {}, EditParams{}, threads), EditParams{});
         const std::vector<Suggestion> suggestions = suggest(s, x, o.params);
         std::vector<Image> pictures;
-        for (const Suggestion& sg : suggestions) pictures.push_back(transferToQuery(s, q, toQuery, reconstruct(s, sg.coordinates), tp, threads));
+        for (const Suggestion& sg : suggestions) pictures.push_back(transferToImage(s, img.image.view(), toQuery, reconstruct(s, sg.coordinates), tp, threads));
         std::vector<SheetTile> tiles = {{img.image.view(), std::nullopt}};
         for (const Image& p : pictures) tiles.push_back({p.view(), std::nullopt});
         oiio::writeImage(out, contactSheet(tiles, int(std::min<size_t>(tiles.size(), 5))).view());
@@ -276,37 +228,27 @@ int runEdit(const EditOptions& o) {
         if (!st.hasAlpha) throw InputError(o.strokes + ": the strokes need an alpha channel (transparent where there is no stroke)");
         strokes = st.image;
     }
-    // Moves from the query's pixels to the subspace's canvas.
-    const QueryCanvases qc = queryCanvases(s, q.image, o.threads);
-    const double scale = double(qc.onSmall.width) / w;
-    for (PointMove& m : moves)
-        m = {qc.onSmall.x + m.fromX * scale, qc.onSmall.y + m.fromY * scale, qc.onSmall.x + m.toX * scale, qc.onSmall.y + m.toY * scale};
+    const Image queryCanvas = toCanvas(q.image.view(), s.canvasParams(), o.threads);
     Timer timer;
-    const Flow toQuery = alignQuery(s, qc.small, PairwiseParams{}, o.threads);
+    const Flow toQuery = alignQuery(s, queryCanvas, PairwiseParams{}, o.threads);
     const double alignSeconds = timer.seconds();
     Timer solveTimer;
-    CanvasParams strokeCanvas;
-    strokeCanvas.size = s.canvasSize;
-    const EditTarget target = editTarget(s, qc.small, toQuery, strokes.empty() ? Image() : toCanvas(strokes.view(), strokeCanvas, o.threads),
-                                         moves, o.edit, o.threads);
+    const EditTarget target = editTarget(s, queryCanvas, toQuery, strokes.empty() ? Image() : toCanvas(strokes.view(), s.canvasParams(), o.threads),
+                                         movesOnCanvas(moves, w, h, s.canvasSize), o.edit, o.threads);
     const std::vector<float> x = solveEdit(s, target, o.edit);
     const std::vector<float> guidance = reconstruct(s, x);
     const double solveSeconds = solveTimer.seconds();
     Timer transferTimer;
     TransferParams tp;
     tp.applyShape = !o.colourOnly, tp.applyColour = !o.shapeOnly;
-    const Image cropped = transferToQuery(s, qc, toQuery, guidance, tp, o.threads);
+    const Image cropped = transferToImage(s, q.image.view(), toQuery, guidance, tp, o.threads);
     const double transferSeconds = transferTimer.seconds();
     if (!o.baseline.empty()) {
         // The common approach on the same input: strokes spread edge-aware (domain transform),
         // then the moves as a rigid MLS deformation, at the query's resolution.
         Image common = asRgba(q.image.view());
         if (!strokes.empty()) common = propagateStrokes(common.view(), strokes.view(), StrokePropagationParams{}, o.threads);
-        if (!o.moves.empty()) {
-            std::vector<PointMove> inQuery;
-            for (const std::string& m : o.moves) inQuery.push_back(parseMove(m));
-            common = warpByFlow(common.view(), rigidMlsFlow(w, h, inQuery, o.threads), o.threads);
-        }
+        if (!moves.empty()) common = warpByFlow(common.view(), rigidMlsFlow(w, h, moves, o.threads), o.threads);
         oiio::writeImage(o.baseline, common.view());
     }
     if (!o.guidance.empty()) oiio::writeImage(o.guidance, renderVector(s, guidance, o.threads).view());

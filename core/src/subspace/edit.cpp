@@ -6,7 +6,6 @@
 
 #include <Eigen/Dense>
 
-#include <appear/image/resize.h>
 #include <appear/image/sample.h>
 #include <appear/subspace/canvas.h>
 #include <appear/util/error.h>
@@ -129,12 +128,18 @@ EditTarget editTarget(const Subspace& s, const PreparedQuery& query, const Image
     return t;
 }
 
+std::vector<PointMove> movesOnCanvas(const std::vector<PointMove>& moves, int width, int height, int canvasSize) {
+    const CanvasRegion r = canvasRegion(width, height, canvasSize);
+    const double k = double(r.width) / std::max(width, 1);
+    std::vector<PointMove> out;
+    for (const PointMove& m : moves) out.push_back({r.x + m.fromX * k, r.y + m.fromY * k, r.x + m.toX * k, r.y + m.toY * k});
+    return out;
+}
+
 Flow alignQuery(const Subspace& s, const Image& query, const PairwiseParams& params, int nthreads) {
     if (query.width() != s.canvasSize || query.height() != s.canvasSize || query.channels() != 4)
         throw InputError("edit: the query must be an RGBA canvas of the subspace's size");
-    CanvasParams cp;
-    cp.size = s.canvasSize;
-    std::copy(s.background, s.background + 3, cp.background);
+    const CanvasParams cp = s.canvasParams();
     const Image ref = canvasLab(s.reference.view(), cp, nthreads), q = canvasLab(query.view(), cp, nthreads);
     // a = the query, b = the reference: ba lies on the reference's grid and points into the query.
     return alignPair(q.view(), ref.view(), params, nthreads).ba;

@@ -1,6 +1,9 @@
 #include <appear/subspace/transfer.h>
 
+#include <algorithm>
+
 #include <appear/image/resize.h>
+#include <appear/subspace/canvas.h>
 #include <appear/subspace/subspace_render.h>
 #include <appear/util/error.h>
 
@@ -26,6 +29,15 @@ Image transferEdit(const Subspace& s, const Image& query, const Flow& toQuery, c
     const Image colour = resize(vectorColour(s, guidance).view(), F, F, nthreads);
     const Image target = warpByFlow(colour.view(), toReference, nthreads);
     return rigidColourTransfer(source.view(), target.view(), params.colour, nthreads);
+}
+
+Image transferToImage(const Subspace& s, ConstImageView image, const Flow& toQuery, const std::vector<float>& guidance,
+                      const TransferParams& params, int nthreads) {
+    CanvasParams full = s.canvasParams();
+    full.size = std::max({image.width, image.height, 8});  // the transfer works at the image's own resolution
+    const Image edited = transferEdit(s, toCanvas(image, full, nthreads), toQuery, guidance, params, nthreads);
+    const CanvasRegion r = canvasRegion(image.width, image.height, full.size);
+    return Image::copyOf(edited.view().region(r.x, r.y, r.width, r.height));
 }
 
 }  // namespace appear

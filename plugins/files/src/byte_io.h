@@ -84,6 +84,26 @@ public:
     size_t pos() const { return m_pos; }
     size_t remaining() const { return m_b.size() - m_pos; }
 
+    // The opening every binary format shares: its 8-byte signature, then a u16 version that must
+    // be `version`; returns the u16 flags that follow (the format checks which it knows).
+    // `kind` names the format in messages, e.g. "a .cmf file".
+    uint16_t opening(std::string_view signature, const char* kind, uint16_t version) {
+        if (m_b.size() < signature.size() || m_b.substr(0, signature.size()) != signature)
+            fail(std::string("not ") + kind + " (bad signature)");
+        take(signature.size(), "signature");
+        const uint16_t v = u16("version");
+        if (v != version)
+            fail("format version " + std::to_string(v) + " is not supported (this build reads version " + std::to_string(version) + ")");
+        return u16("flags");
+    }
+    // The closing every binary format shares: a CRC-32 of everything before it, and nothing after.
+    void checksum() {
+        const size_t at = m_pos;
+        const uint32_t crc = u32("checksum");
+        if (remaining() != 0) fail(std::to_string(remaining()) + " unexpected bytes after the checksum");
+        if (crc != crcOf(m_b.substr(0, at))) fail("checksum mismatch (the file is damaged)");
+    }
+
 private:
     std::string_view m_b;
     const std::string& m_what;

@@ -106,13 +106,7 @@ std::string encodeChromaFile(const ChromaFile& f) {
 
 ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     Reader r(bytes, what);
-    if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) r.fail("not an .apc file (bad signature)");
-    r.take(sizeof kMagic, "signature");
-    const uint16_t version = r.u16("version");
-    if (version != kApcVersion)
-        r.fail("format version " + std::to_string(version) + " is not supported (this build reads version " +
-               std::to_string(kApcVersion) + ")");
-    const uint16_t flags = r.u16("flags");
+    const uint16_t flags = r.opening(std::string_view(kMagic, sizeof kMagic), "an .apc file", kApcVersion);
     if (flags & ~kFlagAlpha) r.fail("unknown flags set");
     ChromaFile f;
     ChromaCodes& c = f.codes;
@@ -133,10 +127,7 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     const std::string_view cmf = r.take(cmfSize, "manifold");
     const uint32_t packedSize = r.u32("payload length");
     const std::string_view packed = r.take(packedSize, "payload");
-    const size_t crcPos = r.pos();
-    const uint32_t crc = r.u32("checksum");
-    if (r.remaining() != 0) r.fail(std::to_string(r.remaining()) + " unexpected bytes after the checksum");
-    if (crc != crcOf(bytes.substr(0, crcPos))) r.fail("checksum mismatch (the file is damaged)");
+    r.checksum();
     f.manifold = decodeCmf(cmf, what + " (embedded manifold)");
     try {
         c.bits.validate(f.manifold.dim());

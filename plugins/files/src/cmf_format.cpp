@@ -88,24 +88,14 @@ std::string encodeCmf(const Manifold& m) {
 
 Manifold decodeCmf(std::string_view bytes, const std::string& what) {
     Reader r(bytes, what);
-    if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-        r.fail("not a .cmf file (bad signature)");
-    r.take(sizeof kMagic, "signature");
-    const uint16_t version = r.u16("version");
-    if (version != kCmfVersion)
-        r.fail("format version " + std::to_string(version) + " is not supported (this build reads version " +
-               std::to_string(kCmfVersion) + ")");
-    if (r.u16("flags") != 0) r.fail("unknown flags set");
+    if (r.opening(std::string_view(kMagic, sizeof kMagic), "a .cmf file", kCmfVersion) != 0) r.fail("unknown flags set");
     const uint32_t metaSize = r.u32("metadata length");
     if (metaSize > kMaxMeta) r.fail("metadata length " + std::to_string(metaSize) + " exceeds 64 KiB");
     const std::string_view metaText = r.take(metaSize, "metadata");
     const uint32_t packedSize = r.u32("grid length");
     if (packedSize > kMaxPayload) r.fail("grid length exceeds 16 MiB");
     const std::string_view packed = r.take(packedSize, "grid");
-    const size_t crcPos = r.pos();
-    const uint32_t crc = r.u32("checksum");
-    if (r.remaining() != 0) r.fail(std::to_string(r.remaining()) + " unexpected bytes after the checksum");
-    if (crc != crcOf(bytes.substr(0, crcPos))) r.fail("checksum mismatch (the file is damaged)");
+    r.checksum();
 
     nlohmann::json meta = nlohmann::json::parse(metaText.begin(), metaText.end(), nullptr, false);
     if (meta.is_discarded() || !meta.is_object()) r.fail("metadata is not a JSON object");

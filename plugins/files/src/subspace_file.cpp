@@ -101,22 +101,14 @@ std::string encodeSubspaceFile(const SubspaceFile& f) {
 
 SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what) {
     Reader r(bytes, what);
-    if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) r.fail("not a .subspace file (bad signature)");
-    r.take(sizeof kMagic, "signature");
-    const uint16_t version = r.u16("version");
-    if (version != kSubspaceVersion)
-        r.fail("format version " + std::to_string(version) + " is not supported (this build reads version " + std::to_string(kSubspaceVersion) + ")");
-    if (r.u16("flags") != 0) r.fail("unknown flags set");
+    if (r.opening(std::string_view(kMagic, sizeof kMagic), "a .subspace file", kSubspaceVersion) != 0) r.fail("unknown flags set");
     const uint32_t headerSize = r.u32("header length");
     if (headerSize > kMaxHeader) r.fail("the header is too long");
     const std::string_view headerText = r.take(headerSize, "header");
     const uint32_t rawSize = r.u32("payload size");
     const uint32_t packedSize = r.u32("payload length");
     const std::string_view packed = r.take(packedSize, "payload");
-    const size_t crcPos = r.pos();
-    const uint32_t crc = r.u32("checksum");
-    if (r.remaining() != 0) r.fail(std::to_string(r.remaining()) + " unexpected bytes after the checksum");
-    if (crc != crcOf(bytes.substr(0, crcPos))) r.fail("checksum mismatch (the file is damaged)");
+    r.checksum();
 
     SubspaceFile f;
     Subspace& s = f.subspace;

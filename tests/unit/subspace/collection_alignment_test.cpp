@@ -16,14 +16,10 @@ namespace {
 
 // A textured object (an ellipse with alpha) on the canvas: the base of synthetic collections.
 Image texturedCanvas(int size, uint32_t seed) {
-    const Image lab = test::texturedLab(size, size, seed, 40);
-    Image rgb(size, size, 3);
-    labToLinearRgbImage(lab.view(), rgb.view(), 1);
-    Image rgba(size, size, 4);
+    Image rgba = test::texturedRgba(size, seed);
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
             const double u = (x + 0.5) / size - 0.5, v = (y + 0.5) / size - 0.5;
-            for (int c = 0; c < 3; ++c) rgba.at(x, y, c) = std::clamp(rgb.at(x, y, c), 0.0f, 1.0f);
             rgba.at(x, y, 3) = u * u / 0.16 + v * v / 0.1 < 1 ? 1.0f : 0.0f;
         }
     return toCanvas(rgba.view(), CanvasParams{size});

@@ -13,19 +13,6 @@ using namespace appear;
 
 namespace {
 
-// A textured RGBA source (linear RGB in [0, 1], opaque).
-Image texturedRgba(int size, uint32_t seed) {
-    const Image lab = test::texturedLab(size, size, seed, 40);
-    Image rgb(size, size, 3);
-    labToLinearRgbImage(lab.view(), rgb.view(), 1);
-    Image out(size, size, 4);
-    for (int64_t i = 0; i < rgb.pixelCount(); ++i) {
-        for (int c = 0; c < 3; ++c) out.data()[4 * i + c] = std::clamp(rgb.data()[3 * i + c], 0.0f, 1.0f);
-        out.data()[4 * i + 3] = 1.0f;
-    }
-    return out;
-}
-
 double meanAbsDiff(const Image& a, const Image& b, int margin) {
     double s = 0;
     int64_t n = 0;
@@ -57,7 +44,7 @@ TEST(RigidColourTransfer, FlatPatchIsATranslationAndFinite) {
 }
 
 TEST(RigidColourTransfer, IdentityGuidanceKeepsTheSource) {
-    const Image src = texturedRgba(64, 1);
+    const Image src = test::texturedRgba(64, 1);
     RigidColourParams p;
     p.step = 1;
     EXPECT_LT(meanAbsDiff(rigidColourTransfer(src.view(), src.view(), p, 2), src, 0), 1e-5);
@@ -66,7 +53,7 @@ TEST(RigidColourTransfer, IdentityGuidanceKeepsTheSource) {
 TEST(RigidColourTransfer, RecoversARotationOfColourAndKeepsDetail) {
     // The guidance is the source's colours rotated about the grey axis and shifted: the transfer
     // must reproduce it, detail included, where a blur of the guidance could not.
-    const Image src = texturedRgba(64, 2);
+    const Image src = test::texturedRgba(64, 2);
     const double t = 0.5;
     const Eigen::Vector3d axis = Eigen::Vector3d(1, 1, 1).normalized();
     const Eigen::Matrix3d R = Eigen::AngleAxisd(t, axis).toRotationMatrix();
@@ -86,7 +73,7 @@ TEST(RigidColourTransfer, RecoversARotationOfColourAndKeepsDetail) {
 }
 
 TEST(RigidColourTransfer, AntiCorrelatedGuidanceDoesNotInvertContrast) {
-    const Image src = texturedRgba(48, 3);
+    const Image src = test::texturedRgba(48, 3);
     Image guide(48, 48, 3);
     for (int64_t i = 0; i < src.pixelCount(); ++i)
         for (int k = 0; k < 3; ++k) guide.data()[3 * i + k] = 1.0f - src.data()[4 * i + k];
@@ -106,7 +93,7 @@ TEST(RigidColourTransfer, AntiCorrelatedGuidanceDoesNotInvertContrast) {
 }
 
 TEST(RigidColourTransfer, TransparentAreasKeepTheirColourAndBadInputIsRefused) {
-    Image src = texturedRgba(32, 4);
+    Image src = test::texturedRgba(32, 4);
     for (int64_t i = 0; i < src.pixelCount(); ++i) src.data()[4 * i + 3] = 0.0f;
     const Image guide(32, 32, 3, 0.5f);
     const Image out = rigidColourTransfer(src.view(), guide.view(), RigidColourParams{}, 2);

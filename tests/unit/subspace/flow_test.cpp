@@ -5,31 +5,25 @@
 #include <appear/subspace/flow.h>
 #include <appear/util/error.h>
 
+#include "smooth_warp.h"
 #include "textured_lab.h"
 
 using namespace appear;
 
 namespace {
 
-Flow constantFlow(int w, int h, float dx, float dy) {
-    Flow f(w, h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) f.set(x, y, dx, dy);
-    return f;
-}
-
 }  // namespace
 
 TEST(Flow, IntegerShiftWarpsExactlyInside) {
     const Image a = test::texturedLab(40, 30, 1);
-    const Image out = warpByFlow(a.view(), constantFlow(40, 30, 3, -2));
+    const Image out = warpByFlow(a.view(), test::constantFlow(40, 30, 3, -2));
     for (int y = 2; y < 30; ++y)
         for (int x = 0; x < 37; ++x)
             for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(out.at(x, y, c), a.at(x + 3, y - 2, c));
 }
 
 TEST(Flow, ComposingShiftsAddsThem) {
-    const Flow f = composeFlows(constantFlow(20, 20, 1.5f, 0), constantFlow(20, 20, -4, 2));
+    const Flow f = composeFlows(test::constantFlow(20, 20, 1.5f, 0), test::constantFlow(20, 20, -4, 2));
     EXPECT_NEAR(f.dx(10, 10), -2.5f, 1e-6);
     EXPECT_NEAR(f.dy(10, 10), 2.0f, 1e-6);
 }
@@ -39,18 +33,18 @@ TEST(Flow, ComposingFollowsTheFirstFlow) {
     Flow second(32, 8);
     for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 32; ++x) second.set(x, y, float(x), 0);
-    const Flow f = composeFlows(constantFlow(32, 8, 5, 0), second);
+    const Flow f = composeFlows(test::constantFlow(32, 8, 5, 0), second);
     EXPECT_NEAR(f.dx(10, 4), 5 + 15, 1e-5);
 }
 
 TEST(Flow, ResizeScalesDisplacements) {
-    const Flow f = resizeFlow(constantFlow(64, 32, 4, -2), 32, 64);
+    const Flow f = resizeFlow(test::constantFlow(64, 32, 4, -2), 32, 64);
     EXPECT_NEAR(f.dx(5, 5), 2.0f, 1e-5);
     EXPECT_NEAR(f.dy(5, 5), -4.0f, 1e-5);
 }
 
 TEST(Flow, EndPointErrorOverMask) {
-    const Flow a = constantFlow(4, 4, 3, 4), b(4, 4);
+    const Flow a = test::constantFlow(4, 4, 3, 4), b(4, 4);
     EXPECT_DOUBLE_EQ(meanEndPointError(a, b), 5.0);
     std::vector<uint8_t> none(16, 0);
     EXPECT_DOUBLE_EQ(meanEndPointError(a, b, none), 0.0);

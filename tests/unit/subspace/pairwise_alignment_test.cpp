@@ -12,13 +12,6 @@ using namespace appear;
 
 namespace {
 
-Flow constantFlow(int w, int h, float dx, float dy) {
-    Flow f(w, h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) f.set(x, y, dx, dy);
-    return f;
-}
-
 // The pixels at least `margin` from the border.
 std::vector<uint8_t> interior(int w, int h, int margin) {
     std::vector<uint8_t> m(size_t(w) * size_t(h), 0);
@@ -38,7 +31,7 @@ PairwiseParams smallParams(int levels) {
 
 TEST(MatchPatches, FindsAnIntegerShiftExhaustivelyAndCoarseToFine) {
     const Image a = test::texturedLab(64, 64, 7);
-    const Flow truth = constantFlow(64, 64, 5, -3);
+    const Flow truth = test::constantFlow(64, 64, 5, -3);
     const Image b = warpByFlow(a.view(), truth);
     const auto mask = interior(64, 64, 12);
     for (int levels : {1, 2, 3}) {
@@ -78,13 +71,13 @@ TEST(MatchPatches, RefusesBadInput) {
 }
 
 TEST(ConfidenceBlur, NoConfidenceGivesTheIdentityNotNaN) {
-    const Flow f = constantFlow(32, 32, 3, 3);
+    const Flow f = test::constantFlow(32, 32, 3, 3);
     const Flow g = confidenceBlur(f, Image(32, 32, 1, 0.0f), PairwiseParams{});
     for (float v : g.field.values()) EXPECT_EQ(v, 0.0f);
 }
 
 TEST(ConfidenceBlur, FillsUnconfidentPixelsFromConfidentOnes) {
-    Flow f = constantFlow(48, 48, 2, -1);
+    Flow f = test::constantFlow(48, 48, 2, -1);
     Image c(48, 48, 1, 1.0f);
     for (int y = 20; y < 28; ++y)
         for (int x = 20; x < 28; ++x) f.set(x, y, 40, 40), c.at(x, y, 0) = 0.0f;  // wrong and unconfident

@@ -1,6 +1,6 @@
 #pragma once
 
-// Known smooth deformations for the alignment tests: if b = warpByFlow(a, Δ) then the true flow
+// Known deformations for the alignment tests: if b = warpByFlow(a, Δ) then the true flow
 // from b to a is Δ.
 
 #include <cmath>
@@ -10,6 +10,14 @@
 #include <appear/subspace/flow.h>
 
 namespace appear::test {
+
+// The same displacement everywhere.
+inline Flow constantFlow(int w, int h, float dx, float dy) {
+    Flow f(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) f.set(x, y, dx, dy);
+    return f;
+}
 
 // A sum of a few low-frequency sinusoids per axis, at most `amplitude` pixels.
 inline Flow smoothWarp(int w, int h, double amplitude, uint32_t seed) {

@@ -4,10 +4,12 @@
 // blobs on a mid-grey ground), for the alignment tests: patches are distinctive, so the true
 // correspondence is the unique best match.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
 
+#include <appear/color/convert_image.h>
 #include <appear/image/image.h>
 
 namespace appear::test {
@@ -34,6 +36,19 @@ inline Image texturedLab(int w, int h, uint32_t seed, int blobs = 60) {
             p[0] = float(L), p[1] = float(a), p[2] = float(b);
         }
     return img;
+}
+
+// The same as opaque linear RGBA, clamped to [0, 1].
+inline Image texturedRgba(int size, uint32_t seed, int blobs = 40) {
+    const Image lab = texturedLab(size, size, seed, blobs);
+    Image rgb(size, size, 3);
+    labToLinearRgbImage(lab.view(), rgb.view(), 1);
+    Image out(size, size, 4);
+    for (int64_t i = 0; i < rgb.pixelCount(); ++i) {
+        for (int c = 0; c < 3; ++c) out.data()[4 * i + c] = std::clamp(rgb.data()[3 * i + c], 0.0f, 1.0f);
+        out.data()[4 * i + 3] = 1.0f;
+    }
+    return out;
 }
 
 }  // namespace appear::test

@@ -44,6 +44,9 @@ struct PointMove {
     double fromX = 0, fromY = 0, toX = 0, toY = 0;
 };
 
+// Moves given in an image's own pixels, on the canvas of `canvasSize` that toCanvas puts it on.
+std::vector<PointMove> movesOnCanvas(const std::vector<PointMove>& moves, int width, int height, int canvasSize);
+
 // The query as the subspace sees it, and what the user asked for, all on the reference grid at
 // the subspace's resolution.
 struct EditTarget {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <appear/image/image.h>
+#include <appear/subspace/canvas.h>
 #include <appear/subspace/collection_alignment.h>
 
 namespace appear {
@@ -39,6 +40,13 @@ struct Subspace {
     std::vector<std::vector<float>> coordinates;  // per training image, its coordinates
 
     int pixels() const { return resolution * resolution; }
+    // The canvas this subspace's images live on (its size and background).
+    CanvasParams canvasParams() const {
+        CanvasParams c;
+        c.size = canvasSize;
+        for (int k = 0; k < 3; ++k) c.background[k] = background[k];
+        return c;
+    }
     int dimension() const { return 5 * pixels(); }
     int size() const { return int(basis.size()); }
     void validate() const;  // sizes consistent, every value finite; throws InputError

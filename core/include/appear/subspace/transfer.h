@@ -27,4 +27,9 @@ struct TransferParams {
 Image transferEdit(const Subspace& subspace, const Image& query, const Flow& toQuery, const std::vector<float>& guidance,
                    const TransferParams& params = {}, int nthreads = 0);
 
+// The same for a query image at its own size (any, 3 or 4 channels): put on a canvas at its own
+// resolution, edited there, and cut back to its frame (RGBA, the image's size).
+Image transferToImage(const Subspace& subspace, ConstImageView image, const Flow& toQuery, const std::vector<float>& guidance,
+                      const TransferParams& params = {}, int nthreads = 0);
+
 }  // namespace appear
