@@ -13,6 +13,7 @@
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/collection_alignment.h>
 #include <appear/subspace/edit.h>
+#include <appear/subspace/query_alignment.h>
 #include <appear/subspace/subspace.h>
 #include <appear/subspace/subspace_render.h>
 #include <appear/subspace/suggest.h>
@@ -98,7 +99,9 @@ std::string subspaceSection(DemoContext& ctx) {
     const oiio::LoadedImage q = oiio::readImage(queryPath.string());
     const Image query = asRgba(q.image.view());
     const Image queryCanvas = toCanvas(query.view(), s.canvasParams(), ctx.threads);
-    const Flow toQuery = alignQuery(s, queryCanvas, PairwiseParams{}, ctx.threads);
+    const TrainingSet training{canvases, al};
+    const QueryAlignment queryAlignment = alignQuery(s, &training, queryCanvas, CollectionParams{}, ctx.threads);
+    const Flow& toQuery = queryAlignment.toQuery;
     const int w = query.width(), h = query.height();
     // A red stroke across the middle of the body; a move lifting the tail a little.
     Image strokes(w, h, 4, 0.0f);

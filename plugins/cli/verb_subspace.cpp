@@ -9,12 +9,16 @@
 #include <nlohmann/json.hpp>
 
 #include <appear/files/output_guard.h>
+#include <appear/files/strokes_json.h>
 #include <appear/files/subspace_file.h>
 #include <appear/oiio/image_io.h>
 #include <appear/subspace/baselines.h>
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/collection_alignment.h>
+#include <appear/image/draw.h>
 #include <appear/subspace/edit.h>
+#include <appear/subspace/image_edit.h>
+#include <appear/subspace/instance.h>
 #include <appear/subspace/subspace.h>
 #include <appear/subspace/subspace_render.h>
 #include <appear/subspace/suggest.h>
@@ -23,6 +27,7 @@
 #include <appear/util/timer.h>
 
 #include "alignment_sheet.h"
+#include "graph_picture.h"
 #include "batch.h"
 #include "contact_sheet.h"
 #include "input_list.h"
@@ -39,7 +44,7 @@ struct BuildOptions {
     int size = 256, threads = 0;
     SubspaceParams subspace;
     CollectionParams alignment;
-    bool json = false;
+    bool json = false, withoutImages = false;
 };
 
 int runBuild(const BuildOptions& o) {
@@ -65,6 +70,7 @@ int runBuild(const BuildOptions& o) {
     file.subspace = s;
     file.record.images = inputs, file.record.kept = al.kept, file.record.ssim = al.ssim;
     file.record.reference = al.graph.reference, file.record.alignment = o.alignment.toString();
+    if (!o.withoutImages) file.training = TrainingSet{canvases, al};
     if (!o.sheet.empty()) oiio::writeImage(o.sheet, alignmentSheet(canvases, al, 1, o.threads).view());
     files::writeSubspaceFile(o.out, file);
     const VarianceExplained v10 = varianceExplained(s, 10), v20 = varianceExplained(s, 20), v30 = varianceExplained(s, 30);
@@ -117,10 +123,28 @@ int runInspect(const InspectOptions& o) {
             oiio::writeImage(basis, contactSheet(tiles, 3).view());
             written.push_back(basis);
         }
+        if (!f.training.empty()) {
+            const std::string graph = (std::filesystem::path(o.outDir) / "graph.png").string();
+            oiio::writeImage(graph, alignmentGraphPicture(f.training.canvases, f.training.alignment).view());
+            written.push_back(graph);
+            const std::string sheet = (std::filesystem::path(o.outDir) / "alignment.png").string();
+            oiio::writeImage(sheet, alignmentSheet(f.training.canvases, f.training.alignment, 1).view());
+            written.push_back(sheet);
+        }
     }
     std::vector<int> ms;
     for (int m : {1, 2, 5, 10, 20, 30})
         if (m <= s.size() || m == 1) ms.push_back(m);
+    // The alignment graph's shortest-path tree: which image each was aligned to, and the edge.
+    nlohmann::json tree = nlohmann::json::array();
+    if (!f.training.empty()) {
+        const AlignmentGraph& g = f.training.alignment.graph;
+        for (int i = 0; i < g.size(); ++i)
+            tree.push_back({{"image", f.record.images[size_t(i)]},
+                            {"aligned_to", i == g.reference ? nlohmann::json() : nlohmann::json(f.record.images[size_t(g.parent[size_t(i)])])},
+                            {"edge", i == g.reference ? 0.0 : g.edge[size_t(i)][size_t(g.parent[size_t(i)])]},
+                            {"path_length", g.pathLength[size_t(i)]}});
+    }
     if (o.json) {
         nlohmann::json table = nlohmann::json::array();
         for (int m : ms) {
@@ -130,7 +154,8 @@ int runInspect(const InspectOptions& o) {
         fmt::print("{}\n", nlohmann::json({{"file", o.file}, {"resolution", s.resolution}, {"colour_weight", s.colourWeight},
                                            {"basis_vectors", s.size()}, {"eigenvalues", s.eigenvalues}, {"variance_explained", table},
                                            {"images", f.record.images}, {"kept", f.record.kept}, {"ssim", f.record.ssim},
-                                           {"reference", f.record.reference}, {"alignment", f.record.alignment}, {"written", written}})
+                                           {"reference", f.record.reference}, {"alignment", f.record.alignment},
+                                           {"training_set", !f.training.empty()}, {"alignment_tree", tree}, {"written", written}})
                                .dump(2));
         return 0;
     }
@@ -141,6 +166,17 @@ int runInspect(const InspectOptions& o) {
     for (int m : ms) {
         const VarianceExplained v = varianceExplained(s, m);
         fmt::print("{:>4} {:>7.1f}% {:>7.1f}% {:>11.1f}%\n", m, 100 * v.total, 100 * v.colour, 100 * v.deformation);
+    }
+    if (!f.training.empty()) {
+        const AlignmentGraph& g = f.training.alignment.graph;
+        fmt::print("alignment tree (image <- aligned to, edge distance + ε in ΔE):\n");
+        for (int i = 0; i < g.size(); ++i)
+            if (i != g.reference)
+                fmt::print("  {} <- {} ({:.2f}){}\n", std::filesystem::path(f.record.images[size_t(i)]).filename().string(),
+                           std::filesystem::path(f.record.images[size_t(g.parent[size_t(i)])]).filename().string(),
+                           g.edge[size_t(i)][size_t(g.parent[size_t(i)])], f.record.kept[size_t(i)] ? "" : ", left out");
+    } else {
+        fmt::print("no training set kept (built with --without-images): no alignment graph to show\n");
     }
     for (const std::string& w : written) fmt::print("wrote {}\n", w);
     return 0;
@@ -154,114 +190,197 @@ TransferParams transferFor(const std::string& what) {
     return tp;
 }
 
+// Where the edit goes: the whole image (no mask) or an instance marked in a larger photograph.
+struct PlacementOptions {
+    std::string mask, clone;
+    double margin = 0.1;
+};
+
+struct Placement {
+    std::vector<float> mask;  // empty: the image is the instance
+    PasteMode mode = PasteMode::InPlace;
+    int dx = 0, dy = 0;
+    double margin = 0.1;
+};
+
+void addPlacementOptions(CLI::App* cmd, PlacementOptions& o) {
+    cmd->add_option("--mask", o.mask, "The instance in a larger photograph: a grey image of its size, white on the instance (soft edges allowed)");
+    cmd->add_option("--clone", o.clone, "DX,DY: paste the edited instance as an additional one, displaced by (DX, DY) pixels, instead of in place");
+    cmd->add_option("--margin", o.margin, "Room around a masked instance for shape edits, of its size")->capture_default_str()->check(CLI::Range(0.0, 2.0));
+}
+
+// The mask is read as stored values (not sRGB-decoded): 0 outside, 1 on the instance.
+Image readMask(const std::string& path) {
+    if (path.empty()) return Image();
+    oiio::ReadOptions linear;
+    linear.encoding = oiio::ColorEncoding::Linear;
+    return oiio::readImage(path, linear).image;
+}
+
+Placement placementFor(const PlacementOptions& o, const Image& mask, int width, int height) {
+    Placement p;
+    p.margin = o.margin;
+    if (!o.clone.empty()) {
+        char tail = 0;
+        if (std::sscanf(o.clone.c_str(), "%d,%d%c", &p.dx, &p.dy, &tail) != 2)
+            throw InputError("--clone '" + o.clone + "': expected DX,DY in pixels, e.g. 180,0");
+        p.mode = PasteMode::Clone;
+    }
+    if (!mask.empty()) {
+        if (mask.width() != width || mask.height() != height)
+            throw InputError(o.mask + ": the mask is " + std::to_string(mask.width()) + "x" + std::to_string(mask.height()) + " but the image is " +
+                             std::to_string(width) + "x" + std::to_string(height));
+        p.mask.resize(size_t(mask.pixelCount()));
+        for (std::ptrdiff_t i = 0; i < mask.pixelCount(); ++i) p.mask[size_t(i)] = mask.data()[i * mask.channels()];
+    }
+    return p;
+}
+
+// NAME.png -> NAME-what.png, next to the output.
+std::string sidecar(const std::string& out, const std::string& what) {
+    const std::filesystem::path p(out);
+    return (p.parent_path() / (p.stem().string() + "-" + what + p.extension().string())).string();
+}
+
+std::vector<std::string> pathNames(const files::SubspaceFile& file, const std::vector<int>& path) {
+    std::vector<std::string> names;
+    for (int i : path) names.push_back(size_t(i) < file.record.images.size() ? file.record.images[size_t(i)] : std::to_string(i));
+    return names;
+}
+
 struct SuggestOptions {
     BatchOptions batch;
     std::string subspace, what = "both";
     SuggestionParams params;
+    PlacementOptions placement;
 };
 
 int runSuggest(const SuggestOptions& o) {
     const TransferParams tp = transferFor(o.what);
     o.params.validate();
     const files::SubspaceFile file = files::readSubspaceFile(o.subspace);
-    const Subspace& s = file.subspace;
+    const CollectionParams alignment = CollectionParams::fromString(file.record.alignment);
+    const Image mask = readMask(o.placement.mask);
     const int threads = o.batch.threadsPerJob();
     return runBatch("subspace suggest", o.batch, ".png", [&](const std::string& in, const std::string& out) {
         const oiio::LoadedImage img = oiio::readImage(in);
-        const Image canvas = toCanvas(img.image.view(), s.canvasParams(), threads);
-        const Flow toQuery = alignQuery(s, canvas, PairwiseParams{}, threads);
-        // The query's own coordinates: its projection, no strokes, no moves.
-        const std::vector<float> x = solveEdit(s, editTarget(s, canvas, toQuery, Image(), {}, EditParams{}, threads), EditParams{});
-        const std::vector<Suggestion> suggestions = suggest(s, x, o.params);
+        const Placement pl = placementFor(o.placement, mask, img.image.width(), img.image.height());
+        const InstanceCut cut = cutOut(img.image.view(), pl.mask, ImageEdit{}, pl.margin);
+        const ImageSuggestions sg = suggestForImage(file.subspace, &file.training, cut.instance.view(), o.params, tp, alignment, threads);
         std::vector<Image> pictures;
-        for (const Suggestion& sg : suggestions) pictures.push_back(transferToImage(s, img.image.view(), toQuery, reconstruct(s, sg.coordinates), tp, threads));
+        for (const Image& p : sg.pictures) pictures.push_back(placeEdited(img.image.view(), pl.mask, cut, p, pl.mode, pl.dx, pl.dy, threads));
         std::vector<SheetTile> tiles = {{img.image.view(), std::nullopt}};
         for (const Image& p : pictures) tiles.push_back({p.view(), std::nullopt});
         oiio::writeImage(out, contactSheet(tiles, int(std::min<size_t>(tiles.size(), 5))).view());
         BatchResult r;
-        r.row["suggestions"] = suggestions.size();
-        r.row["directions"] = suggestionDirections(s, o.params.varianceShare);
+        r.row["suggestions"] = sg.suggestions.size();
+        r.row["directions"] = suggestionDirections(file.subspace, o.params.varianceShare);
+        r.row["alignment_path"] = pathNames(file, sg.alignment.path);
         nlohmann::json steps = nlohmann::json::array();
-        for (const Suggestion& sg : suggestions) steps.push_back({{"direction", sg.direction}, {"step_sigma", sg.step}});
+        for (const Suggestion& x : sg.suggestions) steps.push_back({{"direction", x.direction}, {"step_sigma", x.step}});
         r.row["steps"] = steps;
-        r.summary = fmt::format("{} suggestions along {} directions ({})", suggestions.size(), r.row["directions"].get<int>(), o.what);
+        r.summary = fmt::format("{} suggestions along {} directions ({})", sg.suggestions.size(), r.row["directions"].get<int>(), o.what);
         return r;
     });
 }
 
 struct EditOptions {
-    std::string query, subspace, strokes, out, guidance, baseline;
-    std::vector<std::string> moves;  // "FX,FY:TX,TY" in query pixels
+    BatchOptions batch;
+    std::string subspace, strokes;
+    std::vector<std::string> moves;  // "FX,FY:TX,TY" in image pixels
     EditParams edit;
-    bool shapeOnly = false, colourOnly = false, json = false;
-    int threads = 0;
+    PlacementOptions placement;
+    bool shapeOnly = false, colourOnly = false, guidance = false, baseline = false;
 };
 
 PointMove parseMove(const std::string& text) {
     PointMove m;
     char tail = 0;
     if (std::sscanf(text.c_str(), "%lf,%lf:%lf,%lf%c", &m.fromX, &m.fromY, &m.toX, &m.toY, &tail) != 4)
-        throw InputError("--move '" + text + "': expected FX,FY:TX,TY in the query's pixels, e.g. 120,80:130,60");
+        throw InputError("--move '" + text + "': expected FX,FY:TX,TY in the image's pixels, e.g. 120,80:130,60");
     return m;
 }
 
+// The strokes as given: an RGBA image (one size for every input) or JSON polylines (painted at
+// each input's size).
+struct StrokeInput {
+    Image image;
+    std::vector<Stroke> polylines;
+    std::string path;
+
+    Image at(int width, int height) const {
+        if (!polylines.empty()) return paintStrokes(width, height, polylines);
+        if (image.empty()) return Image();
+        if (image.width() != width || image.height() != height)
+            throw InputError(path + ": the strokes are " + std::to_string(image.width()) + "x" + std::to_string(image.height()) +
+                             " but the image is " + std::to_string(width) + "x" + std::to_string(height));
+        return image;
+    }
+};
+
+StrokeInput readStrokes(const std::string& path) {
+    StrokeInput s;
+    s.path = path;
+    if (path.empty()) return s;
+    if (std::filesystem::path(path).extension() == ".json") {
+        s.polylines = files::readStrokesJson(path);
+        return s;
+    }
+    const oiio::LoadedImage st = oiio::readImage(path);
+    if (!st.hasAlpha) throw InputError(path + ": the strokes need an alpha channel (transparent where there is no stroke)");
+    s.image = st.image;
+    return s;
+}
+
 int runEdit(const EditOptions& o) {
-    if (!oiio::canWriteFormat(o.out)) throw InputError(o.out + ": no image writer for this extension");
-    std::vector<std::string> inputs = {o.query, o.subspace};
-    if (!o.strokes.empty()) inputs.push_back(o.strokes);
-    files::requireNotAnInput(o.out, inputs, false);
-    if (!o.guidance.empty()) files::requireNotAnInput(o.guidance, inputs, false);
-    if (!o.baseline.empty()) files::requireNotAnInput(o.baseline, inputs, false);
     if (o.shapeOnly && o.colourOnly) throw InputError("--shape-only and --colour-only exclude each other");
+    if (!o.batch.out.empty() && !oiio::canWriteFormat(o.batch.out)) throw InputError(o.batch.out + ": no image writer for this extension");
     std::vector<PointMove> moves;
     for (const std::string& m : o.moves) moves.push_back(parseMove(m));
+    o.edit.validate();
     const files::SubspaceFile file = files::readSubspaceFile(o.subspace);
     const Subspace& s = file.subspace;
-    const oiio::LoadedImage q = oiio::readImage(o.query);
-    const int w = q.image.width(), h = q.image.height();
-    Image strokes;
-    if (!o.strokes.empty()) {
-        const oiio::LoadedImage st = oiio::readImage(o.strokes);
-        if (st.image.width() != w || st.image.height() != h)
-            throw InputError(o.strokes + ": the strokes are " + std::to_string(st.image.width()) + "x" + std::to_string(st.image.height()) +
-                             " but the query is " + std::to_string(w) + "x" + std::to_string(h));
-        if (!st.hasAlpha) throw InputError(o.strokes + ": the strokes need an alpha channel (transparent where there is no stroke)");
-        strokes = st.image;
-    }
-    const Image queryCanvas = toCanvas(q.image.view(), s.canvasParams(), o.threads);
-    Timer timer;
-    const Flow toQuery = alignQuery(s, queryCanvas, PairwiseParams{}, o.threads);
-    const double alignSeconds = timer.seconds();
-    Timer solveTimer;
-    const EditTarget target = editTarget(s, queryCanvas, toQuery, strokes.empty() ? Image() : toCanvas(strokes.view(), s.canvasParams(), o.threads),
-                                         movesOnCanvas(moves, w, h, s.canvasSize), o.edit, o.threads);
-    const std::vector<float> x = solveEdit(s, target, o.edit);
-    const std::vector<float> guidance = reconstruct(s, x);
-    const double solveSeconds = solveTimer.seconds();
-    Timer transferTimer;
-    TransferParams tp;
-    tp.applyShape = !o.colourOnly, tp.applyColour = !o.shapeOnly;
-    const Image cropped = transferToImage(s, q.image.view(), toQuery, guidance, tp, o.threads);
-    const double transferSeconds = transferTimer.seconds();
-    if (!o.baseline.empty()) {
-        // The common approach on the same input: strokes spread edge-aware (domain transform),
-        // then the moves as a rigid MLS deformation, at the query's resolution.
-        Image common = asRgba(q.image.view());
-        if (!strokes.empty()) common = propagateStrokes(common.view(), strokes.view(), StrokePropagationParams{}, o.threads);
-        if (!moves.empty()) common = warpByFlow(common.view(), rigidMlsFlow(w, h, moves, o.threads), o.threads);
-        oiio::writeImage(o.baseline, common.view());
-    }
-    if (!o.guidance.empty()) oiio::writeImage(o.guidance, renderVector(s, guidance, o.threads).view());
-    oiio::writeImage(o.out, cropped.view());  // RGBA: the query's alpha, moved with its shape
-    if (o.json) {
-        fmt::print("{}\n", nlohmann::json({{"output", o.out}, {"coordinates", x}, {"moves", moves.size()}, {"strokes", !o.strokes.empty()},
-                                           {"seconds", {{"align", alignSeconds}, {"solve", solveSeconds}, {"transfer", transferSeconds}}}})
-                               .dump(2));
-    } else {
-        fmt::print("{}: edited within {} ({} basis vectors; align {:.2f} s, solve {:.1f} ms, transfer {:.2f} s)\n", o.out, o.subspace,
-                   s.size(), alignSeconds, 1000 * solveSeconds, transferSeconds);
-    }
-    return 0;
+    const CollectionParams alignment = CollectionParams::fromString(file.record.alignment);
+    const StrokeInput strokes = readStrokes(o.strokes);
+    const Image mask = readMask(o.placement.mask);
+    std::vector<std::string> inputs = {o.subspace};
+    if (!o.strokes.empty()) inputs.push_back(o.strokes);
+    if (!o.placement.mask.empty()) inputs.push_back(o.placement.mask);
+    const int threads = o.batch.threadsPerJob();
+    return runBatch("subspace edit", o.batch, "", [&](const std::string& in, const std::string& out) {
+        for (const std::string& p : {out, sidecar(out, "guidance"), sidecar(out, "baseline")}) files::requireNotAnInput(p, inputs, false);
+        const oiio::LoadedImage img = oiio::readImage(in);
+        const int w = img.image.width(), h = img.image.height();
+        const Placement pl = placementFor(o.placement, mask, w, h);
+        ImageEdit request;
+        request.strokes = strokes.at(w, h), request.moves = moves, request.edit = o.edit;
+        request.transfer.applyShape = !o.colourOnly, request.transfer.applyColour = !o.shapeOnly;
+        const InstanceCut cut = cutOut(img.image.view(), pl.mask, request, pl.margin);
+        const ImageEditResult r = editImage(s, &file.training, cut.instance.view(), cut.edit, alignment, threads);
+        const Image result = placeEdited(img.image.view(), pl.mask, cut, r.edited, pl.mode, pl.dx, pl.dy, threads);
+        if (o.baseline) {
+            // The common approach on the same instance and input: strokes spread edge-aware (domain
+            // transform), then the moves as a rigid MLS deformation, placed the same way.
+            Image common = cut.instance;
+            if (!cut.edit.strokes.empty()) common = propagateStrokes(common.view(), cut.edit.strokes.view(), StrokePropagationParams{}, threads);
+            if (!cut.edit.moves.empty())
+                common = warpByFlow(common.view(), rigidMlsFlow(common.width(), common.height(), cut.edit.moves, threads), threads);
+            oiio::writeImage(sidecar(out, "baseline"), placeEdited(img.image.view(), pl.mask, cut, common, pl.mode, pl.dx, pl.dy, threads).view());
+        }
+        if (o.guidance) oiio::writeImage(sidecar(out, "guidance"), renderVector(s, r.guidance, threads).view());
+        oiio::writeImage(out, result.view());
+        BatchResult b;
+        b.row["coordinates"] = r.coordinates;
+        b.row["moves"] = moves.size();
+        b.row["strokes"] = !o.strokes.empty();
+        b.row["alignment_path"] = pathNames(file, r.alignment.path);
+        b.row["seconds"] = {{"align", r.alignSeconds}, {"solve", r.solveSeconds}, {"transfer", r.transferSeconds}};
+        if (!pl.mask.empty()) b.row["instance"] = {{"x", cut.box.x}, {"y", cut.box.y}, {"width", cut.box.width}, {"height", cut.box.height}};
+        b.summary = fmt::format("{} basis vectors, aligned through {} image{}; align {:.2f} s, solve {:.1f} ms, transfer {:.2f} s", s.size(),
+                                r.alignment.path.size(), r.alignment.path.size() == 1 ? "" : "s", r.alignSeconds, 1000 * r.solveSeconds,
+                                r.transferSeconds);
+        return b;
+    });
 }
 
 }  // namespace
@@ -284,6 +403,8 @@ void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
         cmd->add_option("--levels", o->alignment.pair.levels, "Coarse-to-fine levels of the pairwise search (1: exhaustive)")->capture_default_str();
         cmd->add_option("--search-radius", o->alignment.pair.searchRadius, "Search window half-size, fraction of the canvas")->capture_default_str();
         cmd->add_option("--threads", o->threads, "Threads (0: all cores)")->capture_default_str();
+        cmd->add_flag("--without-images", o->withoutImages, "Keep only the subspace, not the class's canvases and flows (a smaller file; new images "
+                                                            "are then aligned directly to the reference, and inspect cannot draw the alignment)");
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
         cmd->footer("Examples:\n"
                     "  appear subspace build fish/ -o fish.subspace --sheet fish-alignment.png\n"
@@ -292,24 +413,27 @@ void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
     }
     {
         auto o = std::make_shared<EditOptions>();
-        auto* cmd = verb->add_subcommand("edit", "Edit a new image of the class by colour strokes and point moves, kept plausible by the subspace");
-        cmd->add_option("query", o->query, "Image to edit (an instance of the class; alpha is used when present)")->required();
+        auto* cmd = verb->add_subcommand("edit", "Edit new images of the class by colour strokes and point moves, kept plausible by the subspace");
+        addBatchOptions(cmd, o->batch);
         cmd->add_option("--subspace", o->subspace, "The class's subspace (.subspace)")->required();
-        cmd->add_option("--strokes", o->strokes, "Colour strokes: an RGBA image of the query's size, opaque where painted");
-        cmd->add_option("--move", o->moves, "FX,FY:TX,TY: the point (FX, FY) of the query should go to (TX, TY), in its pixels (repeat)");
+        cmd->add_option("--strokes", o->strokes, "Colour strokes: an RGBA image of the image's size, opaque where painted, or JSON polylines (.json: "
+                                                 "{\"strokes\": [{\"colour\": \"#c83c28\", \"width\": 12, \"opacity\": 1, \"points\": [[x, y], ...]}]})");
+        cmd->add_option("--move", o->moves, "FX,FY:TX,TY: the point (FX, FY) of the image should go to (TX, TY), in its pixels (repeat)");
         cmd->add_option("--mu", o->edit.prior, "Weight of the prior μ (0: data only)")->capture_default_str();
         cmd->add_option("--stroke-weight", o->edit.strokeWeight, "Weight of stroke pixels against the rest")->capture_default_str();
         cmd->add_flag("--colourise", o->edit.colourise, "Only the strokes constrain colour (colourising a grey image)");
-        cmd->add_flag("--shape-only", o->shapeOnly, "Apply only the edit's shape (keep the query's colours)");
-        cmd->add_flag("--colour-only", o->colourOnly, "Apply only the edit's colour (keep the query's shape)");
-        cmd->add_option("--guidance", o->guidance, "Also write the subspace's guidance (the plausible instance it found)");
-        cmd->add_option("--baseline", o->baseline, "Also write the common approach for comparison: strokes spread edge-aware (domain transform), moves as a rigid MLS deformation");
-        cmd->add_option("-o,--output", o->out, "Edited image")->required();
-        cmd->add_option("--threads", o->threads, "Threads (0: all cores)")->capture_default_str();
-        cmd->add_flag("--json", o->json, "Report as JSON on stdout");
+        cmd->add_flag("--shape-only", o->shapeOnly, "Apply only the edit's shape (keep the image's colours)");
+        cmd->add_flag("--colour-only", o->colourOnly, "Apply only the edit's colour (keep the image's shape)");
+        addPlacementOptions(cmd, o->placement);
+        cmd->add_flag("--guidance", o->guidance, "Also write NAME-guidance.png next to the output: the plausible instance the subspace found");
+        cmd->add_flag("--baseline", o->baseline, "Also write NAME-baseline.png: the common approach for comparison (strokes spread edge-aware by the "
+                                                 "domain transform, moves as a rigid MLS deformation)");
         cmd->footer("Examples:\n"
                     "  appear subspace edit pear.png --subspace pears.subspace --strokes red-spot.png -o pear-red.png\n"
-                    "  appear subspace edit fish.png --subspace fish.subspace --move 200,90:210,60 --shape-only -o fish-bent.png");
+                    "  appear subspace edit fish.png --subspace fish.subspace --move 200,90:210,60 --shape-only --baseline -o fish-bent.png\n"
+                    "  appear subspace edit reef.jpg --mask reef-fish-mask.png --subspace fish.subspace --strokes spots.json -o reef-edited.jpg\n"
+                    "  appear subspace edit reef.jpg --mask reef-fish-mask.png --subspace fish.subspace --clone 300,40 -o reef-two-fish.jpg\n"
+                    "  appear subspace edit frames/ --subspace match.subspace --move 40,10:60,10 --out-dir bent --jobs 2");
         cmd->callback([o, &exit] { exit.value = runEdit(*o); });
     }
     {
@@ -320,16 +444,18 @@ void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
         cmd->add_option("--what", o->what, "What the suggestions change: colour, shape or both")->capture_default_str();
         cmd->add_option("--share", o->params.varianceShare, "Directions: the fewest covering this share of the variance")->capture_default_str();
         cmd->add_option("--radius-scale", o->params.radiusScale, "Sphere radius, relative to the most extreme training image")->capture_default_str();
+        addPlacementOptions(cmd, o->placement);
         cmd->footer("Examples:\n"
                     "  appear subspace suggest fish.png --subspace fish.subspace -o fish-ideas.png\n"
+                    "  appear subspace suggest reef.jpg --mask reef-fish-mask.png --subspace fish.subspace -o reef-ideas.png\n"
                     "  appear subspace suggest photos/ --subspace pears.subspace --what colour --out-dir ideas --jobs 2");
         cmd->callback([o, &exit] { exit.value = runSuggest(*o); });
     }
     {
         auto o = std::make_shared<InspectOptions>();
-        auto* cmd = verb->add_subcommand("inspect", "Show a subspace: variance explained, and its mean and principal directions as pictures");
+        auto* cmd = verb->add_subcommand("inspect", "Show a subspace: variance explained, the alignment tree, and its mean, principal directions, graph and alignments as pictures");
         cmd->add_option("file", o->file, "Subspace (.subspace)")->required();
-        cmd->add_option("--out-dir", o->outDir, "Write mean.png and basis.png (rows: directions at -2σ, mean, +2σ) here");
+        cmd->add_option("--out-dir", o->outDir, "Write mean.png, basis.png (rows: directions at -2σ, mean, +2σ), and with a training set graph.png (the alignment tree) and alignment.png (the alignments, coloured by SSIM) here");
         cmd->add_option("--directions", o->directions, "Directions in basis.png")->capture_default_str()->check(CLI::Range(1, 50));
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
         cmd->footer("Example:\n  appear subspace inspect fish.subspace --out-dir fish-inspect");

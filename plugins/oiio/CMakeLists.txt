@@ -1,8 +1,8 @@
 # ImageBuf / file <-> core image. No mathematics here: colour decoding calls core.
-add_library(appear_oiio src/image_io.cpp src/white_balance.cpp src/manifold_filters.cpp src/imagebuf_access.cpp)
+add_library(appear_oiio src/image_io.cpp src/white_balance.cpp src/manifold_filters.cpp src/subspace_filters.cpp src/imagebuf_access.cpp)
 add_library(appear::oiio ALIAS appear_oiio)
 target_include_directories(appear_oiio PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(appear_oiio PUBLIC appear::image appear::files appear::balance appear::manifold OpenImageIO::OpenImageIO PRIVATE appear::color OpenImageIO::OpenImageIO
+target_link_libraries(appear_oiio PUBLIC appear::image appear::files appear::balance appear::manifold appear::subspace OpenImageIO::OpenImageIO PRIVATE appear::color OpenImageIO::OpenImageIO
   appear::build_flags)
 
 # cmf.imageio.so: the OIIO format plugin for .cmf (stock iinfo / oiiotool / iv read manifolds).

@@ -6,6 +6,9 @@
 //    graph without the confidence terms (no curvature factor, no agreement check). End-point
 //    error over the reference's object and success rate (mean error below 1% of the canvas).
 //    Writes alignment_ground_truth.csv.
+//    Then a query (a family member held out of the class) aligned directly, through the class's
+//    graph, and through the graph as a .subspace file keeps it (8-bit canvases, flows on 64²):
+//    writes query_alignment.csv.
 // 2. Accuracy vs time of one pairwise alignment (a neighbour pair of one family, known flow):
 //    search window, coarse-to-fine levels and patch size; the exhaustive single-level search is
 //    the reference the pyramid is compared with. Writes alignment_sweep.csv/.png.
@@ -19,7 +22,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <appear/color/convert_image.h>
+#include <appear/files/subspace_file.h>
 #include <appear/subspace/alignment_ground_truth.h>
+#include <appear/subspace/query_alignment.h>
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/subspace.h>
 #include <appear/util/timer.h>
@@ -74,6 +80,55 @@ int main(int argc, char** argv) {
         }
     }
     std::printf("alignment ground truth: %s/alignment_ground_truth.csv\n", opt.outDir.c_str());
+
+    // 1b. A new image (a query to edit) aligned to a class's reference: directly, or through the
+    //     class's graph (alignQuery with the training set: one pairwise alignment to the query's
+    //     graph neighbour, composed with that image's stored flow). The family's two ends are held
+    //     out as queries; the class is the rest.
+    {
+        std::ofstream qa(opt.outDir + "/query_alignment.csv");
+        qa << "class,query,route,path_images,epe_px,seconds\n";
+        for (const auto& [name, canvas] : bases) {
+            const SyntheticCollection truth = makeSyntheticCollection(canvas.view(), sp, 2);
+            const int n = int(truth.labs.size());
+            // The synthetic images as opaque RGBA canvases: canvasLab gives back their CIELAB.
+            auto rgba = [&](int k) {
+                Image rgb(size, size, 3);
+                labToLinearRgbImage(truth.labs[size_t(k)].view(), rgb.view(), 2);
+                return asRgba(rgb.view());
+            };
+            std::vector<int> members;
+            std::vector<Image> canvases, labs;
+            for (int k = 1; k + 1 < n; ++k) members.push_back(k), canvases.push_back(rgba(k)), labs.push_back(truth.labs[size_t(k)]);
+            const CollectionAlignment al = alignCollection(labs, CollectionParams{}, 2);
+            const float white[3] = {1, 1, 1};
+            const Subspace sub = buildSubspace(canvases, al, SubspaceParams{}, white, 2);
+            const TrainingSet training{canvases, al};
+            // The same training set as a .subspace file keeps it: 8-bit canvases, flows on 64².
+            files::SubspaceFile file;
+            file.subspace = sub, file.training = training;
+            for (size_t i = 0; i < canvases.size(); ++i) file.record.images.push_back(std::to_string(i));
+            file.record.kept = al.kept, file.record.ssim = al.ssim, file.record.reference = al.graph.reference;
+            const files::SubspaceFile stored = files::decodeSubspaceFile(files::encodeSubspaceFile(file), "sweep");
+            const int ref = members[size_t(al.graph.reference)];
+            for (int q : {0, n - 1}) {
+                const Image query = rgba(q);
+                const Flow truthFlow = trueFlow(truth.deformation[size_t(ref)], truth.deformation[size_t(q)], 2);
+                for (int route = 0; route < 3; ++route) {
+                    const TrainingSet* via = route == 0 ? nullptr : route == 1 ? &training : &stored.training;
+                    const char* label = route == 0 ? "direct" : route == 1 ? "graph" : "graph (from file)";
+                    Timer t;
+                    const QueryAlignment r = alignQuery(sub, via, query, CollectionParams{}, 2);
+                    const double seconds = t.seconds();
+                    const double epe = meanEndPointError(r.toQuery, truthFlow, truth.object[size_t(ref)]);
+                    qa << name << "," << q << "," << label << "," << r.path.size() << "," << epe << "," << seconds << "\n";
+                    std::printf("%-8s query %2d %-17s through %zu image(s): EPE %.2f px, %.2f s\n", name.c_str(), q, label, r.path.size(), epe,
+                                seconds);
+                }
+            }
+        }
+        std::printf("query alignment: %s/query_alignment.csv\n", opt.outDir.c_str());
+    }
 
     // Parts 2 and 3 use the fish (textured) when it is there: the apricot is a flat disc whose
     // interior no patch can match (part 1 shows it).

@@ -15,9 +15,9 @@ foreach(_script ${_scripts})
     ENVIRONMENT "${_env}" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
 
-add_executable(appear_integration_oiio oiio_io_test.cpp oiio_wb_test.cpp oiio_filters_test.cpp)
+add_executable(appear_integration_oiio oiio_io_test.cpp oiio_wb_test.cpp oiio_filters_test.cpp oiio_subspace_test.cpp)
 target_include_directories(appear_integration_oiio PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/support)
-target_link_libraries(appear_integration_oiio PRIVATE appear::oiio appear::manifold appear::color
+target_link_libraries(appear_integration_oiio PRIVATE appear::oiio appear::manifold appear::subspace appear::color
   OpenImageIO::OpenImageIO GTest::gtest GTest::gtest_main appear::build_flags)
 gtest_discover_tests(appear_integration_oiio TEST_PREFIX "integration.oiio."
   PROPERTIES LABELS integration ENVIRONMENT "APPEAR_SAMPLES=${APPEAR_SAMPLES_DIR}"

@@ -27,6 +27,47 @@ std::string CollectionParams::toString() const {
     return s.str();
 }
 
+CollectionParams CollectionParams::fromString(const std::string& text) {
+    CollectionParams p;
+    PairwiseParams& q = p.pair;
+    std::istringstream in(text);
+    std::string token;
+    while (in >> token) {
+        const size_t eq = token.find('=');
+        const std::string key = token.substr(0, eq);
+        std::istringstream value(eq == std::string::npos ? std::string() : token.substr(eq + 1));
+        double v = 0;
+        if (!(value >> v) || !value.eof()) throw InputError("alignment settings: '" + token + "' is not key=number");
+        auto flag = [&](bool& b) { b = v != 0; };
+        auto integer = [&](int& i) {
+            if (v != std::floor(v) || std::abs(v) > 1e6) throw InputError("alignment settings: '" + token + "' needs a whole number");
+            i = int(v);
+        };
+        if (key == "r") q.searchRadius = v;
+        else if (key == "l") integer(q.patchRadius);
+        else if (key == "sigma_s") q.patchSigma = v;
+        else if (key == "w_mag") q.magnitudeWeight = v;
+        else if (key == "gamma") q.agreementGamma = v;
+        else if (key == "threshold") q.confidenceThreshold = v;
+        else if (key == "curvature") flag(q.useCurvature);
+        else if (key == "agreement") flag(q.useAgreement);
+        else if (key == "sigma_d") q.blurSigmaD = v;
+        else if (key == "sigma_c") q.blurSigmaC = v;
+        else if (key == "blur_levels") integer(q.blurLevels);
+        else if (key == "rigid") integer(q.rigidSize);
+        else if (key == "levels") integer(q.levels);
+        else if (key == "refine") integer(q.refineRadius);
+        else if (key == "distance_size") integer(p.distanceSize);
+        else if (key == "s") p.poolingFraction = v;
+        else if (key == "epsilon") p.epsilon = v;
+        else if (key == "min_ssim") p.minSsim = v;
+        else if (key == "indirect") flag(p.indirect);
+        else throw InputError("alignment settings: unknown key '" + key + "'");
+    }
+    p.validate();
+    return p;
+}
+
 namespace {
 
 // SSIM of two canvases composited over their background (the Lab images' colours), sRGB-encoded.
@@ -41,6 +82,14 @@ double canvasSsim(const Image& labA, const Image& labB, int nthreads) {
 
 }  // namespace
 
+Image distanceImage(const Image& lab, const CollectionParams& params, int nthreads) {
+    const int w = lab.width(), h = lab.height(), ds = params.distanceSize, longer = std::max({w, h, 1});
+    const int dw = std::max(1, int(std::lround(double(w) * ds / longer))), dh = std::max(1, int(std::lround(double(h) * ds / longer)));
+    return resize(lab.view(), dw, dh, nthreads);
+}
+
+int poolingPixels(const CollectionParams& params) { return std::max(1, int(std::lround(params.poolingFraction * params.distanceSize))); }
+
 CollectionAlignment alignCollection(const std::vector<Image>& labs, const CollectionParams& params, int nthreads,
                                     const ProgressCallback& progress) {
     params.validate();
@@ -51,11 +100,9 @@ CollectionAlignment alignCollection(const std::vector<Image>& labs, const Collec
             throw InputError("collection alignment: image " + std::to_string(i) + " differs in size from image 0 (put all on one canvas)");
     const int w = labs[0].width(), h = labs[0].height();
     // Distances at a small size.
-    const int ds = params.distanceSize;
-    const int dw = std::max(1, int(std::lround(double(w) * ds / std::max(w, h)))), dh = std::max(1, int(std::lround(double(h) * ds / std::max(w, h))));
-    const int s = std::max(1, int(std::lround(params.poolingFraction * ds)));
+    const int s = poolingPixels(params);
     std::vector<Image> small;
-    for (const Image& l : labs) small.push_back(resize(l.view(), dw, dh, nthreads));
+    for (const Image& l : labs) small.push_back(distanceImage(l, params, nthreads));
     std::vector<std::vector<double>> dist(n, std::vector<double>(n, 0.0));
     const int64_t pairs = int64_t(n) * int64_t(n - 1) / 2;
     int64_t done = 0;

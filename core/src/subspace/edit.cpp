@@ -136,15 +136,6 @@ std::vector<PointMove> movesOnCanvas(const std::vector<PointMove>& moves, int wi
     return out;
 }
 
-Flow alignQuery(const Subspace& s, const Image& query, const PairwiseParams& params, int nthreads) {
-    if (query.width() != s.canvasSize || query.height() != s.canvasSize || query.channels() != 4)
-        throw InputError("edit: the query must be an RGBA canvas of the subspace's size");
-    const CanvasParams cp = s.canvasParams();
-    const Image ref = canvasLab(s.reference.view(), cp, nthreads), q = canvasLab(query.view(), cp, nthreads);
-    // a = the query, b = the reference: ba lies on the reference's grid and points into the query.
-    return alignPair(q.view(), ref.view(), params, nthreads).ba;
-}
-
 std::vector<float> solveEdit(const Subspace& s, const EditTarget& t, const EditParams& params) {
     params.validate();
     const size_t d = size_t(s.dimension());

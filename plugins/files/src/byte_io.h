@@ -88,13 +88,21 @@ public:
     // be `version`; returns the u16 flags that follow (the format checks which it knows).
     // `kind` names the format in messages, e.g. "a .cmf file".
     uint16_t opening(std::string_view signature, const char* kind, uint16_t version) {
+        return openingOf(signature, kind, version, version).flags;
+    }
+    // The same for a format that still reads older versions, oldest to newest.
+    struct Opening {
+        uint16_t version = 0, flags = 0;
+    };
+    Opening openingOf(std::string_view signature, const char* kind, uint16_t oldest, uint16_t newest) {
         if (m_b.size() < signature.size() || m_b.substr(0, signature.size()) != signature)
             fail(std::string("not ") + kind + " (bad signature)");
         take(signature.size(), "signature");
         const uint16_t v = u16("version");
-        if (v != version)
-            fail("format version " + std::to_string(v) + " is not supported (this build reads version " + std::to_string(version) + ")");
-        return u16("flags");
+        if (v < oldest || v > newest)
+            fail("format version " + std::to_string(v) + " is not supported (this build reads version " +
+                 (oldest == newest ? std::to_string(newest) : std::to_string(oldest) + " to " + std::to_string(newest)) + ")");
+        return {v, u16("flags")};
     }
     // The closing every binary format shares: a CRC-32 of everything before it, and nothing after.
     void checksum() {

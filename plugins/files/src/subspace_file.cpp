@@ -7,6 +7,8 @@
 
 #include <appear/files/atomic_file.h>
 #include <appear/files/histogram_file.h>
+#include <appear/color/srgb.h>
+#include <appear/subspace/alignment_graph.h>
 #include <appear/util/error.h>
 
 #include "byte_io.h"
@@ -76,6 +78,16 @@ std::string encodeSubspaceFile(const SubspaceFile& f) {
     h["ssim"] = rec.ssim;
     h["reference"] = rec.reference;
     h["alignment"] = rec.alignment;
+    const TrainingSet& t = f.training;
+    const size_t n = t.canvases.size();
+    const int flowSize = std::min(kTrainingFlowSize, s.canvasSize);
+    if (!t.empty()) {
+        t.validate(s);
+        if (n != rec.images.size()) throw InputError("subspace: the training set must hold every image of the build record");
+        // The graph's edge weights (distance + ε) as they were used, in full double precision: the
+        // reader rebuilds the graph from them with ε = 0 and gets the same reference and tree.
+        h["training"] = {{"images", n}, {"flow_size", flowSize}, {"edges", t.alignment.graph.edge}};
+    }
     const std::string header = h.dump(1);
 
     std::string raw;
@@ -86,6 +98,18 @@ std::string encodeSubspaceFile(const SubspaceFile& f) {
         putFloats(raw, x);
     }
     putFloats(raw, s.reference.values());
+    for (size_t i = 0; i < n; ++i)
+        for (const Flow* flow : {&t.alignment.backward[i], &t.alignment.forward[i]})
+            putFloats(raw, resizeFlow(*flow, flowSize, flowSize).field.values());
+    for (const Image& c : t.canvases)
+        for (std::ptrdiff_t p = 0; p < c.pixelCount(); ++p) {
+            const float* v = c.data() + 4 * p;
+            // Colour sRGB-encoded, alpha linear, 8 bits each: enough to align to and to look at.
+            for (int k = 0; k < 4; ++k) {
+                const float e = k < 3 ? srgbEncodeF(v[k]) : v[k];
+                raw.push_back(char(uint8_t(std::lround(255.0f * std::clamp(std::isfinite(e) ? e : 0.0f, 0.0f, 1.0f)))));
+            }
+        }
     const std::string packed = detail::deflateBytes(raw, 6, "subspace");
 
     std::string out(kMagic, sizeof kMagic);
@@ -101,7 +125,8 @@ std::string encodeSubspaceFile(const SubspaceFile& f) {
 
 SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what) {
     Reader r(bytes, what);
-    if (r.opening(std::string_view(kMagic, sizeof kMagic), "a .subspace file", kSubspaceVersion) != 0) r.fail("unknown flags set");
+    const auto opening = r.openingOf(std::string_view(kMagic, sizeof kMagic), "a .subspace file", 1, kSubspaceVersion);
+    if (opening.flags != 0) r.fail("unknown flags set");
     const uint32_t headerSize = r.u32("header length");
     if (headerSize > kMaxHeader) r.fail("the header is too long");
     const std::string_view headerText = r.take(headerSize, "header");
@@ -112,8 +137,9 @@ SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what)
 
     SubspaceFile f;
     Subspace& s = f.subspace;
-    size_t kept = 0;
-    int m = 0;
+    size_t kept = 0, trainingImages = 0;
+    int m = 0, flowSize = 0;
+    std::vector<std::vector<double>> edges;
     try {
         const json h = json::parse(headerText);
         if (h.at("format") != "appear subspace") r.fail("the header is not an appear subspace header");
@@ -134,6 +160,13 @@ SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what)
         f.record.ssim = h.at("ssim").get<std::vector<double>>();
         f.record.reference = h.at("reference").get<int>();
         f.record.alignment = h.at("alignment").get<std::string>();
+        if (h.contains("training")) {
+            if (opening.version < 2) r.fail("a version 1 file cannot hold a training set");
+            const json& t = h.at("training");
+            trainingImages = t.at("images").get<size_t>();
+            flowSize = t.at("flow_size").get<int>();
+            edges = t.at("edges").get<std::vector<std::vector<double>>>();
+        }
     } catch (const json::exception& e) {
         r.fail(std::string("the header is not the documented JSON (") + e.what() + ")");
     }
@@ -152,7 +185,14 @@ SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what)
 
     const size_t d = size_t(5) * size_t(s.resolution) * size_t(s.resolution);
     const size_t canvasValues = size_t(4) * size_t(s.canvasSize) * size_t(s.canvasSize);
-    const size_t expected = 4 * (d * (1 + size_t(m)) + kept * size_t(m) + canvasValues);
+    if (trainingImages > 0) {
+        if (trainingImages != f.record.images.size() || edges.size() != trainingImages)
+            r.fail("the training set must hold every image of the build record, with a row of graph edges each");
+        if (flowSize < 2 || flowSize > s.canvasSize) r.fail("the training flow size is out of range");
+    }
+    const size_t flowValues = size_t(2) * size_t(flowSize) * size_t(flowSize);
+    const size_t expected = 4 * (d * (1 + size_t(m)) + kept * size_t(m) + canvasValues) +
+                            trainingImages * (4 * 2 * flowValues + canvasValues);
     if (rawSize != expected) r.fail("the payload size does not match the header");
     if (expected > 1100 * size_t(packed.size()) + 1024) r.fail("the payload is too short for the sizes the header gives");
     std::string raw;
@@ -163,11 +203,36 @@ SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what)
     for (size_t k = 0; k < kept; ++k) s.coordinates.push_back(takeFloats(raw, pos, size_t(m), r, "coordinates"));
     s.reference = Image(s.canvasSize, s.canvasSize, 4);
     s.reference.values() = takeFloats(raw, pos, canvasValues, r, "reference canvas");
+    TrainingSet& t = f.training;
+    std::vector<Flow> small;
+    for (size_t i = 0; i < 2 * trainingImages; ++i) {
+        small.emplace_back(flowSize, flowSize);
+        small.back().field.values() = takeFloats(raw, pos, flowValues, r, "training flows");
+    }
+    for (size_t i = 0; i < trainingImages; ++i) {
+        Image c(s.canvasSize, s.canvasSize, 4);
+        for (size_t v = 0; v < canvasValues; ++v, ++pos) {
+            const float e = float(uint8_t(raw[pos])) / 255.0f;
+            c.values()[v] = v % 4 < 3 ? srgbDecodeF(e) : e;
+        }
+        t.canvases.push_back(std::move(c));
+    }
     try {
         s.validate();
+        if (trainingImages > 0) {
+            t.alignment.graph = buildAlignmentGraph(edges, 0.0);
+            for (size_t i = 0; i < trainingImages; ++i) {
+                t.alignment.backward.push_back(resizeFlow(small[2 * i], s.canvasSize, s.canvasSize));
+                t.alignment.forward.push_back(resizeFlow(small[2 * i + 1], s.canvasSize, s.canvasSize));
+            }
+            t.alignment.ssim = f.record.ssim, t.alignment.kept = f.record.kept;
+            t.validate(s);
+        }
     } catch (const InputError& e) {
         r.fail(e.what());
     }
+    if (trainingImages > 0 && t.alignment.graph.reference != f.record.reference)
+        r.fail("the training set's graph does not give the recorded reference");
     return f;
 }
 

@@ -1,5 +1,7 @@
 #include "imagebuf_access.h"
 
+#include <algorithm>
+
 #include <OpenImageIO/imagebufalgo.h>
 
 namespace appear::oiio::detail {
@@ -14,6 +16,46 @@ bool readRgb(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out, const char* w
     rgb.chbegin = 0, rgb.chend = 3;
     if (!src.get_pixels(rgb, OIIO::TypeDesc::FLOAT, out.data())) {
         src.errorfmt("{}: cannot read the pixels of {}", what, src.name());
+        return false;
+    }
+    return true;
+}
+
+bool readPixels(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out, const char* what) {
+    if (src.nchannels() < 3) {
+        src.errorfmt("{}: {} has {} channel(s); RGB or RGBA is needed", what, src.name(), src.nchannels());
+        return false;
+    }
+    const int c = std::min(src.nchannels(), 4);
+    out = Image(roi.width(), roi.height(), c);
+    OIIO::ROI r = roi;
+    r.chbegin = 0, r.chend = c;
+    if (!src.get_pixels(r, OIIO::TypeDesc::FLOAT, out.data())) {
+        src.errorfmt("{}: cannot read the pixels of {}", what, src.name());
+        return false;
+    }
+    return true;
+}
+
+bool writePixels(OIIO::ImageBuf& dst, OIIO::ROI roi, const Image& pixels, const char* what) {
+    if (pixels.width() != roi.width() || pixels.height() != roi.height()) {
+        dst.errorfmt("{}: the result does not match the region", what);
+        return false;
+    }
+    if (!dst.initialized()) {
+        OIIO::ImageSpec spec(roi.width(), roi.height(), pixels.channels(), OIIO::TypeDesc::FLOAT);
+        spec.x = roi.xbegin, spec.y = roi.ybegin;
+        spec.full_x = spec.x, spec.full_y = spec.y, spec.full_width = spec.width, spec.full_height = spec.height;
+        if (pixels.channels() == 4) spec.alpha_channel = 3;
+        dst.reset(spec);
+    } else if (dst.nchannels() < pixels.channels()) {
+        dst.errorfmt("{}: {} has {} channels, the result {}", what, dst.name(), dst.nchannels(), pixels.channels());
+        return false;
+    }
+    OIIO::ROI r = roi;
+    r.chbegin = 0, r.chend = pixels.channels();
+    if (!dst.set_pixels(r, OIIO::TypeDesc::FLOAT, pixels.data())) {
+        dst.errorfmt("{}: cannot write the result", what);
         return false;
     }
     return true;

@@ -24,6 +24,13 @@ bool readChannel0(const OIIO::ImageBuf* buf, const OIIO::ImageBuf& src, OIIO::RO
 // >= 0.5 is in (NaN is outside); empty when `mask` is null.
 bool readMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<uint8_t>& out, const char* what);
 
+// The ROI's pixels as RGB, or RGBA when src has a 4th channel (further channels are left out).
+bool readPixels(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out, const char* what);
+
+// dst over the ROI = `pixels` (all its channels). An uninitialised dst becomes a float buffer of
+// the ROI with pixels' channels; an existing one must have at least as many channels.
+bool writePixels(OIIO::ImageBuf& dst, OIIO::ROI roi, const Image& pixels, const char* what);
+
 // dst over the ROI = src with its first three channels replaced by `rgb` (further channels pass
 // through); an uninitialised dst becomes the ROI, as in ImageBufAlgo.
 bool writeRgb(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, OIIO::ROI roi, const Image& rgb, const char* what);

@@ -25,7 +25,10 @@ struct CollectionParams {
     double minSsim = 0.3;
     bool indirect = true;           // false: align every image directly to the reference
     void validate() const;
-    std::string toString() const;
+    std::string toString() const;  // "key=value ...", the pairwise settings first
+    // The settings toString wrote; keys it does not name keep their defaults. Throws InputError
+    // for an unknown key or a value that does not parse or validate.
+    static CollectionParams fromString(const std::string& text);
 };
 
 struct CollectionAlignment {
@@ -38,6 +41,11 @@ struct CollectionAlignment {
     std::vector<bool> kept;
     int edgesAligned = 0;      // pairwise alignments run
 };
+
+// The graph's distance works on small versions of the canvases: distanceSize on the longer side,
+// pooled over s = poolingFraction of it (at least 1 pixel).
+Image distanceImage(const Image& lab, const CollectionParams& params, int nthreads = 0);
+int poolingPixels(const CollectionParams& params);
 
 // labs: the class's working canvases in CIELAB (canvasLab), all of one size. Throws InputError
 // for no images or sizes that differ.

@@ -73,11 +73,6 @@ EditTarget editTarget(const Subspace& subspace, const PreparedQuery& query, cons
 EditTarget editTarget(const Subspace& subspace, const Image& query, const Flow& toQuery, const Image& strokes,
                       const std::vector<PointMove>& moves, const EditParams& params, int nthreads = 0);
 
-// The query's alignment to the subspace's reference (the backward flow: reference grid into the
-// query, canvas pixels), by one pairwise alignment. The subspace file keeps the reference, not
-// the whole class, so a query is aligned directly rather than through the class's graph.
-Flow alignQuery(const Subspace& subspace, const Image& queryCanvas, const PairwiseParams& params, int nthreads = 0);
-
 // The coordinates x (subspace.size() values) of the closest plausible point. Solved from the
 // m x m normal equations in double by a complete orthogonal decomposition, so that μ = 0 with too
 // few constraints gives the minimum-norm x instead of a failure. Finite for any finite target.

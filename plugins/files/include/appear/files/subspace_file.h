@@ -4,17 +4,22 @@
 #include <string_view>
 #include <vector>
 
+#include <appear/subspace/query_alignment.h>
 #include <appear/subspace/subspace.h>
 
 namespace appear::files {
 
-// The .subspace format, version 1 (specified in docs/subspace.md): a class's shape and colour
+// The .subspace format, version 2 (specified in docs/subspace.md): a class's shape and colour
 // subspace with everything needed to use it on its own: the settings, the reference canvas, the
 // mean, basis and eigenvalues, the training images' coordinates, and a record of how it was
-// built (image names, which were kept, their alignment SSIM, the alignment settings). A JSON
-// header (readable with any JSON tool) and a deflated little-endian float payload; a CRC-32
-// covers the file.
-constexpr int kSubspaceVersion = 1;
+// built (image names, which were kept, their alignment SSIM, the alignment settings). Version 2
+// may also keep the training set (the images' canvases in 8-bit sRGB, the graph's distances, and
+// each image's flows to and from the reference at flow_size², bicubic back to the canvas on
+// reading), so that queries are aligned through the graph and the alignment can be inspected.
+// A JSON header (readable with any JSON tool) and a deflated little-endian payload; a CRC-32
+// covers the file. Version 1 files (no training set) are still read.
+constexpr int kSubspaceVersion = 2;
+constexpr int kTrainingFlowSize = 64;  // the stored flows' grid (docs/subspace.md: what it costs)
 
 struct SubspaceRecord {
     std::vector<std::string> images;  // as given to the build, in order
@@ -27,6 +32,7 @@ struct SubspaceRecord {
 struct SubspaceFile {
     Subspace subspace;
     SubspaceRecord record;
+    TrainingSet training;  // empty: not kept (version 1, or built without it)
 };
 
 std::string encodeSubspaceFile(const SubspaceFile& file);
