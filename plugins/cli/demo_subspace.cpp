@@ -13,6 +13,8 @@
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/collection_alignment.h>
 #include <appear/subspace/edit.h>
+#include <appear/subspace/image_edit.h>
+#include <appear/subspace/instance.h>
 #include <appear/subspace/query_alignment.h>
 #include <appear/subspace/subspace.h>
 #include <appear/subspace/subspace_render.h>
@@ -21,6 +23,7 @@
 #include <appear/util/timer.h>
 
 #include "alignment_sheet.h"
+#include "graph_picture.h"
 #include "contact_sheet.h"
 #include "demo_sections.h"
 #include "html_report.h"
@@ -33,6 +36,22 @@ namespace fs = std::filesystem;
 
 std::string figure(const std::string& src, const std::string& caption) {
     return "<figure class=big><img src=\"" + htmlEscape(src) + "\"><figcaption>" + caption + "</figcaption></figure>";
+}
+
+struct Shown {
+    std::string name;  // file name in the section's folder
+    ConstImageView image;
+    std::string caption;
+};
+
+// Writes each picture into the section's folder and returns them as a row of figures.
+std::string shownRow(const std::string& dir, const std::vector<Shown>& pictures) {
+    std::string html = "<div class=thumbs>";
+    for (const Shown& p : pictures) {
+        oiio::writeImage(dir + "/" + p.name, p.image);
+        html += figure("subspace/" + p.name, p.caption);
+    }
+    return html + "</div>\n";
 }
 
 }  // namespace
@@ -84,6 +103,10 @@ std::string subspaceSection(DemoContext& ctx) {
     html += "<p>Alignments (like Fig. 6.12): per image, the input, the reference in its shape (forward), the input in the "
             "reference's shape (backward) over a strip coloured by SSIM (dark: close to the reference).</p>\n"
             "<figure class=big><img src=\"subspace/alignment.png\" style=\"max-width:100%;max-height:none\"></figure>\n";
+    oiio::writeImage(dir + "/graph.png", alignmentGraphPicture(canvases, al, 96, ctx.threads).view());
+    html += "<p>The alignment graph's shortest-path tree (<code>appear subspace inspect --out-dir</code>): the reference at the top, "
+            "each fish joined to the one it was aligned to, thicker for a closer pair, framed in its SSIM colour.</p>\n"
+            "<figure class=big><img src=\"subspace/graph.png\" style=\"max-width:100%;max-height:none\"></figure>\n";
     html += "<table><tr><th>m</th><th>colour</th><th>deformation</th></tr>\n";
     for (int m : {1, 2, 5, 10}) {
         const VarianceExplained v = varianceExplained(s, m);
@@ -102,6 +125,9 @@ std::string subspaceSection(DemoContext& ctx) {
     const TrainingSet training{canvases, al};
     const QueryAlignment queryAlignment = alignQuery(s, &training, queryCanvas, CollectionParams{}, ctx.threads);
     const Flow& toQuery = queryAlignment.toQuery;
+    std::vector<std::string> route;
+    for (int i : queryAlignment.path) route.push_back(names[size_t(i)]);
+    report["query_alignment_path"] = route;
     const int w = query.width(), h = query.height();
     // A red stroke across the middle of the body; a move lifting the tail a little.
     Image strokes(w, h, 4, 0.0f);
@@ -117,19 +143,21 @@ std::string subspaceSection(DemoContext& ctx) {
     const Image byMove = transferToImage(s, query.view(), toQuery, reconstruct(s, solveEdit(s, moveTarget, EditParams{})), shapeOnly, ctx.threads);
     const Image commonColour = propagateStrokes(query.view(), strokes.view(), StrokePropagationParams{}, ctx.threads);
     const Image commonShape = warpByFlow(query.view(), rigidMlsFlow(w, h, {moveInQuery}, ctx.threads), ctx.threads);
-    oiio::writeImage(dir + "/query.png", query.view());
-    oiio::writeImage(dir + "/strokes.png", strokes.view());
-    oiio::writeImage(dir + "/edit-strokes.png", byStrokes.view());
-    oiio::writeImage(dir + "/common-strokes.png", commonColour.view());
-    oiio::writeImage(dir + "/edit-move.png", byMove.view());
-    oiio::writeImage(dir + "/common-move.png", commonShape.view());
     html += "<h3>Edits of a new fish</h3>\n<p>Colour: a red stroke; the subspace edit (colour applied, shape kept) against "
             "the common approach, an edge-aware spread of the stroke by the domain transform (Gastal &amp; Oliveira 2011). "
             "Shape: one move lifting the tail; the subspace edit (shape applied) against a rigid MLS deformation (Schaefer "
-            "et al. 2006) with the same move (<code>appear subspace edit --baseline</code>).</p>\n<div class=thumbs>" +
-            figure("subspace/query.png", "query") + figure("subspace/strokes.png", "stroke") +
-            figure("subspace/edit-strokes.png", "subspace edit") + figure("subspace/common-strokes.png", "domain transform") +
-            figure("subspace/edit-move.png", "subspace edit, tail lifted") + figure("subspace/common-move.png", "rigid MLS") + "</div>\n";
+            "et al. 2006) with the same move (<code>appear subspace edit --baseline</code>).</p>\n" +
+            shownRow(dir, {{"query.png", query.view(), "query"},
+                           {"strokes.png", strokes.view(), "stroke"},
+                           {"edit-strokes.png", byStrokes.view(), "subspace edit"},
+                           {"common-strokes.png", commonColour.view(), "domain transform"},
+                           {"edit-move.png", byMove.view(), "subspace edit, tail lifted"},
+                           {"common-move.png", commonShape.view(), "rigid MLS"}});
+    std::string routeText;
+    for (const std::string& r : route) routeText += (routeText.empty() ? "" : " &rarr; ") + htmlEscape(r);
+    html += "<p>The new fish joined the class's graph; its shortest path to the reference: query &rarr; " + routeText +
+            ". It was aligned pairwise to the first image on it only, then along that image's stored flow (the .subspace file "
+            "keeps the class's canvases and flows).</p>\n";
 
     // Suggestions for the query.
     const std::vector<float> x = solveEdit(s, editTarget(s, prepared, Image(), {}, EditParams{}, ctx.threads), EditParams{});
@@ -144,8 +172,57 @@ std::string subspaceSection(DemoContext& ctx) {
                         "<figure class=big><img src=\"subspace/suggestions.png\" style=\"max-width:100%;max-height:none\"></figure>\n",
                         ideas.size());
 
+    // A complex image (thesis §6.3.3): the query and the seahorse on a sea of a gradient; the query
+    // marked by its mask, recoloured in place, and cloned beside itself with a suggested new shape.
+    {
+        const int W = 4 * w, H = 2 * h;
+        Image sea(W, H, 3);
+        for (int y = 0; y < H; ++y)
+            for (int px = 0; px < W; ++px) {
+                const float t = float(y) / float(H);
+                sea.at(px, y, 0) = 0.08f + 0.1f * (1 - t), sea.at(px, y, 1) = 0.2f + 0.3f * (1 - t), sea.at(px, y, 2) = 0.35f + 0.4f * (1 - t);
+            }
+        const int qx = w / 4, qy = h / 2;
+        std::vector<float> none(size_t(W) * size_t(H), 0.0f), mask(size_t(W) * size_t(H), 0.0f);
+        Image photo = pasteInstance(sea.view(), none, PixelBox{0, 0, w, h}, query, PasteMode::Clone, qx, qy, ctx.threads);
+        const std::string seahorse = fishDir + "/seahorse.png";
+        if (fs::exists(seahorse)) {
+            const Image horse = asRgba(oiio::readImage(seahorse).image.view());
+            const int hx = W - horse.width() - w / 8, hy = std::max(0, H - horse.height() - h / 8);
+            if (hx >= 0 && horse.height() <= H)
+                photo = pasteInstance(photo.view(), none, PixelBox{0, 0, horse.width(), horse.height()}, horse, PasteMode::Clone, hx, hy, ctx.threads);
+        }
+        for (int y = 0; y < h; ++y)
+            for (int px = 0; px < w; ++px) mask[size_t(qy + y) * size_t(W) + size_t(qx + px)] = query.at(px, y, 3);
+        // The stroke moved with the fish into the photograph.
+        ImageEdit recolour;
+        recolour.strokes = Image(W, H, 4, 0.0f);
+        for (int y = 0; y < h; ++y)
+            for (int px = 0; px < w; ++px)
+                for (int k = 0; k < 4; ++k) recolour.strokes.at(qx + px, qy + y, k) = strokes.at(px, y, k);
+        recolour.transfer = colourOnly;
+        const InstanceCut cut = cutOut(photo.view(), mask, recolour);
+        const ImageEditResult inPlace = editImage(s, &training, cut.instance.view(), cut.edit, CollectionParams{}, ctx.threads);
+        const Image recoloured = placeEdited(photo.view(), mask, cut, inPlace.edited, PasteMode::InPlace, 0, 0, ctx.threads);
+        const ImageSuggestions shapes = suggestForImage(s, &training, cut.instance.view(), SuggestionParams{}, shapeOnly, CollectionParams{}, ctx.threads);
+        Image cloned = photo;
+        if (!shapes.pictures.empty())
+            cloned = placeEdited(photo.view(), mask, cut, shapes.pictures[0], PasteMode::Clone, w + w / 4, -h / 3, ctx.threads);
+        Image maskImage(W, H, 1);
+        maskImage.values() = mask;
+        html += "<h3>An instance in a larger image (thesis &sect;6.3.3)</h3>\n<p>The new fish marked by a mask in a larger image "
+                "(here composed on a gradient with the seahorse), recoloured in place by the same stroke, and cloned beside itself "
+                "with the first shape suggestion (<code>appear subspace edit PHOTO --mask MASK</code>, <code>--clone DX,DY</code>). "
+                "Pixels away from the instance are untouched.</p>\n" +
+                shownRow(dir, {{"photo.png", photo.view(), "photograph"},
+                               {"photo-mask.png", maskImage.view(), "mask"},
+                               {"photo-recoloured.png", recoloured.view(), "recoloured in place"},
+                               {"photo-clone.png", cloned.view(), "clone, new shape"}});
+    }
+
     // The sweep's figures, when scripts/bench has run.
     const std::string gt = ctx.benchDir.empty() ? "" : csvTable(ctx.benchDir + "/alignment_ground_truth.csv");
+    const std::string qa = ctx.benchDir.empty() ? "" : csvTable(ctx.benchDir + "/query_alignment.csv");
     if (gt.empty()) {
         html += "<p>The alignment ground truth and accuracy-vs-time figures appear here after <code>scripts/bench</code>.</p>\n";
     } else {
@@ -156,6 +233,10 @@ std::string subspaceSection(DemoContext& ctx) {
                 "<p>Accuracy against time of one pairwise alignment (levels, search window, patch, refine radius): "
                 "<a href=\"bench/alignment_sweep.png\">alignment_sweep.png</a>, <a href=\"bench/alignment_sweep.csv\">CSV</a>; a "
                 "class built end to end: </p>\n" + csvTable(ctx.benchDir + "/subspace_build.csv");
+        if (!qa.empty())
+            html += "<p>A new image aligned to the class: the family's two ends held out as queries, aligned directly to the "
+                    "reference, through the graph, and through the graph as the .subspace file keeps it (8-bit canvases, flows "
+                    "on 64&sup2;); end-point error against the true flow:</p>\n" + qa;
     }
     ctx.report["subspace"] = report;
     if (ctx.progress) ctx.progress(1.0, "subspace: done");

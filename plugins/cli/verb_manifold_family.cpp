@@ -13,6 +13,7 @@
 #include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
 
+#include "all_or_nothing.h"
 #include "manifold_acquire.h"
 #include "manifold_verbs.h"
 
@@ -67,23 +68,12 @@ int runFamily(const FamilyOptions& o) {
     const ManifoldFamily family(ts, ms);  // validates before anything is written
     // Everything is built before the first file is written, and a failed write removes what this
     // run wrote: a family is complete or absent.
-    std::vector<std::string> written;
-    try {
-        for (size_t i = 0; i < entries.size(); ++i) {
-            const std::string path = (index.parent_path() / entries[i].file).string();
-            files::writeCmf(path, ms[i]);
-            written.push_back(path);
-        }
-        if (!o.picture.empty()) {
-            oiio::writeImage(o.picture, renderFamily(family, 256, 128));
-            written.push_back(o.picture);
-        }
-        files::writeFileAtomic(o.out, files::encodeFamily(o.reduce.className, entries));
-    } catch (...) {
-        std::error_code ec;
-        for (const std::string& w : written) std::filesystem::remove(w, ec);
-        throw;
-    }
+    AllOrNothing written;
+    for (size_t i = 0; i < entries.size(); ++i)
+        written.write((index.parent_path() / entries[i].file).string(), [&](const std::string& p) { files::writeCmf(p, ms[i]); });
+    if (!o.picture.empty()) written.write(o.picture, [&](const std::string& p) { oiio::writeImage(p, renderFamily(family, 256, 128)); });
+    written.write(o.out, [&](const std::string& p) { files::writeFileAtomic(p, files::encodeFamily(o.reduce.className, entries)); });
+    written.commit();
     if (o.json) {
         nlohmann::json members = nlohmann::json::array();
         for (const auto& e : entries) members.push_back({{"t", e.t}, {"file", e.file}, {"inputs", e.inputs.size()}});

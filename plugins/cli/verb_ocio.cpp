@@ -20,6 +20,7 @@
 #include <appear/util/timer.h>
 
 #include "batch.h"
+#include "all_or_nothing.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -94,17 +95,9 @@ struct PendingFile {
 };
 
 void writeAll(const std::vector<PendingFile>& files) {
-    std::vector<std::string> written;
-    try {
-        for (const PendingFile& f : files) {
-            files::writeFileAtomic(f.path, f.bytes);
-            written.push_back(f.path);
-        }
-    } catch (...) {
-        std::error_code ec;
-        for (const std::string& p : written) fs::remove(p, ec);
-        throw;
-    }
+    AllOrNothing out;
+    for (const PendingFile& f : files) out.write(f.path, [&](const std::string& p) { files::writeFileAtomic(p, f.bytes); });
+    out.commit();
 }
 
 struct BakeVerbOptions {

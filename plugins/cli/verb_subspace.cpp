@@ -27,6 +27,7 @@
 #include <appear/util/timer.h>
 
 #include "alignment_sheet.h"
+#include "all_or_nothing.h"
 #include "graph_picture.h"
 #include "batch.h"
 #include "contact_sheet.h"
@@ -71,8 +72,11 @@ int runBuild(const BuildOptions& o) {
     file.record.images = inputs, file.record.kept = al.kept, file.record.ssim = al.ssim;
     file.record.reference = al.graph.reference, file.record.alignment = o.alignment.toString();
     if (!o.withoutImages) file.training = TrainingSet{canvases, al};
-    if (!o.sheet.empty()) oiio::writeImage(o.sheet, alignmentSheet(canvases, al, 1, o.threads).view());
-    files::writeSubspaceFile(o.out, file);
+    AllOrNothing written;
+    if (!o.sheet.empty())
+        written.write(o.sheet, [&](const std::string& p) { oiio::writeImage(p, alignmentSheet(canvases, al, 1, o.threads).view()); });
+    written.write(o.out, [&](const std::string& p) { files::writeSubspaceFile(p, file); });
+    written.commit();
     const VarianceExplained v10 = varianceExplained(s, 10), v20 = varianceExplained(s, 20), v30 = varianceExplained(s, 30);
     size_t kept = 0;
     for (bool k : al.kept) kept += k;
@@ -343,7 +347,9 @@ int runEdit(const EditOptions& o) {
     const CollectionParams alignment = CollectionParams::fromString(file.record.alignment);
     const StrokeInput strokes = readStrokes(o.strokes);
     const Image mask = readMask(o.placement.mask);
-    std::vector<std::string> inputs = {o.subspace};
+    // Nothing this verb writes (the outputs and their sidecars) may be one of its inputs.
+    std::vector<std::string> inputs = expandInputs(o.batch.inputs);
+    inputs.push_back(o.subspace);
     if (!o.strokes.empty()) inputs.push_back(o.strokes);
     if (!o.placement.mask.empty()) inputs.push_back(o.placement.mask);
     const int threads = o.batch.threadsPerJob();
@@ -358,6 +364,7 @@ int runEdit(const EditOptions& o) {
         const InstanceCut cut = cutOut(img.image.view(), pl.mask, request, pl.margin);
         const ImageEditResult r = editImage(s, &file.training, cut.instance.view(), cut.edit, alignment, threads);
         const Image result = placeEdited(img.image.view(), pl.mask, cut, r.edited, pl.mode, pl.dx, pl.dy, threads);
+        AllOrNothing written;
         if (o.baseline) {
             // The common approach on the same instance and input: strokes spread edge-aware (domain
             // transform), then the moves as a rigid MLS deformation, placed the same way.
@@ -365,10 +372,12 @@ int runEdit(const EditOptions& o) {
             if (!cut.edit.strokes.empty()) common = propagateStrokes(common.view(), cut.edit.strokes.view(), StrokePropagationParams{}, threads);
             if (!cut.edit.moves.empty())
                 common = warpByFlow(common.view(), rigidMlsFlow(common.width(), common.height(), cut.edit.moves, threads), threads);
-            oiio::writeImage(sidecar(out, "baseline"), placeEdited(img.image.view(), pl.mask, cut, common, pl.mode, pl.dx, pl.dy, threads).view());
+            const Image placedCommon = placeEdited(img.image.view(), pl.mask, cut, common, pl.mode, pl.dx, pl.dy, threads);
+            written.write(sidecar(out, "baseline"), [&](const std::string& p) { oiio::writeImage(p, placedCommon.view()); });
         }
-        if (o.guidance) oiio::writeImage(sidecar(out, "guidance"), renderVector(s, r.guidance, threads).view());
-        oiio::writeImage(out, result.view());
+        if (o.guidance) written.write(sidecar(out, "guidance"), [&](const std::string& p) { oiio::writeImage(p, renderVector(s, r.guidance, threads).view()); });
+        written.write(out, [&](const std::string& p) { oiio::writeImage(p, result.view()); });
+        written.commit();
         BatchResult b;
         b.row["coordinates"] = r.coordinates;
         b.row["moves"] = moves.size();

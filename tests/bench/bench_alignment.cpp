@@ -12,6 +12,7 @@
 #include <appear/subspace/alignment_ground_truth.h>
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/edit.h>
+#include <appear/subspace/instance.h>
 #include <appear/subspace/pairwise_alignment.h>
 #include <appear/subspace/transfer.h>
 
@@ -135,6 +136,31 @@ void BM_Transfer1M(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * query.pixelCount());
 }
 BENCHMARK(BM_Transfer1M)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Pasting an edited 1-MPixel instance back into a 12-MPixel photograph (thesis §6.3.3): in place
+// (the old instance's pixels filled by push-pull around it first) against a clone (compositing
+// only). The edit and its transfer are measured above.
+void BM_PasteInstance12M(benchmark::State& state) {
+    const Class& c = class24();
+    CanvasParams full;
+    full.size = 1024;
+    const Image instance = toCanvas(c.canvases[5].view(), full, 2);
+    constexpr int W = 4000, H = 3000, X = 1500, Y = 900;
+    Image photo(W, H, 3, 0.3f);
+    std::vector<float> mask(size_t(W) * H, 0.0f);
+    for (int y = 0; y < 1024; ++y)
+        for (int x = 0; x < 1024; ++x) {
+            const float* p = instance.pixel(x, y);
+            for (int k = 0; k < 3; ++k) photo.at(X + x, Y + y, k) = p[3] * p[k] + (1 - p[3]) * 0.3f;
+            mask[size_t(Y + y) * W + size_t(X + x)] = p[3];
+        }
+    const PixelBox box = instanceBox(mask, W, H);
+    const Image edited = cutInstance(photo.view(), mask, box);
+    const PasteMode mode = state.range(0) == 0 ? PasteMode::InPlace : PasteMode::Clone;
+    for (auto _ : state) benchmark::DoNotOptimize(pasteInstance(photo.view(), mask, box, edited, mode, 0, 0, 2));
+    state.SetItemsProcessed(state.iterations() * int64_t(W) * H);
+}
+BENCHMARK(BM_PasteInstance12M)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_SmokeAlignPair(benchmark::State& state) {
     PairwiseParams params;

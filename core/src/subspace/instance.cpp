@@ -35,6 +35,31 @@ std::vector<float> backgroundWeights(std::span<const float> coverage, int width,
     return known;
 }
 
+// Only pixels near the instance change, so the fill runs on its bounding box grown by the edge
+// reach and some known context around it, not on the whole photograph.
+constexpr int kFillContext = 16;
+
+void fillInstance(Image& photo, std::span<const float> coverage, int nthreads) {
+    const int w = photo.width(), h = photo.height();
+    int x0 = w, y0 = h, x1 = -1, y1 = -1;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (coverageAt(coverage, size_t(y) * w + x) > 1.0f / 255) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    if (x1 < 0) return;  // nothing covered: nothing to fill
+    const int grow = kEdgeReach + kFillContext;
+    x0 = std::max(0, x0 - grow), y0 = std::max(0, y0 - grow), x1 = std::min(w - 1, x1 + grow), y1 = std::min(h - 1, y1 + grow);
+    const int rw = x1 - x0 + 1, rh = y1 - y0 + 1;
+    std::vector<float> regionCoverage(size_t(rw) * size_t(rh));
+    for (int y = 0; y < rh; ++y)
+        for (int x = 0; x < rw; ++x) regionCoverage[size_t(y) * rw + x] = coverageAt(coverage, size_t(y0 + y) * w + size_t(x0 + x));
+    const std::vector<float> known = backgroundWeights(regionCoverage, rw, rh);
+    const Image filled = fillHoles(photo.view().region(x0, y0, rw, rh), known, nthreads);
+    for (int y = 0; y < rh; ++y)
+        for (int x = 0; x < rw; ++x)
+            if (known[size_t(y) * rw + x] < 1)
+                for (int k = 0; k < photo.channels(); ++k) photo.at(x0 + x, y0 + y, k) = filled.at(x, y, k);
+}
+
 }  // namespace
 
 PixelBox instanceBox(std::span<const float> coverage, int width, int height, double margin) {
@@ -88,7 +113,8 @@ Image pasteInstance(ConstImageView photo, std::span<const float> coverage, const
         throw InputError("instance: the edited instance must be RGBA of the box's size");
     Image out;
     if (mode == PasteMode::InPlace) {
-        out = fillHoles(photo, backgroundWeights(coverage, photo.width, photo.height), nthreads);
+        out = Image::copyOf(photo);
+        fillInstance(out, coverage, nthreads);
         dx = dy = 0;
     } else {
         out = Image::copyOf(photo);
