@@ -1,6 +1,7 @@
 // appear subspace build | inspect: shape and colour subspaces of an image class (thesis ch. 6).
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -115,6 +116,10 @@ int runInspect(const InspectOptions& o) {
         const std::string mean = (std::filesystem::path(o.outDir) / "mean.png").string();
         oiio::writeImage(mean, renderVector(s, s.mean).view());
         written.push_back(mean);
+        // The reference canvas: where --correspond's reference points are read.
+        const std::string reference = (std::filesystem::path(o.outDir) / "reference.png").string();
+        oiio::writeImage(reference, s.reference.view());
+        written.push_back(reference);
         // One row per direction: -2σ, the mean, +2σ.
         std::vector<Image> pictures;
         const int rows = std::min(o.directions, s.size());
@@ -198,6 +203,7 @@ TransferParams transferFor(const std::string& what) {
 struct PlacementOptions {
     std::string mask, clone;
     double margin = 0.1;
+    std::vector<std::string> correspond;  // "QX,QY:RX,RY"
 };
 
 struct Placement {
@@ -211,6 +217,25 @@ void addPlacementOptions(CLI::App* cmd, PlacementOptions& o) {
     cmd->add_option("--mask", o.mask, "The instance in a larger photograph: a grey image of its size, white on the instance (soft edges allowed)");
     cmd->add_option("--clone", o.clone, "DX,DY: paste the edited instance as an additional one, displaced by (DX, DY) pixels, instead of in place");
     cmd->add_option("--margin", o.margin, "Room around a masked instance for shape edits, of its size")->capture_default_str()->check(CLI::Range(0.0, 2.0));
+    cmd->add_option("--correspond", o.correspond, "QX,QY:RX,RY: align by hand instead of automatically: the image's point (QX, QY), in its pixels, "
+                                                  "is (RX, RY) on the reference canvas (reference.png of 'subspace inspect --out-dir'); repeat, "
+                                                  "2 or more for rotation");
+}
+
+// "AX,AY:BX,BY" as a PointMove (from A to B); `option` names the flag in the message.
+PointMove parsePointPair(const std::string& text, const std::string& option, const std::string& example) {
+    PointMove m;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%lf,%lf:%lf,%lf%c", &m.fromX, &m.fromY, &m.toX, &m.toY, &tail) != 4 || !std::isfinite(m.fromX) ||
+        !std::isfinite(m.fromY) || !std::isfinite(m.toX) || !std::isfinite(m.toY))
+        throw InputError(option + " '" + text + "': expected " + example);
+    return m;
+}
+
+std::vector<PointMove> parseCorrespondences(const PlacementOptions& o) {
+    std::vector<PointMove> pairs;
+    for (const std::string& c : o.correspond) pairs.push_back(parsePointPair(c, "--correspond", "QX,QY:RX,RY, e.g. 40,52:61,128"));
+    return pairs;
 }
 
 // The mask is read as stored values (not sRGB-decoded): 0 outside, 1 on the instance.
@@ -265,12 +290,15 @@ int runSuggest(const SuggestOptions& o) {
     const files::SubspaceFile file = files::readSubspaceFile(o.subspace);
     const CollectionParams alignment = CollectionParams::fromString(file.record.alignment);
     const Image mask = readMask(o.placement.mask);
+    ImageEdit byHand;
+    byHand.correspondences = parseCorrespondences(o.placement);
     const int threads = o.batch.threadsPerJob();
     return runBatch("subspace suggest", o.batch, ".png", [&](const std::string& in, const std::string& out) {
         const oiio::LoadedImage img = oiio::readImage(in);
         const Placement pl = placementFor(o.placement, mask, img.image.width(), img.image.height());
-        const InstanceCut cut = cutOut(img.image.view(), pl.mask, ImageEdit{}, pl.margin);
-        const ImageSuggestions sg = suggestForImage(file.subspace, &file.training, cut.instance.view(), o.params, tp, alignment, threads);
+        const InstanceCut cut = cutOut(img.image.view(), pl.mask, byHand, pl.margin);
+        const ImageSuggestions sg = suggestForImage(file.subspace, &file.training, cut.instance.view(), o.params, tp, alignment, threads,
+                                                    cut.edit.correspondences);
         std::vector<Image> pictures;
         for (const Image& p : sg.pictures) pictures.push_back(placeEdited(img.image.view(), pl.mask, cut, p, pl.mode, pl.dx, pl.dy, threads));
         std::vector<SheetTile> tiles = {{img.image.view(), std::nullopt}};
@@ -298,11 +326,7 @@ struct EditOptions {
 };
 
 PointMove parseMove(const std::string& text) {
-    PointMove m;
-    char tail = 0;
-    if (std::sscanf(text.c_str(), "%lf,%lf:%lf,%lf%c", &m.fromX, &m.fromY, &m.toX, &m.toY, &tail) != 4)
-        throw InputError("--move '" + text + "': expected FX,FY:TX,TY in the image's pixels, e.g. 120,80:130,60");
-    return m;
+    return parsePointPair(text, "--move", "FX,FY:TX,TY in the image's pixels, e.g. 120,80:130,60");
 }
 
 // The strokes as given: an RGBA image (one size for every input) or JSON polylines (painted at
@@ -341,6 +365,7 @@ int runEdit(const EditOptions& o) {
     if (!o.batch.out.empty() && !oiio::canWriteFormat(o.batch.out)) throw InputError(o.batch.out + ": no image writer for this extension");
     std::vector<PointMove> moves;
     for (const std::string& m : o.moves) moves.push_back(parseMove(m));
+    const std::vector<PointMove> correspondences = parseCorrespondences(o.placement);
     o.edit.validate();
     const files::SubspaceFile file = files::readSubspaceFile(o.subspace);
     const Subspace& s = file.subspace;
@@ -359,7 +384,7 @@ int runEdit(const EditOptions& o) {
         const int w = img.image.width(), h = img.image.height();
         const Placement pl = placementFor(o.placement, mask, w, h);
         ImageEdit request;
-        request.strokes = strokes.at(w, h), request.moves = moves, request.edit = o.edit;
+        request.strokes = strokes.at(w, h), request.moves = moves, request.correspondences = correspondences, request.edit = o.edit;
         request.transfer.applyShape = !o.colourOnly, request.transfer.applyColour = !o.shapeOnly;
         const InstanceCut cut = cutOut(img.image.view(), pl.mask, request, pl.margin);
         const ImageEditResult r = editImage(s, &file.training, cut.instance.view(), cut.edit, alignment, threads);
@@ -442,7 +467,8 @@ void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
                     "  appear subspace edit fish.png --subspace fish.subspace --move 200,90:210,60 --shape-only --baseline -o fish-bent.png\n"
                     "  appear subspace edit reef.jpg --mask reef-fish-mask.png --subspace fish.subspace --strokes spots.json -o reef-edited.jpg\n"
                     "  appear subspace edit reef.jpg --mask reef-fish-mask.png --subspace fish.subspace --clone 300,40 -o reef-two-fish.jpg\n"
-                    "  appear subspace edit frames/ --subspace match.subspace --move 40,10:60,10 --out-dir bent --jobs 2");
+                    "  appear subspace edit frames/ --subspace match.subspace --move 40,10:60,10 --out-dir bent --jobs 2\n"
+                    "  appear subspace edit odd-pear.png --subspace pears.subspace --correspond 60,20:128,30 --correspond 64,200:126,230 -o pear.png");
         cmd->callback([o, &exit] { exit.value = runEdit(*o); });
     }
     {
@@ -464,7 +490,7 @@ void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
         auto o = std::make_shared<InspectOptions>();
         auto* cmd = verb->add_subcommand("inspect", "Show a subspace: variance explained, the alignment tree, and its mean, principal directions, graph and alignments as pictures");
         cmd->add_option("file", o->file, "Subspace (.subspace)")->required();
-        cmd->add_option("--out-dir", o->outDir, "Write mean.png, basis.png (rows: directions at -2σ, mean, +2σ), and with a training set graph.png (the alignment tree) and alignment.png (the alignments, coloured by SSIM) here");
+        cmd->add_option("--out-dir", o->outDir, "Write reference.png (the reference canvas, for --correspond), mean.png, basis.png (rows: directions at -2σ, mean, +2σ), and with a training set graph.png (the alignment tree) and alignment.png (the alignments, coloured by SSIM) here");
         cmd->add_option("--directions", o->directions, "Directions in basis.png")->capture_default_str()->check(CLI::Range(1, 50));
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
         cmd->footer("Example:\n  appear subspace inspect fish.subspace --out-dir fish-inspect");

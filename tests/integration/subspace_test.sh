@@ -94,6 +94,13 @@ crop "$T/reef-two.png" 131x100+260+80 "$T/clone-b.png"
 ! idiff -q -fail 0.05 "$T/clone-a.png" "$T/clone-b.png" >/dev/null 2>&1 || fail "no clone at +200,0"
 pass "masked instance: edited in place (the rest untouched) and cloned beside the original"
 
+# Aligned by hand: two point pairs instead of the automatic alignment.
+"$APPEAR" subspace edit "$striped" --subspace "$T/fish.subspace" --correspond 20,50:40,120 --correspond 110,50:200,120 \
+  --strokes "$T/strokes.json" -o "$T/by-hand.png" --json >"$T/h.json" 2>/dev/null || fail "--correspond"
+(( $(json_get "$T/h.json" "['images'][0]['alignment_path'].__len__()") == 0 )) || fail "a manual alignment went through the graph"
+[[ -s "$T/inspect/reference.png" ]] || fail "inspect wrote no reference.png for --correspond"
+pass "edit: aligned by hand with --correspond"
+
 # A batch: two queries, one move each, into --out-dir.
 mkdir "$T/batch"
 "$APPEAR" subspace edit "$striped" "$clown" --subspace "$T/fish.subspace" --move 10,40:10,30 --shape-only --out-dir "$T/batch" \
@@ -132,6 +139,7 @@ run 1 "$APPEAR" subspace edit "$striped" --subspace "$T/fish.subspace" --strokes
 run 1 "$APPEAR" subspace edit "$T/reef.png" --mask "$clown" --subspace "$T/fish.subspace" -o "$T/bad/e.png"; stderr_has "$clown"
 oiiotool --create 400x250 1 -d uint8 -o "$T/black.png"
 run 1 "$APPEAR" subspace edit "$T/reef.png" --mask "$T/black.png" --subspace "$T/fish.subspace" -o "$T/bad/e.png"; stderr_has "marks no pixel"
+run 1 "$APPEAR" subspace edit "$striped" --subspace "$T/fish.subspace" --correspond 1,2:3 -o "$T/bad/e.png"; stderr_has "--correspond '1,2:3'"
 run 1 "$APPEAR" subspace edit "$T/reef.png" --mask "$T/reef-mask.png" --clone 20 --subspace "$T/fish.subspace" -o "$T/bad/e.png"
 stderr_has "--clone '20'"
 run 1 "$APPEAR" subspace edit "$striped" --subspace "$T/fish.subspace" --guidance --strokes "$T/bad/none.json" -o "$T/bad/e.png"

@@ -7,6 +7,19 @@
 #include <appear/util/timer.h>
 
 namespace appear {
+namespace {
+
+// The automatic alignment, or the manual one when points are given (the image's points moved onto
+// its canvas; the reference's are canvas pixels already).
+QueryAlignment alignImage(const Subspace& s, const TrainingSet* training, const Image& canvas, ConstImageView image,
+                          const std::vector<PointMove>& correspondences, const CollectionParams& alignment, int nthreads) {
+    if (correspondences.empty()) return alignQuery(s, training, canvas, alignment, nthreads);
+    std::vector<PointMove> onCanvas = movesOnCanvas(correspondences, image.width, image.height, s.canvasSize);
+    for (size_t i = 0; i < onCanvas.size(); ++i) onCanvas[i].toX = correspondences[i].toX, onCanvas[i].toY = correspondences[i].toY;
+    return alignQueryByPoints(s, onCanvas, nthreads);
+}
+
+}  // namespace
 
 ImageEditResult editImage(const Subspace& s, const TrainingSet* training, ConstImageView image, const ImageEdit& e,
                           const CollectionParams& alignment, int nthreads) {
@@ -20,7 +33,7 @@ ImageEditResult editImage(const Subspace& s, const TrainingSet* training, ConstI
     ImageEditResult r;
     const Image canvas = toCanvas(image, s.canvasParams(), nthreads);
     Timer timer;
-    r.alignment = alignQuery(s, training, canvas, alignment, nthreads);
+    r.alignment = alignImage(s, training, canvas, image, e.correspondences, alignment, nthreads);
     r.alignSeconds = timer.seconds();
     Timer solve;
     const EditTarget target = editTarget(s, canvas, r.alignment.toQuery,
@@ -36,12 +49,13 @@ ImageEditResult editImage(const Subspace& s, const TrainingSet* training, ConstI
 }
 
 ImageSuggestions suggestForImage(const Subspace& s, const TrainingSet* training, ConstImageView image, const SuggestionParams& params,
-                                 const TransferParams& transfer, const CollectionParams& alignment, int nthreads) {
+                                 const TransferParams& transfer, const CollectionParams& alignment, int nthreads,
+                                 const std::vector<PointMove>& correspondences) {
     requireChannels(image, 3, "subspace suggest: the image");
     params.validate();
     ImageSuggestions r;
     const Image canvas = toCanvas(image, s.canvasParams(), nthreads);
-    r.alignment = alignQuery(s, training, canvas, alignment, nthreads);
+    r.alignment = alignImage(s, training, canvas, image, correspondences, alignment, nthreads);
     const std::vector<float> x = solveEdit(s, editTarget(s, canvas, r.alignment.toQuery, Image(), {}, EditParams{}, nthreads), EditParams{});
     r.suggestions = suggest(s, x, params);
     for (const Suggestion& sg : r.suggestions)

@@ -97,6 +97,7 @@ Image cutInstance(ConstImageView photo, std::span<const float> coverage, const P
 ImageEdit editOfInstance(const ImageEdit& e, const PixelBox& box) {
     ImageEdit out = e;
     for (PointMove& m : out.moves) m.fromX -= box.x, m.toX -= box.x, m.fromY -= box.y, m.toY -= box.y;
+    for (PointMove& c : out.correspondences) c.fromX -= box.x, c.fromY -= box.y;  // the reference's side stays on its canvas
     if (!e.strokes.empty()) {
         if (box.x + box.width > e.strokes.width() || box.y + box.height > e.strokes.height())
             throw InputError("instance: the strokes must have the photograph's size");

@@ -1,7 +1,9 @@
 #include <appear/subspace/query_alignment.h>
 
+#include <cmath>
 #include <limits>
 
+#include <appear/subspace/baselines.h>
 #include <appear/subspace/canvas.h>
 #include <appear/util/error.h>
 
@@ -57,6 +59,18 @@ QueryAlignment alignQuery(const Subspace& s, const TrainingSet* training, const 
     out.toQuery = best == a.graph.reference ? toQuery : composeFlows(a.backward[size_t(best)], toQuery, nthreads);
     out.path = a.graph.pathToReference(best);
     out.pathLength = bestLength;
+    return out;
+}
+
+QueryAlignment alignQueryByPoints(const Subspace& s, const std::vector<PointMove>& pairs, int nthreads) {
+    if (pairs.empty()) throw InputError("query alignment: no point pairs given");
+    for (const PointMove& p : pairs)
+        if (!std::isfinite(p.fromX) || !std::isfinite(p.fromY) || !std::isfinite(p.toX) || !std::isfinite(p.toY))
+            throw InputError("query alignment: a point is not finite");
+    // rigidMlsFlow's flow lies on the grid of the moves' targets and points to their sources: on
+    // the reference's grid, into the query.
+    QueryAlignment out;
+    out.toQuery = rigidMlsFlow(s.canvasSize, s.canvasSize, pairs, nthreads);
     return out;
 }
 

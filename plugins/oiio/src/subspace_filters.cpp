@@ -25,6 +25,8 @@ bool readInputs(Inputs& in, const OIIO::ImageBuf& src, const SubspaceEditRequest
         in.edit.edit = request->edit, in.edit.transfer = request->transfer, in.edit.moves = request->moves;
         // Moves are given in src's coordinates; the ROI's pixels start at its corner.
         for (PointMove& m : in.edit.moves) m.fromX -= roi.xbegin, m.toX -= roi.xbegin, m.fromY -= roi.ybegin, m.toY -= roi.ybegin;
+        in.edit.correspondences = request->correspondences;
+        for (PointMove& c : in.edit.correspondences) c.fromX -= roi.xbegin, c.fromY -= roi.ybegin;
         if (request->strokes) {
             if (request->strokes->spec().width != src.spec().width || request->strokes->spec().height != src.spec().height)
                 return error = "subspace edit: the strokes " + std::string(request->strokes->name()) + " are not of the image's size", false;

@@ -127,6 +127,21 @@ TEST(QueryAlignment, InconsistentTrainingSetsAndQueriesAreRefused) {
     EXPECT_THROW(alignQuery(c.subspace, nullptr, Image(32, 32, 4), smallParams(), 2), InputError);
 }
 
+TEST(QueryAlignment, PointPairsGiveAnExactRigidAlignment) {
+    const Class& c = theClass();
+    // The query is the reference shifted by (5, -3): its points lie there.
+    const std::vector<PointMove> pairs = {{25, 17, 20, 20}, {45, 37, 40, 40}};
+    const QueryAlignment q = alignQueryByPoints(c.subspace, pairs, 2);
+    EXPECT_TRUE(q.path.empty());
+    for (int y = 0; y < kSize; y += 7)
+        for (int x = 0; x < kSize; x += 7) {
+            EXPECT_NEAR(q.toQuery.dx(x, y), 5.0f, 1e-3) << x << "," << y;  // a translation everywhere
+            EXPECT_NEAR(q.toQuery.dy(x, y), -3.0f, 1e-3);
+        }
+    EXPECT_THROW(alignQueryByPoints(c.subspace, {}, 2), InputError);
+    EXPECT_THROW(alignQueryByPoints(c.subspace, {{NAN, 1, 2, 3}}, 2), InputError);
+}
+
 TEST(CollectionParamsText, RoundTripsAndRefusesWhatItDoesNotKnow) {
     CollectionParams p;
     p.pair.levels = 2, p.pair.searchRadius = 0.25, p.pair.useAgreement = false, p.distanceSize = 48, p.epsilon = 0.3, p.indirect = false;

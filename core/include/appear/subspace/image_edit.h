@@ -17,6 +17,9 @@ namespace appear {
 struct ImageEdit {
     Image strokes;                 // RGBA of the image's size, opaque where painted; empty: none
     std::vector<PointMove> moves;  // in the image's pixels
+    // Manual alignment: the image's points (its pixels) and where each lies on the reference
+    // canvas (its pixels). Given, they replace the automatic alignment (alignQueryByPoints).
+    std::vector<PointMove> correspondences;
     EditParams edit;
     TransferParams transfer;
 };
@@ -42,9 +45,10 @@ struct ImageSuggestions {
 };
 
 // The image's own coordinates (its projection: no strokes, no moves), the suggestions around
-// them, and each transferred to the image.
+// them, and each transferred to the image. correspondences: as in ImageEdit.
 ImageSuggestions suggestForImage(const Subspace& subspace, const TrainingSet* training, ConstImageView image,
                                  const SuggestionParams& params, const TransferParams& transfer,
-                                 const CollectionParams& alignment = {}, int nthreads = 0);
+                                 const CollectionParams& alignment = {}, int nthreads = 0,
+                                 const std::vector<PointMove>& correspondences = {});
 
 }  // namespace appear

@@ -25,8 +25,8 @@ PixelBox instanceBox(std::span<const float> coverage, int width, int height, dou
 // has one). Coverage is clamped to [0, 1]; NaN counts as 0.
 Image cutInstance(ConstImageView photo, std::span<const float> coverage, const PixelBox& box);
 
-// An edit given in the photo's pixels (strokes of the photo's size, moves in its coordinates) as
-// the same edit of the instance cut out at `box`.
+// An edit given in the photo's pixels (strokes of the photo's size, moves and the query side of
+// correspondences in its coordinates) as the same edit of the instance cut out at `box`.
 ImageEdit editOfInstance(const ImageEdit& photoEdit, const PixelBox& box);
 
 enum class PasteMode {

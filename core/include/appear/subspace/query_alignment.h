@@ -8,6 +8,7 @@
 
 #include <appear/image/image.h>
 #include <appear/subspace/collection_alignment.h>
+#include <appear/subspace/edit.h>
 #include <appear/subspace/flow.h>
 #include <appear/subspace/subspace.h>
 
@@ -39,5 +40,12 @@ struct QueryAlignment {
 // the subspace's canvas.
 QueryAlignment alignQuery(const Subspace& subspace, const TrainingSet* training, const Image& queryCanvas,
                           const CollectionParams& params = {}, int nthreads = 0);
+
+// Manual alignment (§6.3.3 allows it where the automatic one fails): pairs of a point of the query
+// (`from`, its canvas pixels) and the same point on the reference (`to`, the reference canvas's
+// pixels). The flow is the rigid MLS deformation through them (Schaefer et al. 2006): exact at the
+// pairs, as rigid as possible between; one pair is a translation. The path is empty. Throws
+// InputError for no pairs or a point that is not finite.
+QueryAlignment alignQueryByPoints(const Subspace& subspace, const std::vector<PointMove>& queryToReference, int nthreads = 0);
 
 }  // namespace appear

@@ -23,6 +23,7 @@ namespace appear::oiio {
 struct SubspaceEditRequest {
     const OIIO::ImageBuf* strokes = nullptr;  // RGBA of src's size, opaque where painted (null: none)
     std::vector<PointMove> moves;             // in src's pixel coordinates
+    std::vector<PointMove> correspondences;   // manual alignment: src's point -> the reference canvas's (none: automatic)
     EditParams edit;
     TransferParams transfer;
 };
