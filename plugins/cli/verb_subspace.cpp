@@ -1,4 +1,4 @@
-// appear subspace build | inspect: shape and colour subspaces of an image class (thesis ch. 6).
+// appear subspace build | inspect | edit | suggest: shape and colour subspaces of an image class (thesis ch. 6).
 
 #include <algorithm>
 #include <cmath>
@@ -420,7 +420,7 @@ int runEdit(const EditOptions& o) {
 }  // namespace
 
 void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
-    auto* verb = app.add_subcommand("subspace", "Shape and colour subspaces of an image class (build, inspect)");
+    auto* verb = app.add_subcommand("subspace", "Shape and colour subspaces of an image class (build, inspect, edit, suggest)");
     verb->require_subcommand(1);
     {
         auto o = std::make_shared<BuildOptions>();

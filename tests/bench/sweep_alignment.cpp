@@ -22,7 +22,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include <appear/color/convert_image.h>
 #include <appear/files/subspace_file.h>
 #include <appear/subspace/alignment_ground_truth.h>
 #include <appear/subspace/query_alignment.h>
@@ -91,12 +90,7 @@ int main(int argc, char** argv) {
         for (const auto& [name, canvas] : bases) {
             const SyntheticCollection truth = makeSyntheticCollection(canvas.view(), sp, 2);
             const int n = int(truth.labs.size());
-            // The synthetic images as opaque RGBA canvases: canvasLab gives back their CIELAB.
-            auto rgba = [&](int k) {
-                Image rgb(size, size, 3);
-                labToLinearRgbImage(truth.labs[size_t(k)].view(), rgb.view(), 2);
-                return asRgba(rgb.view());
-            };
+            auto rgba = [&](int k) { return memberCanvas(truth, k, 2); };
             std::vector<int> members;
             std::vector<Image> canvases, labs;
             for (int k = 1; k + 1 < n; ++k) members.push_back(k), canvases.push_back(rgba(k)), labs.push_back(truth.labs[size_t(k)]);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <random>
 
+#include <appear/color/convert_image.h>
 #include <appear/subspace/canvas.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
@@ -75,6 +76,14 @@ SyntheticCollection makeSyntheticCollection(ConstImageView base, const Synthetic
         out.labs.push_back(std::move(lab)), out.deformation.push_back(std::move(d)), out.object.push_back(std::move(object));
     }
     return out;
+}
+
+Image memberCanvas(const SyntheticCollection& c, int k, int nthreads) {
+    if (k < 0 || size_t(k) >= c.labs.size()) throw InputError("synthetic collection: no member " + std::to_string(k));
+    const Image& lab = c.labs[size_t(k)];
+    Image rgb(lab.width(), lab.height(), 3);
+    labToLinearRgbImage(lab.view(), rgb.view(), nthreads);
+    return asRgba(rgb.view());
 }
 
 Flow trueFlow(const Flow& from, const Flow& to, int nthreads) {

@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <appear/color/convert_image.h>
 #include <appear/subspace/alignment_ground_truth.h>
 #include <appear/subspace/canvas.h>
 #include <appear/util/error.h>
@@ -32,11 +31,7 @@ struct Class {
     CollectionAlignment alignment;
     Subspace subspace;
 
-    Image rgba(int k) const {
-        Image rgb(kSize, kSize, 3);
-        labToLinearRgbImage(family.labs[size_t(k)].view(), rgb.view(), 2);
-        return asRgba(rgb.view());
-    }
+    Image rgba(int k) const { return memberCanvas(family, k, 2); }
     Class() {
         Image base = test::texturedRgba(kSize, 5);
         for (int y = 0; y < kSize; ++y)

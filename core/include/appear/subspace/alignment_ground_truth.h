@@ -36,6 +36,10 @@ struct SyntheticCollection {
 // base: a working canvas (toCanvas, 4 channels). Deterministic for a seed.
 SyntheticCollection makeSyntheticCollection(ConstImageView baseCanvas, const SyntheticCollectionParams& params, int nthreads = 0);
 
+// Member k as an opaque RGBA canvas (linear RGB, unclamped), whose canvasLab gives back its
+// CIELAB: what a subspace, a training set or a query of the family is made of.
+Image memberCanvas(const SyntheticCollection& collection, int k, int nthreads = 0);
+
 // The true flow from grid i into image j: x + D_i(x) = y + D_j(y), solved for y through the
 // inverse of D_j (invertFlow: a contraction while D_j's gradient stays below 1, as the smooth
 // fields here do).
