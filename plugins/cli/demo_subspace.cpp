@@ -142,7 +142,7 @@ std::string subspaceSection(DemoContext& ctx) {
     const Image byStrokes = transferToImage(s, query.view(), toQuery, reconstruct(s, solveEdit(s, strokeTarget, EditParams{})), colourOnly, ctx.threads);
     const Image byMove = transferToImage(s, query.view(), toQuery, reconstruct(s, solveEdit(s, moveTarget, EditParams{})), shapeOnly, ctx.threads);
     const Image commonColour = propagateStrokes(query.view(), strokes.view(), StrokePropagationParams{}, ctx.threads);
-    const Image commonShape = warpByFlow(query.view(), rigidMlsFlow(w, h, {moveInQuery}, ctx.threads), ctx.threads);
+    const Image commonShape = warpRgbaByFlow(query.view(), rigidMlsFlow(w, h, {moveInQuery}, ctx.threads), ctx.threads);
     html += "<h3>Edits of a new fish</h3>\n<p>Colour: a red stroke; the subspace edit (colour applied, shape kept) against "
             "the common approach, an edge-aware spread of the stroke by the domain transform (Gastal &amp; Oliveira 2011). "
             "Shape: one move lifting the tail; the subspace edit (shape applied) against a rigid MLS deformation (Schaefer "

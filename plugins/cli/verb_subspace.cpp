@@ -396,7 +396,7 @@ int runEdit(const EditOptions& o) {
             Image common = cut.instance;
             if (!cut.edit.strokes.empty()) common = propagateStrokes(common.view(), cut.edit.strokes.view(), StrokePropagationParams{}, threads);
             if (!cut.edit.moves.empty())
-                common = warpByFlow(common.view(), rigidMlsFlow(common.width(), common.height(), cut.edit.moves, threads), threads);
+                common = warpRgbaByFlow(common.view(), rigidMlsFlow(common.width(), common.height(), cut.edit.moves, threads), threads);
             const Image placedCommon = placeEdited(img.image.view(), pl.mask, cut, common, pl.mode, pl.dx, pl.dy, threads);
             written.write(sidecar(out, "baseline"), [&](const std::string& p) { oiio::writeImage(p, placedCommon.view()); });
         }

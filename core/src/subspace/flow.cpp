@@ -1,5 +1,6 @@
 #include <appear/subspace/flow.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -22,6 +23,21 @@ Image warpByFlow(ConstImageView src, const Flow& flow, int nthreads) {
                 sampleBilinear(src, x + 0.5 + flow.dx(x, int(y)), double(y) + 0.5 + flow.dy(x, int(y)), out.pixel(x, int(y)));
         },
         nthreads, 8);
+    return out;
+}
+
+Image warpRgbaByFlow(ConstImageView rgba, const Flow& flow, int nthreads) {
+    requireChannels(rgba, 4, "warp: the image");
+    Image pre = asRgba(rgba);
+    for (std::ptrdiff_t p = 0; p < pre.pixelCount(); ++p) {
+        float* v = pre.data() + 4 * p;
+        for (int k = 0; k < 3; ++k) v[k] *= v[3];
+    }
+    Image out = warpByFlow(pre.view(), flow, nthreads);
+    for (std::ptrdiff_t p = 0; p < out.pixelCount(); ++p) {
+        float* v = out.data() + 4 * p;
+        for (int k = 0; k < 3; ++k) v[k] = v[3] > 1e-6f ? std::min(v[k] / v[3], 1e6f) : 0.0f;  // guarded; bounded for HDR
+    }
     return out;
 }
 

@@ -63,3 +63,25 @@ TEST(Flow, InverseUndoesASmoothFlowAndStaysFiniteOnFolds) {
     const Flow inv = invertFlow(fold);
     for (float v : inv.field.values()) EXPECT_TRUE(std::isfinite(v));
 }
+
+TEST(Flow, RgbaWarpsKeepHiddenColourOutOfTheSilhouette) {
+    // Left half transparent white, right half opaque red; a half-pixel shift puts the edge
+    // between samples.
+    Image img(8, 4, 4, 0.0f);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 8; ++x) {
+            float* p = img.pixel(x, y);
+            if (x < 4) p[0] = p[1] = p[2] = 1, p[3] = 0;
+            else p[0] = 1, p[1] = p[2] = 0, p[3] = 1;
+        }
+    Flow half(8, 4);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 8; ++x) half.set(x, y, 0.5f, 0.0f);
+    const Image plain = warpByFlow(img.view(), half, 1), rgba = warpRgbaByFlow(img.view(), half, 1);
+    EXPECT_NEAR(plain.at(3, 1, 1), 0.5f, 1e-5);  // straight alpha: white bleeds into the edge
+    EXPECT_NEAR(rgba.at(3, 1, 3), 0.5f, 1e-5);   // the same coverage
+    EXPECT_NEAR(rgba.at(3, 1, 0), 1.0f, 1e-5);   // but pure red
+    EXPECT_NEAR(rgba.at(3, 1, 1), 0.0f, 1e-5);
+    EXPECT_EQ(rgba.at(0, 1, 0), 0.0f);           // nothing there: colour 0, not NaN
+    EXPECT_EQ(countNonFinite(rgba.view()), 0);
+}

@@ -28,6 +28,11 @@ struct Flow {
 // src and the flow must have the same size (the flow's displacements are in src's pixels).
 Image warpByFlow(ConstImageView src, const Flow& flow, int nthreads = 0);
 
+// The same for straight-alpha RGBA: colour is warped premultiplied and divided back, so the
+// colour hidden under alpha 0 (a cut-out's white) does not bleed into the silhouette's pixels.
+// Where the warped alpha is 0 the colour is 0.
+Image warpRgbaByFlow(ConstImageView rgba, const Flow& flow, int nthreads = 0);
+
 // Concatenation along an alignment path: `first` from grid P to grid Q, `second` from Q to R;
 // the result goes from P to R, Δ(x) = Δ1(x) + Δ2(x + Δ1(x)), Δ2 sampled bilinearly (edges
 // clamped). Composing fields, not re-warping images, keeps one resampling per path.
