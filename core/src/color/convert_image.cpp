@@ -1,6 +1,7 @@
 #include <appear/color/convert_image.h>
 
 #include <array>
+#include <cmath>
 
 #include <appear/color/lab.h>
 #include <appear/color/srgb.h>
@@ -172,6 +173,14 @@ void srgbToLabImage(ConstImageView src, ImageView dst, int nthreads) {
                               detail::srgbDecodeTable(in[2])};
         linearToLabKernel(k, lin, out);
     });
+}
+
+Image labToFiniteLinearRgb(ConstImageView lab, int nthreads) {
+    Image out(lab.width, lab.height, 3);
+    labToLinearRgbImage(lab, out.view(), nthreads);
+    for (float& v : out.values())
+        if (!std::isfinite(v)) v = 0.0f;
+    return out;
 }
 
 void labToLinearRgbImage(ConstImageView src, ImageView dst, int nthreads) {

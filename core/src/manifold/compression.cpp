@@ -304,11 +304,7 @@ Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, in
             p[0] = float(L), p[1] = float((on.a + r0 * e0.a + r1 * e1.a) * s), p[2] = float((on.b + r0 * e0.b + r1 * e1.b) * s);
         },
         nthreads, 4096);
-    Image out(codes.width, codes.height, 3);
-    labToLinearRgbImage(lab.view(), out.view(), nthreads);
-    for (float& v : out.values())
-        if (!std::isfinite(v)) v = 0.0f;
-    return out;
+    return labToFiniteLinearRgb(lab.view(), nthreads);
 }
 
 namespace {
@@ -367,11 +363,7 @@ Image quantizeLabChroma(ConstImageView img, int lightnessBits, int bitsA, int bi
                 }
         },
         nthreads, 16384);
-    Image out(img.width, img.height, 3);
-    labToLinearRgbImage(lab.view(), out.view(), nthreads);
-    for (float& v : out.values())
-        if (!std::isfinite(v)) v = 0.0f;
-    return out;
+    return labToFiniteLinearRgb(lab.view(), nthreads);
 }
 
 Image quantizeSrgb(ConstImageView img, int bitsPerChannel, int nthreads) {

@@ -92,11 +92,7 @@ Image recolour(const ChromaLayers& l, const ChromaCoordinates& coords, const Mov
             }
         },
         nthreads, 16384);
-    Image out(l.width, l.height, 3);
-    labToLinearRgbImage(lab.view(), out.view(), nthreads);
-    for (float& v : out.values())
-        if (!std::isfinite(v)) v = 0.0f;
-    return out;
+    return labToFiniteLinearRgb(lab.view(), nthreads);
 }
 
 double medianPosition(const ChromaLayers& l, std::span<const float> weight) {

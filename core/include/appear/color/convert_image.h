@@ -24,6 +24,9 @@ void linearRgbToXyzImage(ConstImageView src, ImageView dst, int nthreads = 0);
 void xyzToLinearRgbImage(ConstImageView src, ImageView dst, int nthreads = 0);
 void linearRgbToLabImage(ConstImageView src, ImageView dst, int nthreads = 0);
 void labToLinearRgbImage(ConstImageView src, ImageView dst, int nthreads = 0);
+// CIELAB (3 channels) decoded to a new linear RGB image, for decoders whose inputs may be
+// anything: a non-finite result becomes 0, so NaN never reaches a file.
+Image labToFiniteLinearRgb(ConstImageView lab, int nthreads = 0);
 // Encoded sRGB -> CIELAB (decode, matrix, Lab) in one pass.
 void srgbToLabImage(ConstImageView src, ImageView dst, int nthreads = 0);
 
