@@ -164,18 +164,11 @@ Analysis analyse(ConstImageView img, const ChromaCoordinates& coords, std::span<
                 linearRgbToLabImage(row, rowLab.view(), 1);
                 for (int x = 0; x < img.width; ++x) {
                     const size_t i = size_t(y) * size_t(img.width) + size_t(x);
-                    float* p = rowLab.data() + 3 * size_t(x);
-                    const float* src = row.pixel(x, 0);
-                    if (!(std::isfinite(src[0]) && std::isfinite(src[1]) && std::isfinite(src[2]) && std::isfinite(p[0]) &&
-                          std::isfinite(p[1]) && std::isfinite(p[2])))
-                        p[0] = p[1] = p[2] = 0.0f;  // non-finite input codes as black
-                    const RelativeChroma q = relativeChroma(Lab{p[0], p[1], p[2]});
-                    double t[2];
-                    coords.nearest(q, t);
+                    const PixelChroma c = pixelChroma(row.pixel(x, 0), rowLab.data() + 3 * size_t(x), coords);
                     const bool in = inRange(mask, i);
-                    a.L[i] = p[0], a.t1[i] = float(t[0]), a.c0[i] = float(q.a), a.c1[i] = float(q.b);
-                    sp.of[kCodeLightness].add(p[0], in), sp.of[kCodeT1].add(a.t1[i], in);
-                    if (!a.t2.empty()) a.t2[i] = float(t[1]), sp.of[kCodeT2].add(a.t2[i], in);
+                    a.L[i] = float(c.lab.L), a.t1[i] = float(c.t[0]), a.c0[i] = float(c.q.a), a.c1[i] = float(c.q.b);
+                    sp.of[kCodeLightness].add(a.L[i], in), sp.of[kCodeT1].add(a.t1[i], in);
+                    if (!a.t2.empty()) a.t2[i] = float(c.t[1]), sp.of[kCodeT2].add(a.t2[i], in);
                 }
             }
             const std::lock_guard<std::mutex> lock(m);

@@ -39,17 +39,10 @@ ChromaLayers analyseChroma(ConstImageView img, const ChromaCoordinates& coords, 
                 const ConstImageView row = img.region(0, int(y), img.width, 1);
                 linearRgbToLabImage(row, lab.view(), 1);
                 for (int x = 0; x < img.width; ++x) {
-                    const float* src = row.pixel(x, 0);
-                    const float* p = lab.data() + 3 * size_t(x);
-                    const bool finite = std::isfinite(src[0]) && std::isfinite(src[1]) && std::isfinite(src[2]) &&
-                                        std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-                    const Lab c = finite ? Lab{p[0], p[1], p[2]} : Lab{0, 0, 0};
-                    const RelativeChroma q = relativeChroma(c);
-                    double t[2];
-                    coords.nearest(q, t);
+                    const PixelChroma c = pixelChroma(row.pixel(x, 0), lab.data() + 3 * size_t(x), coords);
                     const size_t i = size_t(y) * size_t(img.width) + size_t(x);
-                    l.L[i] = float(c.L), l.t1[i] = float(t[0]), l.t2[i] = float(t[1]);
-                    l.qa[i] = float(q.a), l.qb[i] = float(q.b);
+                    l.L[i] = float(c.lab.L), l.t1[i] = float(c.t[0]), l.t2[i] = float(c.t[1]);
+                    l.qa[i] = float(c.q.a), l.qb[i] = float(c.q.b);
                 }
             }
         },

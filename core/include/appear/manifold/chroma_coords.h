@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -71,5 +72,24 @@ private:
     std::vector<float> m_cornerT;             // curve: nearest position at each cell corner
     std::vector<int32_t> m_cornerSegment;     // curve: the segment that position lies on
 };
+
+// One pixel in a manifold's coordinates, as the compression coder and recolouring read it: its
+// CIELAB lightness, its relative chroma q and the position t of q's nearest manifold point. From
+// its linear RGB and its CIELAB; a pixel with any non-finite value reads as black.
+struct PixelChroma {
+    Lab lab;
+    RelativeChroma q;
+    double t[2] = {0, 0};
+};
+inline PixelChroma pixelChroma(const float rgb[3], const float lab[3], const ChromaCoordinates& coords) {
+    PixelChroma p;
+    const bool finite = std::isfinite(rgb[0]) && std::isfinite(rgb[1]) && std::isfinite(rgb[2]) && std::isfinite(lab[0]) &&
+                        std::isfinite(lab[1]) && std::isfinite(lab[2]);
+    p.lab = finite ? Lab{lab[0], lab[1], lab[2]} : Lab{0, 0, 0};
+    p.q = relativeChroma(p.lab);
+    coords.nearest(p.q, p.t);
+    return p;
+}
+
 
 }  // namespace appear
