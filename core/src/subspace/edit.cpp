@@ -103,16 +103,15 @@ EditTarget editTarget(const Subspace& s, const PreparedQuery& query, const Image
             float g[2];
             sampleBilinear(inverse.field.view(), m.fromX, m.fromY, g);
             const double rx = m.fromX + g[0], ry = m.fromY + g[1];  // the reference point that lands on `from`
-            // The sample nearest it; constraints outside the canvas clamp to its edge.
-            const int sx = std::clamp(int(rx / cell), 0, r - 1), sy = std::clamp(int(ry / cell), 0, r - 1);
-            const double cx = (sx + 0.5) * cell, cy = (sy + 0.5) * cell;
-            // Move the whole neighbourhood's deformation by the same offset, weighted by the fall-off.
-            const float* d = &t.vector[def + size_t(2 * (sy * r + sx))];
-            const double side = N;
-            const double offX = (m.toX - (cx + d[0] * side)) / side, offY = (m.toY - (cy + d[1] * side)) / side;
+            // Where it lies between the samples (centres at integers); constraints outside the
+            // canvas clamp to its edge.
+            const double px = std::clamp(rx / cell - 0.5, 0.0, r - 1.0), py = std::clamp(ry / cell - 0.5, 0.0, r - 1.0);
+            // The point should move by to − from: the neighbourhood's deformation by the same
+            // offset (canvas units), weighted by the fall-off around the point itself.
+            const double offX = (m.toX - m.fromX) / N, offY = (m.toY - m.fromY) / N;
             for (int y = 0; y < r; ++y)
                 for (int x = 0; x < r; ++x) {
-                    const double dd = double(x - sx) * (x - sx) + double(y - sy) * (y - sy);
+                    const double dd = (x - px) * (x - px) + (y - py) * (y - py);
                     const double w = std::exp(-dd / (2 * sigma * sigma));
                     const size_t k = def + size_t(2 * (y * r + x));
                     t.vector[k] += float(w * offX), t.vector[k + 1] += float(w * offY);

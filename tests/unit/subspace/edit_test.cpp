@@ -31,7 +31,7 @@ struct Class {
     std::vector<Image> canvases;
     Subspace subspace;
 };
-Class discClass(int size = 48) {
+Class discClass(int size = 48, bool colourFollows = true) {
     Class c;
     CollectionAlignment al;
     const int n = 5;
@@ -39,7 +39,8 @@ Class discClass(int size = 48) {
     for (int k = 0; k < n; ++k) {
         const double t = double(k) / (n - 1);
         const double cx = 0.4 + 0.2 * t;
-        c.canvases.push_back(disc(size, float(0.9 - 0.8 * t), float(0.1 + 0.8 * t), 0.2f, 0.3, cx));
+        const double tc = colourFollows ? t : 0.0;
+        c.canvases.push_back(disc(size, float(0.9 - 0.8 * tc), float(0.1 + 0.8 * tc), 0.2f, 0.3, cx));
         Flow f(size, size);  // reference (k = 0, centre 0.4) -> image k: a shift right
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x) f.set(x, y, float((cx - 0.4) * size), 0.0f);
@@ -91,6 +92,28 @@ TEST(SolveEdit, AGreenStrokeMovesTheDiscRightToo) {
     const int centre = 4 * 8 + 3;  // inside the disc on the 8 x 8 grid
     EXPECT_GT(v[size_t(3 * centre + 1)], 0.6f);  // green
     EXPECT_GT(v[size_t(3 * 64 + 2 * centre)] * 48, 3.0f);  // moved right by several pixels
+}
+
+TEST(SolveEdit, AMoveAsksForItsOwnOffsetWhereverItLiesBetweenSamples) {
+    // The class's shape is a shift right, its colour the same throughout. A move by 4.8 px asks
+    // for that offset at its point, with the fall-off around it, so the solved shift must not
+    // depend on where between the subspace samples the point lies (centres at 15 and 21 here):
+    // the rule it replaced moved the nearest sample's centre onto the target instead, which asked
+    // for 2 px from x = 18.2 and for 4.8 px from x = 21.
+    const Class c = discClass(48, false);
+    EditParams p;
+    auto shiftFor = [&](double fromX) {
+        const std::vector<PointMove> moves = {{fromX, 24.0, fromX + 4.8, 24.0}};
+        const EditTarget t = editTarget(c.subspace, c.canvases[0], Flow(48, 48), Image(), moves, p, 2);
+        const std::vector<float> v = reconstruct(c.subspace, solveEdit(c.subspace, t, p));
+        return double(v[size_t(3 * 64 + 2 * (4 * 8 + 3))]) * 48;  // the class's shift, read at one sample
+    };
+    const double between = shiftFor(18.2), onCentre = shiftFor(21.0);
+    EXPECT_NEAR(between, onCentre, 0.1 * onCentre);
+    // The fall-off and the floor that keeps the rest in place share the move: the uniform shift is
+    // the weighted mean of the wanted offsets, here about 0.45 of it.
+    EXPECT_GT(between, 0.35 * 4.8);
+    EXPECT_LT(between, 4.8);
 }
 
 TEST(SolveEdit, HardCasesStayFinite) {
