@@ -40,8 +40,11 @@ Flow rigidMlsFlow(int width, int height, const std::vector<PointMove>& moves, in
                     ps /= W, qs /= W;
                     C mu;
                     for (size_t i = 0; i < p.size(); ++i) mu += w[i] * (q[i] - qs) * std::conj(p[i] - ps);
-                    const double r = std::abs(mu);
-                    const C rotation = r > 1e-300 ? mu / r : C(1, 0);
+                    // With one move (or moves that fix no rotation) μ is rounding noise, whose
+                    // direction would be a random rotation: below a threshold on the image's
+                    // scale the map is a translation.
+                    const double r = std::abs(mu), scale = W * double(std::max(width, height)) * double(std::max(width, height));
+                    const C rotation = r > 1e-12 * scale ? mu / r : C(1, 0);
                     mapped = rotation * (v - ps) + qs;
                 }
                 out.set(x, int(yy), float(mapped.real() - v.real()), float(mapped.imag() - v.imag()));

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include <appear/subspace/baselines.h>
 #include <appear/util/error.h>
@@ -10,9 +11,16 @@ using namespace appear;
 TEST(RigidMls, IdentityTranslationAndRotation) {
     EXPECT_EQ(meanEndPointError(rigidMlsFlow(20, 20, {}), Flow(20, 20)), 0.0);
     // One move: a translation everywhere (backward: the output samples the source 3 px left).
-    const Flow t = rigidMlsFlow(20, 20, {{5.5, 5.5, 8.5, 5.5}});
-    EXPECT_NEAR(t.dx(15, 2), -3.0f, 1e-5);
-    EXPECT_NEAR(t.dy(15, 2), 0.0f, 1e-5);
+    // Every pixel: with one move μ is rounding noise, and once its direction was taken for a
+    // rotation, scattering pixels of a 131 x 100 image (the demo's fish) across it.
+    for (const auto& [w, h, m] : {std::tuple{20, 20, PointMove{5.5, 5.5, 8.5, 5.5}}, std::tuple{131, 100, PointMove{10, 45, 10, 30}}}) {
+        const Flow t = rigidMlsFlow(w, h, {m});
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                ASSERT_NEAR(t.dx(x, y), m.fromX - m.toX, 1e-4) << x << "," << y;
+                ASSERT_NEAR(t.dy(x, y), m.fromY - m.toY, 1e-4) << x << "," << y;
+            }
+    }
     // Two moves of a quarter turn about (10.5, 10.5): (20.5, 10.5) -> (10.5, 20.5) keeps the
     // centre; the output point (10.5, 15.5) comes from the source point (15.5, 10.5).
     const Flow r = rigidMlsFlow(32, 32, {{10.5, 10.5, 10.5, 10.5}, {20.5, 10.5, 10.5, 20.5}});
