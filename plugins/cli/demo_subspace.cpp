@@ -183,14 +183,14 @@ std::string subspaceSection(DemoContext& ctx) {
                 sea.at(px, y, 0) = 0.08f + 0.1f * (1 - t), sea.at(px, y, 1) = 0.2f + 0.3f * (1 - t), sea.at(px, y, 2) = 0.35f + 0.4f * (1 - t);
             }
         const int qx = w / 4, qy = h / 2;
-        std::vector<float> none(size_t(W) * size_t(H), 0.0f), mask(size_t(W) * size_t(H), 0.0f);
-        Image photo = pasteInstance(sea.view(), none, PixelBox{0, 0, w, h}, query, PasteMode::Clone, qx, qy, ctx.threads);
+        std::vector<float> mask(size_t(W) * size_t(H), 0.0f);
+        Image photo = pasteInstance(sea.view(), {}, PixelBox{0, 0, w, h}, query, PasteMode::Clone, qx, qy, ctx.threads);
         const std::string seahorse = fishDir + "/seahorse.png";
         if (fs::exists(seahorse)) {
             const Image horse = asRgba(oiio::readImage(seahorse).image.view());
             const int hx = W - horse.width() - w / 8, hy = std::max(0, H - horse.height() - h / 8);
             if (hx >= 0 && horse.height() <= H)
-                photo = pasteInstance(photo.view(), none, PixelBox{0, 0, horse.width(), horse.height()}, horse, PasteMode::Clone, hx, hy, ctx.threads);
+                photo = pasteInstance(photo.view(), {}, PixelBox{0, 0, horse.width(), horse.height()}, horse, PasteMode::Clone, hx, hy, ctx.threads);
         }
         for (int y = 0; y < h; ++y)
             for (int px = 0; px < w; ++px) mask[size_t(qy + y) * size_t(W) + size_t(qx + px)] = query.at(px, y, 3);

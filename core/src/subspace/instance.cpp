@@ -19,6 +19,15 @@ void requireCoverage(std::span<const float> coverage, ConstImageView photo) {
     if (coverage.size() != size_t(photo.pixelCount())) throw InputError("instance: the mask must have one value per pixel of the photograph");
 }
 
+// The bounding box of the pixels covered above 1/255; empty when none is.
+PixelBox coveredBox(std::span<const float> coverage, int width, int height) {
+    int x0 = width, y0 = height, x1 = -1, y1 = -1;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            if (coverageAt(coverage, size_t(y) * width + x) > 1.0f / 255) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    return x1 < 0 ? PixelBox{} : PixelBox{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
 // Where the photo shows only background: neither covered nor within kEdgeReach pixels of a
 // covered pixel. An anti-aliased edge mixes the instance into the background's pixels beside it;
 // filling from those would leave a ghost of the old outline.
@@ -41,13 +50,11 @@ constexpr int kFillContext = 16;
 
 void fillInstance(Image& photo, std::span<const float> coverage, int nthreads) {
     const int w = photo.width(), h = photo.height();
-    int x0 = w, y0 = h, x1 = -1, y1 = -1;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            if (coverageAt(coverage, size_t(y) * w + x) > 1.0f / 255) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-    if (x1 < 0) return;  // nothing covered: nothing to fill
+    const PixelBox covered = coveredBox(coverage, w, h);
+    if (covered.empty()) return;  // nothing covered: nothing to fill
     const int grow = kEdgeReach + kFillContext;
-    x0 = std::max(0, x0 - grow), y0 = std::max(0, y0 - grow), x1 = std::min(w - 1, x1 + grow), y1 = std::min(h - 1, y1 + grow);
+    const int x0 = std::max(0, covered.x - grow), y0 = std::max(0, covered.y - grow);
+    const int x1 = std::min(w - 1, covered.x + covered.width - 1 + grow), y1 = std::min(h - 1, covered.y + covered.height - 1 + grow);
     const int rw = x1 - x0 + 1, rh = y1 - y0 + 1;
     std::vector<float> regionCoverage(size_t(rw) * size_t(rh));
     for (int y = 0; y < rh; ++y)
@@ -65,15 +72,12 @@ void fillInstance(Image& photo, std::span<const float> coverage, int nthreads) {
 PixelBox instanceBox(std::span<const float> coverage, int width, int height, double margin) {
     if (coverage.size() != size_t(width) * size_t(std::max(height, 0))) throw InputError("instance: the mask must have one value per pixel");
     if (!(std::isfinite(margin) && margin >= 0)) throw InputError("instance: the margin must be finite and >= 0");
-    int x0 = width, y0 = height, x1 = -1, y1 = -1;
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x)
-            if (coverageAt(coverage, size_t(y) * width + x) > 1.0f / 255) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-    if (x1 < 0) throw InputError("instance: the mask marks no pixel (nothing to edit)");
-    const int mx = int(std::ceil(margin * (x1 - x0 + 1))), my = int(std::ceil(margin * (y1 - y0 + 1)));
+    const PixelBox c = coveredBox(coverage, width, height);
+    if (c.empty()) throw InputError("instance: the mask marks no pixel (nothing to edit)");
+    const int mx = int(std::ceil(margin * c.width)), my = int(std::ceil(margin * c.height));
     PixelBox b;
-    b.x = std::max(0, x0 - mx), b.y = std::max(0, y0 - my);
-    b.width = std::min(width, x1 + 1 + mx) - b.x, b.height = std::min(height, y1 + 1 + my) - b.y;
+    b.x = std::max(0, c.x - mx), b.y = std::max(0, c.y - my);
+    b.width = std::min(width, c.x + c.width + mx) - b.x, b.height = std::min(height, c.y + c.height + my) - b.y;
     return b;
 }
 
@@ -94,10 +98,14 @@ Image cutInstance(ConstImageView photo, std::span<const float> coverage, const P
     return out;
 }
 
+void translateEdit(ImageEdit& e, double dx, double dy) {
+    for (PointMove& m : e.moves) m.fromX += dx, m.toX += dx, m.fromY += dy, m.toY += dy;
+    for (PointMove& c : e.correspondences) c.fromX += dx, c.fromY += dy;  // the reference's side stays on its canvas
+}
+
 ImageEdit editOfInstance(const ImageEdit& e, const PixelBox& box) {
     ImageEdit out = e;
-    for (PointMove& m : out.moves) m.fromX -= box.x, m.toX -= box.x, m.fromY -= box.y, m.toY -= box.y;
-    for (PointMove& c : out.correspondences) c.fromX -= box.x, c.fromY -= box.y;  // the reference's side stays on its canvas
+    translateEdit(out, -box.x, -box.y);
     if (!e.strokes.empty()) {
         if (box.x + box.width > e.strokes.width() || box.y + box.height > e.strokes.height())
             throw InputError("instance: the strokes must have the photograph's size");
@@ -109,7 +117,7 @@ ImageEdit editOfInstance(const ImageEdit& e, const PixelBox& box) {
 Image pasteInstance(ConstImageView photo, std::span<const float> coverage, const PixelBox& box, const Image& edited, PasteMode mode,
                     int dx, int dy, int nthreads) {
     requireChannels(photo, 3, "instance: the photograph");
-    requireCoverage(coverage, photo);
+    if (mode == PasteMode::InPlace || !coverage.empty()) requireCoverage(coverage, photo);
     if (edited.width() != box.width || edited.height() != box.height || edited.channels() != 4)
         throw InputError("instance: the edited instance must be RGBA of the box's size");
     Image out;
@@ -149,11 +157,10 @@ InstanceCut cutOut(ConstImageView photo, std::span<const float> mask, const Imag
 
 Image placeEdited(ConstImageView photo, std::span<const float> mask, const InstanceCut& cut, const Image& edited, PasteMode mode, int dx,
                   int dy, int nthreads) {
+    // Without a mask the image is the instance: in place the edit is the result, and a clone goes
+    // over the image as it is.
     if (mask.empty() && mode == PasteMode::InPlace) return edited;
-    if (!mask.empty()) return pasteInstance(photo, mask, cut.box, edited, mode, dx, dy, nthreads);
-    // The image is the instance: a clone goes over it as it is (nothing to fill).
-    const std::vector<float> none(size_t(photo.pixelCount()), 0.0f);
-    return pasteInstance(photo, none, cut.box, edited, PasteMode::Clone, dx, dy, nthreads);
+    return pasteInstance(photo, mask, cut.box, edited, mode, dx, dy, nthreads);
 }
 
 }  // namespace appear

@@ -51,6 +51,15 @@ inline uint32_t crcOf(std::string_view bytes) {
     return uint32_t(crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size())));
 }
 
+// The writers' side of Reader::opening and Reader::checksum: a file begins with its signature, a
+// u16 version and u16 flags, and ends with a CRC-32 of everything before it.
+inline std::string openedFile(std::string_view signature, uint16_t version, uint16_t flags) {
+    std::string out(signature);
+    putU16(out, version), putU16(out, flags);
+    return out;
+}
+inline void closeFile(std::string& out) { putU32(out, crcOf(out)); }
+
 // Reads fields in order; every shortfall throws InputError naming the source and the field.
 class Reader {
 public:

@@ -90,9 +90,7 @@ std::string encodeChromaFile(const ChromaFile& f) {
     const std::string packed = detail::deflateBytes(raw, 6, "apc");
 
     const std::string cmf = encodeCmf(f.manifold);
-    std::string out(kMagic, sizeof kMagic);
-    putU16(out, uint16_t(kApcVersion));
-    putU16(out, f.alpha.empty() ? 0 : kFlagAlpha);
+    std::string out = detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kApcVersion), f.alpha.empty() ? 0 : kFlagAlpha);
     putU32(out, uint32_t(c.width)), putU32(out, uint32_t(c.height));
     for (int k = 0; k < kChromaCoordinates; ++k) out.push_back(char(c.bitsOf(k)));
     for (int k = 0; k < kChromaCoordinates; ++k) putF64(out, c.ranges.lo[k]), putF64(out, c.ranges.hi[k]);
@@ -100,7 +98,7 @@ std::string encodeChromaFile(const ChromaFile& f) {
     out += cmf;
     putU32(out, uint32_t(packed.size()));
     out += packed;
-    putU32(out, crcOf(out));
+    detail::closeFile(out);
     return out;
 }
 

@@ -75,14 +75,12 @@ std::string encodeCmf(const Manifold& m) {
     const std::string raw = gridBytes(m);
     const std::string packed = detail::deflateBytes(raw, 9, "cmf");
 
-    std::string out(kMagic, sizeof kMagic);
-    putU16(out, uint16_t(kCmfVersion));
-    putU16(out, 0);
+    std::string out = detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kCmfVersion), 0);
     putU32(out, uint32_t(metaText.size()));
     out += metaText;
     putU32(out, uint32_t(packed.size()));
     out += packed;
-    putU32(out, crcOf(out));
+    detail::closeFile(out);
     return out;
 }
 

@@ -112,14 +112,13 @@ std::string encodeSubspaceFile(const SubspaceFile& f) {
         }
     const std::string packed = detail::deflateBytes(raw, 6, "subspace");
 
-    std::string out(kMagic, sizeof kMagic);
-    putU16(out, uint16_t(kSubspaceVersion)), putU16(out, 0);
+    std::string out = detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kSubspaceVersion), 0);
     putU32(out, uint32_t(header.size()));
     out += header;
     putU32(out, uint32_t(raw.size()));
     putU32(out, uint32_t(packed.size()));
     out += packed;
-    putU32(out, crcOf(out));
+    detail::closeFile(out);
     return out;
 }
 

@@ -10,6 +10,7 @@
 #include <OpenImageIO/imagebuf.h>
 
 #include <appear/image/image.h>
+#include <appear/util/error.h>
 
 namespace appear::oiio::detail {
 
@@ -34,5 +35,25 @@ bool writePixels(OIIO::ImageBuf& dst, OIIO::ROI roi, const Image& pixels, const 
 // dst over the ROI = src with its first three channels replaced by `rgb` (further channels pass
 // through); an uninitialised dst becomes the ROI, as in ImageBufAlgo.
 bool writeRgb(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, OIIO::ROI roi, const Image& rgb, const char* what);
+
+// Runs a core step that may throw InputError: false, with "what: message" in `error`.
+template <class F>
+bool guarded(std::string& error, const char* what, const F& f) {
+    try {
+        f();
+        return true;
+    } catch (const InputError& e) {
+        error = std::string(what) + ": " + e.what();
+        return false;
+    }
+}
+// The same with the message on `dst`, as ImageBufAlgo reports errors.
+template <class F>
+bool guarded(OIIO::ImageBuf& dst, const char* what, const F& f) {
+    std::string error;
+    if (guarded(error, what, f)) return true;
+    dst.errorfmt("{}", error);
+    return false;
+}
 
 }  // namespace appear::oiio::detail

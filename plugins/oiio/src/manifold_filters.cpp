@@ -6,23 +6,8 @@
 
 namespace appear::oiio {
 
+using detail::guarded;
 using detail::resolve;
-
-namespace {
-
-// Runs a core step that may throw InputError; the message goes on dst.
-template <class F>
-bool guarded(OIIO::ImageBuf& dst, const char* what, const F& f) {
-    try {
-        f();
-        return true;
-    } catch (const InputError& e) {
-        dst.errorfmt("{}: {}", what, e.what());
-        return false;
-    }
-}
-
-}  // namespace
 
 bool chromaRoundTrip(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits,
                      OIIO::ROI roi, int nthreads) {

@@ -6,6 +6,7 @@
 
 namespace appear::oiio {
 
+using detail::guarded;
 using detail::resolve;
 
 namespace {
@@ -23,10 +24,9 @@ bool readInputs(Inputs& in, const OIIO::ImageBuf& src, const SubspaceEditRequest
     if (!detail::readChannel0(placement.mask, src, roi, in.coverage, "subspace edit: the mask")) return error = src.geterror(), false;
     if (request) {
         in.edit.edit = request->edit, in.edit.transfer = request->transfer, in.edit.moves = request->moves;
-        // Moves are given in src's coordinates; the ROI's pixels start at its corner.
-        for (PointMove& m : in.edit.moves) m.fromX -= roi.xbegin, m.toX -= roi.xbegin, m.fromY -= roi.ybegin, m.toY -= roi.ybegin;
         in.edit.correspondences = request->correspondences;
-        for (PointMove& c : in.edit.correspondences) c.fromX -= roi.xbegin, c.fromY -= roi.ybegin;
+        // Moves are given in src's coordinates; the ROI's pixels start at its corner.
+        translateEdit(in.edit, -roi.xbegin, -roi.ybegin);
         if (request->strokes) {
             if (request->strokes->spec().width != src.spec().width || request->strokes->spec().height != src.spec().height)
                 return error = "subspace edit: the strokes " + std::string(request->strokes->name()) + " are not of the image's size", false;
@@ -37,17 +37,6 @@ bool readInputs(Inputs& in, const OIIO::ImageBuf& src, const SubspaceEditRequest
         }
     }
     return true;
-}
-
-template <class F>
-bool guarded(std::string& error, const char* what, const F& f) {
-    try {
-        f();
-        return true;
-    } catch (const InputError& e) {
-        error = std::string(what) + ": " + e.what();
-        return false;
-    }
 }
 
 }  // namespace

@@ -25,6 +25,10 @@ PixelBox instanceBox(std::span<const float> coverage, int width, int height, dou
 // has one). Coverage is clamped to [0, 1]; NaN counts as 0.
 Image cutInstance(ConstImageView photo, std::span<const float> coverage, const PixelBox& box);
 
+// The edit's points shifted by (dx, dy): the moves' both ends and the image's side of the
+// correspondences (the reference's side stays on its canvas). Strokes are left as they are.
+void translateEdit(ImageEdit& edit, double dx, double dy);
+
 // An edit given in the photo's pixels (strokes of the photo's size, moves and the query side of
 // correspondences in its coordinates) as the same edit of the instance cut out at `box`.
 ImageEdit editOfInstance(const ImageEdit& photoEdit, const PixelBox& box);
@@ -38,7 +42,7 @@ enum class PasteMode {
 
 // The photo (RGB or RGBA; the result has its channels) with `edited` (RGBA of the box's size)
 // composited over it at the box, shifted by (dx, dy) for a clone. Whatever falls outside the
-// photo is cut. coverage: as given to cutInstance.
+// photo is cut. coverage: as given to cutInstance; a clone does not need it (empty allowed).
 Image pasteInstance(ConstImageView photo, std::span<const float> coverage, const PixelBox& box, const Image& edited, PasteMode mode,
                     int dx = 0, int dy = 0, int nthreads = 0);
 
