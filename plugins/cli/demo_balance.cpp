@@ -183,37 +183,59 @@ std::string balanceSection(DemoContext& ctx) {
         report["before_after"] = {{"image", photos.names[k]}, {"on_manifold_error", eOm}, {"grey_world_error", eGw}};
     }
 
-    // Compression: the RD curves come from the sweep; here one photograph at 4 chroma bits.
+    // Compression: the RD curves come from the sweep; here one held-out photograph at 4 chroma
+    // bits, coded four ways.
     if (ctx.progress) ctx.progress(0.7, "balance: compression and recolouring");
     html += "<h3>Compression in manifold coordinates</h3>\n<p>Lightness kept; chroma as the manifold position t and a "
-            "residual across the curve, each quantised to a few bits (<code>appear compress</code>). Rate-distortion "
-            "curves on 51 class photographs against uniform CIELAB (three ways of setting its ranges) and sRGB: "
-            "<code>compression_rd</code> in the accuracy-vs-time section, and docs/balance.md. Honestly: without side "
-            "information the manifold beats fixed-range CIELAB up to 8 bits; CIELAB with each image's own a, b ranges "
-            "beats it at every rate.</p>\n";
-    const std::string lemonPath = ctx.samples->pathOf("lemon.png");
-    if (!lemonPath.empty()) {
-        const oiio::LoadedImage lemon = oiio::readImage(lemonPath);
-        const std::vector<uint8_t> mask = alphaMask(lemon.image);
+            "residual across the curve, each quantised to a few bits (<code>appear compress</code>). A class coder needs "
+            "no side information: its quantisers are Lloyd&ndash;Max codebooks trained on the class's photographs "
+            "(<code>--train</code>), the residual's levels chosen by t. Rate-distortion curves on 51 class photographs "
+            "against uniform CIELAB (three ways of setting its ranges), CIELAB with the same trained codebooks, and sRGB: "
+            "<code>compression_rd</code> in the accuracy-vs-time section, and docs/balance.md. Measured there: the "
+            "manifold's class coder beats uniform CIELAB over its [-128, 127] range at every rate (1.3&ndash;2.6x lower "
+            "mean &Delta;E00) and over the class's ranges up to 10 bits; CIELAB with each image's own ranges beats every "
+            "class coder, and CIELAB with trained codebooks matches the manifold's from 4 bits up: the gain is the "
+            "trained quantisers', and the manifold's coordinates add to it only at 2 bits.</p>\n";
+    size_t example = photos.names.size();
+    for (size_t k : testIndex)
+        if (photos.names[k] == "mandarine.png" || example == photos.names.size()) example = k;
+    if (example < photos.names.size()) {
+        std::vector<ConstImageView> trainViews;
+        std::vector<std::span<const uint8_t>> trainMasks;
+        for (size_t i = 0; i < photos.names.size(); i += 2) trainViews.push_back(photos.rgb[i]), trainMasks.push_back(photos.masks[i]);
+        const Image& img = photos.rgb[example];
+        const std::vector<uint8_t>& mask = photos.masks[example];
         const ChromaCoordinates coords(fruit);
         ChromaBits bits;
         bits.t[0] = 4, bits.residual[0] = 0;
-        const Image viaManifold = decodeChroma(encodeChroma(lemon.image, coords, bits, mask, ctx.threads), coords, ctx.threads);
-        const Image viaLab = quantizeLabChroma(lemon.image, 0, 2, 2, mask, ctx.threads);
-        const double eM = summarizeDeltaE(deltaE2000Map(lemon.image, viaManifold, ctx.threads), mask).mean;
-        const double eL = summarizeDeltaE(deltaE2000Map(lemon.image, viaLab, ctx.threads), mask).mean;
-        auto withAlpha = [&](const Image& rgb) { return withColourOf(lemon.image, rgb); };
-        oiio::writeImage(dir + "/lemon.png", lemon.image);
-        oiio::writeImage(dir + "/lemon_manifold4.png", withAlpha(viaManifold));
-        oiio::writeImage(dir + "/lemon_lab4.png", withAlpha(viaLab));
-        html += fmt::format("<div class=thumbs><figure class=big><img src=\"balance/lemon.png\"><figcaption>original</figcaption>"
-                            "</figure><figure class=big><img src=\"balance/lemon_manifold4.png\"><figcaption>manifold t, 4 bits: "
-                            "&Delta;E00 {:.2f}</figcaption></figure><figure class=big><img src=\"balance/lemon_lab4.png\">"
-                            "<figcaption>CIELAB a, b, 2 + 2 bits: &Delta;E00 {:.2f}</figcaption></figure></div>\n",
-                            eM, eL);
-        report["compression_example"] = {{"image", "lemon.png"}, {"manifold_4bit", eM}, {"cielab_4bit", eL}};
+        const ConditionalCodebooks books = fitChromaCodebooks(trainViews, trainMasks, coords, bits, ctx.threads);
+        const LabRanges icc = labEncodingRanges();
+        const Image coded[4] = {decodeChroma(encodeChromaTrained(img, coords, bits, books, ctx.threads), coords, ctx.threads),
+                                quantizeLabChroma(img, 0, 2, 2, {}, ctx.threads, &icc),
+                                decodeChroma(encodeChroma(img, coords, bits, mask, ctx.threads), coords, ctx.threads),
+                                quantizeLabChroma(img, 0, 2, 2, mask, ctx.threads)};
+        const char* names[4] = {"manifold_trained4", "lab_icc4", "manifold_image4", "lab_image4"};
+        const char* captions[4] = {"manifold, trained codebooks, t 4 bits", "CIELAB [-128, 127], 2 + 2 bits",
+                                   "manifold, image ranges, t 4 bits", "CIELAB, image ranges, 2 + 2 bits"};
+        oiio::writeImage(dir + "/compress_original.png", photos.rgba[example]);
+        html += fmt::format("<p>{} (held out; the codebooks and the manifold were trained on the even-numbered photographs), "
+                            "4 chroma bits per pixel each. The first two need no side information; the last two send each "
+                            "image's ranges.</p>\n<div class=thumbs><figure class=big><img src=\"balance/compress_original.png\">"
+                            "<figcaption>original</figcaption></figure>",
+                            htmlEscape(photos.names[example]));
+        nlohmann::json example4 = {{"image", photos.names[example]}};
+        for (int m = 0; m < 4; ++m) {
+            const double e = summarizeDeltaE(deltaE2000Map(img, coded[m], ctx.threads), mask).mean;
+            oiio::writeImage(dir + "/" + names[m] + ".png", withColourOf(photos.rgba[example], coded[m]));
+            html += fmt::format("<figure class=big><img src=\"balance/{}.png\"><figcaption>{}: &Delta;E00 {:.2f}</figcaption></figure>",
+                                names[m], captions[m], e);
+            example4[names[m]] = e;
+        }
+        html += "</div>\n";
+        report["compression_example"] = example4;
     }
 
+    const std::string lemonPath = ctx.samples->pathOf("lemon.png");
     // Recolouring suggestions and stylization.
     const std::string applePath = ctx.samples->pathOf("apple_red.png");
     if (!applePath.empty() && !lemonPath.empty()) {

@@ -17,6 +17,7 @@
 #include <appear/util/timer.h>
 
 #include "batch.h"
+#include "input_list.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -27,6 +28,7 @@ namespace fs = std::filesystem;
 struct CompressOptions {
     BatchOptions batch;
     std::string manifold;
+    std::vector<std::string> train;  // class photographs for trained codebooks (none: image ranges)
     int tBits = 6, t2Bits = 0, lightnessBits = 0;
     std::vector<int> residualBits = {4, 0};
 };
@@ -61,15 +63,37 @@ Image withAlpha(const Image& rgb, const std::vector<uint8_t>& alpha) {
     return out;
 }
 
+// The class coder's trained codebooks, fitted once on the --train photographs (their alpha, if
+// any, masks the class's pixels).
+ConditionalCodebooks trainCodebooks(const std::vector<std::string>& train, const ChromaCoordinates& coords, const ChromaBits& bits) {
+    const std::vector<std::string> files = expandInputs(train);
+    std::vector<Image> images;
+    std::vector<std::vector<uint8_t>> masks;
+    for (const std::string& f : files) {
+        oiio::LoadedImage img = oiio::readImage(f);
+        masks.push_back(img.hasAlpha ? alphaMask(img.image) : std::vector<uint8_t>{});
+        images.push_back(std::move(img.image));
+    }
+    std::vector<ConstImageView> views(images.begin(), images.end());
+    std::vector<std::span<const uint8_t>> spans(masks.begin(), masks.end());
+    Timer t;
+    ConditionalCodebooks cb = fitChromaCodebooks(views, spans, coords, bits);
+    fmt::print(stderr, "compress: codebooks trained on {} photograph{} in {:.1f} s\n", files.size(), files.size() == 1 ? "" : "s",
+               t.seconds());
+    return cb;
+}
+
 int runCompress(const CompressOptions& o) {
     const Manifold m = files::readCmf(o.manifold);
     const ChromaBits bits = bitsOf(o);
     bits.validate(m.dim());
     const ChromaCoordinates coords(m);
     const int threads = o.batch.threadsPerJob();
+    const ConditionalCodebooks codebooks = o.train.empty() ? ConditionalCodebooks{} : trainCodebooks(o.train, coords, bits);
     const nlohmann::json settings = {{"manifold", o.manifold},
                                      {"bits", {{"lightness", bits.lightness}, {"t1", bits.t[0]}, {"t2", bits.t[1]},
                                                {"residual", {bits.residual[0], bits.residual[1]}}}},
+                                     {"quantisers", codebooks.empty() ? "uniform over each image's ranges" : "codebooks trained on the class"},
                                      {"chroma_bits_per_pixel", bits.chromaBits()},
                                      {"bits_per_pixel", bits.totalBits()}};
     return runBatch(
@@ -79,7 +103,8 @@ int runCompress(const CompressOptions& o) {
             Timer timer;
             files::ChromaFile f;
             const std::vector<uint8_t> mask = img.hasAlpha ? alphaMask(img.image) : std::vector<uint8_t>{};
-            f.codes = encodeChroma(img.image, coords, bits, mask, threads);
+            f.codes = codebooks.empty() ? encodeChroma(img.image, coords, bits, mask, threads)
+                                        : encodeChromaTrained(img.image, coords, bits, codebooks, threads);
             f.manifold = m;
             if (img.hasAlpha) f.alpha = alphaBytes(img.image);
             const double seconds = timer.seconds();
@@ -139,8 +164,14 @@ void addCompressVerbs(CLI::App& app, ExitCode& exit) {
         ->capture_default_str();
     c->add_option("--lightness-bits", o->lightnessBits, "Bits of CIELAB L, 1..16; 0 keeps it exactly (32-bit float)")
         ->capture_default_str();
+    c->add_option("--train", o->train,
+                  "Class photographs (files, folders, @lists; alpha masks the class) to train the quantisers on: Lloyd-Max "
+                  "codebooks spend the levels where the class's colours are, and are stored in every .apc. Without it each "
+                  "image's own ranges are quantised uniformly")
+        ->expected(1, -1);
     c->footer("Examples:\n  appear compress banana.png --class fruit.cmf --t-bits 6 --residual-bits 4 -o banana.apc\n"
               "  appear compress shots/ --class fruit.cmf --t-bits 8 --residual-bits 0 --out-dir small/ --jobs 2 --json\n"
+              "  appear compress new/ --class fruit.cmf --train fruit-photos/ --t-bits 4 --residual-bits 1,1 --out-dir small/\n"
               "  appear decompress small/ --out-dir back/ --ext .exr\n"
               "Reports the bits per pixel on disk and the round trip's CIEDE2000 per image. Continues past a bad image\n"
               "and exits 1 if any failed. Inputs are never overwritten.");

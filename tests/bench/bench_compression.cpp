@@ -1,6 +1,6 @@
 // Compression in manifold coordinates (issue 5 budget, 2 cores): encoding >= 20 MPixel/s, on a
 // 12 MPixel photograph with the fruit SOM 1D coder, 6 + 4 bits; side by side in the same run, the
-// uniform CIELAB baseline at 5 + 5 bits (a conversion and two roundings: the floor of what any
+// class coder with trained codebooks, the uniform CIELAB baseline at 5 + 5 bits (a conversion and two roundings: the floor of what any
 // CIELAB-based coder costs), the decode, and building the coder (its nearest-point table).
 
 #include <cstdlib>
@@ -43,6 +43,17 @@ void BM_CompressionEncode(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * img.pixelCount());
 }
 BENCHMARK(BM_CompressionEncode)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The class coder: Lloyd–Max codebooks (trained here on the photograph itself; what they were
+// trained on does not change the cost), three binary searches per pixel instead of three roundings.
+void BM_CompressionEncodeTrained(benchmark::State& state) {
+    const Image& img = photo12();
+    const ChromaCoordinates coords(manifold());
+    const ConditionalCodebooks books = fitChromaCodebooks({img.view()}, {std::span<const uint8_t>{}}, coords, bits64(), 2);
+    for (auto _ : state) benchmark::DoNotOptimize(encodeChromaTrained(img, coords, bits64(), books, int(state.range(0))));
+    state.SetItemsProcessed(state.iterations() * img.pixelCount());
+}
+BENCHMARK(BM_CompressionEncodeTrained)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_CompressionDecode(benchmark::State& state) {
     const Image& img = photo12();

@@ -6,7 +6,10 @@
 // the class coders), odd-numbered ones are coded. Two ways to set the quantisers' ranges, for the
 // manifold and for CIELAB alike: each image's own (side information, not counted) or the
 // class's, fitted on the training photographs (no side information). A third CIELAB baseline
-// uses the ICC 8-bit encoding's fixed [-128, 127].
+// uses the ICC 8-bit encoding's fixed [-128, 127]. And the class coders with trained quantisers
+// (Lloyd–Max codebooks fitted on the training photographs, no side information): the manifold's
+// (t, then the residual given t) and, as the ablation that separates the coordinates' share of
+// the gain from the quantisers', CIELAB's (a, then b given a).
 //
 // For every chroma budget B (bits per pixel beyond lightness) every split of B over the coder's
 // coordinates is run; the split with the lowest mean CIEDE2000 over the test photographs is the
@@ -170,6 +173,11 @@ int main(int argc, char** argv) {
                     keep(average("manifold-class", split, B, B, [&](const std::string& c, size_t i) {
                         return decodeChroma(encodeChroma(photos[i].rgb, *coders[c], bits, {}, 2, &ranges[c]), *coders[c], 2);
                     }));
+                    std::map<std::string, ConditionalCodebooks> books;
+                    for (const std::string& c : classes) books[c] = fitChromaCodebooks(trainImages[c], trainMasks[c], *coders[c], bits, 2);
+                    keep(average("manifold-trained", split, B, B, [&](const std::string& c, size_t i) {
+                        return decodeChroma(encodeChromaTrained(photos[i].rgb, *coders[c], bits, books[c], 2), *coders[c], 2);
+                    }));
                 }
             for (int a = 0; a <= B; ++a) {
                 const std::string split = std::to_string(a) + "+" + std::to_string(B - a);
@@ -183,6 +191,12 @@ int main(int argc, char** argv) {
                 }));
                 keep(average("cielab-class", split, B, B, [&](const std::string& c, size_t i) {
                     return quantizeLabChroma(photos[i].rgb, 0, a, B - a, {}, 2, &labRanges[c]);
+                }));
+                if (a == 0) continue;
+                std::map<std::string, ConditionalCodebooks> books;
+                for (const std::string& c : classes) books[c] = fitLabCodebooks(trainImages[c], trainMasks[c], a, B - a, 2);
+                keep(average("cielab-trained", split, B, B, [&](const std::string& c, size_t i) {
+                    return quantizeLabTrained(photos[i].rgb, books[c], 2);
                 }));
             }
         }
@@ -219,15 +233,21 @@ int main(int argc, char** argv) {
         return "'" + base + "_best.csv' skip 1 using ((strcol(1) eq '" + method + "') ? $" + std::to_string(xcol) +
                " : 1/0):5 with linespoints pt " + std::to_string(pt) + " title '" + title + "'";
     };
-    gp << "set terminal pngcairo size 1200,480 font ',10'\nset output '" << base << ".png'\nset datafile separator ','\n"
-       << "set multiplot layout 1,2 title 'Chroma compression: " << tested << " class photographs coded with SOM 1D manifolds of other photographs'\n"
-       << "set grid\nset logscale y\nset key top right font ',9'\n"
+    gp << "set terminal pngcairo size 1560,480 font ',10'\nset output '" << base << ".png'\nset datafile separator ','\n"
+       << "set multiplot layout 1,3 title 'Chroma compression: " << tested << " class photographs coded with SOM 1D manifolds of other photographs'\n"
+       << "set grid\nset logscale y\nset yrange [0.1:40]\nset key top right font ',9'\n"
+       << "set title 'No side information: class coders'\n"
        << "set xlabel 'chroma bits per pixel (lightness kept)'\nset ylabel 'mean CIEDE2000 (opaque pixels)'\n"
-       << "plot " << curve("manifold-image", 2, 7, "manifold, image ranges") << ", "
-       << curve("cielab-image", 2, 5, "CIELAB, image ranges") << ", "
+       << "plot " << curve("manifold-trained", 2, 7, "manifold, trained codebooks") << ", "
+       << curve("cielab-trained", 2, 5, "CIELAB, trained codebooks") << ", "
        << curve("manifold-class", 2, 6, "manifold, class ranges") << ", "
        << curve("cielab-class", 2, 4, "CIELAB, class ranges") << ", "
        << curve("cielab-icc", 2, 8, "CIELAB, [-128, 127] (ICC 8-bit)") << "\n"
+       << "set title 'With each image's ranges (side information)'\n"
+       << "plot " << curve("manifold-image", 2, 7, "manifold, image ranges") << ", "
+       << curve("cielab-image", 2, 5, "CIELAB, image ranges") << ", "
+       << curve("manifold-trained", 2, 6, "manifold, trained codebooks (no side info)") << "\n"
+       << "set title 'All bits, against sRGB'\n"
        << "set xlabel 'bits per pixel (lightness 8 bits where separate)'\nset ylabel 'mean CIEDE2000'\n"
        << "plot " << curve("manifold-image-L8", 3, 7, "manifold + L 8 bits") << ", "
        << curve("cielab-image-L8", 3, 5, "CIELAB + L 8 bits") << ", " << curve("srgb", 3, 9, "uniform sRGB") << "\n"

@@ -44,6 +44,11 @@ run 1 "$APPEAR" compress "$T/junk.png" --class "$T/lemon.cmf" -o "$T/dest/a.apc"
 run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --out-dir "$T/nowhere"; stderr_has "$T/nowhere"
 run 1 "$APPEAR" compress "$lemon" "$lemon" --class "$T/lemon.cmf" -o "$T/dest/a.apc"; stderr_has "-o takes one input"
 run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --out-dir "$T/dest" --shard 2/2; stderr_has "--shard"
+# --train: a missing path, a bad training image, a folder without images.
+run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --train "$T/no-such-dir" -o "$T/dest/a.apc"; stderr_has "$T/no-such-dir"
+run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --train "$lemon" "$T/junk.png" -o "$T/dest/a.apc"; stderr_has "$T/junk.png"
+mkdir "$T/no-images"; echo "notes" >"$T/no-images/readme.txt.bak"
+run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --train "$T/no-images" -o "$T/dest/a.apc"; stderr_has "$T/no-images"
 empty_out
 no_temporaries "$T/dest"
-pass "compress refuses bad bits, manifolds, images and folders and writes nothing"
+pass "compress refuses bad bits, manifolds, images, folders and training sets and writes nothing"

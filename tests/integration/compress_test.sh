@@ -34,6 +34,23 @@ low=$(json_get "$T/low.json" "['images'][0]['mean_de00']"); high=$(json_get "$T/
 /usr/bin/python3 -c "import sys; sys.exit(0 if $high < $low else 1)" || fail "8+6 bits ($high) not better than 3+0 ($low)"
 pass "more bits, less error ($low at 3+0, $high at 8+6)"
 
+# A class coder: codebooks trained on other fruit photographs (none of the inputs), stored in the
+# .apc, which then decodes on its own to what compress reported.
+mkdir "$T/train"
+for f in apple_fuji.png orange.png mandarine.png mango.png apricot.png; do cp "$fruit/$f" "$T/train/"; done
+"$APPEAR" compress "$T/in/lemon.png" --class "$T/fruit.cmf" --train "$T/train" --t-bits 4 --residual-bits 2,1 -o "$T/trained.apc" \
+  --json >"$T/tr.json" 2>"$T/tr.err" || fail "compress --train: $(cat "$T/tr.err")"
+grep -q "trained on 5 photographs" "$T/tr.err" || fail "no training report: $(cat "$T/tr.err")"
+grep -q "codebooks trained on the class" "$T/tr.json" || fail "the report does not say the quantisers: $(cat "$T/tr.json")"
+"$APPEAR" decompress "$T/trained.apc" -o "$T/trained.png" >/dev/null 2>&1 || fail "decompress a trained .apc"
+reported=$(json_get "$T/tr.json" "['images'][0]['mean_de00']")
+oiiotool "$T/trained.png" --premult --ch R,G,B -o "$T/tb.png"
+"$APPEAR" diff "$T/a.png" "$T/tb.png" --json >"$T/td.json" 2>/dev/null || true
+measured=$(json_get "$T/td.json" "['delta_e00']['mean']")
+/usr/bin/python3 -c "import sys; r,m=$reported,$measured; sys.exit(0 if 0 < r < 15 and 0 < m <= r + 0.3 else 1)" ||
+  fail "trained round trip: reported $reported over opaque pixels, appear diff says $measured over all"
+pass "compress --train stores the class's codebooks; the file decodes on its own (lemon at 7 bits: mean dE00 $reported)"
+
 # Shards split the inputs exactly; --jobs 2 writes the same bytes as --jobs 1.
 mkdir "$T/s0" "$T/s1" "$T/j2"
 "$APPEAR" compress "$T/in" --class "$T/fruit.cmf" --lightness-bits 10 --out-dir "$T/s0" --shard 0/2 >/dev/null 2>&1

@@ -39,6 +39,30 @@ void checkMask(std::span<const uint8_t> mask, size_t n) {
         throw InputError("compression: the range mask has " + std::to_string(mask.size()) + " entries for " + std::to_string(n) + " pixels");
 }
 
+// The codebooks' shape must be the bits': one first codebook of t1's bits, and per dependent
+// coordinate either none (0 bits) or one per first level, each of that coordinate's bits.
+void checkCodebooks(const ConditionalCodebooks& cb, const int firstBits, const int givenBits[], int nGiven) {
+    auto bad = [] { throw InputError("compression: the trained codebooks do not match the bits"); };
+    if (cb.first.bits() != firstBits) bad();
+    const size_t levels = cb.first.levels().size();
+    for (int k = 0; k < nGiven; ++k) {
+        if (givenBits[k] == 0) {
+            if (!cb.given[k].empty()) bad();
+            continue;
+        }
+        if (cb.given[k].size() != levels) bad();
+        for (const ScalarCodebook& g : cb.given[k])
+            if (g.bits() != givenBits[k]) bad();
+    }
+}
+
+constexpr int kGivenT2 = 0, kGivenResidual0 = 1, kGivenResidual1 = 2;
+
+void checkChromaCodebooks(const ConditionalCodebooks& cb, const ChromaBits& bits) {
+    const int given[3] = {bits.t[1], bits.residual[0], bits.residual[1]};
+    checkCodebooks(cb, bits.t[0], given, 3);
+}
+
 // A running range of finite values, kept twice: over the mask's pixels and over all pixels
 // (used when the mask selects none).
 struct Span2 {
@@ -280,7 +304,19 @@ Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, in
         const bool ok = std::isfinite(lo) && std::isfinite(hi) && hi > lo;
         quant[k] = {ok ? lo : 0.0, ok ? hi : 1.0, codes.bitsOf(k)};
     }
-    auto value = [&](int k, size_t i) { return codes.bitsOf(k) > 0 ? quant[k].value(codes.codes[k][i]) : 0.0; };
+    const ConditionalCodebooks& cb = codes.codebooks;
+    const bool trained = !cb.empty();
+    if (trained) checkChromaCodebooks(cb, codes.bits);
+    // A coordinate's value: uniform over its range, or from the trained codebook (the dependent
+    // ones chosen by the pixel's t1 code).
+    auto value = [&](int k, size_t i) {
+        if (codes.bitsOf(k) == 0) return 0.0;
+        const uint16_t c = codes.codes[k][i];
+        if (!trained || k == kCodeLightness) return quant[k].value(c);
+        if (k == kCodeT1) return cb.first.value(c);
+        const size_t c1 = std::min<size_t>(codes.codes[kCodeT1][i], cb.first.levels().size() - 1);
+        return cb.given[k - kCodeT2][c1].value(c);
+    };
     Image lab(codes.width, codes.height, 3);
     parallelFor(
         0, int64_t(n),
@@ -297,6 +333,167 @@ Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, in
             p[0] = float(L), p[1] = float((on.a + r0 * e0.a + r1 * e1.a) * s), p[2] = float((on.b + r0 * e0.b + r1 * e1.b) * s);
         },
         nthreads, 4096);
+    return labToFiniteLinearRgb(lab.view(), nthreads);
+}
+
+namespace {
+
+// Training samples of a class coder: the masked pixels of every image, evenly strided so that at
+// most `maxSamples` are kept, with their weight (L + 16)^2.
+struct Samples {
+    std::vector<float> L, t1, t2, qa, qb, weight;
+};
+
+size_t maskedCount(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks) {
+    size_t n = 0;
+    for (size_t k = 0; k < images.size(); ++k) {
+        const size_t pixels = size_t(images[k].width) * size_t(images[k].height);
+        checkMask(masks[k], pixels);
+        n += masks[k].empty() ? pixels : size_t(std::count_if(masks[k].begin(), masks[k].end(), [](uint8_t m) { return m != 0; }));
+    }
+    return n;
+}
+
+// Calls add(L, a, b, t1, t2) for the kept samples; `stride` keeps every stride-th masked pixel.
+template <class Add>
+void forSamples(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
+                const ChromaCoordinates* coords, size_t stride, int nthreads, const Add& add) {
+    size_t seen = 0;
+    for (size_t k = 0; k < images.size(); ++k) {
+        if (images[k].channels < 3) throw InputError("compression: the image needs three colour channels");
+        const Image lab = toLab(images[k], nthreads);
+        for (size_t i = 0; i < size_t(lab.pixelCount()); ++i) {
+            if (!inRange(masks[k], i) || seen++ % stride != 0) continue;
+            const float* p = lab.data() + 3 * i;
+            const RelativeChroma q = relativeChroma(Lab{p[0], p[1], p[2]});
+            double t[2] = {0, 0};
+            if (coords) coords->nearest(q, t);
+            add(p[0], p[1], p[2], q, t);
+        }
+    }
+}
+
+size_t strideFor(size_t count, size_t maxSamples) { return std::max<size_t>(1, (count + std::max<size_t>(maxSamples, 1) - 1) / std::max<size_t>(maxSamples, 1)); }
+
+void checkTraining(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks) {
+    if (images.empty() || masks.size() != images.size()) throw InputError("compression: fitting needs images, one mask each");
+}
+
+std::vector<uint16_t> codesOf(const ScalarCodebook& cb, const std::vector<float>& v) {
+    std::vector<uint16_t> c(v.size());
+    for (size_t i = 0; i < v.size(); ++i) c[i] = cb.code(v[i]);
+    return c;
+}
+
+}  // namespace
+
+ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
+                                        const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads, double uniformShare,
+                                        size_t maxSamples) {
+    bits.validate(coords.dim());
+    checkTraining(images, masks);
+    Samples s;
+    forSamples(images, masks, &coords, strideFor(maskedCount(images, masks), maxSamples), nthreads,
+               [&](float L, float, float, const RelativeChroma& q, const double t[2]) {
+                   const double scale = relativeChromaScale(L);
+                   s.L.push_back(L), s.qa.push_back(float(q.a)), s.qb.push_back(float(q.b));
+                   s.t1.push_back(float(t[0])), s.t2.push_back(float(t[1])), s.weight.push_back(float(scale * scale));
+               });
+    CodebookPrior prior;
+    prior.uniformShare = uniformShare;
+    ConditionalCodebooks cb;
+    cb.first = ScalarCodebook::fit(s.t1, s.weight, bits.t[0], prior);
+    const std::vector<uint16_t> c1 = codesOf(cb.first, s.t1);
+    const int levels = int(cb.first.levels().size());
+    if (bits.t[1] > 0) cb.given[kGivenT2] = fitGiven(c1, levels, s.t2, s.weight, bits.t[1], prior);
+    // The residuals against the manifold at the quantised position, as the encoder takes them.
+    std::vector<float> r0(s.t1.size()), r1(s.t1.size());
+    for (size_t i = 0; i < s.t1.size(); ++i) {
+        const double tq[2] = {cb.first.value(c1[i]), bits.t[1] > 0 ? cb.given[kGivenT2][c1[i]].value(cb.given[kGivenT2][c1[i]].code(s.t2[i])) : 0.0};
+        RelativeChroma e0, e1;
+        const RelativeChroma on = coords.atWithFrame(tq, e0, e1);
+        const double da = s.qa[i] - on.a, db = s.qb[i] - on.b;
+        r0[i] = float(da * e0.a + db * e0.b), r1[i] = float(da * e1.a + db * e1.b);
+    }
+    if (bits.residual[0] > 0) cb.given[kGivenResidual0] = fitGiven(c1, levels, r0, s.weight, bits.residual[0], prior);
+    if (bits.residual[1] > 0) cb.given[kGivenResidual1] = fitGiven(c1, levels, r1, s.weight, bits.residual[1], prior);
+    return cb;
+}
+
+ChromaCodes encodeChromaTrained(ConstImageView img, const ChromaCoordinates& coords, const ChromaBits& bits,
+                                const ConditionalCodebooks& cb, int nthreads) {
+    bits.validate(coords.dim());
+    checkChromaCodebooks(cb, bits);
+    Analysis a = analyse(img, coords, {}, nthreads);
+    const size_t n = a.L.size();
+    ChromaCodes out;
+    out.width = img.width, out.height = img.height, out.bits = bits, out.codebooks = cb;
+    for (int k = 0; k < kChromaCoordinates; ++k)
+        if (out.bitsOf(k) > 0) out.codes[k].resize(n);
+    if (bits.lightness == 0) out.lightness.assign(a.L.begin(), a.L.end());
+    // Lightness keeps the image's range; the chroma coordinates' ranges are unused.
+    const Quantizer qL = a.spans.of[kCodeLightness].quantizer(std::max(bits.lightness, 1));
+    out.ranges.lo[kCodeLightness] = qL.lo, out.ranges.hi[kCodeLightness] = qL.hi;
+    for (int k = 1; k < kChromaCoordinates; ++k) out.ranges.lo[k] = 0, out.ranges.hi[k] = 1;
+    parallelForRange(
+        0, int64_t(n),
+        [&](int64_t b, int64_t e) {
+            for (int64_t ii = b; ii < e; ++ii) {
+                const size_t i = size_t(ii);
+                if (bits.lightness > 0) out.codes[kCodeLightness][i] = qL.code(a.L[i]);
+                const uint16_t c1 = cb.first.code(a.t1[i]);
+                out.codes[kCodeT1][i] = c1;
+                double tq[2] = {cb.first.value(c1), 0.0};
+                if (bits.t[1] > 0) {
+                    const ScalarCodebook& g = cb.given[kGivenT2][c1];
+                    const uint16_t c2 = g.code(a.t2[i]);
+                    out.codes[kCodeT2][i] = c2, tq[1] = g.value(c2);
+                }
+                // The residual against the manifold at the decoded position, in the local frame.
+                RelativeChroma e0, e1;
+                const RelativeChroma on = coords.atWithFrame(tq, e0, e1);
+                const double da = a.c0[i] - on.a, db = a.c1[i] - on.b;
+                if (bits.residual[0] > 0) out.codes[kCodeResidual0][i] = cb.given[kGivenResidual0][c1].code(da * e0.a + db * e0.b);
+                if (bits.residual[1] > 0) out.codes[kCodeResidual1][i] = cb.given[kGivenResidual1][c1].code(da * e1.a + db * e1.b);
+            }
+        },
+        nthreads, 16384);
+    return out;
+}
+
+ConditionalCodebooks fitLabCodebooks(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
+                                     int bitsA, int bitsB, int nthreads, double uniformShare, size_t maxSamples) {
+    checkBits(bitsA, "a"), checkBits(bitsB, "b");
+    if (bitsA == 0) throw InputError("compression: a needs at least one bit");
+    checkTraining(images, masks);
+    Samples s;
+    forSamples(images, masks, nullptr, strideFor(maskedCount(images, masks), maxSamples), nthreads,
+               [&](float, float a, float b, const RelativeChroma&, const double*) { s.qa.push_back(a), s.qb.push_back(b); });
+    CodebookPrior prior;
+    prior.uniformShare = uniformShare;
+    ConditionalCodebooks cb;
+    cb.first = ScalarCodebook::fit(s.qa, {}, bitsA, prior);
+    if (bitsB > 0)
+        cb.given[0] = fitGiven(codesOf(cb.first, s.qa), int(cb.first.levels().size()), s.qb, {}, bitsB, prior, CellPrior::PooledRange);
+    return cb;
+}
+
+Image quantizeLabTrained(ConstImageView img, const ConditionalCodebooks& cb, int nthreads) {
+    if (cb.empty()) throw InputError("compression: no CIELAB codebooks");
+    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
+    Image lab = toLab(img, nthreads);
+    const bool hasB = !cb.given[0].empty();
+    parallelForRange(
+        0, lab.pixelCount(),
+        [&](int64_t b, int64_t e) {
+            for (int64_t i = b; i < e; ++i) {
+                float* p = lab.data() + 3 * i;
+                const uint16_t ca = cb.first.code(p[1]);
+                p[1] = float(cb.first.value(ca));
+                p[2] = hasB ? float(cb.given[0][ca].value(cb.given[0][ca].code(p[2]))) : 0.0f;
+            }
+        },
+        nthreads, 16384);
     return labToFiniteLinearRgb(lab.view(), nthreads);
 }
 

@@ -23,6 +23,8 @@ using detail::Reader;
 
 constexpr char kMagic[8] = {'\x89', 'A', 'P', 'C', '\r', '\n', '\x1a', '\n'};
 constexpr uint16_t kFlagAlpha = 1;
+constexpr uint16_t kFlagCodebooks = 2;  // version 2: trained codebooks in the payload
+constexpr size_t kMaxCodebookLevels = size_t(1) << 22;  // 32 MB of levels
 constexpr uint32_t kMaxSide = 65536;
 constexpr uint64_t kMaxPixels = uint64_t(1) << 28;  // 268 MPixel
 constexpr size_t kMaxFile = size_t(4) << 30;
@@ -53,9 +55,24 @@ void unpackCodes(std::string_view in, size_t& pos, std::vector<uint16_t>& codes,
 
 size_t packedBytes(size_t n, int bits) { return (n * size_t(bits) + 7) / 8; }
 
-// The payload's exact size for these settings: lightness floats, packed codes, alpha bytes.
-size_t payloadSize(size_t n, const ChromaBits& bits, bool alpha) {
+// The dependent coordinates of trained codebooks, in ConditionalCodebooks::given order.
+constexpr int kGivenCoordinate[3] = {kCodeT2, kCodeResidual0, kCodeResidual1};
+
+// Levels of trained codebooks for these bits: 2^t1 for t1, and 2^t1 x 2^b for each dependent
+// coordinate with b > 0 bits. Saturates rather than overflows.
+size_t codebookLevels(const ChromaBits& bits) {
+    const size_t first = size_t(1) << bits.t[0];
+    size_t n = first;
+    for (int k : kGivenCoordinate)
+        if (bits.of(k) > 0) n += first << bits.of(k);
+    return n;
+}
+
+// The payload's exact size for these settings: lightness floats, codebook levels (doubles),
+// packed codes, alpha bytes.
+size_t payloadSize(size_t n, const ChromaBits& bits, bool alpha, bool codebooks) {
     size_t s = bits.lightness == 0 ? 4 * n : 0;
+    if (codebooks) s += 8 * codebookLevels(bits);
     for (int k = 0; k < kChromaCoordinates; ++k)
         if (bits.of(k) > 0) s += packedBytes(n, bits.of(k));
     return s + (alpha ? n : 0);
@@ -70,14 +87,31 @@ std::string encodeChromaFile(const ChromaFile& f) {
         throw InputError("apc: the image size " + std::to_string(c.width) + "x" + std::to_string(c.height) + " is not supported");
     c.bits.validate(f.manifold.dim());
     if (!f.alpha.empty() && f.alpha.size() != n) throw InputError("apc: the alpha does not match the image size");
+    const bool trained = !c.codebooks.empty();
+    if (trained && codebookLevels(c.bits) > kMaxCodebookLevels)
+        throw InputError("apc: trained codebooks of " + std::to_string(codebookLevels(c.bits)) + " levels are more than a file holds");
     std::string raw;
-    raw.reserve(payloadSize(n, c.bits, !f.alpha.empty()));
+    raw.reserve(payloadSize(n, c.bits, !f.alpha.empty(), trained));
     if (c.bits.lightness == 0) {
         if (c.lightness.size() != n) throw InputError("apc: the lightness does not match the image size");
         for (float v : c.lightness) {
             uint32_t u;
             std::memcpy(&u, &v, 4);
             putU32(raw, u);
+        }
+    }
+    if (trained) {
+        auto put = [&](const ScalarCodebook& cb, int bits) {
+            if (cb.bits() != bits) throw InputError("apc: the trained codebooks do not match the bits");
+            for (double v : cb.levels()) putF64(raw, v);
+        };
+        put(c.codebooks.first, c.bits.t[0]);
+        for (int g = 0; g < 3; ++g) {
+            const int b = c.bits.of(kGivenCoordinate[g]);
+            if (b == 0) continue;
+            if (c.codebooks.given[g].size() != c.codebooks.first.levels().size())
+                throw InputError("apc: the trained codebooks do not match the bits");
+            for (const ScalarCodebook& cb : c.codebooks.given[g]) put(cb, b);
         }
     }
     for (int k = 0; k < kChromaCoordinates; ++k) {
@@ -90,7 +124,8 @@ std::string encodeChromaFile(const ChromaFile& f) {
     const std::string packed = detail::deflateBytes(raw, 6, "apc");
 
     const std::string cmf = encodeCmf(f.manifold);
-    std::string out = detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kApcVersion), f.alpha.empty() ? 0 : kFlagAlpha);
+    const uint16_t flags = uint16_t((f.alpha.empty() ? 0 : kFlagAlpha) | (trained ? kFlagCodebooks : 0));
+    std::string out = detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kApcVersion), flags);
     putU32(out, uint32_t(c.width)), putU32(out, uint32_t(c.height));
     for (int k = 0; k < kChromaCoordinates; ++k) out.push_back(char(c.bitsOf(k)));
     for (int k = 0; k < kChromaCoordinates; ++k) putF64(out, c.ranges.lo[k]), putF64(out, c.ranges.hi[k]);
@@ -104,8 +139,9 @@ std::string encodeChromaFile(const ChromaFile& f) {
 
 ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     Reader r(bytes, what);
-    const uint16_t flags = r.opening(std::string_view(kMagic, sizeof kMagic), "an .apc file", kApcVersion);
-    if (flags & ~kFlagAlpha) r.fail("unknown flags set");
+    const auto [version, flags] = r.openingOf(std::string_view(kMagic, sizeof kMagic), "an .apc file", 1, kApcVersion);
+    if (flags & ~(version >= 2 ? kFlagAlpha | kFlagCodebooks : kFlagAlpha)) r.fail("unknown flags set");
+    const bool trained = flags & kFlagCodebooks;
     ChromaFile f;
     ChromaCodes& c = f.codes;
     const uint32_t w = r.u32("width"), h = r.u32("height");
@@ -137,7 +173,8 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     const bool alpha = flags & kFlagAlpha;
     // Deflate never shrinks data more than ~1032:1: a payload too short for the size the header
     // claims is damage, refused before allocating for it.
-    const size_t expected = payloadSize(n, c.bits, alpha);
+    if (trained && codebookLevels(c.bits) > kMaxCodebookLevels) r.fail("trained codebooks of more than 2^22 levels");
+    const size_t expected = payloadSize(n, c.bits, alpha, trained);
     if (expected > 1100 * size_t(packed.size()) + 1024) r.fail("the payload is too short for a " + std::to_string(w) + "x" + std::to_string(h) + " image");
     std::string raw;
     if (!detail::inflateExact(packed, expected, raw))
@@ -150,6 +187,28 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
             for (int b = 0; b < 4; ++b) u |= uint32_t(uint8_t(raw[pos + size_t(b)])) << (8 * b);
             std::memcpy(&c.lightness[i], &u, 4);
             if (!std::isfinite(c.lightness[i])) r.fail("a lightness value is not finite");
+        }
+    }
+    if (trained) {
+        // Each codebook's levels must be finite and ascending (ScalarCodebook checks).
+        auto take = [&](int width) {
+            std::vector<double> levels(size_t(1) << width);
+            for (double& v : levels) {
+                uint64_t u = 0;
+                for (int b = 0; b < 8; ++b) u |= uint64_t(uint8_t(raw[pos + size_t(b)])) << (8 * b);
+                std::memcpy(&v, &u, 8), pos += 8;
+            }
+            try {
+                return ScalarCodebook(std::move(levels));
+            } catch (const InputError& e) {
+                r.fail(std::string("trained codebooks: ") + e.what());
+            }
+        };
+        c.codebooks.first = take(c.bits.t[0]);
+        for (int g = 0; g < 3; ++g) {
+            const int b = c.bits.of(kGivenCoordinate[g]);
+            if (b == 0) continue;
+            for (size_t k = 0; k < c.codebooks.first.levels().size(); ++k) c.codebooks.given[g].push_back(take(b));
         }
     }
     for (int k = 0; k < kChromaCoordinates; ++k)

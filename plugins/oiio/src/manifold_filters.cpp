@@ -10,7 +10,7 @@ using detail::guarded;
 using detail::resolve;
 
 bool chromaRoundTrip(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits,
-                     OIIO::ROI roi, int nthreads) {
+                     OIIO::ROI roi, int nthreads, const ConditionalCodebooks* trained) {
     roi = resolve(src, roi);
     Image rgb;
     if (!detail::readRgb(src, roi, rgb, "chroma round trip")) {
@@ -18,15 +18,19 @@ bool chromaRoundTrip(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const Chrom
         return false;
     }
     Image out;
-    if (!guarded(dst, "chroma round trip", [&] { out = decodeChroma(encodeChroma(rgb, coords, bits, {}, nthreads), coords, nthreads); }))
+    if (!guarded(dst, "chroma round trip", [&] {
+            const ChromaCodes codes =
+                trained ? encodeChromaTrained(rgb, coords, bits, *trained, nthreads) : encodeChroma(rgb, coords, bits, {}, nthreads);
+            out = decodeChroma(codes, coords, nthreads);
+        }))
         return false;
     return detail::writeRgb(dst, src, roi, out, "chroma round trip");
 }
 
 OIIO::ImageBuf chromaRoundTrip(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits, OIIO::ROI roi,
-                               int nthreads) {
+                               int nthreads, const ConditionalCodebooks* trained) {
     OIIO::ImageBuf dst;
-    chromaRoundTrip(dst, src, coords, bits, roi, nthreads);
+    chromaRoundTrip(dst, src, coords, bits, roi, nthreads, trained);
     return dst;
 }
 

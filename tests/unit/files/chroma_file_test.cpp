@@ -1,6 +1,7 @@
 #include <appear/files/chroma_file.h>
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <appear/files/cmf_format.h>
 #include <appear/manifold/reduce.h>
@@ -53,6 +54,58 @@ TEST(ChromaFile, RoundTripsCodesRangesLightnessAndAlpha) {
         }
 }
 
+// Rewrites the version field and the checksum, as an older writer would have written the file.
+std::string withVersion(std::string bytes, char version) {
+    bytes[8] = version;
+    const uint32_t crc = uint32_t(crc32(0, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size() - 4)));
+    for (int b = 0; b < 4; ++b) bytes[bytes.size() - 4 + size_t(b)] = char((crc >> (8 * b)) & 0xff);
+    return bytes;
+}
+
+bool refusedFor(const std::string& bytes, const std::string& reason) {
+    try {
+        (void)files::decodeChromaFile(bytes, "x.apc");
+    } catch (const InputError& e) {
+        return std::string(e.what()).find(reason) != std::string::npos && std::string(e.what()).find("x.apc") == 0;
+    }
+    return false;
+}
+
+TEST(ChromaFile, TrainedCodebooksRoundTripAndDecodeTheSameImage) {
+    files::ChromaFile f;
+    f.manifold = curve();
+    const ChromaCoordinates coords(f.manifold);
+    ChromaBits bits;
+    bits.t[0] = 4, bits.residual[0] = 3, bits.residual[1] = 1;
+    const Image train = photo(40, 30), img = photo(21, 13);
+    const ConditionalCodebooks cb = fitChromaCodebooks({train.view()}, {std::span<const uint8_t>{}}, coords, bits, 1);
+    f.codes = encodeChromaTrained(img, coords, bits, cb, 1);
+    const std::string bytes = files::encodeChromaFile(f);
+    const files::ChromaFile back = files::decodeChromaFile(bytes);
+    ASSERT_FALSE(back.codes.codebooks.empty());
+    EXPECT_EQ(back.codes.codebooks.first.levels(), cb.first.levels());
+    for (int g = 0; g < 3; ++g) {
+        ASSERT_EQ(back.codes.codebooks.given[g].size(), cb.given[g].size()) << g;
+        for (size_t k = 0; k < cb.given[g].size(); ++k) EXPECT_EQ(back.codes.codebooks.given[g][k].levels(), cb.given[g][k].levels());
+    }
+    const Image a = decodeChroma(f.codes, coords, 1), b = decodeChroma(back.codes, coords, 1);
+    EXPECT_EQ(std::vector<float>(a.values().begin(), a.values().end()), std::vector<float>(b.values().begin(), b.values().end()));
+    EXPECT_EQ(files::encodeChromaFile(back), bytes);
+    // A version 1 file has no codebooks: the flag is refused there, and a plain file still reads.
+    EXPECT_TRUE(refusedFor(withVersion(bytes, 1), "unknown flags"));
+    files::ChromaFile plain = f;
+    plain.codes = encodeChroma(img, coords, bits, {}, 1);
+    EXPECT_NO_THROW((void)files::decodeChromaFile(withVersion(files::encodeChromaFile(plain), 1), "old.apc"));
+    // The reader builds each codebook through ScalarCodebook, which refuses levels that do not
+    // ascend; codebooks that do not match the bits are refused on writing.
+    files::ChromaFile bad = f;
+    std::vector<double> levels = cb.first.levels();
+    std::swap(levels.front(), levels.back());
+    EXPECT_THROW(ScalarCodebook{levels}, InputError);
+    bad.codes.codebooks.given[1].pop_back();
+    EXPECT_THROW(files::encodeChromaFile(bad), InputError);
+}
+
 TEST(ChromaFile, DamageIsRefusedWithTheReason) {
     files::ChromaFile f;
     f.manifold = curve();
@@ -69,8 +122,8 @@ TEST(ChromaFile, DamageIsRefusedWithTheReason) {
     EXPECT_TRUE(refused(good.substr(0, good.size() - 9), "truncated"));
     EXPECT_TRUE(refused("PNG" + good, "bad signature"));
     std::string future = good;
-    future[8] = 2;
-    EXPECT_TRUE(refused(future, "format version 2"));
+    future[8] = 3;
+    EXPECT_TRUE(refused(future, "format version 3"));
     std::string flipped = good;
     flipped[good.size() - 20] ^= 0x55;
     EXPECT_TRUE(refused(flipped, "checksum mismatch"));

@@ -148,6 +148,79 @@ TEST(Compression, ClassRangesNeedNoSideInformationAndClampWhatLiesOutside) {
     EXPECT_LT(atClass, atIcc);
 }
 
+// The class's colours with noise in chroma: a ramp of hues under shading, each pixel's RGB
+// jittered by up to +-jitter of itself.
+Image noisyClassImage(int w, int h, uint64_t seed, double jitter) {
+    Image img(w, h, 3);
+    Rng rng(seed);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const Rgb c = warmRampColour(rng.uniformDouble(), 0.3 + 0.65 * rng.uniformDouble());
+            float* px = img.data() + 3 * (size_t(y) * size_t(w) + size_t(x));
+            const double rgb[3] = {c.r, c.g, c.b};
+            for (int k = 0; k < 3; ++k) px[k] = float(rgb[k] * (1.0 + jitter * (2.0 * rng.uniformDouble() - 1.0)));
+        }
+    return img;
+}
+
+TEST(Compression, TrainedCodebooksBeatClassRangesOnANewImageOfTheClass) {
+    // Trained on one image of the class, scored on another (same class, other pixels): at equal
+    // bits and no side information, levels where the class's colours are do better than levels
+    // spread evenly over the class's ranges. Also against CIELAB with the class's ranges.
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    const Image train = noisyClassImage(96, 64, 1, 0.06), test = noisyClassImage(96, 64, 2, 0.06);
+    const std::vector<ConstImageView> images = {train.view()};
+    const std::vector<std::span<const uint8_t>> masks = {{}};
+    for (int t : {3, 5}) {
+        ChromaBits bits;
+        bits.t[0] = t, bits.residual[0] = 2, bits.residual[1] = 1;
+        const ConditionalCodebooks cb = fitChromaCodebooks(images, masks, coords, bits, 2);
+        const ChromaRanges ranges = fitChromaRanges(images, masks, coords, bits, 2);
+        const ChromaCodes codes = encodeChromaTrained(test, coords, bits, cb, 2);
+        EXPECT_FALSE(codes.codebooks.empty());
+        const double trained = meanDeltaE(decodeChroma(codes, coords, 2), test);
+        const double uniform = meanDeltaE(decodeChroma(encodeChroma(test, coords, bits, {}, 2, &ranges), coords, 2), test);
+        const LabRanges lab = fitLabRanges(images, masks);
+        const int half = bits.chromaBits() / 2;
+        const double cielab = meanDeltaE(quantizeLabChroma(test, 0, half, bits.chromaBits() - half, {}, 2, &lab), test);
+        EXPECT_LT(trained, uniform) << t << " bits of t";
+        EXPECT_LT(trained, cielab) << t << " bits of t";
+        // CIELAB's trained quantisers are finite and better than its uniform class ranges here.
+        const ConditionalCodebooks labBooks = fitLabCodebooks(images, masks, half, bits.chromaBits() - half, 2);
+        EXPECT_LT(meanDeltaE(quantizeLabTrained(test, labBooks, 2), test), cielab);
+    }
+}
+
+TEST(Compression, TrainedCodebooksStayFiniteOnHardInputAndMustMatchTheBits) {
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    ChromaBits bits;
+    bits.t[0] = 4, bits.residual[0] = 2;
+    const ConditionalCodebooks cb = fitChromaCodebooks({f.image.view()}, {std::span<const uint8_t>{}}, coords, bits, 1);
+    Image img(4, 2, 3);
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const float values[24] = {0, 0, 0, 1, 1, 1, nan, 0.5f, 0.5f, inf, 0, 0, 16, 16, 16, -0.2f, 0.3f, 0.1f, 0.5f, 0.2f, 0.1f, 0.01f, 0.01f, 0.01f};
+    std::copy(values, values + 24, img.data());
+    const Image back = decodeChroma(encodeChromaTrained(img, coords, bits, cb, 1), coords, 1);
+    for (float v : back.values()) EXPECT_TRUE(std::isfinite(v));
+    const Image lab = quantizeLabTrained(img, fitLabCodebooks({f.image.view()}, {std::span<const uint8_t>{}}, 3, 3, 1), 1);
+    for (float v : lab.values()) EXPECT_TRUE(std::isfinite(v));
+    // A training set with no pixel in its masks still gives finite levels.
+    const std::vector<uint8_t> none(size_t(f.image.pixelCount()), 0);
+    const ConditionalCodebooks empty = fitChromaCodebooks({f.image.view()}, {std::span<const uint8_t>(none)}, coords, bits, 1);
+    const Image fromEmpty = decodeChroma(encodeChromaTrained(f.image, coords, bits, empty, 1), coords, 1);
+    for (float v : fromEmpty.values()) EXPECT_TRUE(std::isfinite(v));
+    ChromaBits other = bits;
+    other.residual[0] = 3;
+    EXPECT_THROW(encodeChromaTrained(img, coords, other, cb, 1), InputError);
+    ChromaCodes codes = encodeChromaTrained(img, coords, bits, cb, 1);
+    codes.codebooks.given[1].pop_back();
+    EXPECT_THROW(decodeChroma(codes, coords, 1), InputError);
+    EXPECT_THROW(quantizeLabTrained(img, ConditionalCodebooks{}, 1), InputError);
+    EXPECT_THROW(fitLabCodebooks({f.image.view()}, {std::span<const uint8_t>{}}, 0, 3, 1), InputError);
+}
+
 TEST(Compression, HardInputsStayFiniteAndBadInputIsRefused) {
     Fixture f;
     Image img(4, 2, 3);

@@ -6,6 +6,7 @@
 
 #include <appear/image/image.h>
 #include <appear/manifold/chroma_coords.h>
+#include <appear/manifold/codebook.h>
 
 namespace appear {
 
@@ -50,7 +51,8 @@ struct ChromaCodes {
     ChromaBits bits;
     std::vector<float> lightness;  // CIELAB L per pixel when bits.lightness == 0
     std::vector<uint16_t> codes[kChromaCoordinates];
-    ChromaRanges ranges;
+    ChromaRanges ranges;  // of lightness always; of the chroma coordinates when `codebooks` is empty
+    ConditionalCodebooks codebooks;  // a class's trained quantisers (fitChromaCodebooks), or empty
     int bitsOf(int coordinate) const { return bits.of(coordinate); }
 };
 
@@ -70,6 +72,20 @@ Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, in
 ChromaRanges fitChromaRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
                              const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads = 0);
 
+// A class coder's trained quantisers (no side information): Lloyd–Max codebooks fitted on the
+// masked pixels of training images, at most `maxSamples` of them (evenly strided). t1 has one
+// codebook; t2, the across and the along residual (ConditionalCodebooks::given[0..2]) each have
+// one per t1 code, so the residual's levels follow the class's spread at that place along the
+// manifold. Errors are weighted by (L + 16)^2, i.e. measured in CIELAB units rather than in
+// relative chroma. Lightness, if quantised, keeps the image's own range.
+ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
+                                        const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads = 0,
+                                        double uniformShare = CodebookPrior::kDefaultUniformShare, size_t maxSamples = 400000);
+// Encodes with trained codebooks (which must have been fitted with these bits; throws InputError
+// otherwise). The codes carry the codebooks, so decodeChroma needs nothing else.
+ChromaCodes encodeChromaTrained(ConstImageView linear, const ChromaCoordinates& coords, const ChromaBits& bits,
+                                const ConditionalCodebooks& codebooks, int nthreads = 0);
+
 // Baselines at the same budget. CIELAB: lightness as in ChromaBits, a and b quantised uniformly
 // over a range: the image's own (`fixed` null; over rangeMask's pixels), or a fixed one such as
 // labEncodingRanges() (the ICC 8-bit CIELAB encoding's [-128, 127], what "uniform CIELAB
@@ -82,6 +98,13 @@ inline LabRanges labEncodingRanges() { return {}; }
 LabRanges fitLabRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks, int nthreads = 0);
 Image quantizeLabChroma(ConstImageView linear, int lightnessBits, int bitsA, int bitsB,
                         std::span<const uint8_t> rangeMask = {}, int nthreads = 0, const LabRanges* fixed = nullptr);
+// The same trained quantisers for CIELAB, the ablation that tells the coordinates' share of a
+// gain from the trained quantisers' share: a Lloyd–Max codebook for a, and one for b per a code.
+// Lightness is kept.
+ConditionalCodebooks fitLabCodebooks(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
+                                     int bitsA, int bitsB, int nthreads = 0,
+                                     double uniformShare = CodebookPrior::kDefaultUniformShare, size_t maxSamples = 400000);
+Image quantizeLabTrained(ConstImageView linear, const ConditionalCodebooks& codebooks, int nthreads = 0);
 Image quantizeSrgb(ConstImageView linear, int bitsPerChannel, int nthreads = 0);
 
 }  // namespace appear

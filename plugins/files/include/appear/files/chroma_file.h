@@ -10,11 +10,12 @@
 
 namespace appear::files {
 
-// The .apc compressed-chroma format, version 1 (specified in docs/apc.md): the codes of
-// encodeChroma, the manifold that decodes them (embedded, as .cmf bytes, so a file decodes on its
-// own) and an optional 8-bit alpha. The codes are bit-packed at their nominal widths and the
-// payload deflated; a CRC-32 covers the file.
-constexpr int kApcVersion = 1;
+// The .apc compressed-chroma format, version 2 (specified in docs/apc.md): the codes of
+// encodeChroma or encodeChromaTrained, the manifold that decodes them (embedded, as .cmf bytes,
+// so a file decodes on its own), the trained codebooks if any, and an optional 8-bit alpha. The
+// codes are bit-packed at their nominal widths and the payload deflated; a CRC-32 covers the
+// file. Version 1 files (no codebooks) are still read.
+constexpr int kApcVersion = 2;
 
 struct ChromaFile {
     ChromaCodes codes;

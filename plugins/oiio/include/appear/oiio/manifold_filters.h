@@ -17,11 +17,12 @@
 namespace appear::oiio {
 
 // What the image looks like after compression at these bits: encode, then decode, in the ROI
-// (the quantisers' ranges are the ROI's own).
+// (the quantisers' ranges are the ROI's own, or a class's trained codebooks, fitted with these
+// bits by fitChromaCodebooks).
 bool chromaRoundTrip(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits,
-                     OIIO::ROI roi = {}, int nthreads = 0);
+                     OIIO::ROI roi = {}, int nthreads = 0, const ConditionalCodebooks* trained = nullptr);
 OIIO::ImageBuf chromaRoundTrip(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits,
-                               OIIO::ROI roi = {}, int nthreads = 0);
+                               OIIO::ROI roi = {}, int nthreads = 0, const ConditionalCodebooks* trained = nullptr);
 
 // A region (weights from the first channel of `weight`, same size as src, in [0, 1]; null = the
 // whole ROI) moved to manifold position `target`, keeping lightness and texture.
