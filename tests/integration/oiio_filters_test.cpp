@@ -65,6 +65,35 @@ TEST(OiioManifoldFilters, RoundTripRecolourAndStylizeKeepAlphaLightnessAndTheRoi
     EXPECT_EQ(OIIO::ImageBufAlgo::compare(s1, s2, 0.0f, 0.0f).nfail, 0u);
 }
 
+TEST(OiioManifoldFilters, TheRoundTripWithAClassCodersCodebooksMatchesTheCoreCoder) {
+    // The filter with trained codebooks gives what encodeChromaTrained + decodeChroma give, keeps
+    // alpha, and refuses codebooks fitted for other bits with the error on dst.
+    const ChromaCoordinates coords(classManifold());
+    const OIIO::ImageBuf src = classImage();
+    Image rgb(32, 24, 3);
+    for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 32; ++x) {
+            float p[4];
+            src.getpixel(x, y, p);
+            for (int c = 0; c < 3; ++c) rgb.at(x, y, c) = p[c];
+        }
+    ChromaBits bits;
+    bits.t[0] = 3, bits.residual[0] = 1;
+    const ConditionalCodebooks books = fitChromaCodebooks({rgb.view()}, {std::span<const uint8_t>{}}, coords, bits, 1);
+    const OIIO::ImageBuf back = chromaRoundTrip(src, coords, bits, {}, 1, &books);
+    ASSERT_FALSE(back.has_error()) << back.geterror();
+    const Image expected = decodeChroma(encodeChromaTrained(rgb, coords, bits, books, 1), coords, 1);
+    float p[4];
+    back.getpixel(20, 10, p);
+    for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(p[c], expected.at(20, 10, c)) << c;
+    EXPECT_FLOAT_EQ(p[3], 0.75f);
+    ChromaBits other = bits;
+    other.t[0] = 4;
+    OIIO::ImageBuf dst;
+    EXPECT_FALSE(chromaRoundTrip(dst, src, coords, other, {}, 1, &books));
+    EXPECT_NE(dst.geterror().find("codebooks do not match"), std::string::npos) << dst.geterror();
+}
+
 TEST(OiioManifoldFilters, BadBuffersFailWithTheErrorOnDst) {
     const ChromaCoordinates coords(classManifold());
     const OIIO::ImageBuf grey(OIIO::ImageSpec(8, 8, 1, OIIO::TypeDesc::FLOAT));
