@@ -7,37 +7,15 @@
 #include <string>
 
 #include <appear/color/convert_image.h>
-#include <appear/color/srgb.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
+
+#include "compression_internal.h"
 
 namespace appear {
 namespace {
 
-// Uniform quantiser of [lo, hi] onto 2^bits levels, the end points being levels (mid-tread, so a
-// constant coordinate is reproduced exactly). Values outside are clamped; NaN codes as lo.
-struct Quantizer {
-    double lo = 0, hi = 1;
-    int bits = 0;
-    double levels() const { return double((1u << bits) - 1); }
-    uint16_t code(double v) const {
-        const double u = std::isfinite(v) ? std::clamp((v - lo) * (levels() / (hi - lo)), 0.0, levels()) : 0.0;
-        return uint16_t(u + 0.5);  // u >= 0: truncation rounds to nearest
-    }
-    double value(uint16_t q) const { return lo + (hi - lo) * double(q) / levels(); }
-    double round(double v) const { return value(code(v)); }
-};
-
-void checkBits(int b, const char* what) {
-    if (b < 0 || b > 16) throw InputError(std::string("compression: ") + what + " bits must be in [0, 16], got " + std::to_string(b));
-}
-
-bool inRange(std::span<const uint8_t> mask, size_t i) { return mask.empty() || mask[i] != 0; }
-
-void checkMask(std::span<const uint8_t> mask, size_t n) {
-    if (!mask.empty() && mask.size() != n)
-        throw InputError("compression: the range mask has " + std::to_string(mask.size()) + " entries for " + std::to_string(n) + " pixels");
-}
+using namespace compression_detail;
 
 // The codebooks' shape must be the bits': one first codebook of t1's bits, and per dependent
 // coordinate either none (0 bits) or one per first level, each of that coordinate's bits.
@@ -61,74 +39,6 @@ constexpr int kGivenT2 = 0, kGivenResidual0 = 1, kGivenResidual1 = 2;
 void checkChromaCodebooks(const ConditionalCodebooks& cb, const ChromaBits& bits) {
     const int given[3] = {bits.t[1], bits.residual[0], bits.residual[1]};
     checkCodebooks(cb, bits.t[0], given, 3);
-}
-
-// A running range of finite values, kept twice: over the mask's pixels and over all pixels
-// (used when the mask selects none).
-struct Span2 {
-    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    void add(double v, bool in) {
-        if (!std::isfinite(v)) return;
-        lo[1] = std::min(lo[1], v), hi[1] = std::max(hi[1], v);
-        if (in) lo[0] = std::min(lo[0], v), hi[0] = std::max(hi[0], v);
-    }
-    void merge(const Span2& o) {
-        for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], o.lo[k]), hi[k] = std::max(hi[k], o.hi[k]);
-    }
-    // A constant coordinate gets a tiny positive width so that the quantiser's division stays
-    // defined; no finite value at all gives [0, 1e-9].
-    Quantizer quantizer(int bits) const {
-        const int k = lo[0] <= hi[0] ? 0 : 1;
-        double a = lo[k], b = hi[k];
-        if (a > b) a = b = 0;
-        if (!(b > a)) b = a + 1e-9;
-        return {a, b, bits};
-    }
-};
-
-// Spans of the five coordinates, merged over the chunks of a parallel loop.
-struct Spans {
-    Span2 of[kChromaCoordinates];
-    void merge(const Spans& o) {
-        for (int k = 0; k < kChromaCoordinates; ++k) of[k].merge(o.of[k]);
-    }
-};
-
-// Runs body(begin, end, spans) over chunks of [0, n) in parallel and merges the chunks' spans.
-template <class Body>
-Spans parallelSpans(int64_t n, int nthreads, const Body& body) {
-    Spans total;
-    std::mutex m;
-    parallelForRange(
-        0, n,
-        [&](int64_t b, int64_t e) {
-            Spans local;
-            body(b, e, local);
-            const std::lock_guard<std::mutex> lock(m);
-            total.merge(local);
-        },
-        nthreads, 16384);
-    return total;
-}
-
-
-// Lightness and chroma of every pixel, non-finite ones as black.
-Image toLab(ConstImageView img, int nthreads) {
-    Image lab(img.width, img.height, 3);
-    linearRgbToLabImage(img, lab.view(), nthreads);
-    parallelFor(
-        0, img.height,
-        [&](int64_t y) {
-            for (int x = 0; x < img.width; ++x) {
-                const float* src = img.pixel(x, int(y));
-                float* p = lab.data() + 3 * (size_t(y) * size_t(img.width) + size_t(x));
-                if (!(std::isfinite(src[0]) && std::isfinite(src[1]) && std::isfinite(src[2]) && std::isfinite(p[0]) &&
-                      std::isfinite(p[1]) && std::isfinite(p[2])))
-                    p[0] = p[1] = p[2] = 0.0f;
-            }
-        },
-        nthreads);
-    return lab;
 }
 
 }  // namespace
@@ -336,56 +246,6 @@ Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, in
     return labToFiniteLinearRgb(lab.view(), nthreads);
 }
 
-namespace {
-
-// Training samples of a class coder: the masked pixels of every image, evenly strided so that at
-// most `maxSamples` are kept, with their weight (L + 16)^2.
-struct Samples {
-    std::vector<float> L, t1, t2, qa, qb, weight;
-};
-
-size_t maskedCount(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks) {
-    size_t n = 0;
-    for (size_t k = 0; k < images.size(); ++k) {
-        const size_t pixels = size_t(images[k].width) * size_t(images[k].height);
-        checkMask(masks[k], pixels);
-        n += masks[k].empty() ? pixels : size_t(std::count_if(masks[k].begin(), masks[k].end(), [](uint8_t m) { return m != 0; }));
-    }
-    return n;
-}
-
-// Calls add(L, a, b, t1, t2) for the kept samples; `stride` keeps every stride-th masked pixel.
-template <class Add>
-void forSamples(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
-                const ChromaCoordinates* coords, size_t stride, int nthreads, const Add& add) {
-    size_t seen = 0;
-    for (size_t k = 0; k < images.size(); ++k) {
-        if (images[k].channels < 3) throw InputError("compression: the image needs three colour channels");
-        const Image lab = toLab(images[k], nthreads);
-        for (size_t i = 0; i < size_t(lab.pixelCount()); ++i) {
-            if (!inRange(masks[k], i) || seen++ % stride != 0) continue;
-            const float* p = lab.data() + 3 * i;
-            const RelativeChroma q = relativeChroma(Lab{p[0], p[1], p[2]});
-            double t[2] = {0, 0};
-            if (coords) coords->nearest(q, t);
-            add(p[0], p[1], p[2], q, t);
-        }
-    }
-}
-
-size_t strideFor(size_t count, size_t maxSamples) { return std::max<size_t>(1, (count + std::max<size_t>(maxSamples, 1) - 1) / std::max<size_t>(maxSamples, 1)); }
-
-void checkTraining(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks) {
-    if (images.empty() || masks.size() != images.size()) throw InputError("compression: fitting needs images, one mask each");
-}
-
-std::vector<uint16_t> codesOf(const ScalarCodebook& cb, const std::vector<float>& v) {
-    std::vector<uint16_t> c(v.size());
-    for (size_t i = 0; i < v.size(); ++i) c[i] = cb.code(v[i]);
-    return c;
-}
-
-}  // namespace
 
 ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
                                         const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads, double uniformShare,
@@ -396,7 +256,7 @@ ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& image
     forSamples(images, masks, &coords, strideFor(maskedCount(images, masks), maxSamples), nthreads,
                [&](float L, float, float, const RelativeChroma& q, const double t[2]) {
                    const double scale = relativeChromaScale(L);
-                   s.L.push_back(L), s.qa.push_back(float(q.a)), s.qb.push_back(float(q.b));
+                   s.a.push_back(float(q.a)), s.b.push_back(float(q.b));
                    s.t1.push_back(float(t[0])), s.t2.push_back(float(t[1])), s.weight.push_back(float(scale * scale));
                });
     CodebookPrior prior;
@@ -409,10 +269,11 @@ ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& image
     // The residuals against the manifold at the quantised position, as the encoder takes them.
     std::vector<float> r0(s.t1.size()), r1(s.t1.size());
     for (size_t i = 0; i < s.t1.size(); ++i) {
-        const double tq[2] = {cb.first.value(c1[i]), bits.t[1] > 0 ? cb.given[kGivenT2][c1[i]].value(cb.given[kGivenT2][c1[i]].code(s.t2[i])) : 0.0};
+        double tq[2] = {cb.first.value(c1[i]), 0.0};
+        if (bits.t[1] > 0) tq[1] = cb.given[kGivenT2][c1[i]].value(cb.given[kGivenT2][c1[i]].code(s.t2[i]));
         RelativeChroma e0, e1;
         const RelativeChroma on = coords.atWithFrame(tq, e0, e1);
-        const double da = s.qa[i] - on.a, db = s.qb[i] - on.b;
+        const double da = s.a[i] - on.a, db = s.b[i] - on.b;
         r0[i] = float(da * e0.a + db * e0.b), r1[i] = float(da * e1.a + db * e1.b);
     }
     if (bits.residual[0] > 0) cb.given[kGivenResidual0] = fitGiven(c1, levels, r0, s.weight, bits.residual[0], prior);
@@ -458,120 +319,6 @@ ChromaCodes encodeChromaTrained(ConstImageView img, const ChromaCoordinates& coo
             }
         },
         nthreads, 16384);
-    return out;
-}
-
-ConditionalCodebooks fitLabCodebooks(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
-                                     int bitsA, int bitsB, int nthreads, double uniformShare, size_t maxSamples) {
-    checkBits(bitsA, "a"), checkBits(bitsB, "b");
-    if (bitsA == 0) throw InputError("compression: a needs at least one bit");
-    checkTraining(images, masks);
-    Samples s;
-    forSamples(images, masks, nullptr, strideFor(maskedCount(images, masks), maxSamples), nthreads,
-               [&](float, float a, float b, const RelativeChroma&, const double*) { s.qa.push_back(a), s.qb.push_back(b); });
-    CodebookPrior prior;
-    prior.uniformShare = uniformShare;
-    ConditionalCodebooks cb;
-    cb.first = ScalarCodebook::fit(s.qa, {}, bitsA, prior);
-    if (bitsB > 0)
-        cb.given[0] = fitGiven(codesOf(cb.first, s.qa), int(cb.first.levels().size()), s.qb, {}, bitsB, prior, CellPrior::PooledRange);
-    return cb;
-}
-
-Image quantizeLabTrained(ConstImageView img, const ConditionalCodebooks& cb, int nthreads) {
-    if (cb.empty()) throw InputError("compression: no CIELAB codebooks");
-    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
-    Image lab = toLab(img, nthreads);
-    const bool hasB = !cb.given[0].empty();
-    parallelForRange(
-        0, lab.pixelCount(),
-        [&](int64_t b, int64_t e) {
-            for (int64_t i = b; i < e; ++i) {
-                float* p = lab.data() + 3 * i;
-                const uint16_t ca = cb.first.code(p[1]);
-                p[1] = float(cb.first.value(ca));
-                p[2] = hasB ? float(cb.given[0][ca].value(cb.given[0][ca].code(p[2]))) : 0.0f;
-            }
-        },
-        nthreads, 16384);
-    return labToFiniteLinearRgb(lab.view(), nthreads);
-}
-
-namespace {
-
-// The spans of L, a and b over an image's masked pixels (in of[0..2]).
-Spans labSpans(const Image& lab, std::span<const uint8_t> mask, int nthreads) {
-    return parallelSpans(lab.pixelCount(), nthreads, [&](int64_t b, int64_t e, Spans& sp) {
-        for (int64_t i = b; i < e; ++i)
-            for (int c = 0; c < 3; ++c) sp.of[c].add(lab.data()[3 * i + c], inRange(mask, size_t(i)));
-    });
-}
-
-}  // namespace
-
-LabRanges fitLabRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks, int nthreads) {
-    if (images.empty() || masks.size() != images.size()) throw InputError("compression: fitting ranges needs images, one mask each");
-    Spans all;
-    for (size_t k = 0; k < images.size(); ++k) {
-        if (images[k].channels < 3) throw InputError("compression: the image needs three colour channels");
-        checkMask(masks[k], size_t(images[k].width) * size_t(images[k].height));
-        all.merge(labSpans(toLab(images[k], nthreads), masks[k], nthreads));
-    }
-    LabRanges r;
-    for (int c = 0; c < 3; ++c) {
-        const Quantizer q = all.of[c].quantizer(1);
-        r.lo[c] = q.lo, r.hi[c] = q.hi;
-    }
-    return r;
-}
-
-Image quantizeLabChroma(ConstImageView img, int lightnessBits, int bitsA, int bitsB, std::span<const uint8_t> mask, int nthreads,
-                        const LabRanges* fixed) {
-    checkBits(lightnessBits, "lightness"), checkBits(bitsA, "a"), checkBits(bitsB, "b");
-    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
-    checkMask(mask, size_t(img.width) * size_t(img.height));
-    Image lab = toLab(img, nthreads);
-    const int bits[3] = {lightnessBits, bitsA, bitsB};
-    const Spans spans = fixed ? Spans{} : labSpans(lab, mask, nthreads);
-    Quantizer qz[3];
-    for (int k = 0; k < 3; ++k) {
-        qz[k] = spans.of[k].quantizer(std::max(bits[k], 1));
-        if (fixed) {
-            if (!(std::isfinite(fixed->lo[k]) && std::isfinite(fixed->hi[k]) && fixed->hi[k] > fixed->lo[k]))
-                throw InputError("compression: a fixed CIELAB range is empty or not finite");
-            qz[k].lo = fixed->lo[k], qz[k].hi = fixed->hi[k];
-        }
-    }
-    parallelForRange(
-        0, lab.pixelCount(),
-        [&](int64_t b, int64_t e) {
-            for (int64_t i = b; i < e; ++i)
-                for (int k = 0; k < 3; ++k) {
-                    if (k == 0 && bits[0] == 0) continue;  // lightness kept
-                    float& v = lab.data()[3 * i + k];
-                    v = float(bits[k] > 0 ? qz[k].round(v) : 0.5 * (qz[k].lo + qz[k].hi));  // 0 bits: the middle
-                }
-        },
-        nthreads, 16384);
-    return labToFiniteLinearRgb(lab.view(), nthreads);
-}
-
-Image quantizeSrgb(ConstImageView img, int bitsPerChannel, int nthreads) {
-    checkBits(bitsPerChannel, "RGB");
-    if (bitsPerChannel == 0) throw InputError("compression: RGB needs at least one bit per channel");
-    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
-    const Quantizer qz{0.0, 1.0, bitsPerChannel};
-    Image out(img.width, img.height, 3);
-    parallelFor(
-        0, img.height,
-        [&](int64_t y) {
-            for (int x = 0; x < img.width; ++x) {
-                const float* p = img.pixel(x, int(y));
-                float* o = out.data() + 3 * (size_t(y) * size_t(img.width) + size_t(x));
-                for (int k = 0; k < 3; ++k) o[k] = float(srgbDecode(qz.round(srgbEncode(double(p[k])))));
-            }
-        },
-        nthreads);
     return out;
 }
 
