@@ -7,11 +7,6 @@
 
 namespace appear {
 
-RelativeChroma relativeChroma(const Lab& c) {
-    const double s = 1.0 / relativeChromaScale(c.L);
-    return {c.a * s, c.b * s};
-}
-
 namespace {
 
 double dist2(const RelativeChroma& p, const RelativeChroma& q) {
@@ -125,6 +120,22 @@ ChromaCoordinates::ChromaCoordinates(const Manifold& m) : m_dim(m.dim()) {
     }
 }
 
+// Inline (defined before its callers): the coder locates a segment two or three times per pixel.
+inline void ChromaCoordinates::segmentOf(double t, int& k, double& f) const {
+    // Vertices 1..m_w-2 are the samples at t = (j - 1) / (m_w - 3); 0 and m_w - 1 the continuations.
+    const int s = m_w - 2;
+    if (t >= 0.0 && t < 1.0) {
+        // The curve proper: evenly spaced samples, so no search and no division.
+        const double x = t * double(s - 1);
+        const int j = std::min(int(x), s - 2);
+        k = 1 + j, f = x - double(j);
+        return;
+    }
+    k = t >= 1.0 ? m_w - 2 : 0;  // a continuation (NaN: the first)
+    const double t0 = m_t1[size_t(k)], t1 = m_t1[size_t(k + 1)];
+    f = std::isfinite(t) && t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
+}
+
 int ChromaCoordinates::tableCell(const RelativeChroma& q) const {
     const int side = m_dim == 1 ? kTableSize : kPatchTableSize;
     auto index = [&](double v) {
@@ -211,21 +222,6 @@ void ChromaCoordinates::nearest(const RelativeChroma& q, double t[2]) const {
         i = bi, j = bj;
     }
     t[0] = m_t1[size_t(j) * size_t(m_w) + size_t(i)], t[1] = m_t2[size_t(j) * size_t(m_w) + size_t(i)];
-}
-
-void ChromaCoordinates::segmentOf(double t, int& k, double& f) const {
-    // Vertices 1..m_w-2 are the samples at t = (j - 1) / (m_w - 3); 0 and m_w - 1 the continuations.
-    const int s = m_w - 2;
-    if (t >= 0.0 && t < 1.0) {
-        // The curve proper: evenly spaced samples, so no search and no division.
-        const double x = t * double(s - 1);
-        const int j = std::min(int(x), s - 2);
-        k = 1 + j, f = x - double(j);
-        return;
-    }
-    k = t >= 1.0 ? m_w - 2 : 0;  // a continuation (NaN: the first)
-    const double t0 = m_t1[size_t(k)], t1 = m_t1[size_t(k + 1)];
-    f = std::isfinite(t) && t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
 }
 
 RelativeChroma ChromaCoordinates::at(const double t[2]) const {

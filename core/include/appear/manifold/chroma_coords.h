@@ -18,7 +18,11 @@ struct RelativeChroma {
 };
 constexpr double kRelativeChromaOffset = 16.0;
 inline double relativeChromaScale(double L) { return L + kRelativeChromaOffset > 1.0 ? L + kRelativeChromaOffset : 1.0; }
-RelativeChroma relativeChroma(const Lab& c);
+// Inline: the coder calls it once per pixel.
+inline RelativeChroma relativeChroma(const Lab& c) {
+    const double s = 1.0 / relativeChromaScale(c.L);
+    return {c.a * s, c.b * s};
+}
 
 // Coordinates of relative chroma in a manifold's terms (the compression of thesis §7.4.2): a
 // position t on the manifold and a residual in a local frame there.
