@@ -122,9 +122,12 @@ std::string balanceSection(DemoContext& ctx) {
         nlohmann::json rows = nlohmann::json::array();
         html += fmt::format("<h4>{} ({} train / {} test reflectances)</h4>\n", label, ev.trainReflectances, ev.testReflectances);
         html += statsTable(ev, rows);
-        const double om = medianOf(ev, "on-manifold"), gw = medianOf(ev, "grey-world (mask)");
-        html += fmt::format("<p>On the class pixels, the on-manifold median is {:.2f}&times; grey world's ({:.2f}° against {:.2f}°).</p>\n",
-                            om / std::max(gw, 1e-9), om, gw);
+        const double om = medianOf(ev, "on-manifold"), gw = medianOf(ev, "grey-world (mask)"), gwAll = medianOf(ev, "grey-world");
+        const double omPrior = medianOf(ev, "on-manifold + prior");
+        html += fmt::format("<p>On the class pixels, the on-manifold median is {:.2f}&times; grey world's ({:.2f}° against {:.2f}°); "
+                            "against grey world on the whole image {:.2f}&times; ({:.2f}°). With the camera's blackbody-locus prior "
+                            "(weight {:.0f}, chosen on leaves) the on-manifold median is {:.2f}°.</p>\n",
+                            om / std::max(gw, 1e-9), om, gw, om / std::max(gwAll, 1e-9), gwAll, IlluminantPrior::kDefaultWeight, omPrior);
         report["spectral"][label] = rows;
     }
 
@@ -143,17 +146,24 @@ std::string balanceSection(DemoContext& ctx) {
     ReductionParams rp;
     rp.method = ReductionMethod::Som;
     const Manifold fruit = reduce(compactColors(train, DensityParams{}), rp, ctx.threads);
+    // The casts are Houser's illuminants as the DCS200 sees them (the protocol the figures in
+    // docs/balance.md were measured with), and the prior is the same camera's blackbody locus.
+    // (Casts as linear Rec.709 whites, with the Rec.709 light locus, were measured too; see there.)
     const CameraRenderer cam(background, illuminants, camera);
     std::vector<Rgb> casts;
     for (size_t i = 0; i < cam.illuminants(); ++i) casts.push_back(cam.illuminant(i));
+    const IlluminantPrior locus = blackbodyLocusForCamera(camera, IlluminantPrior::kDefaultWeight);
     if (!test.empty()) {
         PhotoEvaluationParams pp;
+        pp.prior = locus;
         const Evaluation ev = evaluateOnPhotographs(test, testMasks, fruit, casts, pp, ctx.threads);
         nlohmann::json rows = nlohmann::json::array();
         html += fmt::format("<h3>White balance on real photographs with known casts</h3>\n<p>{} tuxpaint fruit photographs "
                             "(odd-numbered; the even-numbered {} train the fruit SOM 1D manifold), each under {} casts drawn "
-                            "from Houser's illuminants seen by the DCS200, the alpha as class mask: {} estimates per method.</p>\n",
-                            test.size(), photos.names.size() - test.size(), pp.castsPerPhoto, ev.scenes);
+                            "from Houser's illuminants seen by the DCS200, the alpha as class mask: {} estimates per method. "
+                            "&ldquo;+ prior&rdquo; adds the DCS200's blackbody locus at weight {:.0f} "
+                            "(<code>appear wb --prior locus</code> is the same for Rec.709 images).</p>\n",
+                            test.size(), photos.names.size() - test.size(), pp.castsPerPhoto, ev.scenes, IlluminantPrior::kDefaultWeight);
         html += statsTable(ev, rows);
         report["photographs"] = rows;
 
@@ -163,7 +173,7 @@ std::string balanceSection(DemoContext& ctx) {
         const Image castImg = scaled(photos.rgba[k], cast);
         const OnManifoldClass cls(fruit, OnManifoldParams{}, ctx.threads);
         Image castRgb = scaled(photos.rgb[k], cast);
-        const OnManifoldEstimate om = estimateOnManifold(castRgb, {{&cls, photos.masks[k]}}, ctx.threads);
+        const OnManifoldEstimate om = estimateOnManifold(castRgb, {{&cls, photos.masks[k]}}, ctx.threads, locus);
         const IlluminantEstimate gw = estimateBaseline(castRgb, photos.masks[k], BaselineMethod::GreyWorld, {}, ctx.threads);
         Image byOm = castImg, byGw = castImg;
         correctIlluminant(byOm, normaliseIlluminant(om.illuminant), ctx.threads);
@@ -174,10 +184,10 @@ std::string balanceSection(DemoContext& ctx) {
         oiio::writeImage(dir + "/grey_world.png", byGw);
         const double eOm = angularErrorDegrees(om.illuminant, cast), eGw = angularErrorDegrees(gw.illuminant, cast);
         html += fmt::format(
-            "<p>{}: cast ({:.2f}, {:.2f}, {:.2f}); on-manifold estimate error {:.1f}° (confidence {:.2f}), grey world on the "
+            "<p>{}: cast ({:.2f}, {:.2f}, {:.2f}); on-manifold estimate (with the prior) error {:.1f}° (confidence {:.2f}), grey world on the "
             "mask {:.1f}°.</p>\n<div class=thumbs><figure class=big><img src=\"balance/original.png\"><figcaption>original"
             "</figcaption></figure><figure class=big><img src=\"balance/cast.png\"><figcaption>with the cast</figcaption>"
-            "</figure><figure class=big><img src=\"balance/on_manifold.png\"><figcaption>on-manifold</figcaption></figure>"
+            "</figure><figure class=big><img src=\"balance/on_manifold.png\"><figcaption>on-manifold + prior</figcaption></figure>"
             "<figure class=big><img src=\"balance/grey_world.png\"><figcaption>grey world</figcaption></figure></div>\n",
             htmlEscape(photos.names[k]), cast.r, cast.g, cast.b, eOm, om.confidence, eGw);
         report["before_after"] = {{"image", photos.names[k]}, {"on_manifold_error", eOm}, {"grey_world_error", eGw}};

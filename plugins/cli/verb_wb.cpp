@@ -42,7 +42,8 @@ ClassSpec parseClass(const std::string& text) {
 struct WbOptions {
     BatchOptions batch;
     std::vector<std::string> classes;
-    std::string method = "on-manifold", fallback = "grey-world", dataType;
+    std::string method = "on-manifold", fallback = "grey-world", dataType, prior = "none";
+    double priorWeight = IlluminantPrior::kDefaultWeight;
     bool clf = false;
 };
 
@@ -58,6 +59,7 @@ int runWb(const WbOptions& o) {
         specs.push_back(parseClass(c));
         tables.push_back(std::make_unique<OnManifoldClass>(files::readCmf(specs.back().cmf), OnManifoldParams{}, o.batch.threads));
     }
+    const IlluminantPrior prior = o.prior == "locus" ? lightLocusRec709(o.priorWeight) : IlluminantPrior{};
     return runBatch("wb", o.batch, "", [&](const std::string& in, const std::string& out) {
         oiio::LoadedImage img = oiio::readImage(in);
         Timer timer;
@@ -67,7 +69,8 @@ int runWb(const WbOptions& o) {
         if (onManifold) {
             std::vector<ClassPixels> cp;
             for (size_t c = 0; c < specs.size(); ++c) cp.push_back({tables[c].get(), readClassMask(specs[c].masks, in, img.image)});
-            const OnManifoldEstimate e = estimateOnManifold(img.image, cp, threads);
+            const OnManifoldEstimate e = estimateOnManifold(img.image, cp, threads, prior);
+            r.row["prior"] = prior.active() ? o.prior : "none";
             r.row["class_pixels"] = e.usedPixels;
             if (e.fallback) {
                 usedFallback = true;
@@ -105,6 +108,7 @@ struct EvalOptions {
     std::string spectra, label = "skin", background = "sur_nickerson.mat", illuminants = "spd_houser.mat",
                 camera = "T_DCS200.mat", canonical = "spd_D65.mat", csv;
     int scenes = 200, dim = 1, threads = 0;
+    double priorWeight = IlluminantPrior::kDefaultWeight;
     uint64_t seed = 1;
     bool json = false;
 };
@@ -118,6 +122,7 @@ int runEvaluate(const EvalOptions& o) {
     ep.scenes = o.scenes;
     ep.seed = o.seed;
     ep.reduction.dim = o.dim;
+    ep.priorWeight = o.priorWeight;
     Timer timer;
     const Evaluation ev = evaluateWhiteBalance(cls, read(o.background), read(o.illuminants), read(o.canonical), read(o.camera), ep,
                                                o.threads);
@@ -165,12 +170,22 @@ void addWbVerb(CLI::App& app, ExitCode& exit) {
     cmd->add_option("--fallback", o->fallback, "The method used when an image has no usable class pixel")
         ->check(CLI::IsMember({"grey-world", "white-patch", "robust-white-patch", "shades-of-grey", "grey-edge-1", "grey-edge-2"}))
         ->capture_default_str();
+    cmd->add_option("--prior", o->prior,
+                    "Prior on the illuminant for on-manifold: locus (common lights in linear Rec.709, the Planckian locus "
+                    "below 4000 K and the CIE daylight locus above: casts across it, green or magenta, must fit the class "
+                    "clearly better) or none (the thesis's plain search; docs/balance.md has both measured)")
+        ->check(CLI::IsMember({"locus", "none"}))
+        ->capture_default_str();
+    cmd->add_option("--prior-weight", o->priorWeight, "Weight of the prior (cost per squared log-chromaticity unit)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     cmd->add_option("--type", o->dataType, "Output storage: uint8, uint16, half, float (default: by format)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
     cmd->add_flag("--clf", o->clf, "Also write the correction as OUT.wb.clf (a CLF matrix for OpenColorIO)");
     cmd->footer("Examples:\n  appear wb portrait.png --class skin.cmf=masks/ -o balanced.png --clf\n"
                 "  appear wb shots/ --class skin.cmf --class banana.cmf=banana-masks/ --out-dir balanced/ --jobs 2\n"
                 "  appear wb shots/ --method grey-world --out-dir gw/ --json\n"
+                "  appear wb shots/ --class skin.cmf --prior locus --out-dir balanced/   # with a prior on the light\n"
                 "  appear wb evaluate --spectra ~/.cache/appear/samples/.../PsychColorimetricMatFiles --label skin\n"
                 "Continues past a bad image and exits 1 if any failed.");
     cmd->callback([o, cmd, &exit] {
@@ -189,6 +204,10 @@ void addWbVerb(CLI::App& app, ExitCode& exit) {
     ev->add_option("--scenes", e->scenes, "Test scenes")->check(CLI::PositiveNumber)->capture_default_str();
     ev->add_option("--dim", e->dim, "Manifold dimension")->check(CLI::Range(1, 2))->capture_default_str();
     ev->add_option("--seed", e->seed, "Seed of the split, illuminants and scenes")->capture_default_str();
+    ev->add_option("--prior-weight", e->priorWeight,
+                   "Weight of the blackbody-locus prior (the camera's locus) in the extra row 'on-manifold + prior'; 0: no such row")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     ev->add_option("--csv", e->csv, "Write the table as CSV");
     ev->add_option("--threads", e->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
     ev->add_flag("--json", e->json, "Print a JSON report");

@@ -21,6 +21,25 @@ out=$(ociochecklut "$T/result/cast.wb.clf" "$r" "$g" "$b" | tail -1)
   fail "the CLF does not undo the estimated illuminant: $out"
 pass "wb corrects a cast photograph and writes a CLF stock OCIO applies"
 
+# No prior by default (the thesis's search), reported; --prior locus adds the light locus. The
+# warm cast (1.3, 1, 0.6) lies near the locus: both find it within a few degrees.
+[[ $(json_get "$T/wb.json" "['images'][0]['prior']") == none ]] || fail "prior: $(cat "$T/wb.json")"
+"$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf" --prior locus -o "$T/locus.exr" --json >"$T/locus.json" 2>/dev/null
+[[ $(json_get "$T/locus.json" "['images'][0]['prior']") == locus ]] || fail "prior locus: $(cat "$T/locus.json")"
+for f in wb locus; do
+  read -r r g b < <(json_get "$T/$f.json" "['images'][0]['illuminant']" | tr -d '[],')
+  /usr/bin/python3 -c "
+import math, sys
+e = [$r, $g, $b]; c = [1.3, 1.0, 0.6]
+cos = sum(a * b for a, b in zip(e, c)) / math.sqrt(sum(a * a for a in e) * sum(b * b for b in c))
+deg = math.degrees(math.acos(min(1.0, cos)))
+print(f'$f: {deg:.2f} degrees')
+sys.exit(0 if deg < 5 else 1)" >>"$T/angles.txt" || fail "$f estimate off the cast: $(cat "$T/angles.txt")"
+done
+run 2 "$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf" --prior-weight -3 -o "$T/x.exr"
+[[ ! -e "$T/x.exr" ]] || fail "a refused run wrote its output"
+pass "no prior by default, the light locus with --prior locus ($(tr '\n' ' ' <"$T/angles.txt"))"
+
 "$APPEAR" wb "$T/cast.exr" --method grey-world -o "$T/gw.exr" >/dev/null 2>&1
 [[ -s "$T/gw.exr" ]] || fail "grey world wrote nothing"
 # No class pixel (a mask folder with an empty mask): the fallback is used and reported.
@@ -33,7 +52,8 @@ pass "an empty class mask falls back to grey world"
 
 "$APPEAR" wb evaluate --spectra "$(dirname "$vrhel")" --label skin --scenes 6 --csv "$T/eval.csv" >"$T/eval.txt"
 grep -q "on-manifold" "$T/eval.txt" || fail "evaluation table: $(cat "$T/eval.txt")"
-[[ $(wc -l <"$T/eval.csv") == 9 ]] || fail "evaluation CSV: $(cat "$T/eval.csv")"
+[[ $(wc -l <"$T/eval.csv") == 10 ]] || fail "evaluation CSV (8 methods + the prior's row): $(cat "$T/eval.csv")"
+grep -q "^on-manifold + prior," "$T/eval.csv" || fail "no prior row: $(cat "$T/eval.csv")"
 pass "the spectral ground-truth evaluation runs"
 
 # Bad input: a message naming it, exit 1, nothing written; a bad file among good ones is reported.

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include <appear/balance/baselines.h>
+#include <appear/balance/illuminant_prior.h>
 #include <appear/color/angular_error.h>
 #include <appear/color/lab.h>
 #include <appear/util/error.h>
@@ -13,14 +14,16 @@
 
 namespace appear {
 
-const std::vector<std::string>& evaluatedMethods() {
-    static const std::vector<std::string> names = {"grey-world", "grey-world (mask)", "white-patch", "robust-white-patch",
-                                                   "shades-of-grey", "grey-edge-1", "grey-edge-2", "on-manifold"};
+std::vector<std::string> evaluatedMethods(bool withPrior) {
+    std::vector<std::string> names = {"grey-world", "grey-world (mask)", "white-patch", "robust-white-patch",
+                                      "shades-of-grey", "grey-edge-1", "grey-edge-2", "on-manifold"};
+    if (withPrior) names.push_back("on-manifold + prior");
     return names;
 }
 
-std::vector<Rgb> estimateWithEveryMethod(ConstImageView img, const std::vector<uint8_t>& mask, const OnManifoldClass& om) {
-    return {estimateBaseline(img, {}, BaselineMethod::GreyWorld, {}, 1).illuminant,
+std::vector<Rgb> estimateWithEveryMethod(ConstImageView img, const std::vector<uint8_t>& mask, const OnManifoldClass& om,
+                                         const IlluminantPrior& prior) {
+    std::vector<Rgb> e = {estimateBaseline(img, {}, BaselineMethod::GreyWorld, {}, 1).illuminant,
             estimateBaseline(img, mask, BaselineMethod::GreyWorld, {}, 1).illuminant,
             estimateBaseline(img, {}, BaselineMethod::WhitePatch, {}, 1).illuminant,
             estimateBaseline(img, {}, BaselineMethod::RobustWhitePatch, {}, 1).illuminant,
@@ -28,6 +31,8 @@ std::vector<Rgb> estimateWithEveryMethod(ConstImageView img, const std::vector<u
             estimateBaseline(img, {}, BaselineMethod::GreyEdge1, {}, 1).illuminant,
             estimateBaseline(img, {}, BaselineMethod::GreyEdge2, {}, 1).illuminant,
             estimateOnManifold(img, {{&om, mask}}, 1).illuminant};
+    if (prior.active()) e.push_back(estimateOnManifold(img, {{&om, mask}}, 1, prior).illuminant);
+    return e;
 }
 
 Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg, const SpectralSet& illuminants,
@@ -66,7 +71,8 @@ Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg, c
     const CameraRenderer classCam(cls, illuminants, camera), bgCam(bg, illuminants, camera);
     std::vector<size_t> bgIdx(bg.spectra.size());
     std::iota(bgIdx.begin(), bgIdx.end(), size_t(0));
-    const std::vector<std::string>& names = evaluatedMethods();
+    const IlluminantPrior prior = p.priorWeight > 0 ? blackbodyLocusForCamera(camera, p.priorWeight) : IlluminantPrior{};
+    const std::vector<std::string> names = evaluatedMethods(prior.active());
     ev.methods.resize(names.size());
     for (size_t m = 0; m < names.size(); ++m) ev.methods[m].method = names[m], ev.methods[m].errors.resize(size_t(p.scenes));
     std::vector<size_t> sceneIlluminant(size_t(p.scenes));
@@ -77,7 +83,7 @@ Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg, c
             SceneParams sp = p.scene;
             sp.seed = p.seed * 1000003 + uint64_t(s);
             const GroundTruthScene scene = composeScene(classCam, test, bgCam, bgIdx, sceneIlluminant[size_t(s)], sp);
-            const std::vector<Rgb> e = estimateWithEveryMethod(scene.image, scene.mask, om);
+            const std::vector<Rgb> e = estimateWithEveryMethod(scene.image, scene.mask, om, prior);
             for (size_t m = 0; m < e.size(); ++m) ev.methods[m].errors[size_t(s)] = angularErrorDegrees(e[m], scene.illuminant);
         },
         nthreads);
@@ -99,7 +105,7 @@ Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos, cons
     Evaluation ev;
     ev.illuminants = int(casts.size());
     const size_t runs = photos.size() * size_t(p.castsPerPhoto);
-    const std::vector<std::string>& names = evaluatedMethods();
+    const std::vector<std::string> names = evaluatedMethods(p.prior.active());
     ev.methods.resize(names.size());
     for (size_t m = 0; m < names.size(); ++m) ev.methods[m].method = names[m], ev.methods[m].errors.resize(runs);
     Rng rng(p.seed);
@@ -117,7 +123,7 @@ Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos, cons
                     float* d = img.data() + 3 * (size_t(y) * size_t(src.width) + size_t(x));
                     d[0] = float(s[0] * cast.r), d[1] = float(s[1] * cast.g), d[2] = float(s[2] * cast.b);
                 }
-            const std::vector<Rgb> e = estimateWithEveryMethod(img, masks[size_t(r) / size_t(p.castsPerPhoto)], om);
+            const std::vector<Rgb> e = estimateWithEveryMethod(img, masks[size_t(r) / size_t(p.castsPerPhoto)], om, p.prior);
             for (size_t m = 0; m < e.size(); ++m) ev.methods[m].errors[size_t(r)] = angularErrorDegrees(e[m], cast);
         },
         nthreads);

@@ -145,8 +145,10 @@ double cost(const std::vector<Sampled>& classes, const Rgb& l, double cap, size_
 
 }  // namespace
 
-OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<ClassPixels>& classes, int nthreads) {
+OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<ClassPixels>& classes, int nthreads,
+                                      const IlluminantPrior& prior) {
     if (img.channels < 3) throw InputError("on-manifold white balance: the image needs three colour channels");
+    prior.validate();
     OnManifoldEstimate out;
     if (classes.empty()) {
         out.fallback = true, out.reason = "no class given";
@@ -177,8 +179,8 @@ OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<Clas
         0, int64_t(costs.size()),
         [&](int64_t idx) {
             const int iu = int(idx % side), iv = int((idx / side) % side), ik = int(idx / (int64_t(side) * side));
-            costs[size_t(idx)] = cost(sampled, illuminantAt((iu - nc) * p.chromaStep, (iv - nc) * p.chromaStep, kAt(ik)), p.cap,
-                                      size_t(p.coarseSamples));
+            const double u = (iu - nc) * p.chromaStep, v = (iv - nc) * p.chromaStep;
+            costs[size_t(idx)] = cost(sampled, illuminantAt(u, v, kAt(ik)), p.cap, size_t(p.coarseSamples)) + prior.penalty(u, v);
         },
         nthreads, 16);
     // The best few grid points start compass searches on the full samples.
@@ -197,7 +199,9 @@ OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<Clas
             const size_t idx = order[size_t(s)];
             Point q{(double(idx % size_t(side)) - nc) * p.chromaStep, (double((idx / size_t(side)) % size_t(side)) - nc) * p.chromaStep,
                     kAt(int(idx / (size_t(side) * size_t(side)))), 0};
-            auto eval = [&](const Point& x) { return cost(sampled, illuminantAt(x.u, x.v, x.k), p.cap, size_t(p.samples)); };
+            auto eval = [&](const Point& x) {
+                return cost(sampled, illuminantAt(x.u, x.v, x.k), p.cap, size_t(p.samples)) + prior.penalty(x.u, x.v);
+            };
             q.c = eval(q);
             double step[3] = {p.chromaStep, p.chromaStep, ni > 1 ? kStep : 0.0};
             while (step[0] > 1e-3) {
@@ -232,10 +236,11 @@ OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<Clas
         if (angularErrorDegrees(l, out.illuminant) > 5 && costs[i] < far) far = costs[i], farIdx = i;
     }
     if (farIdx < costs.size()) {
-        const double farFull = cost(sampled, illuminantAt((double(farIdx % size_t(side)) - nc) * p.chromaStep,
-                                                          (double((farIdx / size_t(side)) % size_t(side)) - nc) * p.chromaStep,
-                                                          kAt(int(farIdx / (size_t(side) * size_t(side))))),
-                                    p.cap, size_t(p.samples));
+        const double u = (double(farIdx % size_t(side)) - nc) * p.chromaStep;
+        const double v = (double((farIdx / size_t(side)) % size_t(side)) - nc) * p.chromaStep;
+        const double farFull =
+            cost(sampled, illuminantAt(u, v, kAt(int(farIdx / (size_t(side) * size_t(side))))), p.cap, size_t(p.samples)) +
+            prior.penalty(u, v);
         out.confidence = farFull > 0 ? std::clamp(1.0 - best.c / farFull, 0.0, 1.0) : 0.0;
     }
     return out;

@@ -58,7 +58,7 @@ bool estimateIlluminant(IlluminantEstimate& out, const OIIO::ImageBuf& src, cons
 
 bool estimateIlluminantOnManifold(OnManifoldEstimate& out, const OIIO::ImageBuf& src,
                                   const std::vector<std::pair<const OnManifoldClass*, const OIIO::ImageBuf*>>& classes,
-                                  OIIO::ROI roi, int nthreads) {
+                                  OIIO::ROI roi, int nthreads, const IlluminantPrior& prior) {
     roi = resolve(src, roi);
     Image img;
     if (!toImage(src, roi, img)) return false;
@@ -70,7 +70,7 @@ bool estimateIlluminantOnManifold(OnManifoldEstimate& out, const OIIO::ImageBuf&
         cp.push_back(std::move(c));
     }
     try {
-        out = estimateOnManifold(img, cp, nthreads);
+        out = estimateOnManifold(img, cp, nthreads, prior);
     } catch (const InputError& e) {
         src.errorfmt("{}", e.what());
         return false;

@@ -83,6 +83,29 @@ TEST(OnManifold, AnImageAlreadyOnTheManifoldComesOutWhite) {
     EXPECT_LT(angularErrorDegrees(e.illuminant, {1, 1, 1}), 2.0);
 }
 
+TEST(OnManifold, APriorOfWeightZeroChangesNothingAndAStrongOneKeepsTheEstimateOnItsLocus) {
+    std::vector<uint8_t> mask;
+    const Rgb cast{1.2, 1.0, 0.75};
+    const Image img = scene(cast, mask);
+    const OnManifoldEstimate plain = estimateOnManifold(img, {{&classTable(), mask}}, 2);
+    IlluminantPrior zero = lightLocusRec709(0.0);
+    const OnManifoldEstimate same = estimateOnManifold(img, {{&classTable(), mask}}, 2, zero);
+    EXPECT_EQ(same.illuminant.r, plain.illuminant.r);
+    EXPECT_EQ(same.illuminant.b, plain.illuminant.b);
+    // A locus through a point away from the true cast, and a weight that dominates: the estimate
+    // lands on the locus (within the search's final step), and the cost reports the penalty.
+    IlluminantPrior line;
+    line.weight = 1e6;
+    line.locus = {{-0.5, 0.2}, {0.5, 0.2}};
+    const OnManifoldEstimate held = estimateOnManifold(img, {{&classTable(), mask}}, 2, line);
+    const Rgb n = normaliseIlluminant(held.illuminant);
+    EXPECT_NEAR(std::log(n.b / n.g), 0.2, 2e-3);
+    EXPECT_GT(held.cost, plain.cost);
+    IlluminantPrior bad;
+    bad.weight = -1;
+    EXPECT_THROW(estimateOnManifold(img, {{&classTable(), mask}}, 2, bad), InputError);
+}
+
 TEST(OnManifold, HardCasesFallBackOrStayFinite) {
     std::vector<uint8_t> mask;
     Image img = scene({1.2, 1.0, 0.7}, mask);

@@ -23,6 +23,9 @@ struct EvaluationParams {
     SceneParams scene;
     ReductionParams reduction;     // the class manifold (default: SOM 1D)
     OnManifoldParams onManifold;
+    // The on-manifold search is also run with the camera's blackbody-locus prior at this weight
+    // (an extra row, "on-manifold + prior"); 0: not run.
+    double priorWeight = IlluminantPrior::kDefaultWeight;
     int histogramBins = 16;
     uint64_t seed = 1;
 };
@@ -39,10 +42,12 @@ struct Evaluation {
     Manifold manifold;             // the learnt class manifold
 };
 
-// The methods every evaluation runs, in this order, and their estimates for one image (mask: the
-// class pixels, for the masked grey world and the on-manifold estimate).
-const std::vector<std::string>& evaluatedMethods();
-std::vector<Rgb> estimateWithEveryMethod(ConstImageView linear, const std::vector<uint8_t>& mask, const OnManifoldClass& cls);
+// The methods every evaluation runs, in this order (the last only with an active prior), and
+// their estimates for one image (mask: the class pixels, for the masked grey world and the
+// on-manifold estimates).
+std::vector<std::string> evaluatedMethods(bool withPrior = false);
+std::vector<Rgb> estimateWithEveryMethod(ConstImageView linear, const std::vector<uint8_t>& mask, const OnManifoldClass& cls,
+                                         const IlluminantPrior& prior = {});
 
 Evaluation evaluateWhiteBalance(const SpectralSet& classReflectances, const SpectralSet& backgroundReflectances,
                                 const SpectralSet& illuminants, const SpectralSet& canonicalIlluminant,
@@ -56,6 +61,7 @@ struct PhotoEvaluationParams {
     int castsPerPhoto = 4;
     uint64_t seed = 1;
     OnManifoldParams onManifold;
+    IlluminantPrior prior;  // in the casts' RGB; when active, an extra row "on-manifold + prior"
 };
 Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos, const std::vector<std::vector<uint8_t>>& masks,
                                  const Manifold& manifold, const std::vector<Rgb>& casts, const PhotoEvaluationParams& params,

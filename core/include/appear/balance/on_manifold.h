@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <appear/balance/illuminant_prior.h>
 #include <appear/color/shaper.h>
 #include <appear/color/types.h>
 #include <appear/image/image.h>
@@ -40,7 +41,7 @@ struct OnManifoldParams {
 
 struct OnManifoldEstimate {
     Rgb illuminant{1, 1, 1};   // unit Rec.709 luminance direction times the found intensity
-    double cost = 0;           // mean capped squared distance at the optimum
+    double cost = 0;           // mean capped squared distance at the optimum, plus the prior's penalty
     // How much better the optimum is than the best illuminant more than 5 degrees away from it:
     // 1 - cost / cost_far, in [0, 1]; 0 = the data cannot tell them apart.
     double confidence = 0;
@@ -72,7 +73,9 @@ struct ClassPixels {
 };
 
 // The illuminant explaining all given classes at once (their costs add, weighted by their
-// pixel counts). Falls back (fallback = true, white) when no class has a usable pixel.
-OnManifoldEstimate estimateOnManifold(ConstImageView linear, const std::vector<ClassPixels>& classes, int nthreads = 0);
+// pixel counts), with the prior's penalty added to every candidate's cost (none by default: the
+// thesis's search). Falls back (fallback = true, white) when no class has a usable pixel.
+OnManifoldEstimate estimateOnManifold(ConstImageView linear, const std::vector<ClassPixels>& classes, int nthreads = 0,
+                                      const IlluminantPrior& prior = {});
 
 }  // namespace appear

@@ -26,9 +26,10 @@ OIIO::ImageBuf whiteBalance(const OIIO::ImageBuf& src, const Rgb& illuminant, OI
 bool estimateIlluminant(IlluminantEstimate& out, const OIIO::ImageBuf& src, const OIIO::ImageBuf* mask,
                         BaselineMethod method, const BaselineParams& params = {}, OIIO::ROI roi = {}, int nthreads = 0);
 
-// The on-manifold estimate from one or more classes, each with its mask (null = the whole image).
+// The on-manifold estimate from one or more classes, each with its mask (null = the whole image),
+// with an optional prior on the illuminant (e.g. lightLocusRec709 for sRGB images).
 bool estimateIlluminantOnManifold(OnManifoldEstimate& out, const OIIO::ImageBuf& src,
                                   const std::vector<std::pair<const OnManifoldClass*, const OIIO::ImageBuf*>>& classes,
-                                  OIIO::ROI roi = {}, int nthreads = 0);
+                                  OIIO::ROI roi = {}, int nthreads = 0, const IlluminantPrior& prior = {});
 
 }  // namespace appear::oiio
