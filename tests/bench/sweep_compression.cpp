@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
        << curve("manifold-class", 2, 6, "manifold, class ranges") << ", "
        << curve("cielab-class", 2, 4, "CIELAB, class ranges") << ", "
        << curve("cielab-icc", 2, 8, "CIELAB, [-128, 127] (ICC 8-bit)") << "\n"
-       << "set title 'With each image's ranges (side information)'\n"
+       << "set title 'With per-image ranges (side information)'\n"
        << "plot " << curve("manifold-image", 2, 7, "manifold, image ranges") << ", "
        << curve("cielab-image", 2, 5, "CIELAB, image ranges") << ", "
        << curve("manifold-trained", 2, 6, "manifold, trained codebooks (no side info)") << "\n"
@@ -254,7 +254,14 @@ int main(int argc, char** argv) {
        << "unset multiplot\n";
     std::ofstream(base + ".gp") << gp.str();
     const int rc = std::system(("gnuplot '" + base + ".gp' 2>/dev/null").c_str());
-    if (rc == 0) std::filesystem::remove(base + ".gp");
-    std::printf("compression sweep: %s.csv%s\n", base.c_str(), rc == 0 ? (", " + base + ".png").c_str() : " (no plot: gnuplot failed)");
-    return 0;
+    if (rc == 0) {
+        std::filesystem::remove(base + ".gp");
+        std::printf("compression sweep: %s.csv, %s.png\n", base.c_str(), base.c_str());
+        return 0;
+    }
+    // A script error leaves a PNG with the panels before it: no half picture in a report, and a
+    // failing exit so that the smoke run catches a broken script (the .gp is kept to debug it).
+    std::filesystem::remove(base + ".png");
+    std::fprintf(stderr, "compression sweep: gnuplot failed on %s.gp; wrote %s.csv only\n", base.c_str(), base.c_str());
+    return 1;
 }

@@ -2,11 +2,16 @@
 // buffer and false.
 #include <appear/oiio/white_balance.h>
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <appear/balance/illuminant_prior.h>
 #include <appear/color/angular_error.h>
+
+#include "warm_ramp.h"
 
 namespace appear::oiio {
 namespace {
@@ -63,6 +68,38 @@ TEST(OiioWhiteBalance, AMaskImageSelectsPixelsAndBadInputSetsAnError) {
     OIIO::ImageBuf grey(OIIO::ImageSpec(4, 4, 1, OIIO::TypeDesc::FLOAT)), out;
     EXPECT_FALSE(whiteBalance(out, grey, {1, 1, 1}));
     EXPECT_NE(out.geterror().find("RGB is needed"), std::string::npos);
+}
+
+// The class's colours under a cast, as an ImageBuf.
+OIIO::ImageBuf classUnder(const Rgb& l) {
+    OIIO::ImageBuf img(OIIO::ImageSpec(40, 30, 3, OIIO::TypeDesc::FLOAT));
+    for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < 40; ++x) {
+            const Rgb c = test::warmRampColour(x / 39.0, 0.35 + 0.6 * y / 29.0);
+            const float px[3] = {float(c.r * l.r), float(c.g * l.g), float(c.b * l.b)};
+            img.setpixel(x, y, px);
+        }
+    return img;
+}
+
+TEST(OiioWhiteBalance, TheOnManifoldEstimateTakesThePriorAndReportsABadOne) {
+    const OnManifoldClass cls(test::warmRampManifold(), OnManifoldParams{}, 2);
+    const Rgb cast{1.15, 1.0, 0.8};
+    const OIIO::ImageBuf src = classUnder(cast);
+    OnManifoldEstimate plain, held;
+    ASSERT_TRUE(estimateIlluminantOnManifold(plain, src, {{&cls, nullptr}}, {}, 2)) << src.geterror();
+    EXPECT_LT(angularErrorDegrees(plain.illuminant, cast), 3.0);
+    // A dominating prior along log(b/g) = 0.1 puts the estimate there.
+    IlluminantPrior line;
+    line.weight = 1e6;
+    line.locus = {{-0.5, 0.1}, {0.5, 0.1}};
+    ASSERT_TRUE(estimateIlluminantOnManifold(held, src, {{&cls, nullptr}}, {}, 2, line)) << src.geterror();
+    EXPECT_NEAR(std::log(held.illuminant.b / held.illuminant.g), 0.1, 2e-3);
+    IlluminantPrior bad;
+    bad.weight = -1;
+    OnManifoldEstimate e;
+    EXPECT_FALSE(estimateIlluminantOnManifold(e, src, {{&cls, nullptr}}, {}, 2, bad));
+    EXPECT_NE(src.geterror().find("prior"), std::string::npos) << src.geterror();
 }
 
 }  // namespace
