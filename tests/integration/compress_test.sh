@@ -18,13 +18,18 @@ before=$(sha256sum "$T"/in/*)
 # reported over the opaque pixels: both composited over black (so transparent pixels agree), the
 # mean over all pixels is the opaque pixels' mean diluted, never more (plus edge pixels' share).
 iinfo "$T/back/lemon.png" | grep -q "4 channel" || fail "alpha lost: $(iinfo "$T/back/lemon.png")"
-reported=$(/usr/bin/python3 -c "import json; d=json.load(open('$T/c.json')); print([i for i in d['images'] if i['input'].endswith('lemon.png')][0]['mean_de00'])")
+# round_trip_agrees DECODED REPORTED MAX WHAT: appear diff's mean dE00 of DECODED against the
+# lemon, both composited over black, is at most what compress REPORTED (+0.3), and 0 < REPORTED < MAX.
 oiiotool "$T/in/lemon.png" --premult --ch R,G,B -o "$T/a.png"
-oiiotool "$T/back/lemon.png" --premult --ch R,G,B -o "$T/b.png"
-"$APPEAR" diff "$T/a.png" "$T/b.png" --json >"$T/d.json" 2>/dev/null || true
-measured=$(json_get "$T/d.json" "['delta_e00']['mean']")
-/usr/bin/python3 -c "import sys; r,m=$reported,$measured; sys.exit(0 if 0 < r < 3 and 0 < m <= r + 0.3 else 1)" ||
-  fail "round trip: reported $reported over opaque pixels, appear diff says $measured over all"
+round_trip_agrees() {
+  oiiotool "$1" --premult --ch R,G,B -o "$T/decoded.png"
+  "$APPEAR" diff "$T/a.png" "$T/decoded.png" --json >"$T/d.json" 2>/dev/null || true
+  measured=$(json_get "$T/d.json" "['delta_e00']['mean']")
+  /usr/bin/python3 -c "import sys; r,m=$2,$measured; sys.exit(0 if 0 < r < $3 and 0 < m <= r + 0.3 else 1)" ||
+    fail "$4: reported $2 over opaque pixels, appear diff says $measured over all"
+}
+reported=$(/usr/bin/python3 -c "import json; d=json.load(open('$T/c.json')); print([i for i in d['images'] if i['input'].endswith('lemon.png')][0]['mean_de00'])")
+round_trip_agrees "$T/back/lemon.png" "$reported" 3 "round trip"
 pass "compress/decompress round trip (lemon: reported mean dE00 $reported, appear diff $measured)"
 
 # Fewer bits, more error: 3 bits of position and no residual against 8 + 6.
@@ -44,11 +49,7 @@ grep -q "trained on 5 photographs" "$T/tr.err" || fail "no training report: $(ca
 grep -q "codebooks trained on the class" "$T/tr.json" || fail "the report does not say the quantisers: $(cat "$T/tr.json")"
 "$APPEAR" decompress "$T/trained.apc" -o "$T/trained.png" >/dev/null 2>&1 || fail "decompress a trained .apc"
 reported=$(json_get "$T/tr.json" "['images'][0]['mean_de00']")
-oiiotool "$T/trained.png" --premult --ch R,G,B -o "$T/tb.png"
-"$APPEAR" diff "$T/a.png" "$T/tb.png" --json >"$T/td.json" 2>/dev/null || true
-measured=$(json_get "$T/td.json" "['delta_e00']['mean']")
-/usr/bin/python3 -c "import sys; r,m=$reported,$measured; sys.exit(0 if 0 < r < 15 and 0 < m <= r + 0.3 else 1)" ||
-  fail "trained round trip: reported $reported over opaque pixels, appear diff says $measured over all"
+round_trip_agrees "$T/trained.png" "$reported" 15 "trained round trip"
 pass "compress --train stores the class's codebooks; the file decodes on its own (lemon at 7 bits: mean dE00 $reported)"
 
 # Shards split the inputs exactly; --jobs 2 writes the same bytes as --jobs 1.

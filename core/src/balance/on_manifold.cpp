@@ -173,35 +173,36 @@ OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<Clas
     const int side = 2 * nc + 1;
     const int ni = p.intensityStops > 0 ? p.intensitySteps : 1;
     const double kStep = ni > 1 ? 2 * p.intensityStops / double(ni - 1) : 0.0;
-    auto kAt = [&](int i) { return ni > 1 ? -p.intensityStops + kStep * i : 0.0; };
+    struct Point {
+        double u, v, k, c;
+    };
+    // Grid index -> chromaticity (u fastest, then v) and intensity.
+    auto gridPoint = [&](size_t idx) {
+        const size_t plane = size_t(side) * size_t(side), ik = idx / plane;
+        return Point{(double(idx % size_t(side)) - nc) * p.chromaStep, (double((idx / size_t(side)) % size_t(side)) - nc) * p.chromaStep,
+                     ni > 1 ? -p.intensityStops + kStep * double(ik) : 0.0, 0};
+    };
+    // A candidate's cost on the first `limit` samples of each class, plus the prior's penalty:
+    // the one place the search's objective is written.
+    auto score = [&](const Point& x, int limit) {
+        return cost(sampled, illuminantAt(x.u, x.v, x.k), p.cap, size_t(limit)) + prior.penalty(x.u, x.v);
+    };
     std::vector<double> costs(size_t(side) * size_t(side) * size_t(ni));
     parallelFor(
-        0, int64_t(costs.size()),
-        [&](int64_t idx) {
-            const int iu = int(idx % side), iv = int((idx / side) % side), ik = int(idx / (int64_t(side) * side));
-            const double u = (iu - nc) * p.chromaStep, v = (iv - nc) * p.chromaStep;
-            costs[size_t(idx)] = cost(sampled, illuminantAt(u, v, kAt(ik)), p.cap, size_t(p.coarseSamples)) + prior.penalty(u, v);
-        },
-        nthreads, 16);
+        0, int64_t(costs.size()), [&](int64_t idx) { costs[size_t(idx)] = score(gridPoint(size_t(idx)), p.coarseSamples); }, nthreads,
+        16);
     // The best few grid points start compass searches on the full samples.
     std::vector<size_t> order(costs.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     const size_t starts = std::min<size_t>(6, order.size());
     std::partial_sort(order.begin(), order.begin() + long(starts), order.end(),
                       [&](size_t a, size_t b) { return costs[a] < costs[b]; });
-    struct Point {
-        double u, v, k, c;
-    };
     std::vector<Point> refined(starts);
     parallelFor(
         0, int64_t(starts),
         [&](int64_t s) {
-            const size_t idx = order[size_t(s)];
-            Point q{(double(idx % size_t(side)) - nc) * p.chromaStep, (double((idx / size_t(side)) % size_t(side)) - nc) * p.chromaStep,
-                    kAt(int(idx / (size_t(side) * size_t(side)))), 0};
-            auto eval = [&](const Point& x) {
-                return cost(sampled, illuminantAt(x.u, x.v, x.k), p.cap, size_t(p.samples)) + prior.penalty(x.u, x.v);
-            };
+            Point q = gridPoint(order[size_t(s)]);
+            auto eval = [&](const Point& x) { return score(x, p.samples); };
             q.c = eval(q);
             double step[3] = {p.chromaStep, p.chromaStep, ni > 1 ? kStep : 0.0};
             while (step[0] > 1e-3) {
@@ -231,16 +232,11 @@ OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<Clas
     double far = std::numeric_limits<double>::infinity();
     size_t farIdx = costs.size();
     for (size_t i = 0; i < costs.size(); ++i) {
-        const Rgb l = illuminantAt((double(i % size_t(side)) - nc) * p.chromaStep,
-                                   (double((i / size_t(side)) % size_t(side)) - nc) * p.chromaStep, 0);
-        if (angularErrorDegrees(l, out.illuminant) > 5 && costs[i] < far) far = costs[i], farIdx = i;
+        const Point g = gridPoint(i);
+        if (angularErrorDegrees(illuminantAt(g.u, g.v, 0), out.illuminant) > 5 && costs[i] < far) far = costs[i], farIdx = i;
     }
     if (farIdx < costs.size()) {
-        const double u = (double(farIdx % size_t(side)) - nc) * p.chromaStep;
-        const double v = (double((farIdx / size_t(side)) % size_t(side)) - nc) * p.chromaStep;
-        const double farFull =
-            cost(sampled, illuminantAt(u, v, kAt(int(farIdx / (size_t(side) * size_t(side))))), p.cap, size_t(p.samples)) +
-            prior.penalty(u, v);
+        const double farFull = score(gridPoint(farIdx), p.samples);
         out.confidence = farFull > 0 ? std::clamp(1.0 - best.c / farFull, 0.0, 1.0) : 0.0;
     }
     return out;

@@ -17,9 +17,9 @@ namespace {
 
 using namespace compression_detail;
 
-// The codebooks' shape must be the bits': one first codebook of t1's bits, and per dependent
-// coordinate either none (0 bits) or one per first level, each of that coordinate's bits.
-void checkCodebooks(const ConditionalCodebooks& cb, const int firstBits, const int givenBits[], int nGiven) {
+// One first codebook of firstBits, and per dependent coordinate either none (0 bits) or one per
+// first level, each of that coordinate's bits.
+void checkShape(const ConditionalCodebooks& cb, const int firstBits, const int givenBits[], int nGiven) {
     auto bad = [] { throw InputError("compression: the trained codebooks do not match the bits"); };
     if (cb.first.bits() != firstBits) bad();
     const size_t levels = cb.first.levels().size();
@@ -36,12 +36,12 @@ void checkCodebooks(const ConditionalCodebooks& cb, const int firstBits, const i
 
 constexpr int kGivenT2 = 0, kGivenResidual0 = 1, kGivenResidual1 = 2;
 
+}  // namespace
+
 void checkChromaCodebooks(const ConditionalCodebooks& cb, const ChromaBits& bits) {
     const int given[3] = {bits.t[1], bits.residual[0], bits.residual[1]};
-    checkCodebooks(cb, bits.t[0], given, 3);
+    checkShape(cb, bits.t[0], given, 3);
 }
-
-}  // namespace
 
 void ChromaBits::validate(int dim) const {
     checkBits(lightness, "lightness"), checkBits(t[0], "t1"), checkBits(t[1], "t2");
@@ -80,7 +80,7 @@ struct Analysis {
 };
 
 Analysis analyse(ConstImageView img, const ChromaCoordinates& coords, std::span<const uint8_t> mask, int nthreads) {
-    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
+    checkColour(img);
     const size_t n = size_t(img.width) * size_t(img.height);
     checkMask(mask, n);
     Analysis a;
@@ -128,10 +128,9 @@ Spans residuals(Analysis& a, const ChromaCoordinates& coords, const Quantizer qu
                 if (quant[kCodeT2].bits > 0) codes->codes[kCodeT2][i] = c2;
             }
             const double tq[2] = {quant[kCodeT1].value(c1), quant[kCodeT2].bits > 0 ? quant[kCodeT2].value(c2) : 0.0};
-            RelativeChroma e0, e1;
-            const RelativeChroma on = coords.atWithFrame(tq, e0, e1);
-            const double da = a.c0[i] - on.a, db = a.c1[i] - on.b;
-            a.c0[i] = float(da * e0.a + db * e0.b), a.c1[i] = float(da * e1.a + db * e1.b);
+            double r0, r1;
+            residualAt(coords, tq, a.c0[i], a.c1[i], r0, r1);
+            a.c0[i] = float(r0), a.c1[i] = float(r1);
             const bool in = inRange(mask, i);
             sp.of[kCodeResidual0].add(a.c0[i], in), sp.of[kCodeResidual1].add(a.c1[i], in);
         }
@@ -143,7 +142,7 @@ Spans residuals(Analysis& a, const ChromaCoordinates& coords, const Quantizer qu
 ChromaRanges fitChromaRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
                              const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads) {
     bits.validate(coords.dim());
-    if (images.empty() || masks.size() != images.size()) throw InputError("compression: fitting ranges needs images, one mask each");
+    checkTraining(images, masks);
     // Positions over all images first: the residuals depend on the quantised positions.
     Spans first;
     for (size_t k = 0; k < images.size(); ++k) first.merge(analyse(images[k], coords, masks[k], nthreads).spans);
@@ -271,10 +270,9 @@ ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& image
     for (size_t i = 0; i < s.t1.size(); ++i) {
         double tq[2] = {cb.first.value(c1[i]), 0.0};
         if (bits.t[1] > 0) tq[1] = cb.given[kGivenT2][c1[i]].value(cb.given[kGivenT2][c1[i]].code(s.t2[i]));
-        RelativeChroma e0, e1;
-        const RelativeChroma on = coords.atWithFrame(tq, e0, e1);
-        const double da = s.a[i] - on.a, db = s.b[i] - on.b;
-        r0[i] = float(da * e0.a + db * e0.b), r1[i] = float(da * e1.a + db * e1.b);
+        double d0, d1;
+        residualAt(coords, tq, s.a[i], s.b[i], d0, d1);
+        r0[i] = float(d0), r1[i] = float(d1);
     }
     if (bits.residual[0] > 0) cb.given[kGivenResidual0] = fitGiven(c1, levels, r0, s.weight, bits.residual[0], prior);
     if (bits.residual[1] > 0) cb.given[kGivenResidual1] = fitGiven(c1, levels, r1, s.weight, bits.residual[1], prior);
@@ -310,12 +308,10 @@ ChromaCodes encodeChromaTrained(ConstImageView img, const ChromaCoordinates& coo
                     const uint16_t c2 = g.code(a.t2[i]);
                     out.codes[kCodeT2][i] = c2, tq[1] = g.value(c2);
                 }
-                // The residual against the manifold at the decoded position, in the local frame.
-                RelativeChroma e0, e1;
-                const RelativeChroma on = coords.atWithFrame(tq, e0, e1);
-                const double da = a.c0[i] - on.a, db = a.c1[i] - on.b;
-                if (bits.residual[0] > 0) out.codes[kCodeResidual0][i] = cb.given[kGivenResidual0][c1].code(da * e0.a + db * e0.b);
-                if (bits.residual[1] > 0) out.codes[kCodeResidual1][i] = cb.given[kGivenResidual1][c1].code(da * e1.a + db * e1.b);
+                double r0, r1;
+                residualAt(coords, tq, a.c0[i], a.c1[i], r0, r1);
+                if (bits.residual[0] > 0) out.codes[kCodeResidual0][i] = cb.given[kGivenResidual0][c1].code(r0);
+                if (bits.residual[1] > 0) out.codes[kCodeResidual1][i] = cb.given[kGivenResidual1][c1].code(r1);
             }
         },
         nthreads, 16384);

@@ -33,7 +33,7 @@ ConditionalCodebooks fitLabCodebooks(const std::vector<ConstImageView>& images, 
 
 Image quantizeLabTrained(ConstImageView img, const ConditionalCodebooks& cb, int nthreads) {
     if (cb.empty()) throw InputError("compression: no CIELAB codebooks");
-    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
+    checkColour(img);
     Image lab = toLab(img, nthreads);
     const bool hasB = !cb.given[0].empty();
     parallelForRange(
@@ -63,10 +63,10 @@ Spans labSpans(const Image& lab, std::span<const uint8_t> mask, int nthreads) {
 }  // namespace
 
 LabRanges fitLabRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks, int nthreads) {
-    if (images.empty() || masks.size() != images.size()) throw InputError("compression: fitting ranges needs images, one mask each");
+    checkTraining(images, masks);
     Spans all;
     for (size_t k = 0; k < images.size(); ++k) {
-        if (images[k].channels < 3) throw InputError("compression: the image needs three colour channels");
+        checkColour(images[k]);
         checkMask(masks[k], size_t(images[k].width) * size_t(images[k].height));
         all.merge(labSpans(toLab(images[k], nthreads), masks[k], nthreads));
     }
@@ -81,7 +81,7 @@ LabRanges fitLabRanges(const std::vector<ConstImageView>& images, const std::vec
 Image quantizeLabChroma(ConstImageView img, int lightnessBits, int bitsA, int bitsB, std::span<const uint8_t> mask, int nthreads,
                         const LabRanges* fixed) {
     checkBits(lightnessBits, "lightness"), checkBits(bitsA, "a"), checkBits(bitsB, "b");
-    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
+    checkColour(img);
     checkMask(mask, size_t(img.width) * size_t(img.height));
     Image lab = toLab(img, nthreads);
     const int bits[3] = {lightnessBits, bitsA, bitsB};
@@ -112,7 +112,7 @@ Image quantizeLabChroma(ConstImageView img, int lightnessBits, int bitsA, int bi
 Image quantizeSrgb(ConstImageView img, int bitsPerChannel, int nthreads) {
     checkBits(bitsPerChannel, "RGB");
     if (bitsPerChannel == 0) throw InputError("compression: RGB needs at least one bit per channel");
-    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
+    checkColour(img);
     const Quantizer qz{0.0, 1.0, bitsPerChannel};
     Image out(img.width, img.height, 3);
     parallelFor(

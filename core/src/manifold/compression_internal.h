@@ -40,6 +40,10 @@ inline void checkBits(int b, const char* what) {
     if (b < 0 || b > 16) throw InputError(std::string("compression: ") + what + " bits must be in [0, 16], got " + std::to_string(b));
 }
 
+inline void checkColour(ConstImageView img) {
+    if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
+}
+
 inline bool inRange(std::span<const uint8_t> mask, size_t i) { return mask.empty() || mask[i] != 0; }
 
 inline void checkMask(std::span<const uint8_t> mask, size_t n) {
@@ -142,7 +146,7 @@ inline void forSamples(const std::vector<ConstImageView>& images, const std::vec
                 const ChromaCoordinates* coords, size_t stride, int nthreads, const Add& add) {
     size_t seen = 0;
     for (size_t k = 0; k < images.size(); ++k) {
-        if (images[k].channels < 3) throw InputError("compression: the image needs three colour channels");
+        checkColour(images[k]);
         const Image lab = toLab(images[k], nthreads);
         for (size_t i = 0; i < size_t(lab.pixelCount()); ++i) {
             if (!inRange(masks[k], i) || seen++ % stride != 0) continue;
@@ -162,6 +166,16 @@ inline size_t strideFor(size_t count, size_t maxSamples) {
 
 inline void checkTraining(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks) {
     if (images.empty() || masks.size() != images.size()) throw InputError("compression: fitting needs images, one mask each");
+}
+
+// The residual of relative chroma (qa, qb) against the manifold at the decoded position tq, in
+// the local frame there (across and along a curve; a and b for a patch): what the coders send
+// and the class coder's codebooks are fitted on.
+inline void residualAt(const ChromaCoordinates& coords, const double tq[2], double qa, double qb, double& r0, double& r1) {
+    RelativeChroma e0, e1;
+    const RelativeChroma on = coords.atWithFrame(tq, e0, e1);
+    const double da = qa - on.a, db = qb - on.b;
+    r0 = da * e0.a + db * e0.b, r1 = da * e1.a + db * e1.b;
 }
 
 inline std::vector<uint16_t> codesOf(const ScalarCodebook& cb, const std::vector<float>& v) {

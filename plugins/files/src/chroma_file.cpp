@@ -101,18 +101,13 @@ std::string encodeChromaFile(const ChromaFile& f) {
         }
     }
     if (trained) {
-        auto put = [&](const ScalarCodebook& cb, int bits) {
-            if (cb.bits() != bits) throw InputError("apc: the trained codebooks do not match the bits");
+        checkChromaCodebooks(c.codebooks, c.bits);
+        auto put = [&](const ScalarCodebook& cb) {
             for (double v : cb.levels()) putF64(raw, v);
         };
-        put(c.codebooks.first, c.bits.t[0]);
-        for (int g = 0; g < 3; ++g) {
-            const int b = c.bits.of(kGivenCoordinate[g]);
-            if (b == 0) continue;
-            if (c.codebooks.given[g].size() != c.codebooks.first.levels().size())
-                throw InputError("apc: the trained codebooks do not match the bits");
-            for (const ScalarCodebook& cb : c.codebooks.given[g]) put(cb, b);
-        }
+        put(c.codebooks.first);
+        for (const auto& given : c.codebooks.given)  // in kGivenCoordinate order; none for a 0-bit one
+            for (const ScalarCodebook& cb : given) put(cb);
     }
     for (int k = 0; k < kChromaCoordinates; ++k) {
         if (c.bitsOf(k) == 0) continue;
@@ -190,14 +185,13 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
         }
     }
     if (trained) {
-        // Each codebook's levels must be finite and ascending (ScalarCodebook checks).
+        // The levels, read as the header's fields are; each codebook's must be finite and
+        // ascending (ScalarCodebook checks).
+        Reader levelsIn(std::string_view(raw).substr(pos, 8 * codebookLevels(c.bits)), what);
+        pos += 8 * codebookLevels(c.bits);
         auto take = [&](int width) {
             std::vector<double> levels(size_t(1) << width);
-            for (double& v : levels) {
-                uint64_t u = 0;
-                for (int b = 0; b < 8; ++b) u |= uint64_t(uint8_t(raw[pos + size_t(b)])) << (8 * b);
-                std::memcpy(&v, &u, 8), pos += 8;
-            }
+            for (double& v : levels) v = levelsIn.f64("codebook level");
             try {
                 return ScalarCodebook(std::move(levels));
             } catch (const InputError& e) {

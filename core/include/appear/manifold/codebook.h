@@ -69,7 +69,7 @@ private:
 // codebooks of dependent coordinate k, one per level of `first`, or is empty when k has 0 bits.
 struct ConditionalCodebooks {
     ScalarCodebook first;
-    std::vector<ScalarCodebook> given[4];
+    std::vector<ScalarCodebook> given[3];
     bool empty() const { return first.empty(); }
 };
 

@@ -81,6 +81,9 @@ ChromaRanges fitChromaRanges(const std::vector<ConstImageView>& images, const st
 ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
                                         const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads = 0,
                                         double uniformShare = CodebookPrior::kDefaultUniformShare, size_t maxSamples = 400000);
+// Throws InputError unless the codebooks have the shape fitChromaCodebooks gives for these bits
+// (what the encoder, the decoder and a file writer all need).
+void checkChromaCodebooks(const ConditionalCodebooks& codebooks, const ChromaBits& bits);
 // Encodes with trained codebooks (which must have been fitted with these bits; throws InputError
 // otherwise). The codes carry the codebooks, so decodeChroma needs nothing else.
 ChromaCodes encodeChromaTrained(ConstImageView linear, const ChromaCoordinates& coords, const ChromaBits& bits,
