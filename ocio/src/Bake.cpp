@@ -14,7 +14,8 @@ namespace {
 OCIO::Lut1DTransformRcPtr lut1d(const ShaperTable& t) {
     const auto& v = t.values();
     auto lut = OCIO::Lut1DTransform::Create(static_cast<unsigned long>(v.size()), false);
-    for (size_t i = 0; i < v.size(); ++i) lut->setValue(static_cast<unsigned long>(i), v[i], v[i], v[i]);
+    for (size_t i = 0; i < v.size(); ++i)
+        lut->setValue(static_cast<unsigned long>(i), v[i], v[i], v[i]);
     return lut;
 }
 
@@ -22,9 +23,12 @@ OCIO::Lut1DTransformRcPtr lut1d(const ShaperTable& t) {
 
 void BakeOptions::validate() const {
     if (size < 3 || size > 129)
-        throw OCIO::Exception(fmt::format("bake: the 3D LUT size must be in [3, 129], got {}", size).c_str());
+        throw OCIO::Exception(
+            fmt::format("bake: the 3D LUT size must be in [3, 129], got {}", size).c_str());
     if (shaperSize < 16 || shaperSize > 65536)
-        throw OCIO::Exception(fmt::format("bake: the shaper size must be in [16, 65536], got {}", shaperSize).c_str());
+        throw OCIO::Exception(
+            fmt::format("bake: the shaper size must be in [16, 65536], got {}", shaperSize)
+                .c_str());
     if (interpolation != OCIO::INTERP_TETRAHEDRAL && interpolation != OCIO::INTERP_LINEAR)
         throw OCIO::Exception("bake: the interpolation must be tetrahedral or linear (trilinear)");
     try {
@@ -71,8 +75,8 @@ OCIO::GroupTransformRcPtr TableToTransforms(const LookTable& table, const BakeOp
         for (int g = 0; g < size; ++g)
             for (int r = 0; r < size; ++r) {
                 const Rgb v = table.table.entry(r, g, b);
-                lut->setValue(static_cast<unsigned long>(r), static_cast<unsigned long>(g), static_cast<unsigned long>(b),
-                              float(v.r), float(v.g), float(v.b));
+                lut->setValue(static_cast<unsigned long>(r), static_cast<unsigned long>(g),
+                              static_cast<unsigned long>(b), float(v.r), float(v.g), float(v.b));
             }
     group->appendTransform(lut);
     if (table.shaperOut) {
@@ -81,7 +85,8 @@ OCIO::GroupTransformRcPtr TableToTransforms(const LookTable& table, const BakeOp
     return group;
 }
 
-OCIO::GroupTransformRcPtr WhiteBalanceToTransforms(const Rgb& illuminant, const std::string& description) {
+OCIO::GroupTransformRcPtr WhiteBalanceToTransforms(const Rgb& illuminant,
+                                                   const std::string& description) {
     const Rgb g = correctionGains(illuminant);
     auto group = OCIO::GroupTransform::Create();
     group->getFormatMetadata().addChildElement(OCIO::METADATA_DESCRIPTION, description.c_str());
@@ -98,16 +103,21 @@ std::string WriteCLF(const OCIO::ConstGroupTransformRcPtr& group) {
     return os.str();
 }
 
-std::string WriteResolveCube(const LookTable& table, const BakeOptions& options, const std::string& title) {
+std::string WriteResolveCube(const LookTable& table, const BakeOptions& options,
+                             const std::string& title) {
     if (!table.shaperIn)
-        throw OCIO::Exception("bake: a .cube cannot hold a decode table (its input is not a colour); use CLF");
+        throw OCIO::Exception(
+            "bake: a .cube cannot hold a decode table (its input is not a colour); use CLF");
     const HdrShaper& shaper = table.shaper;
     // Resolve's flavour (1D shaper + 3D table in one file); OCIO's reader takes no TITLE there.
-    std::string out = fmt::format("# {}\n# appear manifold look: 1D shaper over 0..{} then a {}^3 table\n", title,
-                                  shaper.maxLinear(), table.table.size());
+    std::string out =
+        fmt::format("# {}\n# appear manifold look: 1D shaper over 0..{} then a {}^3 table\n", title,
+                    shaper.maxLinear(), table.table.size());
     const int n = options.shaperSize;
-    out += fmt::format("LUT_1D_SIZE {}\nLUT_1D_INPUT_RANGE 0.0 {:.6f}\nLUT_3D_SIZE {}\nLUT_3D_INPUT_RANGE 0.0 1.0\n", n,
-                       shaper.maxLinear(), table.table.size());
+    out += fmt::format(
+        "LUT_1D_SIZE {}\nLUT_1D_INPUT_RANGE 0.0 {:.6f}\nLUT_3D_SIZE {}\nLUT_3D_INPUT_RANGE 0.0 "
+        "1.0\n",
+        n, shaper.maxLinear(), table.table.size());
     const ShaperTable forward(shaper, false, n);
     for (float e : forward.values()) out += fmt::format("{:.7f} {:.7f} {:.7f}\n", e, e, e);
     const int size = table.table.size();

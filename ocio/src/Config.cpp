@@ -74,7 +74,8 @@ void addLooks(OCIO::Config& cfg, const std::vector<BakedLook>& looks, const std:
             cs->setTransform(from, OCIO::COLORSPACE_DIR_FROM_REFERENCE);
             cfg.addColorSpace(cs);
         }
-        if (!display.empty()) cfg.addDisplayView(display.c_str(), l.name.c_str(), kSrgbSpace, l.name.c_str());
+        if (!display.empty())
+            cfg.addDisplayView(display.c_str(), l.name.c_str(), kSrgbSpace, l.name.c_str());
     }
 }
 
@@ -85,7 +86,8 @@ OCIO::ConfigRcPtr CreateManifoldConfig(const std::vector<BakedLook>& looks) {
     cfg->setMajorVersion(2);
     cfg->setMinorVersion(1);
     cfg->setName("appear manifold looks");
-    cfg->setDescription("Colour-manifold looks baked by appear (CLF: 1D shaper, 3D LUT, inverse shaper)");
+    cfg->setDescription(
+        "Colour-manifold looks baked by appear (CLF: 1D shaper, 3D LUT, inverse shaper)");
     cfg->setSearchPath(".");
     // CreateRaw's own "raw" space stays (as data); the reference is scene-linear Rec.709.
     auto linear = OCIO::ColorSpace::Create(OCIO::REFERENCE_SPACE_SCENE);
@@ -118,14 +120,16 @@ OCIO::ConfigRcPtr CreateManifoldConfig(const std::vector<BakedLook>& looks) {
     return cfg;
 }
 
-OCIO::ConfigRcPtr AddManifoldLooks(const OCIO::ConstConfigRcPtr& base, const std::vector<BakedLook>& looks,
+OCIO::ConfigRcPtr AddManifoldLooks(const OCIO::ConstConfigRcPtr& base,
+                                   const std::vector<BakedLook>& looks,
                                    const std::string& linearSpace) {
     base->validate();
     auto cfg = base->createEditableCopy();
     std::string linear = linearSpace;
     if (linear.empty()) {
         if (!cfg->hasRole(OCIO::ROLE_SCENE_LINEAR))
-            throw OCIO::Exception("the base config has no scene_linear role: name its linear Rec.709 space");
+            throw OCIO::Exception(
+                "the base config has no scene_linear role: name its linear Rec.709 space");
         linear = cfg->getColorSpace(OCIO::ROLE_SCENE_LINEAR)->getName();  // roles resolve by name
     }
     if (!cfg->getColorSpace(linear.c_str()))

@@ -1,9 +1,9 @@
 #include <appear/ocio/GpuApply.h>
 
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 
 #include <memory>
 #include <string>
@@ -23,14 +23,25 @@ OCIO::GpuShaderDescRcPtr shaderFor(const OCIO::ConstProcessorRcPtr& processor) {
     return desc;
 }
 
-[[noreturn]] void fail(const std::string& what) { throw OCIO::Exception(("GPU path: " + what).c_str()); }
+[[noreturn]] void fail(const std::string& what) {
+    throw OCIO::Exception(("GPU path: " + what).c_str());
+}
 
 // An OSMesa core-profile context made current for the lifetime of the object.
 class HeadlessContext {
-public:
+  public:
     explicit HeadlessContext(int w, int h) : m_pixels(size_t(w) * size_t(h) * 4) {
-        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                               OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+        const int attribs[] = {OSMESA_FORMAT,
+                               OSMESA_RGBA,
+                               OSMESA_DEPTH_BITS,
+                               0,
+                               OSMESA_PROFILE,
+                               OSMESA_CORE_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION,
+                               4,
+                               OSMESA_CONTEXT_MINOR_VERSION,
+                               5,
+                               0};
         m_ctx = OSMesaCreateContextAttribs(attribs, nullptr);
         if (!m_ctx) fail("OSMesa could not create an OpenGL 4.5 core context");
         if (!OSMesaMakeCurrent(m_ctx, m_pixels.data(), GL_UNSIGNED_BYTE, w, h)) {
@@ -42,7 +53,7 @@ public:
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;
 
-private:
+  private:
     OSMesaContext m_ctx = nullptr;
     std::vector<unsigned char> m_pixels;
 };
@@ -57,7 +68,8 @@ GLuint compile(GLenum type, const std::string& source) {
     if (!ok) {
         char log[4096] = {0};
         glGetShaderInfoLog(s, sizeof log, nullptr, log);
-        fail(std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader does not compile: " + log);
+        fail(std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+             " shader does not compile: " + log);
     }
     return s;
 }
@@ -76,7 +88,9 @@ void setSampling(GLenum target, OCIO::Interpolation interpolation) {
 
 }  // namespace
 
-std::string ExtractGlsl(const OCIO::ConstProcessorRcPtr& processor) { return shaderFor(processor)->getShaderText(); }
+std::string ExtractGlsl(const OCIO::ConstProcessorRcPtr& processor) {
+    return shaderFor(processor)->getShaderText();
+}
 
 void ApplyOnGpu(const OCIO::ConstProcessorRcPtr& processor, float* rgba, int width, int height) {
     if (width < 1 || height < 1) fail("empty image");
@@ -92,7 +106,9 @@ void ApplyOnGpu(const OCIO::ConstProcessorRcPtr& processor, float* rgba, int wid
     const std::string fragment = std::string("#version 400 core\n") + desc->getShaderText() +
                                  "\nuniform sampler2D appearInput;\nout vec4 appearOut;\n"
                                  "void main() {\n"
-                                 "  appearOut = " + kFunction + "(texelFetch(appearInput, ivec2(gl_FragCoord.xy), 0));\n"
+                                 "  appearOut = " +
+                                 kFunction +
+                                 "(texelFetch(appearInput, ivec2(gl_FragCoord.xy), 0));\n"
                                  "}\n";
     const GLuint program = glCreateProgram();
     glAttachShader(program, compile(GL_VERTEX_SHADER, vertex));
@@ -128,7 +144,8 @@ void ApplyOnGpu(const OCIO::ConstProcessorRcPtr& processor, float* rgba, int wid
         glActiveTexture(GLenum(GL_TEXTURE0 + unit));
         glBindTexture(GL_TEXTURE_3D, tex);
         setSampling(GL_TEXTURE_3D, interp);
-        glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB32F, GLsizei(edge), GLsizei(edge), GLsizei(edge), 0, GL_RGB, GL_FLOAT, values);
+        glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB32F, GLsizei(edge), GLsizei(edge), GLsizei(edge), 0,
+                     GL_RGB, GL_FLOAT, values);
         bindSampler(sampler);
     }
     for (unsigned i = 0; i < desc->getNumTextures(); ++i) {
@@ -148,10 +165,11 @@ void ApplyOnGpu(const OCIO::ConstProcessorRcPtr& processor, float* rgba, int wid
         glBindTexture(target, tex);
         setSampling(target, interp);
         if (h > 1)
-            glTexImage2D(GL_TEXTURE_2D, 0, red ? GL_R32F : GL_RGB32F, GLsizei(w), GLsizei(h), 0, red ? GL_RED : GL_RGB,
-                         GL_FLOAT, values);
+            glTexImage2D(GL_TEXTURE_2D, 0, red ? GL_R32F : GL_RGB32F, GLsizei(w), GLsizei(h), 0,
+                         red ? GL_RED : GL_RGB, GL_FLOAT, values);
         else
-            glTexImage1D(GL_TEXTURE_1D, 0, red ? GL_R32F : GL_RGB32F, GLsizei(w), 0, red ? GL_RED : GL_RGB, GL_FLOAT, values);
+            glTexImage1D(GL_TEXTURE_1D, 0, red ? GL_R32F : GL_RGB32F, GLsizei(w), 0,
+                         red ? GL_RED : GL_RGB, GL_FLOAT, values);
         bindSampler(sampler);
     }
     if (desc->getNumUniforms() > 0) {
@@ -161,10 +179,14 @@ void ApplyOnGpu(const OCIO::ConstProcessorRcPtr& processor, float* rgba, int wid
             const char* uname = desc->getUniform(i, data);
             const GLint loc = glGetUniformLocation(program, uname);
             if (loc < 0) continue;
-            if (data.m_type == OCIO::UNIFORM_DOUBLE) glUniform1f(loc, float(data.m_getDouble()));
-            else if (data.m_type == OCIO::UNIFORM_BOOL) glUniform1i(loc, data.m_getBool() ? 1 : 0);
-            else if (data.m_type == OCIO::UNIFORM_FLOAT3) glUniform3fv(loc, 1, data.m_getFloat3().data());
-            else fail(std::string("unsupported uniform ") + uname);
+            if (data.m_type == OCIO::UNIFORM_DOUBLE)
+                glUniform1f(loc, float(data.m_getDouble()));
+            else if (data.m_type == OCIO::UNIFORM_BOOL)
+                glUniform1i(loc, data.m_getBool() ? 1 : 0);
+            else if (data.m_type == OCIO::UNIFORM_FLOAT3)
+                glUniform3fv(loc, 1, data.m_getFloat3().data());
+            else
+                fail(std::string("unsupported uniform ") + uname);
         }
     }
 
@@ -183,7 +205,8 @@ void ApplyOnGpu(const OCIO::ConstProcessorRcPtr& processor, float* rgba, int wid
     glGenFramebuffers(1, &fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target, 0);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fail("the float framebuffer is incomplete");
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        fail("the float framebuffer is incomplete");
     glViewport(0, 0, width, height);
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);

@@ -6,11 +6,12 @@
 
 namespace appear::ocio {
 
-ManifoldProcessor::ManifoldProcessor(const ManifoldTransform& t, ManifoldProcessorQuality quality, int tableSize,
-                                     int nthreads)
+ManifoldProcessor::ManifoldProcessor(const ManifoldTransform& t, ManifoldProcessorQuality quality,
+                                     int tableSize, int nthreads)
     : m_look(t.getManifold(), t.resolvedParams()), m_cacheId(t.getCacheID()) {
     if (quality == MANIFOLD_PROCESSOR_TABLE) {
-        m_table = std::make_unique<PackedLookTable>(tabulateLook(m_look, HdrShaper{}, tableSize, nthreads));
+        m_table = std::make_unique<PackedLookTable>(
+            tabulateLook(m_look, HdrShaper{}, tableSize, nthreads));
         m_cacheId += ":table" + std::to_string(tableSize);
     }
 }
@@ -21,11 +22,16 @@ void ManifoldProcessor::apply(OCIO::ImageDesc& img, int nthreads) const {
     const long channels = packed->getNumChannels();
     if (packed->getBitDepth() != OCIO::BIT_DEPTH_F32)
         throw OCIO::Exception("ManifoldProcessor: only 32-bit float images are supported");
-    if (channels != 3 && channels != 4) throw OCIO::Exception("ManifoldProcessor: images must be RGB or RGBA");
+    if (channels != 3 && channels != 4)
+        throw OCIO::Exception("ManifoldProcessor: images must be RGB or RGBA");
     const ptrdiff_t pixelBytes = ptrdiff_t(channels * sizeof(float));
-    if (packed->getChanStrideBytes() != ptrdiff_t(sizeof(float)) || packed->getXStrideBytes() != pixelBytes ||
-        packed->getYStrideBytes() != pixelBytes * packed->getWidth() || packed->getChannelOrder() != (channels == 3 ? OCIO::CHANNEL_ORDERING_RGB : OCIO::CHANNEL_ORDERING_RGBA))
-        throw OCIO::Exception("ManifoldProcessor: only tightly packed RGB / RGBA images are supported");
+    if (packed->getChanStrideBytes() != ptrdiff_t(sizeof(float)) ||
+        packed->getXStrideBytes() != pixelBytes ||
+        packed->getYStrideBytes() != pixelBytes * packed->getWidth() ||
+        packed->getChannelOrder() !=
+            (channels == 3 ? OCIO::CHANNEL_ORDERING_RGB : OCIO::CHANNEL_ORDERING_RGBA))
+        throw OCIO::Exception(
+            "ManifoldProcessor: only tightly packed RGB / RGBA images are supported");
     auto* data = static_cast<float*>(packed->getData());
     const size_t pixels = size_t(packed->getWidth()) * size_t(packed->getHeight());
     if (m_table)

@@ -38,10 +38,13 @@ ManifoldStyle ManifoldStyleFromString(const char* name) {
     const std::string s = name ? name : "";
     for (int i = 0; i < 4; ++i)
         if (s == kStyleNames[i]) return ManifoldStyle(i);
-    throw OCIO::Exception(("Unknown manifold style '" + s + "' (expected project, encode, decode or shift)").c_str());
+    throw OCIO::Exception(
+        ("Unknown manifold style '" + s + "' (expected project, encode, decode or shift)").c_str());
 }
 
-ManifoldTransformRcPtr ManifoldTransform::Create() { return ManifoldTransformRcPtr(new ManifoldTransform()); }
+ManifoldTransformRcPtr ManifoldTransform::Create() {
+    return ManifoldTransformRcPtr(new ManifoldTransform());
+}
 
 ManifoldTransformRcPtr ManifoldTransform::createEditableCopy() const {
     return ManifoldTransformRcPtr(new ManifoldTransform(*this));
@@ -51,10 +54,18 @@ LookParams ManifoldTransform::resolvedParams() const {
     LookParams p;
     const bool inverse = m_direction == OCIO::TRANSFORM_DIR_INVERSE;
     switch (m_style) {
-        case MANIFOLD_STYLE_PROJECT: p.style = LookStyle::Project; break;
-        case MANIFOLD_STYLE_ENCODE: p.style = inverse ? LookStyle::Decode : LookStyle::Encode; break;
-        case MANIFOLD_STYLE_DECODE: p.style = inverse ? LookStyle::Encode : LookStyle::Decode; break;
-        case MANIFOLD_STYLE_SHIFT: p.style = LookStyle::Shift; break;
+        case MANIFOLD_STYLE_PROJECT:
+            p.style = LookStyle::Project;
+            break;
+        case MANIFOLD_STYLE_ENCODE:
+            p.style = inverse ? LookStyle::Decode : LookStyle::Encode;
+            break;
+        case MANIFOLD_STYLE_DECODE:
+            p.style = inverse ? LookStyle::Encode : LookStyle::Decode;
+            break;
+        case MANIFOLD_STYLE_SHIFT:
+            p.style = LookStyle::Shift;
+            break;
     }
     p.strength = m_strength;
     p.keepLightness = m_keepLightness;
@@ -66,13 +77,16 @@ LookParams ManifoldTransform::resolvedParams() const {
 }
 
 void ManifoldTransform::validate() const {
-    const std::string who = "ManifoldTransform" + (m_src.empty() ? std::string() : " (" + m_src + ")");
+    const std::string who =
+        "ManifoldTransform" + (m_src.empty() ? std::string() : " (" + m_src + ")");
     if (m_manifold.empty()) throw OCIO::Exception((who + ": no manifold set").c_str());
     if (m_direction != OCIO::TRANSFORM_DIR_FORWARD && m_direction != OCIO::TRANSFORM_DIR_INVERSE)
         throw OCIO::Exception((who + ": the direction must be forward or inverse").c_str());
-    if (int(m_style) < 0 || int(m_style) > 3) throw OCIO::Exception((who + ": unknown style").c_str());
+    if (int(m_style) < 0 || int(m_style) > 3)
+        throw OCIO::Exception((who + ": unknown style").c_str());
     if (m_style == MANIFOLD_STYLE_PROJECT && m_direction == OCIO::TRANSFORM_DIR_INVERSE)
-        throw OCIO::Exception((who + ": PROJECT has no inverse (many colours project to one)").c_str());
+        throw OCIO::Exception(
+            (who + ": PROJECT has no inverse (many colours project to one)").c_str());
     try {
         resolvedParams().validate(m_manifold.dim());
     } catch (const InputError& e) {
@@ -82,14 +96,16 @@ void ManifoldTransform::validate() const {
 
 std::string ManifoldTransform::getCacheID() const {
     std::ostringstream os;
-    os << "appear.manifold:" << std::hex << fingerprint(m_manifold) << std::dec << ":" << ManifoldStyleToString(m_style)
-       << ":" << (m_direction == OCIO::TRANSFORM_DIR_INVERSE ? "inv" : "fwd") << ":s" << m_strength << ":k"
-       << m_keepLightness << ":r" << m_radius << ":ts" << m_softness << ":dt" << m_shift[0] << "," << m_shift[1];
+    os << "appear.manifold:" << std::hex << fingerprint(m_manifold) << std::dec << ":"
+       << ManifoldStyleToString(m_style) << ":"
+       << (m_direction == OCIO::TRANSFORM_DIR_INVERSE ? "inv" : "fwd") << ":s" << m_strength << ":k"
+       << m_keepLightness << ":r" << m_radius << ":ts" << m_softness << ":dt" << m_shift[0] << ","
+       << m_shift[1];
     return os.str();
 }
 
-ConstManifoldProcessorRcPtr ManifoldTransform::getProcessor(ManifoldProcessorQuality quality, int tableSize,
-                                                            int nthreads) const {
+ConstManifoldProcessorRcPtr ManifoldTransform::getProcessor(ManifoldProcessorQuality quality,
+                                                            int tableSize, int nthreads) const {
     validate();
     try {
         return std::make_shared<const ManifoldProcessor>(*this, quality, tableSize, nthreads);
@@ -103,13 +119,15 @@ std::ostream& operator<<(std::ostream& os, const ManifoldTransform& t) {
     os << "<ManifoldTransform direction=" << OCIO::TransformDirectionToString(t.getDirection())
        << ", style=" << ManifoldStyleToString(t.getStyle());
     if (!m.empty())
-        os << ", manifold=" << (m.info().className.empty() ? "?" : m.info().className) << " " << toString(m.info().method)
-           << " " << m.dim() << "D " << m.width() << "x" << m.height();
+        os << ", manifold=" << (m.info().className.empty() ? "?" : m.info().className) << " "
+           << toString(m.info().method) << " " << m.dim() << "D " << m.width() << "x" << m.height();
     if (*t.getSrc()) os << ", src=" << t.getSrc();
     double dt[2];
     t.getShift(dt);
-    os << ", strength=" << t.getStrength() << ", keepLightness=" << (t.getKeepLightness() ? "true" : "false")
-       << ", radius=" << t.getRadius() << ", softness=" << t.getSoftness() << ", shift=" << dt[0] << " " << dt[1] << ">";
+    os << ", strength=" << t.getStrength()
+       << ", keepLightness=" << (t.getKeepLightness() ? "true" : "false")
+       << ", radius=" << t.getRadius() << ", softness=" << t.getSoftness() << ", shift=" << dt[0]
+       << " " << dt[1] << ">";
     return os;
 }
 

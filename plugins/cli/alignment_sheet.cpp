@@ -6,10 +6,12 @@
 
 namespace appear::cli {
 
-Image alignmentSheet(const std::vector<Image>& canvases, const CollectionAlignment& al, int groups, int threads) {
+Image alignmentSheet(const std::vector<Image>& canvases, const CollectionAlignment& al, int groups,
+                     int threads) {
     std::vector<Image> warped;
     for (size_t i = 0; i < canvases.size(); ++i) {
-        warped.push_back(warpByFlow(canvases[size_t(al.graph.reference)].view(), al.forward[i], threads));
+        warped.push_back(
+            warpByFlow(canvases[size_t(al.graph.reference)].view(), al.forward[i], threads));
         warped.push_back(warpByFlow(canvases[i].view(), al.backward[i], threads));
     }
     // The SSIM legend colour: 1 − SSIM through the report's false-colour map.

@@ -13,6 +13,7 @@
 namespace appear::cli {
 
 // `groups` image triples per row (1: one image per row, three tiles).
-Image alignmentSheet(const std::vector<Image>& canvases, const CollectionAlignment& alignment, int groups = 1, int threads = 0);
+Image alignmentSheet(const std::vector<Image>& canvases, const CollectionAlignment& alignment,
+                     int groups = 1, int threads = 0);
 
 }  // namespace appear::cli

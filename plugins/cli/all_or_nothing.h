@@ -14,7 +14,7 @@
 namespace appear::cli {
 
 class AllOrNothing {
-public:
+  public:
     AllOrNothing() = default;
     AllOrNothing(const AllOrNothing&) = delete;
     AllOrNothing& operator=(const AllOrNothing&) = delete;
@@ -31,7 +31,7 @@ public:
     void commit() { m_committed = true; }
     const std::vector<std::string>& written() const { return m_written; }
 
-private:
+  private:
     std::vector<std::string> m_written;
     bool m_committed = false;
 };

@@ -27,24 +27,33 @@ void addBatchOptions(CLI::App* cmd, BatchOptions& o, bool inputsRequired) {
     cmd->add_option("-o,--out", o.out, "Output file (one input)");
     cmd->add_option("--out-dir", o.outDir, "Output folder (same names)");
     cmd->add_option("--suffix", o.suffix, "Added to output names in --out-dir");
-    cmd->add_option("--shard", o.shard, "Process only shard i/N of the inputs (array jobs: 0/4 .. 3/4)");
-    cmd->add_option("--jobs", o.jobs, "Images processed at once")->check(CLI::PositiveNumber)->capture_default_str();
-    cmd->add_option("--threads", o.threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--shard", o.shard,
+                    "Process only shard i/N of the inputs (array jobs: 0/4 .. 3/4)");
+    cmd->add_option("--jobs", o.jobs, "Images processed at once")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--threads", o.threads, "Threads (0 = all cores)")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--json", o.json, "Print a JSON report on stdout");
 }
 
 int runBatch(const std::string& verb, const BatchOptions& o, const std::string& extension,
-             const std::function<BatchResult(const std::string&, const std::string&)>& process, const nlohmann::json& extra) {
+             const std::function<BatchResult(const std::string&, const std::string&)>& process,
+             const nlohmann::json& extra) {
     if (o.inputs.empty()) throw InputError("no input images given");
-    if (o.out.empty() == o.outDir.empty()) throw InputError("give either -o FILE (one input) or --out-dir DIR");
+    if (o.out.empty() == o.outDir.empty())
+        throw InputError("give either -o FILE (one input) or --out-dir DIR");
     const std::vector<std::string> all = expandInputs(o.inputs, o.inputExtensions);
     std::vector<std::string> inputs;
-    if (o.shard.empty()) inputs = all;
+    if (o.shard.empty())
+        inputs = all;
     else
         for (size_t i : shardIndices(all.size(), parseShard(o.shard))) inputs.push_back(all[i]);
-    if (!o.out.empty() && inputs.size() != 1) throw InputError("-o takes one input; use --out-dir for several");
+    if (!o.out.empty() && inputs.size() != 1)
+        throw InputError("-o takes one input; use --out-dir for several");
     std::error_code ec;
-    if (!o.outDir.empty() && !fs::is_directory(o.outDir, ec)) throw InputError(o.outDir + ": the output folder does not exist");
+    if (!o.outDir.empty() && !fs::is_directory(o.outDir, ec))
+        throw InputError(o.outDir + ": the output folder does not exist");
     std::mutex mutex;
     std::vector<std::string> failures;
     nlohmann::json report = nlohmann::json::array();
@@ -54,8 +63,11 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
         [&](int64_t k) {
             const std::string& in = inputs[size_t(k)];
             try {
-                const std::string ext = extension.empty() ? fs::path(in).extension().string() : extension;
-                const std::string out = !o.out.empty() ? o.out : o.outDir + "/" + fs::path(in).stem().string() + o.suffix + ext;
+                const std::string ext =
+                    extension.empty() ? fs::path(in).extension().string() : extension;
+                const std::string out =
+                    !o.out.empty() ? o.out
+                                   : o.outDir + "/" + fs::path(in).stem().string() + o.suffix + ext;
                 files::requireNotAnInput(out, all, false);
                 BatchResult r = process(in, out);
                 r.row["input"] = in, r.row["output"] = out;
@@ -76,8 +88,9 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
         j["images"] = report, j["failed"] = failures;
         fmt::print("{}\n", j.dump(2));
     }
-    fmt::print(o.json ? stderr : stdout, "{}: {} of {} image{} done, {} failed\n", verb, inputs.size() - failures.size(),
-               inputs.size(), inputs.size() == 1 ? "" : "s", failures.size());
+    fmt::print(o.json ? stderr : stdout, "{}: {} of {} image{} done, {} failed\n", verb,
+               inputs.size() - failures.size(), inputs.size(), inputs.size() == 1 ? "" : "s",
+               failures.size());
     return failures.empty() ? 0 : 1;
 }
 

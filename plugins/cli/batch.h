@@ -40,8 +40,9 @@ struct BatchResult {
 // "<verb>: [k/N] in -> out (summary)" per image to stderr and a summary line, plus with --json a
 // report {"images": [...], "failed": [...]} on stdout (`extra` merged into it). Returns the exit
 // code. Throws InputError for a usage problem found before any image is touched.
-int runBatch(const std::string& verb, const BatchOptions& o, const std::string& extension,
-             const std::function<BatchResult(const std::string& input, const std::string& output)>& process,
-             const nlohmann::json& extra = nlohmann::json::object());
+int runBatch(
+    const std::string& verb, const BatchOptions& o, const std::string& extension,
+    const std::function<BatchResult(const std::string& input, const std::string& output)>& process,
+    const nlohmann::json& extra = nlohmann::json::object());
 
 }  // namespace appear::cli

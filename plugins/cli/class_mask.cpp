@@ -24,18 +24,22 @@ Image maskImage(const std::string& masks, const std::string& image, ConstImageVi
         ro.encoding = oiio::ColorEncoding::Linear;  // a mask's values are weights, not colours
         const oiio::LoadedImage m = oiio::readImage(p.string(), ro);
         if (m.image.width() != img.width || m.image.height() != img.height)
-            throw InputError(p.string() + ": the mask is " + std::to_string(m.image.width()) + "x" + std::to_string(m.image.height()) +
-                             ", the image " + std::to_string(img.width) + "x" + std::to_string(img.height));
+            throw InputError(p.string() + ": the mask is " + std::to_string(m.image.width()) + "x" +
+                             std::to_string(m.image.height()) + ", the image " +
+                             std::to_string(img.width) + "x" + std::to_string(img.height));
         Image out(img.width, img.height, 1);
-        for (int64_t i = 0; i < out.pixelCount(); ++i) out.data()[i] = m.image.data()[size_t(m.image.channels()) * size_t(i)];
+        for (int64_t i = 0; i < out.pixelCount(); ++i)
+            out.data()[i] = m.image.data()[size_t(m.image.channels()) * size_t(i)];
         return out;
     }
-    throw InputError(image + ": no mask named " + stem.string() + ".png (or .tif, .exr, .jpg) in " + masks);
+    throw InputError(image + ": no mask named " + stem.string() + ".png (or .tif, .exr, .jpg) in " +
+                     masks);
 }
 
 }  // namespace
 
-std::vector<uint8_t> readClassMask(const std::string& masks, const std::string& image, ConstImageView img) {
+std::vector<uint8_t> readClassMask(const std::string& masks, const std::string& image,
+                                   ConstImageView img) {
     if (masks == "all") return {};
     if (masks == "auto") return img.channels < 4 ? std::vector<uint8_t>{} : alphaMask(img);
     const Image m = maskImage(masks, image, img);
@@ -44,13 +48,15 @@ std::vector<uint8_t> readClassMask(const std::string& masks, const std::string& 
     return out;
 }
 
-std::vector<float> readRegionWeights(const std::string& masks, const std::string& image, ConstImageView img) {
+std::vector<float> readRegionWeights(const std::string& masks, const std::string& image,
+                                     ConstImageView img) {
     if (masks == "all") return {};
     if (masks == "auto") {
         if (img.channels < 4) return {};
         std::vector<float> w(size_t(img.width) * size_t(img.height));
         for (int y = 0; y < img.height; ++y)
-            for (int x = 0; x < img.width; ++x) w[size_t(y) * size_t(img.width) + size_t(x)] = img.pixel(x, y)[3];
+            for (int x = 0; x < img.width; ++x)
+                w[size_t(y) * size_t(img.width) + size_t(x)] = img.pixel(x, y)[3];
         return w;
     }
     const Image m = maskImage(masks, image, img);

@@ -14,10 +14,12 @@ namespace appear::cli {
 
 // One byte per pixel (1 = in), or empty for every pixel. Throws InputError naming the mask
 // when it is missing or its size differs from the image's.
-std::vector<uint8_t> readClassMask(const std::string& masks, const std::string& image, ConstImageView img);
+std::vector<uint8_t> readClassMask(const std::string& masks, const std::string& image,
+                                   ConstImageView img);
 
 // The mask as weights in [0, 1] (a soft mask from a folder keeps its grey levels; alpha is the
 // alpha); empty for every pixel.
-std::vector<float> readRegionWeights(const std::string& masks, const std::string& image, ConstImageView img);
+std::vector<float> readRegionWeights(const std::string& masks, const std::string& image,
+                                     ConstImageView img);
 
 }  // namespace appear::cli

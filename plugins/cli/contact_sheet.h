@@ -13,12 +13,13 @@
 namespace appear::cli {
 
 struct SheetTile {
-    ConstImageView image;        // 3 (opaque) or 4 channels, linear
-    std::optional<Rgb> swatch;   // linear colour of the strip under the tile
+    ConstImageView image;       // 3 (opaque) or 4 channels, linear
+    std::optional<Rgb> swatch;  // linear colour of the strip under the tile
 };
 
 // Cells are as large as the largest tile; `columns` per row (>= 1), `gap` pixels between cells.
 // RGBA, linear.
-Image contactSheet(const std::vector<SheetTile>& tiles, int columns, int gap = 6, int swatchHeight = 10);
+Image contactSheet(const std::vector<SheetTile>& tiles, int columns, int gap = 6,
+                   int swatchHeight = 10);
 
 }  // namespace appear::cli

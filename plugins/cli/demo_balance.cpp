@@ -31,19 +31,30 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string statsTable(const Evaluation& ev, nlohmann::json& rows) {
-    std::string html = "<table><tr><th class=l>method</th><th>mean</th><th>median</th><th>tri-mean</th><th>best 25%</th>"
-                       "<th>worst 25%</th><th>max</th></tr>\n";
+    std::string html =
+        "<table><tr><th class=l>method</th><th>mean</th><th>median</th><th>tri-mean</th><th>best "
+        "25%</th>"
+        "<th>worst 25%</th><th>max</th></tr>\n";
     for (const MethodErrors& m : ev.methods) {
         const AngularErrorStats& s = m.stats;
-        html += fmt::format("<tr><td class=l>{}</td><td>{:.2f}</td><td>{:.2f}</td><td>{:.2f}</td><td>{:.2f}</td><td>{:.2f}</td>"
-                            "<td>{:.2f}</td></tr>\n",
-                            htmlEscape(m.method), s.mean, s.median, s.trimean, s.best25, s.worst25, s.max);
-        rows.push_back({{"method", m.method}, {"mean", s.mean}, {"median", s.median}, {"trimean", s.trimean},
-                        {"best25", s.best25}, {"worst25", s.worst25}, {"max", s.max}});
+        html += fmt::format(
+            "<tr><td "
+            "class=l>{}</td><td>{:.2f}</td><td>{:.2f}</td><td>{:.2f}</td><td>{:.2f}</"
+            "td><td>{:.2f}</td>"
+            "<td>{:.2f}</td></tr>\n",
+            htmlEscape(m.method), s.mean, s.median, s.trimean, s.best25, s.worst25, s.max);
+        rows.push_back({{"method", m.method},
+                        {"mean", s.mean},
+                        {"median", s.median},
+                        {"trimean", s.trimean},
+                        {"best25", s.best25},
+                        {"worst25", s.worst25},
+                        {"max", s.max}});
     }
     std::vector<std::pair<std::string, double>> bars;
     for (const MethodErrors& m : ev.methods) bars.push_back({m.method, m.stats.median});
-    return html + "</table>\n<p>Median angular error (degrees):</p>" + svgBarChart(bars, "°", {"on-manifold", "grey-world (mask)"}) + "\n";
+    return html + "</table>\n<p>Median angular error (degrees):</p>" +
+           svgBarChart(bars, "°", {"on-manifold", "grey-world (mask)"}) + "\n";
 }
 
 double medianOf(const Evaluation& ev, const std::string& method) {
@@ -95,7 +106,8 @@ Image scaled(const Image& img, const Rgb& cast) {
 
 std::string balanceSection(DemoContext& ctx) {
     if (!ctx.samples) return "";
-    const std::string vrhel = ctx.samples->pathOf("sur_vrhel.mat"), fruitDir = ctx.samples->folderOf("stamps/food/fruit/");
+    const std::string vrhel = ctx.samples->pathOf("sur_vrhel.mat"),
+                      fruitDir = ctx.samples->folderOf("stamps/food/fruit/");
     if (vrhel.empty() || fruitDir.empty()) return "";
     const std::string dir = ctx.outDir + "/balance";
     makeOutputFolder(dir);
@@ -104,30 +116,42 @@ std::string balanceSection(DemoContext& ctx) {
     nlohmann::json report;
     std::string html =
         "<h2>Manifold image filters: white balance, compression, recolouring (thesis §7.4.2)</h2>\n"
-        "<h3>White balance on spectral ground truth</h3>\n<p>Camera RGB = &Sigma; reflectance &times; illuminant &times; "
-        "sensitivity, from psychtoolbox's measured spectra: Vrhel's reflectances of the class (half train the class "
-        "manifold under D65, half make the test scenes), Nickerson's Munsell chips as backgrounds, Houser's 401 "
+        "<h3>White balance on spectral ground truth</h3>\n<p>Camera RGB = &Sigma; reflectance "
+        "&times; illuminant &times; "
+        "sensitivity, from psychtoolbox's measured spectra: Vrhel's reflectances of the class "
+        "(half train the class "
+        "manifold under D65, half make the test scenes), Nickerson's Munsell chips as backgrounds, "
+        "Houser's 401 "
         "measured illuminants, the Kodak DCS200's sensitivities; 40 scenes with shading and noise "
-        "(<code>appear wb evaluate</code>). Angular error of the estimated illuminant, in degrees.</p>\n";
+        "(<code>appear wb evaluate</code>). Angular error of the estimated illuminant, in "
+        "degrees.</p>\n";
     if (ctx.progress) ctx.progress(0.0, "balance: spectral ground truth");
     Timer timer;
-    const SpectralSet all = mat("sur_vrhel.mat"), background = mat("sur_nickerson.mat"), illuminants = mat("spd_houser.mat"),
-                      d65 = mat("spd_D65.mat"), camera = mat("T_DCS200.mat");
+    const SpectralSet all = mat("sur_vrhel.mat"), background = mat("sur_nickerson.mat"),
+                      illuminants = mat("spd_houser.mat"), d65 = mat("spd_D65.mat"),
+                      camera = mat("T_DCS200.mat");
     for (const char* label : {"skin", "leaf"}) {
         const SpectralSet cls = spectraLabelled(all, label);
         if (cls.spectra.size() < 4) continue;
         EvaluationParams ep;
         ep.scenes = 40;
-        const Evaluation ev = evaluateWhiteBalance(cls, background, illuminants, d65, camera, ep, ctx.threads);
+        const Evaluation ev =
+            evaluateWhiteBalance(cls, background, illuminants, d65, camera, ep, ctx.threads);
         nlohmann::json rows = nlohmann::json::array();
-        html += fmt::format("<h4>{} ({} train / {} test reflectances)</h4>\n", label, ev.trainReflectances, ev.testReflectances);
+        html += fmt::format("<h4>{} ({} train / {} test reflectances)</h4>\n", label,
+                            ev.trainReflectances, ev.testReflectances);
         html += statsTable(ev, rows);
-        const double om = medianOf(ev, "on-manifold"), gw = medianOf(ev, "grey-world (mask)"), gwAll = medianOf(ev, "grey-world");
+        const double om = medianOf(ev, "on-manifold"), gw = medianOf(ev, "grey-world (mask)"),
+                     gwAll = medianOf(ev, "grey-world");
         const double omPrior = medianOf(ev, "on-manifold + prior");
-        html += fmt::format("<p>On the class pixels, the on-manifold median is {:.2f}&times; grey world's ({:.2f}° against {:.2f}°); "
-                            "against grey world on the whole image {:.2f}&times; ({:.2f}°). With the camera's blackbody-locus prior "
-                            "(weight {:.0f}, chosen on leaves) the on-manifold median is {:.2f}°.</p>\n",
-                            om / std::max(gw, 1e-9), om, gw, om / std::max(gwAll, 1e-9), gwAll, IlluminantPrior::kDefaultWeight, omPrior);
+        html += fmt::format(
+            "<p>On the class pixels, the on-manifold median is {:.2f}&times; grey world's ({:.2f}° "
+            "against {:.2f}°); "
+            "against grey world on the whole image {:.2f}&times; ({:.2f}°). With the camera's "
+            "blackbody-locus prior "
+            "(weight {:.0f}, chosen on leaves) the on-manifold median is {:.2f}°.</p>\n",
+            om / std::max(gw, 1e-9), om, gw, om / std::max(gwAll, 1e-9), gwAll,
+            IlluminantPrior::kDefaultWeight, omPrior);
         report["spectral"][label] = rows;
     }
 
@@ -140,8 +164,11 @@ std::string balanceSection(DemoContext& ctx) {
     std::vector<std::vector<uint8_t>> testMasks;
     std::vector<size_t> testIndex;
     for (size_t i = 0; i < photos.names.size(); ++i) {
-        if (i % 2 == 0) train.merge(photos.histograms[i]);
-        else test.push_back(photos.rgb[i]), testMasks.push_back(photos.masks[i]), testIndex.push_back(i);
+        if (i % 2 == 0)
+            train.merge(photos.histograms[i]);
+        else
+            test.push_back(photos.rgb[i]), testMasks.push_back(photos.masks[i]),
+                testIndex.push_back(i);
     }
     ReductionParams rp;
     rp.method = ReductionMethod::Som;
@@ -158,12 +185,17 @@ std::string balanceSection(DemoContext& ctx) {
         pp.prior = locus;
         const Evaluation ev = evaluateOnPhotographs(test, testMasks, fruit, casts, pp, ctx.threads);
         nlohmann::json rows = nlohmann::json::array();
-        html += fmt::format("<h3>White balance on real photographs with known casts</h3>\n<p>{} tuxpaint fruit photographs "
-                            "(odd-numbered; the even-numbered {} train the fruit SOM 1D manifold), each under {} casts drawn "
-                            "from Houser's illuminants seen by the DCS200, the alpha as class mask: {} estimates per method. "
-                            "&ldquo;+ prior&rdquo; adds the DCS200's blackbody locus at weight {:.0f} "
-                            "(<code>appear wb --prior locus</code> is the same for Rec.709 images).</p>\n",
-                            test.size(), photos.names.size() - test.size(), pp.castsPerPhoto, ev.scenes, IlluminantPrior::kDefaultWeight);
+        html += fmt::format(
+            "<h3>White balance on real photographs with known casts</h3>\n<p>{} tuxpaint fruit "
+            "photographs "
+            "(odd-numbered; the even-numbered {} train the fruit SOM 1D manifold), each under {} "
+            "casts drawn "
+            "from Houser's illuminants seen by the DCS200, the alpha as class mask: {} estimates "
+            "per method. "
+            "&ldquo;+ prior&rdquo; adds the DCS200's blackbody locus at weight {:.0f} "
+            "(<code>appear wb --prior locus</code> is the same for Rec.709 images).</p>\n",
+            test.size(), photos.names.size() - test.size(), pp.castsPerPhoto, ev.scenes,
+            IlluminantPrior::kDefaultWeight);
         html += statsTable(ev, rows);
         report["photographs"] = rows;
 
@@ -173,8 +205,10 @@ std::string balanceSection(DemoContext& ctx) {
         const Image castImg = scaled(photos.rgba[k], cast);
         const OnManifoldClass cls(fruit, OnManifoldParams{}, ctx.threads);
         Image castRgb = scaled(photos.rgb[k], cast);
-        const OnManifoldEstimate om = estimateOnManifold(castRgb, {{&cls, photos.masks[k]}}, ctx.threads, locus);
-        const IlluminantEstimate gw = estimateBaseline(castRgb, photos.masks[k], BaselineMethod::GreyWorld, {}, ctx.threads);
+        const OnManifoldEstimate om =
+            estimateOnManifold(castRgb, {{&cls, photos.masks[k]}}, ctx.threads, locus);
+        const IlluminantEstimate gw =
+            estimateBaseline(castRgb, photos.masks[k], BaselineMethod::GreyWorld, {}, ctx.threads);
         Image byOm = castImg, byGw = castImg;
         correctIlluminant(byOm, normaliseIlluminant(om.illuminant), ctx.threads);
         correctIlluminant(byGw, normaliseIlluminant(gw.illuminant), ctx.threads);
@@ -182,63 +216,92 @@ std::string balanceSection(DemoContext& ctx) {
         oiio::writeImage(dir + "/cast.png", castImg);
         oiio::writeImage(dir + "/on_manifold.png", byOm);
         oiio::writeImage(dir + "/grey_world.png", byGw);
-        const double eOm = angularErrorDegrees(om.illuminant, cast), eGw = angularErrorDegrees(gw.illuminant, cast);
+        const double eOm = angularErrorDegrees(om.illuminant, cast),
+                     eGw = angularErrorDegrees(gw.illuminant, cast);
         html += fmt::format(
-            "<p>{}: cast ({:.2f}, {:.2f}, {:.2f}); on-manifold estimate (with the prior) error {:.1f}° (confidence {:.2f}), grey world on the "
-            "mask {:.1f}°.</p>\n<div class=thumbs><figure class=big><img src=\"balance/original.png\"><figcaption>original"
-            "</figcaption></figure><figure class=big><img src=\"balance/cast.png\"><figcaption>with the cast</figcaption>"
-            "</figure><figure class=big><img src=\"balance/on_manifold.png\"><figcaption>on-manifold + prior</figcaption></figure>"
-            "<figure class=big><img src=\"balance/grey_world.png\"><figcaption>grey world</figcaption></figure></div>\n",
+            "<p>{}: cast ({:.2f}, {:.2f}, {:.2f}); on-manifold estimate (with the prior) error "
+            "{:.1f}° (confidence {:.2f}), grey world on the "
+            "mask {:.1f}°.</p>\n<div class=thumbs><figure class=big><img "
+            "src=\"balance/original.png\"><figcaption>original"
+            "</figcaption></figure><figure class=big><img "
+            "src=\"balance/cast.png\"><figcaption>with the cast</figcaption>"
+            "</figure><figure class=big><img "
+            "src=\"balance/on_manifold.png\"><figcaption>on-manifold + prior</figcaption></figure>"
+            "<figure class=big><img src=\"balance/grey_world.png\"><figcaption>grey "
+            "world</figcaption></figure></div>\n",
             htmlEscape(photos.names[k]), cast.r, cast.g, cast.b, eOm, om.confidence, eGw);
-        report["before_after"] = {{"image", photos.names[k]}, {"on_manifold_error", eOm}, {"grey_world_error", eGw}};
+        report["before_after"] = {
+            {"image", photos.names[k]}, {"on_manifold_error", eOm}, {"grey_world_error", eGw}};
     }
 
     // Compression: the RD curves come from the sweep; here one held-out photograph at 4 chroma
     // bits, coded four ways.
     if (ctx.progress) ctx.progress(0.7, "balance: compression and recolouring");
-    html += "<h3>Compression in manifold coordinates</h3>\n<p>Lightness kept; chroma as the manifold position t and a "
-            "residual across the curve, each quantised to a few bits (<code>appear compress</code>). A class coder needs "
-            "no side information: its quantisers are Lloyd&ndash;Max codebooks trained on the class's photographs "
-            "(<code>--train</code>), the residual's levels chosen by t. Rate-distortion curves on 51 class photographs "
-            "against uniform CIELAB (three ways of setting its ranges), CIELAB with the same trained codebooks, and sRGB: "
-            "<code>compression_rd</code> in the accuracy-vs-time section, and docs/balance.md. Measured there: the "
-            "manifold's class coder beats uniform CIELAB over its [-128, 127] range at every rate (1.3&ndash;2.6x lower "
-            "mean &Delta;E00) and over the class's ranges up to 10 bits; CIELAB with each image's own ranges beats every "
-            "class coder, and CIELAB with trained codebooks matches the manifold's from 4 bits up: the gain is the "
-            "trained quantisers', and the manifold's coordinates add to it only at 2 bits.</p>\n";
+    html +=
+        "<h3>Compression in manifold coordinates</h3>\n<p>Lightness kept; chroma as the manifold "
+        "position t and a "
+        "residual across the curve, each quantised to a few bits (<code>appear compress</code>). A "
+        "class coder needs "
+        "no side information: its quantisers are Lloyd&ndash;Max codebooks trained on the class's "
+        "photographs "
+        "(<code>--train</code>), the residual's levels chosen by t. Rate-distortion curves on 51 "
+        "class photographs "
+        "against uniform CIELAB (three ways of setting its ranges), CIELAB with the same trained "
+        "codebooks, and sRGB: "
+        "<code>compression_rd</code> in the accuracy-vs-time section, and docs/balance.md. "
+        "Measured there: the "
+        "manifold's class coder beats uniform CIELAB over its [-128, 127] range at every rate "
+        "(1.3&ndash;2.6x lower "
+        "mean &Delta;E00) and over the class's ranges up to 10 bits; CIELAB with each image's own "
+        "ranges beats every "
+        "class coder, and CIELAB with trained codebooks matches the manifold's from 4 bits up: the "
+        "gain is the "
+        "trained quantisers', and the manifold's coordinates add to it only at 2 bits.</p>\n";
     size_t example = photos.names.size();
     for (size_t k : testIndex)
         if (photos.names[k] == "mandarine.png" || example == photos.names.size()) example = k;
     if (example < photos.names.size()) {
         std::vector<ConstImageView> trainViews;
         std::vector<std::span<const uint8_t>> trainMasks;
-        for (size_t i = 0; i < photos.names.size(); i += 2) trainViews.push_back(photos.rgb[i]), trainMasks.push_back(photos.masks[i]);
+        for (size_t i = 0; i < photos.names.size(); i += 2)
+            trainViews.push_back(photos.rgb[i]), trainMasks.push_back(photos.masks[i]);
         const Image& img = photos.rgb[example];
         const std::vector<uint8_t>& mask = photos.masks[example];
         const ChromaCoordinates coords(fruit);
         ChromaBits bits;
         bits.t[0] = 4, bits.residual[0] = 0;
-        const ConditionalCodebooks books = fitChromaCodebooks(trainViews, trainMasks, coords, bits, ctx.threads);
+        const ConditionalCodebooks books =
+            fitChromaCodebooks(trainViews, trainMasks, coords, bits, ctx.threads);
         const LabRanges icc = labEncodingRanges();
-        const Image coded[4] = {decodeChroma(encodeChromaTrained(img, coords, bits, books, ctx.threads), coords, ctx.threads),
-                                quantizeLabChroma(img, 0, 2, 2, {}, ctx.threads, &icc),
-                                decodeChroma(encodeChroma(img, coords, bits, mask, ctx.threads), coords, ctx.threads),
-                                quantizeLabChroma(img, 0, 2, 2, mask, ctx.threads)};
+        const Image coded[4] = {
+            decodeChroma(encodeChromaTrained(img, coords, bits, books, ctx.threads), coords,
+                         ctx.threads),
+            quantizeLabChroma(img, 0, 2, 2, {}, ctx.threads, &icc),
+            decodeChroma(encodeChroma(img, coords, bits, mask, ctx.threads), coords, ctx.threads),
+            quantizeLabChroma(img, 0, 2, 2, mask, ctx.threads)};
         const char* names[4] = {"manifold_trained4", "lab_icc4", "manifold_image4", "lab_image4"};
-        const char* captions[4] = {"manifold, trained codebooks, t 4 bits", "CIELAB [-128, 127], 2 + 2 bits",
-                                   "manifold, image ranges, t 4 bits", "CIELAB, image ranges, 2 + 2 bits"};
+        const char* captions[4] = {
+            "manifold, trained codebooks, t 4 bits", "CIELAB [-128, 127], 2 + 2 bits",
+            "manifold, image ranges, t 4 bits", "CIELAB, image ranges, 2 + 2 bits"};
         oiio::writeImage(dir + "/compress_original.png", photos.rgba[example]);
-        html += fmt::format("<p>{} (held out; the codebooks and the manifold were trained on the even-numbered photographs), "
-                            "4 chroma bits per pixel each. The first two need no side information; the last two send each "
-                            "image's ranges.</p>\n<div class=thumbs><figure class=big><img src=\"balance/compress_original.png\">"
-                            "<figcaption>original</figcaption></figure>",
-                            htmlEscape(photos.names[example]));
+        html += fmt::format(
+            "<p>{} (held out; the codebooks and the manifold were trained on the even-numbered "
+            "photographs), "
+            "4 chroma bits per pixel each. The first two need no side information; the last two "
+            "send each "
+            "image's ranges.</p>\n<div class=thumbs><figure class=big><img "
+            "src=\"balance/compress_original.png\">"
+            "<figcaption>original</figcaption></figure>",
+            htmlEscape(photos.names[example]));
         nlohmann::json example4 = {{"image", photos.names[example]}};
         for (int m = 0; m < 4; ++m) {
             const double e = summarizeDeltaE(deltaE2000Map(img, coded[m], ctx.threads), mask).mean;
-            oiio::writeImage(dir + "/" + names[m] + ".png", withColourOf(photos.rgba[example], coded[m]));
-            html += fmt::format("<figure class=big><img src=\"balance/{}.png\"><figcaption>{}: &Delta;E00 {:.2f}</figcaption></figure>",
-                                names[m], captions[m], e);
+            oiio::writeImage(dir + "/" + names[m] + ".png",
+                             withColourOf(photos.rgba[example], coded[m]));
+            html += fmt::format(
+                "<figure class=big><img src=\"balance/{}.png\"><figcaption>{}: &Delta;E00 "
+                "{:.2f}</figcaption></figure>",
+                names[m], captions[m], e);
             example4[names[m]] = e;
         }
         html += "</div>\n";
@@ -258,9 +321,11 @@ std::string balanceSection(DemoContext& ctx) {
         std::vector<SheetTile> sheet = {{apple.image, std::nullopt}};
         const std::vector<double> targets = galleryPositions(8);
         for (double t : targets) {
-            tiles.push_back(withColourOf(apple.image, recolour(l, coords, regionMoves(l, weight, t), ctx.threads)));
+            tiles.push_back(withColourOf(
+                apple.image, recolour(l, coords, regionMoves(l, weight, t), ctx.threads)));
         }
-        for (size_t k = 0; k < tiles.size(); ++k) sheet.push_back({tiles[k], fruit.evaluateLinear(targets[k])});
+        for (size_t k = 0; k < tiles.size(); ++k)
+            sheet.push_back({tiles[k], fruit.evaluateLinear(targets[k])});
         oiio::writeImage(dir + "/suggestions.png", contactSheet(sheet, 9));
         const oiio::LoadedImage lemon = oiio::readImage(lemonPath);
         const ChromaLayers ll = analyseChroma(lemon.image, coords, ctx.threads);
@@ -268,17 +333,28 @@ std::string balanceSection(DemoContext& ctx) {
         std::vector<SheetTile> styled = {{lemon.image, std::nullopt}};
         std::vector<Image> variants;
         for (uint64_t seed = 1; seed <= 3; ++seed) {
-            variants.push_back(withColourOf(lemon.image, recolour(ll, coords, stylizeMoves(ll, seg.labels, seg.count, seed), ctx.threads)));
+            variants.push_back(withColourOf(
+                lemon.image,
+                recolour(ll, coords, stylizeMoves(ll, seg.labels, seg.count, seed), ctx.threads)));
         }
         for (const Image& v : variants) styled.push_back({v, std::nullopt});
         oiio::writeImage(dir + "/stylized.png", contactSheet(styled, 4));
-        html += "<h3>Recolouring suggestions and stylization</h3>\n<p>The apple at 8 equally spaced positions of the fruit "
-                "manifold (<code>appear suggest</code>): one similarity of the chroma plane moves its typical colour to the "
-                "manifold colour shown under each tile; lightness, shading and texture are the photograph's own. Below, "
-                "<code>appear stylize</code> on the lemon with 3 position bins as segments and seeds 1, 2, 3.</p>\n"
-                "<figure class=big><img src=\"balance/suggestions.png\" style=\"max-width:100%;max-height:none\"></figure>\n"
-                "<figure class=big><img src=\"balance/stylized.png\" style=\"max-width:100%;max-height:none\"></figure>\n";
-        report["suggestions"] = {{"image", "apple_red.png"}, {"region_position", medianPosition(l, weight)}, {"targets", targets}};
+        html +=
+            "<h3>Recolouring suggestions and stylization</h3>\n<p>The apple at 8 equally spaced "
+            "positions of the fruit "
+            "manifold (<code>appear suggest</code>): one similarity of the chroma plane moves its "
+            "typical colour to the "
+            "manifold colour shown under each tile; lightness, shading and texture are the "
+            "photograph's own. Below, "
+            "<code>appear stylize</code> on the lemon with 3 position bins as segments and seeds "
+            "1, 2, 3.</p>\n"
+            "<figure class=big><img src=\"balance/suggestions.png\" "
+            "style=\"max-width:100%;max-height:none\"></figure>\n"
+            "<figure class=big><img src=\"balance/stylized.png\" "
+            "style=\"max-width:100%;max-height:none\"></figure>\n";
+        report["suggestions"] = {{"image", "apple_red.png"},
+                                 {"region_position", medianPosition(l, weight)},
+                                 {"targets", targets}};
         report["stylization"] = {{"image", "lemon.png"}, {"segments", seg.count}};
     }
     report["seconds"] = timer.seconds();

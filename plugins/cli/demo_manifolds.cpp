@@ -13,13 +13,13 @@
 #include <appear/manifold/cube_view.h>
 #include <appear/manifold/family.h>
 #include <appear/manifold/palette.h>
-#include <appear/manifold/quality.h>
 #include <appear/manifold/projection.h>
+#include <appear/manifold/quality.h>
 #include <appear/manifold/reduce.h>
 #include <appear/manifold/synthetic.h>
-#include <appear/util/statistics.h>
 #include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
+#include <appear/util/statistics.h>
 
 #include "demo_sections.h"
 #include "html_report.h"
@@ -38,12 +38,17 @@ struct DemoClass {
     AcquireOptions acquire;
 };
 
-std::string sampleFolder(const DemoContext& ctx, const std::string& needle) { return ctx.samples->folderOf(needle); }
-std::string samplePath(const DemoContext& ctx, const std::string& name) { return ctx.samples->pathOf(name); }
+std::string sampleFolder(const DemoContext& ctx, const std::string& needle) {
+    return ctx.samples->folderOf(needle);
+}
+std::string samplePath(const DemoContext& ctx, const std::string& name) {
+    return ctx.samples->pathOf(name);
+}
 
 std::vector<DemoClass> demoClasses(const DemoContext& ctx) {
     std::vector<DemoClass> out;
-    auto photos = [&](const std::string& name, const std::string& folderNeedle, const std::string& what) {
+    auto photos = [&](const std::string& name, const std::string& folderNeedle,
+                      const std::string& what) {
         const std::string folder = sampleFolder(ctx, folderNeedle);
         if (folder.empty()) return;
         DemoClass c{name, what, {}};
@@ -51,27 +56,33 @@ std::vector<DemoClass> demoClasses(const DemoContext& ctx) {
         c.acquire.mask = "alpha";
         out.push_back(c);
     };
-    photos("fruit", "stamps/food/fruit/", "tuxpaint fruit stamps, alpha as mask (strongly supervised)");
+    photos("fruit", "stamps/food/fruit/",
+           "tuxpaint fruit stamps, alpha as mask (strongly supervised)");
     photos("vegetables", "stamps/food/vegetables/", "tuxpaint vegetable stamps, alpha as mask");
     photos("flowers", "stamps/plants/flowers/", "tuxpaint flower stamps, alpha as mask");
     std::vector<std::string> skies;
     for (const char* n : {"night.exr", "sunrise.exr", "courtyard.exr", "sunset.exr"})
         if (const std::string p = samplePath(ctx, n); !p.empty()) skies.push_back(p);
     if (!skies.empty()) {
-        DemoClass c{"sky", "upper half of Blender's HDR world maps, exposed to their 99th percentile", {}};
+        DemoClass c{
+            "sky", "upper half of Blender's HDR world maps, exposed to their 99th percentile", {}};
         c.acquire.inputs = skies;
         c.acquire.mask = "none";
         c.acquire.region = "top";
         out.push_back(c);
     }
     if (const std::string v = samplePath(ctx, "sur_vrhel.mat"); !v.empty()) {
-        DemoClass c{"skin", "Vrhel et al. measured reflectances labelled skin, under D65, CIE 1931 observer", {}};
+        DemoClass c{
+            "skin",
+            "Vrhel et al. measured reflectances labelled skin, under D65, CIE 1931 observer",
+            {}};
         c.acquire.inputs = {v};
         c.acquire.label = "^skin";
         out.push_back(c);
     }
     if (const std::string k = samplePath(ctx, "sur_krinov.mat"); !k.empty()) {
-        DemoClass c{"leaves", "Krinov's measured reflectances of leaves, under D65, CIE 1931 observer", {}};
+        DemoClass c{
+            "leaves", "Krinov's measured reflectances of leaves, under D65, CIE 1931 observer", {}};
         c.acquire.inputs = {k};
         c.acquire.label = "leaf";
         out.push_back(c);
@@ -82,14 +93,20 @@ std::vector<DemoClass> demoClasses(const DemoContext& ctx) {
 // Thesis Fig. 7.9 / 7.11: colours on known curves, where the answer is known.
 std::string analyticSection(const std::string& dir, DemoContext& ctx) {
     std::string html =
-        "<h3>Analytical checks</h3><p>Colours on a helix (the first half four times denser) and on a closed loop "
-        "in linear RGB, every bin kept. Spearman &rho; between the true curve parameter and the manifold "
-        "coordinate of each colour's projection (|&rho;| = 1: the curve is recovered in order); coverage as "
-        "above. MDS cannot embed the loop's geodesic distances on an interval and folds it; the SOM follows "
-        "it.</p>\n<table><tr><th>shape</th><th>method</th><th>|&rho;|</th><th>coverage mean &Delta;E00</th></tr>\n";
+        "<h3>Analytical checks</h3><p>Colours on a helix (the first half four times denser) and on "
+        "a closed loop "
+        "in linear RGB, every bin kept. Spearman &rho; between the true curve parameter and the "
+        "manifold "
+        "coordinate of each colour's projection (|&rho;| = 1: the curve is recovered in order); "
+        "coverage as "
+        "above. MDS cannot embed the loop's geodesic distances on an interval and folds it; the "
+        "SOM follows "
+        "it.</p>\n<table><tr><th>shape</th><th>method</th><th>|&rho;|</th><th>coverage mean "
+        "&Delta;E00</th></tr>\n";
     std::string pics = "<div class=thumbs>";
     nlohmann::json rows = nlohmann::json::array();
-    for (auto [shape, varying] : {std::pair{SyntheticShape::Helix, true}, std::pair{SyntheticShape::Circle, false}}) {
+    for (auto [shape, varying] :
+         {std::pair{SyntheticShape::Helix, true}, std::pair{SyntheticShape::Circle, false}}) {
         const auto samples = syntheticColours(shape, 20000, varying, 5);
         Histogram3 h(SourceSpace::LinearRgb, 16);
         for (const auto& c : samples) h.add(c.rgb);
@@ -102,10 +119,12 @@ std::string analyticSection(const std::string& dir, DemoContext& ctx) {
             const Manifold m = reduce(colours, p, ctx.threads);
             const ManifoldProjector proj(m);
             std::vector<double> t, u;
-            for (size_t i = 0; i < samples.size(); i += 20) t.push_back(proj.projectLinear(samples[i].rgb).t[0]), u.push_back(samples[i].param);
+            for (size_t i = 0; i < samples.size(); i += 20)
+                t.push_back(proj.projectLinear(samples[i].rgb).t[0]), u.push_back(samples[i].param);
             const double rho = std::abs(spearman(t, u));
             const ManifoldQuality q = measureQuality(m, colours, {}, ctx.threads);
-            const std::string stem = std::string("analytic-") + toString(shape) + "-" + toString(method);
+            const std::string stem =
+                std::string("analytic-") + toString(shape) + "-" + toString(method);
             CubeViewParams cv;
             cv.size = 256;
             cv.maxDiscRadius = 5;
@@ -113,12 +132,15 @@ std::string analyticSection(const std::string& dir, DemoContext& ctx) {
             oiio::writeImage(dir + "/" + stem + ".png", renderCubeView(&colours, &m, cv));
             // A loop has no first colour: the order of its parameter says nothing there.
             const bool cyclic = shape == SyntheticShape::Circle;
-            html += fmt::format("<tr><td>{}{}</td><td>{}</td><td>{}</td><td>{:.2f}</td></tr>\n", toString(shape),
-                                varying ? " (varying density)" : "", toString(method),
-                                cyclic ? std::string("n/a (cyclic)") : fmt::format("{:.4f}", rho), q.coverageMean);
-            pics += "<figure><img src=\"manifolds/" + stem + ".png\"><figcaption>" + toString(shape) + ", " +
-                    toString(method) + "</figcaption></figure>";
-            rows.push_back({{"shape", toString(shape)}, {"method", toString(method)}, {"spearman_abs", rho},
+            html += fmt::format(
+                "<tr><td>{}{}</td><td>{}</td><td>{}</td><td>{:.2f}</td></tr>\n", toString(shape),
+                varying ? " (varying density)" : "", toString(method),
+                cyclic ? std::string("n/a (cyclic)") : fmt::format("{:.4f}", rho), q.coverageMean);
+            pics += "<figure><img src=\"manifolds/" + stem + ".png\"><figcaption>" +
+                    toString(shape) + ", " + toString(method) + "</figcaption></figure>";
+            rows.push_back({{"shape", toString(shape)},
+                            {"method", toString(method)},
+                            {"spearman_abs", rho},
                             {"coverage_mean", q.coverageMean}});
         }
     }
@@ -135,16 +157,25 @@ std::string manifoldSection(DemoContext& ctx) {
     const std::string dir = ctx.outDir + "/manifolds";
     makeOutputFolder(dir);
     std::string html =
-        "<h2>Colour manifolds (thesis ch. 7)</h2>\n<p>Each class is sampled into a 16<sup>3</sup> CIELAB "
-        "histogram (<code>appear manifold histogram</code>), the densest bins are kept (&alpha; = 15%, all "
-        "bins for the small reflectance sets), and PCA, geodesic MDS and the SOM reduce them to a curve "
-        "(1D, the slider) and a patch (2D). Coverage is the density-weighted CIEDE2000 from the kept colours "
-        "to the manifold (lower is better), smoothness the mean turning angle of the grid, density the "
-        "Spearman correlation between a colour's density and the slider length given to it (higher: dense "
+        "<h2>Colour manifolds (thesis ch. 7)</h2>\n<p>Each class is sampled into a 16<sup>3</sup> "
+        "CIELAB "
+        "histogram (<code>appear manifold histogram</code>), the densest bins are kept (&alpha; = "
+        "15%, all "
+        "bins for the small reflectance sets), and PCA, geodesic MDS and the SOM reduce them to a "
+        "curve "
+        "(1D, the slider) and a patch (2D). Coverage is the density-weighted CIEDE2000 from the "
+        "kept colours "
+        "to the manifold (lower is better), smoothness the mean turning angle of the grid, density "
+        "the "
+        "Spearman correlation between a colour's density and the slider length given to it "
+        "(higher: dense "
         "colours get more of the slider). The quality-vs-time sweep is in the accuracy section "
-        "(<a href=\"bench/manifold.png\">manifold.png</a>, <a href=\"bench/manifold.csv\">CSV</a>).</p>\n"
-        "<table><tr><th>class</th><th>source</th><th>kept colours</th><th>method</th><th>coverage mean / p95 "
-        "&Delta;E00</th><th>turning angle</th><th>density &rho;</th><th>build ms</th><th>.cmf bytes</th></tr>\n";
+        "(<a href=\"bench/manifold.png\">manifold.png</a>, <a "
+        "href=\"bench/manifold.csv\">CSV</a>).</p>\n"
+        "<table><tr><th>class</th><th>source</th><th>kept colours</th><th>method</th><th>coverage "
+        "mean / p95 "
+        "&Delta;E00</th><th>turning angle</th><th>density &rho;</th><th>build ms</th><th>.cmf "
+        "bytes</th></tr>\n";
     std::string pictures;
     nlohmann::json report = nlohmann::json::array();
     for (const DemoClass& c : classes) {
@@ -155,7 +186,8 @@ std::string manifoldSection(DemoContext& ctx) {
         try {
             r = acquire(a, false);
         } catch (const InputError& e) {
-            html += "<tr><td>" + htmlEscape(c.name) + "</td><td colspan=8>skipped: " + htmlEscape(e.what()) + "</td></tr>\n";
+            html += "<tr><td>" + htmlEscape(c.name) +
+                    "</td><td colspan=8>skipped: " + htmlEscape(e.what()) + "</td></tr>\n";
             continue;
         }
         const bool small = c.acquire.label.size() > 0;  // reflectance sets: tens of colours
@@ -163,44 +195,61 @@ std::string manifoldSection(DemoContext& ctx) {
         dp.keepFraction = small ? 1.0 : 0.15;
         const CompactColors colours = compactColors(r.file.histogram, dp);
         pictures += "<h3>" + htmlEscape(c.name) + "</h3><p>" + htmlEscape(c.what) + "; " +
-                    std::to_string(r.file.images) + " inputs, " + std::to_string(colours.points.size()) +
+                    std::to_string(r.file.images) + " inputs, " +
+                    std::to_string(colours.points.size()) +
                     " kept colours.</p>\n<div class=thumbs>";
         std::string cubes = "<div class=thumbs>";
         bool first = true;
-        for (ReductionMethod method : {ReductionMethod::Pca, ReductionMethod::Mds, ReductionMethod::Som}) {
+        for (ReductionMethod method :
+             {ReductionMethod::Pca, ReductionMethod::Mds, ReductionMethod::Som}) {
             for (int dim : {1, 2}) {
                 ReductionParams p;
                 p.method = method;
                 p.dim = dim;
                 const auto t0 = std::chrono::steady_clock::now();
                 Manifold m = reduce(colours, p, ctx.threads);
-                const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                const double ms =
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                        .count();
                 m.info().className = c.name;
                 const std::string stem = c.name + "-" + toString(method) + std::to_string(dim);
                 files::writeCmf(dir + "/" + stem + ".cmf", m);
                 const ManifoldQuality q = measureQuality(m, colours, {}, ctx.threads);
                 const auto bytes = fs::file_size(dir + "/" + stem + ".cmf");
                 if (dim == 1) {
-                    html += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{} 1D</td><td>{:.2f} / {:.2f}</td>"
-                                        "<td>{:.1f}&deg;</td><td>{:.2f}</td><td>{:.1f}</td><td>{}</td></tr>\n",
-                                        first ? htmlEscape(c.name) : "", first ? htmlEscape(fs::path(c.acquire.inputs[0]).filename().string()) : "",
-                                        first ? std::to_string(colours.points.size()) : "", toString(method),
-                                        q.coverageMean, q.coverageP95, q.turningAngleDeg, q.densityCorrelation, ms, bytes);
+                    html += fmt::format(
+                        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{} 1D</td><td>{:.2f} / "
+                        "{:.2f}</td>"
+                        "<td>{:.1f}&deg;</td><td>{:.2f}</td><td>{:.1f}</td><td>{}</td></tr>\n",
+                        first ? htmlEscape(c.name) : "",
+                        first ? htmlEscape(fs::path(c.acquire.inputs[0]).filename().string()) : "",
+                        first ? std::to_string(colours.points.size()) : "", toString(method),
+                        q.coverageMean, q.coverageP95, q.turningAngleDeg, q.densityCorrelation, ms,
+                        bytes);
                     first = false;
                 }
-                report.push_back({{"class", c.name}, {"method", toString(method)}, {"dim", dim},
-                                  {"kept_colours", colours.points.size()}, {"coverage_mean", q.coverageMean},
-                                  {"coverage_p95", q.coverageP95}, {"turning_angle_deg", q.turningAngleDeg},
-                                  {"density_spearman", q.densityCorrelation}, {"build_ms", ms}, {"bytes", bytes}});
-                oiio::writeImage(dir + "/" + stem + ".png", dim == 1 ? renderManifold(m, 256, 40) : renderManifold(m, 128, 128));
-                pictures += "<figure><img src=\"manifolds/" + htmlEscape(stem) + ".png\"><figcaption>" +
-                            toString(method) + " " + std::to_string(dim) + "D</figcaption></figure>";
+                report.push_back({{"class", c.name},
+                                  {"method", toString(method)},
+                                  {"dim", dim},
+                                  {"kept_colours", colours.points.size()},
+                                  {"coverage_mean", q.coverageMean},
+                                  {"coverage_p95", q.coverageP95},
+                                  {"turning_angle_deg", q.turningAngleDeg},
+                                  {"density_spearman", q.densityCorrelation},
+                                  {"build_ms", ms},
+                                  {"bytes", bytes}});
+                oiio::writeImage(dir + "/" + stem + ".png", dim == 1 ? renderManifold(m, 256, 40)
+                                                                     : renderManifold(m, 128, 128));
+                pictures += "<figure><img src=\"manifolds/" + htmlEscape(stem) +
+                            ".png\"><figcaption>" + toString(method) + " " + std::to_string(dim) +
+                            "D</figcaption></figure>";
                 CubeViewParams cv;
                 cv.size = 256;
                 cv.maxDiscRadius = 6;
                 oiio::writeImage(dir + "/" + stem + "-cube.png", renderCubeView(&colours, &m, cv));
-                cubes += "<figure><img src=\"manifolds/" + htmlEscape(stem) + "-cube.png\"><figcaption>" +
-                         toString(method) + " " + std::to_string(dim) + "D in RGB</figcaption></figure>";
+                cubes += "<figure><img src=\"manifolds/" + htmlEscape(stem) +
+                         "-cube.png\"><figcaption>" + toString(method) + " " + std::to_string(dim) +
+                         "D in RGB</figcaption></figure>";
                 if (method == ReductionMethod::Som && dim == 1) {
                     const auto pal = equalArcLengthPalette(m, 8);
                     Image sw(8 * 32, 32, 3);
@@ -208,11 +257,14 @@ std::string manifoldSection(DemoContext& ctx) {
                         for (int y = 0; y < 32; ++y)
                             for (int x = 0; x < 32; ++x) {
                                 float* px = sw.pixel(i * 32 + x, y);
-                                px[0] = float(pal[size_t(i)].linear.r), px[1] = float(pal[size_t(i)].linear.g), px[2] = float(pal[size_t(i)].linear.b);
+                                px[0] = float(pal[size_t(i)].linear.r),
+                                px[1] = float(pal[size_t(i)].linear.g),
+                                px[2] = float(pal[size_t(i)].linear.b);
                             }
                     oiio::writeImage(dir + "/" + c.name + "-palette.png", sw);
                     pictures += "<figure><img src=\"manifolds/" + htmlEscape(c.name) +
-                                "-palette.png\"><figcaption>8 colours, equal arc length</figcaption></figure>";
+                                "-palette.png\"><figcaption>8 colours, equal arc "
+                                "length</figcaption></figure>";
                 }
             }
         }
@@ -222,7 +274,10 @@ std::string manifoldSection(DemoContext& ctx) {
 
     // A family: the sky over a day from four environment maps (thesis Fig. 7.28).
     std::vector<std::pair<double, std::string>> members;
-    for (const auto& [t, n] : std::vector<std::pair<double, const char*>>{{0.0, "night.exr"}, {0.25, "sunrise.exr"}, {0.5, "courtyard.exr"}, {0.75, "sunset.exr"}})
+    for (const auto& [t, n] : std::vector<std::pair<double, const char*>>{{0.0, "night.exr"},
+                                                                          {0.25, "sunrise.exr"},
+                                                                          {0.5, "courtyard.exr"},
+                                                                          {0.75, "sunset.exr"}})
         if (const std::string p = samplePath(ctx, n); !p.empty()) members.push_back({t, p});
     if (members.size() >= 2) {
         std::vector<double> ts;
@@ -241,10 +296,14 @@ std::string manifoldSection(DemoContext& ctx) {
         }
         const ManifoldFamily fam(ts, ms);
         oiio::writeImage(dir + "/sky-family.png", renderFamily(fam, 384, 128));
-        html += "<h3>A parametrised family: the sky over a day</h3><p>One MDS curve per environment map (night 0, "
-                "sunrise 0.25, courtyard by day 0.5, sunset 0.75), interpolated between them: time runs left to "
-                "right, each column is the manifold at that time (<code>appear manifold family</code>).</p>"
-                "<figure class=big><img src=\"manifolds/sky-family.png\"></figure>\n";
+        html +=
+            "<h3>A parametrised family: the sky over a day</h3><p>One MDS curve per environment "
+            "map (night 0, "
+            "sunrise 0.25, courtyard by day 0.5, sunset 0.75), interpolated between them: time "
+            "runs left to "
+            "right, each column is the manifold at that time (<code>appear manifold "
+            "family</code>).</p>"
+            "<figure class=big><img src=\"manifolds/sky-family.png\"></figure>\n";
     }
     html += analyticSection(dir, ctx);
     ctx.report["manifolds"] = report;

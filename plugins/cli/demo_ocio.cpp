@@ -14,10 +14,10 @@
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
 #include <appear/image/colormap.h>
-#include <appear/oiio/image_io.h>
 #include <appear/ocio/Bake.h>
 #include <appear/ocio/Config.h>
 #include <appear/ocio/ManifoldTransform.h>
+#include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
 
 #include "demo_sections.h"
@@ -48,18 +48,22 @@ std::string sweepTable(const std::string& csv) {
     if (!in) return "";
     std::string line;
     std::getline(in, line);  // header
-    std::string html = "<table><tr><th>applied by</th><th>table</th><th>mean &Delta;E00</th><th>max &Delta;E00</th>"
-                       "<th>CLF size</th><th>bake s</th><th>MPixel/s (2 cores)</th></tr>\n";
+    std::string html =
+        "<table><tr><th>applied by</th><th>table</th><th>mean &Delta;E00</th><th>max "
+        "&Delta;E00</th>"
+        "<th>CLF size</th><th>bake s</th><th>MPixel/s (2 cores)</th></tr>\n";
     while (std::getline(in, line)) {
         std::vector<std::string> f;
         std::stringstream ss(line);
         for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
         if (f.size() < 8) continue;
         const double bytes = std::atof(f[5].c_str());
-        html += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.3f}</td><td>{:.2f}</td><td>{}</td><td>{:.2f}</td><td>{:.2f}</td></tr>\n",
-                            htmlEscape(f[0]), htmlEscape(f[1]), std::atof(f[3].c_str()), std::atof(f[4].c_str()),
-                            bytes > 0 ? fmt::format("{:.1f} MB", bytes / 1e6) : "-", std::atof(f[6].c_str()),
-                            std::atof(f[7].c_str()));
+        html += fmt::format(
+            "<tr><td>{}</td><td>{}</td><td>{:.3f}</td><td>{:.2f}</td><td>{}</td><td>{:.2f}</"
+            "td><td>{:.2f}</td></tr>\n",
+            htmlEscape(f[0]), htmlEscape(f[1]), std::atof(f[3].c_str()), std::atof(f[4].c_str()),
+            bytes > 0 ? fmt::format("{:.1f} MB", bytes / 1e6) : "-", std::atof(f[6].c_str()),
+            std::atof(f[7].c_str()));
     }
     return html + "</table>\n";
 }
@@ -74,11 +78,16 @@ std::string ocioSection(DemoContext& ctx) {
     const std::string dir = ctx.outDir + "/ocio";
     makeOutputFolder(dir);
     std::string html =
-        "<h2>Manifold looks in OpenColorIO</h2>\n<p>The fruit SOM curve as a PROJECT look (strength 0.7, radius 10 "
-        "&Delta;E00, softness 1): <code>appear ocio bake fruit-som1.cmf --strength 0.7 -o ocio/</code> writes a CLF "
-        "(Range, 1D L* shaper with 4 stops of HDR headroom, 65<sup>3</sup> Lut3D, inverse shaper), a .cube and "
-        "<a href=\"ocio/config.ocio\">config.ocio</a>. Below, the stock <code>ocioconvert</code> applies the baked "
-        "look; the direct ManifoldTransform (exact, per pixel) is next to it, and the &Delta;E00 map between them "
+        "<h2>Manifold looks in OpenColorIO</h2>\n<p>The fruit SOM curve as a PROJECT look "
+        "(strength 0.7, radius 10 "
+        "&Delta;E00, softness 1): <code>appear ocio bake fruit-som1.cmf --strength 0.7 -o "
+        "ocio/</code> writes a CLF "
+        "(Range, 1D L* shaper with 4 stops of HDR headroom, 65<sup>3</sup> Lut3D, inverse shaper), "
+        "a .cube and "
+        "<a href=\"ocio/config.ocio\">config.ocio</a>. Below, the stock <code>ocioconvert</code> "
+        "applies the baked "
+        "look; the direct ManifoldTransform (exact, per pixel) is next to it, and the &Delta;E00 "
+        "map between them "
         "runs from black (0) to pale yellow (&ge; 2).</p>\n";
 
     auto t = ocio::ManifoldTransform::Create();
@@ -88,35 +97,46 @@ std::string ocioSection(DemoContext& ctx) {
     ocio::BakeOptions bo;
     bo.nthreads = ctx.threads;
     const LookTable table = ocio::TabulateTransform(*t, bo);
-    const auto group = ocio::TableToTransforms(table, bo, "fruit SOM 1D: project strength 0.7 radius 10");
+    const auto group =
+        ocio::TableToTransforms(table, bo, "fruit SOM 1D: project strength 0.7 radius 10");
     files::writeFileAtomic(dir + "/fruit_project.clf", ocio::WriteCLF(group));
     std::ostringstream cfg;
-    ocio::CreateManifoldConfig({{"fruit_project", "fruit_project.clf", "fruit: project 0.7", true, ""}})->serialize(cfg);
+    ocio::CreateManifoldConfig(
+        {{"fruit_project", "fruit_project.clf", "fruit: project 0.7", true, ""}})
+        ->serialize(cfg);
     files::writeFileAtomic(dir + "/config.ocio", cfg.str());
 
     const bool haveTools = runTool("command -v ocioconvert", dir + "/ocioconvert.log");
     fs::remove(dir + "/ocioconvert.log", ec);
     nlohmann::json rows = nlohmann::json::array();
-    html += "<table><tr><th>photograph</th><th>original</th><th>stock ocioconvert (baked)</th><th>direct</th>"
-            "<th>&Delta;E00 map</th><th>mean / max &Delta;E00</th></tr>\n";
+    html +=
+        "<table><tr><th>photograph</th><th>original</th><th>stock ocioconvert "
+        "(baked)</th><th>direct</th>"
+        "<th>&Delta;E00 map</th><th>mean / max &Delta;E00</th></tr>\n";
     const auto processor = t->getProcessor();
-    for (const std::string name : {"Apricot_whole.png", "Cherry_Stella.png", "Strawberry2.png", "Banana.png"}) {
+    for (const std::string name :
+         {"Apricot_whole.png", "Cherry_Stella.png", "Strawberry2.png", "Banana.png"}) {
         const std::string src = ctx.samples->pathOf(name);
         if (src.empty()) continue;
         const std::string stem = fs::path(name).stem().string(), base = dir + "/" + stem;
         // Alpha dropped by the stock oiiotool first (OCIO tools and appear treat it differently).
-        if (!runTool("oiiotool " + shellQuote(src) + " --ch R,G,B -d float -o " + shellQuote(base + ".srgb.exr"), base + ".log")) continue;
+        if (!runTool("oiiotool " + shellQuote(src) + " --ch R,G,B -d float -o " +
+                         shellQuote(base + ".srgb.exr"),
+                     base + ".log"))
+            continue;
         oiio::ReadOptions ro;
         ro.encoding = oiio::ColorEncoding::Srgb;
         oiio::LoadedImage img = oiio::readImage(base + ".srgb.exr", ro);
         Image direct = img.image;
-        OCIO::PackedImageDesc desc(direct.data(), direct.width(), direct.height(), direct.channels());
+        OCIO::PackedImageDesc desc(direct.data(), direct.width(), direct.height(),
+                                   direct.channels());
         processor->apply(desc, ctx.threads);
         oiio::writeImage(base + ".original.png", img.image);
         oiio::writeImage(base + ".direct.png", direct);
         std::string cell = "<td colspan=3>ocioconvert is not installed</td>";
-        if (haveTools && runTool("OCIO=" + shellQuote(dir + "/config.ocio") + " ocioconvert " + shellQuote(base + ".srgb.exr") +
-                                     " sRGB " + shellQuote(base + ".baked.exr") + " fruit_project",
+        if (haveTools && runTool("OCIO=" + shellQuote(dir + "/config.ocio") + " ocioconvert " +
+                                     shellQuote(base + ".srgb.exr") + " sRGB " +
+                                     shellQuote(base + ".baked.exr") + " fruit_project",
                                  base + ".log")) {
             const oiio::LoadedImage baked = oiio::readImage(base + ".baked.exr");
             oiio::writeImage(base + ".baked.png", baked.image);
@@ -124,24 +144,34 @@ std::string ocioSection(DemoContext& ctx) {
             const DeltaEStats s = summarizeDeltaE(map);
             oiio::writeImage(base + ".delta.png", falseColor(map, 0.0, 2.0, ctx.threads));
             rows.push_back({{"photo", name}, {"mean", s.mean}, {"max", s.max}});
-            cell = fmt::format("<td><img src=\"ocio/{0}.baked.png\" width=160></td><td><img src=\"ocio/{0}.direct.png\" "
-                               "width=160></td><td><img src=\"ocio/{0}.delta.png\" width=160></td><td>{1:.3f} / {2:.2f}</td>",
-                               htmlEscape(stem), s.mean, s.max);
+            cell = fmt::format(
+                "<td><img src=\"ocio/{0}.baked.png\" width=160></td><td><img "
+                "src=\"ocio/{0}.direct.png\" "
+                "width=160></td><td><img src=\"ocio/{0}.delta.png\" width=160></td><td>{1:.3f} / "
+                "{2:.2f}</td>",
+                htmlEscape(stem), s.mean, s.max);
         }
-        html += fmt::format("<tr><td>{0}</td><td><img src=\"ocio/{1}.original.png\" width=160></td>{2}</tr>\n",
-                            htmlEscape(name), htmlEscape(stem), cell);
+        html += fmt::format(
+            "<tr><td>{0}</td><td><img src=\"ocio/{1}.original.png\" width=160></td>{2}</tr>\n",
+            htmlEscape(name), htmlEscape(stem), cell);
         std::error_code rm;
-        fs::remove(base + ".srgb.exr", rm), fs::remove(base + ".baked.exr", rm), fs::remove(base + ".log", rm);
+        fs::remove(base + ".srgb.exr", rm), fs::remove(base + ".baked.exr", rm),
+            fs::remove(base + ".log", rm);
     }
     html += "</table>\n";
     ctx.report["ocio"] = rows;
     const std::string csv = ctx.benchDir.empty() ? "" : ctx.benchDir + "/ocio.csv";
     const std::string sweep = csv.empty() ? "" : sweepTable(csv);
     if (sweep.empty())
-        html += "<p>The LUT size table appears here after <code>scripts/bench</code> (scripts/demo runs it).</p>\n";
+        html +=
+            "<p>The LUT size table appears here after <code>scripts/bench</code> (scripts/demo "
+            "runs it).</p>\n";
     else
-        html += "<p>What accuracy costs in time and space (<code>appear_sweep_ocio</code>, 100k pixels of the 26 fruit "
-                "photographs, error against the exact transform):</p>\n" + sweep;
+        html +=
+            "<p>What accuracy costs in time and space (<code>appear_sweep_ocio</code>, 100k pixels "
+            "of the 26 fruit "
+            "photographs, error against the exact transform):</p>\n" +
+            sweep;
     return html;
 }
 

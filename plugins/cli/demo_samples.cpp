@@ -33,7 +33,8 @@ std::string writeThumbnail(const SampleFile& f, DemoContext& ctx) {
     Image thumb = resize(img.image, std::max(1, int(img.image.width() * s + 0.5)),
                          std::max(1, int(img.image.height() * s + 0.5)), ctx.threads);
     if (f.kind == "hdr-environment") reinhardTonemap(thumb, 0.18, ctx.threads);
-    const std::string rel = "thumbs/" + f.package + "/" + fs::path(f.relative).stem().string() + ".png";
+    const std::string rel =
+        "thumbs/" + f.package + "/" + fs::path(f.relative).stem().string() + ".png";
     makeOutputFolder(ctx.outDir + "/thumbs/" + f.package);
     oiio::writeImage(ctx.outDir + "/" + rel, thumb);
     return rel;
@@ -45,19 +46,24 @@ std::string samplesSection(DemoContext& ctx) {
     std::string html = "<h2>Sample data</h2>\n";
     if (!ctx.samples) {
         html += "<p class=\"fail\">Samples not fetched: no manifest in <code>" +
-                htmlEscape(ctx.samplesFolder) + "</code>. Run <code>scripts/fetch-samples</code>.</p>\n";
+                htmlEscape(ctx.samplesFolder) +
+                "</code>. Run <code>scripts/fetch-samples</code>.</p>\n";
         ctx.report["samples"] = {{"fetched", false}};
         return html;
     }
     std::map<std::string, std::vector<const SampleFile*>> byPackage;
     for (const SampleFile& f : ctx.samples->files) byPackage[f.package].push_back(&f);
-    html += "<p>Real data from Debian packages, fetched by <code>scripts/fetch-samples</code> into <code>" +
-            htmlEscape(ctx.samples->root) + "</code> (never committed). Checksums are in its manifest.json.</p>\n"
-            "<table><tr><th class=l>package</th><th class=l>version</th><th class=l>licence</th>"
-            "<th class=l>kind</th><th>files</th><th>MB</th></tr>\n";
+    html +=
+        "<p>Real data from Debian packages, fetched by <code>scripts/fetch-samples</code> into "
+        "<code>" +
+        htmlEscape(ctx.samples->root) +
+        "</code> (never committed). Checksums are in its manifest.json.</p>\n"
+        "<table><tr><th class=l>package</th><th class=l>version</th><th class=l>licence</th>"
+        "<th class=l>kind</th><th>files</th><th>MB</th></tr>\n";
     size_t todo = 0;
     for (auto& [pkg, files] : byPackage)
-        if (isImageKind(files.front()->kind)) todo += std::min<size_t>(files.size(), size_t(ctx.thumbsPerPackage));
+        if (isImageKind(files.front()->kind))
+            todo += std::min<size_t>(files.size(), size_t(ctx.thumbsPerPackage));
     ProgressCounter progress(ctx.progress, "sample thumbnails", int64_t(std::max<size_t>(todo, 1)));
     std::string galleries;
     nlohmann::json packages = nlohmann::json::array();
@@ -73,12 +79,16 @@ std::string samplesSection(DemoContext& ctx) {
                           fs::copy_options::overwrite_existing);
             licence = "<a href=\"" + dst + "\">" + licence + "</a>";
         }
-        html += fmt::format("<tr><td class=l>{}</td><td class=l>{}</td><td class=l>{}</td><td class=l>{}</td>"
-                            "<td>{}</td><td>{:.1f}</td></tr>\n",
-                            htmlEscape(pkg), htmlEscape(first.version), licence, htmlEscape(first.kind),
-                            files.size(), double(bytes) / 1e6);
-        packages.push_back({{"package", pkg}, {"version", first.version}, {"licence", first.licence},
-                            {"files", files.size()}, {"bytes", bytes}});
+        html += fmt::format(
+            "<tr><td class=l>{}</td><td class=l>{}</td><td class=l>{}</td><td class=l>{}</td>"
+            "<td>{}</td><td>{:.1f}</td></tr>\n",
+            htmlEscape(pkg), htmlEscape(first.version), licence, htmlEscape(first.kind),
+            files.size(), double(bytes) / 1e6);
+        packages.push_back({{"package", pkg},
+                            {"version", first.version},
+                            {"licence", first.licence},
+                            {"files", files.size()},
+                            {"bytes", bytes}});
         if (!isImageKind(first.kind)) continue;
         galleries += "<h3>" + htmlEscape(pkg) + "</h3>\n<div class=thumbs>\n";
         int shown = 0;
@@ -87,7 +97,8 @@ std::string samplesSection(DemoContext& ctx) {
             try {
                 const std::string rel = writeThumbnail(*f, ctx);
                 galleries += "<figure><img src=\"" + htmlEscape(rel) + "\" alt=\"\"><figcaption>" +
-                             htmlEscape(fs::path(f->relative).filename().string()) + "</figcaption></figure>\n";
+                             htmlEscape(fs::path(f->relative).filename().string()) +
+                             "</figcaption></figure>\n";
             } catch (const InputError& e) {
                 galleries += "<figure class=fail>" + htmlEscape(e.what()) + "</figure>\n";
             }
@@ -98,7 +109,8 @@ std::string samplesSection(DemoContext& ctx) {
     }
     progress.finish();
     html += "</table>\n" + galleries;
-    ctx.report["samples"] = {{"fetched", true}, {"root", ctx.samples->root}, {"packages", packages}};
+    ctx.report["samples"] = {
+        {"fetched", true}, {"root", ctx.samples->root}, {"packages", packages}};
     return html;
 }
 

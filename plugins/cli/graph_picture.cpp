@@ -9,7 +9,8 @@
 
 namespace appear::cli {
 
-Image alignmentGraphPicture(const std::vector<Image>& canvases, const CollectionAlignment& al, int thumb, int threads) {
+Image alignmentGraphPicture(const std::vector<Image>& canvases, const CollectionAlignment& al,
+                            int thumb, int threads) {
     const AlignmentGraph& g = al.graph;
     const int n = g.size();
     if (n == 0 || int(canvases.size()) != n) return Image();
@@ -18,7 +19,8 @@ Image alignmentGraphPicture(const std::vector<Image>& canvases, const Collection
     // Rows by hops to the reference; within a row, children follow their parents' order.
     std::vector<int> depth(static_cast<size_t>(n));
     int rows = 0;
-    for (int i = 0; i < n; ++i) rows = std::max(rows, depth[size_t(i)] = int(g.pathToReference(i).size()) - 1);
+    for (int i = 0; i < n; ++i)
+        rows = std::max(rows, depth[size_t(i)] = int(g.pathToReference(i).size()) - 1);
     ++rows;
     std::vector<std::vector<int>> row(static_cast<size_t>(rows));
     std::vector<int> slot(static_cast<size_t>(n), 0);
@@ -26,36 +28,45 @@ Image alignmentGraphPicture(const std::vector<Image>& canvases, const Collection
     for (int d = 1; d < rows; ++d) {
         for (int i = 0; i < n; ++i)
             if (depth[size_t(i)] == d) row[size_t(d)].push_back(i);
-        std::stable_sort(row[size_t(d)].begin(), row[size_t(d)].end(),
-                         [&](int a, int b) { return slot[size_t(g.parent[size_t(a)])] < slot[size_t(g.parent[size_t(b)])]; });
+        std::stable_sort(row[size_t(d)].begin(), row[size_t(d)].end(), [&](int a, int b) {
+            return slot[size_t(g.parent[size_t(a)])] < slot[size_t(g.parent[size_t(b)])];
+        });
         for (size_t k = 0; k < row[size_t(d)].size(); ++k) slot[size_t(row[size_t(d)][k])] = int(k);
     }
     // A wide row (a star-shaped graph) wraps onto lines of at most kPerLine images.
     constexpr size_t kPerLine = 10;
     std::vector<std::vector<int>> lines;
     for (const auto& r : row)
-        for (size_t k = 0; k < r.size(); k += kPerLine) lines.emplace_back(r.begin() + long(k), r.begin() + long(std::min(r.size(), k + kPerLine)));
+        for (size_t k = 0; k < r.size(); k += kPerLine)
+            lines.emplace_back(r.begin() + long(k),
+                               r.begin() + long(std::min(r.size(), k + kPerLine)));
     size_t widest = 1;
     for (const auto& l : lines) widest = std::max(widest, l.size());
     const int nLines = int(lines.size());
-    const int width = int(widest) * cell + (int(widest) + 1) * gapX, height = nLines * cell + (nLines + 1) * gapY;
+    const int width = int(widest) * cell + (int(widest) + 1) * gapX,
+              height = nLines * cell + (nLines + 1) * gapY;
     // Cell corners, each line centred.
     std::vector<Point2> corner(static_cast<size_t>(n));
     for (int d = 0; d < nLines; ++d) {
         const auto& r = lines[size_t(d)];
-        const double span = double(r.size()) * cell + double(r.size() - 1) * gapX, x0 = (width - span) / 2;
-        for (size_t k = 0; k < r.size(); ++k) corner[size_t(r[k])] = {x0 + double(k) * (cell + gapX), double(gapY + d * (cell + gapY))};
+        const double span = double(r.size()) * cell + double(r.size() - 1) * gapX,
+                     x0 = (width - span) / 2;
+        for (size_t k = 0; k < r.size(); ++k)
+            corner[size_t(r[k])] = {x0 + double(k) * (cell + gapX),
+                                    double(gapY + d * (cell + gapY))};
     }
     Image out(width, height, 4, 0.0f);
     double maxEdge = 0;
     for (int i = 0; i < n; ++i)
-        if (i != g.reference) maxEdge = std::max(maxEdge, g.edge[size_t(i)][size_t(g.parent[size_t(i)])]);
+        if (i != g.reference)
+            maxEdge = std::max(maxEdge, g.edge[size_t(i)][size_t(g.parent[size_t(i)])]);
     const float line[4] = {0.25f, 0.25f, 0.25f, 1.0f};
     for (int i = 0; i < n; ++i) {
         if (i == g.reference) continue;
         const Point2 a = corner[size_t(i)], b = corner[size_t(g.parent[size_t(i)])];
         const Point2 ends[2] = {{a.x + cell / 2.0, a.y}, {b.x + cell / 2.0, b.y + cell}};
-        const double closeness = maxEdge > 0 ? 1.0 - g.edge[size_t(i)][size_t(g.parent[size_t(i)])] / maxEdge : 1.0;
+        const double closeness =
+            maxEdge > 0 ? 1.0 - g.edge[size_t(i)][size_t(g.parent[size_t(i)])] / maxEdge : 1.0;
         drawPolyline(out.view(), ends, 2.0 + 6.0 * closeness, line);
     }
     Image badness(n, 1, 1);
@@ -68,7 +79,8 @@ Image alignmentGraphPicture(const std::vector<Image>& canvases, const Collection
         for (int y = 0; y < cell; ++y)
             for (int x = 0; x < cell; ++x) {
                 float* q = out.pixel(cx + x, cy + y);
-                const bool inside = x >= frame && y >= frame && x < frame + thumb && y < frame + thumb;
+                const bool inside =
+                    x >= frame && y >= frame && x < frame + thumb && y < frame + thumb;
                 const float* c = inside ? t.pixel(x - frame, y - frame) : colours.pixel(i, 0);
                 for (int k = 0; k < 3; ++k) q[k] = inside ? c[k] * c[3] + (1 - c[3]) : c[k];
                 q[3] = fade;

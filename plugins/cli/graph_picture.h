@@ -13,6 +13,8 @@
 
 namespace appear::cli {
 
-Image alignmentGraphPicture(const std::vector<Image>& canvases, const CollectionAlignment& alignment, int thumbnail = 96, int threads = 0);
+Image alignmentGraphPicture(const std::vector<Image>& canvases,
+                            const CollectionAlignment& alignment, int thumbnail = 96,
+                            int threads = 0);
 
 }  // namespace appear::cli

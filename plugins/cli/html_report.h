@@ -16,8 +16,8 @@ std::string htmlPage(const std::string& title, const std::string& body);
 // A horizontal bar chart as inline SVG (no script, no file): one bar per (label, value), the
 // value printed after it with `unit`; bars scaled to the largest value; `highlight` labels drawn
 // in a second colour.
-std::string svgBarChart(const std::vector<std::pair<std::string, double>>& bars, const std::string& unit,
-                        const std::vector<std::string>& highlight = {});
+std::string svgBarChart(const std::vector<std::pair<std::string, double>>& bars,
+                        const std::string& unit, const std::vector<std::string>& highlight = {});
 
 // A CSV file (first line the header, comma-separated, no quoting) as an HTML table, numbers
 // shown with 3 significant digits; "" when the file cannot be read.

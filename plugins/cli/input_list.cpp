@@ -14,10 +14,12 @@ namespace {
 
 bool isImageName(const fs::path& p, const std::vector<std::string>& extensions) {
     std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    if (!extensions.empty()) return std::find(extensions.begin(), extensions.end(), e) != extensions.end();
-    for (const char* x : {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".hdr", ".bmp", ".tga", ".ppm", ".pfm",
-                          ".webp", ".gif", ".dpx", ".psd"})
+    std::transform(e.begin(), e.end(), e.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (!extensions.empty())
+        return std::find(extensions.begin(), extensions.end(), e) != extensions.end();
+    for (const char* x : {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".hdr", ".bmp", ".tga",
+                          ".ppm", ".pfm", ".webp", ".gif", ".dpx", ".psd"})
         if (e == x) return true;
     return false;
 }
@@ -28,7 +30,8 @@ void readList(const fs::path& list, std::vector<std::string>& out) {
     std::string line;
     size_t before = out.size();
     while (std::getline(in, line)) {
-        while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t'))
+            line.pop_back();
         const size_t start = line.find_first_not_of(" \t");
         if (start == std::string::npos || line[start] == '#') continue;
         fs::path p = line.substr(start);
@@ -40,7 +43,8 @@ void readList(const fs::path& list, std::vector<std::string>& out) {
 
 }  // namespace
 
-std::vector<std::string> expandInputs(const std::vector<std::string>& args, const std::vector<std::string>& extensions) {
+std::vector<std::string> expandInputs(const std::vector<std::string>& args,
+                                      const std::vector<std::string>& extensions) {
     std::vector<std::string> out;
     for (const std::string& a : args) {
         if (!a.empty() && a[0] == '@') {
@@ -53,7 +57,8 @@ std::vector<std::string> expandInputs(const std::vector<std::string>& args, cons
         if (fs::is_directory(p, ec)) {
             std::vector<std::string> files;
             for (const auto& e : fs::directory_iterator(p))
-                if (e.is_regular_file() && isImageName(e.path(), extensions)) files.push_back(e.path().string());
+                if (e.is_regular_file() && isImageName(e.path(), extensions))
+                    files.push_back(e.path().string());
             if (files.empty()) throw InputError(a + ": the folder holds no image files");
             std::sort(files.begin(), files.end());
             out.insert(out.end(), files.begin(), files.end());

@@ -10,7 +10,8 @@ namespace appear::cli {
 // path per line (blank lines and # comments skipped, relative paths taken from the list's
 // folder). `extensions` (lower case, with the dot) replaces the image extensions a folder is
 // filtered by, e.g. {".apc"}. Throws InputError naming anything missing or empty.
-std::vector<std::string> expandInputs(const std::vector<std::string>& args, const std::vector<std::string>& extensions = {});
+std::vector<std::string> expandInputs(const std::vector<std::string>& args,
+                                      const std::vector<std::string>& extensions = {});
 
 // "--shard i/N": this process takes inputs i, i + N, i + 2N, ... (0-based i < N).
 struct Shard {

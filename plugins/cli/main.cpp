@@ -12,10 +12,11 @@
 
 int main(int argc, char** argv) {
     using appear::cli::ExitCode;
-    CLI::App app{"appear: data-driven appearance editing (colour manifolds, subspaces, "
-                 "radiance caching, light-field painting, material transfer).\n"
-                 "Run `appear VERB --help` for a verb's options and examples.",
-                 "appear"};
+    CLI::App app{
+        "appear: data-driven appearance editing (colour manifolds, subspaces, "
+        "radiance caching, light-field painting, material transfer).\n"
+        "Run `appear VERB --help` for a verb's options and examples.",
+        "appear"};
     app.set_version_flag("--version", appear::appearVersion());
     app.require_subcommand(1);
     app.footer(

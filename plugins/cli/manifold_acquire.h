@@ -27,13 +27,13 @@ struct AcquireOptions {
     std::string mask = "auto";  // auto: alpha if present, else background removal
     std::string maskDir;        // write the masks used here (PNG), optional
     BackgroundParams background;
-    std::string shard;          // "i/N" or empty
-    std::string region = "all"; // all | top (the upper half: the sky of an environment map)
+    std::string shard;              // "i/N" or empty
+    std::string region = "all";     // all | top (the upper half: the sky of an environment map)
     std::string exposure = "auto";  // auto: float images exposed to their 99th percentile; none
     // Measured reflectances (.mat inputs): which spectra, under what light, seen by whom.
-    std::string label;          // regular expression over the spectra's labels, any case; "" = all
-    std::string illuminant;     // spd_*.mat[:column]; default spd_D65.mat beside the spectra
-    std::string observer;       // T_*.mat: CIE matching functions or a camera; default T_xyz1931.mat
+    std::string label;       // regular expression over the spectra's labels, any case; "" = all
+    std::string illuminant;  // spd_*.mat[:column]; default spd_D65.mat beside the spectra
+    std::string observer;    // T_*.mat: CIE matching functions or a camera; default T_xyz1931.mat
     int threads = 0;
 };
 

@@ -21,8 +21,8 @@ struct ReduceOptions {
     int steps = 0;
 };
 void addReduceOptions(CLI::App* cmd, ReduceOptions& o);
-Manifold reduceHistogram(const files::HistogramFile& hist, const ReduceOptions& o, uint64_t seed, int threads,
-                         bool showProgress, size_t* keptColours = nullptr);
+Manifold reduceHistogram(const files::HistogramFile& hist, const ReduceOptions& o, uint64_t seed,
+                         int threads, bool showProgress, size_t* keptColours = nullptr);
 
 // family and family-at (verb_manifold_family.cpp).
 void addManifoldFamilyVerbs(CLI::App& manifold, ExitCode& exit);

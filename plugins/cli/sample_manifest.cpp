@@ -12,7 +12,8 @@ namespace appear::cli {
 
 std::string defaultSamplesFolder() {
     if (const char* s = std::getenv("APPEAR_SAMPLES"); s && *s) return s;
-    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/appear/samples";
+    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+        return std::string(x) + "/appear/samples";
     const char* home = std::getenv("HOME");
     return std::string(home ? home : ".") + "/.cache/appear/samples";
 }
@@ -55,7 +56,8 @@ std::string SampleManifest::pathOf(const std::string& fileName) const {
 
 std::string SampleManifest::folderOf(const std::string& needle) const {
     for (const SampleFile& f : files)
-        if (f.relative.find(needle) != std::string::npos) return std::filesystem::path(f.path).parent_path().string();
+        if (f.relative.find(needle) != std::string::npos)
+            return std::filesystem::path(f.path).parent_path().string();
     return "";
 }
 

@@ -34,7 +34,8 @@ struct CompressOptions {
 };
 
 ChromaBits bitsOf(const CompressOptions& o) {
-    if (o.residualBits.size() > 2) throw InputError("--residual-bits takes one or two widths (across[,along] or a[,b])");
+    if (o.residualBits.size() > 2)
+        throw InputError("--residual-bits takes one or two widths (across[,along] or a[,b])");
     ChromaBits b;
     b.lightness = o.lightnessBits, b.t[0] = o.tBits, b.t[1] = o.t2Bits;
     b.residual[0] = o.residualBits.empty() ? 0 : o.residualBits[0];
@@ -65,7 +66,8 @@ Image withAlpha(const Image& rgb, const std::vector<uint8_t>& alpha) {
 
 // The class coder's trained codebooks, fitted once on the --train photographs (their alpha, if
 // any, masks the class's pixels).
-ConditionalCodebooks trainCodebooks(const std::vector<std::string>& train, const ChromaCoordinates& coords, const ChromaBits& bits) {
+ConditionalCodebooks trainCodebooks(const std::vector<std::string>& train,
+                                    const ChromaCoordinates& coords, const ChromaBits& bits) {
     const std::vector<std::string> files = expandInputs(train);
     std::vector<Image> images;
     std::vector<std::vector<uint8_t>> masks;
@@ -78,8 +80,8 @@ ConditionalCodebooks trainCodebooks(const std::vector<std::string>& train, const
     std::vector<std::span<const uint8_t>> spans(masks.begin(), masks.end());
     Timer t;
     ConditionalCodebooks cb = fitChromaCodebooks(views, spans, coords, bits);
-    fmt::print(stderr, "compress: codebooks trained on {} photograph{} in {:.1f} s\n", files.size(), files.size() == 1 ? "" : "s",
-               t.seconds());
+    fmt::print(stderr, "compress: codebooks trained on {} photograph{} in {:.1f} s\n", files.size(),
+               files.size() == 1 ? "" : "s", t.seconds());
     return cb;
 }
 
@@ -89,38 +91,48 @@ int runCompress(const CompressOptions& o) {
     bits.validate(m.dim());
     const ChromaCoordinates coords(m);
     const int threads = o.batch.threadsPerJob();
-    const ConditionalCodebooks codebooks = o.train.empty() ? ConditionalCodebooks{} : trainCodebooks(o.train, coords, bits);
-    const nlohmann::json settings = {{"manifold", o.manifold},
-                                     {"bits", {{"lightness", bits.lightness}, {"t1", bits.t[0]}, {"t2", bits.t[1]},
-                                               {"residual", {bits.residual[0], bits.residual[1]}}}},
-                                     {"quantisers", codebooks.empty() ? "uniform over each image's ranges" : "codebooks trained on the class"},
-                                     {"chroma_bits_per_pixel", bits.chromaBits()},
-                                     {"bits_per_pixel", bits.totalBits()}};
+    const ConditionalCodebooks codebooks =
+        o.train.empty() ? ConditionalCodebooks{} : trainCodebooks(o.train, coords, bits);
+    const nlohmann::json settings = {
+        {"manifold", o.manifold},
+        {"bits",
+         {{"lightness", bits.lightness},
+          {"t1", bits.t[0]},
+          {"t2", bits.t[1]},
+          {"residual", {bits.residual[0], bits.residual[1]}}}},
+        {"quantisers",
+         codebooks.empty() ? "uniform over each image's ranges" : "codebooks trained on the class"},
+        {"chroma_bits_per_pixel", bits.chromaBits()},
+        {"bits_per_pixel", bits.totalBits()}};
     return runBatch(
         "compress", o.batch, ".apc",
         [&](const std::string& in, const std::string& out) {
             const oiio::LoadedImage img = oiio::readImage(in);
             Timer timer;
             files::ChromaFile f;
-            const std::vector<uint8_t> mask = img.hasAlpha ? alphaMask(img.image) : std::vector<uint8_t>{};
-            f.codes = codebooks.empty() ? encodeChroma(img.image, coords, bits, mask, threads)
-                                        : encodeChromaTrained(img.image, coords, bits, codebooks, threads);
+            const std::vector<uint8_t> mask =
+                img.hasAlpha ? alphaMask(img.image) : std::vector<uint8_t>{};
+            f.codes = codebooks.empty()
+                          ? encodeChroma(img.image, coords, bits, mask, threads)
+                          : encodeChromaTrained(img.image, coords, bits, codebooks, threads);
             f.manifold = m;
             if (img.hasAlpha) f.alpha = alphaBytes(img.image);
             const double seconds = timer.seconds();
             files::writeChromaFile(out, f);
             // What the decoder will see, against the input (over the opaque pixels): the price of
             // these bits.
-            const DeltaEStats s = summarizeDeltaE(deltaE2000Map(img.image, decodeChroma(f.codes, coords, threads), threads), mask);
+            const DeltaEStats s = summarizeDeltaE(
+                deltaE2000Map(img.image, decodeChroma(f.codes, coords, threads), threads), mask);
             std::error_code ec;
             const double bytes = double(fs::file_size(out, ec));
             const double pixels = double(img.image.pixelCount());
             BatchResult r;
-            r.row = {{"width", img.image.width()},        {"height", img.image.height()},
-                     {"file_bytes", bytes},               {"file_bits_per_pixel", 8.0 * bytes / pixels},
-                     {"mean_de00", s.mean},               {"p95_de00", s.p95},
-                     {"max_de00", s.max},                 {"encode_seconds", seconds}};
-            r.summary = fmt::format("{:.2f} bits/pixel on disk, mean dE00 {:.2f}", 8.0 * bytes / pixels, s.mean);
+            r.row = {{"width", img.image.width()}, {"height", img.image.height()},
+                     {"file_bytes", bytes},        {"file_bits_per_pixel", 8.0 * bytes / pixels},
+                     {"mean_de00", s.mean},        {"p95_de00", s.p95},
+                     {"max_de00", s.max},          {"encode_seconds", seconds}};
+            r.summary = fmt::format("{:.2f} bits/pixel on disk, mean dE00 {:.2f}",
+                                    8.0 * bytes / pixels, s.mean);
             return r;
         },
         settings);
@@ -134,7 +146,8 @@ struct DecompressOptions {
 int runDecompress(const DecompressOptions& o) {
     std::string ext = o.ext;
     if (ext.empty() || ext[0] != '.') ext = "." + ext;
-    if (!oiio::canWriteFormat("x" + ext)) throw InputError("--ext " + o.ext + ": OpenImageIO has no writer for that format");
+    if (!oiio::canWriteFormat("x" + ext))
+        throw InputError("--ext " + o.ext + ": OpenImageIO has no writer for that format");
     const int threads = o.batch.threadsPerJob();
     return runBatch("decompress", o.batch, ext, [&](const std::string& in, const std::string& out) {
         const files::ChromaFile f = files::readChromaFile(in);
@@ -144,7 +157,9 @@ int runDecompress(const DecompressOptions& o) {
         wo.dataType = o.dataType;
         oiio::writeImage(out, img, wo);
         BatchResult r;
-        r.row = {{"width", img.width()}, {"height", img.height()}, {"class", f.manifold.info().className}};
+        r.row = {{"width", img.width()},
+                 {"height", img.height()},
+                 {"class", f.manifold.info().className}};
         return r;
     });
 }
@@ -152,39 +167,58 @@ int runDecompress(const DecompressOptions& o) {
 }  // namespace
 
 void addCompressVerbs(CLI::App& app, ExitCode& exit) {
-    auto* c = app.add_subcommand("compress", "Compress images' chroma in a class manifold's coordinates (.apc files)");
+    auto* c = app.add_subcommand(
+        "compress", "Compress images' chroma in a class manifold's coordinates (.apc files)");
     auto o = std::make_shared<CompressOptions>();
     addBatchOptions(c, o->batch);
-    c->add_option("--class", o->manifold, "The class manifold (.cmf) whose coordinates code the chroma")->required()->check(CLI::ExistingFile);
-    c->add_option("--t-bits", o->tBits, "Bits of the position along the manifold (t1), 1..16")->capture_default_str();
-    c->add_option("--t2-bits", o->t2Bits, "Bits of t2 (a 2D manifold only), 0..16")->capture_default_str();
+    c->add_option("--class", o->manifold,
+                  "The class manifold (.cmf) whose coordinates code the chroma")
+        ->required()
+        ->check(CLI::ExistingFile);
+    c->add_option("--t-bits", o->tBits, "Bits of the position along the manifold (t1), 1..16")
+        ->capture_default_str();
+    c->add_option("--t2-bits", o->t2Bits, "Bits of t2 (a 2D manifold only), 0..16")
+        ->capture_default_str();
     c->add_option("--residual-bits", o->residualBits,
-                  "Bits of the residual: across[,along] the curve (a[,b] for a patch), 0..16 each; 0 drops it")
+                  "Bits of the residual: across[,along] the curve (a[,b] for a patch), 0..16 each; "
+                  "0 drops it")
         ->delimiter(',')
         ->capture_default_str();
-    c->add_option("--lightness-bits", o->lightnessBits, "Bits of CIELAB L, 1..16; 0 keeps it exactly (32-bit float)")
+    c->add_option("--lightness-bits", o->lightnessBits,
+                  "Bits of CIELAB L, 1..16; 0 keeps it exactly (32-bit float)")
         ->capture_default_str();
     c->add_option("--train", o->train,
-                  "Class photographs (files, folders, @lists; alpha masks the class) to train the quantisers on: Lloyd-Max "
-                  "codebooks spend the levels where the class's colours are, and are stored in every .apc. Without it each "
+                  "Class photographs (files, folders, @lists; alpha masks the class) to train the "
+                  "quantisers on: Lloyd-Max "
+                  "codebooks spend the levels where the class's colours are, and are stored in "
+                  "every .apc. Without it each "
                   "image's own ranges are quantised uniformly")
         ->expected(1, -1);
-    c->footer("Examples:\n  appear compress banana.png --class fruit.cmf --t-bits 6 --residual-bits 4 -o banana.apc\n"
-              "  appear compress shots/ --class fruit.cmf --t-bits 8 --residual-bits 0 --out-dir small/ --jobs 2 --json\n"
-              "  appear compress new/ --class fruit.cmf --train fruit-photos/ --t-bits 4 --residual-bits 1,1 --out-dir small/\n"
-              "  appear decompress small/ --out-dir back/ --ext .exr\n"
-              "Reports the bits per pixel on disk and the round trip's CIEDE2000 per image. Continues past a bad image\n"
-              "and exits 1 if any failed. Inputs are never overwritten.");
+    c->footer(
+        "Examples:\n  appear compress banana.png --class fruit.cmf --t-bits 6 --residual-bits 4 -o "
+        "banana.apc\n"
+        "  appear compress shots/ --class fruit.cmf --t-bits 8 --residual-bits 0 --out-dir small/ "
+        "--jobs 2 --json\n"
+        "  appear compress new/ --class fruit.cmf --train fruit-photos/ --t-bits 4 --residual-bits "
+        "1,1 --out-dir small/\n"
+        "  appear decompress small/ --out-dir back/ --ext .exr\n"
+        "Reports the bits per pixel on disk and the round trip's CIEDE2000 per image. Continues "
+        "past a bad image\n"
+        "and exits 1 if any failed. Inputs are never overwritten.");
     c->callback([o, &exit] { exit.value = runCompress(*o); });
 
     auto* d = app.add_subcommand("decompress", "Turn .apc files back into images");
     auto od = std::make_shared<DecompressOptions>();
     od->batch.inputExtensions = {".apc"};
     addBatchOptions(d, od->batch);
-    d->add_option("--ext", od->ext, "Output format in --out-dir, by extension")->capture_default_str();
-    d->add_option("--type", od->dataType, "Output storage: uint8, uint16, half, float (default: by format)")
+    d->add_option("--ext", od->ext, "Output format in --out-dir, by extension")
+        ->capture_default_str();
+    d->add_option("--type", od->dataType,
+                  "Output storage: uint8, uint16, half, float (default: by format)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
-    d->footer("Examples:\n  appear decompress banana.apc -o banana.png\n  appear decompress small/ --out-dir back/ --ext .exr --jobs 2");
+    d->footer(
+        "Examples:\n  appear decompress banana.apc -o banana.png\n  appear decompress small/ "
+        "--out-dir back/ --ext .exr --jobs 2");
     d->callback([od, &exit] { exit.value = runDecompress(*od); });
 }
 

@@ -34,8 +34,9 @@ int runDemo(const DemoOptions& o) {
     ctx.progress = terminalProgress();
     makeOutputFolder(ctx.outDir);
 
-    std::string body = "<h1>appear demo report</h1>\n<p>appear " + htmlEscape(appearVersion()) +
-                       ": data-driven appearance editing. Each capability adds its section here.</p>\n";
+    std::string body =
+        "<h1>appear demo report</h1>\n<p>appear " + htmlEscape(appearVersion()) +
+        ": data-driven appearance editing. Each capability adds its section here.</p>\n";
     body += colorChecksSection(ctx);
     body += deltaEExampleSection(ctx);
     body += manifoldSection(ctx);
@@ -58,17 +59,23 @@ int runDemo(const DemoOptions& o) {
 }  // namespace
 
 void addDemoVerb(CLI::App& app, ExitCode& exit) {
-    auto* cmd = app.add_subcommand("demo", "Run the showcase on the samples and write an HTML report");
+    auto* cmd =
+        app.add_subcommand("demo", "Run the showcase on the samples and write an HTML report");
     auto o = std::make_shared<DemoOptions>();
-    cmd->add_option("-o,--out", o->out, "Report folder (created; index.html inside)")->capture_default_str();
-    cmd->add_option("--samples", o->samples,
-                    "Samples folder with manifest.json (default $APPEAR_SAMPLES or ~/.cache/appear/samples)");
+    cmd->add_option("-o,--out", o->out, "Report folder (created; index.html inside)")
+        ->capture_default_str();
+    cmd->add_option(
+        "--samples", o->samples,
+        "Samples folder with manifest.json (default $APPEAR_SAMPLES or ~/.cache/appear/samples)");
     cmd->add_option("--bench", o->bench, "Folder of sweep results (CSV + PNG) to include");
     cmd->add_option("--thumbs", o->thumbs, "Thumbnails shown per sample package")
-        ->check(CLI::Range(0, 1000))->capture_default_str();
-    cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
-    cmd->footer("Examples:\n  appear demo --out report/\n"
-                "  appear demo --out /tmp/r --samples ~/.cache/appear/samples --bench build/bench-report");
+        ->check(CLI::Range(0, 1000))
+        ->capture_default_str();
+    cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->footer(
+        "Examples:\n  appear demo --out report/\n"
+        "  appear demo --out /tmp/r --samples ~/.cache/appear/samples --bench build/bench-report");
     cmd->callback([o, &exit] { exit.value = runDemo(*o); });
 }
 

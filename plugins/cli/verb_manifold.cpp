@@ -25,7 +25,9 @@ namespace appear::cli {
 
 namespace {
 
-bool isHistogramFile(const std::string& path) { return std::filesystem::path(path).extension() == ".cmh"; }
+bool isHistogramFile(const std::string& path) {
+    return std::filesystem::path(path).extension() == ".cmh";
+}
 
 void requireExtension(const std::string& path, const char* ext, const char* what) {
     if (std::filesystem::path(path).extension() != ext)
@@ -38,8 +40,8 @@ files::HistogramFile mergeHistograms(const std::vector<std::string>& paths) {
     for (size_t i = 1; i < paths.size(); ++i) {
         const files::HistogramFile f = files::readHistogram(paths[i]);
         if (f.settings != total.settings)
-            throw InputError(paths[i] + ": made with different settings than " + paths[0] + " ('" + f.settings +
-                             "' vs '" + total.settings + "')");
+            throw InputError(paths[i] + ": made with different settings than " + paths[0] + " ('" +
+                             f.settings + "' vs '" + total.settings + "')");
         total.histogram.merge(f.histogram);
         total.inputs.insert(total.inputs.end(), f.inputs.begin(), f.inputs.end());
         total.images += f.images;
@@ -59,14 +61,16 @@ int runHistogram(const HistogramOptions& o) {
     const AcquireResult r = acquire(o.acquire, !o.json);
     files::writeHistogram(o.out, r.file);
     if (o.json) {
-        fmt::print("{}\n", nlohmann::json({{"output", o.out},
-                                            {"images", r.file.images},
-                                            {"total_weight", r.file.histogram.totalWeight()},
-                                            {"out_of_range_weight", r.file.histogram.outOfRangeWeight()},
-                                            {"per_image", r.perImage}})
-                               .dump(2));
+        fmt::print("{}\n",
+                   nlohmann::json({{"output", o.out},
+                                   {"images", r.file.images},
+                                   {"total_weight", r.file.histogram.totalWeight()},
+                                   {"out_of_range_weight", r.file.histogram.outOfRangeWeight()},
+                                   {"per_image", r.perImage}})
+                       .dump(2));
     } else {
-        fmt::print("{}: {} inputs, {:.0f} samples\n", o.out, r.file.images, r.file.histogram.totalWeight());
+        fmt::print("{}: {} inputs, {:.0f} samples\n", o.out, r.file.images,
+                   r.file.histogram.totalWeight());
     }
     return 0;
 }
@@ -83,12 +87,14 @@ int runMerge(const MergeOptions& o) {
     const files::HistogramFile total = mergeHistograms(o.shards);
     files::writeHistogram(o.out, total);
     if (o.json)
-        fmt::print("{}\n", nlohmann::json({{"output", o.out}, {"shards", o.shards.size()}, {"inputs", total.images},
-                                            {"total_weight", total.histogram.totalWeight()}})
+        fmt::print("{}\n", nlohmann::json({{"output", o.out},
+                                           {"shards", o.shards.size()},
+                                           {"inputs", total.images},
+                                           {"total_weight", total.histogram.totalWeight()}})
                                .dump(2));
     else
-        fmt::print("{}: {} shards, {} inputs, {:.0f} samples\n", o.out, o.shards.size(), total.images,
-                   total.histogram.totalWeight());
+        fmt::print("{}: {} shards, {} inputs, {:.0f} samples\n", o.out, o.shards.size(),
+                   total.images, total.histogram.totalWeight());
     return 0;
 }
 
@@ -103,7 +109,8 @@ int runBuild(const BuildOptions& o) {
     requireExtension(o.out, ".cmf", "the manifold output");
     const auto t0 = std::chrono::steady_clock::now();
     files::HistogramFile hist;
-    const bool fromHistograms = std::all_of(o.acquire.inputs.begin(), o.acquire.inputs.end(), isHistogramFile);
+    const bool fromHistograms =
+        std::all_of(o.acquire.inputs.begin(), o.acquire.inputs.end(), isHistogramFile);
     if (fromHistograms) {
         files::requireNotAnInput(o.out, o.acquire.inputs, false);
         hist = mergeHistograms(o.acquire.inputs);
@@ -112,23 +119,27 @@ int runBuild(const BuildOptions& o) {
         hist = acquire(o.acquire, !o.json).file;
     }
     size_t kept = 0;
-    const Manifold m = reduceHistogram(hist, o.reduce, o.acquire.seed, o.acquire.threads, !o.json, &kept);
+    const Manifold m =
+        reduceHistogram(hist, o.reduce, o.acquire.seed, o.acquire.threads, !o.json, &kept);
     files::writeCmf(o.out, m);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto bytes = std::filesystem::file_size(o.out);
     if (o.json) {
         fmt::print("{}\n", nlohmann::json({{"output", o.out},
-                                            {"class", o.reduce.className},
-                                            {"method", o.reduce.method},
-                                            {"dim", o.reduce.dim},
-                                            {"inputs", hist.images},
-                                            {"kept_colours", kept},
-                                            {"bytes", bytes},
-                                            {"seconds", seconds}})
+                                           {"class", o.reduce.className},
+                                           {"method", o.reduce.method},
+                                           {"dim", o.reduce.dim},
+                                           {"inputs", hist.images},
+                                           {"kept_colours", kept},
+                                           {"bytes", bytes},
+                                           {"seconds", seconds}})
                                .dump(2));
     } else {
-        fmt::print("{}: {} {}D manifold of '{}' from {} inputs ({} colours kept), {} bytes, {:.2f} s\n", o.out,
-                   o.reduce.method, o.reduce.dim, o.reduce.className, hist.images, kept, bytes, seconds);
+        fmt::print(
+            "{}: {} {}D manifold of '{}' from {} inputs ({} colours kept), {} bytes, {:.2f} s\n",
+            o.out, o.reduce.method, o.reduce.dim, o.reduce.className, hist.images, kept, bytes,
+            seconds);
     }
     return 0;
 }
@@ -136,7 +147,8 @@ int runBuild(const BuildOptions& o) {
 }  // namespace
 
 void addManifoldVerb(CLI::App& app, ExitCode& exit) {
-    auto* verb = app.add_subcommand("manifold", "Learn colour manifolds of a class from images (thesis ch. 7) and use them");
+    auto* verb = app.add_subcommand(
+        "manifold", "Learn colour manifolds of a class from images (thesis ch. 7) and use them");
     verb->require_subcommand(1);
     verb->footer(
         "Examples:\n"
@@ -149,18 +161,23 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
 
     {
         auto o = std::make_shared<HistogramOptions>();
-        auto* cmd = verb->add_subcommand("histogram", "Sample images into a histogram file (.cmh), e.g. one shard of a collection");
-        cmd->add_option("inputs", o->acquire.inputs, "Images, folders or list files (@list.txt)")->required();
+        auto* cmd = verb->add_subcommand(
+            "histogram",
+            "Sample images into a histogram file (.cmh), e.g. one shard of a collection");
+        cmd->add_option("inputs", o->acquire.inputs, "Images, folders or list files (@list.txt)")
+            ->required();
         cmd->add_option("-o,--output", o->out, "Histogram file to write (.cmh)")->required();
         addAcquireOptions(cmd, o->acquire);
         cmd->add_flag("--json", o->json, "Report per image as JSON on stdout");
-        cmd->footer("Examples:\n  appear manifold histogram photos/ -o all.cmh\n"
-                    "  appear manifold histogram @list.txt --shard 3/16 -o shard3.cmh --masks-out masks/");
+        cmd->footer(
+            "Examples:\n  appear manifold histogram photos/ -o all.cmh\n"
+            "  appear manifold histogram @list.txt --shard 3/16 -o shard3.cmh --masks-out masks/");
         cmd->callback([o, &exit] { exit.value = runHistogram(*o); });
     }
     {
         auto o = std::make_shared<MergeOptions>();
-        auto* cmd = verb->add_subcommand("merge", "Add histogram shards made with the same settings");
+        auto* cmd =
+            verb->add_subcommand("merge", "Add histogram shards made with the same settings");
         cmd->add_option("shards", o->shards, "Histogram files (.cmh)")->required();
         cmd->add_option("-o,--output", o->out, "Merged histogram (.cmh)")->required();
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
@@ -169,15 +186,20 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
     }
     {
         auto o = std::make_shared<BuildOptions>();
-        auto* cmd = verb->add_subcommand("build", "Build a manifold (.cmf) from images or histogram files");
-        cmd->add_option("inputs", o->acquire.inputs, "Images, folders, list files, or .cmh histograms")->required();
+        auto* cmd =
+            verb->add_subcommand("build", "Build a manifold (.cmf) from images or histogram files");
+        cmd->add_option("inputs", o->acquire.inputs,
+                        "Images, folders, list files, or .cmh histograms")
+            ->required();
         addReduceOptions(cmd, o->reduce);
         cmd->add_option("-o,--output", o->out, "Manifold file to write (.cmf)")->required();
         addAcquireOptions(cmd, o->acquire);
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
-        cmd->footer("Examples:\n  appear manifold build bananas/ --class banana -o banana.cmf\n"
-                    "  appear manifold build skin/*.png --class skin --dim 2 --method mds --space lab -o skin.cmf\n"
-                    "  appear manifold build all.cmh --class sky --method pca -o sky-pca.cmf");
+        cmd->footer(
+            "Examples:\n  appear manifold build bananas/ --class banana -o banana.cmf\n"
+            "  appear manifold build skin/*.png --class skin --dim 2 --method mds --space lab -o "
+            "skin.cmf\n"
+            "  appear manifold build all.cmh --class sky --method pca -o sky-pca.cmf");
         cmd->callback([o, &exit] { exit.value = runBuild(*o); });
     }
     addManifoldViewVerbs(*verb, exit);

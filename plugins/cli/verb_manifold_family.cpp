@@ -31,8 +31,10 @@ struct FamilyOptions {
 
 int runFamily(const FamilyOptions& o) {
     const std::filesystem::path index(o.out);
-    if (index.extension() != ".json") throw InputError(o.out + ": the family index must end in .json");
-    if (!o.picture.empty() && !oiio::canWriteFormat(o.picture)) throw InputError(o.picture + ": no image writer for this extension");
+    if (index.extension() != ".json")
+        throw InputError(o.out + ": the family index must end in .json");
+    if (!o.picture.empty() && !oiio::canWriteFormat(o.picture))
+        throw InputError(o.picture + ": no image writer for this extension");
     files::requireOutputFolder(o.out);
     std::vector<files::FamilyMemberEntry> entries;
     std::vector<double> ts;
@@ -41,9 +43,11 @@ int runFamily(const FamilyOptions& o) {
         const std::string& spec = o.members[i];
         const size_t colon = spec.find(':');
         char* end = nullptr;
-        const double t = colon == std::string::npos ? NAN : std::strtod(spec.substr(0, colon).c_str(), &end);
+        const double t =
+            colon == std::string::npos ? NAN : std::strtod(spec.substr(0, colon).c_str(), &end);
         if (colon == std::string::npos || !std::isfinite(t) || *end != '\0')
-            throw InputError("--member '" + spec + "': expected T:INPUT[,INPUT...], e.g. 0.25:sunrise.exr");
+            throw InputError("--member '" + spec +
+                             "': expected T:INPUT[,INPUT...], e.g. 0.25:sunrise.exr");
         AcquireOptions a = o.acquire;
         a.inputs.clear();
         std::string rest = spec.substr(colon + 1);
@@ -70,13 +74,20 @@ int runFamily(const FamilyOptions& o) {
     // run wrote: a family is complete or absent.
     AllOrNothing written;
     for (size_t i = 0; i < entries.size(); ++i)
-        written.write((index.parent_path() / entries[i].file).string(), [&](const std::string& p) { files::writeCmf(p, ms[i]); });
-    if (!o.picture.empty()) written.write(o.picture, [&](const std::string& p) { oiio::writeImage(p, renderFamily(family, 256, 128)); });
-    written.write(o.out, [&](const std::string& p) { files::writeFileAtomic(p, files::encodeFamily(o.reduce.className, entries)); });
+        written.write((index.parent_path() / entries[i].file).string(),
+                      [&](const std::string& p) { files::writeCmf(p, ms[i]); });
+    if (!o.picture.empty())
+        written.write(o.picture, [&](const std::string& p) {
+            oiio::writeImage(p, renderFamily(family, 256, 128));
+        });
+    written.write(o.out, [&](const std::string& p) {
+        files::writeFileAtomic(p, files::encodeFamily(o.reduce.className, entries));
+    });
     written.commit();
     if (o.json) {
         nlohmann::json members = nlohmann::json::array();
-        for (const auto& e : entries) members.push_back({{"t", e.t}, {"file", e.file}, {"inputs", e.inputs.size()}});
+        for (const auto& e : entries)
+            members.push_back({{"t", e.t}, {"file", e.file}, {"inputs", e.inputs.size()}});
         fmt::print("{}\n", nlohmann::json({{"output", o.out}, {"members", members}}).dump(2));
     } else {
         fmt::print("{}: family of {} members\n", o.out, entries.size());
@@ -90,7 +101,8 @@ struct AtOptions {
 };
 
 int runAt(const AtOptions& o) {
-    if (std::filesystem::path(o.out).extension() != ".cmf") throw InputError(o.out + ": the output must end in .cmf");
+    if (std::filesystem::path(o.out).extension() != ".cmf")
+        throw InputError(o.out + ": the output must end in .cmf");
     files::requireNotAnInput(o.out, {o.family}, false);
     const ManifoldFamily family = files::readFamily(o.family);
     files::writeCmf(o.out, family.at(o.t));
@@ -103,22 +115,31 @@ int runAt(const AtOptions& o) {
 void addManifoldFamilyVerbs(CLI::App& verb, ExitCode& exit) {
     {
         auto o = std::make_shared<FamilyOptions>();
-        auto* cmd = verb.add_subcommand("family", "Build a family of manifolds, one per parameter value (time of day, season...)");
-        cmd->add_option("--member", o->members, "T:INPUT[,INPUT...] (repeat per member)")->required();
-        cmd->add_option("-o,--output", o->out, "Family index (.json); members are written beside it")->required();
-        cmd->add_option("--picture", o->picture, "Write the family as a picture (parameter across, manifold down)");
+        auto* cmd = verb.add_subcommand(
+            "family",
+            "Build a family of manifolds, one per parameter value (time of day, season...)");
+        cmd->add_option("--member", o->members, "T:INPUT[,INPUT...] (repeat per member)")
+            ->required();
+        cmd->add_option("-o,--output", o->out,
+                        "Family index (.json); members are written beside it")
+            ->required();
+        cmd->add_option("--picture", o->picture,
+                        "Write the family as a picture (parameter across, manifold down)");
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
         addReduceOptions(cmd, o->reduce);
         addAcquireOptions(cmd, o->acquire);
-        cmd->footer("Example (sky over a day, from equirectangular environment maps):\n"
-                    "  appear manifold family --class sky --method mds --mask none --region top \\\n"
-                    "    --member 0:night.exr --member 0.25:sunrise.exr --member 0.5:courtyard.exr --member 0.75:sunset.exr \\\n"
-                    "    -o sky.json --picture sky-family.png");
+        cmd->footer(
+            "Example (sky over a day, from equirectangular environment maps):\n"
+            "  appear manifold family --class sky --method mds --mask none --region top \\\n"
+            "    --member 0:night.exr --member 0.25:sunrise.exr --member 0.5:courtyard.exr "
+            "--member 0.75:sunset.exr \\\n"
+            "    -o sky.json --picture sky-family.png");
         cmd->callback([o, &exit] { exit.value = runFamily(*o); });
     }
     {
         auto o = std::make_shared<AtOptions>();
-        auto* cmd = verb.add_subcommand("family-at", "Interpolate a family's manifold at a parameter value");
+        auto* cmd = verb.add_subcommand("family-at",
+                                        "Interpolate a family's manifold at a parameter value");
         cmd->add_option("family", o->family, "Family index (.json)")->required();
         cmd->add_option("--at", o->t, "Parameter value")->required();
         cmd->add_option("-o,--output", o->out, "Manifold to write (.cmf)")->required();

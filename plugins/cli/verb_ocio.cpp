@@ -11,16 +11,16 @@
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
 #include <appear/files/output_guard.h>
-#include <appear/oiio/image_io.h>
 #include <appear/ocio/Bake.h>
 #include <appear/ocio/Config.h>
 #include <appear/ocio/ManifoldTransform.h>
+#include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 #include <appear/util/timer.h>
 
-#include "batch.h"
 #include "all_or_nothing.h"
+#include "batch.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -37,19 +37,24 @@ struct LookOptions {
 
 void addLookOptions(CLI::App* cmd, LookOptions& o) {
     cmd->add_option("--style", o.style, "project | shift | encode | decode")
-        ->check(CLI::IsMember({"project", "shift", "encode", "decode"}))->capture_default_str();
+        ->check(CLI::IsMember({"project", "shift", "encode", "decode"}))
+        ->capture_default_str();
     cmd->add_option("--strength", o.strength, "project: fraction of the way to the manifold, 0..1")
         ->capture_default_str();
     cmd->add_flag("--keep-lightness", o.keepLightness, "project: move chroma and hue only");
     cmd->add_option("--radius", o.radius,
-                    "project/shift: only colours within this CIEDE2000 distance change (fading from radius/2; 0 = all). "
-                    "Larger radii pull colours farther from the manifold, which a baked table follows less closely")
+                    "project/shift: only colours within this CIEDE2000 distance change (fading "
+                    "from radius/2; 0 = all). "
+                    "Larger radii pull colours farther from the manifold, which a baked table "
+                    "follows less closely")
         ->capture_default_str();
     cmd->add_option("--softness", o.softness,
-                    "project: CIEDE2000 over which nearly equally near parts of the manifold are blended, so the look "
+                    "project: CIEDE2000 over which nearly equally near parts of the manifold are "
+                    "blended, so the look "
                     "is smooth (0 = the exact nearest colour, which jumps at ties)")
         ->capture_default_str();
-    cmd->add_option("--shift", o.shift, "shift: delta t along the manifold, -1..1")->capture_default_str();
+    cmd->add_option("--shift", o.shift, "shift: delta t along the manifold, -1..1")
+        ->capture_default_str();
     cmd->add_option("--shift2", o.shift2, "shift: delta t2 (2D manifolds)")->capture_default_str();
 }
 
@@ -80,13 +85,15 @@ ocio::ManifoldTransformRcPtr makeTransform(const std::string& path, const LookOp
 
 std::string safeName(const std::string& s) {
     std::string out;
-    for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+    for (char c : s)
+        out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
     return out.empty() ? "manifold" : out;
 }
 
 std::string lookName(const ocio::ManifoldTransform& t, const std::string& path) {
     const std::string cls = t.getManifold().info().className;
-    return safeName(cls.empty() ? fs::path(path).stem().string() : cls) + "_" + ocio::ManifoldStyleToString(t.getStyle());
+    return safeName(cls.empty() ? fs::path(path).stem().string() : cls) + "_" +
+           ocio::ManifoldStyleToString(t.getStyle());
 }
 
 // Files to write, all prepared in memory first, so a failure writes nothing.
@@ -96,7 +103,8 @@ struct PendingFile {
 
 void writeAll(const std::vector<PendingFile>& files) {
     AllOrNothing out;
-    for (const PendingFile& f : files) out.write(f.path, [&](const std::string& p) { files::writeFileAtomic(p, f.bytes); });
+    for (const PendingFile& f : files)
+        out.write(f.path, [&](const std::string& p) { files::writeFileAtomic(p, f.bytes); });
     out.commit();
 }
 
@@ -110,9 +118,11 @@ struct BakeVerbOptions {
 };
 
 int runBake(const BakeVerbOptions& o, bool withBase) {
-    if (o.outDir.empty()) throw InputError("-o/--out-dir: give the folder to write the LUTs and config.ocio into");
+    if (o.outDir.empty())
+        throw InputError("-o/--out-dir: give the folder to write the LUTs and config.ocio into");
     std::error_code ec;
-    if (!fs::is_directory(o.outDir, ec)) throw InputError(o.outDir + ": the output folder does not exist");
+    if (!fs::is_directory(o.outDir, ec))
+        throw InputError(o.outDir + ": the output folder does not exist");
     ocio::BakeOptions bo;
     bo.size = o.size;
     bo.shaperSize = o.shaperSize;
@@ -139,29 +149,40 @@ int runBake(const BakeVerbOptions& o, bool withBase) {
         const std::string name = lookName(*t, path);
         Timer timer;
         const LookTable table = ocioCall(path, [&] { return ocio::TabulateTransform(*t, bo); });
-        const std::string desc = fmt::format("{} ({} {}D): {}", t->getManifold().info().className,
-                                             toString(t->getManifold().info().method), t->getManifold().dim(),
-                                             t->resolvedParams().toString());
+        const std::string desc =
+            fmt::format("{} ({} {}D): {}", t->getManifold().info().className,
+                        toString(t->getManifold().info().method), t->getManifold().dim(),
+                        t->resolvedParams().toString());
         auto group = ocio::TableToTransforms(table, bo, desc);
-        ocio::BakedLook look{name, name + ".clf", desc, t->getStyle() != ocio::MANIFOLD_STYLE_ENCODE, ""};
-        pending.push_back({o.outDir + "/" + look.file, ocioCall(name, [&] { return ocio::WriteCLF(group); })});
+        ocio::BakedLook look{name, name + ".clf", desc,
+                             t->getStyle() != ocio::MANIFOLD_STYLE_ENCODE, ""};
+        pending.push_back(
+            {o.outDir + "/" + look.file, ocioCall(name, [&] { return ocio::WriteCLF(group); })});
         if (t->getStyle() == ocio::MANIFOLD_STYLE_ENCODE) {
             auto inv = t->createEditableCopy();
             inv->setStyle(ocio::MANIFOLD_STYLE_DECODE);
-            const LookTable back = ocioCall(path, [&] { return ocio::TabulateTransform(*inv, bo); });
+            const LookTable back =
+                ocioCall(path, [&] { return ocio::TabulateTransform(*inv, bo); });
             look.inverseFile = lookName(*inv, path) + ".clf";
-            pending.push_back({o.outDir + "/" + look.inverseFile,
-                               ocioCall(name, [&] { return ocio::WriteCLF(ocio::TableToTransforms(back, bo, desc)); })});
+            pending.push_back({o.outDir + "/" + look.inverseFile, ocioCall(name, [&] {
+                                   return ocio::WriteCLF(ocio::TableToTransforms(back, bo, desc));
+                               })});
         }
         if (wantCube && look.colourToColour)
-            pending.push_back({o.outDir + "/" + name + ".cube", ocio::WriteResolveCube(table, bo, desc)});
-        report.push_back({{"manifold", path}, {"look", name}, {"style", ocio::ManifoldStyleToString(t->getStyle())},
-                          {"size", o.size}, {"seconds", timer.seconds()}});
+            pending.push_back(
+                {o.outDir + "/" + name + ".cube", ocio::WriteResolveCube(table, bo, desc)});
+        report.push_back({{"manifold", path},
+                          {"look", name},
+                          {"style", ocio::ManifoldStyleToString(t->getStyle())},
+                          {"size", o.size},
+                          {"seconds", timer.seconds()}});
         looks.push_back(look);
-        fmt::print(stderr, "bake: {} -> {} ({}^3, {:.1f} s)\n", path, name, o.size, timer.seconds());
+        fmt::print(stderr, "bake: {} -> {} ({}^3, {:.1f} s)\n", path, name, o.size,
+                   timer.seconds());
     }
     OCIO::ConfigRcPtr cfg = ocioCall(withBase ? o.base : "config", [&] {
-        return withBase ? ocio::AddManifoldLooks(base, looks, o.linearSpace) : ocio::CreateManifoldConfig(looks);
+        return withBase ? ocio::AddManifoldLooks(base, looks, o.linearSpace)
+                        : ocio::CreateManifoldConfig(looks);
     });
     if (withBase) {
         // The base's own relative LUT paths resolve against its folder: keep them reachable.
@@ -182,8 +203,9 @@ int runBake(const BakeVerbOptions& o, bool withBase) {
     if (o.json) {
         fmt::print("{}\n", nlohmann::json{{"config", cfgPath}, {"looks", report}}.dump(2));
     } else {
-        fmt::print("wrote {} ({} look{}) and {} LUT file{} in {}\n", cfgPath, looks.size(), looks.size() == 1 ? "" : "s",
-                   pending.size() - 1, pending.size() == 2 ? "" : "s", o.outDir);
+        fmt::print("wrote {} ({} look{}) and {} LUT file{} in {}\n", cfgPath, looks.size(),
+                   looks.size() == 1 ? "" : "s", pending.size() - 1, pending.size() == 2 ? "" : "s",
+                   o.outDir);
     }
     return 0;
 }
@@ -199,15 +221,17 @@ struct ApplyVerbOptions {
 int runApply(const ApplyVerbOptions& o) {
     auto t = makeTransform(o.manifold, o.look);
     const auto processor = ocioCall(o.manifold, [&] {
-        return t->getProcessor(o.quality == "table" ? ocio::MANIFOLD_PROCESSOR_TABLE : ocio::MANIFOLD_PROCESSOR_EXACT,
-                               o.tableSize, o.batch.threads);
+        return t->getProcessor(
+            o.quality == "table" ? ocio::MANIFOLD_PROCESSOR_TABLE : ocio::MANIFOLD_PROCESSOR_EXACT,
+            o.tableSize, o.batch.threads);
     });
     const int threadsPerJob = o.batch.threadsPerJob();
     return runBatch("apply", o.batch, "", [&](const std::string& in, const std::string& out) {
         oiio::ReadOptions ro;
         ro.allowNonFinite = true;  // the transform's finite-input policy handles them
         oiio::LoadedImage img = oiio::readImage(in, ro);
-        OCIO::PackedImageDesc desc(img.image.data(), img.image.width(), img.image.height(), img.image.channels());
+        OCIO::PackedImageDesc desc(img.image.data(), img.image.width(), img.image.height(),
+                                   img.image.channels());
         ocioCall(in, [&] { processor->apply(desc, threadsPerJob); });
         oiio::WriteOptions wo;
         wo.dataType = o.dataType;
@@ -219,60 +243,90 @@ int runApply(const ApplyVerbOptions& o) {
 }  // namespace
 
 void addOcioVerb(CLI::App& app, ExitCode& exit) {
-    auto* ocioCmd = app.add_subcommand("ocio", "Manifold looks for OpenColorIO pipelines: bake, config, apply");
+    auto* ocioCmd =
+        app.add_subcommand("ocio", "Manifold looks for OpenColorIO pipelines: bake, config, apply");
     ocioCmd->require_subcommand(1);
 
     auto bake = std::make_shared<BakeVerbOptions>();
     for (bool withBase : {false, true}) {
-        auto* cmd = withBase ? ocioCmd->add_subcommand("config", "Add manifold looks to a copy of an existing config")
-                             : ocioCmd->add_subcommand("bake", "Bake manifold looks into CLF/.cube files and a config.ocio");
+        auto* cmd = withBase
+                        ? ocioCmd->add_subcommand(
+                              "config", "Add manifold looks to a copy of an existing config")
+                        : ocioCmd->add_subcommand(
+                              "bake", "Bake manifold looks into CLF/.cube files and a config.ocio");
         auto o = withBase ? std::make_shared<BakeVerbOptions>() : bake;
-        cmd->add_option("manifolds", o->manifolds, ".cmf files")->required()->check(CLI::ExistingFile);
+        cmd->add_option("manifolds", o->manifolds, ".cmf files")
+            ->required()
+            ->check(CLI::ExistingFile);
         addLookOptions(cmd, o->look);
         cmd->add_option("--size", o->size, "3D LUT nodes per axis (3..129)")->capture_default_str();
         cmd->add_option("--interp", o->interp, "tetrahedral | trilinear")
-            ->check(CLI::IsMember({"tetrahedral", "trilinear"}))->capture_default_str();
-        cmd->add_option("--stops", o->stops, "HDR headroom of the shaper: stops above 1.0 (0 = display range only)")
+            ->check(CLI::IsMember({"tetrahedral", "trilinear"}))
+            ->capture_default_str();
+        cmd->add_option("--stops", o->stops,
+                        "HDR headroom of the shaper: stops above 1.0 (0 = display range only)")
             ->capture_default_str();
         cmd->add_option("--shaper-size", o->shaperSize, "1D shaper entries")->capture_default_str();
-        cmd->add_option("--format", o->formats, "clf and/or cube")->delimiter(',')
-            ->check(CLI::IsMember({"clf", "cube"}))->capture_default_str();
-        cmd->add_option("-o,--out-dir", o->outDir, "Folder for the LUTs and config.ocio (must exist)")->required();
-        cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+        cmd->add_option("--format", o->formats, "clf and/or cube")
+            ->delimiter(',')
+            ->check(CLI::IsMember({"clf", "cube"}))
+            ->capture_default_str();
+        cmd->add_option("-o,--out-dir", o->outDir,
+                        "Folder for the LUTs and config.ocio (must exist)")
+            ->required();
+        cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")
+            ->check(CLI::NonNegativeNumber);
         cmd->add_flag("--json", o->json, "Print a JSON report");
         if (withBase) {
-            cmd->add_option("--base", o->base, "The config to extend (left untouched)")->required()->check(CLI::ExistingFile);
-            cmd->add_option("--linear-space", o->linearSpace,
-                            "The base's scene-linear Rec.709 colour space (default: its scene_linear role)");
-            cmd->footer("Examples:\n  appear ocio config banana.cmf --base studio/config.ocio -o out/\n"
-                        "  appear ocio config sky.cmf --style shift --shift 0.2 --base studio.ocio "
-                        "--linear-space 'lin_rec709' -o out/");
+            cmd->add_option("--base", o->base, "The config to extend (left untouched)")
+                ->required()
+                ->check(CLI::ExistingFile);
+            cmd->add_option(
+                "--linear-space", o->linearSpace,
+                "The base's scene-linear Rec.709 colour space (default: its scene_linear role)");
+            cmd->footer(
+                "Examples:\n  appear ocio config banana.cmf --base studio/config.ocio -o out/\n"
+                "  appear ocio config sky.cmf --style shift --shift 0.2 --base studio.ocio "
+                "--linear-space 'lin_rec709' -o out/");
         } else {
-            cmd->footer("Examples:\n  appear ocio bake banana.cmf --style project --strength 0.7 -o looks/\n"
-                        "  appear ocio bake banana.cmf --style shift --shift 0.2 --radius 15 --size 33 -o looks/\n"
-                        "  ociocheck --iconfig looks/config.ocio\n"
-                        "  ocioconvert in.exr 'Linear Rec.709' out.exr banana_project");
+            cmd->footer(
+                "Examples:\n  appear ocio bake banana.cmf --style project --strength 0.7 -o "
+                "looks/\n"
+                "  appear ocio bake banana.cmf --style shift --shift 0.2 --radius 15 --size 33 -o "
+                "looks/\n"
+                "  ociocheck --iconfig looks/config.ocio\n"
+                "  ocioconvert in.exr 'Linear Rec.709' out.exr banana_project");
         }
         cmd->callback([o, withBase, &exit] { exit.value = runBake(*o, withBase); });
     }
 
     auto a = std::make_shared<ApplyVerbOptions>();
-    auto* apply = ocioCmd->add_subcommand("apply", "Apply a manifold look directly (exact ManifoldTransform) to images");
+    auto* apply = ocioCmd->add_subcommand(
+        "apply", "Apply a manifold look directly (exact ManifoldTransform) to images");
     apply->add_option("manifold", a->manifold, ".cmf file")->required()->check(CLI::ExistingFile);
     addBatchOptions(apply, a->batch);
     addLookOptions(apply, a->look);
-    apply->add_option("--type", a->dataType, "Output storage: uint8, uint16, half, float (default: by format)")
+    apply
+        ->add_option("--type", a->dataType,
+                     "Output storage: uint8, uint16, half, float (default: by format)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
-    apply->add_option("--quality", a->quality,
-                      "exact: the look per pixel (reference); table: tabulated once, ~600x faster, "
-                      "mean error ~0.1 CIEDE2000 at 65 (docs/ocio.md)")
-        ->check(CLI::IsMember({"exact", "table"}))->capture_default_str();
-    apply->add_option("--table-size", a->tableSize, "Table nodes per axis for --quality table (3..129)")
+    apply
+        ->add_option("--quality", a->quality,
+                     "exact: the look per pixel (reference); table: tabulated once, ~600x faster, "
+                     "mean error ~0.1 CIEDE2000 at 65 (docs/ocio.md)")
+        ->check(CLI::IsMember({"exact", "table"}))
         ->capture_default_str();
-    apply->footer("Examples:\n  appear ocio apply banana.cmf photo.exr --strength 0.7 -o graded.exr\n"
-                  "  appear ocio apply banana.cmf shots/ --style shift --shift 0.2 --out-dir graded/ --jobs 2\n"
-                  "  appear ocio apply banana.cmf plate.exr --quality table --type float -o plate.graded.exr\n"
-                  "Continues past a bad image and exits 1 if any failed.");
+    apply
+        ->add_option("--table-size", a->tableSize,
+                     "Table nodes per axis for --quality table (3..129)")
+        ->capture_default_str();
+    apply->footer(
+        "Examples:\n  appear ocio apply banana.cmf photo.exr --strength 0.7 -o graded.exr\n"
+        "  appear ocio apply banana.cmf shots/ --style shift --shift 0.2 --out-dir graded/ --jobs "
+        "2\n"
+        "  appear ocio apply banana.cmf plate.exr --quality table --type float -o "
+        "plate.graded.exr\n"
+        "Continues past a bad image and exits 1 if any failed.");
     apply->callback([a, &exit] { exit.value = runApply(*a); });
 }
 

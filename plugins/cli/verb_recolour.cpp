@@ -1,7 +1,8 @@
 // appear suggest / stylize: recolouring in a class manifold's coordinates (thesis §7.4.2).
 // suggest writes, per image, a contact sheet of N recolourings of a region at equally spaced
 // manifold positions that keep the region's shading and texture (Fig. 7.32); stylize gives every
-// segment a new seeded position on the manifold (a hue permutation that stays plausible, Fig. 7.33).
+// segment a new seeded position on the manifold (a hue permutation that stays plausible,
+// Fig. 7.33).
 
 #include <filesystem>
 
@@ -23,11 +24,15 @@ namespace {
 namespace fs = std::filesystem;
 
 // The recoloured RGB with the input's alpha put back.
-Image withInputAlpha(const Image& rgb, const Image& input) { return withColourOf(input, rgb); }
+Image withInputAlpha(const Image& rgb, const Image& input) {
+    return withColourOf(input, rgb);
+}
 
 std::string numbered(const std::string& out, int k) {
     const fs::path p(out);
-    return (p.parent_path() / (p.stem().string() + "." + std::to_string(k) + p.extension().string())).string();
+    return (p.parent_path() /
+            (p.stem().string() + "." + std::to_string(k) + p.extension().string()))
+        .string();
 }
 
 struct SuggestOptions {
@@ -47,10 +52,15 @@ int runSuggest(const SuggestOptions& o) {
         const std::vector<float> weight = readRegionWeights(o.masks, in, img.image);
         const ChromaLayers layers = analyseChroma(img.image, coords, threads);
         std::vector<Image> recoloured;
-        for (double t : targets) recoloured.push_back(withInputAlpha(recolour(layers, coords, regionMoves(layers, weight, t), threads), img.image));
+        for (double t : targets)
+            recoloured.push_back(withInputAlpha(
+                recolour(layers, coords, regionMoves(layers, weight, t), threads), img.image));
         std::vector<SheetTile> tiles = {{img.image, std::nullopt}};
-        for (size_t k = 0; k < targets.size(); ++k) tiles.push_back({recoloured[k], m.evaluateLinear(targets[k])});
-        oiio::writeImage(out, contactSheet(tiles, o.columns > 0 ? o.columns : int(std::min<size_t>(tiles.size(), 5))));
+        for (size_t k = 0; k < targets.size(); ++k)
+            tiles.push_back({recoloured[k], m.evaluateLinear(targets[k])});
+        oiio::writeImage(
+            out, contactSheet(tiles,
+                              o.columns > 0 ? o.columns : int(std::min<size_t>(tiles.size(), 5))));
         BatchResult r;
         if (o.each)
             for (size_t k = 0; k < recoloured.size(); ++k) {
@@ -62,7 +72,8 @@ int runSuggest(const SuggestOptions& o) {
         r.row["region_pixels"] = weight.empty() ? size_t(img.image.pixelCount()) : region;
         r.row["region_position"] = medianPosition(layers, weight);
         r.row["targets"] = targets;
-        r.summary = fmt::format("{} recolourings of a region at t = {:.2f}", targets.size(), r.row["region_position"].get<double>());
+        r.summary = fmt::format("{} recolourings of a region at t = {:.2f}", targets.size(),
+                                r.row["region_position"].get<double>());
         return r;
     });
 }
@@ -76,70 +87,105 @@ struct StylizeOptions {
 
 // A label image's distinct values as segments (0 and transparent pixels: not stylized).
 Segments readLabels(const std::string& folder, const std::string& image, const Image& img) {
-    return segmentsFromLabels(readRegionWeights(folder, image, img), readClassMask("auto", image, img));
+    return segmentsFromLabels(readRegionWeights(folder, image, img),
+                              readClassMask("auto", image, img));
 }
 
 int runStylize(const StylizeOptions& o) {
     const Manifold m = files::readCmf(o.manifold);
     const ChromaCoordinates coords(m);
     const int threads = o.batch.threadsPerJob();
-    return runBatch("stylize", o.batch, o.variants > 1 ? ".png" : "", [&](const std::string& in, const std::string& out) {
-        const oiio::LoadedImage img = oiio::readImage(in);
-        const ChromaLayers layers = analyseChroma(img.image, coords, threads);
-        const Segments seg = o.labels.empty() ? segmentByPosition(layers, readClassMask("auto", in, img.image), o.segments)
-                                              : readLabels(o.labels, in, img.image);
-        std::vector<Image> variants;
-        for (int k = 0; k < o.variants; ++k)
-            variants.push_back(withInputAlpha(
-                recolour(layers, coords, stylizeMoves(layers, seg.labels, seg.count, o.seed + uint64_t(k)), threads), img.image));
-        if (o.variants == 1) oiio::writeImage(out, variants[0]);
-        else {
-            std::vector<SheetTile> tiles = {{img.image, std::nullopt}};
-            for (const Image& v : variants) tiles.push_back({v, std::nullopt});
-            oiio::writeImage(out, contactSheet(tiles, int(tiles.size())));
-        }
-        BatchResult r;
-        r.row["segments"] = seg.count;
-        r.row["seeds"] = nlohmann::json::array();
-        for (int k = 0; k < o.variants; ++k) r.row["seeds"].push_back(o.seed + uint64_t(k));
-        r.summary = fmt::format("{} segments, {} variant{}", seg.count, o.variants, o.variants == 1 ? "" : "s");
-        return r;
-    });
+    return runBatch(
+        "stylize", o.batch, o.variants > 1 ? ".png" : "",
+        [&](const std::string& in, const std::string& out) {
+            const oiio::LoadedImage img = oiio::readImage(in);
+            const ChromaLayers layers = analyseChroma(img.image, coords, threads);
+            const Segments seg =
+                o.labels.empty()
+                    ? segmentByPosition(layers, readClassMask("auto", in, img.image), o.segments)
+                    : readLabels(o.labels, in, img.image);
+            std::vector<Image> variants;
+            for (int k = 0; k < o.variants; ++k)
+                variants.push_back(withInputAlpha(
+                    recolour(layers, coords,
+                             stylizeMoves(layers, seg.labels, seg.count, o.seed + uint64_t(k)),
+                             threads),
+                    img.image));
+            if (o.variants == 1)
+                oiio::writeImage(out, variants[0]);
+            else {
+                std::vector<SheetTile> tiles = {{img.image, std::nullopt}};
+                for (const Image& v : variants) tiles.push_back({v, std::nullopt});
+                oiio::writeImage(out, contactSheet(tiles, int(tiles.size())));
+            }
+            BatchResult r;
+            r.row["segments"] = seg.count;
+            r.row["seeds"] = nlohmann::json::array();
+            for (int k = 0; k < o.variants; ++k) r.row["seeds"].push_back(o.seed + uint64_t(k));
+            r.summary = fmt::format("{} segments, {} variant{}", seg.count, o.variants,
+                                    o.variants == 1 ? "" : "s");
+            return r;
+        });
 }
 
 }  // namespace
 
 void addRecolourVerbs(CLI::App& app, ExitCode& exit) {
-    auto* s = app.add_subcommand("suggest", "Recolouring suggestions: a region at equally spaced manifold positions, as a contact sheet");
+    auto* s = app.add_subcommand("suggest",
+                                 "Recolouring suggestions: a region at equally spaced manifold "
+                                 "positions, as a contact sheet");
     auto o = std::make_shared<SuggestOptions>();
     addBatchOptions(s, o->batch);
-    s->add_option("--class", o->manifold, "The class manifold (.cmf)")->required()->check(CLI::ExistingFile);
-    s->add_option("--mask", o->masks, "The region: auto (alpha, else all), all, or a folder of masks named like the images")
+    s->add_option("--class", o->manifold, "The class manifold (.cmf)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    s->add_option(
+         "--mask", o->masks,
+         "The region: auto (alpha, else all), all, or a folder of masks named like the images")
         ->capture_default_str();
-    s->add_option("-n,--count", o->count, "Recolourings per image (1..1024)")->check(CLI::Range(1, 1024))->capture_default_str();
-    s->add_option("--columns", o->columns, "Tiles per row of the sheet (0: up to 5)")->check(CLI::NonNegativeNumber);
+    s->add_option("-n,--count", o->count, "Recolourings per image (1..1024)")
+        ->check(CLI::Range(1, 1024))
+        ->capture_default_str();
+    s->add_option("--columns", o->columns, "Tiles per row of the sheet (0: up to 5)")
+        ->check(CLI::NonNegativeNumber);
     s->add_flag("--each", o->each, "Also write each recolouring as OUT.K.png");
-    s->footer("Examples:\n  appear suggest apple.png --class apples.cmf -n 8 -o apple-gallery.png\n"
-              "  appear suggest shots/ --class skin.cmf --mask masks/ --out-dir galleries/ --each --jobs 2\n"
-              "The sheet shows the original first, then each recolouring over a strip of the manifold colour it aims at.\n"
-              "Lightness, shading and texture are the image's own; only the region's position on the manifold moves.");
+    s->footer(
+        "Examples:\n  appear suggest apple.png --class apples.cmf -n 8 -o apple-gallery.png\n"
+        "  appear suggest shots/ --class skin.cmf --mask masks/ --out-dir galleries/ --each --jobs "
+        "2\n"
+        "The sheet shows the original first, then each recolouring over a strip of the manifold "
+        "colour it aims at.\n"
+        "Lightness, shading and texture are the image's own; only the region's position on the "
+        "manifold moves.");
     s->callback([o, &exit] { exit.value = runSuggest(*o); });
 
-    auto* y = app.add_subcommand("stylize", "Stylization: a new seeded manifold position for every segment (hue permutation)");
+    auto* y = app.add_subcommand(
+        "stylize",
+        "Stylization: a new seeded manifold position for every segment (hue permutation)");
     auto so = std::make_shared<StylizeOptions>();
     addBatchOptions(y, so->batch);
-    y->add_option("--class", so->manifold, "The class manifold (.cmf)")->required()->check(CLI::ExistingFile);
-    y->add_option("--labels", so->labels, "A folder of label images named like the images (one value per segment, 0 = keep)");
-    y->add_option("--segments", so->segments, "Without --labels: position bins of the automatic segmentation (1..64; 1: each connected opaque object is a segment)")
+    y->add_option("--class", so->manifold, "The class manifold (.cmf)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    y->add_option(
+        "--labels", so->labels,
+        "A folder of label images named like the images (one value per segment, 0 = keep)");
+    y->add_option("--segments", so->segments,
+                  "Without --labels: position bins of the automatic segmentation (1..64; 1: each "
+                  "connected opaque object is a segment)")
         ->check(CLI::Range(1, 64))
         ->capture_default_str();
     y->add_option("--seed", so->seed, "Seed of the new positions")->capture_default_str();
-    y->add_option("--variants", so->variants, "Stylizations per image (seeds SEED, SEED+1...); > 1 writes a contact sheet")
+    y->add_option("--variants", so->variants,
+                  "Stylizations per image (seeds SEED, SEED+1...); > 1 writes a contact sheet")
         ->check(CLI::Range(1, 64))
         ->capture_default_str();
-    y->footer("Examples:\n  appear stylize fruit-bowl.png --class apples.cmf --seed 3 -o styled.png\n"
-              "  appear stylize shots/ --class apples.cmf --labels segments/ --variants 3 --out-dir styled/\n"
-              "The same seed gives the same result. Transparent pixels and label 0 are left as they are.");
+    y->footer(
+        "Examples:\n  appear stylize fruit-bowl.png --class apples.cmf --seed 3 -o styled.png\n"
+        "  appear stylize shots/ --class apples.cmf --labels segments/ --variants 3 --out-dir "
+        "styled/\n"
+        "The same seed gives the same result. Transparent pixels and label 0 are left as they "
+        "are.");
     y->callback([so, &exit] { exit.value = runStylize(*so); });
 }
 

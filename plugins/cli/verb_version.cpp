@@ -1,8 +1,8 @@
 // appear version: appear's version and the version of every library it links.
 
+#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
-#include <OpenImageIO/imageio.h>
 
 #ifdef APPEAR_HAVE_OCIO
 #include <OpenColorIO/OpenColorIO.h>
@@ -37,7 +37,8 @@ std::vector<std::pair<std::string, std::string>> linkedLibraries() {
     libs.emplace_back("VTK", "not built (APPEAR_WITH_VTK=OFF)");
 #endif
 #ifdef APPEAR_HAVE_OPENMESH
-    libs.emplace_back("OpenMesh", fmt::format("{}.{}", (OM_VERSION >> 16) & 0xff, (OM_VERSION >> 8) & 0xff));
+    libs.emplace_back("OpenMesh",
+                      fmt::format("{}.{}", (OM_VERSION >> 16) & 0xff, (OM_VERSION >> 8) & 0xff));
 #else
     libs.emplace_back("OpenMesh", "not built (APPEAR_WITH_OPENMESH=OFF)");
 #endif

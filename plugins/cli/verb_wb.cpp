@@ -10,12 +10,12 @@
 #include <appear/balance/baselines.h>
 #include <appear/balance/evaluation.h>
 #include <appear/balance/on_manifold.h>
-#include <appear/manifold/acquire.h>
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
 #include <appear/files/spectra_mat.h>
-#include <appear/oiio/image_io.h>
+#include <appear/manifold/acquire.h>
 #include <appear/ocio/Bake.h>
+#include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
 #include <appear/util/timer.h>
 
@@ -35,7 +35,8 @@ struct ClassSpec {
 ClassSpec parseClass(const std::string& text) {
     const size_t eq = text.find('=');
     ClassSpec c{text.substr(0, eq), eq == std::string::npos ? "auto" : text.substr(eq + 1)};
-    if (c.cmf.empty() || c.masks.empty()) throw InputError("--class '" + text + "': expected M.cmf or M.cmf=MASKS");
+    if (c.cmf.empty() || c.masks.empty())
+        throw InputError("--class '" + text + "': expected M.cmf or M.cmf=MASKS");
     return c;
 }
 
@@ -51,15 +52,18 @@ int runWb(const WbOptions& o) {
     const bool onManifold = o.method == "on-manifold";
     const BaselineMethod fallback = parseBaselineMethod(o.fallback);
     const BaselineMethod baseline = onManifold ? fallback : parseBaselineMethod(o.method);
-    if (onManifold && o.classes.empty()) throw InputError("--method on-manifold needs at least one --class M.cmf");
+    if (onManifold && o.classes.empty())
+        throw InputError("--method on-manifold needs at least one --class M.cmf");
     const int threads = o.batch.threadsPerJob();
     std::vector<ClassSpec> specs;
     std::vector<std::unique_ptr<OnManifoldClass>> tables;
     for (const std::string& c : o.classes) {
         specs.push_back(parseClass(c));
-        tables.push_back(std::make_unique<OnManifoldClass>(files::readCmf(specs.back().cmf), OnManifoldParams{}, o.batch.threads));
+        tables.push_back(std::make_unique<OnManifoldClass>(files::readCmf(specs.back().cmf),
+                                                           OnManifoldParams{}, o.batch.threads));
     }
-    const IlluminantPrior prior = o.prior == "locus" ? lightLocusRec709(o.priorWeight) : IlluminantPrior{};
+    const IlluminantPrior prior =
+        o.prior == "locus" ? lightLocusRec709(o.priorWeight) : IlluminantPrior{};
     return runBatch("wb", o.batch, "", [&](const std::string& in, const std::string& out) {
         oiio::LoadedImage img = oiio::readImage(in);
         Timer timer;
@@ -68,7 +72,8 @@ int runWb(const WbOptions& o) {
         bool usedFallback = !onManifold;
         if (onManifold) {
             std::vector<ClassPixels> cp;
-            for (size_t c = 0; c < specs.size(); ++c) cp.push_back({tables[c].get(), readClassMask(specs[c].masks, in, img.image)});
+            for (size_t c = 0; c < specs.size(); ++c)
+                cp.push_back({tables[c].get(), readClassMask(specs[c].masks, in, img.image)});
             const OnManifoldEstimate e = estimateOnManifold(img.image, cp, threads, prior);
             r.row["prior"] = prior.active() ? o.prior : "none";
             r.row["class_pixels"] = e.usedPixels;
@@ -95,18 +100,22 @@ int runWb(const WbOptions& o) {
         oiio::writeImage(out, img.image, wo);
         if (o.clf) {
             const std::string clf = fs::path(out).replace_extension(".wb.clf").string();
-            files::writeFileAtomic(clf, ocio::WriteCLF(ocio::WhiteBalanceToTransforms(n, "appear wb of " + fs::path(in).filename().string())));
+            files::writeFileAtomic(clf,
+                                   ocio::WriteCLF(ocio::WhiteBalanceToTransforms(
+                                       n, "appear wb of " + fs::path(in).filename().string())));
             r.row["clf"] = clf;
         }
         r.row["seconds"] = timer.seconds();
-        r.summary = fmt::format("{}, illuminant {:.3f} {:.3f} {:.3f}", r.row["method"].get<std::string>(), n.r, n.g, n.b);
+        r.summary = fmt::format("{}, illuminant {:.3f} {:.3f} {:.3f}",
+                                r.row["method"].get<std::string>(), n.r, n.g, n.b);
         return r;
     });
 }
 
 struct EvalOptions {
-    std::string spectra, label = "skin", background = "sur_nickerson.mat", illuminants = "spd_houser.mat",
-                camera = "T_DCS200.mat", canonical = "spd_D65.mat", csv;
+    std::string spectra, label = "skin", background = "sur_nickerson.mat",
+                         illuminants = "spd_houser.mat", camera = "T_DCS200.mat",
+                         canonical = "spd_D65.mat", csv;
     int scenes = 200, dim = 1, threads = 0;
     double priorWeight = IlluminantPrior::kDefaultWeight;
     uint64_t seed = 1;
@@ -114,102 +123,147 @@ struct EvalOptions {
 };
 
 int runEvaluate(const EvalOptions& o) {
-    auto read = [&](const std::string& name) { return files::readSpectralMat((fs::path(o.spectra) / name).string()); };
+    auto read = [&](const std::string& name) {
+        return files::readSpectralMat((fs::path(o.spectra) / name).string());
+    };
     const SpectralSet all = read("sur_vrhel.mat");
     const SpectralSet cls = spectraLabelled(all, o.label);
-    if (cls.spectra.size() < 2) throw InputError("sur_vrhel.mat: fewer than two spectra labelled '" + o.label + "'");
+    if (cls.spectra.size() < 2)
+        throw InputError("sur_vrhel.mat: fewer than two spectra labelled '" + o.label + "'");
     EvaluationParams ep;
     ep.scenes = o.scenes;
     ep.seed = o.seed;
     ep.reduction.dim = o.dim;
     ep.priorWeight = o.priorWeight;
     Timer timer;
-    const Evaluation ev = evaluateWhiteBalance(cls, read(o.background), read(o.illuminants), read(o.canonical), read(o.camera), ep,
-                                               o.threads);
+    const Evaluation ev = evaluateWhiteBalance(cls, read(o.background), read(o.illuminants),
+                                               read(o.canonical), read(o.camera), ep, o.threads);
     std::string csv = "method,mean,median,trimean,best25,worst25,max\n";
     nlohmann::json methods = nlohmann::json::array();
     for (const MethodErrors& m : ev.methods) {
         const AngularErrorStats& s = m.stats;
-        csv += fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", m.method, s.mean, s.median, s.trimean, s.best25,
-                           s.worst25, s.max);
-        methods.push_back({{"method", m.method}, {"mean", s.mean}, {"median", s.median}, {"trimean", s.trimean},
-                           {"best25", s.best25}, {"worst25", s.worst25}, {"max", s.max}});
+        csv += fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", m.method, s.mean,
+                           s.median, s.trimean, s.best25, s.worst25, s.max);
+        methods.push_back({{"method", m.method},
+                           {"mean", s.mean},
+                           {"median", s.median},
+                           {"trimean", s.trimean},
+                           {"best25", s.best25},
+                           {"worst25", s.worst25},
+                           {"max", s.max}});
     }
     if (!o.csv.empty()) files::writeFileAtomic(o.csv, csv);
     if (o.json) {
-        fmt::print("{}\n", nlohmann::json{{"class", o.label}, {"train", ev.trainReflectances}, {"test", ev.testReflectances},
-                                          {"illuminants", ev.illuminants}, {"scenes", ev.scenes}, {"methods", methods},
+        fmt::print("{}\n", nlohmann::json{{"class", o.label},
+                                          {"train", ev.trainReflectances},
+                                          {"test", ev.testReflectances},
+                                          {"illuminants", ev.illuminants},
+                                          {"scenes", ev.scenes},
+                                          {"methods", methods},
                                           {"seconds", timer.seconds()}}
                                .dump(2));
         return 0;
     }
-    fmt::print("white balance on spectral ground truth: '{}' ({} train / {} test reflectances), {} scenes under {} "
-               "measured illuminants, angular error in degrees ({:.1f} s)\n",
-               o.label, ev.trainReflectances, ev.testReflectances, ev.scenes, ev.illuminants, timer.seconds());
-    fmt::print("  {:<22} {:>7} {:>7} {:>7} {:>7} {:>8} {:>7}\n", "method", "mean", "median", "trimean", "best25", "worst25", "max");
+    fmt::print(
+        "white balance on spectral ground truth: '{}' ({} train / {} test reflectances), {} scenes "
+        "under {} "
+        "measured illuminants, angular error in degrees ({:.1f} s)\n",
+        o.label, ev.trainReflectances, ev.testReflectances, ev.scenes, ev.illuminants,
+        timer.seconds());
+    fmt::print("  {:<22} {:>7} {:>7} {:>7} {:>7} {:>8} {:>7}\n", "method", "mean", "median",
+               "trimean", "best25", "worst25", "max");
     for (const MethodErrors& m : ev.methods)
-        fmt::print("  {:<22} {:7.2f} {:7.2f} {:7.2f} {:7.2f} {:8.2f} {:7.2f}\n", m.method, m.stats.mean, m.stats.median,
-                   m.stats.trimean, m.stats.best25, m.stats.worst25, m.stats.max);
+        fmt::print("  {:<22} {:7.2f} {:7.2f} {:7.2f} {:7.2f} {:8.2f} {:7.2f}\n", m.method,
+                   m.stats.mean, m.stats.median, m.stats.trimean, m.stats.best25, m.stats.worst25,
+                   m.stats.max);
     return 0;
 }
 
 }  // namespace
 
 void addWbVerb(CLI::App& app, ExitCode& exit) {
-    auto* cmd = app.add_subcommand("wb", "White balance by the on-manifold assumption or a classic method");
+    auto* cmd =
+        app.add_subcommand("wb", "White balance by the on-manifold assumption or a classic method");
     auto o = std::make_shared<WbOptions>();
     addBatchOptions(cmd, o->batch, false);
-    cmd->add_option("--class", o->classes,
-                    "A class manifold and its pixels: M.cmf (alpha as mask, or the whole image), M.cmf=all, or "
-                    "M.cmf=DIR (masks named like the images); repeat for several classes");
+    cmd->add_option(
+        "--class", o->classes,
+        "A class manifold and its pixels: M.cmf (alpha as mask, or the whole image), M.cmf=all, or "
+        "M.cmf=DIR (masks named like the images); repeat for several classes");
     cmd->add_option("--method", o->method,
-                    "on-manifold, grey-world, white-patch, robust-white-patch, shades-of-grey, grey-edge-1, grey-edge-2")
-        ->check(CLI::IsMember({"on-manifold", "grey-world", "white-patch", "robust-white-patch", "shades-of-grey",
+                    "on-manifold, grey-world, white-patch, robust-white-patch, shades-of-grey, "
+                    "grey-edge-1, grey-edge-2")
+        ->check(CLI::IsMember({"on-manifold", "grey-world", "white-patch", "robust-white-patch",
+                               "shades-of-grey", "grey-edge-1", "grey-edge-2"}))
+        ->capture_default_str();
+    cmd->add_option("--fallback", o->fallback,
+                    "The method used when an image has no usable class pixel")
+        ->check(CLI::IsMember({"grey-world", "white-patch", "robust-white-patch", "shades-of-grey",
                                "grey-edge-1", "grey-edge-2"}))
         ->capture_default_str();
-    cmd->add_option("--fallback", o->fallback, "The method used when an image has no usable class pixel")
-        ->check(CLI::IsMember({"grey-world", "white-patch", "robust-white-patch", "shades-of-grey", "grey-edge-1", "grey-edge-2"}))
-        ->capture_default_str();
-    cmd->add_option("--prior", o->prior,
-                    "Prior on the illuminant for on-manifold: locus (common lights in linear Rec.709, the Planckian locus "
-                    "below 4000 K and the CIE daylight locus above: casts across it, green or magenta, must fit the class "
-                    "clearly better) or none (the thesis's plain search; docs/balance.md has both measured)")
+    cmd->add_option(
+           "--prior", o->prior,
+           "Prior on the illuminant for on-manifold: locus (common lights in linear Rec.709, the "
+           "Planckian locus "
+           "below 4000 K and the CIE daylight locus above: casts across it, green or magenta, must "
+           "fit the class "
+           "clearly better) or none (the thesis's plain search; docs/balance.md has both measured)")
         ->check(CLI::IsMember({"locus", "none"}))
         ->capture_default_str();
-    cmd->add_option("--prior-weight", o->priorWeight, "Weight of the prior (cost per squared log-chromaticity unit)")
+    cmd->add_option("--prior-weight", o->priorWeight,
+                    "Weight of the prior (cost per squared log-chromaticity unit)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
-    cmd->add_option("--type", o->dataType, "Output storage: uint8, uint16, half, float (default: by format)")
+    cmd->add_option("--type", o->dataType,
+                    "Output storage: uint8, uint16, half, float (default: by format)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
-    cmd->add_flag("--clf", o->clf, "Also write the correction as OUT.wb.clf (a CLF matrix for OpenColorIO)");
-    cmd->footer("Examples:\n  appear wb portrait.png --class skin.cmf=masks/ -o balanced.png --clf\n"
-                "  appear wb shots/ --class skin.cmf --class banana.cmf=banana-masks/ --out-dir balanced/ --jobs 2\n"
-                "  appear wb shots/ --method grey-world --out-dir gw/ --json\n"
-                "  appear wb shots/ --class skin.cmf --prior locus --out-dir balanced/   # with a prior on the light\n"
-                "  appear wb evaluate --spectra ~/.cache/appear/samples/.../PsychColorimetricMatFiles --label skin\n"
-                "Continues past a bad image and exits 1 if any failed.");
+    cmd->add_flag("--clf", o->clf,
+                  "Also write the correction as OUT.wb.clf (a CLF matrix for OpenColorIO)");
+    cmd->footer(
+        "Examples:\n  appear wb portrait.png --class skin.cmf=masks/ -o balanced.png --clf\n"
+        "  appear wb shots/ --class skin.cmf --class banana.cmf=banana-masks/ --out-dir balanced/ "
+        "--jobs 2\n"
+        "  appear wb shots/ --method grey-world --out-dir gw/ --json\n"
+        "  appear wb shots/ --class skin.cmf --prior locus --out-dir balanced/   # with a prior on "
+        "the light\n"
+        "  appear wb evaluate --spectra ~/.cache/appear/samples/.../PsychColorimetricMatFiles "
+        "--label skin\n"
+        "Continues past a bad image and exits 1 if any failed.");
     cmd->callback([o, cmd, &exit] {
         if (cmd->get_subcommands().empty()) exit.value = runWb(*o);
     });
 
     auto e = std::make_shared<EvalOptions>();
-    auto* ev = cmd->add_subcommand("evaluate", "Angular error of every method on spectral ground truth (psychtoolbox data)");
-    ev->add_option("--spectra", e->spectra, "Folder of the psychtoolbox .mat files (sur_vrhel, spd_houser, T_DCS200...)")
-        ->required()->check(CLI::ExistingDirectory);
-    ev->add_option("--label", e->label, "Class: sur_vrhel spectra whose label contains this (case-insensitive)")->capture_default_str();
+    auto* ev = cmd->add_subcommand(
+        "evaluate", "Angular error of every method on spectral ground truth (psychtoolbox data)");
+    ev->add_option("--spectra", e->spectra,
+                   "Folder of the psychtoolbox .mat files (sur_vrhel, spd_houser, T_DCS200...)")
+        ->required()
+        ->check(CLI::ExistingDirectory);
+    ev->add_option("--label", e->label,
+                   "Class: sur_vrhel spectra whose label contains this (case-insensitive)")
+        ->capture_default_str();
     ev->add_option("--background", e->background, "Background reflectances")->capture_default_str();
     ev->add_option("--illuminants", e->illuminants, "Measured illuminants")->capture_default_str();
     ev->add_option("--camera", e->camera, "Camera sensitivities")->capture_default_str();
-    ev->add_option("--canonical", e->canonical, "Illuminant the class manifold is learnt under")->capture_default_str();
-    ev->add_option("--scenes", e->scenes, "Test scenes")->check(CLI::PositiveNumber)->capture_default_str();
-    ev->add_option("--dim", e->dim, "Manifold dimension")->check(CLI::Range(1, 2))->capture_default_str();
-    ev->add_option("--seed", e->seed, "Seed of the split, illuminants and scenes")->capture_default_str();
+    ev->add_option("--canonical", e->canonical, "Illuminant the class manifold is learnt under")
+        ->capture_default_str();
+    ev->add_option("--scenes", e->scenes, "Test scenes")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    ev->add_option("--dim", e->dim, "Manifold dimension")
+        ->check(CLI::Range(1, 2))
+        ->capture_default_str();
+    ev->add_option("--seed", e->seed, "Seed of the split, illuminants and scenes")
+        ->capture_default_str();
     ev->add_option("--prior-weight", e->priorWeight,
-                   "Weight of the blackbody-locus prior (the camera's locus) in the extra row 'on-manifold + prior'; 0: no such row")
+                   "Weight of the blackbody-locus prior (the camera's locus) in the extra row "
+                   "'on-manifold + prior'; 0: no such row")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     ev->add_option("--csv", e->csv, "Write the table as CSV");
-    ev->add_option("--threads", e->threads, "Threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+    ev->add_option("--threads", e->threads, "Threads (0 = all cores)")
+        ->check(CLI::NonNegativeNumber);
     ev->add_flag("--json", e->json, "Print a JSON report");
     ev->callback([e, &exit] { exit.value = runEvaluate(*e); });
 }

@@ -19,7 +19,7 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit);
 void addCompressVerbs(CLI::App& app, ExitCode& exit);  // compress, decompress
 void addRecolourVerbs(CLI::App& app, ExitCode& exit);  // suggest, stylize
 void addSubspaceVerb(CLI::App& app, ExitCode& exit);   // subspace build, inspect
-void addOcioVerb(CLI::App& app, ExitCode& exit);  // only with OpenColorIO
-void addWbVerb(CLI::App& app, ExitCode& exit);    // only with OpenColorIO (writes CLF)
+void addOcioVerb(CLI::App& app, ExitCode& exit);       // only with OpenColorIO
+void addWbVerb(CLI::App& app, ExitCode& exit);         // only with OpenColorIO (writes CLF)
 
 }  // namespace appear::cli

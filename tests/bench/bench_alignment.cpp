@@ -32,9 +32,11 @@ const Pair& pair256() {
         std::vector<Image> photos = bench::benchSampleImages("stamps/food/fruit", 2);
         if (photos.size() < 2) {
             const Image big = bench::benchPhoto(600);
-            photos = {Image::copyOf(big.view().region(0, 0, 400, 400)), Image::copyOf(big.view().region(100, 60, 400, 400))};
+            photos = {Image::copyOf(big.view().region(0, 0, 400, 400)),
+                      Image::copyOf(big.view().region(100, 60, 400, 400))};
         }
-        return Pair{canvasLab(toCanvas(photos[0].view()).view()), canvasLab(toCanvas(photos[1].view()).view())};
+        return Pair{canvasLab(toCanvas(photos[0].view()).view()),
+                    canvasLab(toCanvas(photos[1].view()).view())};
     }();
     return p;
 }
@@ -84,18 +86,21 @@ const Class& class24() {
         sp.images = 24;
         k.family = makeSyntheticCollection(base.view(), sp, 2);
         CollectionAlignment al;
-        al.graph = buildAlignmentGraph(std::vector<std::vector<double>>(24, std::vector<double>(24, 0.0)));
+        al.graph =
+            buildAlignmentGraph(std::vector<std::vector<double>>(24, std::vector<double>(24, 0.0)));
         for (int i = 0; i < 24; ++i) {
             Image canvas = base;  // the family's colours on the base's alpha, pulled through D_i
             Image rgb(256, 256, 3);
             labToLinearRgbImage(k.family.labs[size_t(i)].view(), rgb.view(), 2);
             Image alpha = warpByFlow(base.view(), k.family.deformation[size_t(i)], 2);
             for (int64_t p = 0; p < canvas.pixelCount(); ++p) {
-                for (int ch = 0; ch < 3; ++ch) canvas.data()[4 * p + ch] = std::clamp(rgb.data()[3 * p + ch], 0.0f, 1.0f);
+                for (int ch = 0; ch < 3; ++ch)
+                    canvas.data()[4 * p + ch] = std::clamp(rgb.data()[3 * p + ch], 0.0f, 1.0f);
                 canvas.data()[4 * p + 3] = alpha.data()[4 * p + 3];
             }
             k.canvases.push_back(std::move(canvas));
-            al.backward.push_back(trueFlow(k.family.deformation[0], k.family.deformation[size_t(i)], 2));
+            al.backward.push_back(
+                trueFlow(k.family.deformation[0], k.family.deformation[size_t(i)], 2));
             al.forward.push_back(Flow(256, 256));
         }
         al.kept.assign(24, true), al.ssim.assign(24, 1.0);
@@ -132,7 +137,8 @@ void BM_Transfer1M(benchmark::State& state) {
     const Image query = toCanvas(c.canvases[5].view(), full, 2);
     TransferParams tp;
     tp.colour.step = int(state.range(0));
-    for (auto _ : state) benchmark::DoNotOptimize(transferEdit(c.subspace, query, toQuery, guidance, tp, 2));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(transferEdit(c.subspace, query, toQuery, guidance, tp, 2));
     state.SetItemsProcessed(state.iterations() * query.pixelCount());
 }
 BENCHMARK(BM_Transfer1M)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -157,7 +163,8 @@ void BM_PasteInstance12M(benchmark::State& state) {
     const PixelBox box = instanceBox(mask, W, H);
     const Image edited = cutInstance(photo.view(), mask, box);
     const PasteMode mode = state.range(0) == 0 ? PasteMode::InPlace : PasteMode::Clone;
-    for (auto _ : state) benchmark::DoNotOptimize(pasteInstance(photo.view(), mask, box, edited, mode, 0, 0, 2));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(pasteInstance(photo.view(), mask, box, edited, mode, 0, 0, 2));
     state.SetItemsProcessed(state.iterations() * int64_t(W) * H);
 }
 BENCHMARK(BM_PasteInstance12M)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();

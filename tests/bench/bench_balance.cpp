@@ -39,14 +39,16 @@ BENCHMARK(BM_OnManifoldEstimateWithTable)->Unit(benchmark::kMillisecond)->UseRea
 void BM_OnManifoldEstimate(benchmark::State& state) {
     const Image& img = photo12();
     const OnManifoldClass cls(manifold(), OnManifoldParams{}, 2);
-    for (auto _ : state) benchmark::DoNotOptimize(estimateOnManifold(img, {{&cls, {}}}, int(state.range(0))));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(estimateOnManifold(img, {{&cls, {}}}, int(state.range(0))));
     state.SetItemsProcessed(state.iterations() * img.pixelCount());
 }
 BENCHMARK(BM_OnManifoldEstimate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_GreyWorldEstimate(benchmark::State& state) {
     const Image& img = photo12();
-    for (auto _ : state) benchmark::DoNotOptimize(estimateBaseline(img, {}, BaselineMethod::GreyWorld, {}, 2));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(estimateBaseline(img, {}, BaselineMethod::GreyWorld, {}, 2));
     state.SetItemsProcessed(state.iterations() * img.pixelCount());
 }
 BENCHMARK(BM_GreyWorldEstimate)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -63,7 +65,8 @@ BENCHMARK(BM_Correct)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTim
 
 void BM_SmokeBalance(benchmark::State& state) {
     Image img(64, 48, 3, 0.4f);
-    for (auto _ : state) benchmark::DoNotOptimize(estimateBaseline(img, {}, BaselineMethod::ShadesOfGrey));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(estimateBaseline(img, {}, BaselineMethod::ShadesOfGrey));
 }
 BENCHMARK(BM_SmokeBalance);
 

@@ -1,7 +1,8 @@
 // Compression in manifold coordinates (issue 5 budget, 2 cores): encoding >= 20 MPixel/s, on a
 // 12 MPixel photograph with the fruit SOM 1D coder, 6 + 4 bits; side by side in the same run, the
-// class coder with trained codebooks, the uniform CIELAB baseline at 5 + 5 bits (a conversion and two roundings: the floor of what any
-// CIELAB-based coder costs), the decode, and building the coder (its nearest-point table).
+// class coder with trained codebooks, the uniform CIELAB baseline at 5 + 5 bits (a conversion and
+// two roundings: the floor of what any CIELAB-based coder costs), the decode, and building the
+// coder (its nearest-point table).
 
 #include <cstdlib>
 
@@ -39,7 +40,8 @@ ChromaBits bits64() {
 void BM_CompressionEncode(benchmark::State& state) {
     const Image& img = photo12();
     const ChromaCoordinates coords(manifold());
-    for (auto _ : state) benchmark::DoNotOptimize(encodeChroma(img, coords, bits64(), {}, int(state.range(0))));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(encodeChroma(img, coords, bits64(), {}, int(state.range(0))));
     state.SetItemsProcessed(state.iterations() * img.pixelCount());
 }
 BENCHMARK(BM_CompressionEncode)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -49,8 +51,11 @@ BENCHMARK(BM_CompressionEncode)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->
 void BM_CompressionEncodeTrained(benchmark::State& state) {
     const Image& img = photo12();
     const ChromaCoordinates coords(manifold());
-    const ConditionalCodebooks books = fitChromaCodebooks({img.view()}, {std::span<const uint8_t>{}}, coords, bits64(), 2);
-    for (auto _ : state) benchmark::DoNotOptimize(encodeChromaTrained(img, coords, bits64(), books, int(state.range(0))));
+    const ConditionalCodebooks books =
+        fitChromaCodebooks({img.view()}, {std::span<const uint8_t>{}}, coords, bits64(), 2);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(
+            encodeChromaTrained(img, coords, bits64(), books, int(state.range(0))));
     state.SetItemsProcessed(state.iterations() * img.pixelCount());
 }
 BENCHMARK(BM_CompressionEncodeTrained)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

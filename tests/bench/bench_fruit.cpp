@@ -17,12 +17,16 @@ FruitData fruitData(bool smoke, int maxPixels) {
         Image img(256, 256, 4, 1.0f);
         const auto c = syntheticColours(SyntheticShape::Helix, 256 * 256, true, 3);
         for (size_t i = 0; i < c.size(); ++i)
-            for (int k = 0; k < 3; ++k) img.values()[4 * i + size_t(k)] = float(k == 0 ? c[i].rgb.r : k == 1 ? c[i].rgb.g : c[i].rgb.b);
+            for (int k = 0; k < 3; ++k)
+                img.values()[4 * i + size_t(k)] = float(k == 0   ? c[i].rgb.r
+                                                        : k == 1 ? c[i].rgb.g
+                                                                 : c[i].rgb.b);
         images.push_back(img);
     }
     Histogram3 h(SourceSpace::Lab, 16);
     const int64_t share = 4000000 / int64_t(images.size());
-    for (size_t i = 0; i < images.size(); ++i) addImageSamples(h, images[i], alphaMask(images[i]), share, 1, i);
+    for (size_t i = 0; i < images.size(); ++i)
+        addImageSamples(h, images[i], alphaMask(images[i]), share, 1, i);
     ReductionParams p;
     p.method = ReductionMethod::Som;
     d.manifold = reduce(compactColors(h, DensityParams{}), p, 2);
@@ -34,7 +38,8 @@ FruitData fruitData(bool smoke, int maxPixels) {
             if (px[3] >= 0.5f) all.push_back({px[0], px[1], px[2]});
         }
     Rng rng(17);
-    for (int i = 0; i < maxPixels && !all.empty(); ++i) d.pixels.push_back(all[rng.uniformInt(uint32_t(all.size()))]);
+    for (int i = 0; i < maxPixels && !all.empty(); ++i)
+        d.pixels.push_back(all[rng.uniformInt(uint32_t(all.size()))]);
     return d;
 }
 

@@ -18,8 +18,10 @@ namespace {
 
 std::string findSample(const std::string& name) {
     std::string root;
-    if (const char* s = std::getenv("APPEAR_SAMPLES"); s && *s) root = s;
-    else if (const char* h = std::getenv("HOME")) root = std::string(h) + "/.cache/appear/samples";
+    if (const char* s = std::getenv("APPEAR_SAMPLES"); s && *s)
+        root = s;
+    else if (const char* h = std::getenv("HOME"))
+        root = std::string(h) + "/.cache/appear/samples";
     std::error_code ec;
     if (root.empty() || !std::filesystem::is_directory(root, ec)) return "";
     for (auto it = std::filesystem::recursive_directory_iterator(root, ec);
@@ -35,8 +37,9 @@ Image synthetic(int size) {
         for (int x = 0; x < size; ++x) {
             const bool disc = std::hypot(x - size * 0.5, y - size * 0.5) < size * 0.3;
             for (int c = 0; c < 3; ++c)
-                img.at(x, y, c) = float((disc ? 0.6 : 0.15) + 0.2 * (double(x) / size) * (c + 1) / 3 +
-                                        0.03 * rng.normal());
+                img.at(x, y, c) =
+                    float((disc ? 0.6 : 0.15) + 0.2 * (double(x) / size) * (c + 1) / 3 +
+                          0.03 * rng.normal());
         }
     return img;
 }
@@ -64,7 +67,8 @@ Image benchPhoto12(const double gains[3]) {
     Image out(4000, 3000, 3);
     for (int y = 0; y < 3000; ++y)
         for (int x = 0; x < 4000; ++x) {
-            const float* s = tile.data() + (size_t(y % 1000) * 1000 + size_t(x % 1000)) * size_t(tile.channels());
+            const float* s = tile.data() +
+                             (size_t(y % 1000) * 1000 + size_t(x % 1000)) * size_t(tile.channels());
             float* d = out.data() + 3 * (size_t(y) * 4000 + size_t(x));
             for (int c = 0; c < 3; ++c) d[c] = float(s[c] * gains[c]);
         }
@@ -75,15 +79,18 @@ std::vector<Image> benchSampleImages(const std::string& suffix, int max, std::st
     std::vector<Image> out;
 #ifdef APPEAR_BENCH_HAVE_OIIO
     std::string root;
-    if (const char* s = std::getenv("APPEAR_SAMPLES"); s && *s) root = s;
-    else if (const char* h = std::getenv("HOME")) root = std::string(h) + "/.cache/appear/samples";
+    if (const char* s = std::getenv("APPEAR_SAMPLES"); s && *s)
+        root = s;
+    else if (const char* h = std::getenv("HOME"))
+        root = std::string(h) + "/.cache/appear/samples";
     std::error_code ec;
     if (root.empty() || !std::filesystem::is_directory(root, ec)) return out;
     std::string folder;
     for (auto it = std::filesystem::recursive_directory_iterator(root, ec);
          it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
         const std::string p = it->path().generic_string();
-        if (it->is_directory(ec) && p.size() >= suffix.size() && p.compare(p.size() - suffix.size(), suffix.size(), suffix) == 0) {
+        if (it->is_directory(ec) && p.size() >= suffix.size() &&
+            p.compare(p.size() - suffix.size(), suffix.size(), suffix) == 0) {
             folder = p;
             break;
         }

@@ -19,6 +19,7 @@ Image benchPhoto12(const double gains[3]);
 // The images (RGBA, straight alpha) of one folder of the fetched samples whose path ends in
 // `folderSuffix` (e.g. "stamps/food/fruit"), sorted by name, at most `max`; empty if the samples
 // are not fetched or OIIO is not built.
-std::vector<Image> benchSampleImages(const std::string& folderSuffix, int max, std::string* source = nullptr);
+std::vector<Image> benchSampleImages(const std::string& folderSuffix, int max,
+                                     std::string* source = nullptr);
 
 }  // namespace appear::bench

@@ -37,7 +37,8 @@ const CompactColors& preparedLarge() {
     return c;
 }
 
-void run(benchmark::State& state, ReductionMethod method, int dim, int candidates = 2, int steps = 0) {
+void run(benchmark::State& state, ReductionMethod method, int dim, int candidates = 2,
+         int steps = 0) {
     ReductionParams p;
     p.method = method;
     p.dim = dim;
@@ -48,23 +49,40 @@ void run(benchmark::State& state, ReductionMethod method, int dim, int candidate
     state.counters["colours"] = double(prepared().points.size());
 }
 
-void BM_Som1D(benchmark::State& s) { run(s, ReductionMethod::Som, 1); }
-void BM_Som2D(benchmark::State& s) { run(s, ReductionMethod::Som, 2); }
-void BM_Mds1D(benchmark::State& s) { run(s, ReductionMethod::Mds, 1); }
-void BM_Mds2D(benchmark::State& s) { run(s, ReductionMethod::Mds, 2); }
-void BM_Pca1D(benchmark::State& s) { run(s, ReductionMethod::Pca, 1); }
+void BM_Som1D(benchmark::State& s) {
+    run(s, ReductionMethod::Som, 1);
+}
+void BM_Som2D(benchmark::State& s) {
+    run(s, ReductionMethod::Som, 2);
+}
+void BM_Mds1D(benchmark::State& s) {
+    run(s, ReductionMethod::Mds, 1);
+}
+void BM_Mds2D(benchmark::State& s) {
+    run(s, ReductionMethod::Mds, 2);
+}
+void BM_Pca1D(benchmark::State& s) {
+    run(s, ReductionMethod::Pca, 1);
+}
 void BM_Mds2DLarge(benchmark::State& state) {
     ReductionParams p;
     p.method = ReductionMethod::Mds;
     p.dim = 2;
-    for (auto _ : state) benchmark::DoNotOptimize(reduce(preparedLarge(), p, int(state.range(0))).nodes().data());
+    for (auto _ : state)
+        benchmark::DoNotOptimize(reduce(preparedLarge(), p, int(state.range(0))).nodes().data());
     state.counters["colours"] = double(preparedLarge().points.size());
 }
 // The reference BMU search: CIEDE2000 against every node.
-void BM_Som1DExactBmu(benchmark::State& s) { run(s, ReductionMethod::Som, 1, 0); }
+void BM_Som1DExactBmu(benchmark::State& s) {
+    run(s, ReductionMethod::Som, 1, 0);
+}
 // CIELAB distance only (no CIEDE2000 ranking): what the CIEDE2000 step costs.
-void BM_Som1DLabBmu(benchmark::State& s) { run(s, ReductionMethod::Som, 1, 1); }
-void BM_SmokeSom(benchmark::State& s) { run(s, ReductionMethod::Som, 2, 2, 20); }
+void BM_Som1DLabBmu(benchmark::State& s) {
+    run(s, ReductionMethod::Som, 1, 1);
+}
+void BM_SmokeSom(benchmark::State& s) {
+    run(s, ReductionMethod::Som, 2, 2, 20);
+}
 
 BENCHMARK(BM_Som1D)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Som2D)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -84,7 +102,8 @@ void BM_Projection(benchmark::State& state) {
     double t = 0;
     for (auto _ : state) {
         t += 0.618;
-        benchmark::DoNotOptimize(proj.project({50 + 30 * std::sin(t), 40 * std::cos(t), 30 * std::sin(2 * t)}));
+        benchmark::DoNotOptimize(
+            proj.project({50 + 30 * std::sin(t), 40 * std::cos(t), 30 * std::sin(2 * t)}));
     }
     state.SetItemsProcessed(state.iterations());
 }

@@ -36,7 +36,9 @@ const Fixture& fixture() {
         x.width = img.width(), x.height = img.height();
         x.photo.resize(size_t(3 * x.width * x.height));
         for (int64_t i = 0; i < img.pixelCount(); ++i)
-            for (int k = 0; k < 3; ++k) x.photo[size_t(3 * i + k)] = img.data()[size_t(img.channels()) * size_t(i) + size_t(k)];
+            for (int k = 0; k < 3; ++k)
+                x.photo[size_t(3 * i + k)] =
+                    img.data()[size_t(img.channels()) * size_t(i) + size_t(k)];
         return x;
     }();
     return f;
@@ -69,11 +71,15 @@ void BM_ProjectOcioClf(benchmark::State& state) {
     const int threads = int(state.range(0));
     for (auto _ : state) {
         buf = f.photo;
-        parallelFor(0, threads, [&](int64_t part) {
-            const long rows = f.height / threads, y0 = long(part) * rows, y1 = part == threads - 1 ? f.height : y0 + rows;
-            OCIO::PackedImageDesc d(buf.data() + size_t(3 * y0 * f.width), f.width, y1 - y0, 3);
-            cpu->apply(d);
-        }, threads);
+        parallelFor(
+            0, threads,
+            [&](int64_t part) {
+                const long rows = f.height / threads, y0 = long(part) * rows,
+                           y1 = part == threads - 1 ? f.height : y0 + rows;
+                OCIO::PackedImageDesc d(buf.data() + size_t(3 * y0 * f.width), f.width, y1 - y0, 3);
+                cpu->apply(d);
+            },
+            threads);
         benchmark::DoNotOptimize(buf.data());
     }
     state.SetItemsProcessed(state.iterations() * f.width * f.height);

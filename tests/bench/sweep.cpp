@@ -17,9 +17,12 @@ SweepOptions parseSweepOptions(int argc, char** argv, const char* description) {
     SweepOptions o;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--smoke") o.smoke = true;
-        else if (a == "--quick") o.quick = true;
-        else if (a == "--out" && i + 1 < argc) o.outDir = argv[++i];
+        if (a == "--smoke")
+            o.smoke = true;
+        else if (a == "--quick")
+            o.quick = true;
+        else if (a == "--out" && i + 1 < argc)
+            o.outDir = argv[++i];
         else {
             std::cerr << description << "\nusage: " << argv[0]
                       << " [--out DIR] [--quick] [--smoke]\n";
@@ -48,7 +51,9 @@ double timeMedian(const std::function<void()>& run, const SweepOptions& options)
 }
 
 Sweep::Sweep(std::string name, std::string title, std::string errorLabel, SweepOptions options)
-    : m_name(std::move(name)), m_title(std::move(title)), m_errorLabel(std::move(errorLabel)),
+    : m_name(std::move(name)),
+      m_title(std::move(title)),
+      m_errorLabel(std::move(errorLabel)),
       m_options(std::move(options)) {}
 
 void Sweep::measure(const std::string& family, const std::string& variant,

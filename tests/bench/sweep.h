@@ -30,7 +30,7 @@ struct SweepRow {
 };
 
 class Sweep {
-public:
+  public:
     Sweep(std::string name, std::string title, std::string errorLabel, SweepOptions options);
 
     // Times run() options.repetitions() times (after one warm-up unless smoke), records the
@@ -47,7 +47,7 @@ public:
     // For columns known only after the error pass (e.g. a maximum next to the mean).
     std::vector<SweepRow>& rowsMutable() { return m_rows; }
 
-private:
+  private:
     std::string m_name, m_title, m_errorLabel;
     SweepOptions m_options;
     std::vector<SweepRow> m_rows;

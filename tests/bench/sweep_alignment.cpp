@@ -24,8 +24,8 @@
 
 #include <appear/files/subspace_file.h>
 #include <appear/subspace/alignment_ground_truth.h>
-#include <appear/subspace/query_alignment.h>
 #include <appear/subspace/canvas.h>
+#include <appear/subspace/query_alignment.h>
 #include <appear/subspace/subspace.h>
 #include <appear/util/timer.h>
 
@@ -35,10 +35,14 @@
 using namespace appear;
 
 int main(int argc, char** argv) {
-    const bench::SweepOptions opt = bench::parseSweepOptions(argc, argv, "alignment: ground-truth end-point error and accuracy vs time");
+    const bench::SweepOptions opt = bench::parseSweepOptions(
+        argc, argv, "alignment: ground-truth end-point error and accuracy vs time");
     const int size = opt.smoke ? 48 : opt.quick ? 128 : 256;
     const std::vector<std::pair<std::string, std::string>> classes = {
-        {"fruit", "stamps/food/fruit"}, {"fish", "stamps/animals/fish"}, {"birds", "stamps/animals/birds"}, {"insects", "stamps/animals/insects"}};
+        {"fruit", "stamps/food/fruit"},
+        {"fish", "stamps/animals/fish"},
+        {"birds", "stamps/animals/birds"},
+        {"insects", "stamps/animals/insects"}};
     const size_t useClasses = opt.smoke ? 1 : opt.quick ? 2 : classes.size();
     std::vector<std::pair<std::string, Image>> bases;
     for (size_t c = 0; c < useClasses; ++c) {
@@ -51,15 +55,19 @@ int main(int argc, char** argv) {
     sp.images = opt.smoke ? 4 : opt.quick ? 8 : 12;
     const double success = 0.01 * size;
     std::ofstream gt(opt.outDir + "/alignment_ground_truth.csv");
-    gt << "class,variant,images,mean_epe_px,median_epe_px,success_rate,mean_hops,neighbour_distance_de,end_to_end_distance_de,seconds\n";
-    std::printf("%-8s %-26s %9s %9s %8s %5s %6s %6s %7s\n", "class", "variant", "mean EPE", "median", "success", "hops", "d(nb)", "d(end)", "time");
+    gt << "class,variant,images,mean_epe_px,median_epe_px,success_rate,mean_hops,neighbour_"
+          "distance_de,end_to_end_distance_de,seconds\n";
+    std::printf("%-8s %-26s %9s %9s %8s %5s %6s %6s %7s\n", "class", "variant", "mean EPE",
+                "median", "success", "hops", "d(nb)", "d(end)", "time");
     for (const auto& [name, canvas] : bases) {
         const SyntheticCollection truth = makeSyntheticCollection(canvas.view(), sp, 2);
         for (int v = 0; v < 3; ++v) {
             CollectionParams cp;
             cp.indirect = v != 0;
             cp.pair.useCurvature = cp.pair.useAgreement = v != 2;
-            const char* label = v == 0 ? "direct" : v == 1 ? "graph (indirect)" : "graph without confidence";
+            const char* label = v == 0   ? "direct"
+                                : v == 1 ? "graph (indirect)"
+                                         : "graph without confidence";
             Timer t;
             const CollectionAlignment al = alignCollection(truth.labs, cp, 2);
             const double seconds = t.seconds();
@@ -69,13 +77,18 @@ int main(int argc, char** argv) {
             double hops = 0, neighbour = 0;
             const size_t n = truth.labs.size();
             for (size_t i = 0; i < n; ++i)
-                hops += double(cp.indirect ? al.graph.pathToReference(int(i)).size() - 1 : int(i) != al.graph.reference) / double(std::max<size_t>(n - 1, 1));
-            for (size_t i = 0; i + 1 < n; ++i) neighbour += (al.graph.edge[i][i + 1] - cp.epsilon) / double(n - 1);
+                hops += double(cp.indirect ? al.graph.pathToReference(int(i)).size() - 1
+                                           : int(i) != al.graph.reference) /
+                        double(std::max<size_t>(n - 1, 1));
+            for (size_t i = 0; i + 1 < n; ++i)
+                neighbour += (al.graph.edge[i][i + 1] - cp.epsilon) / double(n - 1);
             const double ends = al.graph.edge[0][n - 1] - cp.epsilon;
-            gt << name << "," << label << "," << n << "," << s.mean << "," << s.median << "," << s.successRate << "," << hops << ","
-               << neighbour << "," << ends << "," << seconds << "\n";
-            std::printf("%-8s %-26s %9.2f %9.2f %7.0f%% %5.2f %6.2f %6.2f %6.1fs\n", name.c_str(), label, s.mean, s.median, 100 * s.successRate,
-                        hops, neighbour, ends, seconds);
+            gt << name << "," << label << "," << n << "," << s.mean << "," << s.median << ","
+               << s.successRate << "," << hops << "," << neighbour << "," << ends << "," << seconds
+               << "\n";
+            std::printf("%-8s %-26s %9.2f %9.2f %7.0f%% %5.2f %6.2f %6.2f %6.1fs\n", name.c_str(),
+                        label, s.mean, s.median, 100 * s.successRate, hops, neighbour, ends,
+                        seconds);
         }
     }
     std::printf("alignment ground truth: %s/alignment_ground_truth.csv\n", opt.outDir.c_str());
@@ -93,7 +106,9 @@ int main(int argc, char** argv) {
             auto rgba = [&](int k) { return memberCanvas(truth, k, 2); };
             std::vector<int> members;
             std::vector<Image> canvases, labs;
-            for (int k = 1; k + 1 < n; ++k) members.push_back(k), canvases.push_back(rgba(k)), labs.push_back(truth.labs[size_t(k)]);
+            for (int k = 1; k + 1 < n; ++k)
+                members.push_back(k), canvases.push_back(rgba(k)),
+                    labs.push_back(truth.labs[size_t(k)]);
             const CollectionAlignment al = alignCollection(labs, CollectionParams{}, 2);
             const float white[3] = {1, 1, 1};
             const Subspace sub = buildSubspace(canvases, al, SubspaceParams{}, white, 2);
@@ -101,23 +116,33 @@ int main(int argc, char** argv) {
             // The same training set as a .subspace file keeps it: 8-bit canvases, flows on 64².
             files::SubspaceFile file;
             file.subspace = sub, file.training = training;
-            for (size_t i = 0; i < canvases.size(); ++i) file.record.images.push_back(std::to_string(i));
-            file.record.kept = al.kept, file.record.ssim = al.ssim, file.record.reference = al.graph.reference;
-            const files::SubspaceFile stored = files::decodeSubspaceFile(files::encodeSubspaceFile(file), "sweep");
+            for (size_t i = 0; i < canvases.size(); ++i)
+                file.record.images.push_back(std::to_string(i));
+            file.record.kept = al.kept, file.record.ssim = al.ssim,
+            file.record.reference = al.graph.reference;
+            const files::SubspaceFile stored =
+                files::decodeSubspaceFile(files::encodeSubspaceFile(file), "sweep");
             const int ref = members[size_t(al.graph.reference)];
             for (int q : {0, n - 1}) {
                 const Image query = rgba(q);
-                const Flow truthFlow = trueFlow(truth.deformation[size_t(ref)], truth.deformation[size_t(q)], 2);
+                const Flow truthFlow =
+                    trueFlow(truth.deformation[size_t(ref)], truth.deformation[size_t(q)], 2);
                 for (int route = 0; route < 3; ++route) {
-                    const TrainingSet* via = route == 0 ? nullptr : route == 1 ? &training : &stored.training;
-                    const char* label = route == 0 ? "direct" : route == 1 ? "graph" : "graph (from file)";
+                    const TrainingSet* via = route == 0   ? nullptr
+                                             : route == 1 ? &training
+                                                          : &stored.training;
+                    const char* label = route == 0   ? "direct"
+                                        : route == 1 ? "graph"
+                                                     : "graph (from file)";
                     Timer t;
                     const QueryAlignment r = alignQuery(sub, via, query, CollectionParams{}, 2);
                     const double seconds = t.seconds();
-                    const double epe = meanEndPointError(r.toQuery, truthFlow, truth.object[size_t(ref)]);
-                    qa << name << "," << q << "," << label << "," << r.path.size() << "," << epe << "," << seconds << "\n";
-                    std::printf("%-8s query %2d %-17s through %zu image(s): EPE %.2f px, %.2f s\n", name.c_str(), q, label, r.path.size(), epe,
-                                seconds);
+                    const double epe =
+                        meanEndPointError(r.toQuery, truthFlow, truth.object[size_t(ref)]);
+                    qa << name << "," << q << "," << label << "," << r.path.size() << "," << epe
+                       << "," << seconds << "\n";
+                    std::printf("%-8s query %2d %-17s through %zu image(s): EPE %.2f px, %.2f s\n",
+                                name.c_str(), q, label, r.path.size(), epe, seconds);
                 }
             }
         }
@@ -134,15 +159,19 @@ int main(int argc, char** argv) {
     {
         std::ofstream ve(opt.outDir + "/subspace_variance.csv");
         ve << "class,images,kept,basis_vectors,m,colour,deformation,build_seconds\n";
-        const std::vector<std::pair<std::string, std::string>> real = opt.smoke ? std::vector<std::pair<std::string, std::string>>{}
-                                                                      : opt.quick ? std::vector<std::pair<std::string, std::string>>{{"fruit", "stamps/food/fruit"}}
-                                                                                  : std::vector<std::pair<std::string, std::string>>{
-                                                                                        {"fruit", "stamps/food/fruit"}, {"birds", "stamps/animals/birds"}};
+        const std::vector<std::pair<std::string, std::string>> real =
+            opt.smoke ? std::vector<std::pair<std::string, std::string>>{}
+            : opt.quick
+                ? std::vector<std::pair<std::string, std::string>>{{"fruit", "stamps/food/fruit"}}
+                : std::vector<std::pair<std::string, std::string>>{
+                      {"fruit", "stamps/food/fruit"}, {"birds", "stamps/animals/birds"}};
         for (const auto& [name, folder] : real) {
             const std::vector<Image> photos = bench::benchSampleImages(folder, opt.quick ? 8 : 64);
             if (photos.size() < 3) continue;
             std::vector<Image> canvases, labs;
-            for (const Image& p : photos) canvases.push_back(toCanvas(p.view(), CanvasParams{size})), labs.push_back(canvasLab(canvases.back().view(), CanvasParams{size}));
+            for (const Image& p : photos)
+                canvases.push_back(toCanvas(p.view(), CanvasParams{size})),
+                    labs.push_back(canvasLab(canvases.back().view(), CanvasParams{size}));
             Timer t;
             const CollectionAlignment al = alignCollection(labs, CollectionParams{}, 2);
             const float white[3] = {1, 1, 1};
@@ -154,10 +183,12 @@ int main(int argc, char** argv) {
             for (bool k : al.kept) kept += k;
             for (int m : {10, 20, 30}) {
                 const VarianceExplained v = varianceExplained(s, m);
-                ve << name << "," << photos.size() << "," << kept << "," << s.size() << "," << m << "," << v.colour << "," << v.deformation << ","
-                   << seconds << "\n";
-                std::printf("%s (%zu photographs, %zu kept): m = %d explains %.1f%% of colour, %.1f%% of deformation\n", name.c_str(),
-                            photos.size(), kept, m, 100 * v.colour, 100 * v.deformation);
+                ve << name << "," << photos.size() << "," << kept << "," << s.size() << "," << m
+                   << "," << v.colour << "," << v.deformation << "," << seconds << "\n";
+                std::printf(
+                    "%s (%zu photographs, %zu kept): m = %d explains %.1f%% of colour, %.1f%% of "
+                    "deformation\n",
+                    name.c_str(), photos.size(), kept, m, 100 * v.colour, 100 * v.deformation);
             }
         }
     }
@@ -166,45 +197,59 @@ int main(int argc, char** argv) {
     // alignments along the tree, SSIM, PCA, for a family of N versions of the first photograph.
     {
         std::ofstream build(opt.outDir + "/subspace_build.csv");
-        build << "images,seconds,basis_vectors,variance_m10_colour,variance_m10_deformation,variance_m20_colour,variance_m20_deformation\n";
-        const std::vector<int> sizes = opt.smoke ? std::vector<int>{4} : opt.quick ? std::vector<int>{8} : std::vector<int>{12, 25, 50};
+        build << "images,seconds,basis_vectors,variance_m10_colour,variance_m10_deformation,"
+                 "variance_m20_colour,variance_m20_deformation\n";
+        const std::vector<int> sizes = opt.smoke   ? std::vector<int>{4}
+                                       : opt.quick ? std::vector<int>{8}
+                                                   : std::vector<int>{12, 25, 50};
         for (int images : sizes) {
             SyntheticCollectionParams fp;
             fp.images = images;
             const SyntheticCollection family = makeSyntheticCollection(pairBase.view(), fp, 2);
-            std::vector<Image> canvases(size_t(images), pairBase);  // the PCA's colour source: the base's alpha suffices for timing
+            std::vector<Image> canvases(
+                size_t(images),
+                pairBase);  // the PCA's colour source: the base's alpha suffices for timing
             Timer t;
             const CollectionAlignment al = alignCollection(family.labs, CollectionParams{}, 2);
             const float white[3] = {1, 1, 1};
             const Subspace s = buildSubspace(canvases, al, SubspaceParams{}, white, 2);
             const double seconds = t.seconds();
             const VarianceExplained v10 = varianceExplained(s, 10), v20 = varianceExplained(s, 20);
-            build << images << "," << seconds << "," << s.size() << "," << v10.colour << "," << v10.deformation << "," << v20.colour << ","
-                  << v20.deformation << "\n";
-            std::printf("class of %d images built end to end in %.1f s (%d basis vectors)\n", images, seconds, s.size());
+            build << images << "," << seconds << "," << s.size() << "," << v10.colour << ","
+                  << v10.deformation << "," << v20.colour << "," << v20.deformation << "\n";
+            std::printf("class of %d images built end to end in %.1f s (%d basis vectors)\n",
+                        images, seconds, s.size());
         }
     }
 
     // 2. One neighbour pair with a known flow: what each accuracy knob costs.
     SyntheticCollectionParams pairParams;
-    pairParams.images = 2, pairParams.deformation = 0.06, pairParams.hueTurn = 0.15, pairParams.lightnessScale = 0.05;
+    pairParams.images = 2, pairParams.deformation = 0.06, pairParams.hueTurn = 0.15,
+    pairParams.lightnessScale = 0.05;
     const SyntheticCollection pair = makeSyntheticCollection(pairBase.view(), pairParams, 2);
     const Flow truthFlow = trueFlow(pair.deformation[0], pair.deformation[1], 2);
     const std::vector<uint8_t>& object = pair.object[0];
     PairwiseParams exhaustiveParams;
     exhaustiveParams.levels = 1;
-    const PatchMatch exhaustive = matchPatches(pair.labs[0].view(), pair.labs[1].view(), exhaustiveParams, 2);
-    bench::Sweep sweep("alignment_sweep", "Pairwise alignment (" + std::to_string(size) + "^2, " + pairName + "): error vs time",
-                       "mean end-point error against the true flow (px, object pixels)", opt);
+    const PatchMatch exhaustive =
+        matchPatches(pair.labs[0].view(), pair.labs[1].view(), exhaustiveParams, 2);
+    bench::Sweep sweep(
+        "alignment_sweep",
+        "Pairwise alignment (" + std::to_string(size) + "^2, " + pairName + "): error vs time",
+        "mean end-point error against the true flow (px, object pixels)", opt);
     auto run = [&](const std::string& family, const std::string& variant, const PairwiseParams& p) {
         PairAlignment result;
         sweep.measure(
-            family, variant, [&] { result = alignPair(pair.labs[1].view(), pair.labs[0].view(), p, 2); },
+            family, variant,
+            [&] { result = alignPair(pair.labs[1].view(), pair.labs[0].view(), p, 2); },
             [&] { return meanEndPointError(result.ba, truthFlow, object); });
         // Known only after the runs: how far the initial match is from the exhaustive one (the
         // coarse-to-fine error) and from the truth.
-        sweep.rowsMutable().back().extra = {{"initial_match_vs_exhaustive_px", meanEndPointError(result.matchBa.flow, exhaustive.flow, object)},
-                                            {"initial_match_vs_truth_px", meanEndPointError(result.matchBa.flow, truthFlow, object)}};
+        sweep.rowsMutable().back().extra = {
+            {"initial_match_vs_exhaustive_px",
+             meanEndPointError(result.matchBa.flow, exhaustive.flow, object)},
+            {"initial_match_vs_truth_px",
+             meanEndPointError(result.matchBa.flow, truthFlow, object)}};
     };
     for (int levels : {1, 2, 3, 4}) {
         PairwiseParams p;

@@ -26,13 +26,15 @@ double rms(const Image& a, const Image& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const bench::SweepOptions opt = bench::parseSweepOptions(argc, argv,
+    const bench::SweepOptions opt = bench::parseSweepOptions(
+        argc, argv,
         "Bilateral filter: accuracy vs time (exact window truncation, permutohedral lattice)");
     const int size = opt.smoke ? 48 : 256;
     std::string source;
     const Image src = bench::benchPhoto(size, &source);
     std::printf("bilateral sweep on %dx%d (%s), 2 threads\n", size, size, source.c_str());
-    bench::Sweep sweep("bilateral", "Bilateral filter sigma_r = 0.1, " + std::to_string(size) + "^2 photo",
+    bench::Sweep sweep("bilateral",
+                       "Bilateral filter sigma_r = 0.1, " + std::to_string(size) + "^2 photo",
                        "RMS error vs exact (truncate 4)", opt);
     for (double sigmaS : {4.0, 8.0}) {
         BilateralParams ref;
@@ -47,13 +49,15 @@ int main(int argc, char** argv) {
             p.truncate = t;
             char name[32];
             std::snprintf(name, sizeof name, "trunc=%.1f", t);
-            sweep.measure("exact " + tag, name, [&] { bilateralFilter(src, src, out, p, 2); },
-                          [&] { return rms(out, reference); }, {{"sigma_s", sigmaS}, {"truncate", t}});
+            sweep.measure(
+                "exact " + tag, name, [&] { bilateralFilter(src, src, out, p, 2); },
+                [&] { return rms(out, reference); }, {{"sigma_s", sigmaS}, {"truncate", t}});
         }
         BilateralParams lat = ref;
         lat.method = BilateralMethod::Lattice;
-        sweep.measure("lattice " + tag, "lattice", [&] { bilateralFilter(src, src, out, lat, 2); },
-                      [&] { return rms(out, reference); }, {{"sigma_s", sigmaS}, {"truncate", 0}});
+        sweep.measure(
+            "lattice " + tag, "lattice", [&] { bilateralFilter(src, src, out, lat, 2); },
+            [&] { return rms(out, reference); }, {{"sigma_s", sigmaS}, {"truncate", 0}});
     }
     sweep.write();
     return 0;

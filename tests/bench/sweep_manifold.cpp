@@ -37,7 +37,8 @@ Data load(bool smoke, std::string& source) {
         Image img(256, 256, 4, 1.0f);
         const auto c = syntheticColours(SyntheticShape::Helix, 256 * 256, true, 3);
         for (size_t i = 0; i < c.size(); ++i)
-            img.values()[4 * i] = float(c[i].rgb.r), img.values()[4 * i + 1] = float(c[i].rgb.g), img.values()[4 * i + 2] = float(c[i].rgb.b);
+            img.values()[4 * i] = float(c[i].rgb.r), img.values()[4 * i + 1] = float(c[i].rgb.g),
+                             img.values()[4 * i + 2] = float(c[i].rgb.b);
         d.images.push_back(img);
     }
     Rng rng(5);
@@ -48,14 +49,16 @@ Data load(bool smoke, std::string& source) {
             const float* p = img.data() + 4 * i;
             if (p[3] >= 0.5f) all.push_back(linearRgbToLab({p[0], p[1], p[2]}));
         }
-    for (int i = 0; i < want && !all.empty(); ++i) d.pixels.push_back(all[rng.uniformInt(uint32_t(all.size()))]);
+    for (int i = 0; i < want && !all.empty(); ++i)
+        d.pixels.push_back(all[rng.uniformInt(uint32_t(all.size()))]);
     return d;
 }
 
 CompactColors colours(const Data& d, int bins, double keep) {
     Histogram3 h(SourceSpace::Lab, bins);
     const int64_t share = 4000000 / int64_t(d.images.size());
-    for (size_t i = 0; i < d.images.size(); ++i) addImageSamples(h, d.images[i], alphaMask(d.images[i]), share, 1, i);
+    for (size_t i = 0; i < d.images.size(); ++i)
+        addImageSamples(h, d.images[i], alphaMask(d.images[i]), share, 1, i);
     DensityParams dp;
     dp.keepFraction = keep;
     return compactColors(h, dp);
@@ -64,7 +67,9 @@ CompactColors colours(const Data& d, int bins, double keep) {
 double coverage(const Manifold& m, const std::vector<Lab>& pixels) {
     const ManifoldProjector proj(m);
     std::vector<double> e(pixels.size());
-    parallelFor(0, int64_t(pixels.size()), [&](int64_t i) { e[size_t(i)] = proj.project(pixels[size_t(i)]).deltaE; }, 2, 64);
+    parallelFor(
+        0, int64_t(pixels.size()),
+        [&](int64_t i) { e[size_t(i)] = proj.project(pixels[size_t(i)]).deltaE; }, 2, 64);
     double s = 0;
     for (double v : e) s += v;
     return s / double(e.size());
@@ -79,19 +84,23 @@ double nodeDistance(const Manifold& a, const Manifold& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const bench::SweepOptions opt =
-        bench::parseSweepOptions(argc, argv, "manifold reductions: coverage of the class's colours vs time");
+    const bench::SweepOptions opt = bench::parseSweepOptions(
+        argc, argv, "manifold reductions: coverage of the class's colours vs time");
     std::string source;
     const Data data = load(opt.smoke, source);
-    std::printf("manifold sweep on %s, %zu reference pixels, 2 threads\n", source.c_str(), data.pixels.size());
-    bench::Sweep sweep("manifold", "Manifold coverage vs build time (" + source.substr(source.rfind('/') + 1) + ")",
-                       "mean CIEDE2000, class pixels to manifold", opt);
+    std::printf("manifold sweep on %s, %zu reference pixels, 2 threads\n", source.c_str(),
+                data.pixels.size());
+    bench::Sweep sweep(
+        "manifold",
+        "Manifold coverage vs build time (" + source.substr(source.rfind('/') + 1) + ")",
+        "mean CIEDE2000, class pixels to manifold", opt);
     const CompactColors base = colours(data, 16, 0.15);
-    auto add = [&](const std::string& family, const std::string& variant, const CompactColors& c, ReductionParams p,
-                   const Manifold* reference = nullptr) {
+    auto add = [&](const std::string& family, const std::string& variant, const CompactColors& c,
+                   ReductionParams p, const Manifold* reference = nullptr) {
         Manifold m;
-        sweep.measure(family, variant, [&] { m = reduce(c, p, 2); }, [&] { return coverage(m, data.pixels); },
-                      {{"colours", double(c.points.size())}, {"turning_deg", 0}, {"vs_reference_de", 0}});
+        sweep.measure(
+            family, variant, [&] { m = reduce(c, p, 2); }, [&] { return coverage(m, data.pixels); },
+            {{"colours", double(c.points.size())}, {"turning_deg", 0}, {"vs_reference_de", 0}});
         auto& extra = sweep.rowsMutable().back().extra;
         extra[1].second = measureQuality(m, c).turningAngleDeg;
         extra[2].second = reference ? nodeDistance(m, *reference) : 0.0;
@@ -101,12 +110,15 @@ int main(int argc, char** argv) {
     // Lattice size and kept fraction change the input itself (histogram time is not included).
     for (int bins : opt.smoke ? std::vector<int>{8, 16} : std::vector<int>{8, 12, 16, 24, 32})
         add("som-1d lattice", "bins=" + std::to_string(bins), colours(data, bins, 0.15), som);
-    for (double keep : opt.smoke ? std::vector<double>{0.15, 1.0} : std::vector<double>{0.05, 0.1, 0.15, 0.25, 0.5, 1.0})
-        add("som-1d keep", "alpha=" + std::to_string(keep).substr(0, 4), colours(data, 16, keep), som);
+    for (double keep : opt.smoke ? std::vector<double>{0.15, 1.0}
+                                 : std::vector<double>{0.05, 0.1, 0.15, 0.25, 0.5, 1.0})
+        add("som-1d keep", "alpha=" + std::to_string(keep).substr(0, 4), colours(data, 16, keep),
+            som);
     ReductionParams ref = som;
     ref.som.steps1D = opt.smoke ? 500 : 32000;
     const Manifold reference = reduce(base, ref, 2);
-    for (int t : opt.smoke ? std::vector<int>{100, 400} : std::vector<int>{250, 500, 1000, 2000, 4000, 8000}) {
+    for (int t : opt.smoke ? std::vector<int>{100, 400}
+                           : std::vector<int>{250, 500, 1000, 2000, 4000, 8000}) {
         ReductionParams p = som;
         p.som.steps1D = t;
         add("som-1d steps t", "t=" + std::to_string(t), base, p, &reference);
@@ -119,20 +131,24 @@ int main(int argc, char** argv) {
     for (int c : opt.smoke ? small : std::vector<int>{1, 2, 4, 0}) {
         ReductionParams p = som;
         p.som.bmuCandidates = c;
-        add("som-1d bmu", c == 0 ? "all nodes" : "candidates=" + std::to_string(c), base, p, &reference);
+        add("som-1d bmu", c == 0 ? "all nodes" : "candidates=" + std::to_string(c), base, p,
+            &reference);
     }
-    for (double r0 : opt.smoke ? std::vector<double>{5, 15} : std::vector<double>{3, 6, 10, 15, 25, 40}) {
+    for (double r0 :
+         opt.smoke ? std::vector<double>{5, 15} : std::vector<double>{3, 6, 10, 15, 25, 40}) {
         ReductionParams p = som;
         p.som.minRadius1D = r0;
         add("som-1d r0", "r0=" + std::to_string(int(r0)), base, p);
     }
-    for (double r0 : opt.smoke ? std::vector<double>{5, 10} : std::vector<double>{2, 4, 6, 10, 13, 16}) {
+    for (double r0 :
+         opt.smoke ? std::vector<double>{5, 10} : std::vector<double>{2, 4, 6, 10, 13, 16}) {
         ReductionParams p = som;
         p.dim = 2;
         p.som.minRadius2D = r0;
         add("som-2d r0", "r0=" + std::to_string(int(r0)), base, p);
     }
-    for (double sm : opt.smoke ? std::vector<double>{3.5, 7.5} : std::vector<double>{2, 4, 7.5, 12, 20, 40}) {
+    for (double sm :
+         opt.smoke ? std::vector<double>{3.5, 7.5} : std::vector<double>{2, 4, 7.5, 12, 20, 40}) {
         ReductionParams p;
         p.method = ReductionMethod::Mds;
         p.mds.smoothness1D = sm;

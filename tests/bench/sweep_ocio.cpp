@@ -30,10 +30,14 @@ struct Errors {
 
 Errors compare(const std::vector<float>& got, const std::vector<Rgb>& exact) {
     std::vector<double> e(exact.size());
-    parallelFor(0, int64_t(exact.size()), [&](int64_t i) {
-        const size_t k = size_t(i);
-        e[k] = deltaE2000(linearRgbToLab({got[3 * k], got[3 * k + 1], got[3 * k + 2]}), linearRgbToLab(exact[k]));
-    }, 2, 1024);
+    parallelFor(
+        0, int64_t(exact.size()),
+        [&](int64_t i) {
+            const size_t k = size_t(i);
+            e[k] = deltaE2000(linearRgbToLab({got[3 * k], got[3 * k + 1], got[3 * k + 2]}),
+                              linearRgbToLab(exact[k]));
+        },
+        2, 1024);
     Errors r;
     for (double v : e) r.mean += v, r.max = std::max(r.max, v);
     r.mean /= double(std::max<size_t>(1, e.size()));
@@ -42,16 +46,20 @@ Errors compare(const std::vector<float>& got, const std::vector<Rgb>& exact) {
 
 std::vector<float> packed(const std::vector<Rgb>& px) {
     std::vector<float> out(3 * px.size());
-    for (size_t i = 0; i < px.size(); ++i) out[3 * i] = float(px[i].r), out[3 * i + 1] = float(px[i].g), out[3 * i + 2] = float(px[i].b);
+    for (size_t i = 0; i < px.size(); ++i)
+        out[3 * i] = float(px[i].r), out[3 * i + 1] = float(px[i].g),
+                out[3 * i + 2] = float(px[i].b);
     return out;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    const bench::SweepOptions opt = bench::parseSweepOptions(argc, argv, "baked manifold looks: LUT size vs accuracy, time, space");
+    const bench::SweepOptions opt = bench::parseSweepOptions(
+        argc, argv, "baked manifold looks: LUT size vs accuracy, time, space");
     const bench::FruitData data = bench::fruitData(opt.smoke, opt.smoke ? 2000 : 100000);
-    std::printf("ocio sweep on %s, %zu pixels, 2 threads\n", data.source.c_str(), data.pixels.size());
+    std::printf("ocio sweep on %s, %zu pixels, 2 threads\n", data.source.c_str(),
+                data.pixels.size());
     auto t = ocio::ManifoldTransform::Create();
     t->setManifold(data.manifold);
     t->setStrength(0.7);
@@ -59,61 +67,92 @@ int main(int argc, char** argv) {
     const auto exactProc = t->getProcessor(ocio::MANIFOLD_PROCESSOR_EXACT);
     const std::vector<float> input = packed(data.pixels);
     std::vector<Rgb> exact(data.pixels.size());
-    parallelFor(0, int64_t(exact.size()), [&](int64_t i) { exact[size_t(i)] = exactProc->look().apply(data.pixels[size_t(i)]); }, 2, 256);
+    parallelFor(
+        0, int64_t(exact.size()),
+        [&](int64_t i) { exact[size_t(i)] = exactProc->look().apply(data.pixels[size_t(i)]); }, 2,
+        256);
 
-    bench::Sweep sweep("ocio", "Baked PROJECT look vs the exact transform (" + data.source.substr(data.source.rfind('/') + 1) + ")",
+    bench::Sweep sweep("ocio",
+                       "Baked PROJECT look vs the exact transform (" +
+                           data.source.substr(data.source.rfind('/') + 1) + ")",
                        "mean CIEDE2000 to the exact transform", opt);
     const double mpix = double(data.pixels.size()) / 1e6;
-    auto addRow = [&](const std::string& family, const std::string& variant, const std::function<void(std::vector<float>&)>& apply,
-                      double bytes, double build) {
+    auto addRow = [&](const std::string& family, const std::string& variant,
+                      const std::function<void(std::vector<float>&)>& apply, double bytes,
+                      double build) {
         std::vector<float> buf;
-        sweep.measure(family, variant, [&] { buf = input; apply(buf); }, [&] { return compare(buf, exact).mean; },
-                      {{"max_de", compare(buf.empty() ? input : buf, exact).max}, {"clf_bytes", bytes}, {"build_s", build},
-                       {"mpixel_per_s", 0}});
+        sweep.measure(
+            family, variant,
+            [&] {
+                buf = input;
+                apply(buf);
+            },
+            [&] { return compare(buf, exact).mean; },
+            {{"max_de", compare(buf.empty() ? input : buf, exact).max},
+             {"clf_bytes", bytes},
+             {"build_s", build},
+             {"mpixel_per_s", 0}});
         auto& row = sweep.rowsMutable().back();
         row.extra[0].second = compare(buf, exact).max;
         row.extra[3].second = mpix / std::max(row.seconds, 1e-12);
     };
-    const std::vector<int> sizes = opt.smoke ? std::vector<int>{9, 17} : std::vector<int>{17, 33, 65, 129};
+    const std::vector<int> sizes =
+        opt.smoke ? std::vector<int>{9, 17} : std::vector<int>{17, 33, 65, 129};
     for (int size : sizes) {
         ocio::BakeOptions bo;
         bo.size = size;
         bo.nthreads = 2;
         Timer timer;
-        const LookTable table = ocio::TabulateTransform(*t, bo);  // the same for both interpolations
+        const LookTable table =
+            ocio::TabulateTransform(*t, bo);  // the same for both interpolations
         const double build = timer.seconds();
         for (OCIO::Interpolation interp : {OCIO::INTERP_TETRAHEDRAL, OCIO::INTERP_LINEAR}) {
             bo.interpolation = interp;
             auto group = ocio::TableToTransforms(table, bo, "sweep");
             const double bytes = double(ocio::WriteCLF(group).size());
             auto cpu = OCIO::Config::CreateRaw()->getProcessor(group)->getDefaultCPUProcessor();
-            const std::string name = interp == OCIO::INTERP_TETRAHEDRAL ? "OCIO CLF tetrahedral" : "OCIO CLF trilinear";
-            addRow(name, "size=" + std::to_string(size), [&](std::vector<float>& b) {
-                // OCIO's CPU processor is single-threaded: split the buffer over 2 threads as a host would.
-                const size_t n = b.size() / 3, half = n / 2;
-                parallelFor(0, 2, [&](int64_t part) {
-                    const size_t first = part == 0 ? 0 : half, count = part == 0 ? half : n - half;
-                    OCIO::PackedImageDesc d(b.data() + 3 * first, long(count), 1, 3);
-                    cpu->apply(d);
-                }, 2);
-            }, bytes, build);
+            const std::string name =
+                interp == OCIO::INTERP_TETRAHEDRAL ? "OCIO CLF tetrahedral" : "OCIO CLF trilinear";
+            addRow(
+                name, "size=" + std::to_string(size),
+                [&](std::vector<float>& b) {
+                    // OCIO's CPU processor is single-threaded: split the buffer over 2 threads as a
+                    // host would.
+                    const size_t n = b.size() / 3, half = n / 2;
+                    parallelFor(
+                        0, 2,
+                        [&](int64_t part) {
+                            const size_t first = part == 0 ? 0 : half,
+                                         count = part == 0 ? half : n - half;
+                            OCIO::PackedImageDesc d(b.data() + 3 * first, long(count), 1, 3);
+                            cpu->apply(d);
+                        },
+                        2);
+                },
+                bytes, build);
         }
     }
     for (int size : opt.smoke ? std::vector<int>{17} : std::vector<int>{33, 65}) {
         Timer timer;
         const auto proc = t->getProcessor(ocio::MANIFOLD_PROCESSOR_TABLE, size, 2);
         const double build = timer.seconds();
-        addRow("appear TABLE processor", "size=" + std::to_string(size), [&](std::vector<float>& b) {
-            OCIO::PackedImageDesc d(b.data(), long(b.size() / 3), 1, 3);
-            proc->apply(d, 2);
-        }, 0, build);
+        addRow(
+            "appear TABLE processor", "size=" + std::to_string(size),
+            [&](std::vector<float>& b) {
+                OCIO::PackedImageDesc d(b.data(), long(b.size() / 3), 1, 3);
+                proc->apply(d, 2);
+            },
+            0, build);
     }
     if (!opt.smoke) {
         // The exact processor: its error is 0 by definition; the row is the time baseline.
-        addRow("appear EXACT processor", "per pixel", [&](std::vector<float>& b) {
-            OCIO::PackedImageDesc d(b.data(), long(b.size() / 3), 1, 3);
-            exactProc->apply(d, 2);
-        }, 0, 0);
+        addRow(
+            "appear EXACT processor", "per pixel",
+            [&](std::vector<float>& b) {
+                OCIO::PackedImageDesc d(b.data(), long(b.size() / 3), 1, 3);
+                exactProc->apply(d, 2);
+            },
+            0, 0);
     }
     return sweep.write() ? 0 : 1;
 }

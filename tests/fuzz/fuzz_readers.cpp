@@ -21,20 +21,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
         if (data[0] % 5 == 4) {
             // Whatever parses paints finite pixels.
-            const appear::Image img = appear::paintStrokes(32, 32, appear::files::parseStrokesJson(bytes, "fuzz"));
+            const appear::Image img =
+                appear::paintStrokes(32, 32, appear::files::parseStrokesJson(bytes, "fuzz"));
             for (float v : img.values())
                 if (!std::isfinite(v)) __builtin_trap();
         } else if (data[0] % 5 == 3) {
             const appear::files::SubspaceFile f = appear::files::decodeSubspaceFile(bytes, "fuzz");
             // Whatever parses reconstructs finite vectors and re-encodes.
-            for (float v : appear::reconstruct(f.subspace, std::vector<float>(f.subspace.basis.size(), 1.0f)))
+            for (float v :
+                 appear::reconstruct(f.subspace, std::vector<float>(f.subspace.basis.size(), 1.0f)))
                 if (!std::isfinite(v)) __builtin_trap();
             (void)appear::files::encodeSubspaceFile(f);
             if (!f.training.empty()) f.training.validate(f.subspace);
         } else if (data[0] % 5 == 2) {
             const appear::files::ChromaFile f = appear::files::decodeChromaFile(bytes, "fuzz");
             // Whatever parses decodes to finite pixels and re-encodes.
-            const appear::Image img = appear::decodeChroma(f.codes, appear::ChromaCoordinates(f.manifold), 1);
+            const appear::Image img =
+                appear::decodeChroma(f.codes, appear::ChromaCoordinates(f.manifold), 1);
             for (float v : img.values())
                 if (!std::isfinite(v)) __builtin_trap();
             (void)appear::files::encodeChromaFile(f);

@@ -17,7 +17,9 @@
 namespace appear::oiio {
 namespace {
 
-Manifold classManifold() { return test::warmRampManifold(); }
+Manifold classManifold() {
+    return test::warmRampManifold();
+}
 
 OIIO::ImageBuf classImage() {
     OIIO::ImageBuf img(OIIO::ImageSpec(32, 24, 4, OIIO::TypeDesc::FLOAT));
@@ -60,7 +62,8 @@ TEST(OiioManifoldFilters, RoundTripRecolourAndStylizeKeepAlphaLightnessAndTheRoi
     part.getpixel(20, 20, a), src.getpixel(20, 20, b);
     for (int c = 0; c < 4; ++c) EXPECT_EQ(a[c], b[c]);
 
-    const OIIO::ImageBuf s1 = stylize(src, coords, 3, nullptr, 2), s2 = stylize(src, coords, 3, nullptr, 2);
+    const OIIO::ImageBuf s1 = stylize(src, coords, 3, nullptr, 2),
+                         s2 = stylize(src, coords, 3, nullptr, 2);
     ASSERT_FALSE(s1.has_error()) << s1.geterror();
     EXPECT_EQ(OIIO::ImageBufAlgo::compare(s1, s2, 0.0f, 0.0f).nfail, 0u);
 }
@@ -79,10 +82,12 @@ TEST(OiioManifoldFilters, TheRoundTripWithAClassCodersCodebooksMatchesTheCoreCod
         }
     ChromaBits bits;
     bits.t[0] = 3, bits.residual[0] = 1;
-    const ConditionalCodebooks books = fitChromaCodebooks({rgb.view()}, {std::span<const uint8_t>{}}, coords, bits, 1);
+    const ConditionalCodebooks books =
+        fitChromaCodebooks({rgb.view()}, {std::span<const uint8_t>{}}, coords, bits, 1);
     const OIIO::ImageBuf back = chromaRoundTrip(src, coords, bits, {}, 1, &books);
     ASSERT_FALSE(back.has_error()) << back.geterror();
-    const Image expected = decodeChroma(encodeChromaTrained(rgb, coords, bits, books, 1), coords, 1);
+    const Image expected =
+        decodeChroma(encodeChromaTrained(rgb, coords, bits, books, 1), coords, 1);
     float p[4];
     back.getpixel(20, 10, p);
     for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(p[c], expected.at(20, 10, c)) << c;

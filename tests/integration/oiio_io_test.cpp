@@ -22,26 +22,29 @@ std::string findSample(const std::string& name) {
     const char* root = std::getenv("APPEAR_SAMPLES");
     std::error_code ec;
     if (!root || !fs::is_directory(root, ec)) return "";
-    for (auto it = fs::recursive_directory_iterator(root, ec); it != fs::recursive_directory_iterator();
-         it.increment(ec))
+    for (auto it = fs::recursive_directory_iterator(root, ec);
+         it != fs::recursive_directory_iterator(); it.increment(ec))
         if (it->path().filename() == name) return it->path().string();
     return "";
 }
 
-#define NEED_SAMPLE(var, name)                                                  \
-    const std::string var = findSample(name);                                   \
+#define NEED_SAMPLE(var, name)                \
+    const std::string var = findSample(name); \
     if (var.empty()) GTEST_SKIP() << "sample " name " not fetched (scripts/fetch-samples)"
 
 class OiioIo : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
-        m_dir = fs::temp_directory_path() / ("appear-io-" + std::to_string(::getpid()) + "-" +
-                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        m_dir = fs::temp_directory_path() /
+                ("appear-io-" + std::to_string(::getpid()) + "-" +
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(m_dir);
     }
     void TearDown() override { fs::remove_all(m_dir); }
     std::string path(const std::string& name) const { return (m_dir / name).string(); }
-    static int sh(const std::string& cmd) { return std::system((cmd + " >/dev/null 2>&1").c_str()); }
+    static int sh(const std::string& cmd) {
+        return std::system((cmd + " >/dev/null 2>&1").c_str());
+    }
     fs::path m_dir;
 };
 
@@ -61,7 +64,9 @@ TEST_F(OiioIo, RgbaPhotoKeepsStraightAlphaAndRoundTripsBitExact) {
     // Decoding to linear float and encoding back must reproduce every 8-bit value, alpha too:
     // the real idiff compares the two files with zero tolerance.
     writeImage(path("banana.png"), img.image);
-    EXPECT_EQ(sh("idiff -fail 0 -failpercent 0 -warn 0 '" + banana + "' '" + path("banana.png") + "'"), 0);
+    EXPECT_EQ(
+        sh("idiff -fail 0 -failpercent 0 -warn 0 '" + banana + "' '" + path("banana.png") + "'"),
+        0);
 }
 
 TEST_F(OiioIo, ColourInterpretationDefaultsAndOverrides) {
@@ -87,8 +92,12 @@ TEST_F(OiioIo, FloatOutputMatchesOiiotoolStatistics) {
     const LoadedImage img = readImage(apple);
     writeImage(path("apple.tif"), img.image, {ColorEncoding::Linear, "float"});
     // oiiotool's own sRGB -> linear conversion of the JPEG must agree with ours.
-    ASSERT_EQ(sh("oiiotool '" + apple + "' --colorconvert sRGB linear -d float -o '" + path("ref.tif") + "'"), 0);
-    EXPECT_EQ(sh("idiff -fail 0.0005 -failpercent 0 '" + path("ref.tif") + "' '" + path("apple.tif") + "'"), 0);
+    ASSERT_EQ(sh("oiiotool '" + apple + "' --colorconvert sRGB linear -d float -o '" +
+                 path("ref.tif") + "'"),
+              0);
+    EXPECT_EQ(sh("idiff -fail 0.0005 -failpercent 0 '" + path("ref.tif") + "' '" +
+                 path("apple.tif") + "'"),
+              0);
 }
 
 TEST_F(OiioIo, SixteenBitAndGreyFiles) {

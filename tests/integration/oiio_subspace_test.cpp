@@ -33,7 +33,8 @@ const files::SubspaceFile& theClass() {
         for (int k = 0; k < 4; ++k) {
             Image c = canvas;
             for (int y = 0; y < kSize; ++y)
-                for (int x = 0; x < kSize; ++x) c.at(x, y, 0) *= float(0.6 + 0.13 * k);  // the class varies in red
+                for (int x = 0; x < kSize; ++x)
+                    c.at(x, y, 0) *= float(0.6 + 0.13 * k);  // the class varies in red
             canvases.push_back(std::move(c));
         }
         std::vector<Image> labs;
@@ -48,14 +49,16 @@ const files::SubspaceFile& theClass() {
         f.subspace = buildSubspace(canvases, al, sp, white, 2);
         f.training = TrainingSet{canvases, al};
         f.record.images = {"a", "b", "c", "d"};
-        f.record.kept = al.kept, f.record.ssim = al.ssim, f.record.reference = al.graph.reference, f.record.alignment = cp.toString();
+        f.record.kept = al.kept, f.record.ssim = al.ssim, f.record.reference = al.graph.reference,
+        f.record.alignment = cp.toString();
         return f;
     }();
     return file;
 }
 
 OIIO::ImageBuf toBuf(const Image& img) {
-    OIIO::ImageBuf b(OIIO::ImageSpec(img.width(), img.height(), img.channels(), OIIO::TypeDesc::FLOAT));
+    OIIO::ImageBuf b(
+        OIIO::ImageSpec(img.width(), img.height(), img.channels(), OIIO::TypeDesc::FLOAT));
     b.set_pixels(b.roi(), OIIO::TypeDesc::FLOAT, img.data());
     return b;
 }
@@ -69,7 +72,8 @@ struct Photo {
         for (int y = 0; y < kSize; ++y)
             for (int x = 0; x < kSize; ++x) {
                 const float a = inst.at(x, y, 3);
-                for (int k = 0; k < 3; ++k) p.at(50 + x, 20 + y, k) = a * inst.at(x, y, k) + (1 - a) * 0.3f;
+                for (int k = 0; k < 3; ++k)
+                    p.at(50 + x, 20 + y, k) = a * inst.at(x, y, k) + (1 - a) * 0.3f;
                 m.at(50 + x, 20 + y, 0) = a;
             }
         photo = toBuf(p), mask = toBuf(m);
@@ -94,8 +98,10 @@ TEST(OiioSubspaceFilters, AWholeImageIsTheInstanceAndComesBackAsRgba) {
     EXPECT_EQ(out.nchannels(), 4);
     EXPECT_EQ(out.spec().width, kSize);
     const auto stats = OIIO::ImageBufAlgo::computePixelStats(out);
-    for (int c = 0; c < 4; ++c) EXPECT_EQ(stats.nancount[size_t(c)] + stats.infcount[size_t(c)], 0u);
-    EXPECT_GT(OIIO::ImageBufAlgo::compare(out, src, 0.02f, 1.0f).maxerror, 0.02);  // the stroke changed something
+    for (int c = 0; c < 4; ++c)
+        EXPECT_EQ(stats.nancount[size_t(c)] + stats.infcount[size_t(c)], 0u);
+    EXPECT_GT(OIIO::ImageBufAlgo::compare(out, src, 0.02f, 1.0f).maxerror,
+              0.02);  // the stroke changed something
 }
 
 TEST(OiioSubspaceFilters, AMaskedInstanceIsPastedBackAndTheRestIsUntouched) {
@@ -104,7 +110,8 @@ TEST(OiioSubspaceFilters, AMaskedInstanceIsPastedBackAndTheRestIsUntouched) {
     place.mask = &p.mask;
     ImageEditResult report;
     OIIO::ImageBuf out;
-    ASSERT_TRUE(subspaceEdit(out, p.photo, theClass(), redStroke(160, 100, 70, 46), place, &report)) << out.geterror();
+    ASSERT_TRUE(subspaceEdit(out, p.photo, theClass(), redStroke(160, 100, 70, 46), place, &report))
+        << out.geterror();
     EXPECT_EQ(out.nchannels(), 3);
     EXPECT_EQ(out.spec().width, 160);
     EXPECT_FALSE(report.alignment.path.empty());
@@ -134,7 +141,9 @@ TEST(OiioSubspaceFilters, TheRoiIsTheRegionWorkedOn) {
     EXPECT_EQ(out.spec().width, 84);
     std::vector<OIIO::ImageBuf> ideas;
     std::string error;
-    ASSERT_TRUE(subspaceSuggestions(ideas, error, p.photo, theClass(), SuggestionParams{}, TransferParams{}, place)) << error;
+    ASSERT_TRUE(subspaceSuggestions(ideas, error, p.photo, theClass(), SuggestionParams{},
+                                    TransferParams{}, place))
+        << error;
     ASSERT_FALSE(ideas.empty());
     for (const OIIO::ImageBuf& i : ideas) {
         EXPECT_EQ(i.nchannels(), 3);

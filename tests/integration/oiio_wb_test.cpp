@@ -87,13 +87,15 @@ TEST(OiioWhiteBalance, TheOnManifoldEstimateTakesThePriorAndReportsABadOne) {
     const Rgb cast{1.15, 1.0, 0.8};
     const OIIO::ImageBuf src = classUnder(cast);
     OnManifoldEstimate plain, held;
-    ASSERT_TRUE(estimateIlluminantOnManifold(plain, src, {{&cls, nullptr}}, {}, 2)) << src.geterror();
+    ASSERT_TRUE(estimateIlluminantOnManifold(plain, src, {{&cls, nullptr}}, {}, 2))
+        << src.geterror();
     EXPECT_LT(angularErrorDegrees(plain.illuminant, cast), 3.0);
     // A dominating prior along log(b/g) = 0.1 puts the estimate there.
     IlluminantPrior line;
     line.weight = 1e6;
     line.locus = {{-0.5, 0.1}, {0.5, 0.1}};
-    ASSERT_TRUE(estimateIlluminantOnManifold(held, src, {{&cls, nullptr}}, {}, 2, line)) << src.geterror();
+    ASSERT_TRUE(estimateIlluminantOnManifold(held, src, {{&cls, nullptr}}, {}, 2, line))
+        << src.geterror();
     EXPECT_NEAR(std::log(held.illuminant.b / held.illuminant.g), 0.1, 2e-3);
     IlluminantPrior bad;
     bad.weight = -1;

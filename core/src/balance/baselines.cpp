@@ -10,18 +10,24 @@
 namespace appear {
 namespace {
 
-const char* kNames[] = {"grey-world", "white-patch", "robust-white-patch", "shades-of-grey", "grey-edge-1", "grey-edge-2"};
+const char* kNames[] = {"grey-world",     "white-patch", "robust-white-patch",
+                        "shades-of-grey", "grey-edge-1", "grey-edge-2"};
 
 // Rec.709 luminance weights: the normalisation that keeps grey's brightness.
-double luminance(const Rgb& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
+double luminance(const Rgb& c) {
+    return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+}
 
-
-std::vector<uint8_t> usableMask(ConstImageView img, const std::vector<uint8_t>& mask, const BaselineParams& bp) {
+std::vector<uint8_t> usableMask(ConstImageView img, const std::vector<uint8_t>& mask,
+                                const BaselineParams& bp) {
     std::vector<uint8_t> use(size_t(img.width) * size_t(img.height));
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
             const size_t i = size_t(y) * size_t(img.width) + size_t(x);
-            use[i] = (mask.empty() || mask[i]) && usableForIlluminant(img.pixel(x, y), bp.clip, bp.dark) ? 1 : 0;
+            use[i] =
+                (mask.empty() || mask[i]) && usableForIlluminant(img.pixel(x, y), bp.clip, bp.dark)
+                    ? 1
+                    : 0;
         }
     return use;
 }
@@ -49,7 +55,8 @@ void minkowski(const std::vector<float>& v, double p, double e[3]) {
     for (size_t i = 0; i < n; ++i)
         for (int k = 0; k < 3; ++k)
             if (vmax[k] > 0) s[k] += std::pow(double(v[3 * i + size_t(k)]) / vmax[k], p);
-    for (int k = 0; k < 3; ++k) e[k] = n > 0 && vmax[k] > 0 ? vmax[k] * std::pow(s[k] / double(n), 1.0 / p) : 0.0;
+    for (int k = 0; k < 3; ++k)
+        e[k] = n > 0 && vmax[k] > 0 ? vmax[k] * std::pow(s[k] / double(n), 1.0 / p) : 0.0;
 }
 
 }  // namespace
@@ -60,19 +67,25 @@ bool usableForIlluminant(const float* p, double clip, double dark) {
     return p[0] > dark || p[1] > dark || p[2] > dark;
 }
 
-const char* toString(BaselineMethod m) { return kNames[int(m)]; }
+const char* toString(BaselineMethod m) {
+    return kNames[int(m)];
+}
 
 BaselineMethod parseBaselineMethod(const std::string& text) {
     for (int i = 0; i < 6; ++i)
         if (text == kNames[i]) return BaselineMethod(i);
     throw InputError("unknown white-balance method '" + text +
-                     "' (expected grey-world, white-patch, robust-white-patch, shades-of-grey, grey-edge-1 or grey-edge-2)");
+                     "' (expected grey-world, white-patch, robust-white-patch, shades-of-grey, "
+                     "grey-edge-1 or grey-edge-2)");
 }
 
 void BaselineParams::validate() const {
-    if (!(percentile > 0 && percentile <= 1)) throw InputError("white balance: the percentile must be in (0, 1]");
-    if (!(minkowski >= 1 && minkowski <= 20)) throw InputError("white balance: the Minkowski p must be in [1, 20]");
-    if (!(edgeSigma >= 0 && edgeSigma <= 50)) throw InputError("white balance: the edge sigma must be in [0, 50] pixels");
+    if (!(percentile > 0 && percentile <= 1))
+        throw InputError("white balance: the percentile must be in (0, 1]");
+    if (!(minkowski >= 1 && minkowski <= 20))
+        throw InputError("white balance: the Minkowski p must be in [1, 20]");
+    if (!(edgeSigma >= 0 && edgeSigma <= 50))
+        throw InputError("white balance: the edge sigma must be in [0, 50] pixels");
     if (!(clip > dark && dark >= 0)) throw InputError("white balance: need 0 <= dark < clip");
 }
 
@@ -108,8 +121,8 @@ void correctIlluminant(ImageView img, const Rgb& illuminant, int nthreads) {
         nthreads);
 }
 
-IlluminantEstimate estimateBaseline(ConstImageView img, const std::vector<uint8_t>& mask, BaselineMethod method,
-                                    const BaselineParams& bp, int nthreads) {
+IlluminantEstimate estimateBaseline(ConstImageView img, const std::vector<uint8_t>& mask,
+                                    BaselineMethod method, const BaselineParams& bp, int nthreads) {
     bp.validate();
     if (img.channels < 3) throw InputError("white balance: the image needs three colour channels");
     if (!mask.empty() && mask.size() != size_t(img.width) * size_t(img.height))
@@ -122,8 +135,10 @@ IlluminantEstimate estimateBaseline(ConstImageView img, const std::vector<uint8_
         const Image blurred = gaussianBlur(img, bp.edgeSigma, nthreads);
         const int w = img.width, h = img.height;
         auto at = [&](int x, int y, int k) {
-            return double(blurred.data()[(size_t(std::clamp(y, 0, h - 1)) * size_t(w) + size_t(std::clamp(x, 0, w - 1))) *
-                                             size_t(blurred.channels()) + size_t(k)]);
+            return double(blurred.data()[(size_t(std::clamp(y, 0, h - 1)) * size_t(w) +
+                                          size_t(std::clamp(x, 0, w - 1))) *
+                                             size_t(blurred.channels()) +
+                                         size_t(k)]);
         };
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
@@ -138,8 +153,8 @@ IlluminantEstimate estimateBaseline(ConstImageView img, const std::vector<uint8_
                         const double c = at(x, y, k);
                         const double dxx = at(x + 1, y, k) - 2 * c + at(x - 1, y, k);
                         const double dyy = at(x, y + 1, k) - 2 * c + at(x, y - 1, k);
-                        const double dxy = 0.25 * (at(x + 1, y + 1, k) - at(x + 1, y - 1, k) - at(x - 1, y + 1, k) +
-                                                   at(x - 1, y - 1, k));
+                        const double dxy = 0.25 * (at(x + 1, y + 1, k) - at(x + 1, y - 1, k) -
+                                                   at(x - 1, y + 1, k) + at(x - 1, y - 1, k));
                         m = std::sqrt(dxx * dxx + dyy * dyy + 2 * dxy * dxy);
                     }
                     values.push_back(float(m));
@@ -156,7 +171,8 @@ IlluminantEstimate estimateBaseline(ConstImageView img, const std::vector<uint8_
             for (int x = 0; x < img.width; ++x)
                 if (use[size_t(y) * size_t(img.width) + size_t(x)]) {
                     const float* p = img.pixel(x, y);
-                    values.insert(values.end(), {std::max(p[0], 0.0f), std::max(p[1], 0.0f), std::max(p[2], 0.0f)});
+                    values.insert(values.end(), {std::max(p[0], 0.0f), std::max(p[1], 0.0f),
+                                                 std::max(p[2], 0.0f)});
                 }
         const size_t n = values.size() / 3;
         if (n == 0) return finish(e, 0);
@@ -189,7 +205,8 @@ IlluminantEstimate estimateBaseline(ConstImageView img, const std::vector<uint8_
                     for (int k = 0; k < 3; ++k) {
                         const double v = std::max(double(p[k]), 0.0);
                         r.max[k] = std::max(r.max[k], v);
-                        r.sum[k] += scale ? (scale[k] > 0 ? std::pow(v / scale[k], bp.minkowski) : 0.0) : v;
+                        r.sum[k] +=
+                            scale ? (scale[k] > 0 ? std::pow(v / scale[k], bp.minkowski) : 0.0) : v;
                     }
                 }
                 rows[size_t(y)] = r;
@@ -200,7 +217,8 @@ IlluminantEstimate estimateBaseline(ConstImageView img, const std::vector<uint8_
         t = Row{};
         for (const Row& r : rows) {
             t.n += r.n;
-            for (int k = 0; k < 3; ++k) t.sum[k] += r.sum[k], t.max[k] = std::max(t.max[k], r.max[k]);
+            for (int k = 0; k < 3; ++k)
+                t.sum[k] += r.sum[k], t.max[k] = std::max(t.max[k], r.max[k]);
         }
     };
     Row t;
@@ -216,7 +234,8 @@ IlluminantEstimate estimateBaseline(ConstImageView img, const std::vector<uint8_
         const double vmax[3] = {t.max[0], t.max[1], t.max[2]};
         pass(vmax);
         total(t);
-        for (int k = 0; k < 3; ++k) e[k] = vmax[k] > 0 ? vmax[k] * std::pow(t.sum[k] / double(n), 1.0 / bp.minkowski) : 0.0;
+        for (int k = 0; k < 3; ++k)
+            e[k] = vmax[k] > 0 ? vmax[k] * std::pow(t.sum[k] / double(n), 1.0 / bp.minkowski) : 0.0;
     }
     return finish(e, int64_t(n));
 }

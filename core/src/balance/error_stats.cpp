@@ -18,7 +18,8 @@ double quantile(const std::vector<double>& s, double q) {
 
 AngularErrorStats summarizeAngularErrors(std::vector<double> e) {
     AngularErrorStats st;
-    e.erase(std::remove_if(e.begin(), e.end(), [](double v) { return !std::isfinite(v); }), e.end());
+    e.erase(std::remove_if(e.begin(), e.end(), [](double v) { return !std::isfinite(v); }),
+            e.end());
     if (e.empty()) return st;
     std::sort(e.begin(), e.end());
     st.count = int(e.size());

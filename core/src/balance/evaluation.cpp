@@ -15,40 +15,48 @@
 namespace appear {
 
 std::vector<std::string> evaluatedMethods(bool withPrior) {
-    std::vector<std::string> names = {"grey-world", "grey-world (mask)", "white-patch", "robust-white-patch",
-                                      "shades-of-grey", "grey-edge-1", "grey-edge-2", "on-manifold"};
+    std::vector<std::string> names = {"grey-world",         "grey-world (mask)", "white-patch",
+                                      "robust-white-patch", "shades-of-grey",    "grey-edge-1",
+                                      "grey-edge-2",        "on-manifold"};
     if (withPrior) names.push_back("on-manifold + prior");
     return names;
 }
 
-std::vector<Rgb> estimateWithEveryMethod(ConstImageView img, const std::vector<uint8_t>& mask, const OnManifoldClass& om,
-                                         const IlluminantPrior& prior) {
-    std::vector<Rgb> e = {estimateBaseline(img, {}, BaselineMethod::GreyWorld, {}, 1).illuminant,
-            estimateBaseline(img, mask, BaselineMethod::GreyWorld, {}, 1).illuminant,
-            estimateBaseline(img, {}, BaselineMethod::WhitePatch, {}, 1).illuminant,
-            estimateBaseline(img, {}, BaselineMethod::RobustWhitePatch, {}, 1).illuminant,
-            estimateBaseline(img, {}, BaselineMethod::ShadesOfGrey, {}, 1).illuminant,
-            estimateBaseline(img, {}, BaselineMethod::GreyEdge1, {}, 1).illuminant,
-            estimateBaseline(img, {}, BaselineMethod::GreyEdge2, {}, 1).illuminant,
-            estimateOnManifold(img, {{&om, mask}}, 1).illuminant};
+std::vector<Rgb> estimateWithEveryMethod(ConstImageView img, const std::vector<uint8_t>& mask,
+                                         const OnManifoldClass& om, const IlluminantPrior& prior) {
+    std::vector<Rgb> e = {
+        estimateBaseline(img, {}, BaselineMethod::GreyWorld, {}, 1).illuminant,
+        estimateBaseline(img, mask, BaselineMethod::GreyWorld, {}, 1).illuminant,
+        estimateBaseline(img, {}, BaselineMethod::WhitePatch, {}, 1).illuminant,
+        estimateBaseline(img, {}, BaselineMethod::RobustWhitePatch, {}, 1).illuminant,
+        estimateBaseline(img, {}, BaselineMethod::ShadesOfGrey, {}, 1).illuminant,
+        estimateBaseline(img, {}, BaselineMethod::GreyEdge1, {}, 1).illuminant,
+        estimateBaseline(img, {}, BaselineMethod::GreyEdge2, {}, 1).illuminant,
+        estimateOnManifold(img, {{&om, mask}}, 1).illuminant};
     if (prior.active()) e.push_back(estimateOnManifold(img, {{&om, mask}}, 1, prior).illuminant);
     return e;
 }
 
-Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg, const SpectralSet& illuminants,
-                                const SpectralSet& canonical, const SpectralSet& camera, const EvaluationParams& p,
+Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg,
+                                const SpectralSet& illuminants, const SpectralSet& canonical,
+                                const SpectralSet& camera, const EvaluationParams& p,
                                 int nthreads) {
-    if (cls.spectra.size() < 2) throw InputError("white-balance evaluation: need at least two class reflectances");
-    if (!(p.trainFraction > 0 && p.trainFraction < 1)) throw InputError("white-balance evaluation: the training fraction must be in (0, 1)");
+    if (cls.spectra.size() < 2)
+        throw InputError("white-balance evaluation: need at least two class reflectances");
+    if (!(p.trainFraction > 0 && p.trainFraction < 1))
+        throw InputError("white-balance evaluation: the training fraction must be in (0, 1)");
     if (p.scenes < 1) throw InputError("white-balance evaluation: need at least one scene");
     Evaluation ev;
     // The split.
     std::vector<size_t> order(cls.spectra.size());
     std::iota(order.begin(), order.end(), size_t(0));
     Rng rng(p.seed);
-    for (size_t i = order.size() - 1; i > 0; --i) std::swap(order[i], order[rng.uniformInt(uint32_t(i + 1))]);
-    const size_t nTrain = std::clamp<size_t>(size_t(p.trainFraction * double(order.size()) + 0.5), 1, order.size() - 1);
-    const std::vector<size_t> train(order.begin(), order.begin() + long(nTrain)), test(order.begin() + long(nTrain), order.end());
+    for (size_t i = order.size() - 1; i > 0; --i)
+        std::swap(order[i], order[rng.uniformInt(uint32_t(i + 1))]);
+    const size_t nTrain = std::clamp<size_t>(size_t(p.trainFraction * double(order.size()) + 0.5),
+                                             1, order.size() - 1);
+    const std::vector<size_t> train(order.begin(), order.begin() + long(nTrain)),
+        test(order.begin() + long(nTrain), order.end());
     ev.trainReflectances = int(train.size()), ev.testReflectances = int(test.size());
     ev.illuminants = int(illuminants.spectra.size());
 
@@ -71,10 +79,12 @@ Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg, c
     const CameraRenderer classCam(cls, illuminants, camera), bgCam(bg, illuminants, camera);
     std::vector<size_t> bgIdx(bg.spectra.size());
     std::iota(bgIdx.begin(), bgIdx.end(), size_t(0));
-    const IlluminantPrior prior = p.priorWeight > 0 ? blackbodyLocusForCamera(camera, p.priorWeight) : IlluminantPrior{};
+    const IlluminantPrior prior =
+        p.priorWeight > 0 ? blackbodyLocusForCamera(camera, p.priorWeight) : IlluminantPrior{};
     const std::vector<std::string> names = evaluatedMethods(prior.active());
     ev.methods.resize(names.size());
-    for (size_t m = 0; m < names.size(); ++m) ev.methods[m].method = names[m], ev.methods[m].errors.resize(size_t(p.scenes));
+    for (size_t m = 0; m < names.size(); ++m)
+        ev.methods[m].method = names[m], ev.methods[m].errors.resize(size_t(p.scenes));
     std::vector<size_t> sceneIlluminant(size_t(p.scenes));
     for (size_t& i : sceneIlluminant) i = rng.uniformInt(uint32_t(illuminants.spectra.size()));
     parallelFor(
@@ -82,9 +92,11 @@ Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg, c
         [&](int64_t s) {
             SceneParams sp = p.scene;
             sp.seed = p.seed * 1000003 + uint64_t(s);
-            const GroundTruthScene scene = composeScene(classCam, test, bgCam, bgIdx, sceneIlluminant[size_t(s)], sp);
+            const GroundTruthScene scene =
+                composeScene(classCam, test, bgCam, bgIdx, sceneIlluminant[size_t(s)], sp);
             const std::vector<Rgb> e = estimateWithEveryMethod(scene.image, scene.mask, om, prior);
-            for (size_t m = 0; m < e.size(); ++m) ev.methods[m].errors[size_t(s)] = angularErrorDegrees(e[m], scene.illuminant);
+            for (size_t m = 0; m < e.size(); ++m)
+                ev.methods[m].errors[size_t(s)] = angularErrorDegrees(e[m], scene.illuminant);
         },
         nthreads);
     for (MethodErrors& m : ev.methods) m.stats = summarizeAngularErrors(m.errors);
@@ -92,12 +104,15 @@ Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg, c
     return ev;
 }
 
-Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos, const std::vector<std::vector<uint8_t>>& masks,
-                                 const Manifold& manifold, const std::vector<Rgb>& casts, const PhotoEvaluationParams& p,
-                                 int nthreads) {
-    if (photos.empty() || masks.size() != photos.size()) throw InputError("photograph evaluation: need photographs, one mask each");
+Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
+                                 const std::vector<std::vector<uint8_t>>& masks,
+                                 const Manifold& manifold, const std::vector<Rgb>& casts,
+                                 const PhotoEvaluationParams& p, int nthreads) {
+    if (photos.empty() || masks.size() != photos.size())
+        throw InputError("photograph evaluation: need photographs, one mask each");
     if (casts.empty()) throw InputError("photograph evaluation: need at least one cast");
-    if (p.castsPerPhoto < 1) throw InputError("photograph evaluation: need at least one cast per photograph");
+    if (p.castsPerPhoto < 1)
+        throw InputError("photograph evaluation: need at least one cast per photograph");
     for (const Rgb& c : casts)
         if (!(c.r > 0 && c.g > 0 && c.b > 0 && std::isfinite(c.r + c.g + c.b)))
             throw InputError("photograph evaluation: casts must be positive and finite");
@@ -107,7 +122,8 @@ Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos, cons
     const size_t runs = photos.size() * size_t(p.castsPerPhoto);
     const std::vector<std::string> names = evaluatedMethods(p.prior.active());
     ev.methods.resize(names.size());
-    for (size_t m = 0; m < names.size(); ++m) ev.methods[m].method = names[m], ev.methods[m].errors.resize(runs);
+    for (size_t m = 0; m < names.size(); ++m)
+        ev.methods[m].method = names[m], ev.methods[m].errors.resize(runs);
     Rng rng(p.seed);
     std::vector<size_t> castOf(runs);
     for (size_t& c : castOf) c = rng.uniformInt(uint32_t(casts.size()));
@@ -121,10 +137,13 @@ Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos, cons
                 for (int x = 0; x < src.width; ++x) {
                     const float* s = src.pixel(x, y);
                     float* d = img.data() + 3 * (size_t(y) * size_t(src.width) + size_t(x));
-                    d[0] = float(s[0] * cast.r), d[1] = float(s[1] * cast.g), d[2] = float(s[2] * cast.b);
+                    d[0] = float(s[0] * cast.r), d[1] = float(s[1] * cast.g),
+                    d[2] = float(s[2] * cast.b);
                 }
-            const std::vector<Rgb> e = estimateWithEveryMethod(img, masks[size_t(r) / size_t(p.castsPerPhoto)], om, p.prior);
-            for (size_t m = 0; m < e.size(); ++m) ev.methods[m].errors[size_t(r)] = angularErrorDegrees(e[m], cast);
+            const std::vector<Rgb> e = estimateWithEveryMethod(
+                img, masks[size_t(r) / size_t(p.castsPerPhoto)], om, p.prior);
+            for (size_t m = 0; m < e.size(); ++m)
+                ev.methods[m].errors[size_t(r)] = angularErrorDegrees(e[m], cast);
         },
         nthreads);
     for (MethodErrors& m : ev.methods) m.stats = summarizeAngularErrors(m.errors);

@@ -9,11 +9,13 @@
 
 namespace appear {
 
-CameraRenderer::CameraRenderer(const SpectralSet& refl, const SpectralSet& illum, const SpectralSet& camera)
+CameraRenderer::CameraRenderer(const SpectralSet& refl, const SpectralSet& illum,
+                               const SpectralSet& camera)
     : m_count(refl.spectra.size()) {
     if (refl.spectra.empty()) throw InputError("ground truth: no reflectances");
     if (illum.spectra.empty()) throw InputError("ground truth: no illuminants");
-    if (camera.spectra.size() != 3) throw InputError("ground truth: the camera needs three sensitivity curves");
+    if (camera.spectra.size() != 3)
+        throw InputError("ground truth: the camera needs three sensitivity curves");
     // The perfect reflector, sampled like the reflectances.
     SpectralSet white;
     white.start = refl.start, white.step = refl.step, white.count = refl.count;
@@ -22,7 +24,8 @@ CameraRenderer::CameraRenderer(const SpectralSet& refl, const SpectralSet& illum
     m_white.resize(illum.spectra.size());
     for (size_t i = 0; i < illum.spectra.size(); ++i) {
         m_white[i] = renderReflectance(white, 0, illum, i, camera);
-        for (size_t r = 0; r < m_count; ++r) m_rgb[i * m_count + r] = renderReflectance(refl, r, illum, i, camera);
+        for (size_t r = 0; r < m_count; ++r)
+            m_rgb[i * m_count + r] = renderReflectance(refl, r, illum, i, camera);
     }
 }
 
@@ -33,12 +36,16 @@ Rgb CameraRenderer::balanced(size_t r, size_t i) const {
 }
 
 GroundTruthScene composeScene(const CameraRenderer& classes, const std::vector<size_t>& classIdx,
-                              const CameraRenderer& background, const std::vector<size_t>& backgroundIdx,
-                              size_t illuminant, const SceneParams& p) {
-    if (classIdx.empty() || backgroundIdx.empty()) throw InputError("ground truth: need class and background reflectances");
-    if (p.width < 8 || p.height < 8) throw InputError("ground truth: the image must be at least 8 x 8");
+                              const CameraRenderer& background,
+                              const std::vector<size_t>& backgroundIdx, size_t illuminant,
+                              const SceneParams& p) {
+    if (classIdx.empty() || backgroundIdx.empty())
+        throw InputError("ground truth: need class and background reflectances");
+    if (p.width < 8 || p.height < 8)
+        throw InputError("ground truth: the image must be at least 8 x 8");
     if (illuminant >= classes.illuminants() || illuminant >= background.illuminants())
-        throw InputError("ground truth: illuminant " + std::to_string(illuminant) + " out of range");
+        throw InputError("ground truth: illuminant " + std::to_string(illuminant) +
+                         " out of range");
     Rng rng(p.seed);
     const int w = p.width, h = p.height;
     // Cell sites (Voronoi texture) and their reflectances.
@@ -69,7 +76,8 @@ GroundTruthScene composeScene(const CameraRenderer& classes, const std::vector<s
     const double area = std::clamp(p.objectFraction, 0.01, 0.9) * w * h;
     const double aspect = 0.7 + 0.6 * rng.uniformDouble();
     const double ra = std::sqrt(area * aspect / M_PI), rb = std::sqrt(area / (aspect * M_PI));
-    const double cx = w * (0.4 + 0.2 * rng.uniformDouble()), cy = h * (0.4 + 0.2 * rng.uniformDouble());
+    const double cx = w * (0.4 + 0.2 * rng.uniformDouble()),
+                 cy = h * (0.4 + 0.2 * rng.uniformDouble());
     // A light direction across the object (diffuse falloff) and a gentle background gradient.
     const double lx = rng.uniformDouble() - 0.5, ly = rng.uniformDouble() - 0.5;
     const double gx = 0.3 * (rng.uniformDouble() - 0.5), gy = 0.3 * (rng.uniformDouble() - 0.5);
@@ -101,7 +109,8 @@ GroundTruthScene composeScene(const CameraRenderer& classes, const std::vector<s
                 // Box-Muller from two uniforms: Gaussian noise.
                 const double a = std::max(rng.uniformDouble(), 1e-12), b = rng.uniformDouble();
                 const double g = std::sqrt(-2 * std::log(a)) * std::cos(2 * M_PI * b);
-                out.image.values()[3 * i + size_t(k)] = float(std::max(0.0, shade * vals[k] + n0 * g));
+                out.image.values()[3 * i + size_t(k)] =
+                    float(std::max(0.0, shade * vals[k] + n0 * g));
             }
         }
     return out;

@@ -15,14 +15,21 @@
 namespace appear {
 
 void OnManifoldParams::validate() const {
-    if (tableSize < 5 || tableSize > 129) throw InputError("on-manifold white balance: the table size must be in [5, 129]");
-    if (samples < 1 || coarseSamples < 1) throw InputError("on-manifold white balance: need at least one sample");
-    if (!(chromaRange > 0 && chromaRange <= 4)) throw InputError("on-manifold white balance: the chromaticity range must be in (0, 4]");
-    if (!(chromaStep > 0 && chromaStep <= chromaRange)) throw InputError("on-manifold white balance: bad chromaticity step");
-    if (!(intensityStops >= 0 && intensityStops <= 4)) throw InputError("on-manifold white balance: intensity stops must be in [0, 4]");
-    if (intensitySteps < 1 || intensitySteps > 33) throw InputError("on-manifold white balance: intensity steps must be in [1, 33]");
+    if (tableSize < 5 || tableSize > 129)
+        throw InputError("on-manifold white balance: the table size must be in [5, 129]");
+    if (samples < 1 || coarseSamples < 1)
+        throw InputError("on-manifold white balance: need at least one sample");
+    if (!(chromaRange > 0 && chromaRange <= 4))
+        throw InputError("on-manifold white balance: the chromaticity range must be in (0, 4]");
+    if (!(chromaStep > 0 && chromaStep <= chromaRange))
+        throw InputError("on-manifold white balance: bad chromaticity step");
+    if (!(intensityStops >= 0 && intensityStops <= 4))
+        throw InputError("on-manifold white balance: intensity stops must be in [0, 4]");
+    if (intensitySteps < 1 || intensitySteps > 33)
+        throw InputError("on-manifold white balance: intensity steps must be in [1, 33]");
     if (!(cap > 0)) throw InputError("on-manifold white balance: the distance cap must be > 0");
-    if (!(clip > dark && dark >= 0)) throw InputError("on-manifold white balance: need 0 <= dark < clip");
+    if (!(clip > dark && dark >= 0))
+        throw InputError("on-manifold white balance: need 0 <= dark < clip");
 }
 
 // The distance to the manifold over the shaper-encoded cube, trilinear, and the shaper as a
@@ -47,13 +54,15 @@ struct OnManifoldClass::Table {
         const size_t sx = 1, sy = size_t(n), sz = size_t(n) * size_t(n);
         const float* p = &grid[size_t(i0[2]) * sz + size_t(i0[1]) * sy + size_t(i0[0])];
         const float c00 = p[0] + f[0] * (p[sx] - p[0]), c10 = p[sy] + f[0] * (p[sy + sx] - p[sy]);
-        const float c01 = p[sz] + f[0] * (p[sz + sx] - p[sz]), c11 = p[sz + sy] + f[0] * (p[sz + sy + sx] - p[sz + sy]);
+        const float c01 = p[sz] + f[0] * (p[sz + sx] - p[sz]),
+                    c11 = p[sz + sy] + f[0] * (p[sz + sy + sx] - p[sz + sy]);
         const float c0 = c00 + f[1] * (c10 - c00), c1 = c01 + f[1] * (c11 - c01);
         return c0 + f[2] * (c1 - c0);
     }
 };
 
-OnManifoldClass::OnManifoldClass(const Manifold& manifold, const OnManifoldParams& params, int nthreads)
+OnManifoldClass::OnManifoldClass(const Manifold& manifold, const OnManifoldParams& params,
+                                 int nthreads)
     : m_table(std::make_unique<Table>()) {
     params.validate();
     Table& t = *m_table;
@@ -69,8 +78,10 @@ OnManifoldClass::OnManifoldClass(const Manifold& manifold, const OnManifoldParam
         0, int64_t(t.grid.size()),
         [&](int64_t idx) {
             const size_t i = size_t(idx);
-            const size_t r = i % size_t(t.n), g = (i / size_t(t.n)) % size_t(t.n), b = i / (size_t(t.n) * size_t(t.n));
-            const Rgb c{t.shaper.decode(double(r) * inv), t.shaper.decode(double(g) * inv), t.shaper.decode(double(b) * inv)};
+            const size_t r = i % size_t(t.n), g = (i / size_t(t.n)) % size_t(t.n),
+                         b = i / (size_t(t.n) * size_t(t.n));
+            const Rgb c{t.shaper.decode(double(r) * inv), t.shaper.decode(double(g) * inv),
+                        t.shaper.decode(double(b) * inv)};
             double d = 0;
             const Lab lab = linearRgbToLab(c);
             projector.softNearest(lab, 1.0, d);
@@ -85,8 +96,12 @@ OnManifoldClass::OnManifoldClass(const Manifold& manifold, const OnManifoldParam
 
 OnManifoldClass::~OnManifoldClass() = default;
 OnManifoldClass::OnManifoldClass(OnManifoldClass&&) noexcept = default;
-const OnManifoldParams& OnManifoldClass::params() const { return m_table->params; }
-float OnManifoldClass::distance(const float rgb[3]) const { return m_table->lookup(rgb); }
+const OnManifoldParams& OnManifoldClass::params() const {
+    return m_table->params;
+}
+float OnManifoldClass::distance(const float rgb[3]) const {
+    return m_table->lookup(rgb);
+}
 
 namespace {
 
@@ -109,9 +124,11 @@ Sampled sample(ConstImageView img, const ClassPixels& c, const OnManifoldParams&
             if (!usableForIlluminant(q, p.clip, p.dark)) continue;
             ++s.usable;
             if (s.px.size() < 3 * want) {
-                s.px.insert(s.px.end(), {std::max(q[0], 0.0f), std::max(q[1], 0.0f), std::max(q[2], 0.0f)});
+                s.px.insert(s.px.end(),
+                            {std::max(q[0], 0.0f), std::max(q[1], 0.0f), std::max(q[2], 0.0f)});
             } else {
-                const uint64_t j = rng.uniformInt(uint32_t(std::min<int64_t>(s.usable, int64_t(UINT32_MAX))));
+                const uint64_t j =
+                    rng.uniformInt(uint32_t(std::min<int64_t>(s.usable, int64_t(UINT32_MAX))));
                 if (j < want) std::copy(q, q + 3, s.px.begin() + long(3 * j));
             }
         }
@@ -145,9 +162,10 @@ double cost(const std::vector<Sampled>& classes, const Rgb& l, double cap, size_
 
 }  // namespace
 
-OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<ClassPixels>& classes, int nthreads,
-                                      const IlluminantPrior& prior) {
-    if (img.channels < 3) throw InputError("on-manifold white balance: the image needs three colour channels");
+OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<ClassPixels>& classes,
+                                      int nthreads, const IlluminantPrior& prior) {
+    if (img.channels < 3)
+        throw InputError("on-manifold white balance: the image needs three colour channels");
     prior.validate();
     OnManifoldEstimate out;
     if (classes.empty()) {
@@ -157,15 +175,19 @@ OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<Clas
     const OnManifoldParams& p = classes.front().manifold->params();
     std::vector<Sampled> sampled;
     for (size_t c = 0; c < classes.size(); ++c) {
-        if (!classes[c].manifold) throw InputError("on-manifold white balance: a class has no manifold");
-        if (!classes[c].mask.empty() && classes[c].mask.size() != size_t(img.width) * size_t(img.height))
-            throw InputError("on-manifold white balance: a class mask's size does not match the image's");
+        if (!classes[c].manifold)
+            throw InputError("on-manifold white balance: a class has no manifold");
+        if (!classes[c].mask.empty() &&
+            classes[c].mask.size() != size_t(img.width) * size_t(img.height))
+            throw InputError(
+                "on-manifold white balance: a class mask's size does not match the image's");
         Sampled s = sample(img, classes[c], p, p.seed + 7919 * c);
         out.usedPixels += s.usable;
         if (!s.px.empty()) sampled.push_back(std::move(s));
     }
     if (sampled.empty()) {
-        out.fallback = true, out.reason = "no usable class pixel (empty mask, or all saturated or black)";
+        out.fallback = true,
+        out.reason = "no usable class pixel (empty mask, or all saturated or black)";
         return out;
     }
     // The exhaustive coarse grid.
@@ -179,18 +201,21 @@ OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<Clas
     // Grid index -> chromaticity (u fastest, then v) and intensity.
     auto gridPoint = [&](size_t idx) {
         const size_t plane = size_t(side) * size_t(side), ik = idx / plane;
-        return Point{(double(idx % size_t(side)) - nc) * p.chromaStep, (double((idx / size_t(side)) % size_t(side)) - nc) * p.chromaStep,
+        return Point{(double(idx % size_t(side)) - nc) * p.chromaStep,
+                     (double((idx / size_t(side)) % size_t(side)) - nc) * p.chromaStep,
                      ni > 1 ? -p.intensityStops + kStep * double(ik) : 0.0, 0};
     };
     // A candidate's cost on the first `limit` samples of each class, plus the prior's penalty:
     // the one place the search's objective is written.
     auto score = [&](const Point& x, int limit) {
-        return cost(sampled, illuminantAt(x.u, x.v, x.k), p.cap, size_t(limit)) + prior.penalty(x.u, x.v);
+        return cost(sampled, illuminantAt(x.u, x.v, x.k), p.cap, size_t(limit)) +
+               prior.penalty(x.u, x.v);
     };
     std::vector<double> costs(size_t(side) * size_t(side) * size_t(ni));
     parallelFor(
-        0, int64_t(costs.size()), [&](int64_t idx) { costs[size_t(idx)] = score(gridPoint(size_t(idx)), p.coarseSamples); }, nthreads,
-        16);
+        0, int64_t(costs.size()),
+        [&](int64_t idx) { costs[size_t(idx)] = score(gridPoint(size_t(idx)), p.coarseSamples); },
+        nthreads, 16);
     // The best few grid points start compass searches on the full samples.
     std::vector<size_t> order(costs.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -225,7 +250,8 @@ OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<Clas
             refined[size_t(s)] = q;
         },
         nthreads);
-    const Point best = *std::min_element(refined.begin(), refined.end(), [](const Point& a, const Point& b) { return a.c < b.c; });
+    const Point best = *std::min_element(refined.begin(), refined.end(),
+                                         [](const Point& a, const Point& b) { return a.c < b.c; });
     out.illuminant = illuminantAt(best.u, best.v, best.k);
     out.cost = best.c;
     // Confidence: against the best grid illuminant more than 5 degrees away (full samples).
@@ -233,7 +259,8 @@ OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<Clas
     size_t farIdx = costs.size();
     for (size_t i = 0; i < costs.size(); ++i) {
         const Point g = gridPoint(i);
-        if (angularErrorDegrees(illuminantAt(g.u, g.v, 0), out.illuminant) > 5 && costs[i] < far) far = costs[i], farIdx = i;
+        if (angularErrorDegrees(illuminantAt(g.u, g.v, 0), out.illuminant) > 5 && costs[i] < far)
+            far = costs[i], farIdx = i;
     }
     if (farIdx < costs.size()) {
         const double farFull = score(gridPoint(farIdx), p.samples);

@@ -14,7 +14,9 @@ namespace {
 Mat3 coneMatrix(AdaptationMethod method) {
     Mat3 m;
     switch (method) {
-        case AdaptationMethod::XyzScaling: m.setIdentity(); break;
+        case AdaptationMethod::XyzScaling:
+            m.setIdentity();
+            break;
         case AdaptationMethod::VonKries:
             m << 0.40024, 0.70760, -0.08081, -0.22630, 1.16532, 0.04570, 0.0, 0.0, 0.91822;
             break;

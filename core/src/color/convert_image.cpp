@@ -114,8 +114,10 @@ inline void linearToLabKernel(const LabConstants& k, const float rgb[3], float o
 
 }  // namespace
 
-void srgb8ToLinearImage(const uint8_t* src, int srcChannels, int alphaChannel, ImageView dst, int nthreads) {
-    if (srcChannels < 1 || srcChannels > 4 || dst.channels < 3) throw InputError("srgb8ToLinearImage: bad channel counts");
+void srgb8ToLinearImage(const uint8_t* src, int srcChannels, int alphaChannel, ImageView dst,
+                        int nthreads) {
+    if (srcChannels < 1 || srcChannels > 4 || dst.channels < 3)
+        throw InputError("srgb8ToLinearImage: bad channel counts");
     static const std::array<float, 256> table = [] {
         std::array<float, 256> t{};
         for (int i = 0; i < 256; ++i) t[size_t(i)] = float(srgbDecode(double(i) / 255.0));
@@ -130,7 +132,8 @@ void srgb8ToLinearImage(const uint8_t* src, int srcChannels, int alphaChannel, I
                 const uint8_t* s = row + size_t(x) * size_t(srcChannels);
                 float* d = dst.pixel(x, int(y));
                 for (int c = 0; c < 3; ++c) d[c] = table[s[colour >= 3 ? c : 0]];
-                if (dst.channels >= 4) d[3] = alphaChannel >= 0 ? float(s[alphaChannel]) / 255.0f : 1.0f;
+                if (dst.channels >= 4)
+                    d[3] = alphaChannel >= 0 ? float(s[alphaChannel]) / 255.0f : 1.0f;
             }
         },
         nthreads, 16);

@@ -44,8 +44,10 @@ double deltaE2000(const Lab& c1, const Lab& c2, const DeltaE2000Weights& w) {
     double dh = 0.0;
     if (cProduct != 0.0) {
         dh = hp2 - hp1;
-        if (dh > 180.0) dh -= 360.0;
-        else if (dh < -180.0) dh += 360.0;
+        if (dh > 180.0)
+            dh -= 360.0;
+        else if (dh < -180.0)
+            dh += 360.0;
     }
     const double dH = 2.0 * std::sqrt(cProduct) * std::sin(0.5 * dh * kDeg);
 
@@ -54,14 +56,16 @@ double deltaE2000(const Lab& c1, const Lab& c2, const DeltaE2000Weights& w) {
     const double cMean = 0.5 * (cp1 + cp2);
     double hMean = hp1 + hp2;
     if (cProduct != 0.0) {
-        if (std::fabs(hp1 - hp2) <= 180.0) hMean *= 0.5;
-        else if (hMean < 360.0) hMean = 0.5 * (hMean + 360.0);
-        else hMean = 0.5 * (hMean - 360.0);
+        if (std::fabs(hp1 - hp2) <= 180.0)
+            hMean *= 0.5;
+        else if (hMean < 360.0)
+            hMean = 0.5 * (hMean + 360.0);
+        else
+            hMean = 0.5 * (hMean - 360.0);
     }
-    const double t = 1.0 - 0.17 * std::cos((hMean - 30.0) * kDeg) +
-                     0.24 * std::cos(2.0 * hMean * kDeg) +
-                     0.32 * std::cos((3.0 * hMean + 6.0) * kDeg) -
-                     0.20 * std::cos((4.0 * hMean - 63.0) * kDeg);
+    const double t =
+        1.0 - 0.17 * std::cos((hMean - 30.0) * kDeg) + 0.24 * std::cos(2.0 * hMean * kDeg) +
+        0.32 * std::cos((3.0 * hMean + 6.0) * kDeg) - 0.20 * std::cos((4.0 * hMean - 63.0) * kDeg);
     const double dTheta = 30.0 * std::exp(-std::pow((hMean - 275.0) / 25.0, 2.0));
     const double cMean7 = pow7(cMean);
     const double rC = 2.0 * std::sqrt(cMean7 / (cMean7 + k25Pow7));

@@ -23,7 +23,9 @@ float hueDegreesFast(float y, float x) {
     const float hi = std::max(ax, ay), lo = std::min(ax, ay);
     if (hi == 0.0f) return 0.0f;
     const float t = lo / hi, t2 = t * t;
-    float r = ((((-0.0117212f * t2 + 0.05265332f) * t2 - 0.11643287f) * t2 + 0.19354346f) * t2 - 0.33262347f) * t2 +
+    float r = ((((-0.0117212f * t2 + 0.05265332f) * t2 - 0.11643287f) * t2 + 0.19354346f) * t2 -
+               0.33262347f) *
+                  t2 +
               0.99997726f;
     r *= t;
     if (ay > ax) r = 0.5f * kPi - r;
@@ -67,9 +69,12 @@ float deltaE2000Fast(float L1, float a1, float b1, float L2, float a2, float b2)
         // the mean comes from the two angles as eq. 14 writes it.
         const float hp1 = hueDegreesFast(b1, ap1), hp2 = hueDegreesFast(b2, ap2);
         hMean = hp1 + hp2;
-        if (std::fabs(hp1 - hp2) <= 180.0f) hMean *= 0.5f;
-        else if (hMean < 360.0f) hMean = 0.5f * (hMean + 360.0f);
-        else hMean = 0.5f * (hMean - 360.0f);
+        if (std::fabs(hp1 - hp2) <= 180.0f)
+            hMean *= 0.5f;
+        else if (hMean < 360.0f)
+            hMean = 0.5f * (hMean + 360.0f);
+        else
+            hMean = 0.5f * (hMean - 360.0f);
         c = std::cos(hMean * kDeg), s = std::sin(hMean * kDeg);
     } else if (un > 1e-12f) {
         c = ux / un, s = uy / un;
@@ -80,7 +85,8 @@ float deltaE2000Fast(float L1, float a1, float b1, float L2, float a2, float b2)
     const float c3 = c * (4 * c * c - 3), s3 = s * (3 - 4 * s * s);
     const float c4 = 2 * c2 * c2 - 1, s4 = 2 * s2 * c2;
     const float t = 1.0f - 0.17f * (c * 0.8660254f + s * 0.5f) + 0.24f * c2 +
-                    0.32f * (c3 * 0.9945219f - s3 * 0.1045285f) - 0.20f * (c4 * 0.4539905f + s4 * 0.8910065f);
+                    0.32f * (c3 * 0.9945219f - s3 * 0.1045285f) -
+                    0.20f * (c4 * 0.4539905f + s4 * 0.8910065f);
     // The rotation term lives near a hue of 275 degrees; beyond 4.5 widths (exp(-20) ~ 2e-9) it
     // is below single precision and skipped.
     const float q = (hMean - 275.0f) * 0.04f;

@@ -25,8 +25,7 @@ Image deltaE2000Map(ConstImageView a, ConstImageView b, int nthreads) {
             for (int x = 0; x < a.width; ++x) {
                 const float* p = labA.pixel(x, int(y));
                 const float* q = labB.pixel(x, int(y));
-                map.at(x, int(y), 0) =
-                    float(deltaE2000({p[0], p[1], p[2]}, {q[0], q[1], q[2]}));
+                map.at(x, int(y), 0) = float(deltaE2000({p[0], p[1], p[2]}, {q[0], q[1], q[2]}));
             }
         },
         nthreads);
@@ -35,13 +34,14 @@ Image deltaE2000Map(ConstImageView a, ConstImageView b, int nthreads) {
 
 DeltaEStats summarizeDeltaE(ConstImageView map, std::span<const uint8_t> mask) {
     if (!mask.empty() && mask.size() != size_t(map.pixelCount()))
-        throw InputError("summarizeDeltaE: the mask has " + std::to_string(mask.size()) + " entries for " +
-                         std::to_string(map.pixelCount()) + " pixels");
+        throw InputError("summarizeDeltaE: the mask has " + std::to_string(mask.size()) +
+                         " entries for " + std::to_string(map.pixelCount()) + " pixels");
     std::vector<float> v;
     v.reserve(size_t(map.pixelCount()));
     for (int y = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x)
-            if ((mask.empty() || mask[size_t(y) * size_t(map.width) + size_t(x)]) && std::isfinite(map.at(x, y, 0)))
+            if ((mask.empty() || mask[size_t(y) * size_t(map.width) + size_t(x)]) &&
+                std::isfinite(map.at(x, y, 0)))
                 v.push_back(map.at(x, y, 0));
     DeltaEStats s;
     if (v.empty()) return s;

@@ -12,7 +12,9 @@ namespace {
 constexpr double kEpsilon = 216.0 / 24389.0;
 constexpr double kKappa = 24389.0 / 27.0;
 
-double labF(double t) { return t > kEpsilon ? std::cbrt(t) : (kKappa * t + 16.0) / 116.0; }
+double labF(double t) {
+    return t > kEpsilon ? std::cbrt(t) : (kKappa * t + 16.0) / 116.0;
+}
 
 double labFInverse(double f) {
     const double f3 = f * f * f;
@@ -35,8 +37,12 @@ Xyz labToXyz(const Lab& c, const Xyz& w) {
     return {w.x * labFInverse(fx), w.y * labFInverse(fy), w.z * labFInverse(fz)};
 }
 
-Lab xyzToLab(const Xyz& c) { return xyzToLab(c, whiteD65()); }
-Xyz labToXyz(const Lab& c) { return labToXyz(c, whiteD65()); }
+Lab xyzToLab(const Xyz& c) {
+    return xyzToLab(c, whiteD65());
+}
+Xyz labToXyz(const Lab& c) {
+    return labToXyz(c, whiteD65());
+}
 
 LCh labToLch(const Lab& c) {
     const double C = std::hypot(c.a, c.b);
@@ -51,9 +57,17 @@ Lab lchToLab(const LCh& c) {
     return {c.L, c.C * std::cos(h), c.C * std::sin(h)};
 }
 
-Lab linearRgbToLab(const Rgb& c) { return xyzToLab(linearRgbToXyz(c)); }
-Rgb labToLinearRgb(const Lab& c) { return xyzToLinearRgb(labToXyz(c)); }
-Lab srgbToLab(const Rgb& e) { return linearRgbToLab(srgbDecode(e)); }
-Rgb labToSrgb(const Lab& c) { return srgbEncode(labToLinearRgb(c)); }
+Lab linearRgbToLab(const Rgb& c) {
+    return xyzToLab(linearRgbToXyz(c));
+}
+Rgb labToLinearRgb(const Lab& c) {
+    return xyzToLinearRgb(labToXyz(c));
+}
+Lab srgbToLab(const Rgb& e) {
+    return linearRgbToLab(srgbDecode(e));
+}
+Rgb labToSrgb(const Lab& c) {
+    return srgbEncode(labToLinearRgb(c));
+}
 
 }  // namespace appear

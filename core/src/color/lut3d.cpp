@@ -90,13 +90,51 @@ void Lut3D::applyFloat(const float in[3], float out[3], LutInterpolation interpo
     size_t s1, s2;  // offsets of the 2nd and 3rd vertices of the tetrahedron
     float w0, w1, w2, w3;
     if (fr >= fg) {
-        if (fg >= fb) { s1 = dr; s2 = dr + dg; w0 = 1 - fr; w1 = fr - fg; w2 = fg - fb; w3 = fb; }
-        else if (fr >= fb) { s1 = dr; s2 = dr + db; w0 = 1 - fr; w1 = fr - fb; w2 = fb - fg; w3 = fg; }
-        else { s1 = db; s2 = dr + db; w0 = 1 - fb; w1 = fb - fr; w2 = fr - fg; w3 = fg; }
+        if (fg >= fb) {
+            s1 = dr;
+            s2 = dr + dg;
+            w0 = 1 - fr;
+            w1 = fr - fg;
+            w2 = fg - fb;
+            w3 = fb;
+        } else if (fr >= fb) {
+            s1 = dr;
+            s2 = dr + db;
+            w0 = 1 - fr;
+            w1 = fr - fb;
+            w2 = fb - fg;
+            w3 = fg;
+        } else {
+            s1 = db;
+            s2 = dr + db;
+            w0 = 1 - fb;
+            w1 = fb - fr;
+            w2 = fr - fg;
+            w3 = fg;
+        }
     } else {
-        if (fb >= fg) { s1 = db; s2 = dg + db; w0 = 1 - fb; w1 = fb - fg; w2 = fg - fr; w3 = fr; }
-        else if (fb >= fr) { s1 = dg; s2 = dg + db; w0 = 1 - fg; w1 = fg - fb; w2 = fb - fr; w3 = fr; }
-        else { s1 = dg; s2 = dg + dr; w0 = 1 - fg; w1 = fg - fr; w2 = fr - fb; w3 = fb; }
+        if (fb >= fg) {
+            s1 = db;
+            s2 = dg + db;
+            w0 = 1 - fb;
+            w1 = fb - fg;
+            w2 = fg - fr;
+            w3 = fr;
+        } else if (fb >= fr) {
+            s1 = dg;
+            s2 = dg + db;
+            w0 = 1 - fg;
+            w1 = fg - fb;
+            w2 = fb - fr;
+            w3 = fr;
+        } else {
+            s1 = dg;
+            s2 = dg + dr;
+            w0 = 1 - fg;
+            w1 = fg - fr;
+            w2 = fr - fb;
+            w3 = fb;
+        }
     }
     const size_t s3 = dr + dg + db;
     for (int c = 0; c < 3; ++c)

@@ -41,6 +41,8 @@ constexpr Ciede2000TestPair kSharma2005[] = {
 };
 }  // namespace
 
-std::span<const Ciede2000TestPair> sharma2005TestPairs() { return kSharma2005; }
+std::span<const Ciede2000TestPair> sharma2005TestPairs() {
+    return kSharma2005;
+}
 
 }  // namespace appear

@@ -24,8 +24,10 @@ ColorSelfCheck runColorSelfCheck() {
             for (double b = -0.5; b <= 16.0; b += 0.25) {
                 const Rgb back = labToLinearRgb(linearRgbToLab({r, g, b}));
                 const Rgb enc = srgbDecode(srgbEncode(Rgb{r, g, b}));
-                c.roundTripMaxError = std::max({c.roundTripMaxError, rel(back.r, r), rel(back.g, g), rel(back.b, b)});
-                c.srgbRoundTripMaxError = std::max({c.srgbRoundTripMaxError, rel(enc.r, r), rel(enc.g, g), rel(enc.b, b)});
+                c.roundTripMaxError =
+                    std::max({c.roundTripMaxError, rel(back.r, r), rel(back.g, g), rel(back.b, b)});
+                c.srgbRoundTripMaxError = std::max(
+                    {c.srgbRoundTripMaxError, rel(enc.r, r), rel(enc.g, g), rel(enc.b, b)});
                 ++c.roundTripSamples;
             }
     return c;

@@ -22,17 +22,22 @@ double spectralValue(const SpectralSet& s, size_t i, double nm) {
 
 namespace {
 
-double lastNm(const SpectralSet& s) { return s.start + s.step * (s.count - 1); }
+double lastNm(const SpectralSet& s) {
+    return s.start + s.step * (s.count - 1);
+}
 
 }  // namespace
 
-Rgb renderReflectance(const SpectralSet& r, size_t index, const SpectralSet& e, size_t ei, const SpectralSet& sens) {
+Rgb renderReflectance(const SpectralSet& r, size_t index, const SpectralSet& e, size_t ei,
+                      const SpectralSet& sens) {
     if (index >= r.spectra.size()) throw InputError("spectral: reflectance index out of range");
     if (ei >= e.spectra.size()) throw InputError("spectral: illuminant index out of range");
     if (sens.spectra.size() != 3) throw InputError("spectral: need three sensitivity curves");
     const double lo = std::ceil(std::max({r.start, e.start, sens.start}));
     const double hi = std::floor(std::min({lastNm(r), lastNm(e), lastNm(sens)}));
-    if (!(hi > lo)) throw InputError("spectral: reflectance, illuminant and sensitivities do not overlap in wavelength");
+    if (!(hi > lo))
+        throw InputError(
+            "spectral: reflectance, illuminant and sensitivities do not overlap in wavelength");
     double c[3] = {0, 0, 0}, white = 0;
     for (double nm = lo; nm <= hi; nm += 1.0) {
         const double en = spectralValue(e, ei, nm);
@@ -40,11 +45,13 @@ Rgb renderReflectance(const SpectralSet& r, size_t index, const SpectralSet& e, 
         for (size_t k = 0; k < 3; ++k) c[k] += rn * en * spectralValue(sens, k, nm);
         white += en * spectralValue(sens, 1, nm);
     }
-    if (!(white > 0) || !std::isfinite(white)) throw InputError("spectral: the illuminant gives no signal in the second channel");
+    if (!(white > 0) || !std::isfinite(white))
+        throw InputError("spectral: the illuminant gives no signal in the second channel");
     return {c[0] / white, c[1] / white, c[2] / white};
 }
 
-Rgb reflectanceToLinearRgb(const SpectralSet& r, size_t index, const SpectralSet& e, size_t ei, const SpectralSet& cmfs) {
+Rgb reflectanceToLinearRgb(const SpectralSet& r, size_t index, const SpectralSet& e, size_t ei,
+                           const SpectralSet& cmfs) {
     const Rgb xyz = renderReflectance(r, index, e, ei, cmfs);
     // The illuminant's own white, for the adaptation.
     SpectralSet perfect;
@@ -53,13 +60,15 @@ Rgb reflectanceToLinearRgb(const SpectralSet& r, size_t index, const SpectralSet
     perfect.count = int(std::max({lastNm(r), lastNm(e), lastNm(cmfs)}) - perfect.start) + 1;
     perfect.spectra = {std::vector<double>(size_t(perfect.count), 1.0)};
     const Rgb w = renderReflectance(perfect, 0, e, ei, cmfs);
-    const Xyz adapted = adapt({xyz.r, xyz.g, xyz.b}, AdaptationMethod::Bradford, {w.r, w.g, w.b}, whiteD65());
+    const Xyz adapted =
+        adapt({xyz.r, xyz.g, xyz.b}, AdaptationMethod::Bradford, {w.r, w.g, w.b}, whiteD65());
     return xyzToLinearRgb(adapted);
 }
 
 SpectralSet spectraLabelled(const SpectralSet& all, const std::string& needle) {
     auto lower = [](std::string t) {
-        std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        std::transform(t.begin(), t.end(), t.begin(),
+                       [](unsigned char c) { return char(std::tolower(c)); });
         return t;
     };
     const std::string n = lower(needle);

@@ -22,12 +22,17 @@ double srgbEncode(double v) {
     return std::copysign(out, v);
 }
 
-Rgb srgbDecode(const Rgb& c) { return {srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b)}; }
-Rgb srgbEncode(const Rgb& c) { return {srgbEncode(c.r), srgbEncode(c.g), srgbEncode(c.b)}; }
+Rgb srgbDecode(const Rgb& c) {
+    return {srgbDecode(c.r), srgbDecode(c.g), srgbDecode(c.b)};
+}
+Rgb srgbEncode(const Rgb& c) {
+    return {srgbEncode(c.r), srgbEncode(c.g), srgbEncode(c.b)};
+}
 
 float srgbDecodeF(float v) {
     const float a = std::fabs(v);
-    const float out = a <= 0.04045f ? a * (1.0f / 12.92f) : std::pow((a + 0.055f) * (1.0f / 1.055f), 2.4f);
+    const float out =
+        a <= 0.04045f ? a * (1.0f / 12.92f) : std::pow((a + 0.055f) * (1.0f / 1.055f), 2.4f);
     return std::copysign(out, v);
 }
 

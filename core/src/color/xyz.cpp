@@ -8,7 +8,9 @@ Xyz xyzFromChromaticity(double x, double y, double Y) {
     return {x * Y / y, Y, (1.0 - x - y) * Y / y};
 }
 
-Xyz whiteD65() { return xyzFromChromaticity(0.3127, 0.3290); }
+Xyz whiteD65() {
+    return xyzFromChromaticity(0.3127, 0.3290);
+}
 
 namespace {
 
@@ -24,8 +26,12 @@ Mat3 deriveRec709ToXyz() {
     return primaries * s.asDiagonal();
 }
 
-Eigen::Vector3d vec(const Rgb& c) { return {c.r, c.g, c.b}; }
-Eigen::Vector3d vec(const Xyz& c) { return {c.x, c.y, c.z}; }
+Eigen::Vector3d vec(const Rgb& c) {
+    return {c.r, c.g, c.b};
+}
+Eigen::Vector3d vec(const Xyz& c) {
+    return {c.x, c.y, c.z};
+}
 
 }  // namespace
 

@@ -29,8 +29,10 @@ void ComponentLabeler::join(int32_t a, int32_t b) {
     b = find(b);
     if (a == b) return;
     // The smaller index becomes the root, so roots are each component's first pixel.
-    if (a < b) m_parent[size_t(b)] = a;
-    else m_parent[size_t(a)] = b;
+    if (a < b)
+        m_parent[size_t(b)] = a;
+    else
+        m_parent[size_t(a)] = b;
 }
 
 Components ComponentLabeler::compact(const std::vector<uint8_t>& included) {

@@ -9,9 +9,12 @@
 namespace appear {
 
 void DomainTransformParams::validate() const {
-    if (!(std::isfinite(sigmaSpatial) && sigmaSpatial > 0)) throw InputError("domain transform: σ_s must be finite and > 0");
-    if (!(std::isfinite(sigmaRange) && sigmaRange > 0)) throw InputError("domain transform: σ_r must be finite and > 0");
-    if (iterations < 1 || iterations > 10) throw InputError("domain transform: iterations must be in [1, 10]");
+    if (!(std::isfinite(sigmaSpatial) && sigmaSpatial > 0))
+        throw InputError("domain transform: σ_s must be finite and > 0");
+    if (!(std::isfinite(sigmaRange) && sigmaRange > 0))
+        throw InputError("domain transform: σ_r must be finite and > 0");
+    if (iterations < 1 || iterations > 10)
+        throw InputError("domain transform: iterations must be in [1, 10]");
 }
 
 namespace {
@@ -35,9 +38,11 @@ void filterLine(float* line, std::ptrdiff_t stride, int n, int c, const float* d
 
 }  // namespace
 
-Image domainTransformFilter(ConstImageView src, ConstImageView guide, const DomainTransformParams& p, int nthreads) {
+Image domainTransformFilter(ConstImageView src, ConstImageView guide,
+                            const DomainTransformParams& p, int nthreads) {
     p.validate();
-    if (src.width != guide.width || src.height != guide.height) throw InputError("domain transform: the image and its guide differ in size");
+    if (src.width != guide.width || src.height != guide.height)
+        throw InputError("domain transform: the image and its guide differ in size");
     const int w = src.width, h = src.height, c = src.channels;
     Image out = Image::copyOf(src);
     // The transformed domain's step lengths: 1 + σ_s/σ_r Σ|∂guide| between neighbours.
@@ -51,16 +56,29 @@ Image domainTransformFilter(ConstImageView src, ConstImageView guide, const Doma
                 if (x + 1 < w) sx += std::abs(double(guide.pixel(x + 1, y)[k]) - g);
                 if (y + 1 < h) sy += std::abs(double(guide.pixel(x, y + 1)[k]) - g);
             }
-            dx[size_t(y) * size_t(w) + size_t(x)] = float(1 + ratio * (std::isfinite(sx) ? sx : 0.0));
-            dy[size_t(x) * size_t(h) + size_t(y)] = float(1 + ratio * (std::isfinite(sy) ? sy : 0.0));
+            dx[size_t(y) * size_t(w) + size_t(x)] =
+                float(1 + ratio * (std::isfinite(sx) ? sx : 0.0));
+            dy[size_t(x) * size_t(h) + size_t(y)] =
+                float(1 + ratio * (std::isfinite(sy) ? sy : 0.0));
         }
     const int N = p.iterations;
     for (int i = 0; i < N; ++i) {
-        const double sigmaH = p.sigmaSpatial * std::sqrt(3.0) * std::pow(2.0, N - (i + 1)) / std::sqrt(std::pow(4.0, N) - 1);
+        const double sigmaH = p.sigmaSpatial * std::sqrt(3.0) * std::pow(2.0, N - (i + 1)) /
+                              std::sqrt(std::pow(4.0, N) - 1);
         const double a = std::exp(-std::sqrt(2.0) / sigmaH);
-        parallelFor(0, h, [&](int64_t y) { filterLine(out.pixel(0, int(y)), c, w, c, dx.data() + size_t(y) * size_t(w), a); }, nthreads, 8);
-        parallelFor(0, w, [&](int64_t x) { filterLine(out.pixel(int(x), 0), std::ptrdiff_t(w) * c, h, c, dy.data() + size_t(x) * size_t(h), a); },
-                    nthreads, 8);
+        parallelFor(
+            0, h,
+            [&](int64_t y) {
+                filterLine(out.pixel(0, int(y)), c, w, c, dx.data() + size_t(y) * size_t(w), a);
+            },
+            nthreads, 8);
+        parallelFor(
+            0, w,
+            [&](int64_t x) {
+                filterLine(out.pixel(int(x), 0), std::ptrdiff_t(w) * c, h, c,
+                           dy.data() + size_t(x) * size_t(h), a);
+            },
+            nthreads, 8);
     }
     return out;
 }

@@ -55,7 +55,9 @@ Image Image::copyOf(ConstImageView v) {
     return img;
 }
 
-ImageView Image::view() { return ImageView::packed(m_data.data(), m_width, m_height, m_channels); }
+ImageView Image::view() {
+    return ImageView::packed(m_data.data(), m_width, m_height, m_channels);
+}
 
 ConstImageView Image::view() const {
     return ConstImageView::packed(m_data.data(), m_width, m_height, m_channels);

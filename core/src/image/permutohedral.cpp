@@ -17,7 +17,7 @@ using Key = std::array<int32_t, PermutohedralLattice::kMaxDims>;
 // Open-addressing hash from lattice keys (d coordinates; the (d+1)-th is minus their sum) to
 // dense vertex indices.
 class VertexTable {
-public:
+  public:
     explicit VertexTable(int d, size_t expected) : m_d(d) { rehash(nextPow2(2 * expected + 16)); }
 
     // The vertex index of key, inserting it if absent.
@@ -36,7 +36,7 @@ public:
     size_t size() const { return m_count; }
     const int32_t* key(size_t v) const { return &m_keys[v * size_t(m_d)]; }
 
-private:
+  private:
     static size_t nextPow2(size_t n) {
         size_t p = 1;
         while (p < n) p <<= 1;
@@ -47,7 +47,8 @@ private:
     // splitmix64 finaliser, which spreads every input bit over the low bits.
     size_t hash(const int32_t* key) const {
         uint64_t h = 0x9e3779b97f4a7c15ull;
-        for (int i = 0; i < m_d; ++i) h = (h ^ uint64_t(uint32_t(key[i]))) * 0x100000001b3ull + 0x9e3779b97f4a7c15ull;
+        for (int i = 0; i < m_d; ++i)
+            h = (h ^ uint64_t(uint32_t(key[i]))) * 0x100000001b3ull + 0x9e3779b97f4a7c15ull;
         h ^= h >> 30;
         h *= 0xbf58476d1ce4e5b9ull;
         h ^= h >> 27;
@@ -113,8 +114,10 @@ void enclosingSimplex(const float* pos, int d, const float* scale, Simplex& out)
     coordSum /= d1;
     for (int i = 0; i < d; ++i)
         for (int j = i + 1; j <= d; ++j) {
-            if (elevated[i] - float(greedy[i]) < elevated[j] - float(greedy[j])) ++rank[i];
-            else ++rank[j];
+            if (elevated[i] - float(greedy[i]) < elevated[j] - float(greedy[j]))
+                ++rank[i];
+            else
+                ++rank[j];
         }
     // Move the point back onto the plane if the rounding left it off.
     if (coordSum > 0) {
@@ -197,7 +200,8 @@ void PermutohedralLattice::filter(const float* positions, int d, const float* va
         const float* v = values + i * vd;
         for (int r = 0; r < d1; ++r) {
             const float w = weights[size_t(i) * size_t(d1) + size_t(r)];
-            float* dst = &lattice[size_t(vertexOf[size_t(i) * size_t(d1) + size_t(r)]) * size_t(stride)];
+            float* dst =
+                &lattice[size_t(vertexOf[size_t(i) * size_t(d1) + size_t(r)]) * size_t(stride)];
             for (int c = 0; c < vd; ++c) dst[c] += w * v[c];
             dst[vd] += w;
         }
@@ -224,8 +228,10 @@ void PermutohedralLattice::filter(const float* positions, int d, const float* va
                     const float* self = &lattice[size_t(v) * size_t(stride)];
                     float* dst = &next[size_t(v) * size_t(stride)];
                     for (int j = 0; j < stride; ++j) {
-                        const float left = a >= 0 ? lattice[size_t(a) * size_t(stride) + size_t(j)] : 0.0f;
-                        const float right = c >= 0 ? lattice[size_t(c) * size_t(stride) + size_t(j)] : 0.0f;
+                        const float left =
+                            a >= 0 ? lattice[size_t(a) * size_t(stride) + size_t(j)] : 0.0f;
+                        const float right =
+                            c >= 0 ? lattice[size_t(c) * size_t(stride) + size_t(j)] : 0.0f;
                         dst[j] = 0.5f * self[j] + 0.25f * (left + right);
                     }
                 }
@@ -244,7 +250,8 @@ void PermutohedralLattice::filter(const float* positions, int d, const float* va
                 for (int r = 0; r < d1; ++r) {
                     const float w = weights[size_t(i) * size_t(d1) + size_t(r)];
                     const float* src =
-                        &lattice[size_t(vertexOf[size_t(i) * size_t(d1) + size_t(r)]) * size_t(stride)];
+                        &lattice[size_t(vertexOf[size_t(i) * size_t(d1) + size_t(r)]) *
+                                 size_t(stride)];
                     for (int j = 0; j < stride; ++j) acc[size_t(j)] += w * src[j];
                 }
                 // The point's own splat keeps the weight positive; the guard covers underflow.

@@ -11,7 +11,7 @@
 namespace appear::detail {
 
 class PermutohedralLattice {
-public:
+  public:
     // Up to kMaxDims position dimensions.
     static constexpr int kMaxDims = 8;
 

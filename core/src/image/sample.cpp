@@ -6,9 +6,13 @@
 namespace appear {
 
 namespace {
-inline int clampIndex(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
+inline int clampIndex(int i, int n) {
+    return i < 0 ? 0 : (i >= n ? n - 1 : i);
+}
 // Guards NaN coordinates: they sample pixel 0 rather than index garbage.
-inline double finiteOr0(double v) { return std::isfinite(v) ? v : 0.0; }
+inline double finiteOr0(double v) {
+    return std::isfinite(v) ? v : 0.0;
+}
 }  // namespace
 
 double keysCubic(double t) {

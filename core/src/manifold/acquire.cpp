@@ -15,16 +15,18 @@
 namespace appear {
 
 void BackgroundParams::validate() const {
-    if (workingSize < 16 || workingSize > 8192) throw InputError("background removal: working size must be in [16, 8192]");
+    if (workingSize < 16 || workingSize > 8192)
+        throw InputError("background removal: working size must be in [16, 8192]");
     if (!(sigmaSpatial > 0 && sigmaSpatial <= 64) || !(sigmaRange > 0 && sigmaRange <= 10))
         throw InputError("background removal: bilateral sigmas must be in (0, 64] px and (0, 10]");
-    if (!(threshold > 0 && threshold <= 100)) throw InputError("background removal: threshold must be in (0, 100] CIEDE2000");
+    if (!(threshold > 0 && threshold <= 100))
+        throw InputError("background removal: threshold must be in (0, 100] CIEDE2000");
 }
 
 std::string BackgroundParams::toString() const {
     std::ostringstream os;
-    os << "background(working=" << workingSize << "px, bilateral " << sigmaSpatial << "px/" << sigmaRange
-       << ", threshold=" << threshold << " dE00)";
+    os << "background(working=" << workingSize << "px, bilateral " << sigmaSpatial << "px/"
+       << sigmaRange << ", threshold=" << threshold << " dE00)";
     return os.str();
 }
 
@@ -35,7 +37,8 @@ std::vector<uint8_t> removeBackground(ConstImageView src, const BackgroundParams
     std::vector<uint8_t> keep(size_t(w) * size_t(h), 0);
     if (src.empty()) return keep;
     const double scale = std::min(1.0, double(p.workingSize) / double(std::max(w, h)));
-    const int sw = std::max(1, int(std::lround(w * scale))), sh = std::max(1, int(std::lround(h * scale)));
+    const int sw = std::max(1, int(std::lround(w * scale))),
+              sh = std::max(1, int(std::lround(h * scale)));
     // Downscale first (the full-resolution image is never copied), then zero non-finite values
     // (they are never sampled anyway) and keep RGB only.
     const Image scaled = (sw == w && sh == h) ? Image::copyOf(src) : resize(src, sw, sh, nthreads);
@@ -75,7 +78,8 @@ std::vector<uint8_t> removeBackground(ConstImageView src, const BackgroundParams
         const int yy = std::min(sh - 1, int(double(y) * sh / h));
         for (int x = 0; x < w; ++x) {
             const int xx = std::min(sw - 1, int(double(x) * sw / w));
-            keep[size_t(y) * size_t(w) + size_t(x)] = border[size_t(comp.labels[size_t(yy) * size_t(sw) + size_t(xx)])] ? 0 : 1;
+            keep[size_t(y) * size_t(w) + size_t(x)] =
+                border[size_t(comp.labels[size_t(yy) * size_t(sw) + size_t(xx)])] ? 0 : 1;
         }
     }
     return keep;
@@ -85,16 +89,18 @@ std::vector<uint8_t> alphaMask(ConstImageView rgba) {
     requireChannels(rgba, 4, "alpha mask");
     std::vector<uint8_t> keep(size_t(rgba.width) * size_t(rgba.height));
     for (int y = 0; y < rgba.height; ++y)
-        for (int x = 0; x < rgba.width; ++x) keep[size_t(y) * size_t(rgba.width) + size_t(x)] = rgba.at(x, y, 3) >= 0.5f;
+        for (int x = 0; x < rgba.width; ++x)
+            keep[size_t(y) * size_t(rgba.width) + size_t(x)] = rgba.at(x, y, 3) >= 0.5f;
     return keep;
 }
 
-ImageSamples addImageSamples(Histogram3& hist, ConstImageView img, const std::vector<uint8_t>& mask, int64_t samples,
-                             uint64_t seed, uint64_t imageIndex) {
+ImageSamples addImageSamples(Histogram3& hist, ConstImageView img, const std::vector<uint8_t>& mask,
+                             int64_t samples, uint64_t seed, uint64_t imageIndex) {
     requireChannels(img, 3, "acquisition");
     if (samples < 1) throw InputError("acquisition: samples per image must be >= 1");
     const int64_t n = img.pixelCount();
-    if (!mask.empty() && int64_t(mask.size()) != n) throw InputError("acquisition: mask size differs from the image");
+    if (!mask.empty() && int64_t(mask.size()) != n)
+        throw InputError("acquisition: mask size differs from the image");
     ImageSamples r;
     r.pixels = n;
     const int w = img.width;
@@ -106,8 +112,10 @@ ImageSamples addImageSamples(Histogram3& hist, ConstImageView img, const std::ve
         const uint8_t* m = mask.empty() ? nullptr : &mask[size_t(y) * size_t(w)];
         for (int x = 0; x < w; ++x) {
             if (m && !m[x]) continue;
-            if (finiteAt(x, y)) ++r.kept;
-            else ++r.nonFinite;
+            if (finiteAt(x, y))
+                ++r.kept;
+            else
+                ++r.nonFinite;
         }
     }
     if (r.kept == 0) return r;
@@ -131,7 +139,8 @@ ImageSamples addImageSamples(Histogram3& hist, ConstImageView img, const std::ve
         const double weight = double(samples) / double(r.kept);
         for (int y = 0; y < img.height; ++y)
             for (int x = 0; x < w; ++x)
-                if ((mask.empty() || mask[size_t(y) * size_t(w) + size_t(x)]) && finiteAt(x, y)) pick(x, y, weight);
+                if ((mask.empty() || mask[size_t(y) * size_t(w) + size_t(x)]) && finiteAt(x, y))
+                    pick(x, y, weight);
     } else {
         // One stream per image: the same image index draws the same pixels in any shard.
         Rng rng(seed, 2 * imageIndex + 1);
@@ -161,22 +170,24 @@ ImageSamples addImageSamples(Histogram3& hist, ConstImageView img, const std::ve
     const ImageView batch = ImageView::packed(picked.data(), int(count), 1, 3);
     if (hist.space() == SourceSpace::Lab) linearRgbToLabImage(batch, batch, 1);
     if (hist.space() == SourceSpace::SrgbEncoded) srgbEncodeImage(batch, batch, 1);
-    for (size_t i = 0; i < filled; ++i) hist.add({picked[3 * i], picked[3 * i + 1], picked[3 * i + 2]}, weights[i]);
+    for (size_t i = 0; i < filled; ++i)
+        hist.add({picked[3 * i], picked[3 * i + 1], picked[3 * i + 2]}, weights[i]);
     r.drawn = count;
     return r;
 }
 
-ImageSamples addColourSamples(Histogram3& hist, const std::vector<Rgb>& linear, const std::vector<double>& weights,
-                              int64_t share) {
-    if (linear.size() != weights.size()) throw InputError("acquisition: colours and weights differ in number");
+ImageSamples addColourSamples(Histogram3& hist, const std::vector<Rgb>& linear,
+                              const std::vector<double>& weights, int64_t share) {
+    if (linear.size() != weights.size())
+        throw InputError("acquisition: colours and weights differ in number");
     if (share < 1) throw InputError("acquisition: samples per input must be >= 1");
     ImageSamples r;
     r.pixels = int64_t(linear.size());
     double total = 0;
     for (size_t i = 0; i < linear.size(); ++i) {
         const Rgb& c = linear[i];
-        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !(weights[i] >= 0) ||
-            !std::isfinite(weights[i])) {
+        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) ||
+            !(weights[i] >= 0) || !std::isfinite(weights[i])) {
             ++r.nonFinite;
             continue;
         }
@@ -185,8 +196,8 @@ ImageSamples addColourSamples(Histogram3& hist, const std::vector<Rgb>& linear, 
     if (!(total > 0)) return r;
     for (size_t i = 0; i < linear.size(); ++i) {
         const Rgb& c = linear[i];
-        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !(weights[i] > 0) ||
-            !std::isfinite(weights[i]))
+        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) ||
+            !(weights[i] > 0) || !std::isfinite(weights[i]))
             continue;
         hist.add(toSourceSpace(hist.space(), c), weights[i] * double(share) / total);
         ++r.kept, ++r.drawn;

@@ -13,8 +13,12 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-Vec3 toVec(const Lab& c) { return {c.L, c.a, c.b}; }
-Lab toLab(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 toVec(const Lab& c) {
+    return {c.L, c.a, c.b};
+}
+Lab toLab(const Vec3& v) {
+    return {v.x(), v.y(), v.z()};
+}
 
 // Dense samples per grid segment for the coarse nearest-point search and the 1D frame.
 constexpr int kSamples1D = 8;
@@ -52,7 +56,8 @@ ManifoldChart::ManifoldChart(const Manifold& manifold) : m_manifold(manifold) {
     m_samples.resize(size_t(m_sw) * size_t(m_sh));
     for (int j = 0; j < m_sh; ++j)
         for (int i = 0; i < m_sw; ++i) {
-            const double t1 = double(i) / double(m_sw - 1), t2 = m_sh > 1 ? double(j) / double(m_sh - 1) : 0.0;
+            const double t1 = double(i) / double(m_sw - 1),
+                         t2 = m_sh > 1 ? double(j) / double(m_sh - 1) : 0.0;
             m_samples[size_t(j) * size_t(m_sw) + size_t(i)] = toVec(manifold.evaluateLab(t1, t2));
         }
     if (manifold.dim() != 1) return;
@@ -93,9 +98,11 @@ Vec3 ManifoldChart::point(double t1, double t2) const {
         // matches the inside's to O(h^2) and the distance has no noticeable kink at the edge.
         const double dir = c > 0.5 ? -1.0 : 1.0;
         auto at = [&](double u) {
-            return axis == 0 ? toVec(m_manifold.evaluateLab(u, c2)) : toVec(m_manifold.evaluateLab(c1, u));
+            return axis == 0 ? toVec(m_manifold.evaluateLab(u, c2))
+                             : toVec(m_manifold.evaluateLab(c1, u));
         };
-        return Vec3(dir * (-3 * at(c) + 4 * at(c + dir * kStep) - at(c + 2 * dir * kStep)) / (2 * kStep));
+        return Vec3(dir * (-3 * at(c) + 4 * at(c + dir * kStep) - at(c + 2 * dir * kStep)) /
+                    (2 * kStep));
     };
     if (t1 != c1) p += edgeDerivative(0, c1) * (t1 - c1);
     if (m_manifold.dim() == 2 && t2 != c2) p += edgeDerivative(1, c2) * (t2 - c2);
@@ -106,7 +113,8 @@ void ManifoldChart::derivatives(double t1, double t2, Vec3& d1, Vec3& d2) const 
     // Central differences of the extended f, the same function decode() uses, so the nearest
     // point's residual is orthogonal to exactly these tangents.
     d1 = (point(t1 + kStep, t2) - point(t1 - kStep, t2)) / (2 * kStep);
-    d2 = m_manifold.dim() == 2 ? Vec3((point(t1, t2 + kStep) - point(t1, t2 - kStep)) / (2 * kStep)) : Vec3::Zero();
+    d2 = m_manifold.dim() == 2 ? Vec3((point(t1, t2 + kStep) - point(t1, t2 - kStep)) / (2 * kStep))
+                               : Vec3::Zero();
 }
 
 ManifoldChart::Frame ManifoldChart::curveFrame(double t) const {
@@ -144,7 +152,8 @@ void ManifoldChart::refine(const Vec3& c, double& t1, double& t2) const {
         bool moved = false;
         for (int attempt = 0; attempt < 12 && !moved; ++attempt) {
             if (twoD) {
-                const double a = d1.squaredNorm() * (1 + lambda), b = d1.dot(d2), d = d2.squaredNorm() * (1 + lambda);
+                const double a = d1.squaredNorm() * (1 + lambda), b = d1.dot(d2),
+                             d = d2.squaredNorm() * (1 + lambda);
                 const double det = a * d - b * b;
                 if (!(std::abs(det) > 1e-300)) break;
                 const double g1 = d1.dot(r), g2 = d2.dot(r);
@@ -227,7 +236,8 @@ ChartCoords ManifoldChart::encode(const Lab& lab) const {
             for (int dj = -1; dj <= 1 && isMin; ++dj)
                 for (int di = -1; di <= 1 && isMin; ++di) {
                     const int ii = i + di, jj = j + dj;
-                    if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii >= m_sw || jj >= m_sh) continue;
+                    if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii >= m_sw || jj >= m_sh)
+                        continue;
                     const size_t kk = size_t(jj) * size_t(m_sw) + size_t(ii);
                     if (d[kk] < d[k] || (d[kk] == d[k] && kk < k)) isMin = false;
                 }
@@ -262,6 +272,8 @@ Lab ManifoldChart::decode(const ChartCoords& x) const {
     return toLab(point(x.t[0], x.t[1]) + x.offset[0] * patchNormal(x.t[0], x.t[1]));
 }
 
-Lab ManifoldChart::pointAt(double t1, double t2) const { return toLab(point(t1, t2)); }
+Lab ManifoldChart::pointAt(double t1, double t2) const {
+    return toLab(point(t1, t2));
+}
 
 }  // namespace appear

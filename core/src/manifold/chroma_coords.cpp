@@ -47,7 +47,8 @@ ChromaCoordinates::ChromaCoordinates(const Manifold& m) : m_dim(m.dim()) {
         const double tExt = kExtension / std::max(length, 1e-6);
         m_points.push_back({p.front().a - kExtension * d0.a, p.front().b - kExtension * d0.b});
         m_t1.push_back(-tExt);
-        for (int k = 0; k < s; ++k) m_points.push_back(p[size_t(k)]), m_t1.push_back(double(k) / double(s - 1));
+        for (int k = 0; k < s; ++k)
+            m_points.push_back(p[size_t(k)]), m_t1.push_back(double(k) / double(s - 1));
         m_points.push_back({p.back().a - kExtension * d1.a, p.back().b - kExtension * d1.b});
         m_t1.push_back(1.0 + tExt);
         m_w = int(m_points.size()), m_h = 1;
@@ -122,7 +123,8 @@ ChromaCoordinates::ChromaCoordinates(const Manifold& m) : m_dim(m.dim()) {
 
 // Inline (defined before its callers): the coder locates a segment two or three times per pixel.
 inline void ChromaCoordinates::segmentOf(double t, int& k, double& f) const {
-    // Vertices 1..m_w-2 are the samples at t = (j - 1) / (m_w - 3); 0 and m_w - 1 the continuations.
+    // Vertices 1..m_w-2 are the samples at t = (j - 1) / (m_w - 3); 0 and m_w - 1 the
+    // continuations.
     const int s = m_w - 2;
     if (t >= 0.0 && t < 1.0) {
         // The curve proper: evenly spaced samples, so no search and no division.
@@ -164,7 +166,9 @@ double ChromaCoordinates::nearestOnCurveFrom(int vertex, const RelativeChroma& q
         const double tk = projectOnSegment(k, q, d2);
         if (d2 < bd) bd = d2, best = tk;
     };
-    for (int k = std::max(0, vertex - kRefineReach - 1); k <= std::min(m_w - 2, vertex + kRefineReach); ++k) consider(k);
+    for (int k = std::max(0, vertex - kRefineReach - 1);
+         k <= std::min(m_w - 2, vertex + kRefineReach); ++k)
+        consider(k);
     // The continuations are long single segments that no nearby vertex stands for.
     consider(0), consider(m_w - 2);
     return best;
@@ -189,7 +193,8 @@ void ChromaCoordinates::nearest(const RelativeChroma& q, double t[2]) const {
             const int lo = std::min(std::min(sg[0], sg[1]), std::min(sg[row], sg[row + 1]));
             const int hi = std::max(std::max(sg[0], sg[1]), std::max(sg[row], sg[row + 1]));
             if (hi - lo <= 2) {
-                const double guess = (1 - fv) * ((1 - fu) * t00 + fu * t10) + fv * ((1 - fu) * t01 + fu * t11);
+                const double guess =
+                    (1 - fv) * ((1 - fu) * t00 + fu * t10) + fv * ((1 - fu) * t01 + fu * t11);
                 int k;
                 double f;
                 segmentOf(guess, k, f);
@@ -221,7 +226,8 @@ void ChromaCoordinates::nearest(const RelativeChroma& q, double t[2]) const {
         if (bi == i && bj == j) break;
         i = bi, j = bj;
     }
-    t[0] = m_t1[size_t(j) * size_t(m_w) + size_t(i)], t[1] = m_t2[size_t(j) * size_t(m_w) + size_t(i)];
+    t[0] = m_t1[size_t(j) * size_t(m_w) + size_t(i)],
+    t[1] = m_t2[size_t(j) * size_t(m_w) + size_t(i)];
 }
 
 RelativeChroma ChromaCoordinates::at(const double t[2]) const {
@@ -259,7 +265,8 @@ void ChromaCoordinates::frame(const double t[2], RelativeChroma& e0, RelativeChr
     e0 = {-e1.b, e1.a};  // across: the left normal
 }
 
-RelativeChroma ChromaCoordinates::atWithFrame(const double t[2], RelativeChroma& e0, RelativeChroma& e1) const {
+RelativeChroma ChromaCoordinates::atWithFrame(const double t[2], RelativeChroma& e0,
+                                              RelativeChroma& e1) const {
     if (m_dim == 2) {
         e0 = {1, 0}, e1 = {0, 1};
         return at(t);

@@ -26,10 +26,13 @@ std::vector<double> midpoints(const std::vector<double>& levels) {
 ScalarCodebook::ScalarCodebook(std::vector<double> levels) : m_levels(std::move(levels)) {
     m_bits = bitsOfCount(m_levels.size());
     if (m_bits < 0)
-        throw InputError("codebook: " + std::to_string(m_levels.size()) + " levels; a codebook has 2^bits levels, bits 1..16");
+        throw InputError("codebook: " + std::to_string(m_levels.size()) +
+                         " levels; a codebook has 2^bits levels, bits 1..16");
     for (size_t i = 0; i < m_levels.size(); ++i) {
-        if (!std::isfinite(m_levels[i])) throw InputError("codebook: level " + std::to_string(i) + " is not finite");
-        if (i > 0 && m_levels[i] < m_levels[i - 1]) throw InputError("codebook: the levels do not ascend at " + std::to_string(i));
+        if (!std::isfinite(m_levels[i]))
+            throw InputError("codebook: level " + std::to_string(i) + " is not finite");
+        if (i > 0 && m_levels[i] < m_levels[i - 1])
+            throw InputError("codebook: the levels do not ascend at " + std::to_string(i));
     }
     m_thresholds = midpoints(m_levels);
     // The grid for code(): 4 cells per level over [first, last threshold]; cell g starts with
@@ -46,9 +49,12 @@ ScalarCodebook::ScalarCodebook(std::vector<double> levels) : m_levels(std::move(
     }
 }
 
-ScalarCodebook ScalarCodebook::fit(std::span<const float> values, std::span<const float> weights, int bits, const CodebookPrior& prior) {
-    if (bits < 1 || bits > 16) throw InputError("codebook: bits must be in [1, 16], got " + std::to_string(bits));
-    if (!weights.empty() && weights.size() != values.size()) throw InputError("codebook: one weight per value is needed");
+ScalarCodebook ScalarCodebook::fit(std::span<const float> values, std::span<const float> weights,
+                                   int bits, const CodebookPrior& prior) {
+    if (bits < 1 || bits > 16)
+        throw InputError("codebook: bits must be in [1, 16], got " + std::to_string(bits));
+    if (!weights.empty() && weights.size() != values.size())
+        throw InputError("codebook: one weight per value is needed");
     const size_t levels = size_t(1) << bits;
     // Usable samples, sorted by value, with prefix sums of weight and weight x value in double
     // (hundreds of thousands of terms).
@@ -70,11 +76,14 @@ ScalarCodebook ScalarCodebook::fit(std::span<const float> values, std::span<cons
         const double hi = std::isfinite(prior.hi) ? prior.hi : double(s.back().first);
         const size_t m = std::max<size_t>(64, 4 * levels);
         const float w = float(share / (1.0 - share) * tw / double(m));
-        for (size_t k = 0; k < m; ++k) s.emplace_back(float(lo + (hi - lo) * (double(k) + 0.5) / double(m)), w);
+        for (size_t k = 0; k < m; ++k)
+            s.emplace_back(float(lo + (hi - lo) * (double(k) + 0.5) / double(m)), w);
         std::sort(s.begin(), s.end());
     }
     std::vector<double> x(s.size()), W(s.size() + 1, 0.0), WX(s.size() + 1, 0.0);
-    for (size_t i = 0; i < s.size(); ++i) x[i] = s[i].first, W[i + 1] = W[i] + s[i].second, WX[i + 1] = WX[i] + double(s[i].second) * x[i];
+    for (size_t i = 0; i < s.size(); ++i)
+        x[i] = s[i].first, W[i + 1] = W[i] + s[i].second,
+        WX[i + 1] = WX[i] + double(s[i].second) * x[i];
     const double total = W.back(), range = x.back() - x.front();
     // Start at the weighted quantiles (cell centres of equal mass), then Lloyd iterations: each
     // level moves to its cell's centroid. Stops when no level moves by 1e-9 of the range.
@@ -89,7 +98,10 @@ ScalarCodebook ScalarCodebook::fit(std::span<const float> values, std::span<cons
         double moved = 0;
         size_t begin = 0;
         for (size_t k = 0; k < levels; ++k) {
-            const size_t end = k + 1 < levels ? size_t(std::upper_bound(x.begin() + long(begin), x.end(), thr[k]) - x.begin()) : x.size();
+            const size_t end =
+                k + 1 < levels
+                    ? size_t(std::upper_bound(x.begin() + long(begin), x.end(), thr[k]) - x.begin())
+                    : x.size();
             const double w = W[end] - W[begin];
             if (w > 0) {
                 const double c = (WX[end] - WX[begin]) / w;
@@ -105,16 +117,19 @@ ScalarCodebook ScalarCodebook::fit(std::span<const float> values, std::span<cons
     return ScalarCodebook(std::move(level));
 }
 
-std::vector<ScalarCodebook> fitGiven(std::span<const uint16_t> firstCodes, int firstLevels, std::span<const float> values,
-                                     std::span<const float> weights, int bits, const CodebookPrior& prior, CellPrior cellRange) {
+std::vector<ScalarCodebook> fitGiven(std::span<const uint16_t> firstCodes, int firstLevels,
+                                     std::span<const float> values, std::span<const float> weights,
+                                     int bits, const CodebookPrior& prior, CellPrior cellRange) {
     if (firstCodes.size() != values.size() || (!weights.empty() && weights.size() != values.size()))
         throw InputError("codebook: one first code and weight per value is needed");
     const ScalarCodebook pooled = ScalarCodebook::fit(values, weights, bits, prior);
     CodebookPrior cellPrior = prior;
-    if (cellRange == CellPrior::PooledRange && !(std::isfinite(cellPrior.lo) && std::isfinite(cellPrior.hi))) {
+    if (cellRange == CellPrior::PooledRange &&
+        !(std::isfinite(cellPrior.lo) && std::isfinite(cellPrior.hi))) {
         double lo = 1e300, hi = -1e300;
         for (size_t i = 0; i < values.size(); ++i)
-            if (std::isfinite(values[i])) lo = std::min(lo, double(values[i])), hi = std::max(hi, double(values[i]));
+            if (std::isfinite(values[i]))
+                lo = std::min(lo, double(values[i])), hi = std::max(hi, double(values[i]));
         if (lo <= hi) cellPrior.lo = lo, cellPrior.hi = hi;
     }
     const size_t cells = size_t(firstLevels);

@@ -19,7 +19,8 @@ using namespace compression_detail;
 
 // One first codebook of firstBits, and per dependent coordinate either none (0 bits) or one per
 // first level, each of that coordinate's bits.
-void checkShape(const ConditionalCodebooks& cb, const int firstBits, const int givenBits[], int nGiven) {
+void checkShape(const ConditionalCodebooks& cb, const int firstBits, const int givenBits[],
+                int nGiven) {
     auto bad = [] { throw InputError("compression: the trained codebooks do not match the bits"); };
     if (cb.first.bits() != firstBits) bad();
     const size_t levels = cb.first.levels().size();
@@ -65,7 +66,9 @@ namespace {
 struct FloatBuffer {
     std::unique_ptr<float[]> data;
     size_t n = 0;
-    void allocate(size_t count) { data = std::make_unique_for_overwrite<float[]>(count), n = count; }
+    void allocate(size_t count) {
+        data = std::make_unique_for_overwrite<float[]>(count), n = count;
+    }
     float& operator[](size_t i) { return data[i]; }
     const float& operator[](size_t i) const { return data[i]; }
     size_t size() const { return n; }
@@ -79,7 +82,8 @@ struct Analysis {
     Spans spans;
 };
 
-Analysis analyse(ConstImageView img, const ChromaCoordinates& coords, std::span<const uint8_t> mask, int nthreads) {
+Analysis analyse(ConstImageView img, const ChromaCoordinates& coords, std::span<const uint8_t> mask,
+                 int nthreads) {
     checkColour(img);
     const size_t n = size_t(img.width) * size_t(img.height);
     checkMask(mask, n);
@@ -98,9 +102,11 @@ Analysis analyse(ConstImageView img, const ChromaCoordinates& coords, std::span<
                 linearRgbToLabImage(row, rowLab.view(), 1);
                 for (int x = 0; x < img.width; ++x) {
                     const size_t i = size_t(y) * size_t(img.width) + size_t(x);
-                    const PixelChroma c = pixelChroma(row.pixel(x, 0), rowLab.data() + 3 * size_t(x), coords);
+                    const PixelChroma c =
+                        pixelChroma(row.pixel(x, 0), rowLab.data() + 3 * size_t(x), coords);
                     const bool in = inRange(mask, i);
-                    a.L[i] = float(c.lab.L), a.t1[i] = float(c.t[0]), a.c0[i] = float(c.q.a), a.c1[i] = float(c.q.b);
+                    a.L[i] = float(c.lab.L), a.t1[i] = float(c.t[0]), a.c0[i] = float(c.q.a),
+                    a.c1[i] = float(c.q.b);
                     sp.of[kCodeLightness].add(a.L[i], in), sp.of[kCodeT1].add(a.t1[i], in);
                     if (!a.t2.empty()) a.t2[i] = float(c.t[1]), sp.of[kCodeT2].add(a.t2[i], in);
                 }
@@ -115,19 +121,21 @@ Analysis analyse(ConstImageView img, const ChromaCoordinates& coords, std::span<
 // The position as the decoder sees it, and the residual against the manifold there in the local
 // frame: overwrites a.c0, a.c1 and returns their spans. Fills the L and position codes on the
 // way when `codes` is given.
-Spans residuals(Analysis& a, const ChromaCoordinates& coords, const Quantizer quant[], std::span<const uint8_t> mask,
-                ChromaCodes* codes, int nthreads) {
+Spans residuals(Analysis& a, const ChromaCoordinates& coords, const Quantizer quant[],
+                std::span<const uint8_t> mask, ChromaCodes* codes, int nthreads) {
     return parallelSpans(int64_t(a.L.size()), nthreads, [&](int64_t b, int64_t e, Spans& sp) {
         for (int64_t ii = b; ii < e; ++ii) {
             const size_t i = size_t(ii);
             const uint16_t c1 = quant[kCodeT1].code(a.t1[i]);
             const uint16_t c2 = quant[kCodeT2].bits > 0 ? quant[kCodeT2].code(a.t2[i]) : 0;
             if (codes) {
-                if (quant[kCodeLightness].bits > 0) codes->codes[kCodeLightness][i] = quant[kCodeLightness].code(a.L[i]);
+                if (quant[kCodeLightness].bits > 0)
+                    codes->codes[kCodeLightness][i] = quant[kCodeLightness].code(a.L[i]);
                 codes->codes[kCodeT1][i] = c1;
                 if (quant[kCodeT2].bits > 0) codes->codes[kCodeT2][i] = c2;
             }
-            const double tq[2] = {quant[kCodeT1].value(c1), quant[kCodeT2].bits > 0 ? quant[kCodeT2].value(c2) : 0.0};
+            const double tq[2] = {quant[kCodeT1].value(c1),
+                                  quant[kCodeT2].bits > 0 ? quant[kCodeT2].value(c2) : 0.0};
             double r0, r1;
             residualAt(coords, tq, a.c0[i], a.c1[i], r0, r1);
             a.c0[i] = float(r0), a.c1[i] = float(r1);
@@ -139,13 +147,16 @@ Spans residuals(Analysis& a, const ChromaCoordinates& coords, const Quantizer qu
 
 }  // namespace
 
-ChromaRanges fitChromaRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
-                             const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads) {
+ChromaRanges fitChromaRanges(const std::vector<ConstImageView>& images,
+                             const std::vector<std::span<const uint8_t>>& masks,
+                             const ChromaCoordinates& coords, const ChromaBits& bits,
+                             int nthreads) {
     bits.validate(coords.dim());
     checkTraining(images, masks);
     // Positions over all images first: the residuals depend on the quantised positions.
     Spans first;
-    for (size_t k = 0; k < images.size(); ++k) first.merge(analyse(images[k], coords, masks[k], nthreads).spans);
+    for (size_t k = 0; k < images.size(); ++k)
+        first.merge(analyse(images[k], coords, masks[k], nthreads).spans);
     Quantizer q[kChromaCoordinates];
     for (int k = 0; k < 3; ++k) q[k] = first.of[k].quantizer(std::max(bits.of(k), 1));
     q[kCodeT2].bits = bits.t[1];
@@ -160,8 +171,9 @@ ChromaRanges fitChromaRanges(const std::vector<ConstImageView>& images, const st
     return r;
 }
 
-ChromaCodes encodeChroma(ConstImageView img, const ChromaCoordinates& coords, const ChromaBits& bits,
-                         std::span<const uint8_t> mask, int nthreads, const ChromaRanges* fixed) {
+ChromaCodes encodeChroma(ConstImageView img, const ChromaCoordinates& coords,
+                         const ChromaBits& bits, std::span<const uint8_t> mask, int nthreads,
+                         const ChromaRanges* fixed) {
     bits.validate(coords.dim());
     Analysis a = analyse(img, coords, mask, nthreads);
     const size_t n = a.L.size();
@@ -171,7 +183,8 @@ ChromaCodes encodeChroma(ConstImageView img, const ChromaCoordinates& coords, co
         if (out.bitsOf(k) > 0) out.codes[k].resize(n);
     auto quantizerFor = [&](int k, const Span2& span) {
         if (!fixed) return span.quantizer(out.bitsOf(k));
-        const bool ok = std::isfinite(fixed->lo[k]) && std::isfinite(fixed->hi[k]) && fixed->hi[k] > fixed->lo[k];
+        const bool ok = std::isfinite(fixed->lo[k]) && std::isfinite(fixed->hi[k]) &&
+                        fixed->hi[k] > fixed->lo[k];
         if (!ok) throw InputError("compression: a fixed range is empty or not finite");
         return Quantizer{fixed->lo[k], fixed->hi[k], out.bitsOf(k)};
     };
@@ -190,12 +203,15 @@ ChromaCodes encodeChroma(ConstImageView img, const ChromaCoordinates& coords, co
             0, int64_t(n),
             [&](int64_t b, int64_t e) {
                 for (int64_t i = b; i < e; ++i) {
-                    if (out.bitsOf(c0) > 0) out.codes[c0][size_t(i)] = quant[c0].code(a.c0[size_t(i)]);
-                    if (out.bitsOf(c1) > 0) out.codes[c1][size_t(i)] = quant[c1].code(a.c1[size_t(i)]);
+                    if (out.bitsOf(c0) > 0)
+                        out.codes[c0][size_t(i)] = quant[c0].code(a.c0[size_t(i)]);
+                    if (out.bitsOf(c1) > 0)
+                        out.codes[c1][size_t(i)] = quant[c1].code(a.c1[size_t(i)]);
                 }
             },
             nthreads, 16384);
-    for (int k = 0; k < kChromaCoordinates; ++k) out.ranges.lo[k] = quant[k].lo, out.ranges.hi[k] = quant[k].hi;
+    for (int k = 0; k < kChromaCoordinates; ++k)
+        out.ranges.lo[k] = quant[k].lo, out.ranges.hi[k] = quant[k].hi;
     return out;
 }
 
@@ -204,9 +220,11 @@ Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, in
     const size_t n = size_t(codes.width) * size_t(codes.height);
     for (int k = 0; k < kChromaCoordinates; ++k) {
         const size_t expected = codes.bitsOf(k) > 0 ? n : 0;
-        if (codes.codes[k].size() != expected) throw InputError("compression: the codes do not match the image size");
+        if (codes.codes[k].size() != expected)
+            throw InputError("compression: the codes do not match the image size");
     }
-    if (codes.bits.lightness == 0 && codes.lightness.size() != n) throw InputError("compression: the lightness does not match the image size");
+    if (codes.bits.lightness == 0 && codes.lightness.size() != n)
+        throw InputError("compression: the lightness does not match the image size");
     Quantizer quant[kChromaCoordinates];
     for (int k = 0; k < kChromaCoordinates; ++k) {
         const double lo = codes.ranges.lo[k], hi = codes.ranges.hi[k];
@@ -231,7 +249,8 @@ Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, in
         0, int64_t(n),
         [&](int64_t ii) {
             const size_t i = size_t(ii);
-            const double Lraw = codes.bits.lightness > 0 ? value(kCodeLightness, i) : double(codes.lightness[i]);
+            const double Lraw =
+                codes.bits.lightness > 0 ? value(kCodeLightness, i) : double(codes.lightness[i]);
             const double L = std::isfinite(Lraw) ? Lraw : 0.0;
             const double tq[2] = {value(kCodeT1, i), value(kCodeT2, i)};
             RelativeChroma e0, e1;
@@ -239,16 +258,17 @@ Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, in
             const double r0 = value(kCodeResidual0, i), r1 = value(kCodeResidual1, i);
             const double s = relativeChromaScale(L);
             float* p = lab.data() + 3 * i;
-            p[0] = float(L), p[1] = float((on.a + r0 * e0.a + r1 * e1.a) * s), p[2] = float((on.b + r0 * e0.b + r1 * e1.b) * s);
+            p[0] = float(L), p[1] = float((on.a + r0 * e0.a + r1 * e1.a) * s),
+            p[2] = float((on.b + r0 * e0.b + r1 * e1.b) * s);
         },
         nthreads, 4096);
     return labToFiniteLinearRgb(lab.view(), nthreads);
 }
 
-
-ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
-                                        const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads, double uniformShare,
-                                        size_t maxSamples) {
+ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& images,
+                                        const std::vector<std::span<const uint8_t>>& masks,
+                                        const ChromaCoordinates& coords, const ChromaBits& bits,
+                                        int nthreads, double uniformShare, size_t maxSamples) {
     bits.validate(coords.dim());
     checkTraining(images, masks);
     Samples s;
@@ -256,7 +276,8 @@ ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& image
                [&](float L, float, float, const RelativeChroma& q, const double t[2]) {
                    const double scale = relativeChromaScale(L);
                    s.a.push_back(float(q.a)), s.b.push_back(float(q.b));
-                   s.t1.push_back(float(t[0])), s.t2.push_back(float(t[1])), s.weight.push_back(float(scale * scale));
+                   s.t1.push_back(float(t[0])), s.t2.push_back(float(t[1])),
+                       s.weight.push_back(float(scale * scale));
                });
     CodebookPrior prior;
     prior.uniformShare = uniformShare;
@@ -269,18 +290,22 @@ ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& image
     std::vector<float> r0(s.t1.size()), r1(s.t1.size());
     for (size_t i = 0; i < s.t1.size(); ++i) {
         double tq[2] = {cb.first.value(c1[i]), 0.0};
-        if (bits.t[1] > 0) tq[1] = cb.given[kGivenT2][c1[i]].value(cb.given[kGivenT2][c1[i]].code(s.t2[i]));
+        if (bits.t[1] > 0)
+            tq[1] = cb.given[kGivenT2][c1[i]].value(cb.given[kGivenT2][c1[i]].code(s.t2[i]));
         double d0, d1;
         residualAt(coords, tq, s.a[i], s.b[i], d0, d1);
         r0[i] = float(d0), r1[i] = float(d1);
     }
-    if (bits.residual[0] > 0) cb.given[kGivenResidual0] = fitGiven(c1, levels, r0, s.weight, bits.residual[0], prior);
-    if (bits.residual[1] > 0) cb.given[kGivenResidual1] = fitGiven(c1, levels, r1, s.weight, bits.residual[1], prior);
+    if (bits.residual[0] > 0)
+        cb.given[kGivenResidual0] = fitGiven(c1, levels, r0, s.weight, bits.residual[0], prior);
+    if (bits.residual[1] > 0)
+        cb.given[kGivenResidual1] = fitGiven(c1, levels, r1, s.weight, bits.residual[1], prior);
     return cb;
 }
 
-ChromaCodes encodeChromaTrained(ConstImageView img, const ChromaCoordinates& coords, const ChromaBits& bits,
-                                const ConditionalCodebooks& cb, int nthreads) {
+ChromaCodes encodeChromaTrained(ConstImageView img, const ChromaCoordinates& coords,
+                                const ChromaBits& bits, const ConditionalCodebooks& cb,
+                                int nthreads) {
     bits.validate(coords.dim());
     checkChromaCodebooks(cb, bits);
     Analysis a = analyse(img, coords, {}, nthreads);
@@ -310,8 +335,10 @@ ChromaCodes encodeChromaTrained(ConstImageView img, const ChromaCoordinates& coo
                 }
                 double r0, r1;
                 residualAt(coords, tq, a.c0[i], a.c1[i], r0, r1);
-                if (bits.residual[0] > 0) out.codes[kCodeResidual0][i] = cb.given[kGivenResidual0][c1].code(r0);
-                if (bits.residual[1] > 0) out.codes[kCodeResidual1][i] = cb.given[kGivenResidual1][c1].code(r1);
+                if (bits.residual[0] > 0)
+                    out.codes[kCodeResidual0][i] = cb.given[kGivenResidual0][c1].code(r0);
+                if (bits.residual[1] > 0)
+                    out.codes[kCodeResidual1][i] = cb.given[kGivenResidual1][c1].code(r1);
             }
         },
         nthreads, 16384);

@@ -14,20 +14,25 @@ namespace appear {
 
 using namespace compression_detail;
 
-ConditionalCodebooks fitLabCodebooks(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
-                                     int bitsA, int bitsB, int nthreads, double uniformShare, size_t maxSamples) {
+ConditionalCodebooks fitLabCodebooks(const std::vector<ConstImageView>& images,
+                                     const std::vector<std::span<const uint8_t>>& masks, int bitsA,
+                                     int bitsB, int nthreads, double uniformShare,
+                                     size_t maxSamples) {
     checkBits(bitsA, "a"), checkBits(bitsB, "b");
     if (bitsA == 0) throw InputError("compression: a needs at least one bit");
     checkTraining(images, masks);
     Samples s;
     forSamples(images, masks, nullptr, strideFor(maskedCount(images, masks), maxSamples), nthreads,
-               [&](float, float a, float b, const RelativeChroma&, const double*) { s.a.push_back(a), s.b.push_back(b); });
+               [&](float, float a, float b, const RelativeChroma&, const double*) {
+                   s.a.push_back(a), s.b.push_back(b);
+               });
     CodebookPrior prior;
     prior.uniformShare = uniformShare;
     ConditionalCodebooks cb;
     cb.first = ScalarCodebook::fit(s.a, {}, bitsA, prior);
     if (bitsB > 0)
-        cb.given[0] = fitGiven(codesOf(cb.first, s.a), int(cb.first.levels().size()), s.b, {}, bitsB, prior, CellPrior::PooledRange);
+        cb.given[0] = fitGiven(codesOf(cb.first, s.a), int(cb.first.levels().size()), s.b, {},
+                               bitsB, prior, CellPrior::PooledRange);
     return cb;
 }
 
@@ -56,13 +61,15 @@ namespace {
 Spans labSpans(const Image& lab, std::span<const uint8_t> mask, int nthreads) {
     return parallelSpans(lab.pixelCount(), nthreads, [&](int64_t b, int64_t e, Spans& sp) {
         for (int64_t i = b; i < e; ++i)
-            for (int c = 0; c < 3; ++c) sp.of[c].add(lab.data()[3 * i + c], inRange(mask, size_t(i)));
+            for (int c = 0; c < 3; ++c)
+                sp.of[c].add(lab.data()[3 * i + c], inRange(mask, size_t(i)));
     });
 }
 
 }  // namespace
 
-LabRanges fitLabRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks, int nthreads) {
+LabRanges fitLabRanges(const std::vector<ConstImageView>& images,
+                       const std::vector<std::span<const uint8_t>>& masks, int nthreads) {
     checkTraining(images, masks);
     Spans all;
     for (size_t k = 0; k < images.size(); ++k) {
@@ -78,8 +85,8 @@ LabRanges fitLabRanges(const std::vector<ConstImageView>& images, const std::vec
     return r;
 }
 
-Image quantizeLabChroma(ConstImageView img, int lightnessBits, int bitsA, int bitsB, std::span<const uint8_t> mask, int nthreads,
-                        const LabRanges* fixed) {
+Image quantizeLabChroma(ConstImageView img, int lightnessBits, int bitsA, int bitsB,
+                        std::span<const uint8_t> mask, int nthreads, const LabRanges* fixed) {
     checkBits(lightnessBits, "lightness"), checkBits(bitsA, "a"), checkBits(bitsB, "b");
     checkColour(img);
     checkMask(mask, size_t(img.width) * size_t(img.height));
@@ -90,7 +97,8 @@ Image quantizeLabChroma(ConstImageView img, int lightnessBits, int bitsA, int bi
     for (int k = 0; k < 3; ++k) {
         qz[k] = spans.of[k].quantizer(std::max(bits[k], 1));
         if (fixed) {
-            if (!(std::isfinite(fixed->lo[k]) && std::isfinite(fixed->hi[k]) && fixed->hi[k] > fixed->lo[k]))
+            if (!(std::isfinite(fixed->lo[k]) && std::isfinite(fixed->hi[k]) &&
+                  fixed->hi[k] > fixed->lo[k]))
                 throw InputError("compression: a fixed CIELAB range is empty or not finite");
             qz[k].lo = fixed->lo[k], qz[k].hi = fixed->hi[k];
         }
@@ -102,7 +110,8 @@ Image quantizeLabChroma(ConstImageView img, int lightnessBits, int bitsA, int bi
                 for (int k = 0; k < 3; ++k) {
                     if (k == 0 && bits[0] == 0) continue;  // lightness kept
                     float& v = lab.data()[3 * i + k];
-                    v = float(bits[k] > 0 ? qz[k].round(v) : 0.5 * (qz[k].lo + qz[k].hi));  // 0 bits: the middle
+                    v = float(bits[k] > 0 ? qz[k].round(v)
+                                          : 0.5 * (qz[k].lo + qz[k].hi));  // 0 bits: the middle
                 }
         },
         nthreads, 16384);
@@ -111,7 +120,8 @@ Image quantizeLabChroma(ConstImageView img, int lightnessBits, int bitsA, int bi
 
 Image quantizeSrgb(ConstImageView img, int bitsPerChannel, int nthreads) {
     checkBits(bitsPerChannel, "RGB");
-    if (bitsPerChannel == 0) throw InputError("compression: RGB needs at least one bit per channel");
+    if (bitsPerChannel == 0)
+        throw InputError("compression: RGB needs at least one bit per channel");
     checkColour(img);
     const Quantizer qz{0.0, 1.0, bitsPerChannel};
     Image out(img.width, img.height, 3);
@@ -121,7 +131,8 @@ Image quantizeSrgb(ConstImageView img, int bitsPerChannel, int nthreads) {
             for (int x = 0; x < img.width; ++x) {
                 const float* p = img.pixel(x, int(y));
                 float* o = out.data() + 3 * (size_t(y) * size_t(img.width) + size_t(x));
-                for (int k = 0; k < 3; ++k) o[k] = float(srgbDecode(qz.round(srgbEncode(double(p[k])))));
+                for (int k = 0; k < 3; ++k)
+                    o[k] = float(srgbDecode(qz.round(srgbEncode(double(p[k])))));
             }
         },
         nthreads);

@@ -13,14 +13,13 @@
 #include <vector>
 
 #include <appear/color/convert_image.h>
+#include <appear/image/image.h>
 #include <appear/manifold/chroma_coords.h>
 #include <appear/manifold/codebook.h>
-#include <appear/image/image.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
 namespace appear::compression_detail {
-
 
 // Uniform quantiser of [lo, hi] onto 2^bits levels, the end points being levels (mid-tread, so a
 // constant coordinate is reproduced exactly). Values outside are clamped; NaN codes as lo.
@@ -29,7 +28,8 @@ struct Quantizer {
     int bits = 0;
     double levels() const { return double((1u << bits) - 1); }
     uint16_t code(double v) const {
-        const double u = std::isfinite(v) ? std::clamp((v - lo) * (levels() / (hi - lo)), 0.0, levels()) : 0.0;
+        const double u =
+            std::isfinite(v) ? std::clamp((v - lo) * (levels() / (hi - lo)), 0.0, levels()) : 0.0;
         return uint16_t(u + 0.5);  // u >= 0: truncation rounds to nearest
     }
     double value(uint16_t q) const { return lo + (hi - lo) * double(q) / levels(); }
@@ -37,20 +37,24 @@ struct Quantizer {
 };
 
 inline void checkBits(int b, const char* what) {
-    if (b < 0 || b > 16) throw InputError(std::string("compression: ") + what + " bits must be in [0, 16], got " + std::to_string(b));
+    if (b < 0 || b > 16)
+        throw InputError(std::string("compression: ") + what + " bits must be in [0, 16], got " +
+                         std::to_string(b));
 }
 
 inline void checkColour(ConstImageView img) {
     if (img.channels < 3) throw InputError("compression: the image needs three colour channels");
 }
 
-inline bool inRange(std::span<const uint8_t> mask, size_t i) { return mask.empty() || mask[i] != 0; }
+inline bool inRange(std::span<const uint8_t> mask, size_t i) {
+    return mask.empty() || mask[i] != 0;
+}
 
 inline void checkMask(std::span<const uint8_t> mask, size_t n) {
     if (!mask.empty() && mask.size() != n)
-        throw InputError("compression: the range mask has " + std::to_string(mask.size()) + " entries for " + std::to_string(n) + " pixels");
+        throw InputError("compression: the range mask has " + std::to_string(mask.size()) +
+                         " entries for " + std::to_string(n) + " pixels");
 }
-
 
 // A running range of finite values, kept twice: over the mask's pixels and over all pixels
 // (used when the mask selects none).
@@ -62,7 +66,8 @@ struct Span2 {
         if (in) lo[0] = std::min(lo[0], v), hi[0] = std::max(hi[0], v);
     }
     void merge(const Span2& o) {
-        for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], o.lo[k]), hi[k] = std::max(hi[k], o.hi[k]);
+        for (int k = 0; k < 2; ++k)
+            lo[k] = std::min(lo[k], o.lo[k]), hi[k] = std::max(hi[k], o.hi[k]);
     }
     // A constant coordinate gets a tiny positive width so that the quantiser's division stays
     // defined; no finite value at all gives [0, 1e-9].
@@ -100,7 +105,6 @@ Spans parallelSpans(int64_t n, int nthreads, const Body& body) {
     return total;
 }
 
-
 // Lightness and chroma of every pixel, non-finite ones as black.
 inline Image toLab(ConstImageView img, int nthreads) {
     Image lab(img.width, img.height, 3);
@@ -111,16 +115,14 @@ inline Image toLab(ConstImageView img, int nthreads) {
             for (int x = 0; x < img.width; ++x) {
                 const float* src = img.pixel(x, int(y));
                 float* p = lab.data() + 3 * (size_t(y) * size_t(img.width) + size_t(x));
-                if (!(std::isfinite(src[0]) && std::isfinite(src[1]) && std::isfinite(src[2]) && std::isfinite(p[0]) &&
-                      std::isfinite(p[1]) && std::isfinite(p[2])))
+                if (!(std::isfinite(src[0]) && std::isfinite(src[1]) && std::isfinite(src[2]) &&
+                      std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
                     p[0] = p[1] = p[2] = 0.0f;
             }
         },
         nthreads);
     return lab;
 }
-
-
 
 // Training samples of a class coder: the masked pixels of every image, evenly strided so that at
 // most `maxSamples` are kept. a, b: relative chroma for the manifold's coder (with t and the
@@ -129,12 +131,15 @@ struct Samples {
     std::vector<float> t1, t2, a, b, weight;
 };
 
-inline size_t maskedCount(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks) {
+inline size_t maskedCount(const std::vector<ConstImageView>& images,
+                          const std::vector<std::span<const uint8_t>>& masks) {
     size_t n = 0;
     for (size_t k = 0; k < images.size(); ++k) {
         const size_t pixels = size_t(images[k].width) * size_t(images[k].height);
         checkMask(masks[k], pixels);
-        n += masks[k].empty() ? pixels : size_t(std::count_if(masks[k].begin(), masks[k].end(), [](uint8_t m) { return m != 0; }));
+        n += masks[k].empty() ? pixels
+                              : size_t(std::count_if(masks[k].begin(), masks[k].end(),
+                                                     [](uint8_t m) { return m != 0; }));
     }
     return n;
 }
@@ -142,8 +147,10 @@ inline size_t maskedCount(const std::vector<ConstImageView>& images, const std::
 // Calls add(L, a, b, relative chroma, t) for the kept samples (t only with `coords`); `stride`
 // keeps every stride-th masked pixel.
 template <class Add>
-inline void forSamples(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
-                const ChromaCoordinates* coords, size_t stride, int nthreads, const Add& add) {
+inline void forSamples(const std::vector<ConstImageView>& images,
+                       const std::vector<std::span<const uint8_t>>& masks,
+                       const ChromaCoordinates* coords, size_t stride, int nthreads,
+                       const Add& add) {
     size_t seen = 0;
     for (size_t k = 0; k < images.size(); ++k) {
         checkColour(images[k]);
@@ -164,14 +171,17 @@ inline size_t strideFor(size_t count, size_t maxSamples) {
     return std::max<size_t>(1, (count + most - 1) / most);
 }
 
-inline void checkTraining(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks) {
-    if (images.empty() || masks.size() != images.size()) throw InputError("compression: fitting needs images, one mask each");
+inline void checkTraining(const std::vector<ConstImageView>& images,
+                          const std::vector<std::span<const uint8_t>>& masks) {
+    if (images.empty() || masks.size() != images.size())
+        throw InputError("compression: fitting needs images, one mask each");
 }
 
 // The residual of relative chroma (qa, qb) against the manifold at the decoded position tq, in
 // the local frame there (across and along a curve; a and b for a patch): what the coders send
 // and the class coder's codebooks are fitted on.
-inline void residualAt(const ChromaCoordinates& coords, const double tq[2], double qa, double qb, double& r0, double& r1) {
+inline void residualAt(const ChromaCoordinates& coords, const double tq[2], double qa, double qb,
+                       double& r0, double& r1) {
     RelativeChroma e0, e1;
     const RelativeChroma on = coords.atWithFrame(tq, e0, e1);
     const double da = qa - on.a, db = qb - on.b;
@@ -183,6 +193,5 @@ inline std::vector<uint16_t> codesOf(const ScalarCodebook& cb, const std::vector
     for (size_t i = 0; i < v.size(); ++i) c[i] = cb.code(v[i]);
     return c;
 }
-
 
 }  // namespace appear::compression_detail

@@ -11,7 +11,8 @@ namespace appear {
 
 void CubeViewParams::validate() const {
     if (size < 64 || size > 4096) throw InputError("cube view: size must be in [64, 4096]");
-    if (!(maxDiscRadius > 0 && maxDiscRadius < 100)) throw InputError("cube view: disc radius must be in (0, 100)");
+    if (!(maxDiscRadius > 0 && maxDiscRadius < 100))
+        throw InputError("cube view: disc radius must be in (0, 100)");
 }
 
 namespace {
@@ -19,7 +20,8 @@ namespace {
 struct Projector {
     double ca, sa, ce, se, scale, offset;
     Projector(const CubeViewParams& p) {
-        const double a = p.azimuth * std::numbers::pi / 180, e = p.elevation * std::numbers::pi / 180;
+        const double a = p.azimuth * std::numbers::pi / 180,
+                     e = p.elevation * std::numbers::pi / 180;
         ca = std::cos(a), sa = std::sin(a), ce = std::cos(e), se = std::sin(e);
         scale = p.size / 1.9, offset = p.size / 2.0;
     }
@@ -42,7 +44,8 @@ void disc(Image& img, double cx, double cy, double r, const Rgb& colour, const R
             const double d = std::hypot(x - cx, y - cy);
             if (d > r) continue;
             const Rgb& c = d > r - 1.2 ? rim : colour;
-            img.at(x, y, 0) = float(c.r), img.at(x, y, 1) = float(c.g), img.at(x, y, 2) = float(c.b);
+            img.at(x, y, 0) = float(c.r), img.at(x, y, 1) = float(c.g),
+                         img.at(x, y, 2) = float(c.b);
         }
 }
 
@@ -57,7 +60,8 @@ void line(Image& img, double x0, double y0, double x1, double y1, double width, 
 
 }  // namespace
 
-Image renderCubeView(const CompactColors* colours, const Manifold* manifold, const CubeViewParams& p) {
+Image renderCubeView(const CompactColors* colours, const Manifold* manifold,
+                     const CubeViewParams& p) {
     p.validate();
     Image img(p.size, p.size, 3, 1.0f);
     const Projector proj(p);
@@ -84,7 +88,8 @@ Image renderCubeView(const CompactColors* colours, const Manifold* manifold, con
         for (double d : colours->density) maxD = std::max(maxD, d);
         for (size_t i = 0; i < colours->points.size(); ++i) {
             const Rgb lin = fromSourceSpace(colours->space, colours->points[i]);
-            const Rgb enc = srgbEncode(Rgb{std::clamp(lin.r, 0.0, 1.0), std::clamp(lin.g, 0.0, 1.0), std::clamp(lin.b, 0.0, 1.0)});
+            const Rgb enc = srgbEncode(Rgb{std::clamp(lin.r, 0.0, 1.0), std::clamp(lin.g, 0.0, 1.0),
+                                           std::clamp(lin.b, 0.0, 1.0)});
             Item it;
             proj(enc, it.x, it.y, it.depth);
             it.r = p.maxDiscRadius * std::sqrt(maxD > 0 ? colours->density[i] / maxD : 1.0);
@@ -93,7 +98,8 @@ Image renderCubeView(const CompactColors* colours, const Manifold* manifold, con
             items.push_back(it);
         }
     }
-    std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth < b.depth; });
+    std::sort(items.begin(), items.end(),
+              [](const Item& a, const Item& b) { return a.depth < b.depth; });
     for (const Item& it : items) disc(img, it.x, it.y, it.r, it.colour, Rgb{0.5, 0.5, 0.5});
     if (manifold && !manifold->empty()) {
         // Curves: 256 samples; patches: 9 lines along each parameter.
@@ -102,7 +108,9 @@ Image renderCubeView(const CompactColors* colours, const Manifold* manifold, con
             double px = 0, py = 0, d;
             for (int i = 0; i <= samples; ++i) {
                 const Rgb lin = at(double(i) / samples);
-                const Rgb enc = srgbEncode(Rgb{std::clamp(lin.r, 0.0, 1.0), std::clamp(lin.g, 0.0, 1.0), std::clamp(lin.b, 0.0, 1.0)});
+                const Rgb enc =
+                    srgbEncode(Rgb{std::clamp(lin.r, 0.0, 1.0), std::clamp(lin.g, 0.0, 1.0),
+                                   std::clamp(lin.b, 0.0, 1.0)});
                 double x, y;
                 proj(enc, x, y, d);
                 if (i > 0) line(img, px, py, x, y, outline ? 3.0 : 1.8, outline ? dark : lin);

@@ -13,9 +13,12 @@ namespace appear {
 
 const char* toString(SourceSpace s) {
     switch (s) {
-        case SourceSpace::LinearRgb: return "linear";
-        case SourceSpace::SrgbEncoded: return "srgb";
-        case SourceSpace::Lab: return "lab";
+        case SourceSpace::LinearRgb:
+            return "linear";
+        case SourceSpace::SrgbEncoded:
+            return "srgb";
+        case SourceSpace::Lab:
+            return "lab";
     }
     return "?";
 }
@@ -39,25 +42,34 @@ void sourceSpaceBounds(SourceSpace s, double lo[3], double hi[3]) {
 
 Rgb toSourceSpace(SourceSpace s, const Rgb& c) {
     switch (s) {
-        case SourceSpace::LinearRgb: return c;
-        case SourceSpace::SrgbEncoded: return srgbEncode(c);
-        case SourceSpace::Lab: { const Lab l = linearRgbToLab(c); return {l.L, l.a, l.b}; }
+        case SourceSpace::LinearRgb:
+            return c;
+        case SourceSpace::SrgbEncoded:
+            return srgbEncode(c);
+        case SourceSpace::Lab: {
+            const Lab l = linearRgbToLab(c);
+            return {l.L, l.a, l.b};
+        }
     }
     return c;
 }
 
 Rgb fromSourceSpace(SourceSpace s, const Rgb& c) {
     switch (s) {
-        case SourceSpace::LinearRgb: return c;
-        case SourceSpace::SrgbEncoded: return srgbDecode(c);
-        case SourceSpace::Lab: return labToLinearRgb({c.r, c.g, c.b});
+        case SourceSpace::LinearRgb:
+            return c;
+        case SourceSpace::SrgbEncoded:
+            return srgbDecode(c);
+        case SourceSpace::Lab:
+            return labToLinearRgb({c.r, c.g, c.b});
     }
     return c;
 }
 
 Histogram3::Histogram3(SourceSpace space, int bins) : m_space(space), m_bins(bins) {
     if (bins < 8 || bins > 64)
-        throw InputError("histogram: bins per axis must be in [8, 64], got " + std::to_string(bins));
+        throw InputError("histogram: bins per axis must be in [8, 64], got " +
+                         std::to_string(bins));
     sourceSpaceBounds(space, m_lo, m_hi);
     const size_t n = size_t(bins) * size_t(bins) * size_t(bins);
     m_weight.assign(n, 0.0);
@@ -65,7 +77,8 @@ Histogram3::Histogram3(SourceSpace space, int bins) : m_space(space), m_bins(bin
 }
 
 void Histogram3::add(const Rgb& c, double w) {
-    if (!(w > 0) || !std::isfinite(w)) throw InputError("histogram: sample weight must be > 0 and finite");
+    if (!(w > 0) || !std::isfinite(w))
+        throw InputError("histogram: sample weight must be > 0 and finite");
     const double v[3] = {c.r, c.g, c.b};
     int idx[3];
     for (int a = 0; a < 3; ++a) {
@@ -85,9 +98,9 @@ void Histogram3::add(const Rgb& c, double w) {
 
 void Histogram3::merge(const Histogram3& o) {
     if (o.m_space != m_space || o.m_bins != m_bins)
-        throw InputError(std::string("histogram merge: lattices differ (") + appear::toString(m_space) +
-                         " " + std::to_string(m_bins) + "^3 vs " + appear::toString(o.m_space) + " " +
-                         std::to_string(o.m_bins) + "^3)");
+        throw InputError(std::string("histogram merge: lattices differ (") +
+                         appear::toString(m_space) + " " + std::to_string(m_bins) + "^3 vs " +
+                         appear::toString(o.m_space) + " " + std::to_string(o.m_bins) + "^3)");
     for (size_t i = 0; i < m_weight.size(); ++i) m_weight[i] += o.m_weight[i];
     for (size_t i = 0; i < m_sum.size(); ++i) m_sum[i] += o.m_sum[i];
     m_total += o.m_total;
@@ -110,12 +123,14 @@ Histogram3 Histogram3::fromRaw(SourceSpace space, int bins, std::vector<double> 
                                std::vector<double> sums, double outOfRange) {
     Histogram3 h(space, bins);
     if (weights.size() != h.m_weight.size() || sums.size() != h.m_sum.size())
-        throw InputError("histogram: raw data has the wrong size for " + std::to_string(bins) + "^3 bins");
+        throw InputError("histogram: raw data has the wrong size for " + std::to_string(bins) +
+                         "^3 bins");
     if (!(outOfRange >= 0) || !std::isfinite(outOfRange))
         throw InputError("histogram: out-of-range weight must be finite and >= 0");
     double total = 0;
     for (double w : weights) {
-        if (!(w >= 0) || !std::isfinite(w)) throw InputError("histogram: bin weights must be finite and >= 0");
+        if (!(w >= 0) || !std::isfinite(w))
+            throw InputError("histogram: bin weights must be finite and >= 0");
         total += w;
     }
     for (double s : sums)
@@ -129,7 +144,8 @@ Histogram3 Histogram3::fromRaw(SourceSpace space, int bins, std::vector<double> 
 
 void DensityParams::validate() const {
     if (!(keepFraction > 0 && keepFraction <= 1))
-        throw InputError("density: keep fraction must be in (0, 1], got " + std::to_string(keepFraction));
+        throw InputError("density: keep fraction must be in (0, 1], got " +
+                         std::to_string(keepFraction));
     if (!(clampLow >= 0 && clampHigh >= clampLow && std::isfinite(clampHigh)))
         throw InputError("density: need 0 <= clampLow <= clampHigh, finite");
 }
@@ -143,7 +159,8 @@ std::string DensityParams::toString() const {
 
 CompactColors compactColors(const Histogram3& h, const DensityParams& p) {
     p.validate();
-    if (!(h.totalWeight() > 0)) throw InputError("density: the histogram is empty (no samples in range)");
+    if (!(h.totalWeight() > 0))
+        throw InputError("density: the histogram is empty (no samples in range)");
     const int n = h.bins();
     std::vector<size_t> filled;
     for (size_t i = 0; i < h.weights().size(); ++i)
@@ -151,7 +168,8 @@ CompactColors compactColors(const Histogram3& h, const DensityParams& p) {
     // Densest first; equal weights keep lattice order (stable), so results are deterministic.
     std::stable_sort(filled.begin(), filled.end(),
                      [&](size_t a, size_t b) { return h.weights()[a] > h.weights()[b]; });
-    const size_t keep = std::max<size_t>(1, size_t(std::ceil(p.keepFraction * double(filled.size()))));
+    const size_t keep =
+        std::max<size_t>(1, size_t(std::ceil(p.keepFraction * double(filled.size()))));
     filled.resize(std::min(keep, filled.size()));
     std::sort(filled.begin(), filled.end());
 
@@ -162,7 +180,8 @@ CompactColors compactColors(const Histogram3& h, const DensityParams& p) {
     for (size_t idx : filled) sum += h.weights()[idx];
     const double mean = sum / double(filled.size());
     for (size_t idx : filled) {
-        const int i = int(idx % size_t(n)), j = int(idx / size_t(n) % size_t(n)), k = int(idx / (size_t(n) * size_t(n)));
+        const int i = int(idx % size_t(n)), j = int(idx / size_t(n) % size_t(n)),
+                  k = int(idx / (size_t(n) * size_t(n)));
         out.cells.push_back({i, j, k});
         out.points.push_back(h.binMean(i, j, k));
         // Normalised to mean 1, then clamped: no bin dominates or vanishes (thesis §7.2.2).

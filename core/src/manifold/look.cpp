@@ -13,10 +13,14 @@ namespace appear {
 
 const char* toString(LookStyle s) {
     switch (s) {
-        case LookStyle::Project: return "project";
-        case LookStyle::Encode: return "encode";
-        case LookStyle::Decode: return "decode";
-        case LookStyle::Shift: return "shift";
+        case LookStyle::Project:
+            return "project";
+        case LookStyle::Encode:
+            return "encode";
+        case LookStyle::Decode:
+            return "decode";
+        case LookStyle::Shift:
+            return "shift";
     }
     return "?";
 }
@@ -24,17 +28,20 @@ const char* toString(LookStyle s) {
 LookStyle parseLookStyle(const std::string& text) {
     for (LookStyle s : {LookStyle::Project, LookStyle::Encode, LookStyle::Decode, LookStyle::Shift})
         if (text == toString(s)) return s;
-    throw InputError("unknown manifold look style '" + text + "' (expected project, encode, decode or shift)");
+    throw InputError("unknown manifold look style '" + text +
+                     "' (expected project, encode, decode or shift)");
 }
 
 void LookParams::validate(int manifoldDim) const {
     if (!(strength >= 0 && strength <= 1))
         throw InputError("look: strength must be in [0, 1], got " + std::to_string(strength));
     if (!(softness >= 0 && softness <= 100))
-        throw InputError("look: the softness must be in [0, 100] CIEDE2000, got " + std::to_string(softness));
+        throw InputError("look: the softness must be in [0, 100] CIEDE2000, got " +
+                         std::to_string(softness));
     if (!(radius >= 0 && std::isfinite(radius)))
-        throw InputError("look: the radius must be a finite CIEDE2000 distance >= 0 (0 = no limit), got " +
-                         std::to_string(radius));
+        throw InputError(
+            "look: the radius must be a finite CIEDE2000 distance >= 0 (0 = no limit), got " +
+            std::to_string(radius));
     for (double s : shift)
         if (!std::isfinite(s) || std::abs(s) > 1)
             throw InputError("look: a shift must be in [-1, 1], got " + std::to_string(s));
@@ -45,9 +52,12 @@ void LookParams::validate(int manifoldDim) const {
 std::string LookParams::toString() const {
     std::ostringstream os;
     os << appear::toString(style);
-    if (style == LookStyle::Project) os << " strength " << strength << (keepLightness ? " keep-lightness" : "");
-    if (style == LookStyle::Shift) os << " dt " << shift[0] << (shift[1] != 0 ? " " + std::to_string(shift[1]) : "");
-    if ((style == LookStyle::Project || style == LookStyle::Shift) && radius > 0) os << " radius " << radius;
+    if (style == LookStyle::Project)
+        os << " strength " << strength << (keepLightness ? " keep-lightness" : "");
+    if (style == LookStyle::Shift)
+        os << " dt " << shift[0] << (shift[1] != 0 ? " " + std::to_string(shift[1]) : "");
+    if ((style == LookStyle::Project || style == LookStyle::Shift) && radius > 0)
+        os << " radius " << radius;
     return os.str();
 }
 
@@ -59,7 +69,8 @@ Rgb sanitizeColour(const Rgb& c) {
     return {fix(c.r), fix(c.g), fix(c.b)};
 }
 
-ManifoldLook::ManifoldLook(const Manifold& manifold, const LookParams& params, const ProjectionParams& projection)
+ManifoldLook::ManifoldLook(const Manifold& manifold, const LookParams& params,
+                           const ProjectionParams& projection)
     : m_params(params), m_projector(manifold, projection), m_chart(manifold) {
     params.validate(manifold.dim());
 }
@@ -106,12 +117,15 @@ Lab ManifoldLook::shift(const Lab& c) const {
 Rgb ManifoldLook::apply(const Rgb& input) const {
     const Rgb c = sanitizeColour(input);
     switch (m_params.style) {
-        case LookStyle::Project: return sanitizeColour(labToLinearRgb(project(linearRgbToLab(c))));
-        case LookStyle::Shift: return sanitizeColour(labToLinearRgb(shift(linearRgbToLab(c))));
+        case LookStyle::Project:
+            return sanitizeColour(labToLinearRgb(project(linearRgbToLab(c))));
+        case LookStyle::Shift:
+            return sanitizeColour(labToLinearRgb(shift(linearRgbToLab(c))));
         case LookStyle::Encode: {
             const ChartCoords x = m_chart.encode(linearRgbToLab(c));
             if (manifold().dim() == 1)
-                return sanitizeColour({x.t[0], x.offset[0] / kChartOffsetScale, x.offset[1] / kChartOffsetScale});
+                return sanitizeColour(
+                    {x.t[0], x.offset[0] / kChartOffsetScale, x.offset[1] / kChartOffsetScale});
             return sanitizeColour({x.t[0], x.t[1], x.offset[0] / kChartOffsetScale});
         }
         case LookStyle::Decode: {
@@ -129,7 +143,8 @@ Rgb ManifoldLook::apply(const Rgb& input) const {
 }
 
 void ManifoldLook::apply(float* data, size_t pixels, int channels, int nthreads) const {
-    if (channels != 3 && channels != 4) throw InputError("look: packed buffers must have 3 or 4 channels");
+    if (channels != 3 && channels != 4)
+        throw InputError("look: packed buffers must have 3 or 4 channels");
     parallelForRange(
         0, int64_t(pixels),
         [&](int64_t b, int64_t e) {

@@ -39,7 +39,8 @@ void PackedLookTable::applyPixel(float* p) const {
 }
 
 void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthreads) const {
-    if (channels != 3 && channels != 4) throw InputError("look table: packed buffers must have 3 or 4 channels");
+    if (channels != 3 && channels != 4)
+        throw InputError("look table: packed buffers must have 3 or 4 channels");
     parallelForRange(
         0, int64_t(pixels),
         [&](int64_t b, int64_t e) {
@@ -51,8 +52,9 @@ void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthrea
 LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int size, int nthreads) {
     shaper.validate();
     if (size < 3 || size > 129)
-        throw InputError("look table: the size must be in [3, 129] (OpenColorIO's 3D LUT limit), got " +
-                         std::to_string(size));
+        throw InputError(
+            "look table: the size must be in [3, 129] (OpenColorIO's 3D LUT limit), got " +
+            std::to_string(size));
     LookTable t;
     t.shaper = shaper;
     // The shaper's knee (linear 1.0, where the sRGB curve meets the log segment) goes on a
@@ -72,7 +74,8 @@ LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int si
         [&](const Rgb& node) {
             // The node-aligned shaper, the one a host applies around the table.
             const HdrShaper& s = t.shaper;
-            const Rgb x = t.shaperIn ? Rgb{s.decode(node.r), s.decode(node.g), s.decode(node.b)} : node;
+            const Rgb x =
+                t.shaperIn ? Rgb{s.decode(node.r), s.decode(node.g), s.decode(node.b)} : node;
             const Rgb y = look.apply(x);
             return t.shaperOut ? Rgb{s.encode(y.r), s.encode(y.g), s.encode(y.b)} : y;
         },

@@ -11,9 +11,12 @@ namespace appear {
 
 const char* toString(ReductionMethod m) {
     switch (m) {
-        case ReductionMethod::Pca: return "pca";
-        case ReductionMethod::Mds: return "mds";
-        case ReductionMethod::Som: return "som";
+        case ReductionMethod::Pca:
+            return "pca";
+        case ReductionMethod::Mds:
+            return "mds";
+        case ReductionMethod::Som:
+            return "som";
     }
     return "?";
 }
@@ -46,23 +49,26 @@ double Manifold::dequantizeCoord(SourceSpace space, int axis, uint16_t q) {
 Manifold::Manifold(SourceSpace space, int dim, int width, int height, std::vector<Rgb> nodes,
                    std::vector<double> density, ManifoldInfo info)
     : m_space(space), m_dim(dim), m_width(width), m_height(height), m_info(std::move(info)) {
-    if (dim != 1 && dim != 2) throw InputError("manifold: dimension must be 1 or 2, got " + std::to_string(dim));
-    if (width < 2 || width > 4096) throw InputError("manifold: need 2..4096 nodes along t1, got " + std::to_string(width));
+    if (dim != 1 && dim != 2)
+        throw InputError("manifold: dimension must be 1 or 2, got " + std::to_string(dim));
+    if (width < 2 || width > 4096)
+        throw InputError("manifold: need 2..4096 nodes along t1, got " + std::to_string(width));
     if (dim == 1 && height != 1) throw InputError("manifold: a 1D manifold has height 1");
     if (dim == 2 && (height < 2 || height > 4096))
         throw InputError("manifold: need 2..4096 nodes along t2, got " + std::to_string(height));
     const size_t n = size_t(width) * size_t(height);
     if (nodes.size() != n || density.size() != n)
         throw InputError("manifold: " + std::to_string(nodes.size()) + " nodes and " +
-                         std::to_string(density.size()) + " densities for a " + std::to_string(width) + "x" +
-                         std::to_string(height) + " grid");
+                         std::to_string(density.size()) + " densities for a " +
+                         std::to_string(width) + "x" + std::to_string(height) + " grid");
     double maxDensity = 0;
     for (size_t i = 0; i < n; ++i) {
         const Rgb& c = nodes[i];
         if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b))
             throw InputError("manifold: node " + std::to_string(i) + " is not finite");
         if (!(density[i] >= 0) || !std::isfinite(density[i]))
-            throw InputError("manifold: density of node " + std::to_string(i) + " is negative or not finite");
+            throw InputError("manifold: density of node " + std::to_string(i) +
+                             " is negative or not finite");
         maxDensity = std::max(maxDensity, density[i]);
     }
     m_nodes.resize(n);
@@ -141,13 +147,14 @@ double Manifold::densityAt(double t1, double t2) const {
     if (m_dim == 2) locate(t2, m_height, j, v);
     auto d = [&](int a, int b) { return m_density[size_t(b) * size_t(m_width) + size_t(a)]; };
     const int j1 = m_dim == 2 ? j + 1 : j;
-    return (1 - v) * ((1 - u) * d(i, j) + u * d(i + 1, j)) + v * ((1 - u) * d(i, j1) + u * d(i + 1, j1));
+    return (1 - v) * ((1 - u) * d(i, j) + u * d(i + 1, j)) +
+           v * ((1 - u) * d(i, j1) + u * d(i + 1, j1));
 }
 
 bool operator==(const Manifold& a, const Manifold& b) {
     auto same = [](const Rgb& x, const Rgb& y) { return x.r == y.r && x.g == y.g && x.b == y.b; };
-    if (a.m_space != b.m_space || a.m_dim != b.m_dim || a.m_width != b.m_width || a.m_height != b.m_height ||
-        !(a.m_info == b.m_info) || a.m_density != b.m_density)
+    if (a.m_space != b.m_space || a.m_dim != b.m_dim || a.m_width != b.m_width ||
+        a.m_height != b.m_height || !(a.m_info == b.m_info) || a.m_density != b.m_density)
         return false;
     for (size_t i = 0; i < a.m_nodes.size(); ++i)
         if (!same(a.m_nodes[i], b.m_nodes[i])) return false;

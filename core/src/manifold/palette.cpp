@@ -7,11 +7,13 @@
 
 namespace appear {
 
-std::vector<double> arcLengthParameters(const Manifold& m, const std::vector<double>& fractions, double fixed,
-                                        bool alongT2) {
+std::vector<double> arcLengthParameters(const Manifold& m, const std::vector<double>& fractions,
+                                        double fixed, bool alongT2) {
     constexpr int kSteps = 2048;
     std::vector<double> cum(kSteps + 1, 0.0);
-    auto at = [&](double t) { return alongT2 ? m.evaluateLab(fixed, t) : m.evaluateLab(t, m.dim() == 2 ? fixed : 0.0); };
+    auto at = [&](double t) {
+        return alongT2 ? m.evaluateLab(fixed, t) : m.evaluateLab(t, m.dim() == 2 ? fixed : 0.0);
+    };
     Lab prev = at(0);
     for (int i = 1; i <= kSteps; ++i) {
         const Lab c = at(double(i) / kSteps);
@@ -38,12 +40,14 @@ std::vector<double> arcLengthParameters(const Manifold& m, const std::vector<dou
 }
 
 std::vector<PaletteEntry> equalArcLengthPalette(const Manifold& m, int n) {
-    if (n < 1 || n > 256) throw InputError("palette: n must be in [1, 256], got " + std::to_string(n));
+    if (n < 1 || n > 256)
+        throw InputError("palette: n must be in [1, 256], got " + std::to_string(n));
     if (m.empty()) throw InputError("palette: the manifold is empty");
     std::vector<double> fractions;
     for (int i = 0; i < n; ++i) fractions.push_back(n == 1 ? 0.5 : double(i) / (n - 1));
     const std::vector<double> t1 = arcLengthParameters(m, fractions);
-    const std::vector<double> t2 = m.dim() == 2 ? arcLengthParameters(m, fractions, 0.5, true) : std::vector<double>{0.0};
+    const std::vector<double> t2 =
+        m.dim() == 2 ? arcLengthParameters(m, fractions, 0.5, true) : std::vector<double>{0.0};
     std::vector<PaletteEntry> out;
     for (double v : t2)
         for (double u : t1) {
@@ -63,9 +67,11 @@ Image renderManifold(const Manifold& m, int width, int height) {
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const double u = width > 1 ? double(x) / (width - 1) : 0.5;
-            const double v = m.dim() == 2 ? (height > 1 ? 1.0 - double(y) / (height - 1) : 0.5) : 0.0;
+            const double v =
+                m.dim() == 2 ? (height > 1 ? 1.0 - double(y) / (height - 1) : 0.5) : 0.0;
             const Rgb c = m.evaluateLinear(u, v);
-            img.at(x, y, 0) = float(c.r), img.at(x, y, 1) = float(c.g), img.at(x, y, 2) = float(c.b);
+            img.at(x, y, 0) = float(c.r), img.at(x, y, 1) = float(c.g),
+                         img.at(x, y, 2) = float(c.b);
         }
     return img;
 }

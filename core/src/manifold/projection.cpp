@@ -16,16 +16,19 @@
 namespace appear {
 
 void ProjectionParams::validate() const {
-    if (samplesPerSegment1D < 1 || samplesPerSegment1D > 64 || samplesPerSegment2D < 1 || samplesPerSegment2D > 16)
-        throw InputError("projection: samples per segment must be in [1, 64] (1D) and [1, 16] (2D)");
+    if (samplesPerSegment1D < 1 || samplesPerSegment1D > 64 || samplesPerSegment2D < 1 ||
+        samplesPerSegment2D > 16)
+        throw InputError(
+            "projection: samples per segment must be in [1, 64] (1D) and [1, 16] (2D)");
     if (basins < 1 || basins > 16) throw InputError("projection: basins must be in [1, 16]");
-    if (!(tolerance > 0 && tolerance < 0.1)) throw InputError("projection: tolerance must be in (0, 0.1)");
+    if (!(tolerance > 0 && tolerance < 0.1))
+        throw InputError("projection: tolerance must be in (0, 0.1)");
 }
 
 std::string ProjectionParams::toString() const {
     std::ostringstream os;
-    os << "projection(samples=" << samplesPerSegment1D << "/" << samplesPerSegment2D << ", basins=" << basins
-       << ", tolerance=" << tolerance << ")";
+    os << "projection(samples=" << samplesPerSegment1D << "/" << samplesPerSegment2D
+       << ", basins=" << basins << ", tolerance=" << tolerance << ")";
     return os.str();
 }
 
@@ -164,7 +167,9 @@ std::vector<Projection> ManifoldProjector::projectBasins(const Lab& query) const
     return out;
 }
 
-Projection ManifoldProjector::project(const Lab& query) const { return projectBasins(query).front(); }
+Projection ManifoldProjector::project(const Lab& query) const {
+    return projectBasins(query).front();
+}
 
 Lab ManifoldProjector::softNearest(const Lab& query, double softness, double& nearestDeltaE) const {
     std::vector<float> d;
@@ -199,7 +204,8 @@ Lut3D projectionLut(const ManifoldProjector& projector, int size, int nthreads) 
 }
 
 LutAccuracy projectionLutAccuracy(const Lut3D& lut, const ManifoldProjector& projector,
-                                  LutInterpolation interpolation, int samples, uint64_t seed, int nthreads) {
+                                  LutInterpolation interpolation, int samples, uint64_t seed,
+                                  int nthreads) {
     if (samples < 1) throw InputError("LUT accuracy: need at least one sample");
     std::vector<Rgb> inputs(static_cast<size_t>(samples));
     Rng rng(seed);

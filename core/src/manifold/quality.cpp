@@ -15,11 +15,13 @@ namespace appear {
 
 namespace {
 
-Eigen::Vector3d labVec(const Lab& c) { return {c.L, c.a, c.b}; }
+Eigen::Vector3d labVec(const Lab& c) {
+    return {c.L, c.a, c.b};
+}
 
 // Turning angles and second differences along one grid line given by node indices.
-void lineSmoothness(const std::vector<Eigen::Vector3d>& p, double& angleSum, int& angles, double& diffSum,
-                    int& diffs) {
+void lineSmoothness(const std::vector<Eigen::Vector3d>& p, double& angleSum, int& angles,
+                    double& diffSum, int& diffs) {
     for (size_t i = 1; i + 1 < p.size(); ++i) {
         diffSum += (p[i + 1] - 2 * p[i] + p[i - 1]).norm();
         ++diffs;
@@ -34,8 +36,8 @@ void lineSmoothness(const std::vector<Eigen::Vector3d>& p, double& angleSum, int
 
 }  // namespace
 
-ManifoldQuality measureQuality(const Manifold& m, const CompactColors& colours, const ProjectionParams& pp,
-                               int nthreads) {
+ManifoldQuality measureQuality(const Manifold& m, const CompactColors& colours,
+                               const ProjectionParams& pp, int nthreads) {
     ManifoldQuality q;
     q.colours = int(colours.points.size());
     const ManifoldProjector projector(m, pp);
@@ -50,10 +52,13 @@ ManifoldQuality measureQuality(const Manifold& m, const CompactColors& colours, 
             // Local speed of f at the projection, by central differences a grid step wide.
             const double h1 = 0.5 / double(m.width() - 1);
             auto d = [&](double du, double dv) {
-                const double u0 = std::clamp(p.t[0] - du, 0.0, 1.0), u1 = std::clamp(p.t[0] + du, 0.0, 1.0);
-                const double v0 = std::clamp(p.t[1] - dv, 0.0, 1.0), v1 = std::clamp(p.t[1] + dv, 0.0, 1.0);
+                const double u0 = std::clamp(p.t[0] - du, 0.0, 1.0),
+                             u1 = std::clamp(p.t[0] + du, 0.0, 1.0);
+                const double v0 = std::clamp(p.t[1] - dv, 0.0, 1.0),
+                             v1 = std::clamp(p.t[1] + dv, 0.0, 1.0);
                 const double span = (u1 - u0) + (v1 - v0);
-                return Eigen::Vector3d((labVec(m.evaluateLab(u1, v1)) - labVec(m.evaluateLab(u0, v0))) / span);
+                return Eigen::Vector3d(
+                    (labVec(m.evaluateLab(u1, v1)) - labVec(m.evaluateLab(u0, v0))) / span);
             };
             double measure;
             if (m.dim() == 1) {
@@ -61,7 +66,8 @@ ManifoldQuality measureQuality(const Manifold& m, const CompactColors& colours, 
             } else {
                 const double h2 = 0.5 / double(m.height() - 1);
                 const Eigen::Vector3d a = d(h1, 0), b = d(0, h2);
-                measure = std::sqrt(std::max(0.0, a.squaredNorm() * b.squaredNorm() - a.dot(b) * a.dot(b)));
+                measure = std::sqrt(
+                    std::max(0.0, a.squaredNorm() * b.squaredNorm() - a.dot(b) * a.dot(b)));
             }
             if (measure > 1e-9 && std::isfinite(measure)) length[size_t(i)] = 1.0 / measure;
         },
@@ -78,13 +84,15 @@ ManifoldQuality measureQuality(const Manifold& m, const CompactColors& colours, 
     std::vector<Eigen::Vector3d> line;
     for (int j = 0; j < m.height(); ++j) {
         line.clear();
-        for (int i = 0; i < m.width(); ++i) line.push_back(labVec(detail::sourceToLab(m.space(), m.node(i, j))));
+        for (int i = 0; i < m.width(); ++i)
+            line.push_back(labVec(detail::sourceToLab(m.space(), m.node(i, j))));
         lineSmoothness(line, angleSum, angles, diffSum, diffs);
     }
     if (m.dim() == 2)
         for (int i = 0; i < m.width(); ++i) {
             line.clear();
-            for (int j = 0; j < m.height(); ++j) line.push_back(labVec(detail::sourceToLab(m.space(), m.node(i, j))));
+            for (int j = 0; j < m.height(); ++j)
+                line.push_back(labVec(detail::sourceToLab(m.space(), m.node(i, j))));
             lineSmoothness(line, angleSum, angles, diffSum, diffs);
         }
     q.turningAngleDeg = angles ? angleSum / angles : 0.0;

@@ -16,11 +16,14 @@ namespace {
 
 constexpr double kMaxScale = 8.0;  // the largest chroma scale one shift may apply
 
-size_t pixelsOf(const ChromaLayers& l) { return size_t(l.width) * size_t(l.height); }
+size_t pixelsOf(const ChromaLayers& l) {
+    return size_t(l.width) * size_t(l.height);
+}
 
 void checkSize(size_t got, size_t n, const char* what) {
     if (got != 0 && got != n)
-        throw InputError(std::string("recolour: ") + what + " has " + std::to_string(got) + " entries for " + std::to_string(n) + " pixels");
+        throw InputError(std::string("recolour: ") + what + " has " + std::to_string(got) +
+                         " entries for " + std::to_string(n) + " pixels");
 }
 
 }  // namespace
@@ -39,7 +42,8 @@ ChromaLayers analyseChroma(ConstImageView img, const ChromaCoordinates& coords, 
                 const ConstImageView row = img.region(0, int(y), img.width, 1);
                 linearRgbToLabImage(row, lab.view(), 1);
                 for (int x = 0; x < img.width; ++x) {
-                    const PixelChroma c = pixelChroma(row.pixel(x, 0), lab.data() + 3 * size_t(x), coords);
+                    const PixelChroma c =
+                        pixelChroma(row.pixel(x, 0), lab.data() + 3 * size_t(x), coords);
                     const size_t i = size_t(y) * size_t(img.width) + size_t(x);
                     l.L[i] = float(c.lab.L), l.t1[i] = float(c.t[0]), l.t2[i] = float(c.t[1]);
                     l.qa[i] = float(c.q.a), l.qb[i] = float(c.q.b);
@@ -50,10 +54,12 @@ ChromaLayers analyseChroma(ConstImageView img, const ChromaCoordinates& coords, 
     return l;
 }
 
-Image recolour(const ChromaLayers& l, const ChromaCoordinates& coords, const Moves& moves, int nthreads) {
+Image recolour(const ChromaLayers& l, const ChromaCoordinates& coords, const Moves& moves,
+               int nthreads) {
     const size_t n = pixelsOf(l);
     checkSize(moves.from.size(), n, "the moves");
-    if (moves.from.size() != moves.to.size()) throw InputError("recolour: the moves' from and to differ in size");
+    if (moves.from.size() != moves.to.size())
+        throw InputError("recolour: the moves' from and to differ in size");
     Image lab(l.width, l.height, 3);
     parallelForRange(
         0, int64_t(n),
@@ -61,16 +67,18 @@ Image recolour(const ChromaLayers& l, const ChromaCoordinates& coords, const Mov
             for (int64_t ii = b; ii < e; ++ii) {
                 const size_t i = size_t(ii);
                 double qa = l.qa[i], qb = l.qb[i];
-                const bool moved = !moves.from.empty() && std::isfinite(moves.from[i]) && std::isfinite(moves.to[i]) &&
-                                   moves.from[i] != moves.to[i];
+                const bool moved = !moves.from.empty() && std::isfinite(moves.from[i]) &&
+                                   std::isfinite(moves.to[i]) && moves.from[i] != moves.to[i];
                 if (moved) {
-                    const double from[2] = {moves.from[i], l.t2[i]};  // as found, even beyond the ends
+                    const double from[2] = {moves.from[i],
+                                            l.t2[i]};  // as found, even beyond the ends
                     const double to[2] = {std::clamp(double(moves.to[i]), 0.0, 1.0), l.t2[i]};
                     const RelativeChroma c0 = coords.at(from), c1 = coords.at(to);
                     const double n0 = c0.a * c0.a + c0.b * c0.b;
                     if (n0 > 1e-6) {
                         // z1 / z0 as complex numbers, its modulus clamped to kMaxScale.
-                        double ra = (c1.a * c0.a + c1.b * c0.b) / n0, rb = (c1.b * c0.a - c1.a * c0.b) / n0;
+                        double ra = (c1.a * c0.a + c1.b * c0.b) / n0,
+                               rb = (c1.b * c0.a - c1.a * c0.b) / n0;
                         const double m = std::sqrt(ra * ra + rb * rb);
                         if (m > kMaxScale) ra *= kMaxScale / m, rb *= kMaxScale / m;
                         const double na = qa * ra - qb * rb, nb = qa * rb + qb * ra;
@@ -102,7 +110,8 @@ double medianPosition(const ChromaLayers& l, std::span<const float> weight) {
 }
 
 std::vector<double> galleryPositions(int n) {
-    if (n < 1 || n > 1024) throw InputError("recolour: a gallery has 1..1024 recolourings, got " + std::to_string(n));
+    if (n < 1 || n > 1024)
+        throw InputError("recolour: a gallery has 1..1024 recolourings, got " + std::to_string(n));
     std::vector<double> p;
     for (int k = 0; k < n; ++k) p.push_back((k + 0.5) / n);
     return p;
@@ -114,7 +123,10 @@ Moves regionMoves(const ChromaLayers& l, std::span<const float> weight, double t
     const float from = float(medianPosition(l, weight));
     Moves m{std::vector<float>(pixelsOf(l), from), std::vector<float>(pixelsOf(l), from)};
     for (size_t i = 0; i < m.to.size(); ++i) {
-        const double w = weight.empty() ? 1.0 : std::clamp(std::isfinite(weight[i]) ? double(weight[i]) : 0.0, 0.0, 1.0);
+        const double w =
+            weight.empty()
+                ? 1.0
+                : std::clamp(std::isfinite(weight[i]) ? double(weight[i]) : 0.0, 0.0, 1.0);
         m.to[i] = float(from + w * (target - from));
     }
     return m;
@@ -135,10 +147,13 @@ Segments segmentsFromLabels(std::span<const float> values, std::span<const uint8
     return s;
 }
 
-Segments segmentByPosition(const ChromaLayers& l, std::span<const uint8_t> mask, int bins, double minFraction) {
+Segments segmentByPosition(const ChromaLayers& l, std::span<const uint8_t> mask, int bins,
+                           double minFraction) {
     const size_t n = pixelsOf(l);
     checkSize(mask.size(), n, "the mask");
-    if (bins < 1 || bins > 64) throw InputError("recolour: segmentation bins must be in [1, 64], got " + std::to_string(bins));
+    if (bins < 1 || bins > 64)
+        throw InputError("recolour: segmentation bins must be in [1, 64], got " +
+                         std::to_string(bins));
     auto in = [&](size_t i) { return mask.empty() || mask[i] != 0; };
     // Quantile bin edges of t1 over the masked pixels.
     std::vector<float> sorted;
@@ -149,12 +164,15 @@ Segments segmentByPosition(const ChromaLayers& l, std::span<const uint8_t> mask,
     if (sorted.empty()) return s;
     std::sort(sorted.begin(), sorted.end());
     std::vector<float> edges;
-    for (int b = 1; b < bins; ++b) edges.push_back(sorted[sorted.size() * size_t(b) / size_t(bins)]);
+    for (int b = 1; b < bins; ++b)
+        edges.push_back(sorted[sorted.size() * size_t(b) / size_t(bins)]);
     std::vector<int> bin(n, 0);
-    for (size_t i = 0; i < n; ++i) bin[i] = int(std::upper_bound(edges.begin(), edges.end(), l.t1[i]) - edges.begin());
+    for (size_t i = 0; i < n; ++i)
+        bin[i] = int(std::upper_bound(edges.begin(), edges.end(), l.t1[i]) - edges.begin());
     ComponentLabeler labeler(l.width, l.height, Connectivity::Four);
-    const Components c = labeler.label([&](int64_t i) { return in(size_t(i)); },
-                                       [&](int64_t i, int64_t j) { return bin[size_t(i)] == bin[size_t(j)]; });
+    const Components c =
+        labeler.label([&](int64_t i) { return in(size_t(i)); },
+                      [&](int64_t i, int64_t j) { return bin[size_t(i)] == bin[size_t(j)]; });
     // Large components are segments of their own; the small ones of each bin share one.
     const double minSize = std::max(1.0, minFraction * double(sorted.size()));
     std::vector<int32_t> segmentOf(size_t(c.count), -1);
@@ -163,7 +181,8 @@ Segments segmentByPosition(const ChromaLayers& l, std::span<const uint8_t> mask,
         const int32_t comp = c.labels[i];
         if (comp < 0) continue;
         if (segmentOf[size_t(comp)] < 0) {
-            if (double(c.sizes[size_t(comp)]) >= minSize) segmentOf[size_t(comp)] = s.count++;
+            if (double(c.sizes[size_t(comp)]) >= minSize)
+                segmentOf[size_t(comp)] = s.count++;
             else {
                 auto it = binSegment.find(bin[i]);
                 if (it == binSegment.end()) it = binSegment.emplace(bin[i], s.count++).first;
@@ -175,15 +194,20 @@ Segments segmentByPosition(const ChromaLayers& l, std::span<const uint8_t> mask,
     return s;
 }
 
-Moves stylizeMoves(const ChromaLayers& l, std::span<const int32_t> labels, int32_t count, uint64_t seed) {
+Moves stylizeMoves(const ChromaLayers& l, std::span<const int32_t> labels, int32_t count,
+                   uint64_t seed) {
     const size_t n = pixelsOf(l);
-    if (labels.size() != n) throw InputError("recolour: the labels have " + std::to_string(labels.size()) + " entries for " + std::to_string(n) + " pixels");
+    if (labels.size() != n)
+        throw InputError("recolour: the labels have " + std::to_string(labels.size()) +
+                         " entries for " + std::to_string(n) + " pixels");
     if (count < 0) throw InputError("recolour: negative segment count");
     // Each segment's median position, then a new one drawn per segment in label order.
     std::vector<std::vector<float>> positions(static_cast<size_t>(count));
     for (size_t i = 0; i < n; ++i)
         if (labels[i] >= 0) {
-            if (labels[i] >= count) throw InputError("recolour: label " + std::to_string(labels[i]) + " >= the segment count");
+            if (labels[i] >= count)
+                throw InputError("recolour: label " + std::to_string(labels[i]) +
+                                 " >= the segment count");
             positions[size_t(labels[i])].push_back(l.t1[i]);
         }
     Rng rng(seed);

@@ -13,9 +13,12 @@ namespace appear {
 
 const char* toString(SomInit i) {
     switch (i) {
-        case SomInit::Random: return "random";
-        case SomInit::Pca: return "pca";
-        case SomInit::Mds: return "mds";
+        case SomInit::Random:
+            return "random";
+        case SomInit::Pca:
+            return "pca";
+        case SomInit::Mds:
+            return "mds";
     }
     return "?";
 }
@@ -30,20 +33,24 @@ SomInit parseSomInit(const std::string& text) {
 void ReductionParams::validate() const {
     auto fail = [](const std::string& m) { throw InputError("reduction: " + m); };
     if (dim != 1 && dim != 2) fail("dimension must be 1 or 2");
-    if (pca.nodes1D < 2 || pca.nodes1D > 4096 || pca.nodes2D < 2 || pca.nodes2D > 256) fail("PCA nodes out of range");
-    if (mds.nodes1D < 2 || mds.nodes1D > 4096 || mds.nodes2D < 2 || mds.nodes2D > 256) fail("MDS nodes out of range");
-    if (!(mds.smoothness1D > 0 && mds.smoothness1D <= 1000) || !(mds.smoothness2D > 0 && mds.smoothness2D <= 1000))
+    if (pca.nodes1D < 2 || pca.nodes1D > 4096 || pca.nodes2D < 2 || pca.nodes2D > 256)
+        fail("PCA nodes out of range");
+    if (mds.nodes1D < 2 || mds.nodes1D > 4096 || mds.nodes2D < 2 || mds.nodes2D > 256)
+        fail("MDS nodes out of range");
+    if (!(mds.smoothness1D > 0 && mds.smoothness1D <= 1000) ||
+        !(mds.smoothness2D > 0 && mds.smoothness2D <= 1000))
         fail("MDS smoothness s_m must be in (0, 1000]");
     if (mds.maxColours < 2 || mds.maxColours > 16384) fail("MDS maxColours must be in [2, 16384]");
-    if (som.grid1D < 2 || som.grid1D > 4096 || som.grid2D < 2 || som.grid2D > 256) fail("SOM grid out of range");
+    if (som.grid1D < 2 || som.grid1D > 4096 || som.grid2D < 2 || som.grid2D > 256)
+        fail("SOM grid out of range");
     if (som.batch < 1 || som.batch > 65536) fail("SOM batch must be in [1, 65536]");
     if (som.steps1D < 1 || som.steps2D < 1 || som.steps1D > 10000000 || som.steps2D > 10000000)
         fail("SOM steps must be in [1, 1e7]");
     const int h = dim == 1 ? som.grid1D : som.grid2D;
     const double r0 = dim == 1 ? som.minRadius1D : som.minRadius2D;
     if (!(r0 >= 1 && r0 <= h / 2.0))
-        fail("SOM minimum radius r0 must be in [1, h/2] = [1, " + std::to_string(h / 2.0) + "], got " +
-             std::to_string(r0));
+        fail("SOM minimum radius r0 must be in [1, h/2] = [1, " + std::to_string(h / 2.0) +
+             "], got " + std::to_string(r0));
     if (som.bmuCandidates < 0) fail("SOM bmuCandidates must be >= 0");
 }
 
@@ -91,12 +98,16 @@ Manifold reduce(const CompactColors& colours, const ReductionParams& params, int
                 const ProgressCallback& progress) {
     params.validate();
     if (colours.points.empty()) throw InputError("reduction: no colours to reduce");
-    if (colours.points.size() != colours.density.size() || colours.points.size() != colours.cells.size())
+    if (colours.points.size() != colours.density.size() ||
+        colours.points.size() != colours.cells.size())
         throw InputError("reduction: colours, cells and densities differ in number");
     switch (params.method) {
-        case ReductionMethod::Pca: return detail::reducePca(colours, params);
-        case ReductionMethod::Mds: return detail::reduceMds(colours, params, nthreads, progress);
-        case ReductionMethod::Som: return detail::reduceSom(colours, params, nthreads, progress);
+        case ReductionMethod::Pca:
+            return detail::reducePca(colours, params);
+        case ReductionMethod::Mds:
+            return detail::reduceMds(colours, params, nthreads, progress);
+        case ReductionMethod::Som:
+            return detail::reduceSom(colours, params, nthreads, progress);
     }
     throw InputError("reduction: unknown method");
 }
@@ -150,8 +161,8 @@ void orientGrid(SourceSpace space, int width, int height, std::vector<Rgb>& node
             for (int i = 0; i < width; ++i) std::swap(at(i, j), at(i, height - 1 - j));
 }
 
-Manifold finishManifold(const CompactColors& colours, const ReductionParams& params, int width, int height,
-                        std::vector<Rgb> nodes, std::vector<std::string> notes) {
+Manifold finishManifold(const CompactColors& colours, const ReductionParams& params, int width,
+                        int height, std::vector<Rgb> nodes, std::vector<std::string> notes) {
     orientGrid(colours.space, width, height, nodes);
     std::vector<Lab> nodeLab;
     nodeLab.reserve(nodes.size());
@@ -162,7 +173,8 @@ Manifold finishManifold(const CompactColors& colours, const ReductionParams& par
         size_t best = 0;
         double bestD = INFINITY;
         for (size_t k = 0; k < nodeLab.size(); ++k) {
-            const double dL = nodeLab[k].L - lab[c].L, da = nodeLab[k].a - lab[c].a, db = nodeLab[k].b - lab[c].b;
+            const double dL = nodeLab[k].L - lab[c].L, da = nodeLab[k].a - lab[c].a,
+                         db = nodeLab[k].b - lab[c].b;
             const double d = dL * dL + da * da + db * db;
             if (d < bestD) bestD = d, best = k;
         }
@@ -172,7 +184,8 @@ Manifold finishManifold(const CompactColors& colours, const ReductionParams& par
     info.method = params.method;
     info.parameters = params.describe();
     info.provenance = std::move(notes);
-    return Manifold(colours.space, params.dim, width, height, std::move(nodes), std::move(density), std::move(info));
+    return Manifold(colours.space, params.dim, width, height, std::move(nodes), std::move(density),
+                    std::move(info));
 }
 
 }  // namespace detail

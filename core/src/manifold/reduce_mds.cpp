@@ -1,8 +1,8 @@
 // Geodesic classical MDS with RBF reconstruction (thesis §7.2.3).
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <queue>
@@ -64,8 +64,10 @@ std::vector<int> largestComponent(const std::vector<std::vector<Edge>>& g) {
 Manifold reduceMds(const CompactColors& colours, const ReductionParams& params, int nthreads,
                    const ProgressCallback& progress) {
     if (int(colours.points.size()) > params.mds.maxColours)
-        throw InputError("MDS: " + std::to_string(colours.points.size()) + " kept colours exceed the limit of " +
-                         std::to_string(params.mds.maxColours) + "; use fewer lattice bins or a smaller keep fraction");
+        throw InputError("MDS: " + std::to_string(colours.points.size()) +
+                         " kept colours exceed the limit of " +
+                         std::to_string(params.mds.maxColours) +
+                         "; use fewer lattice bins or a smaller keep fraction");
     const auto graph = latticeGraph(colours);
     const std::vector<int> keep = largestComponent(graph);
     const int l = int(keep.size());
@@ -121,7 +123,8 @@ Manifold reduceMds(const CompactColors& colours, const ReductionParams& params, 
     if (progress) progress(0.8, "mds: embedding");
 
     std::vector<double> lum(static_cast<size_t>(l));
-    for (int i = 0; i < l; ++i) lum[size_t(i)] = sourceLuminance(colours.space, colours.points[size_t(keep[size_t(i)])]);
+    for (int i = 0; i < l; ++i)
+        lum[size_t(i)] = sourceLuminance(colours.space, colours.points[size_t(keep[size_t(i)])]);
     if (n == 2) {
         // Rotate so the direction along which luminance varies most is the first axis: the
         // covariance of the coordinates with luminance is that direction.

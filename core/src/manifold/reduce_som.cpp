@@ -21,14 +21,16 @@ namespace {
 // Draws colour indices in proportion to density in O(1): Walker's alias method (one uniform
 // number picks a column and decides between its own index and its alias).
 class DensitySampler {
-public:
-    explicit DensitySampler(const std::vector<double>& density) : m_prob(density.size()), m_alias(density.size()) {
+  public:
+    explicit DensitySampler(const std::vector<double>& density)
+        : m_prob(density.size()), m_alias(density.size()) {
         const size_t n = density.size();
         double total = 0;
         for (double d : density) total += std::max(0.0, d);
         std::vector<double> scaled(n);
         // All-zero density (clampLow = 0 and nothing dense): uniform.
-        for (size_t i = 0; i < n; ++i) scaled[i] = total > 0 ? std::max(0.0, density[i]) * double(n) / total : 1.0;
+        for (size_t i = 0; i < n; ++i)
+            scaled[i] = total > 0 ? std::max(0.0, density[i]) * double(n) / total : 1.0;
         std::vector<size_t> small, large;
         for (size_t i = 0; i < n; ++i) (scaled[i] < 1.0 ? small : large).push_back(i);
         while (!small.empty() && !large.empty()) {
@@ -47,7 +49,7 @@ public:
         return u - double(column) < m_prob[column] ? column : m_alias[column];
     }
 
-private:
+  private:
     std::vector<double> m_prob;
     std::vector<size_t> m_alias;
 };
@@ -75,7 +77,8 @@ struct SomGrid {
             else
                 srgbToLabImage(src, dst, 1);
         }
-        for (size_t k = 0; k < n; ++k) L[k] = packed[3 * k], a[k] = packed[3 * k + 1], b[k] = packed[3 * k + 2];
+        for (size_t k = 0; k < n; ++k)
+            L[k] = packed[3 * k], a[k] = packed[3 * k + 1], b[k] = packed[3 * k + 2];
     }
 };
 
@@ -118,7 +121,8 @@ int bestMatch(const SomGrid& g, const Lab& p, int candidates, std::vector<float>
             const __m128 dL = _mm_sub_ps(_mm_loadu_ps(L + k), qL);
             const __m128 da = _mm_sub_ps(_mm_loadu_ps(A + k), qa);
             const __m128 db = _mm_sub_ps(_mm_loadu_ps(B + k), qb);
-            _mm_storeu_ps(d + k, _mm_add_ps(_mm_add_ps(_mm_mul_ps(dL, dL), _mm_mul_ps(da, da)), _mm_mul_ps(db, db)));
+            _mm_storeu_ps(d + k, _mm_add_ps(_mm_add_ps(_mm_mul_ps(dL, dL), _mm_mul_ps(da, da)),
+                                            _mm_mul_ps(db, db)));
         }
         for (; k < n; ++k) {
             const float dL = L[k] - pL, da = A[k] - pa, db = B[k] - pb;
@@ -145,8 +149,10 @@ int bestMatch(const SomGrid& g, const Lab& p, int candidates, std::vector<float>
         if (n < 2) k1 = k0, d1 = d0;
 #else
         auto offer = [&](float d, int kk) {
-            if (d < d0) d1 = d0, k1 = k0, d0 = d, k0 = kk;
-            else if (d < d1) d1 = d, k1 = kk;
+            if (d < d0)
+                d1 = d0, k1 = k0, d0 = d, k0 = kk;
+            else if (d < d1)
+                d1 = d, k1 = kk;
         };
         for (; k < n; ++k) {
             const float dL = L[k] - pL, da = A[k] - pa, db = B[k] - pb;
@@ -164,7 +170,8 @@ int bestMatch(const SomGrid& g, const Lab& p, int candidates, std::vector<float>
         for (size_t k = 0; k < n; ++k) {
             if (d[k] >= bestD[c - 1]) continue;
             int i = c - 1;
-            while (i > 0 && bestD[i - 1] > d[k]) bestD[i] = bestD[i - 1], bestK[i] = bestK[i - 1], --i;
+            while (i > 0 && bestD[i - 1] > d[k])
+                bestD[i] = bestD[i - 1], bestK[i] = bestK[i - 1], --i;
             bestD[i] = d[k], bestK[i] = int(k);
         }
     }
@@ -180,8 +187,7 @@ int bestMatch(const SomGrid& g, const Lab& p, int candidates, std::vector<float>
 }
 
 std::vector<double> initialNodes(const CompactColors& colours, const ReductionParams& params,
-                                 const DensitySampler& sampler, int w, int h,
-                                 int nthreads) {
+                                 const DensitySampler& sampler, int w, int h, int nthreads) {
     std::vector<double> nodes(3 * size_t(w) * size_t(h));
     if (params.som.init == SomInit::Random) {
         Rng rng(params.som.seed, 7);
@@ -195,7 +201,8 @@ std::vector<double> initialNodes(const CompactColors& colours, const ReductionPa
     p.method = params.som.init == SomInit::Pca ? ReductionMethod::Pca : ReductionMethod::Mds;
     p.pca.nodes1D = p.mds.nodes1D = w;
     p.pca.nodes2D = p.mds.nodes2D = w;
-    const Manifold m = p.method == ReductionMethod::Pca ? reducePca(colours, p) : reduceMds(colours, p, nthreads, {});
+    const Manifold m = p.method == ReductionMethod::Pca ? reducePca(colours, p)
+                                                        : reduceMds(colours, p, nthreads, {});
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
             const Rgb c = m.evaluate(double(i) / (w - 1), h > 1 ? double(j) / (h - 1) : 0.0);
@@ -227,8 +234,9 @@ Manifold reduceSom(const CompactColors& colours, const ReductionParams& params, 
     const double sigmaEnd = r0 / 3.0;
     // A random start needs an ordering phase with a neighbourhood as wide as half the map; a
     // PCA or MDS start is already ordered and only refines at the final neighbourhood.
-    const double sigmaStart =
-        sp.init == SomInit::Random ? std::max(sigmaEnd, 0.5 * double(std::max(g.w, g.h))) : sigmaEnd;
+    const double sigmaStart = sp.init == SomInit::Random
+                                  ? std::max(sigmaEnd, 0.5 * double(std::max(g.w, g.h)))
+                                  : sigmaEnd;
     const int s = sp.batch;
     Rng rng(sp.seed, 11);
     std::vector<int> drawn(colours.points.size(), 0);  // per colour, this step
@@ -259,7 +267,8 @@ Manifold reduceSom(const CompactColors& colours, const ReductionParams& params, 
                 kernelSigma = sigma;
                 reach = std::min(int(kernel.size()) - 1, int(3 * sigma));
                 for (size_t d = 0; d < kernel.size(); ++d)
-                    kernel[d] = int(d) <= reach ? std::exp(-double(d * d) / (2 * sigma * sigma)) : 0.0;
+                    kernel[d] =
+                        int(d) <= reach ? std::exp(-double(d * d) / (2 * sigma * sigma)) : 0.0;
             }
             const double eta = 0.9 * std::pow(0.05 / 0.9, f);
 
@@ -275,7 +284,8 @@ Manifold reduceSom(const CompactColors& colours, const ReductionParams& params, 
                 0, int64_t(distinct.size()),
                 [&](int64_t i) {
                     thread_local std::vector<float> scratch;
-                    bmu[size_t(i)] = bestMatch(g, lab[distinct[size_t(i)].first], sp.bmuCandidates, scratch);
+                    bmu[size_t(i)] =
+                        bestMatch(g, lab[distinct[size_t(i)].first], sp.bmuCandidates, scratch);
                 },
                 arena.threads(), searchGrain);
 
@@ -285,13 +295,15 @@ Manifold reduceSom(const CompactColors& colours, const ReductionParams& params, 
                 if (hitCount[m] == 0) hitNodes.push_back(int(m));
                 const Rgb& p = colours.points[distinct[i].first];
                 const double k = distinct[i].second;
-                hitCount[m] += k, hitSum[3 * m] += k * p.r, hitSum[3 * m + 1] += k * p.g, hitSum[3 * m + 2] += k * p.b;
+                hitCount[m] += k, hitSum[3 * m] += k * p.r, hitSum[3 * m + 1] += k * p.g,
+                    hitSum[3 * m + 2] += k * p.b;
             }
             auto updateNode = [&](size_t k) {
                 const double hk = accCount[k];
                 if (!(hk > 0)) return;
                 const double rate = eta * std::min(1.0, hk);
-                for (size_t c = 0; c < 3; ++c) g.nodes[3 * k + c] += rate * (accSum[3 * k + c] / hk - g.nodes[3 * k + c]);
+                for (size_t c = 0; c < 3; ++c)
+                    g.nodes[3 * k + c] += rate * (accSum[3 * k + c] / hk - g.nodes[3 * k + c]);
                 accCount[k] = 0;
                 for (size_t c = 0; c < 3; ++c) accSum[3 * k + c] = 0;
             };
@@ -316,7 +328,8 @@ Manifold reduceSom(const CompactColors& colours, const ReductionParams& params, 
                         const double w = kernel[size_t(std::abs(i - mi))];
                         const size_t k = size_t(mj) * size_t(g.w) + size_t(i);
                         rowCount[k] += w * hitCount[size_t(m)];
-                        for (size_t c = 0; c < 3; ++c) rowSum[3 * k + c] += w * hitSum[3 * size_t(m) + c];
+                        for (size_t c = 0; c < 3; ++c)
+                            rowSum[3 * k + c] += w * hitSum[3 * size_t(m) + c];
                     }
                     if (std::find(rows.begin(), rows.end(), mj) == rows.end()) rows.push_back(mj);
                 }
@@ -332,7 +345,8 @@ Manifold reduceSom(const CompactColors& colours, const ReductionParams& params, 
                                 const double w = kernel[size_t(std::abs(kj - r))];
                                 const size_t src = size_t(r) * size_t(g.w) + size_t(ki);
                                 accCount[k] += w * rowCount[src];
-                                for (size_t c = 0; c < 3; ++c) accSum[3 * k + c] += w * rowSum[3 * src + c];
+                                for (size_t c = 0; c < 3; ++c)
+                                    accSum[3 * k + c] += w * rowSum[3 * src + c];
                             }
                             updateNode(k);
                         }
@@ -348,7 +362,8 @@ Manifold reduceSom(const CompactColors& colours, const ReductionParams& params, 
                 for (int c = 0; c < 3; ++c) hitSum[3 * size_t(m) + size_t(c)] = 0;
             }
             g.sync();
-            if (progress && (step % 256 == 0 || step + 1 == steps)) progress(double(step + 1) / steps, "som: training");
+            if (progress && (step % 256 == 0 || step + 1 == steps))
+                progress(double(step + 1) / steps, "som: training");
         }
     });
 

@@ -11,11 +11,16 @@ namespace appear {
 
 const char* toString(SyntheticShape s) {
     switch (s) {
-        case SyntheticShape::Helix: return "helix";
-        case SyntheticShape::Sine: return "sine";
-        case SyntheticShape::Spiral: return "spiral";
-        case SyntheticShape::SwissRoll: return "swissroll";
-        case SyntheticShape::Circle: return "circle";
+        case SyntheticShape::Helix:
+            return "helix";
+        case SyntheticShape::Sine:
+            return "sine";
+        case SyntheticShape::Spiral:
+            return "spiral";
+        case SyntheticShape::SwissRoll:
+            return "swissroll";
+        case SyntheticShape::Circle:
+            return "circle";
     }
     return "?";
 }
@@ -24,7 +29,8 @@ SyntheticShape parseSyntheticShape(const std::string& text) {
     for (SyntheticShape s : {SyntheticShape::Helix, SyntheticShape::Sine, SyntheticShape::Spiral,
                              SyntheticShape::SwissRoll, SyntheticShape::Circle})
         if (text == toString(s)) return s;
-    throw InputError("unknown synthetic shape '" + text + "' (expected helix, sine, spiral, swissroll or circle)");
+    throw InputError("unknown synthetic shape '" + text +
+                     "' (expected helix, sine, spiral, swissroll or circle)");
 }
 
 namespace {
@@ -37,7 +43,8 @@ Rgb shapeAt(SyntheticShape shape, double u, double v) {
             return {0.5 + 0.35 * std::cos(a), 0.5 + 0.35 * std::sin(a), 0.1 + 0.8 * u};
         }
         case SyntheticShape::Sine:
-            return {0.1 + 0.8 * u, 0.5 + 0.35 * std::sin(2 * pi * u), 0.5 + 0.2 * std::cos(2 * pi * u)};
+            return {0.1 + 0.8 * u, 0.5 + 0.35 * std::sin(2 * pi * u),
+                    0.5 + 0.2 * std::cos(2 * pi * u)};
         case SyntheticShape::Spiral:
         case SyntheticShape::SwissRoll: {
             // Radius grows from 0.12 to 0.45 over one turn: successive layers 0.33 apart
@@ -58,14 +65,14 @@ Rgb shapeAt(SyntheticShape shape, double u, double v) {
 // Maps arc length fraction s in [0, 1] to the shape parameter u, so that "constant density"
 // means constant density per unit length of the curve, as in the thesis's figures.
 class ArcLength {
-public:
+  public:
     explicit ArcLength(SyntheticShape shape) : m_cum(kSteps + 1, 0.0) {
         Rgb prev = shapeAt(shape, 0, 0);
         for (int i = 1; i <= kSteps; ++i) {
             const Rgb c = shapeAt(shape, double(i) / kSteps, 0);
             m_cum[size_t(i)] = m_cum[size_t(i - 1)] + std::sqrt((c.r - prev.r) * (c.r - prev.r) +
-                                                                 (c.g - prev.g) * (c.g - prev.g) +
-                                                                 (c.b - prev.b) * (c.b - prev.b));
+                                                                (c.g - prev.g) * (c.g - prev.g) +
+                                                                (c.b - prev.b) * (c.b - prev.b));
             prev = c;
         }
     }
@@ -78,14 +85,15 @@ public:
         return (double(i - 1) + frac) / kSteps;
     }
 
-private:
+  private:
     static constexpr int kSteps = 4096;
     std::vector<double> m_cum;
 };
 
 }  // namespace
 
-std::vector<SyntheticColour> syntheticColours(SyntheticShape shape, int count, bool varyingDensity, uint64_t seed) {
+std::vector<SyntheticColour> syntheticColours(SyntheticShape shape, int count, bool varyingDensity,
+                                              uint64_t seed) {
     if (count < 1) throw InputError("synthetic colours: count must be >= 1");
     Rng rng(seed, 3);
     const ArcLength arc(shape);

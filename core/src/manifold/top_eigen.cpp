@@ -39,13 +39,19 @@ TopEigen topEigenpairs(const Eigen::MatrixXd& a, int k, int nthreads) {
         for (int it = 1; it <= 1000; ++it) {
             // Y = A X, split over rows (the only O(n^2 p) step).
             parallelForRange(
-                0, n, [&](int64_t b, int64_t e) { y.middleRows(b, e - b).noalias() = a.middleRows(b, e - b) * x; },
+                0, n,
+                [&](int64_t b, int64_t e) {
+                    y.middleRows(b, e - b).noalias() = a.middleRows(b, e - b) * x;
+                },
                 nthreads, 32);
             Eigen::HouseholderQR<Eigen::MatrixXd> qr(y);
             Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(n, p);
             Eigen::MatrixXd aq(n, p);
             parallelForRange(
-                0, n, [&](int64_t b, int64_t e) { aq.middleRows(b, e - b).noalias() = a.middleRows(b, e - b) * q; },
+                0, n,
+                [&](int64_t b, int64_t e) {
+                    aq.middleRows(b, e - b).noalias() = a.middleRows(b, e - b) * q;
+                },
                 nthreads, 32);
             const Eigen::MatrixXd t = q.transpose() * aq;
             Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (t + t.transpose()));
@@ -59,7 +65,8 @@ TopEigen topEigenpairs(const Eigen::MatrixXd& a, int k, int nthreads) {
             x = q * v;
             const Eigen::MatrixXd ax = aq * v;
             double residual = 0;
-            for (int c = 0; c < k; ++c) residual = std::max(residual, (ax.col(c) - lambda(c) * x.col(c)).norm() / norm);
+            for (int c = 0; c < k; ++c)
+                residual = std::max(residual, (ax.col(c) - lambda(c) * x.col(c)).norm() / norm);
             out.iterations = it;
             out.residual = residual;
             out.values = lambda.head(k);

@@ -27,27 +27,33 @@ void differenceAt(ConstImageView a, ConstImageView b, int ux, int uy, std::vecto
 
 // out(x) = min over o in [lo, hi] of in(x + o) along one axis (stride 1 = rows, w = columns),
 // positions clamped to the image.
-void minFilterAxis(const std::vector<float>& in, std::vector<float>& out, int w, int h, bool alongX, int lo, int hi) {
+void minFilterAxis(const std::vector<float>& in, std::vector<float>& out, int w, int h, bool alongX,
+                   int lo, int hi) {
     const int n = alongX ? w : h, lines = alongX ? h : w;
     for (int line = 0; line < lines; ++line)
         for (int i = 0; i < n; ++i) {
             float m = std::numeric_limits<float>::infinity();
             for (int o = lo; o <= hi; ++o) {
                 const int j = std::clamp(i + o, 0, n - 1);
-                const size_t idx = alongX ? size_t(line) * size_t(w) + size_t(j) : size_t(j) * size_t(w) + size_t(line);
+                const size_t idx = alongX ? size_t(line) * size_t(w) + size_t(j)
+                                          : size_t(j) * size_t(w) + size_t(line);
                 m = std::min(m, in[idx]);
             }
-            out[alongX ? size_t(line) * size_t(w) + size_t(i) : size_t(i) * size_t(w) + size_t(line)] = m;
+            out[alongX ? size_t(line) * size_t(w) + size_t(i)
+                       : size_t(i) * size_t(w) + size_t(line)] = m;
         }
 }
 
 }  // namespace
 
 double minPooledDistance(ConstImageView a, ConstImageView b, int s, int nthreads) {
-    if (a.channels < 3 || b.channels < 3) throw InputError("image distance: both images need three CIELAB channels");
-    if (a.width != b.width || a.height != b.height) throw InputError("image distance: the images differ in size");
+    if (a.channels < 3 || b.channels < 3)
+        throw InputError("image distance: both images need three CIELAB channels");
+    if (a.width != b.width || a.height != b.height)
+        throw InputError("image distance: the images differ in size");
     if (a.empty()) throw InputError("image distance: the images are empty");
-    if (s < 0) throw InputError("image distance: the pooling size must be >= 0, got " + std::to_string(s));
+    if (s < 0)
+        throw InputError("image distance: the pooling size must be >= 0, got " + std::to_string(s));
     const int w = a.width, h = a.height;
     const size_t n = size_t(w) * size_t(h);
     const int side = 4 * s + 1;
@@ -74,24 +80,30 @@ double minPooledDistance(ConstImageView a, ConstImageView b, int s, int nthreads
 }
 
 std::vector<int> AlignmentGraph::pathToReference(int image) const {
-    if (image < 0 || image >= size()) throw InputError("alignment graph: no image " + std::to_string(image));
+    if (image < 0 || image >= size())
+        throw InputError("alignment graph: no image " + std::to_string(image));
     std::vector<int> path{image};
     while (parent[size_t(path.back())] >= 0) path.push_back(parent[size_t(path.back())]);
     return path;
 }
 
-AlignmentGraph buildAlignmentGraph(const std::vector<std::vector<double>>& distance, double epsilon) {
+AlignmentGraph buildAlignmentGraph(const std::vector<std::vector<double>>& distance,
+                                   double epsilon) {
     const size_t n = distance.size();
     if (n == 0) throw InputError("alignment graph: no images");
-    if (!(std::isfinite(epsilon) && epsilon >= 0)) throw InputError("alignment graph: epsilon must be finite and >= 0");
+    if (!(std::isfinite(epsilon) && epsilon >= 0))
+        throw InputError("alignment graph: epsilon must be finite and >= 0");
     for (size_t i = 0; i < n; ++i) {
-        if (distance[i].size() != n) throw InputError("alignment graph: the distance matrix is not square");
+        if (distance[i].size() != n)
+            throw InputError("alignment graph: the distance matrix is not square");
         for (size_t j = 0; j < n; ++j) {
             const double d = distance[i][j];
             if (!(std::isfinite(d) && d >= 0))
-                throw InputError("alignment graph: distance(" + std::to_string(i) + ", " + std::to_string(j) + ") is negative or not finite");
+                throw InputError("alignment graph: distance(" + std::to_string(i) + ", " +
+                                 std::to_string(j) + ") is negative or not finite");
             if (std::abs(d - distance[j][i]) > 1e-9 * std::max(1.0, std::abs(d)))
-                throw InputError("alignment graph: the distance matrix is not symmetric at (" + std::to_string(i) + ", " + std::to_string(j) + ")");
+                throw InputError("alignment graph: the distance matrix is not symmetric at (" +
+                                 std::to_string(i) + ", " + std::to_string(j) + ")");
         }
     }
     AlignmentGraph g;
@@ -106,11 +118,13 @@ AlignmentGraph buildAlignmentGraph(const std::vector<std::vector<double>>& dista
     for (size_t k = 0; k < n; ++k)
         for (size_t i = 0; i < n; ++i)
             for (size_t j = 0; j < n; ++j)
-                if (sp[i][k] + sp[k][j] < sp[i][j] - 1e-12) sp[i][j] = sp[i][k] + sp[k][j], next[i][j] = next[i][k];
+                if (sp[i][k] + sp[k][j] < sp[i][j] - 1e-12)
+                    sp[i][j] = sp[i][k] + sp[k][j], next[i][j] = next[i][k];
     g.totalLength.assign(n, 0.0);
     for (size_t i = 0; i < n; ++i)
         for (size_t j = 0; j < n; ++j) g.totalLength[i] += sp[i][j];
-    g.reference = int(std::min_element(g.totalLength.begin(), g.totalLength.end()) - g.totalLength.begin());
+    g.reference =
+        int(std::min_element(g.totalLength.begin(), g.totalLength.end()) - g.totalLength.begin());
     g.parent.assign(n, -1);
     g.pathLength.assign(n, 0.0);
     for (size_t i = 0; i < n; ++i) {

@@ -13,11 +13,15 @@
 namespace appear {
 
 void SyntheticCollectionParams::validate() const {
-    if (images < 1 || images > 1000) throw InputError("synthetic collection: images must be in [1, 1000]");
+    if (images < 1 || images > 1000)
+        throw InputError("synthetic collection: images must be in [1, 1000]");
     auto ok = [](double v, double hi) { return std::isfinite(v) && v >= 0 && v <= hi; };
-    if (!ok(deformation, 0.5) || !ok(jitter, 0.2)) throw InputError("synthetic collection: deformations must be in [0, 0.5] of the canvas");
-    if (!ok(hueTurn, 6.3)) throw InputError("synthetic collection: the hue turn must be in [0, 2 pi]");
-    if (!ok(lightnessScale, 1.0)) throw InputError("synthetic collection: the lightness scale must be in [0, 1]");
+    if (!ok(deformation, 0.5) || !ok(jitter, 0.2))
+        throw InputError("synthetic collection: deformations must be in [0, 0.5] of the canvas");
+    if (!ok(hueTurn, 6.3))
+        throw InputError("synthetic collection: the hue turn must be in [0, 2 pi]");
+    if (!ok(lightnessScale, 1.0))
+        throw InputError("synthetic collection: the lightness scale must be in [0, 1]");
 }
 
 namespace {
@@ -27,7 +31,9 @@ Flow smoothField(int w, int h, double amplitude, std::mt19937& rng) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     double px[3][4], py[3][4];
     for (auto* set : {&px, &py})
-        for (auto& t : *set) t[0] = u(rng) * 1.2, t[1] = u(rng) * 1.2, t[2] = u(rng) * 6.2831853, t[3] = 2 * u(rng) - 1;
+        for (auto& t : *set)
+            t[0] = u(rng) * 1.2, t[1] = u(rng) * 1.2, t[2] = u(rng) * 6.2831853,
+            t[3] = 2 * u(rng) - 1;
     Flow f(w, h);
     const double side = std::max(w, h);
     for (int y = 0; y < h; ++y)
@@ -43,9 +49,11 @@ Flow smoothField(int w, int h, double amplitude, std::mt19937& rng) {
 
 }  // namespace
 
-SyntheticCollection makeSyntheticCollection(ConstImageView base, const SyntheticCollectionParams& params, int nthreads) {
+SyntheticCollection makeSyntheticCollection(ConstImageView base,
+                                            const SyntheticCollectionParams& params, int nthreads) {
     params.validate();
-    if (base.channels < 4 || base.empty()) throw InputError("synthetic collection: the base must be a 4-channel canvas");
+    if (base.channels < 4 || base.empty())
+        throw InputError("synthetic collection: the base must be a 4-channel canvas");
     const int w = base.width, h = base.height;
     const double side = std::max(w, h);
     std::mt19937 rng(params.seed);
@@ -60,7 +68,8 @@ SyntheticCollection makeSyntheticCollection(ConstImageView base, const Synthetic
         const double uk = params.images > 1 ? double(k) / (params.images - 1) - 0.5 : 0.0;
         Flow d = smoothField(w, h, params.jitter * side, rng);
         for (int64_t i = 0; i < d.field.pixelCount(); ++i)
-            for (int c = 0; c < 2; ++c) d.field.data()[2 * i + c] += float(uk) * A.field.data()[2 * i + c];
+            for (int c = 0; c < 2; ++c)
+                d.field.data()[2 * i + c] += float(uk) * A.field.data()[2 * i + c];
         Image lab = warpByFlow(baseLab.view(), d, nthreads);
         const Image a = warpByFlow(alpha.view(), d, nthreads);
         const double theta = uk * params.hueTurn, scale = 1.0 + uk * params.lightnessScale;
@@ -73,13 +82,15 @@ SyntheticCollection makeSyntheticCollection(ConstImageView base, const Synthetic
             p[1] = float(co * A0 - si * B0), p[2] = float(si * A0 + co * B0);
             object[size_t(i)] = a.data()[i] > 0.5f;
         }
-        out.labs.push_back(std::move(lab)), out.deformation.push_back(std::move(d)), out.object.push_back(std::move(object));
+        out.labs.push_back(std::move(lab)), out.deformation.push_back(std::move(d)),
+            out.object.push_back(std::move(object));
     }
     return out;
 }
 
 Image memberCanvas(const SyntheticCollection& c, int k, int nthreads) {
-    if (k < 0 || size_t(k) >= c.labs.size()) throw InputError("synthetic collection: no member " + std::to_string(k));
+    if (k < 0 || size_t(k) >= c.labs.size())
+        throw InputError("synthetic collection: no member " + std::to_string(k));
     const Image& lab = c.labs[size_t(k)];
     Image rgb(lab.width(), lab.height(), 3);
     labToLinearRgbImage(lab.view(), rgb.view(), nthreads);
@@ -87,14 +98,17 @@ Image memberCanvas(const SyntheticCollection& c, int k, int nthreads) {
 }
 
 Flow trueFlow(const Flow& from, const Flow& to, int nthreads) {
-    if (from.width() != to.width() || from.height() != to.height()) throw InputError("true flow: the deformations differ in size");
+    if (from.width() != to.width() || from.height() != to.height())
+        throw InputError("true flow: the deformations differ in size");
     // y with y + D_to(y) = x + D_from(x): the inverse of D_to, at the base point x + D_from(x).
     return composeFlows(from, invertFlow(to, 30, nthreads), nthreads);
 }
 
-AlignmentScore scoreAlignment(const CollectionAlignment& al, const SyntheticCollection& truth, double successPixels, int nthreads) {
+AlignmentScore scoreAlignment(const CollectionAlignment& al, const SyntheticCollection& truth,
+                              double successPixels, int nthreads) {
     const size_t n = truth.labs.size();
-    if (al.backward.size() != n) throw InputError("alignment score: the alignment and the collection differ in size");
+    if (al.backward.size() != n)
+        throw InputError("alignment score: the alignment and the collection differ in size");
     const int ref = al.graph.reference;
     AlignmentScore s;
     s.endPointError.assign(n, std::numeric_limits<double>::quiet_NaN());

@@ -14,7 +14,8 @@ Flow rigidMlsFlow(int width, int height, const std::vector<PointMove>& moves, in
     if (width < 1 || height < 1) throw InputError("rigid MLS: the image is empty");
     for (const PointMove& m : moves)
         for (double v : {m.fromX, m.fromY, m.toX, m.toY})
-            if (!std::isfinite(v)) throw InputError("rigid MLS: a move has a non-finite coordinate");
+            if (!std::isfinite(v))
+                throw InputError("rigid MLS: a move has a non-finite coordinate");
     Flow out(width, height);
     if (moves.empty()) return out;
     using C = std::complex<double>;
@@ -36,18 +37,23 @@ Flow rigidMlsFlow(int width, int height, const std::vector<PointMove>& moves, in
                     double W = 0;
                     C ps, qs;
                     std::vector<double> w(p.size());
-                    for (size_t i = 0; i < p.size(); ++i) w[i] = 1.0 / std::norm(p[i] - v), W += w[i], ps += w[i] * p[i], qs += w[i] * q[i];
+                    for (size_t i = 0; i < p.size(); ++i)
+                        w[i] = 1.0 / std::norm(p[i] - v), W += w[i], ps += w[i] * p[i],
+                        qs += w[i] * q[i];
                     ps /= W, qs /= W;
                     C mu;
-                    for (size_t i = 0; i < p.size(); ++i) mu += w[i] * (q[i] - qs) * std::conj(p[i] - ps);
+                    for (size_t i = 0; i < p.size(); ++i)
+                        mu += w[i] * (q[i] - qs) * std::conj(p[i] - ps);
                     // With one move (or moves that fix no rotation) μ is rounding noise, whose
                     // direction would be a random rotation: below a threshold on the image's
                     // scale the map is a translation.
-                    const double r = std::abs(mu), scale = W * double(std::max(width, height)) * double(std::max(width, height));
+                    const double r = std::abs(mu), scale = W * double(std::max(width, height)) *
+                                                           double(std::max(width, height));
                     const C rotation = r > 1e-12 * scale ? mu / r : C(1, 0);
                     mapped = rotation * (v - ps) + qs;
                 }
-                out.set(x, int(yy), float(mapped.real() - v.real()), float(mapped.imag() - v.imag()));
+                out.set(x, int(yy), float(mapped.real() - v.real()),
+                        float(mapped.imag() - v.imag()));
             }
         },
         nthreads, 4);
@@ -56,26 +62,33 @@ Flow rigidMlsFlow(int width, int height, const std::vector<PointMove>& moves, in
 
 void StrokePropagationParams::validate() const {
     filter.validate();
-    if (!(std::isfinite(keep) && keep >= 0)) throw InputError("stroke propagation: λ must be finite and >= 0");
+    if (!(std::isfinite(keep) && keep >= 0))
+        throw InputError("stroke propagation: λ must be finite and >= 0");
 }
 
-Image propagateStrokes(ConstImageView query, ConstImageView strokes, const StrokePropagationParams& params, int nthreads) {
+Image propagateStrokes(ConstImageView query, ConstImageView strokes,
+                       const StrokePropagationParams& params, int nthreads) {
     params.validate();
-    if (query.channels < 4 || strokes.channels < 4) throw InputError("stroke propagation: the query and the strokes need alpha");
-    if (query.width != strokes.width || query.height != strokes.height) throw InputError("stroke propagation: the strokes differ in size from the query");
+    if (query.channels < 4 || strokes.channels < 4)
+        throw InputError("stroke propagation: the query and the strokes need alpha");
+    if (query.width != strokes.width || query.height != strokes.height)
+        throw InputError("stroke propagation: the strokes differ in size from the query");
     const int w = query.width, h = query.height;
     Image qrgb(w, h, 3), srgb(w, h, 3);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            for (int c = 0; c < 3; ++c) qrgb.at(x, y, c) = query.pixel(x, y)[c], srgb.at(x, y, c) = strokes.pixel(x, y)[c];
+            for (int c = 0; c < 3; ++c)
+                qrgb.at(x, y, c) = query.pixel(x, y)[c], srgb.at(x, y, c) = strokes.pixel(x, y)[c];
     Image qlab(w, h, 3), slab(w, h, 3), guide(w, h, 3);
-    linearRgbToLabImage(qrgb.view(), qlab.view(), nthreads), linearRgbToLabImage(srgb.view(), slab.view(), nthreads);
+    linearRgbToLabImage(qrgb.view(), qlab.view(), nthreads),
+        linearRgbToLabImage(srgb.view(), slab.view(), nthreads);
     srgbEncodeImage(qrgb.view(), guide.view(), nthreads);
     Image spread(w, h, 3);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const float m = std::clamp(strokes.pixel(x, y)[3], 0.0f, 1.0f);
-            spread.at(x, y, 0) = m * slab.at(x, y, 1), spread.at(x, y, 1) = m * slab.at(x, y, 2), spread.at(x, y, 2) = m;
+            spread.at(x, y, 0) = m * slab.at(x, y, 1), spread.at(x, y, 1) = m * slab.at(x, y, 2),
+                            spread.at(x, y, 2) = m;
         }
     const Image nc = domainTransformFilter(spread.view(), guide.view(), params.filter, nthreads);
     Image lab = qlab;
@@ -84,7 +97,8 @@ Image propagateStrokes(ConstImageView query, ConstImageView strokes, const Strok
             const float* n = nc.pixel(x, y);
             const double den = double(n[2]) + params.keep;
             if (!(den > 1e-12)) continue;  // no stroke anywhere and λ = 0: the query's colour
-            for (int c = 0; c < 2; ++c) lab.at(x, y, 1 + c) = float((n[c] + params.keep * qlab.at(x, y, 1 + c)) / den);
+            for (int c = 0; c < 2; ++c)
+                lab.at(x, y, 1 + c) = float((n[c] + params.keep * qlab.at(x, y, 1 + c)) / den);
         }
     Image rgb(w, h, 3);
     labToLinearRgbImage(lab.view(), rgb.view(), nthreads);

@@ -10,7 +10,8 @@
 namespace appear {
 
 Image toCanvas(ConstImageView image, const CanvasParams& params, int nthreads) {
-    if (image.empty() || image.channels < 3) throw InputError("canvas: the image is empty or has fewer than three channels");
+    if (image.empty() || image.channels < 3)
+        throw InputError("canvas: the image is empty or has fewer than three channels");
     if (params.size < 8) throw InputError("canvas: the size must be at least 8 pixels");
     const int n = params.size;
     const CanvasRegion region = canvasRegion(image.width, image.height, n);
@@ -20,9 +21,12 @@ Image toCanvas(ConstImageView image, const CanvasParams& params, int nthreads) {
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {
             const float* p = image.pixel(x, y);
-            const float a = image.channels >= 4 ? std::clamp(std::isfinite(p[3]) ? p[3] : 0.0f, 0.0f, 1.0f) : 1.0f;
+            const float a = image.channels >= 4
+                                ? std::clamp(std::isfinite(p[3]) ? p[3] : 0.0f, 0.0f, 1.0f)
+                                : 1.0f;
             float* o = pre.pixel(x, y);
-            for (int c = 0; c < 3; ++c) o[c] = std::isfinite(p[c]) ? std::max(p[c], 0.0f) * a : 0.0f;
+            for (int c = 0; c < 3; ++c)
+                o[c] = std::isfinite(p[c]) ? std::max(p[c], 0.0f) * a : 0.0f;
             o[3] = a;
         }
     const Image small = resize(pre.view(), w, h, nthreads);
@@ -34,7 +38,8 @@ Image toCanvas(ConstImageView image, const CanvasParams& params, int nthreads) {
             const bool inside = x >= ox && x < ox + w && y >= oy && y < oy + h;
             const float* s = inside ? small.pixel(x - ox, y - oy) : nullptr;
             const float a = s ? std::clamp(s[3], 0.0f, 1.0f) : 0.0f;
-            for (int c = 0; c < 3; ++c) o[c] = a > 1e-6f ? std::max(s[c], 0.0f) / a : params.background[c];
+            for (int c = 0; c < 3; ++c)
+                o[c] = a > 1e-6f ? std::max(s[c], 0.0f) / a : params.background[c];
             o[3] = a;
         }
     return out;
@@ -43,13 +48,15 @@ Image toCanvas(ConstImageView image, const CanvasParams& params, int nthreads) {
 CanvasRegion canvasRegion(int width, int height, int size) {
     const double scale = double(size) / std::max(std::max(width, height), 1);
     CanvasRegion r;
-    r.width = std::clamp(int(std::lround(width * scale)), 1, size), r.height = std::clamp(int(std::lround(height * scale)), 1, size);
+    r.width = std::clamp(int(std::lround(width * scale)), 1, size),
+    r.height = std::clamp(int(std::lround(height * scale)), 1, size);
     r.x = (size - r.width) / 2, r.y = (size - r.height) / 2;
     return r;
 }
 
 Image canvasLab(ConstImageView canvas, const CanvasParams& params, int nthreads) {
-    if (canvas.empty() || canvas.channels < 3) throw InputError("canvas: the canvas is empty or has fewer than three channels");
+    if (canvas.empty() || canvas.channels < 3)
+        throw InputError("canvas: the canvas is empty or has fewer than three channels");
     Image rgb(canvas.width, canvas.height, 3);
     for (int y = 0; y < canvas.height; ++y)
         for (int x = 0; x < canvas.width; ++x) {

@@ -14,9 +14,12 @@
 namespace appear {
 
 void RigidColourParams::validate() const {
-    if (patch < 1 || patch > 1024) throw InputError("colour transfer: the patch must be in [1, 1024] pixels");
-    if (!(std::isfinite(delta) && delta > 0)) throw InputError("colour transfer: δ must be finite and > 0");
-    if (step < 1 || step > 64) throw InputError("colour transfer: the statistics step must be in [1, 64]");
+    if (patch < 1 || patch > 1024)
+        throw InputError("colour transfer: the patch must be in [1, 1024] pixels");
+    if (!(std::isfinite(delta) && delta > 0))
+        throw InputError("colour transfer: δ must be finite and > 0");
+    if (step < 1 || step > 64)
+        throw InputError("colour transfer: the statistics step must be in [1, 64]");
 }
 
 std::string RigidColourParams::toString() const {
@@ -31,7 +34,8 @@ namespace {
 // 1986); identity when m is (nearly) singular or its factor is a reflection.
 Eigen::Matrix3d rotationOf(const Eigen::Matrix3d& m) {
     const double det = m.determinant();
-    if (!(det > 1e-18 * std::pow(std::max(m.norm(), 1e-300), 3))) return Eigen::Matrix3d::Identity();
+    if (!(det > 1e-18 * std::pow(std::max(m.norm(), 1e-300), 3)))
+        return Eigen::Matrix3d::Identity();
     Eigen::Matrix3d x = m;
     for (int it = 0; it < 30; ++it) {
         const Eigen::Matrix3d inv = x.inverse();
@@ -44,16 +48,19 @@ Eigen::Matrix3d rotationOf(const Eigen::Matrix3d& m) {
     return x.allFinite() ? x : Eigen::Matrix3d::Identity();
 }
 
-constexpr int kSums = 16;  // w, w p (3), w q (3), w p_i q_j (9)
+constexpr int kSums = 16;    // w, w p (3), w q (3), w p_i q_j (9)
 constexpr int kFields = 15;  // R (9, row-major), p̄ (3), q̄ (3)
 
 }  // namespace
 
-Image rigidColourTransfer(ConstImageView src, ConstImageView guide, const RigidColourParams& params, int nthreads) {
+Image rigidColourTransfer(ConstImageView src, ConstImageView guide, const RigidColourParams& params,
+                          int nthreads) {
     params.validate();
     if (src.channels < 4) throw InputError("colour transfer: the source needs an alpha channel");
-    if (guide.channels < 3) throw InputError("colour transfer: the guidance needs three colour channels");
-    if (src.width != guide.width || src.height != guide.height) throw InputError("colour transfer: the source and the guidance differ in size");
+    if (guide.channels < 3)
+        throw InputError("colour transfer: the guidance needs three colour channels");
+    if (src.width != guide.width || src.height != guide.height)
+        throw InputError("colour transfer: the source and the guidance differ in size");
     const int w = src.width, h = src.height, st = params.step;
     const int sw = (w + st - 1) / st, sh = (h + st - 1) / st;
     // Block sums of the 16 products.
@@ -79,7 +86,8 @@ Image rigidColourTransfer(ConstImageView src, ConstImageView guide, const RigidC
     // Per block: the rotation and the two centroids.
     Image fields(sw, sh, kFields, 0.0f);
     float maxWeight = 0;
-    for (int64_t i = 0; i < blurred.pixelCount(); ++i) maxWeight = std::max(maxWeight, blurred.data()[kSums * i]);
+    for (int64_t i = 0; i < blurred.pixelCount(); ++i)
+        maxWeight = std::max(maxWeight, blurred.data()[kSums * i]);
     parallelFor(
         0, int64_t(sw) * sh,
         [&](int64_t i) {
@@ -116,7 +124,8 @@ Image rigidColourTransfer(ConstImageView src, ConstImageView guide, const RigidC
                 float* o = out.pixel(x, y);
                 const float d[3] = {p[0] - f[9], p[1] - f[10], p[2] - f[11]};
                 for (int a = 0; a < 3; ++a) {
-                    const float v = f[3 * a] * d[0] + f[3 * a + 1] * d[1] + f[3 * a + 2] * d[2] + f[12 + a];
+                    const float v =
+                        f[3 * a] * d[0] + f[3 * a + 1] * d[1] + f[3 * a + 2] * d[2] + f[12 + a];
                     o[a] = std::isfinite(v) ? v : p[a];
                 }
                 o[3] = p[3];

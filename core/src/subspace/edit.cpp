@@ -15,16 +15,18 @@ namespace appear {
 void EditParams::validate() const {
     auto ok = [](double v) { return std::isfinite(v) && v >= 0; };
     if (!ok(prior)) throw InputError("edit: the prior weight μ must be finite and >= 0");
-    if (!ok(strokeWeight) || strokeWeight == 0) throw InputError("edit: the stroke weight must be finite and > 0");
-    if (!ok(falloff) || falloff == 0 || falloff > 1) throw InputError("edit: the move fall-off must be in (0, 1] of the canvas");
+    if (!ok(strokeWeight) || strokeWeight == 0)
+        throw InputError("edit: the stroke weight must be finite and > 0");
+    if (!ok(falloff) || falloff == 0 || falloff > 1)
+        throw InputError("edit: the move fall-off must be in (0, 1] of the canvas");
     if (!ok(moveFloor) || moveFloor > 1) throw InputError("edit: the move floor must be in [0, 1]");
     if (!ok(shapeWeight)) throw InputError("edit: the shape weight must be finite and >= 0");
 }
 
 std::string EditParams::toString() const {
     std::ostringstream s;
-    s << "mu=" << prior << " stroke_weight=" << strokeWeight << " colourise=" << colourise << " falloff=" << falloff
-      << " floor=" << moveFloor << " shape_weight=" << shapeWeight;
+    s << "mu=" << prior << " stroke_weight=" << strokeWeight << " colourise=" << colourise
+      << " falloff=" << falloff << " floor=" << moveFloor << " shape_weight=" << shapeWeight;
     return s.str();
 }
 
@@ -40,10 +42,13 @@ void normalise(std::vector<float>& w, size_t begin, size_t end) {
 
 }  // namespace
 
-PreparedQuery prepareQuery(const Subspace& s, const Image& query, const Flow& toQuery, int nthreads) {
+PreparedQuery prepareQuery(const Subspace& s, const Image& query, const Flow& toQuery,
+                           int nthreads) {
     const int N = s.canvasSize;
-    if (query.width() != N || query.height() != N || query.channels() != 4) throw InputError("edit: the query must be an RGBA canvas of the subspace's size");
-    if (toQuery.width() != N || toQuery.height() != N) throw InputError("edit: the query's alignment does not match the canvas");
+    if (query.width() != N || query.height() != N || query.channels() != 4)
+        throw InputError("edit: the query must be an RGBA canvas of the subspace's size");
+    if (toQuery.width() != N || toQuery.height() != N)
+        throw InputError("edit: the query's alignment does not match the canvas");
     PreparedQuery q;
     q.vector = imageVector(query, toQuery, s.resolution, &q.alpha, nthreads);
     q.toQuery = toQuery;
@@ -51,18 +56,22 @@ PreparedQuery prepareQuery(const Subspace& s, const Image& query, const Flow& to
     return q;
 }
 
-EditTarget editTarget(const Subspace& s, const Image& query, const Flow& toQuery, const Image& strokes, const std::vector<PointMove>& moves,
+EditTarget editTarget(const Subspace& s, const Image& query, const Flow& toQuery,
+                      const Image& strokes, const std::vector<PointMove>& moves,
                       const EditParams& params, int nthreads) {
     params.validate();
-    return editTarget(s, prepareQuery(s, query, toQuery, nthreads), strokes, moves, params, nthreads);
+    return editTarget(s, prepareQuery(s, query, toQuery, nthreads), strokes, moves, params,
+                      nthreads);
 }
 
-EditTarget editTarget(const Subspace& s, const PreparedQuery& query, const Image& strokes, const std::vector<PointMove>& moves,
-                      const EditParams& params, int nthreads) {
+EditTarget editTarget(const Subspace& s, const PreparedQuery& query, const Image& strokes,
+                      const std::vector<PointMove>& moves, const EditParams& params, int nthreads) {
     params.validate();
     const int N = s.canvasSize, r = s.resolution, n = s.pixels();
-    if (query.vector.size() != size_t(s.dimension()) || query.alpha.size() != size_t(n)) throw InputError("edit: the query was prepared for another subspace");
-    if (!strokes.empty() && (strokes.width() != N || strokes.height() != N || strokes.channels() != 4))
+    if (query.vector.size() != size_t(s.dimension()) || query.alpha.size() != size_t(n))
+        throw InputError("edit: the query was prepared for another subspace");
+    if (!strokes.empty() &&
+        (strokes.width() != N || strokes.height() != N || strokes.channels() != 4))
         throw InputError("edit: the strokes must be an RGBA image of the canvas's size");
     for (const PointMove& m : moves)
         for (double v : {m.fromX, m.fromY, m.toX, m.toY})
@@ -74,7 +83,8 @@ EditTarget editTarget(const Subspace& s, const PreparedQuery& query, const Image
     // Colour: 1 inside the alpha; strokes paint their colour in at strokeWeight.
     std::vector<float> strokeAlpha(size_t(n), 0.0f);
     std::vector<float> strokeVector;
-    if (!strokes.empty()) strokeVector = imageVector(strokes, query.toQuery, r, &strokeAlpha, nthreads);
+    if (!strokes.empty())
+        strokeVector = imageVector(strokes, query.toQuery, r, &strokeAlpha, nthreads);
     for (int i = 0; i < n; ++i) {
         const float a = alpha[size_t(i)], sa = strokeAlpha[size_t(i)];
         float w = params.colourise ? 0.0f : a;
@@ -94,18 +104,21 @@ EditTarget editTarget(const Subspace& s, const PreparedQuery& query, const Image
     // Deformation: each move's source found on the reference grid (through the inverse of the
     // alignment), its wanted displacement written there, weights falling off around it.
     const size_t def = size_t(3 * n);
-    for (int i = 0; i < n; ++i) t.weight[def + size_t(2 * i)] = t.weight[def + size_t(2 * i + 1)] = float(params.moveFloor);
+    for (int i = 0; i < n; ++i)
+        t.weight[def + size_t(2 * i)] = t.weight[def + size_t(2 * i + 1)] = float(params.moveFloor);
     if (!moves.empty()) {
         const Flow& inverse = query.fromQuery;
-        const double cell = double(N) / r;                 // canvas pixels per subspace sample
-        const double sigma = params.falloff * r;           // in samples
+        const double cell = double(N) / r;        // canvas pixels per subspace sample
+        const double sigma = params.falloff * r;  // in samples
         for (const PointMove& m : moves) {
             float g[2];
             sampleBilinear(inverse.field.view(), m.fromX, m.fromY, g);
-            const double rx = m.fromX + g[0], ry = m.fromY + g[1];  // the reference point that lands on `from`
+            const double rx = m.fromX + g[0],
+                         ry = m.fromY + g[1];  // the reference point that lands on `from`
             // Where it lies between the samples (centres at integers); constraints outside the
             // canvas clamp to its edge.
-            const double px = std::clamp(rx / cell - 0.5, 0.0, r - 1.0), py = std::clamp(ry / cell - 0.5, 0.0, r - 1.0);
+            const double px = std::clamp(rx / cell - 0.5, 0.0, r - 1.0),
+                         py = std::clamp(ry / cell - 0.5, 0.0, r - 1.0);
             // The point should move by to − from: the neighbourhood's deformation by the same
             // offset (canvas units), weighted by the fall-off around the point itself.
             const double offX = (m.toX - m.fromX) / N, offY = (m.toY - m.fromY) / N;
@@ -115,7 +128,8 @@ EditTarget editTarget(const Subspace& s, const PreparedQuery& query, const Image
                     const double w = std::exp(-dd / (2 * sigma * sigma));
                     const size_t k = def + size_t(2 * (y * r + x));
                     t.vector[k] += float(w * offX), t.vector[k + 1] += float(w * offY);
-                    t.weight[k] = std::max(t.weight[k], float(w)), t.weight[k + 1] = std::max(t.weight[k + 1], float(w));
+                    t.weight[k] = std::max(t.weight[k], float(w)),
+                    t.weight[k + 1] = std::max(t.weight[k + 1], float(w));
                 }
         }
     }
@@ -127,18 +141,21 @@ EditTarget editTarget(const Subspace& s, const PreparedQuery& query, const Image
     return t;
 }
 
-std::vector<PointMove> movesOnCanvas(const std::vector<PointMove>& moves, int width, int height, int canvasSize) {
+std::vector<PointMove> movesOnCanvas(const std::vector<PointMove>& moves, int width, int height,
+                                     int canvasSize) {
     const CanvasRegion r = canvasRegion(width, height, canvasSize);
     const double k = double(r.width) / std::max(width, 1);
     std::vector<PointMove> out;
-    for (const PointMove& m : moves) out.push_back({r.x + m.fromX * k, r.y + m.fromY * k, r.x + m.toX * k, r.y + m.toY * k});
+    for (const PointMove& m : moves)
+        out.push_back({r.x + m.fromX * k, r.y + m.fromY * k, r.x + m.toX * k, r.y + m.toY * k});
     return out;
 }
 
 std::vector<float> solveEdit(const Subspace& s, const EditTarget& t, const EditParams& params) {
     params.validate();
     const size_t d = size_t(s.dimension());
-    if (t.vector.size() != d || t.weight.size() != d) throw InputError("edit: the target does not match the subspace");
+    if (t.vector.size() != d || t.weight.size() != d)
+        throw InputError("edit: the target does not match the subspace");
     const int m = s.size();
     std::vector<float> x(size_t(m), 0.0f);
     if (m == 0) return x;

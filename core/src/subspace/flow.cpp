@@ -13,14 +13,16 @@ namespace appear {
 
 Image warpByFlow(ConstImageView src, const Flow& flow, int nthreads) {
     if (src.width != flow.width() || src.height != flow.height())
-        throw InputError("warp: the image is " + std::to_string(src.width) + "x" + std::to_string(src.height) + " but the flow is " +
+        throw InputError("warp: the image is " + std::to_string(src.width) + "x" +
+                         std::to_string(src.height) + " but the flow is " +
                          std::to_string(flow.width()) + "x" + std::to_string(flow.height()));
     Image out(flow.width(), flow.height(), src.channels);
     parallelFor(
         0, flow.height(),
         [&](int64_t y) {
             for (int x = 0; x < flow.width(); ++x)
-                sampleBilinear(src, x + 0.5 + flow.dx(x, int(y)), double(y) + 0.5 + flow.dy(x, int(y)), out.pixel(x, int(y)));
+                sampleBilinear(src, x + 0.5 + flow.dx(x, int(y)),
+                               double(y) + 0.5 + flow.dy(x, int(y)), out.pixel(x, int(y)));
         },
         nthreads, 8);
     return out;
@@ -36,7 +38,8 @@ Image warpRgbaByFlow(ConstImageView rgba, const Flow& flow, int nthreads) {
     Image out = warpByFlow(pre.view(), flow, nthreads);
     for (std::ptrdiff_t p = 0; p < out.pixelCount(); ++p) {
         float* v = out.data() + 4 * p;
-        for (int k = 0; k < 3; ++k) v[k] = v[3] > 1e-6f ? std::min(v[k] / v[3], 1e6f) : 0.0f;  // guarded; bounded for HDR
+        for (int k = 0; k < 3; ++k)
+            v[k] = v[3] > 1e-6f ? std::min(v[k] / v[3], 1e6f) : 0.0f;  // guarded; bounded for HDR
     }
     return out;
 }
@@ -92,9 +95,11 @@ Flow resizeFlow(const Flow& flow, int width, int height, int nthreads) {
 }
 
 double meanEndPointError(const Flow& a, const Flow& b, std::span<const uint8_t> mask) {
-    if (a.width() != b.width() || a.height() != b.height()) throw InputError("end-point error: the flows differ in size");
+    if (a.width() != b.width() || a.height() != b.height())
+        throw InputError("end-point error: the flows differ in size");
     const int64_t n = a.field.pixelCount();
-    if (!mask.empty() && int64_t(mask.size()) != n) throw InputError("end-point error: the mask does not match the flows");
+    if (!mask.empty() && int64_t(mask.size()) != n)
+        throw InputError("end-point error: the mask does not match the flows");
     double sum = 0;
     int64_t count = 0;
     for (int64_t i = 0; i < n; ++i) {

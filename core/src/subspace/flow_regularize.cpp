@@ -16,7 +16,8 @@ namespace appear {
 Image flowConfidence(const PatchMatch& ba, const Flow& ab, const PairwiseParams& params) {
     params.validate();
     const int w = ba.flow.width(), h = ba.flow.height();
-    if (ab.width() != w || ab.height() != h || ba.curvature.width() != w || ba.curvature.height() != h)
+    if (ab.width() != w || ab.height() != h || ba.curvature.width() != w ||
+        ba.curvature.height() != h)
         throw InputError("confidence: the two directions' fields differ in size");
     const double rNorm = std::max(params.searchRadius * std::max(w, h) * std::sqrt(2.0), 1e-9);
     // κ normalised by its 90th percentile: the curvature's scale depends on the images' contrast.
@@ -32,13 +33,16 @@ Image flowConfidence(const PatchMatch& ba, const Flow& ab, const PairwiseParams&
         for (int x = 0; x < w; ++x) {
             const double kappa = ba.curvature.at(x, y, 0);
             double curvature = 1.0;
-            if (params.useCurvature) curvature = k90 > 1e-12 ? std::min(1.0, kappa / k90) : (kappa > 1e-12 ? 1.0 : 0.0);
+            if (params.useCurvature)
+                curvature = k90 > 1e-12 ? std::min(1.0, kappa / k90) : (kappa > 1e-12 ? 1.0 : 0.0);
             double agreement = 1.0;
             if (params.useAgreement) {
                 const double dx = ba.flow.dx(x, y), dy = ba.flow.dy(x, y);
-                const int tx = std::clamp(int(std::lround(x + dx)), 0, w - 1), ty = std::clamp(int(std::lround(y + dy)), 0, h - 1);
+                const int tx = std::clamp(int(std::lround(x + dx)), 0, w - 1),
+                          ty = std::clamp(int(std::lround(y + dy)), 0, h - 1);
                 const double ex = dx + ab.dx(tx, ty), ey = dy + ab.dy(tx, ty);
-                const double base = std::clamp(1.0 - std::sqrt(ex * ex + ey * ey) / (2.0 * rNorm), 0.0, 1.0);
+                const double base =
+                    std::clamp(1.0 - std::sqrt(ex * ex + ey * ey) / (2.0 * rNorm), 0.0, 1.0);
                 agreement = std::pow(base, params.agreementGamma);
             }
             const double v = curvature * agreement;
@@ -55,17 +59,21 @@ Image blurZeroOutside(const Image& img, double sigma, int nthreads) {
     const int m = int(std::ceil(3.0 * sigma)) + 1;
     Image padded(img.width() + 2 * m, img.height() + 2 * m, img.channels(), 0.0f);
     for (int y = 0; y < img.height(); ++y)
-        std::copy(img.pixel(0, y), img.pixel(0, y) + size_t(img.width()) * size_t(img.channels()), padded.pixel(m, y + m));
+        std::copy(img.pixel(0, y), img.pixel(0, y) + size_t(img.width()) * size_t(img.channels()),
+                  padded.pixel(m, y + m));
     const Image blurred = gaussianBlur(padded.view(), sigma, nthreads);
     Image out(img.width(), img.height(), img.channels());
     for (int y = 0; y < img.height(); ++y)
-        std::copy(blurred.pixel(m, y + m), blurred.pixel(m, y + m) + size_t(img.width()) * size_t(img.channels()), out.pixel(0, y));
+        std::copy(blurred.pixel(m, y + m),
+                  blurred.pixel(m, y + m) + size_t(img.width()) * size_t(img.channels()),
+                  out.pixel(0, y));
     return out;
 }
 
 }  // namespace
 
-Flow confidenceBlur(const Flow& flow, const Image& confidence, const PairwiseParams& params, int nthreads) {
+Flow confidenceBlur(const Flow& flow, const Image& confidence, const PairwiseParams& params,
+                    int nthreads) {
     params.validate();
     const int w = flow.width(), h = flow.height();
     if (confidence.width() != w || confidence.height() != h || confidence.channels() != 1)
@@ -87,7 +95,8 @@ Flow confidenceBlur(const Flow& flow, const Image& confidence, const PairwisePar
     const double side = std::max(w, h);
     std::vector<Image> levels;
     for (int k = 0; k < K; ++k) {
-        const double precision = params.blurSigmaD + params.blurSigmaC * (K > 1 ? double(k) / (K - 1) : 0.0);
+        const double precision =
+            params.blurSigmaD + params.blurSigmaC * (K > 1 ? double(k) / (K - 1) : 0.0);
         levels.push_back(blurZeroOutside(weighted, side / std::sqrt(2.0 * precision), nthreads));
     }
     // The ratio at each level, falling back to the mean flow where the denominator vanishes.
@@ -97,8 +106,10 @@ Flow confidenceBlur(const Flow& flow, const Image& confidence, const PairwisePar
     const float tiny = 1e-12f * maxDen;
     auto ratio = [&](const Image& l, int x, int y, float& dx, float& dy) {
         const float* p = l.pixel(x, y);
-        if (p[2] > tiny && p[2] > 0) dx = p[0] / p[2], dy = p[1] / p[2];
-        else dx = meanDx, dy = meanDy;
+        if (p[2] > tiny && p[2] > 0)
+            dx = p[0] / p[2], dy = p[1] / p[2];
+        else
+            dx = meanDx, dy = meanDy;
     };
     parallelFor(
         0, h,
@@ -145,14 +156,17 @@ Flow rigidRegularize(const Flow& flow, int size, int nthreads) {
         [&](int64_t yy) {
             const int y = int(yy);
             for (int x = 0; x < w; ++x) {
-                const int x0 = std::max(0, x - lo), x1 = std::min(w, x + hi), y0 = std::max(0, y - lo), y1 = std::min(h, y + hi);
+                const int x0 = std::max(0, x - lo), x1 = std::min(w, x + hi),
+                          y0 = std::max(0, y - lo), y1 = std::min(h, y + hi);
                 double s[kSums];
-                const double *a = cell(x1, y1), *b = cell(x0, y1), *c = cell(x1, y0), *d = cell(x0, y0);
+                const double *a = cell(x1, y1), *b = cell(x0, y1), *c = cell(x1, y0),
+                             *d = cell(x0, y0);
                 for (int k = 0; k < kSums; ++k) s[k] = a[k] - b[k] - c[k] + d[k];
                 const double n = s[0];
                 const double mpx = s[1] / n, mpy = s[2] / n, mqx = s[3] / n, mqy = s[4] / n;
                 // Centred cross-covariances; the rotation maximising Σ q'·R p'.
-                const double sxx = s[5] - n * mpx * mqx, sxy = s[6] - n * mpx * mqy, syx = s[7] - n * mpy * mqx, syy = s[8] - n * mpy * mqy;
+                const double sxx = s[5] - n * mpx * mqx, sxy = s[6] - n * mpx * mqy,
+                             syx = s[7] - n * mpy * mqx, syy = s[8] - n * mpy * mqy;
                 const double theta = std::atan2(sxy - syx, sxx + syy);
                 const double co = std::cos(theta), si = std::sin(theta);
                 const double px = x + 0.5 - cx - mpx, py = y + 0.5 - cy - mpy;

@@ -39,10 +39,12 @@ struct Level {
     const PaddedPlanes& b;  // padded by l
     const PaddedPlanes& a;  // padded by radius + l + 1
     const std::vector<float>& weights;
-    float weightNorm;       // 1 / (Σ w)², the 2D normalisation
+    float weightNorm;  // 1 / (Σ w)², the 2D normalisation
     int l, radius;
-    float magnitudeScale;   // w_mag × (full-size pixels per level pixel) / ‖r‖
-    float magnitude(int dx, int dy) const { return magnitudeScale * std::sqrt(float(dx * dx + dy * dy)); }
+    float magnitudeScale;  // w_mag × (full-size pixels per level pixel) / ‖r‖
+    float magnitude(int dx, int dy) const {
+        return magnitudeScale * std::sqrt(float(dx * dx + dy * dy));
+    }
 };
 
 // E at pixel (x, y) of b for displacement (dx, dy), summed directly over the patch.
@@ -50,9 +52,11 @@ APPEAR_KERNEL float patchCost(const Level& lv, int x, int y, int dx, int dy) {
     float total = 0;
     const int l = lv.l;
     for (int zy = -l; zy <= l; ++zy) {
-        const float* b0 = lv.b.at(0, x - l, y + zy), *b1 = lv.b.at(1, x - l, y + zy), *b2 = lv.b.at(2, x - l, y + zy);
-        const float* a0 = lv.a.at(0, x + dx - l, y + dy + zy), *a1 = lv.a.at(1, x + dx - l, y + dy + zy),
-                   *a2 = lv.a.at(2, x + dx - l, y + dy + zy);
+        const float *b0 = lv.b.at(0, x - l, y + zy), *b1 = lv.b.at(1, x - l, y + zy),
+                    *b2 = lv.b.at(2, x - l, y + zy);
+        const float *a0 = lv.a.at(0, x + dx - l, y + dy + zy),
+                    *a1 = lv.a.at(1, x + dx - l, y + dy + zy),
+                    *a2 = lv.a.at(2, x + dx - l, y + dy + zy);
         float row = 0;
         for (int k = 0; k <= 2 * l; ++k) {
             const float d0 = b0[k] - a0[k], d1 = b1[k] - a1[k], d2 = b2[k] - a2[k];
@@ -65,12 +69,13 @@ APPEAR_KERNEL float patchCost(const Level& lv, int x, int y, int dx, int dy) {
 
 // E_dat for one displacement over the whole level, separably: the difference image over b's
 // padded extent, filtered along x then y. Writes w x h costs (magnitude term included).
-APPEAR_KERNEL void displacementCosts(const Level& lv, int dx, int dy, std::vector<float>& diff, std::vector<float>& rowSum,
-                                     std::vector<float>& out) {
+APPEAR_KERNEL void displacementCosts(const Level& lv, int dx, int dy, std::vector<float>& diff,
+                                     std::vector<float>& rowSum, std::vector<float>& out) {
     const int w = lv.b.width, h = lv.b.height, l = lv.l, pw = w + 2 * l;
     for (int y = -l; y < h + l; ++y) {
-        const float* b0 = lv.b.at(0, -l, y), *b1 = lv.b.at(1, -l, y), *b2 = lv.b.at(2, -l, y);
-        const float* a0 = lv.a.at(0, dx - l, y + dy), *a1 = lv.a.at(1, dx - l, y + dy), *a2 = lv.a.at(2, dx - l, y + dy);
+        const float *b0 = lv.b.at(0, -l, y), *b1 = lv.b.at(1, -l, y), *b2 = lv.b.at(2, -l, y);
+        const float *a0 = lv.a.at(0, dx - l, y + dy), *a1 = lv.a.at(1, dx - l, y + dy),
+                    *a2 = lv.a.at(2, dx - l, y + dy);
         float* d = diff.data() + size_t(y + l) * size_t(pw);
         for (int x = 0; x < pw; ++x) {
             const float d0 = b0[x] - a0[x], d1 = b1[x] - a1[x], d2 = b2[x] - a2[x];
@@ -107,7 +112,8 @@ std::vector<Candidate> exhaustiveSearch(const Level& lv, int nthreads) {
     parallelForRange(
         -R, R + 1,
         [&](int64_t y0, int64_t y1) {
-            std::vector<float> diff(size_t(w + 2 * l) * size_t(h + 2 * l)), rowSum(size_t(w) * size_t(h + 2 * l)), cost(size_t(w) * size_t(h));
+            std::vector<float> diff(size_t(w + 2 * l) * size_t(h + 2 * l)),
+                rowSum(size_t(w) * size_t(h + 2 * l)), cost(size_t(w) * size_t(h));
             std::vector<Candidate> local(best.size());
             for (int dy = int(y0); dy < int(y1); ++dy)
                 for (int dx = -R; dx <= R; ++dx) {
@@ -125,7 +131,8 @@ std::vector<Candidate> exhaustiveSearch(const Level& lv, int nthreads) {
 
 // ±refine around twice the coarser level's displacement (nearest coarser pixel), kept inside
 // the window.
-std::vector<Candidate> refineSearch(const Level& lv, const std::vector<Candidate>& coarse, int cw, int ch, int refine, int nthreads) {
+std::vector<Candidate> refineSearch(const Level& lv, const std::vector<Candidate>& coarse, int cw,
+                                    int ch, int refine, int nthreads) {
     const int w = lv.b.width, h = lv.b.height, R = lv.radius;
     std::vector<Candidate> best(size_t(w) * size_t(h));
     parallelFor(
@@ -133,11 +140,13 @@ std::vector<Candidate> refineSearch(const Level& lv, const std::vector<Candidate
         [&](int64_t yy) {
             const int y = int(yy);
             for (int x = 0; x < w; ++x) {
-                const Candidate& c = coarse[size_t(std::min(y / 2, ch - 1)) * size_t(cw) + size_t(std::min(x / 2, cw - 1))];
+                const Candidate& c = coarse[size_t(std::min(y / 2, ch - 1)) * size_t(cw) +
+                                            size_t(std::min(x / 2, cw - 1))];
                 Candidate& out = best[size_t(y) * size_t(w) + size_t(x)];
                 for (int oy = -refine; oy <= refine; ++oy)
                     for (int ox = -refine; ox <= refine; ++ox) {
-                        const int dx = std::clamp(2 * c.dx + ox, -R, R), dy = std::clamp(2 * c.dy + oy, -R, R);
+                        const int dx = std::clamp(2 * c.dx + ox, -R, R),
+                                  dy = std::clamp(2 * c.dy + oy, -R, R);
                         const float e = patchCost(lv, x, y, dx, dy);
                         if (better(e, dx, dy, out)) out = {e, dx, dy};
                     }
@@ -148,20 +157,25 @@ std::vector<Candidate> refineSearch(const Level& lv, const std::vector<Candidate
 }
 
 void checkLab(ConstImageView lab, const char* which) {
-    if (lab.channels < 3) throw InputError(std::string("alignment: image ") + which + " needs three CIELAB channels");
+    if (lab.channels < 3)
+        throw InputError(std::string("alignment: image ") + which + " needs three CIELAB channels");
     if (lab.empty()) throw InputError(std::string("alignment: image ") + which + " is empty");
     for (int y = 0; y < lab.height; ++y)
         for (int x = 0; x < lab.width; ++x)
             for (int c = 0; c < 3; ++c)
-                if (!std::isfinite(lab.pixel(x, y)[c])) throw InputError(std::string("alignment: image ") + which + " has non-finite values");
+                if (!std::isfinite(lab.pixel(x, y)[c]))
+                    throw InputError(std::string("alignment: image ") + which +
+                                     " has non-finite values");
 }
 
 }  // namespace
 
-PatchMatch matchPatches(ConstImageView labB, ConstImageView labA, const PairwiseParams& params, int nthreads) {
+PatchMatch matchPatches(ConstImageView labB, ConstImageView labA, const PairwiseParams& params,
+                        int nthreads) {
     params.validate();
     checkLab(labB, "b"), checkLab(labA, "a");
-    if (labA.width != labB.width || labA.height != labB.height) throw InputError("alignment: the two images differ in size");
+    if (labA.width != labB.width || labA.height != labB.height)
+        throw InputError("alignment: the two images differ in size");
     const int fullW = labB.width, fullH = labB.height;
     const double fullRadius = params.searchRadius * std::max(fullW, fullH);
     const double rNorm = std::max(fullRadius * std::sqrt(2.0), 1e-9);
@@ -170,7 +184,8 @@ PatchMatch matchPatches(ConstImageView labB, ConstImageView labA, const Pairwise
     for (int k = 1; k < params.levels; ++k) {
         const int w = (pyrA.back().width() + 1) / 2, h = (pyrA.back().height() + 1) / 2;
         if (std::min(w, h) < 8) break;
-        pyrA.push_back(resize(pyrA.back().view(), w, h, nthreads)), pyrB.push_back(resize(pyrB.back().view(), w, h, nthreads));
+        pyrA.push_back(resize(pyrA.back().view(), w, h, nthreads)),
+            pyrB.push_back(resize(pyrB.back().view(), w, h, nthreads));
     }
     const std::vector<float> weights = detail::patchWeights(params.patchRadius, params.patchSigma);
     float wsum = 0;
@@ -185,9 +200,18 @@ PatchMatch matchPatches(ConstImageView labB, ConstImageView labA, const Pairwise
     for (int k = int(pyrA.size()) - 1; k >= 0; --k) {
         const int scale = 1 << k;
         const int R = std::max(0, int(std::lround(fullRadius / scale)));
-        const PaddedPlanes b(pyrB[size_t(k)].view(), params.patchRadius), a(pyrA[size_t(k)].view(), R + params.patchRadius + 1);
-        const Level lv{b, a, weights, weightNorm, params.patchRadius, R, float(params.magnitudeWeight * scale / rNorm)};
-        found = k == int(pyrA.size()) - 1 ? exhaustiveSearch(lv, nthreads) : refineSearch(lv, found, cw, ch, params.refineRadius, nthreads);
+        const PaddedPlanes b(pyrB[size_t(k)].view(), params.patchRadius),
+            a(pyrA[size_t(k)].view(), R + params.patchRadius + 1);
+        const Level lv{b,
+                       a,
+                       weights,
+                       weightNorm,
+                       params.patchRadius,
+                       R,
+                       float(params.magnitudeWeight * scale / rNorm)};
+        found = k == int(pyrA.size()) - 1
+                    ? exhaustiveSearch(lv, nthreads)
+                    : refineSearch(lv, found, cw, ch, params.refineRadius, nthreads);
         cw = b.width, ch = b.height;
         if (k == 0) {
             out.flow = Flow(fullW, fullH);
@@ -204,7 +228,9 @@ PatchMatch matchPatches(ConstImageView labB, ConstImageView labA, const Pairwise
                         // pad covers R + 1). The magnitude term is left out: its cone has the same
                         // curvature everywhere, so on a flat background it would make every pixel
                         // look as reliable as a textured one and drown the object's flow in zeros.
-                        auto dat = [&](int dx, int dy) { return patchCost(lv, x, y, dx, dy) - lv.magnitude(dx, dy); };
+                        auto dat = [&](int dx, int dy) {
+                            return patchCost(lv, x, y, dx, dy) - lv.magnitude(dx, dy);
+                        };
                         const float e0 = dat(c.dx, c.dy);
                         const float kx = dat(c.dx + 1, c.dy) + dat(c.dx - 1, c.dy) - 2 * e0;
                         const float ky = dat(c.dx, c.dy + 1) + dat(c.dx, c.dy - 1) - 2 * e0;

@@ -12,9 +12,12 @@
 namespace appear {
 
 void SubspaceParams::validate() const {
-    if (resolution < 2 || resolution > 256) throw InputError("subspace: the resolution must be in [2, 256]");
-    if (!(std::isfinite(colourWeight) && colourWeight >= 0 && colourWeight <= 1)) throw InputError("subspace: the colour weight must be in [0, 1]");
-    if (basisVectors < 0 || basisVectors > 1000) throw InputError("subspace: the number of basis vectors must be in [0, 1000]");
+    if (resolution < 2 || resolution > 256)
+        throw InputError("subspace: the resolution must be in [2, 256]");
+    if (!(std::isfinite(colourWeight) && colourWeight >= 0 && colourWeight <= 1))
+        throw InputError("subspace: the colour weight must be in [0, 1]");
+    if (basisVectors < 0 || basisVectors > 1000)
+        throw InputError("subspace: the number of basis vectors must be in [0, 1000]");
 }
 
 std::string SubspaceParams::toString() const {
@@ -25,23 +28,34 @@ std::string SubspaceParams::toString() const {
 
 void Subspace::validate() const {
     const size_t d = size_t(dimension());
-    auto finite = [](const std::vector<float>& v) { return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); }); };
-    if (resolution < 2 || mean.size() != d || !finite(mean)) throw InputError("subspace: the mean does not match the resolution or is not finite");
-    if (eigenvalues.size() != basis.size()) throw InputError("subspace: one eigenvalue per basis vector is needed");
+    auto finite = [](const std::vector<float>& v) {
+        return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
+    };
+    if (resolution < 2 || mean.size() != d || !finite(mean))
+        throw InputError("subspace: the mean does not match the resolution or is not finite");
+    if (eigenvalues.size() != basis.size())
+        throw InputError("subspace: one eigenvalue per basis vector is needed");
     for (size_t j = 0; j < basis.size(); ++j) {
-        if (basis[j].size() != d || !finite(basis[j])) throw InputError("subspace: basis vector " + std::to_string(j) + " is malformed");
-        if (!(std::isfinite(eigenvalues[j]) && eigenvalues[j] >= 0)) throw InputError("subspace: eigenvalue " + std::to_string(j) + " is negative or not finite");
+        if (basis[j].size() != d || !finite(basis[j]))
+            throw InputError("subspace: basis vector " + std::to_string(j) + " is malformed");
+        if (!(std::isfinite(eigenvalues[j]) && eigenvalues[j] >= 0))
+            throw InputError("subspace: eigenvalue " + std::to_string(j) +
+                             " is negative or not finite");
     }
-    if (!(colourWeight >= 0 && colourWeight <= 1)) throw InputError("subspace: the colour weight is outside [0, 1]");
+    if (!(colourWeight >= 0 && colourWeight <= 1))
+        throw InputError("subspace: the colour weight is outside [0, 1]");
 }
 
 namespace {
 
-double blockWeight(const Subspace& s, size_t i) { return i < size_t(3 * s.pixels()) ? s.colourWeight : 1.0 - s.colourWeight; }
+double blockWeight(const Subspace& s, size_t i) {
+    return i < size_t(3 * s.pixels()) ? s.colourWeight : 1.0 - s.colourWeight;
+}
 
 }  // namespace
 
-std::vector<float> imageVector(const Image& canvas, const Flow& backward, int resolution, std::vector<float>* alpha, int nthreads) {
+std::vector<float> imageVector(const Image& canvas, const Flow& backward, int resolution,
+                               std::vector<float>* alpha, int nthreads) {
     if (canvas.channels() < 4) throw InputError("subspace: a canvas needs an alpha channel");
     const Image aligned = warpByFlow(canvas.view(), backward, nthreads);
     // Premultiplied before the area average, so that transparent colours do not bleed in.
@@ -71,14 +85,16 @@ std::vector<float> imageVector(const Image& canvas, const Flow& backward, int re
     return v;
 }
 
-Subspace buildSubspace(const std::vector<Image>& canvases, const CollectionAlignment& al, const SubspaceParams& params,
-                       const float background[3], int nthreads) {
+Subspace buildSubspace(const std::vector<Image>& canvases, const CollectionAlignment& al,
+                       const SubspaceParams& params, const float background[3], int nthreads) {
     params.validate();
-    if (canvases.empty() || canvases.size() != al.backward.size() || al.kept.size() != canvases.size())
+    if (canvases.empty() || canvases.size() != al.backward.size() ||
+        al.kept.size() != canvases.size())
         throw InputError("subspace: one canvas per aligned image is needed");
     const int side = canvases[0].width();
     for (const Image& c : canvases)
-        if (c.width() != side || c.height() != side || c.channels() < 4) throw InputError("subspace: the canvases must be square RGBA of one size");
+        if (c.width() != side || c.height() != side || c.channels() < 4)
+            throw InputError("subspace: the canvases must be square RGBA of one size");
     Subspace s;
     s.resolution = params.resolution, s.colourWeight = params.colourWeight, s.canvasSize = side;
     std::copy(background, background + 3, s.background);
@@ -89,7 +105,8 @@ Subspace buildSubspace(const std::vector<Image>& canvases, const CollectionAlign
     for (size_t i = 0; i < canvases.size(); ++i) {
         if (!al.kept[i]) continue;
         std::vector<float> a;
-        vectors.push_back(imageVector(canvases[i], al.backward[i], params.resolution, &a, nthreads));
+        vectors.push_back(
+            imageVector(canvases[i], al.backward[i], params.resolution, &a, nthreads));
         alphas.push_back(std::move(a));
     }
     if (vectors.empty()) throw InputError("subspace: the alignment kept no image");
@@ -109,7 +126,10 @@ Subspace buildSubspace(const std::vector<Image>& canvases, const CollectionAlign
             // Mean of the others, excluding this image's own partial contribution.
             const double others = wsum - std::max(a, 0.0);
             for (int c = 0; c < 3; ++c) {
-                const double fill = others > 1e-9 ? (sum[c] - std::max(a, 0.0) * vectors[k][size_t(3 * p + c)]) / others : background[c];
+                const double fill =
+                    others > 1e-9
+                        ? (sum[c] - std::max(a, 0.0) * vectors[k][size_t(3 * p + c)]) / others
+                        : background[c];
                 float& v = vectors[k][size_t(3 * p + c)];
                 v = float(std::max(a, 0.0) * v + (1 - std::max(a, 0.0)) * fill);
             }
@@ -124,7 +144,9 @@ Subspace buildSubspace(const std::vector<Image>& canvases, const CollectionAlign
     }
     Eigen::MatrixXd X(static_cast<Eigen::Index>(N), static_cast<Eigen::Index>(d));
     for (size_t k = 0; k < N; ++k)
-        for (size_t i = 0; i < d; ++i) X(Eigen::Index(k), Eigen::Index(i)) = blockWeight(s, i) * (double(vectors[k][i]) - s.mean[i]);
+        for (size_t i = 0; i < d; ++i)
+            X(Eigen::Index(k), Eigen::Index(i)) =
+                blockWeight(s, i) * (double(vectors[k][i]) - s.mean[i]);
     const double denom = N > 1 ? double(N - 1) : 1.0;
     for (size_t i = 0; i < d; ++i) {
         const double v = X.col(Eigen::Index(i)).squaredNorm() / denom;
@@ -153,7 +175,8 @@ Subspace buildSubspace(const std::vector<Image>& canvases, const CollectionAlign
         std::vector<float> x(s.basis.size());
         for (size_t j = 0; j < s.basis.size(); ++j) {
             double dot = 0;
-            for (size_t i = 0; i < d; ++i) dot += double(s.basis[j][i]) * X(Eigen::Index(k), Eigen::Index(i));
+            for (size_t i = 0; i < d; ++i)
+                dot += double(s.basis[j][i]) * X(Eigen::Index(k), Eigen::Index(i));
             x[j] = float(dot);
         }
         s.coordinates.push_back(std::move(x));
@@ -167,7 +190,8 @@ VarianceExplained varianceExplained(const Subspace& s, int m) {
     double all = 0, colour = 0, deformation = 0;
     for (int j = 0; j < std::min(m, s.size()); ++j) {
         double c = 0;
-        for (size_t i = 0; i < split; ++i) c += double(s.basis[size_t(j)][i]) * s.basis[size_t(j)][i];
+        for (size_t i = 0; i < split; ++i)
+            c += double(s.basis[size_t(j)][i]) * s.basis[size_t(j)][i];
         all += s.eigenvalues[size_t(j)];
         colour += c * s.eigenvalues[size_t(j)], deformation += (1.0 - c) * s.eigenvalues[size_t(j)];
     }

@@ -8,8 +8,10 @@
 namespace appear {
 
 void SuggestionParams::validate() const {
-    if (!(std::isfinite(varianceShare) && varianceShare > 0 && varianceShare <= 1)) throw InputError("suggestions: the variance share must be in (0, 1]");
-    if (!(std::isfinite(radiusScale) && radiusScale > 0)) throw InputError("suggestions: the radius scale must be finite and > 0");
+    if (!(std::isfinite(varianceShare) && varianceShare > 0 && varianceShare <= 1))
+        throw InputError("suggestions: the variance share must be in (0, 1]");
+    if (!(std::isfinite(radiusScale) && radiusScale > 0))
+        throw InputError("suggestions: the radius scale must be finite and > 0");
 }
 
 int suggestionDirections(const Subspace& s, double share) {
@@ -23,9 +25,11 @@ int suggestionDirections(const Subspace& s, double share) {
     return s.size();
 }
 
-std::vector<Suggestion> suggest(const Subspace& s, const std::vector<float>& query, const SuggestionParams& params) {
+std::vector<Suggestion> suggest(const Subspace& s, const std::vector<float>& query,
+                                const SuggestionParams& params) {
     params.validate();
-    if (query.size() != size_t(s.size())) throw InputError("suggestions: the query's coordinates do not match the subspace");
+    if (query.size() != size_t(s.size()))
+        throw InputError("suggestions: the query's coordinates do not match the subspace");
     const int nd = suggestionDirections(s, params.varianceShare);
     std::vector<Suggestion> out;
     if (nd == 0) return out;

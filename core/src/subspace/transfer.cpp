@@ -9,20 +9,26 @@
 
 namespace appear {
 
-Image transferEdit(const Subspace& s, const Image& query, const Flow& toQuery, const std::vector<float>& guidance, const TransferParams& params,
-                   int nthreads) {
+Image transferEdit(const Subspace& s, const Image& query, const Flow& toQuery,
+                   const std::vector<float>& guidance, const TransferParams& params, int nthreads) {
     params.colour.validate();
     const int F = query.width();
-    if (query.height() != F || query.channels() != 4 || F < 8) throw InputError("transfer: the query must be a square RGBA canvas");
-    if (toQuery.width() != s.canvasSize || toQuery.height() != s.canvasSize) throw InputError("transfer: the alignment does not match the subspace's canvas");
+    if (query.height() != F || query.channels() != 4 || F < 8)
+        throw InputError("transfer: the query must be a square RGBA canvas");
+    if (toQuery.width() != s.canvasSize || toQuery.height() != s.canvasSize)
+        throw InputError("transfer: the alignment does not match the subspace's canvas");
     // The flows are smooth (the deformation is a bicubic upsampling of resolution² samples), so
     // they are inverted and composed on the subspace's canvas grid and upsampled to F once: the
     // inversion is 30 bilinear passes, (F / canvasSize)² times cheaper there.
     const int N = s.canvasSize;
-    const Flow D = params.applyShape ? vectorDeformation(s, guidance, N, nthreads) : toQuery;  // reference -> edited
-    const Flow toReferenceN = invertFlow(D, 30, nthreads);                                     // edited -> reference
+    const Flow D = params.applyShape ? vectorDeformation(s, guidance, N, nthreads)
+                                     : toQuery;             // reference -> edited
+    const Flow toReferenceN = invertFlow(D, 30, nthreads);  // edited -> reference
     // edited -> query: through the reference. Without a shape edit it is the identity exactly.
-    const Flow toSource = params.applyShape ? resizeFlow(composeFlows(toReferenceN, toQuery, nthreads), F, F, nthreads) : Flow(F, F);
+    const Flow toSource =
+        params.applyShape
+            ? resizeFlow(composeFlows(toReferenceN, toQuery, nthreads), F, F, nthreads)
+            : Flow(F, F);
     const Flow toReference = resizeFlow(toReferenceN, F, F, nthreads);
     Image source = warpByFlow(query.view(), toSource, nthreads);
     if (!params.applyColour) return source;
@@ -31,11 +37,14 @@ Image transferEdit(const Subspace& s, const Image& query, const Flow& toQuery, c
     return rigidColourTransfer(source.view(), target.view(), params.colour, nthreads);
 }
 
-Image transferToImage(const Subspace& s, ConstImageView image, const Flow& toQuery, const std::vector<float>& guidance,
-                      const TransferParams& params, int nthreads) {
+Image transferToImage(const Subspace& s, ConstImageView image, const Flow& toQuery,
+                      const std::vector<float>& guidance, const TransferParams& params,
+                      int nthreads) {
     CanvasParams full = s.canvasParams();
-    full.size = std::max({image.width, image.height, 8});  // the transfer works at the image's own resolution
-    const Image edited = transferEdit(s, toCanvas(image, full, nthreads), toQuery, guidance, params, nthreads);
+    full.size = std::max(
+        {image.width, image.height, 8});  // the transfer works at the image's own resolution
+    const Image edited =
+        transferEdit(s, toCanvas(image, full, nthreads), toQuery, guidance, params, nthreads);
     const CanvasRegion r = canvasRegion(image.width, image.height, full.size);
     return Image::copyOf(edited.view().region(r.x, r.y, r.width, r.height));
 }

@@ -1,11 +1,13 @@
 #include <appear/util/build_info.h>
 
-#include <Eigen/Core>
 #include <oneapi/tbb/version.h>
+#include <Eigen/Core>
 
 namespace appear {
 
-std::string appearVersion() { return APPEAR_VERSION_STRING; }
+std::string appearVersion() {
+    return APPEAR_VERSION_STRING;
+}
 
 std::vector<std::pair<std::string, std::string>> coreLibraryVersions() {
     return {

@@ -12,15 +12,15 @@
 namespace appear {
 
 int resolveThreadCount(int nthreads) {
-    if (nthreads < 0) throw InputError("thread count must be >= 0 (0 = all cores), got " +
-                                       std::to_string(nthreads));
+    if (nthreads < 0)
+        throw InputError("thread count must be >= 0 (0 = all cores), got " +
+                         std::to_string(nthreads));
     if (nthreads == 0) return std::max(1, tbb::info::default_concurrency());
     return nthreads;
 }
 
-void parallelForRange(int64_t begin, int64_t end,
-                      const std::function<void(int64_t, int64_t)>& body, int nthreads,
-                      int64_t grain) {
+void parallelForRange(int64_t begin, int64_t end, const std::function<void(int64_t, int64_t)>& body,
+                      int nthreads, int64_t grain) {
     if (end <= begin) return;
     const int threads = resolveThreadCount(nthreads);
     grain = std::max<int64_t>(1, grain);
@@ -62,8 +62,8 @@ void ThreadArena::run(const std::function<void()>& fn) {
     m_impl->arena.execute(fn);
 }
 
-void parallelFor(int64_t begin, int64_t end, const std::function<void(int64_t)>& body,
-                 int nthreads, int64_t grain) {
+void parallelFor(int64_t begin, int64_t end, const std::function<void(int64_t)>& body, int nthreads,
+                 int64_t grain) {
     parallelForRange(
         begin, end,
         [&](int64_t b, int64_t e) {

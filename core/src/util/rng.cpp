@@ -20,7 +20,9 @@ uint32_t Rng::nextU32() {
     return (xorshifted >> rot) | (xorshifted << ((32u - rot) & 31u));
 }
 
-float Rng::uniformFloat() { return static_cast<float>(nextU32() >> 8) * 0x1p-24f; }
+float Rng::uniformFloat() {
+    return static_cast<float>(nextU32() >> 8) * 0x1p-24f;
+}
 
 double Rng::uniformDouble() {
     const uint64_t hi = nextU32() >> 5;  // 27 bits

@@ -21,7 +21,8 @@ double weightedMean(const std::vector<double>& v, const std::vector<double>& w) 
 }
 
 double weightedQuantile(std::vector<double> v, std::vector<double> w, double q) {
-    if (v.size() != w.size()) throw InputError("weightedQuantile: values and weights differ in number");
+    if (v.size() != w.size())
+        throw InputError("weightedQuantile: values and weights differ in number");
     if (v.empty()) return 0;
     std::vector<size_t> order(v.size());
     std::iota(order.begin(), order.end(), size_t(0));

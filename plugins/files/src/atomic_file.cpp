@@ -30,8 +30,8 @@ void requireOutputFolder(const std::string& path) {
 
 std::string temporarySibling(const std::string& path) {
     static std::atomic<unsigned> counter{0};
-    return (parentFolder(path) / ("." + fs::path(path).filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                   std::to_string(counter++)))
+    return (parentFolder(path) / ("." + fs::path(path).filename().string() + ".tmp-" +
+                                  std::to_string(::getpid()) + "-" + std::to_string(counter++)))
         .string();
 }
 

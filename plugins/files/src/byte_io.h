@@ -31,8 +31,8 @@ inline void putF64(std::string& s, double v) {
 inline std::string deflateBytes(std::string_view raw, int level, const std::string& what) {
     uLongf size = compressBound(uLong(raw.size()));
     std::string packed(size, '\0');
-    if (compress2(reinterpret_cast<Bytef*>(packed.data()), &size, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size()), level) !=
-        Z_OK)
+    if (compress2(reinterpret_cast<Bytef*>(packed.data()), &size,
+                  reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size()), level) != Z_OK)
         throw InputError(what + ": compression failed");
     packed.resize(size);
     return packed;
@@ -42,8 +42,9 @@ inline std::string deflateBytes(std::string_view raw, int level, const std::stri
 inline bool inflateExact(std::string_view packed, size_t size, std::string& raw) {
     raw.assign(size, '\0');
     uLongf got = uLongf(size);
-    return uncompress(reinterpret_cast<Bytef*>(raw.data()), &got, reinterpret_cast<const Bytef*>(packed.data()), uLong(packed.size())) ==
-               Z_OK &&
+    return uncompress(reinterpret_cast<Bytef*>(raw.data()), &got,
+                      reinterpret_cast<const Bytef*>(packed.data()),
+                      uLong(packed.size())) == Z_OK &&
            got == size;
 }
 
@@ -58,11 +59,13 @@ inline std::string openedFile(std::string_view signature, uint16_t version, uint
     putU16(out, version), putU16(out, flags);
     return out;
 }
-inline void closeFile(std::string& out) { putU32(out, crcOf(out)); }
+inline void closeFile(std::string& out) {
+    putU32(out, crcOf(out));
+}
 
 // Reads fields in order; every shortfall throws InputError naming the source and the field.
 class Reader {
-public:
+  public:
     Reader(std::string_view bytes, const std::string& what) : m_b(bytes), m_what(what) {}
     [[noreturn]] void fail(const std::string& m) const { throw InputError(m_what + ": " + m); }
     std::string_view take(size_t n, const char* field) {
@@ -103,25 +106,30 @@ public:
     struct Opening {
         uint16_t version = 0, flags = 0;
     };
-    Opening openingOf(std::string_view signature, const char* kind, uint16_t oldest, uint16_t newest) {
+    Opening openingOf(std::string_view signature, const char* kind, uint16_t oldest,
+                      uint16_t newest) {
         if (m_b.size() < signature.size() || m_b.substr(0, signature.size()) != signature)
             fail(std::string("not ") + kind + " (bad signature)");
         take(signature.size(), "signature");
         const uint16_t v = u16("version");
         if (v < oldest || v > newest)
-            fail("format version " + std::to_string(v) + " is not supported (this build reads version " +
-                 (oldest == newest ? std::to_string(newest) : std::to_string(oldest) + " to " + std::to_string(newest)) + ")");
+            fail("format version " + std::to_string(v) +
+                 " is not supported (this build reads version " +
+                 (oldest == newest ? std::to_string(newest)
+                                   : std::to_string(oldest) + " to " + std::to_string(newest)) +
+                 ")");
         return {v, u16("flags")};
     }
     // The closing every binary format shares: a CRC-32 of everything before it, and nothing after.
     void checksum() {
         const size_t at = m_pos;
         const uint32_t crc = u32("checksum");
-        if (remaining() != 0) fail(std::to_string(remaining()) + " unexpected bytes after the checksum");
+        if (remaining() != 0)
+            fail(std::to_string(remaining()) + " unexpected bytes after the checksum");
         if (crc != crcOf(m_b.substr(0, at))) fail("checksum mismatch (the file is damaged)");
     }
 
-private:
+  private:
     std::string_view m_b;
     const std::string& m_what;
     size_t m_pos = 0;

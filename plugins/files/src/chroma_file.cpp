@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstring>
 
-
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
 #include <appear/files/histogram_file.h>
@@ -41,7 +40,8 @@ void packCodes(std::string& out, const std::vector<uint16_t>& codes, int bits) {
     if (have > 0) out.push_back(char(acc & 0xff));
 }
 
-void unpackCodes(std::string_view in, size_t& pos, std::vector<uint16_t>& codes, size_t n, int bits) {
+void unpackCodes(std::string_view in, size_t& pos, std::vector<uint16_t>& codes, size_t n,
+                 int bits) {
     codes.resize(n);
     uint64_t acc = 0;
     int have = 0;
@@ -53,7 +53,9 @@ void unpackCodes(std::string_view in, size_t& pos, std::vector<uint16_t>& codes,
     }
 }
 
-size_t packedBytes(size_t n, int bits) { return (n * size_t(bits) + 7) / 8; }
+size_t packedBytes(size_t n, int bits) {
+    return (n * size_t(bits) + 7) / 8;
+}
 
 // The dependent coordinates of trained codebooks, in ConditionalCodebooks::given order.
 constexpr int kGivenCoordinate[3] = {kCodeT2, kCodeResidual0, kCodeResidual1};
@@ -83,17 +85,22 @@ size_t payloadSize(size_t n, const ChromaBits& bits, bool alpha, bool codebooks)
 std::string encodeChromaFile(const ChromaFile& f) {
     const ChromaCodes& c = f.codes;
     const size_t n = size_t(c.width) * size_t(c.height);
-    if (c.width <= 0 || c.height <= 0 || uint32_t(c.width) > kMaxSide || uint32_t(c.height) > kMaxSide || n > kMaxPixels)
-        throw InputError("apc: the image size " + std::to_string(c.width) + "x" + std::to_string(c.height) + " is not supported");
+    if (c.width <= 0 || c.height <= 0 || uint32_t(c.width) > kMaxSide ||
+        uint32_t(c.height) > kMaxSide || n > kMaxPixels)
+        throw InputError("apc: the image size " + std::to_string(c.width) + "x" +
+                         std::to_string(c.height) + " is not supported");
     c.bits.validate(f.manifold.dim());
-    if (!f.alpha.empty() && f.alpha.size() != n) throw InputError("apc: the alpha does not match the image size");
+    if (!f.alpha.empty() && f.alpha.size() != n)
+        throw InputError("apc: the alpha does not match the image size");
     const bool trained = !c.codebooks.empty();
     if (trained && codebookLevels(c.bits) > kMaxCodebookLevels)
-        throw InputError("apc: trained codebooks of " + std::to_string(codebookLevels(c.bits)) + " levels are more than a file holds");
+        throw InputError("apc: trained codebooks of " + std::to_string(codebookLevels(c.bits)) +
+                         " levels are more than a file holds");
     std::string raw;
     raw.reserve(payloadSize(n, c.bits, !f.alpha.empty(), trained));
     if (c.bits.lightness == 0) {
-        if (c.lightness.size() != n) throw InputError("apc: the lightness does not match the image size");
+        if (c.lightness.size() != n)
+            throw InputError("apc: the lightness does not match the image size");
         for (float v : c.lightness) {
             uint32_t u;
             std::memcpy(&u, &v, 4);
@@ -106,7 +113,8 @@ std::string encodeChromaFile(const ChromaFile& f) {
             for (double v : cb.levels()) putF64(raw, v);
         };
         put(c.codebooks.first);
-        for (const auto& given : c.codebooks.given)  // in kGivenCoordinate order; none for a 0-bit one
+        for (const auto& given :
+             c.codebooks.given)  // in kGivenCoordinate order; none for a 0-bit one
             for (const ScalarCodebook& cb : given) put(cb);
     }
     for (int k = 0; k < kChromaCoordinates; ++k) {
@@ -119,11 +127,14 @@ std::string encodeChromaFile(const ChromaFile& f) {
     const std::string packed = detail::deflateBytes(raw, 6, "apc");
 
     const std::string cmf = encodeCmf(f.manifold);
-    const uint16_t flags = uint16_t((f.alpha.empty() ? 0 : kFlagAlpha) | (trained ? kFlagCodebooks : 0));
-    std::string out = detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kApcVersion), flags);
+    const uint16_t flags =
+        uint16_t((f.alpha.empty() ? 0 : kFlagAlpha) | (trained ? kFlagCodebooks : 0));
+    std::string out =
+        detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kApcVersion), flags);
     putU32(out, uint32_t(c.width)), putU32(out, uint32_t(c.height));
     for (int k = 0; k < kChromaCoordinates; ++k) out.push_back(char(c.bitsOf(k)));
-    for (int k = 0; k < kChromaCoordinates; ++k) putF64(out, c.ranges.lo[k]), putF64(out, c.ranges.hi[k]);
+    for (int k = 0; k < kChromaCoordinates; ++k)
+        putF64(out, c.ranges.lo[k]), putF64(out, c.ranges.hi[k]);
     putU32(out, uint32_t(cmf.size()));
     out += cmf;
     putU32(out, uint32_t(packed.size()));
@@ -134,8 +145,10 @@ std::string encodeChromaFile(const ChromaFile& f) {
 
 ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     Reader r(bytes, what);
-    const auto [version, flags] = r.openingOf(std::string_view(kMagic, sizeof kMagic), "an .apc file", 1, kApcVersion);
-    if (flags & ~(version >= 2 ? kFlagAlpha | kFlagCodebooks : kFlagAlpha)) r.fail("unknown flags set");
+    const auto [version, flags] =
+        r.openingOf(std::string_view(kMagic, sizeof kMagic), "an .apc file", 1, kApcVersion);
+    if (flags & ~(version >= 2 ? kFlagAlpha | kFlagCodebooks : kFlagAlpha))
+        r.fail("unknown flags set");
     const bool trained = flags & kFlagCodebooks;
     ChromaFile f;
     ChromaCodes& c = f.codes;
@@ -145,11 +158,13 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     c.width = int(w), c.height = int(h);
     int bits[kChromaCoordinates];
     for (int& b : bits) b = r.u8("bits");
-    c.bits.lightness = bits[kCodeLightness], c.bits.t[0] = bits[kCodeT1], c.bits.t[1] = bits[kCodeT2];
+    c.bits.lightness = bits[kCodeLightness], c.bits.t[0] = bits[kCodeT1],
+    c.bits.t[1] = bits[kCodeT2];
     c.bits.residual[0] = bits[kCodeResidual0], c.bits.residual[1] = bits[kCodeResidual1];
     for (int k = 0; k < kChromaCoordinates; ++k) {
         c.ranges.lo[k] = r.f64("range"), c.ranges.hi[k] = r.f64("range");
-        if (bits[k] > 0 && !(std::isfinite(c.ranges.lo[k]) && std::isfinite(c.ranges.hi[k]) && c.ranges.hi[k] > c.ranges.lo[k]))
+        if (bits[k] > 0 && !(std::isfinite(c.ranges.lo[k]) && std::isfinite(c.ranges.hi[k]) &&
+                             c.ranges.hi[k] > c.ranges.lo[k]))
             r.fail("the range of coordinate " + std::to_string(k) + " is empty or not finite");
     }
     const uint32_t cmfSize = r.u32("manifold length");
@@ -168,12 +183,16 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     const bool alpha = flags & kFlagAlpha;
     // Deflate never shrinks data more than ~1032:1: a payload too short for the size the header
     // claims is damage, refused before allocating for it.
-    if (trained && codebookLevels(c.bits) > kMaxCodebookLevels) r.fail("trained codebooks of more than 2^22 levels");
+    if (trained && codebookLevels(c.bits) > kMaxCodebookLevels)
+        r.fail("trained codebooks of more than 2^22 levels");
     const size_t expected = payloadSize(n, c.bits, alpha, trained);
-    if (expected > 1100 * size_t(packed.size()) + 1024) r.fail("the payload is too short for a " + std::to_string(w) + "x" + std::to_string(h) + " image");
+    if (expected > 1100 * size_t(packed.size()) + 1024)
+        r.fail("the payload is too short for a " + std::to_string(w) + "x" + std::to_string(h) +
+               " image");
     std::string raw;
     if (!detail::inflateExact(packed, expected, raw))
-        r.fail("the payload does not inflate to the codes of a " + std::to_string(w) + "x" + std::to_string(h) + " image");
+        r.fail("the payload does not inflate to the codes of a " + std::to_string(w) + "x" +
+               std::to_string(h) + " image");
     size_t pos = 0;
     if (c.bits.lightness == 0) {
         c.lightness.resize(n);
@@ -202,7 +221,8 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
         for (int g = 0; g < 3; ++g) {
             const int b = c.bits.of(kGivenCoordinate[g]);
             if (b == 0) continue;
-            for (size_t k = 0; k < c.codebooks.first.levels().size(); ++k) c.codebooks.given[g].push_back(take(b));
+            for (size_t k = 0; k < c.codebooks.first.levels().size(); ++k)
+                c.codebooks.given[g].push_back(take(b));
         }
     }
     for (int k = 0; k < kChromaCoordinates; ++k)
@@ -211,8 +231,12 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     return f;
 }
 
-void writeChromaFile(const std::string& path, const ChromaFile& f) { writeFileAtomic(path, encodeChromaFile(f)); }
+void writeChromaFile(const std::string& path, const ChromaFile& f) {
+    writeFileAtomic(path, encodeChromaFile(f));
+}
 
-ChromaFile readChromaFile(const std::string& path) { return decodeChromaFile(readSmallFile(path, kMaxFile), path); }
+ChromaFile readChromaFile(const std::string& path) {
+    return decodeChromaFile(readSmallFile(path, kMaxFile), path);
+}
 
 }  // namespace appear::files

@@ -70,12 +70,14 @@ std::string encodeCmf(const Manifold& m) {
                            {"parameters", pairsToJson(m.info().parameters)},
                            {"provenance", m.info().provenance}};
     const std::string metaText = meta.dump();
-    if (metaText.size() > kMaxMeta) throw InputError("cmf: metadata exceeds 64 KiB (too much provenance?)");
+    if (metaText.size() > kMaxMeta)
+        throw InputError("cmf: metadata exceeds 64 KiB (too much provenance?)");
 
     const std::string raw = gridBytes(m);
     const std::string packed = detail::deflateBytes(raw, 9, "cmf");
 
-    std::string out = detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kCmfVersion), 0);
+    std::string out =
+        detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kCmfVersion), 0);
     putU32(out, uint32_t(metaText.size()));
     out += metaText;
     putU32(out, uint32_t(packed.size()));
@@ -86,9 +88,11 @@ std::string encodeCmf(const Manifold& m) {
 
 Manifold decodeCmf(std::string_view bytes, const std::string& what) {
     Reader r(bytes, what);
-    if (r.opening(std::string_view(kMagic, sizeof kMagic), "a .cmf file", kCmfVersion) != 0) r.fail("unknown flags set");
+    if (r.opening(std::string_view(kMagic, sizeof kMagic), "a .cmf file", kCmfVersion) != 0)
+        r.fail("unknown flags set");
     const uint32_t metaSize = r.u32("metadata length");
-    if (metaSize > kMaxMeta) r.fail("metadata length " + std::to_string(metaSize) + " exceeds 64 KiB");
+    if (metaSize > kMaxMeta)
+        r.fail("metadata length " + std::to_string(metaSize) + " exceeds 64 KiB");
     const std::string_view metaText = r.take(metaSize, "metadata");
     const uint32_t packedSize = r.u32("grid length");
     if (packedSize > kMaxPayload) r.fail("grid length exceeds 16 MiB");
@@ -98,13 +102,17 @@ Manifold decodeCmf(std::string_view bytes, const std::string& what) {
     nlohmann::json meta = nlohmann::json::parse(metaText.begin(), metaText.end(), nullptr, false);
     if (meta.is_discarded() || !meta.is_object()) r.fail("metadata is not a JSON object");
     auto str = [&](const char* k) {
-        if (!meta.contains(k) || !meta[k].is_string()) r.fail(std::string("metadata field '") + k + "' missing or not a string");
+        if (!meta.contains(k) || !meta[k].is_string())
+            r.fail(std::string("metadata field '") + k + "' missing or not a string");
         return meta[k].get<std::string>();
     };
     auto integer = [&](const char* k, int lo, int hi) {
-        if (!meta.contains(k) || !meta[k].is_number_integer()) r.fail(std::string("metadata field '") + k + "' missing or not an integer");
+        if (!meta.contains(k) || !meta[k].is_number_integer())
+            r.fail(std::string("metadata field '") + k + "' missing or not an integer");
         const int64_t v = meta[k].get<int64_t>();
-        if (v < lo || v > hi) r.fail(std::string("metadata field '") + k + "' = " + std::to_string(v) + " out of range");
+        if (v < lo || v > hi)
+            r.fail(std::string("metadata field '") + k + "' = " + std::to_string(v) +
+                   " out of range");
         return int(v);
     };
     ManifoldInfo info;
@@ -119,13 +127,15 @@ Manifold decodeCmf(std::string_view bytes, const std::string& what) {
     const int dim = integer("dim", 1, 2);
     const int width = integer("width", 2, 4096);
     const int height = integer("height", 1, 4096);
-    if (!meta.contains("parameters") || !meta["parameters"].is_array()) r.fail("metadata field 'parameters' missing or not an array");
+    if (!meta.contains("parameters") || !meta["parameters"].is_array())
+        r.fail("metadata field 'parameters' missing or not an array");
     for (const auto& p : meta["parameters"]) {
         if (!p.is_array() || p.size() != 2 || !p[0].is_string() || !p[1].is_string())
             r.fail("each parameter must be a [name, value] pair of strings");
         info.parameters.push_back({p[0].get<std::string>(), p[1].get<std::string>()});
     }
-    if (!meta.contains("provenance") || !meta["provenance"].is_array()) r.fail("metadata field 'provenance' missing or not an array");
+    if (!meta.contains("provenance") || !meta["provenance"].is_array())
+        r.fail("metadata field 'provenance' missing or not an array");
     for (const auto& p : meta["provenance"]) {
         if (!p.is_string()) r.fail("provenance entries must be strings");
         info.provenance.push_back(p.get<std::string>());
@@ -134,33 +144,43 @@ Manifold decodeCmf(std::string_view bytes, const std::string& what) {
     const size_t n = size_t(width) * size_t(height);
     std::string raw;
     if (!detail::inflateExact(packed, 8 * n, raw))
-        r.fail("the grid does not inflate to " + std::to_string(width) + "x" + std::to_string(height) + " nodes");
+        r.fail("the grid does not inflate to " + std::to_string(width) + "x" +
+               std::to_string(height) + " nodes");
     std::vector<Rgb> nodes(n);
     std::vector<double> density(n);
     for (int c = 0; c < 4; ++c) {
         uint16_t prev = 0;
         for (size_t k = 0; k < n; ++k) {
             const size_t at = 2 * (size_t(c) * n + k);
-            const uint16_t q = uint16_t(prev + uint16_t(uint8_t(raw[at]) | (uint8_t(raw[at + 1]) << 8)));
+            const uint16_t q =
+                uint16_t(prev + uint16_t(uint8_t(raw[at]) | (uint8_t(raw[at + 1]) << 8)));
             prev = q;
             if (c == 3)
                 density[k] = double(q) / 65535.0;
             else
-                (c == 0 ? nodes[k].r : c == 1 ? nodes[k].g : nodes[k].b) = Manifold::dequantizeCoord(space, c, q);
+                (c == 0   ? nodes[k].r
+                 : c == 1 ? nodes[k].g
+                          : nodes[k].b) = Manifold::dequantizeCoord(space, c, q);
         }
     }
     uint16_t maxDensity = 0;
     for (double d : density) maxDensity = std::max(maxDensity, uint16_t(std::lround(d * 65535.0)));
-    if (maxDensity != 65535) r.fail("densities are not normalised (the densest node must be 65535)");
+    if (maxDensity != 65535)
+        r.fail("densities are not normalised (the densest node must be 65535)");
     try {
-        return Manifold(space, dim, width, height, std::move(nodes), std::move(density), std::move(info));
+        return Manifold(space, dim, width, height, std::move(nodes), std::move(density),
+                        std::move(info));
     } catch (const InputError& e) {
         r.fail(e.what());
     }
 }
 
-void writeCmf(const std::string& path, const Manifold& m) { writeFileAtomic(path, encodeCmf(m)); }
+void writeCmf(const std::string& path, const Manifold& m) {
+    writeFileAtomic(path, encodeCmf(m));
+}
 
-Manifold readCmf(const std::string& path) { return decodeCmf(readSmallFile(path, kMaxFile), path); }
+Manifold readCmf(const std::string& path) {
+    return decodeCmf(readSmallFile(path, kMaxFile), path);
+}
 
 }  // namespace appear::files

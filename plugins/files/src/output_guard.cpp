@@ -15,8 +15,9 @@ void requireNotAnInput(const std::string& output, const std::vector<std::string>
     if (!fs::exists(output, ec)) return;
     for (const std::string& in : inputs) {
         if (fs::equivalent(output, in, ec))
-            throw InputError(output + ": refusing to overwrite an input file (pass --in-place "
-                                      "to replace it)");
+            throw InputError(output +
+                             ": refusing to overwrite an input file (pass --in-place "
+                             "to replace it)");
     }
 }
 

@@ -1,8 +1,8 @@
 #include <appear/files/spectra_mat.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
 #include <matio.h>
@@ -44,27 +44,34 @@ SpectralSet readSpectralMat(const std::string& path) {
     if (!mat) throw InputError(path + ": not a MATLAB .mat file libmatio can read");
     MatVar data, s, labels;
     bool curvesInRows = false;
-    for (MatVar info(Mat_VarReadNextInfo(mat.get())); info; info.reset(Mat_VarReadNextInfo(mat.get()))) {
+    for (MatVar info(Mat_VarReadNextInfo(mat.get())); info;
+         info.reset(Mat_VarReadNextInfo(mat.get()))) {
         const std::string name = info->name ? info->name : "";
-        if (name.rfind("S_", 0) == 0 && !s) s.reset(Mat_VarRead(mat.get(), name.c_str()));
-        else if (name.rfind("labels_", 0) == 0 && !labels) labels.reset(Mat_VarRead(mat.get(), name.c_str()));
+        if (name.rfind("S_", 0) == 0 && !s)
+            s.reset(Mat_VarRead(mat.get(), name.c_str()));
+        else if (name.rfind("labels_", 0) == 0 && !labels)
+            labels.reset(Mat_VarRead(mat.get(), name.c_str()));
         else if (!data && info->class_type == MAT_C_DOUBLE && info->rank == 2 &&
-                 (name.rfind("sur_", 0) == 0 || name.rfind("spd_", 0) == 0 || name.rfind("T_", 0) == 0)) {
+                 (name.rfind("sur_", 0) == 0 || name.rfind("spd_", 0) == 0 ||
+                  name.rfind("T_", 0) == 0)) {
             data.reset(Mat_VarRead(mat.get(), name.c_str()));
             curvesInRows = name.rfind("T_", 0) == 0;
         }
     }
-    if (!data || !data->data) throw InputError(path + ": no sur_, spd_ or T_ spectral matrix found");
+    if (!data || !data->data)
+        throw InputError(path + ": no sur_, spd_ or T_ spectral matrix found");
     if (!s || s->class_type != MAT_C_DOUBLE || s->dims[0] * s->dims[1] != 3 || !s->data)
         throw InputError(path + ": no S_ wavelength sampling [start step count] found");
     const auto* sv = static_cast<const double*>(s->data);
     SpectralSet set;
     set.start = sv[0], set.step = sv[1], set.count = int(sv[2]);
-    if (!(set.step > 0) || set.count < 1 || set.count > 100000) throw InputError(path + ": bad S_ sampling");
+    if (!(set.step > 0) || set.count < 1 || set.count > 100000)
+        throw InputError(path + ": bad S_ sampling");
     const size_t rows = data->dims[0], cols = data->dims[1];
     const size_t wl = curvesInRows ? cols : rows, n = curvesInRows ? rows : cols;
     if (wl != size_t(set.count))
-        throw InputError(path + ": the matrix has " + std::to_string(wl) + " wavelengths, S_ says " + std::to_string(set.count));
+        throw InputError(path + ": the matrix has " + std::to_string(wl) +
+                         " wavelengths, S_ says " + std::to_string(set.count));
     const auto* d = static_cast<const double*>(data->data);  // column-major
     set.spectra.assign(n, std::vector<double>(wl));
     for (size_t j = 0; j < n; ++j)
@@ -76,7 +83,8 @@ SpectralSet readSpectralMat(const std::string& path) {
     // Reflectances are fractions; a set in percent or counts would land outside every lattice.
     if (std::string(data->name).rfind("sur_", 0) == 0) {
         double peak = 0;
-        for (const auto& sp : set.spectra) for (double v : sp) peak = std::max(peak, v);
+        for (const auto& sp : set.spectra)
+            for (double v : sp) peak = std::max(peak, v);
         if (peak > 1.5)
             throw InputError(path + ": reflectances reach " + std::to_string(peak) +
                              "; expected fractions of 1 (this set is in other units)");

@@ -53,7 +53,8 @@ std::vector<Stroke> parseStrokesJson(std::string_view text, const std::string& w
         throw InputError(what + ": not JSON (" + e.what() + ")");
     }
     if (!doc.is_object() || !doc.contains("strokes") || !doc["strokes"].is_array())
-        throw InputError(what + ": expected {\"strokes\": [...]} (docs: appear subspace edit --help)");
+        throw InputError(what +
+                         ": expected {\"strokes\": [...]} (docs: appear subspace edit --help)");
     std::vector<Stroke> strokes;
     for (size_t i = 0; i < doc["strokes"].size(); ++i) {
         const json& s = doc["strokes"][i];
@@ -62,9 +63,11 @@ std::vector<Stroke> parseStrokesJson(std::string_view text, const std::string& w
         Stroke st;
         double c[3];
         if (!s.contains("colour") || !encodedColour(s["colour"], c))
-            throw InputError(where + ": \"colour\" must be \"#rrggbb\" or three sRGB values in [0, 1]");
+            throw InputError(where +
+                             ": \"colour\" must be \"#rrggbb\" or three sRGB values in [0, 1]");
         for (int k = 0; k < 3; ++k) st.rgba[k] = float(srgbDecode(c[k]));
-        if (!s.contains("width") || !s["width"].is_number() || !(s["width"].get<double>() > 0) || !std::isfinite(s["width"].get<double>()))
+        if (!s.contains("width") || !s["width"].is_number() || !(s["width"].get<double>() > 0) ||
+            !std::isfinite(s["width"].get<double>()))
             throw InputError(where + ": \"width\" must be a positive number of pixels");
         st.width = s["width"].get<double>();
         if (s.contains("opacity")) {
@@ -78,7 +81,8 @@ std::vector<Stroke> parseStrokesJson(std::string_view text, const std::string& w
             if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
                 throw InputError(where + ": every point must be [x, y]");
             const Point2 q{p[0].get<double>(), p[1].get<double>()};
-            if (!std::isfinite(q.x) || !std::isfinite(q.y)) throw InputError(where + ": a point is not finite");
+            if (!std::isfinite(q.x) || !std::isfinite(q.y))
+                throw InputError(where + ": a point is not finite");
             st.points.push_back(q);
         }
         strokes.push_back(std::move(st));
@@ -87,6 +91,8 @@ std::vector<Stroke> parseStrokesJson(std::string_view text, const std::string& w
     return strokes;
 }
 
-std::vector<Stroke> readStrokesJson(const std::string& path) { return parseStrokesJson(readSmallFile(path, kMaxStrokesFile), path); }
+std::vector<Stroke> readStrokesJson(const std::string& path) {
+    return parseStrokesJson(readSmallFile(path, kMaxStrokesFile), path);
+}
 
 }  // namespace appear::files

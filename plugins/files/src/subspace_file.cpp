@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <appear/color/srgb.h>
 #include <appear/files/atomic_file.h>
 #include <appear/files/histogram_file.h>
-#include <appear/color/srgb.h>
 #include <appear/subspace/alignment_graph.h>
 #include <appear/util/error.h>
 
@@ -38,7 +38,8 @@ void putFloats(std::string& s, const std::vector<float>& v) {
 }
 
 // Reads `n` floats from raw at pos; refuses non-finite values (naming `field`).
-std::vector<float> takeFloats(const std::string& raw, size_t& pos, size_t n, Reader& r, const char* field) {
+std::vector<float> takeFloats(const std::string& raw, size_t& pos, size_t n, Reader& r,
+                              const char* field) {
     std::vector<float> v(n);
     for (size_t i = 0; i < n; ++i, pos += 4) {
         uint32_t u = 0;
@@ -56,8 +57,8 @@ std::string encodeSubspaceFile(const SubspaceFile& f) {
     s.validate();
     const SubspaceRecord& rec = f.record;
     const size_t kept = s.coordinates.size();
-    if (s.canvasSize < 8 || s.canvasSize > kMaxCanvas || s.reference.width() != s.canvasSize || s.reference.height() != s.canvasSize ||
-        s.reference.channels() != 4)
+    if (s.canvasSize < 8 || s.canvasSize > kMaxCanvas || s.reference.width() != s.canvasSize ||
+        s.reference.height() != s.canvasSize || s.reference.channels() != 4)
         throw InputError("subspace: the reference must be an RGBA canvas of the canvas size");
     if (rec.kept.size() != rec.images.size() || rec.ssim.size() != rec.images.size())
         throw InputError("subspace: the build record needs one kept flag and SSIM per image");
@@ -83,7 +84,9 @@ std::string encodeSubspaceFile(const SubspaceFile& f) {
     const int flowSize = std::min(kTrainingFlowSize, s.canvasSize);
     if (!t.empty()) {
         t.validate(s);
-        if (n != rec.images.size()) throw InputError("subspace: the training set must hold every image of the build record");
+        if (n != rec.images.size())
+            throw InputError(
+                "subspace: the training set must hold every image of the build record");
         // The graph's edge weights (distance + ε) as they were used, in full double precision: the
         // reader rebuilds the graph from them with ε = 0 and gets the same reference and tree.
         h["training"] = {{"images", n}, {"flow_size", flowSize}, {"edges", t.alignment.graph.edge}};
@@ -94,7 +97,8 @@ std::string encodeSubspaceFile(const SubspaceFile& f) {
     putFloats(raw, s.mean);
     for (const auto& b : s.basis) putFloats(raw, b);
     for (const auto& x : s.coordinates) {
-        if (x.size() != s.basis.size()) throw InputError("subspace: a training image's coordinates do not match the basis");
+        if (x.size() != s.basis.size())
+            throw InputError("subspace: a training image's coordinates do not match the basis");
         putFloats(raw, x);
     }
     putFloats(raw, s.reference.values());
@@ -107,12 +111,14 @@ std::string encodeSubspaceFile(const SubspaceFile& f) {
             // Colour sRGB-encoded, alpha linear, 8 bits each: enough to align to and to look at.
             for (int k = 0; k < 4; ++k) {
                 const float e = k < 3 ? srgbEncodeF(v[k]) : v[k];
-                raw.push_back(char(uint8_t(std::lround(255.0f * std::clamp(std::isfinite(e) ? e : 0.0f, 0.0f, 1.0f)))));
+                raw.push_back(char(uint8_t(
+                    std::lround(255.0f * std::clamp(std::isfinite(e) ? e : 0.0f, 0.0f, 1.0f)))));
             }
         }
     const std::string packed = detail::deflateBytes(raw, 6, "subspace");
 
-    std::string out = detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kSubspaceVersion), 0);
+    std::string out =
+        detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kSubspaceVersion), 0);
     putU32(out, uint32_t(header.size()));
     out += header;
     putU32(out, uint32_t(raw.size()));
@@ -124,7 +130,8 @@ std::string encodeSubspaceFile(const SubspaceFile& f) {
 
 SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what) {
     Reader r(bytes, what);
-    const auto opening = r.openingOf(std::string_view(kMagic, sizeof kMagic), "a .subspace file", 1, kSubspaceVersion);
+    const auto opening = r.openingOf(std::string_view(kMagic, sizeof kMagic), "a .subspace file", 1,
+                                     kSubspaceVersion);
     if (opening.flags != 0) r.fail("unknown flags set");
     const uint32_t headerSize = r.u32("header length");
     if (headerSize > kMaxHeader) r.fail("the header is too long");
@@ -141,7 +148,8 @@ SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what)
     std::vector<std::vector<double>> edges;
     try {
         const json h = json::parse(headerText);
-        if (h.at("format") != "appear subspace") r.fail("the header is not an appear subspace header");
+        if (h.at("format") != "appear subspace")
+            r.fail("the header is not an appear subspace header");
         s.resolution = h.at("resolution").get<int>();
         s.colourWeight = h.at("colour_weight").get<double>();
         s.canvasSize = h.at("canvas_size").get<int>();
@@ -169,13 +177,19 @@ SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what)
     } catch (const json::exception& e) {
         r.fail(std::string("the header is not the documented JSON (") + e.what() + ")");
     }
-    if (s.resolution < 2 || s.resolution > kMaxResolution) r.fail("resolution " + std::to_string(s.resolution) + " out of range");
-    if (m < 0 || m > kMaxBasis || size_t(m) != s.eigenvalues.size()) r.fail("the basis count does not match the eigenvalues");
-    if (s.canvasSize < 8 || s.canvasSize > kMaxCanvas) r.fail("canvas size " + std::to_string(s.canvasSize) + " out of range");
-    if (kept > size_t(kMaxImages) || f.record.images.size() > size_t(kMaxImages)) r.fail("too many images");
-    if (f.record.kept.size() != f.record.images.size() || f.record.ssim.size() != f.record.images.size())
+    if (s.resolution < 2 || s.resolution > kMaxResolution)
+        r.fail("resolution " + std::to_string(s.resolution) + " out of range");
+    if (m < 0 || m > kMaxBasis || size_t(m) != s.eigenvalues.size())
+        r.fail("the basis count does not match the eigenvalues");
+    if (s.canvasSize < 8 || s.canvasSize > kMaxCanvas)
+        r.fail("canvas size " + std::to_string(s.canvasSize) + " out of range");
+    if (kept > size_t(kMaxImages) || f.record.images.size() > size_t(kMaxImages))
+        r.fail("too many images");
+    if (f.record.kept.size() != f.record.images.size() ||
+        f.record.ssim.size() != f.record.images.size())
         r.fail("the build record needs one kept flag and SSIM per image");
-    if (f.record.reference < 0 || (f.record.images.size() > 0 && size_t(f.record.reference) >= f.record.images.size()))
+    if (f.record.reference < 0 ||
+        (f.record.images.size() > 0 && size_t(f.record.reference) >= f.record.images.size()))
         r.fail("the reference index is out of range");
     for (double v : {s.colourWeight, s.totalVariance, s.colourVariance, s.deformationVariance})
         if (!std::isfinite(v)) r.fail("a header value is not finite");
@@ -186,20 +200,26 @@ SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what)
     const size_t canvasValues = size_t(4) * size_t(s.canvasSize) * size_t(s.canvasSize);
     if (trainingImages > 0) {
         if (trainingImages != f.record.images.size() || edges.size() != trainingImages)
-            r.fail("the training set must hold every image of the build record, with a row of graph edges each");
-        if (flowSize < 2 || flowSize > s.canvasSize) r.fail("the training flow size is out of range");
+            r.fail(
+                "the training set must hold every image of the build record, with a row of graph "
+                "edges each");
+        if (flowSize < 2 || flowSize > s.canvasSize)
+            r.fail("the training flow size is out of range");
     }
     const size_t flowValues = size_t(2) * size_t(flowSize) * size_t(flowSize);
     const size_t expected = 4 * (d * (1 + size_t(m)) + kept * size_t(m) + canvasValues) +
                             trainingImages * (4 * 2 * flowValues + canvasValues);
     if (rawSize != expected) r.fail("the payload size does not match the header");
-    if (expected > 1100 * size_t(packed.size()) + 1024) r.fail("the payload is too short for the sizes the header gives");
+    if (expected > 1100 * size_t(packed.size()) + 1024)
+        r.fail("the payload is too short for the sizes the header gives");
     std::string raw;
-    if (!detail::inflateExact(packed, expected, raw)) r.fail("the payload does not inflate to the sizes the header gives");
+    if (!detail::inflateExact(packed, expected, raw))
+        r.fail("the payload does not inflate to the sizes the header gives");
     size_t pos = 0;
     s.mean = takeFloats(raw, pos, d, r, "mean");
     for (int j = 0; j < m; ++j) s.basis.push_back(takeFloats(raw, pos, d, r, "basis"));
-    for (size_t k = 0; k < kept; ++k) s.coordinates.push_back(takeFloats(raw, pos, size_t(m), r, "coordinates"));
+    for (size_t k = 0; k < kept; ++k)
+        s.coordinates.push_back(takeFloats(raw, pos, size_t(m), r, "coordinates"));
     s.reference = Image(s.canvasSize, s.canvasSize, 4);
     s.reference.values() = takeFloats(raw, pos, canvasValues, r, "reference canvas");
     TrainingSet& t = f.training;
@@ -221,8 +241,10 @@ SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what)
         if (trainingImages > 0) {
             t.alignment.graph = buildAlignmentGraph(edges, 0.0);
             for (size_t i = 0; i < trainingImages; ++i) {
-                t.alignment.backward.push_back(resizeFlow(small[2 * i], s.canvasSize, s.canvasSize));
-                t.alignment.forward.push_back(resizeFlow(small[2 * i + 1], s.canvasSize, s.canvasSize));
+                t.alignment.backward.push_back(
+                    resizeFlow(small[2 * i], s.canvasSize, s.canvasSize));
+                t.alignment.forward.push_back(
+                    resizeFlow(small[2 * i + 1], s.canvasSize, s.canvasSize));
             }
             t.alignment.ssim = f.record.ssim, t.alignment.kept = f.record.kept;
             t.validate(s);
@@ -235,8 +257,12 @@ SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what)
     return f;
 }
 
-void writeSubspaceFile(const std::string& path, const SubspaceFile& f) { writeFileAtomic(path, encodeSubspaceFile(f)); }
+void writeSubspaceFile(const std::string& path, const SubspaceFile& f) {
+    writeFileAtomic(path, encodeSubspaceFile(f));
+}
 
-SubspaceFile readSubspaceFile(const std::string& path) { return decodeSubspaceFile(readSmallFile(path, kMaxFile), path); }
+SubspaceFile readSubspaceFile(const std::string& path) {
+    return decodeSubspaceFile(readSmallFile(path, kMaxFile), path);
+}
 
 }  // namespace appear::files

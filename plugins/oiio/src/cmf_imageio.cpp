@@ -22,7 +22,7 @@ namespace {
 constexpr char kMagic[8] = {'\x89', 'C', 'M', 'F', '\r', '\n', '\x1a', '\n'};
 
 class CmfInput final : public ImageInput {
-public:
+  public:
     const char* format_name() const override { return "cmf"; }
     int supports(string_view feature) const override { return feature == "arbitrary_metadata"; }
     bool valid_file(const std::string& filename) const override {
@@ -37,7 +37,8 @@ public:
             errorfmt("{}: cannot open", name);
             return false;
         }
-        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
         try {
             m_manifold = appear::files::decodeCmf(bytes, name);
         } catch (const std::exception& e) {
@@ -51,12 +52,16 @@ public:
         m_spec.attribute("appear:method", appear::toString(m.info().method));
         m_spec.attribute("appear:space", appear::toString(m.space()));
         m_spec.attribute("appear:dimension", m.dim());
-        m_spec.attribute("appear:grid", std::to_string(m.width()) + "x" + std::to_string(m.height()));
+        m_spec.attribute("appear:grid",
+                         std::to_string(m.width()) + "x" + std::to_string(m.height()));
         std::vector<float> density(m.density().begin(), m.density().end());
-        m_spec.attribute("appear:density", TypeDesc(TypeDesc::FLOAT, int(density.size())), density.data());
-        for (const auto& [key, value] : m.info().parameters) m_spec.attribute("appear:param:" + key, value);
+        m_spec.attribute("appear:density", TypeDesc(TypeDesc::FLOAT, int(density.size())),
+                         density.data());
+        for (const auto& [key, value] : m.info().parameters)
+            m_spec.attribute("appear:param:" + key, value);
         std::ostringstream prov;
-        for (size_t i = 0; i < m.info().provenance.size(); ++i) prov << (i ? "\n" : "") << m.info().provenance[i];
+        for (size_t i = 0; i < m.info().provenance.size(); ++i)
+            prov << (i ? "\n" : "") << m.info().provenance[i];
         m_spec.attribute("appear:provenance", prov.str());
         spec = m_spec;
         return true;
@@ -72,14 +77,15 @@ public:
         auto* out = static_cast<float*>(data);
         for (int x = 0; x < m_manifold.width(); ++x) {
             const double t1 = double(x) / double(m_manifold.width() - 1);
-            const double t2 = m_manifold.height() > 1 ? double(y) / double(m_manifold.height() - 1) : 0.0;
+            const double t2 =
+                m_manifold.height() > 1 ? double(y) / double(m_manifold.height() - 1) : 0.0;
             const appear::Rgb c = appear::srgbEncode(m_manifold.evaluateLinear(t1, t2));
             out[3 * x] = float(c.r), out[3 * x + 1] = float(c.g), out[3 * x + 2] = float(c.b);
         }
         return true;
     }
 
-private:
+  private:
     appear::Manifold m_manifold;
 };
 
@@ -87,8 +93,12 @@ private:
 
 OIIO_PLUGIN_EXPORTS_BEGIN
 OIIO_EXPORT int cmf_imageio_version = OIIO_PLUGIN_VERSION;
-OIIO_EXPORT const char* cmf_imageio_library_version() { return "appear cmf reader 1"; }
-OIIO_EXPORT ImageInput* cmf_input_imageio_create() { return new CmfInput; }
+OIIO_EXPORT const char* cmf_imageio_library_version() {
+    return "appear cmf reader 1";
+}
+OIIO_EXPORT ImageInput* cmf_input_imageio_create() {
+    return new CmfInput;
+}
 OIIO_EXPORT const char* cmf_input_extensions[] = {"cmf", nullptr};
 OIIO_PLUGIN_EXPORTS_END
 

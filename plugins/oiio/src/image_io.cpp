@@ -12,8 +12,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include <appear/color/convert_image.h>
-#include <appear/files/atomic_file.h>
 #include <appear/color/srgb.h>
+#include <appear/files/atomic_file.h>
 #include <appear/util/error.h>
 
 namespace appear::oiio {
@@ -51,7 +51,8 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
     if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not an image");
-    if (::access(path.c_str(), R_OK) != 0) throw InputError(path + ": not readable (permission denied)");
+    if (::access(path.c_str(), R_OK) != 0)
+        throw InputError(path + ": not readable (permission denied)");
 
     ImageSpec config;
     // Straight colours: OIIO would otherwise premultiply PNG/TIFF alpha on read.
@@ -81,7 +82,8 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
     // has_error() is checked as well as the return value.
     auto readInto = [&](TypeDesc type, void* buffer) {
         if (!in->read_image(0, 0, 0, nc, type, buffer) || in->has_error())
-            throw InputError(path + ": cannot read pixels (truncated or corrupt?): " + oiioError(in->geterror()));
+            throw InputError(path + ": cannot read pixels (truncated or corrupt?): " +
+                             oiioError(in->geterror()));
         in->close();
     };
     if (srgb && spec.format == TypeDesc::UINT8) {
@@ -141,14 +143,16 @@ TypeDesc chooseDataType(const std::string& formatName, const std::string& reques
 
 void writeImage(const std::string& path, ConstImageView image, const WriteOptions& options) {
     if (image.empty()) throw InputError(path + ": refusing to write an empty image");
-    if (image.channels > 4) throw InputError(path + ": writer takes 1 to 4 channels (Y, YA, RGB, RGBA)");
+    if (image.channels > 4)
+        throw InputError(path + ": writer takes 1 to 4 channels (Y, YA, RGB, RGBA)");
     const std::ptrdiff_t bad = countNonFinite(image);
     if (bad > 0)
         throw InputError(path + ": refusing to write " + std::to_string(bad) +
                          " NaN or infinite pixel values");
 
     auto out = ImageOutput::create(path);
-    if (!out) throw InputError(path + ": no image writer for this file extension: " + oiioError(""));
+    if (!out)
+        throw InputError(path + ": no image writer for this file extension: " + oiioError(""));
     const std::string formatName = out->format_name();
     const TypeDesc type = chooseDataType(formatName, options.dataType, path);
     // Radiance HDR stores RGB only: grey is written as three equal channels there.
@@ -170,7 +174,8 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
             srgbEncodeImage(pixels, pixels);
         } else {
             for (int y = 0; y < pixels.height(); ++y)
-                for (int x = 0; x < pixels.width(); ++x) pixels.at(x, y, 0) = srgbEncodeF(pixels.at(x, y, 0));
+                for (int x = 0; x < pixels.width(); ++x)
+                    pixels.at(x, y, 0) = srgbEncodeF(pixels.at(x, y, 0));
         }
     }
 
@@ -182,8 +187,9 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
 
     // Formats whose in-memory writer was verified here; TIFF's claims support but writes files
     // without required tags through a proxy (OIIO 2.4), so it takes the file path below.
-    const bool memoryEncoder = out->supports("ioproxy") &&
-        (formatName == "png" || formatName == "jpeg" || formatName == "openexr" || formatName == "hdr");
+    const bool memoryEncoder =
+        out->supports("ioproxy") && (formatName == "png" || formatName == "jpeg" ||
+                                     formatName == "openexr" || formatName == "hdr");
     if (memoryEncoder) {
         // Encode in memory, then write the bytes ourselves: OIIO's writers do not all report
         // a full disk (PNG silently truncates), our writer checks every write and fsync.
@@ -192,8 +198,8 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
         if (!out->set_ioproxy(&memory) || !out->open(path, spec) ||
             !out->write_image(TypeDesc::FLOAT, pixels.data()) || !out->close())
             throw InputError(path + ": cannot encode: " + oiioError(out->geterror()));
-        files::writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(encoded.data()),
-                                               encoded.size()));
+        files::writeFileAtomic(
+            path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()));
         return;
     }
     // Formats that only write to files: a temporary sibling, read back in full before the

@@ -23,7 +23,8 @@ bool readRgb(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out, const char* w
 
 bool readPixels(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out, const char* what) {
     if (src.nchannels() < 3) {
-        src.errorfmt("{}: {} has {} channel(s); RGB or RGBA is needed", what, src.name(), src.nchannels());
+        src.errorfmt("{}: {} has {} channel(s); RGB or RGBA is needed", what, src.name(),
+                     src.nchannels());
         return false;
     }
     const int c = std::min(src.nchannels(), 4);
@@ -45,11 +46,13 @@ bool writePixels(OIIO::ImageBuf& dst, OIIO::ROI roi, const Image& pixels, const 
     if (!dst.initialized()) {
         OIIO::ImageSpec spec(roi.width(), roi.height(), pixels.channels(), OIIO::TypeDesc::FLOAT);
         spec.x = roi.xbegin, spec.y = roi.ybegin;
-        spec.full_x = spec.x, spec.full_y = spec.y, spec.full_width = spec.width, spec.full_height = spec.height;
+        spec.full_x = spec.x, spec.full_y = spec.y, spec.full_width = spec.width,
+        spec.full_height = spec.height;
         if (pixels.channels() == 4) spec.alpha_channel = 3;
         dst.reset(spec);
     } else if (dst.nchannels() < pixels.channels()) {
-        dst.errorfmt("{}: {} has {} channels, the result {}", what, dst.name(), dst.nchannels(), pixels.channels());
+        dst.errorfmt("{}: {} has {} channels, the result {}", what, dst.name(), dst.nchannels(),
+                     pixels.channels());
         return false;
     }
     OIIO::ROI r = roi;
@@ -61,12 +64,13 @@ bool writePixels(OIIO::ImageBuf& dst, OIIO::ROI roi, const Image& pixels, const 
     return true;
 }
 
-bool readChannel0(const OIIO::ImageBuf* buf, const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<float>& out, const char* what) {
+bool readChannel0(const OIIO::ImageBuf* buf, const OIIO::ImageBuf& src, OIIO::ROI roi,
+                  std::vector<float>& out, const char* what) {
     out.clear();
     if (!buf) return true;
     if (buf->spec().width != src.spec().width || buf->spec().height != src.spec().height) {
-        src.errorfmt("{}: {} is {}x{}, the image {}x{}", what, buf->name(), buf->spec().width, buf->spec().height, src.spec().width,
-                     src.spec().height);
+        src.errorfmt("{}: {} is {}x{}, the image {}x{}", what, buf->name(), buf->spec().width,
+                     buf->spec().height, src.spec().width, src.spec().height);
         return false;
     }
     out.resize(size_t(roi.width()) * size_t(roi.height()));
@@ -79,7 +83,8 @@ bool readChannel0(const OIIO::ImageBuf* buf, const OIIO::ImageBuf& src, OIIO::RO
     return true;
 }
 
-bool readMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<uint8_t>& out, const char* what) {
+bool readMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI roi,
+              std::vector<uint8_t>& out, const char* what) {
     std::vector<float> m;
     if (!readChannel0(mask, src, roi, m, what)) return false;
     out.resize(m.size());
@@ -87,7 +92,8 @@ bool readMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI r
     return true;
 }
 
-bool writeRgb(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, OIIO::ROI roi, const Image& rgb, const char* what) {
+bool writeRgb(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, OIIO::ROI roi, const Image& rgb,
+              const char* what) {
     // As ImageBufAlgo does: an uninitialised dst becomes the ROI; an existing one is written only
     // inside the ROI (all channels from src, then the colour).
     if (&dst != &src && !OIIO::ImageBufAlgo::copy(dst, src, OIIO::TypeUnknown, roi)) {

@@ -14,16 +14,20 @@
 
 namespace appear::oiio::detail {
 
-inline OIIO::ROI resolve(const OIIO::ImageBuf& src, OIIO::ROI roi) { return roi.defined() ? roi : src.roi(); }
+inline OIIO::ROI resolve(const OIIO::ImageBuf& src, OIIO::ROI roi) {
+    return roi.defined() ? roi : src.roi();
+}
 
 // The ROI's first three channels as a packed float core image.
 bool readRgb(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out, const char* what);
 
 // A one-channel buffer of src's size, read over the ROI as floats; empty when `buf` is null.
-bool readChannel0(const OIIO::ImageBuf* buf, const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<float>& out, const char* what);
+bool readChannel0(const OIIO::ImageBuf* buf, const OIIO::ImageBuf& src, OIIO::ROI roi,
+                  std::vector<float>& out, const char* what);
 
 // >= 0.5 is in (NaN is outside); empty when `mask` is null.
-bool readMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<uint8_t>& out, const char* what);
+bool readMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI roi,
+              std::vector<uint8_t>& out, const char* what);
 
 // The ROI's pixels as RGB, or RGBA when src has a 4th channel (further channels are left out).
 bool readPixels(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out, const char* what);
@@ -34,7 +38,8 @@ bool writePixels(OIIO::ImageBuf& dst, OIIO::ROI roi, const Image& pixels, const 
 
 // dst over the ROI = src with its first three channels replaced by `rgb` (further channels pass
 // through); an uninitialised dst becomes the ROI, as in ImageBufAlgo.
-bool writeRgb(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, OIIO::ROI roi, const Image& rgb, const char* what);
+bool writeRgb(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, OIIO::ROI roi, const Image& rgb,
+              const char* what);
 
 // Runs a core step that may throw InputError: false, with "what: message" in `error`.
 template <class F>

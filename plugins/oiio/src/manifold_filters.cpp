@@ -9,8 +9,9 @@ namespace appear::oiio {
 using detail::guarded;
 using detail::resolve;
 
-bool chromaRoundTrip(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits,
-                     OIIO::ROI roi, int nthreads, const ConditionalCodebooks* trained) {
+bool chromaRoundTrip(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src,
+                     const ChromaCoordinates& coords, const ChromaBits& bits, OIIO::ROI roi,
+                     int nthreads, const ConditionalCodebooks* trained) {
     roi = resolve(src, roi);
     Image rgb;
     if (!detail::readRgb(src, roi, rgb, "chroma round trip")) {
@@ -20,26 +21,29 @@ bool chromaRoundTrip(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const Chrom
     Image out;
     if (!guarded(dst, "chroma round trip", [&] {
             const ChromaCodes codes =
-                trained ? encodeChromaTrained(rgb, coords, bits, *trained, nthreads) : encodeChroma(rgb, coords, bits, {}, nthreads);
+                trained ? encodeChromaTrained(rgb, coords, bits, *trained, nthreads)
+                        : encodeChroma(rgb, coords, bits, {}, nthreads);
             out = decodeChroma(codes, coords, nthreads);
         }))
         return false;
     return detail::writeRgb(dst, src, roi, out, "chroma round trip");
 }
 
-OIIO::ImageBuf chromaRoundTrip(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits, OIIO::ROI roi,
-                               int nthreads, const ConditionalCodebooks* trained) {
+OIIO::ImageBuf chromaRoundTrip(const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+                               const ChromaBits& bits, OIIO::ROI roi, int nthreads,
+                               const ConditionalCodebooks* trained) {
     OIIO::ImageBuf dst;
     chromaRoundTrip(dst, src, coords, bits, roi, nthreads, trained);
     return dst;
 }
 
-bool recolourRegion(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, double target,
-                    const OIIO::ImageBuf* weight, OIIO::ROI roi, int nthreads) {
+bool recolourRegion(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+                    double target, const OIIO::ImageBuf* weight, OIIO::ROI roi, int nthreads) {
     roi = resolve(src, roi);
     Image rgb;
     std::vector<float> w;
-    if (!detail::readRgb(src, roi, rgb, "recolour") || !detail::readChannel0(weight, src, roi, w, "recolour: the weight")) {
+    if (!detail::readRgb(src, roi, rgb, "recolour") ||
+        !detail::readChannel0(weight, src, roi, w, "recolour: the weight")) {
         dst.errorfmt("{}", src.geterror());
         return false;
     }
@@ -52,19 +56,21 @@ bool recolourRegion(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const Chroma
     return detail::writeRgb(dst, src, roi, out, "recolour");
 }
 
-OIIO::ImageBuf recolourRegion(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, double target, const OIIO::ImageBuf* weight,
-                              OIIO::ROI roi, int nthreads) {
+OIIO::ImageBuf recolourRegion(const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+                              double target, const OIIO::ImageBuf* weight, OIIO::ROI roi,
+                              int nthreads) {
     OIIO::ImageBuf dst;
     recolourRegion(dst, src, coords, target, weight, roi, nthreads);
     return dst;
 }
 
-bool stylize(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, uint64_t seed,
-             const OIIO::ImageBuf* labels, int bins, OIIO::ROI roi, int nthreads) {
+bool stylize(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+             uint64_t seed, const OIIO::ImageBuf* labels, int bins, OIIO::ROI roi, int nthreads) {
     roi = resolve(src, roi);
     Image rgb;
     std::vector<float> lv;
-    if (!detail::readRgb(src, roi, rgb, "stylize") || !detail::readChannel0(labels, src, roi, lv, "stylize: the labels")) {
+    if (!detail::readRgb(src, roi, rgb, "stylize") ||
+        !detail::readChannel0(labels, src, roi, lv, "stylize: the labels")) {
         dst.errorfmt("{}", src.geterror());
         return false;
     }
@@ -78,8 +84,8 @@ bool stylize(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordin
     return detail::writeRgb(dst, src, roi, out, "stylize");
 }
 
-OIIO::ImageBuf stylize(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, uint64_t seed, const OIIO::ImageBuf* labels, int bins,
-                       OIIO::ROI roi, int nthreads) {
+OIIO::ImageBuf stylize(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, uint64_t seed,
+                       const OIIO::ImageBuf* labels, int bins, OIIO::ROI roi, int nthreads) {
     OIIO::ImageBuf dst;
     stylize(dst, src, coords, seed, labels, bins, roi, nthreads);
     return dst;

@@ -11,17 +11,22 @@ namespace {
 
 using detail::resolve;
 
-bool toImage(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out) { return detail::readRgb(src, roi, out, "white balance"); }
-bool toMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<uint8_t>& out) {
+bool toImage(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out) {
+    return detail::readRgb(src, roi, out, "white balance");
+}
+bool toMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI roi,
+            std::vector<uint8_t>& out) {
     return detail::readMask(mask, src, roi, out, "white balance: the mask");
 }
 
 }  // namespace
 
-bool whiteBalance(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const Rgb& illuminant, OIIO::ROI roi, int nthreads) {
+bool whiteBalance(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const Rgb& illuminant,
+                  OIIO::ROI roi, int nthreads) {
     roi = resolve(src, roi);
     if (src.nchannels() < 3) {
-        dst.errorfmt("white balance: {} has {} channel(s); RGB is needed", src.name(), src.nchannels());
+        dst.errorfmt("white balance: {} has {} channel(s); RGB is needed", src.name(),
+                     src.nchannels());
         return false;
     }
     const Rgb g = correctionGains(illuminant);
@@ -35,14 +40,16 @@ bool whiteBalance(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const Rgb& ill
     return true;
 }
 
-OIIO::ImageBuf whiteBalance(const OIIO::ImageBuf& src, const Rgb& illuminant, OIIO::ROI roi, int nthreads) {
+OIIO::ImageBuf whiteBalance(const OIIO::ImageBuf& src, const Rgb& illuminant, OIIO::ROI roi,
+                            int nthreads) {
     OIIO::ImageBuf dst;
     whiteBalance(dst, src, illuminant, roi, nthreads);
     return dst;
 }
 
-bool estimateIlluminant(IlluminantEstimate& out, const OIIO::ImageBuf& src, const OIIO::ImageBuf* mask,
-                        BaselineMethod method, const BaselineParams& params, OIIO::ROI roi, int nthreads) {
+bool estimateIlluminant(IlluminantEstimate& out, const OIIO::ImageBuf& src,
+                        const OIIO::ImageBuf* mask, BaselineMethod method,
+                        const BaselineParams& params, OIIO::ROI roi, int nthreads) {
     roi = resolve(src, roi);
     Image img;
     std::vector<uint8_t> m;
@@ -56,9 +63,10 @@ bool estimateIlluminant(IlluminantEstimate& out, const OIIO::ImageBuf& src, cons
     return true;
 }
 
-bool estimateIlluminantOnManifold(OnManifoldEstimate& out, const OIIO::ImageBuf& src,
-                                  const std::vector<std::pair<const OnManifoldClass*, const OIIO::ImageBuf*>>& classes,
-                                  OIIO::ROI roi, int nthreads, const IlluminantPrior& prior) {
+bool estimateIlluminantOnManifold(
+    OnManifoldEstimate& out, const OIIO::ImageBuf& src,
+    const std::vector<std::pair<const OnManifoldClass*, const OIIO::ImageBuf*>>& classes,
+    OIIO::ROI roi, int nthreads, const IlluminantPrior& prior) {
     roi = resolve(src, roi);
     Image img;
     if (!toImage(src, roi, img)) return false;

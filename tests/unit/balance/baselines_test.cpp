@@ -18,7 +18,8 @@ Image greyScene(const Rgb& l, int w = 96, int h = 64, uint64_t seed = 1) {
     Rng rng(seed);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            const double g = 0.05 + 0.6 * ((x / 8 + y / 8) % 2 ? 0.8 : 0.3) + 0.05 * rng.uniformDouble();
+            const double g =
+                0.05 + 0.6 * ((x / 8 + y / 8) % 2 ? 0.8 : 0.3) + 0.05 * rng.uniformDouble();
             float* p = img.data() + 3 * (size_t(y) * size_t(w) + size_t(x));
             p[0] = float(g * l.r), p[1] = float(g * l.g), p[2] = float(g * l.b);
         }
@@ -33,14 +34,16 @@ TEST(Baselines, EveryMethodRecoversTheIlluminantOfAGreyScene) {
         const IlluminantEstimate e = estimateBaseline(img, {}, BaselineMethod(m));
         EXPECT_FALSE(e.fallback) << toString(BaselineMethod(m));
         EXPECT_LT(angularErrorDegrees(e.illuminant, kWarm), 0.5) << toString(BaselineMethod(m));
-        EXPECT_NEAR(0.2126 * e.illuminant.r + 0.7152 * e.illuminant.g + 0.0722 * e.illuminant.b, 1.0, 1e-9);
+        EXPECT_NEAR(0.2126 * e.illuminant.r + 0.7152 * e.illuminant.g + 0.0722 * e.illuminant.b,
+                    1.0, 1e-9);
     }
 }
 
 TEST(Baselines, ShadesOfGreyWithPOneIsGreyWorldAndLargePApproachesWhitePatch) {
     Image img = greyScene({1, 1, 1});
     Rng rng(4);
-    for (size_t i = 0; i < img.values().size(); ++i) img.values()[i] *= float(0.5 + rng.uniformDouble());
+    for (size_t i = 0; i < img.values().size(); ++i)
+        img.values()[i] *= float(0.5 + rng.uniformDouble());
     BaselineParams p1;
     p1.minkowski = 1;
     const Rgb sog1 = estimateBaseline(img, {}, BaselineMethod::ShadesOfGrey, p1).illuminant;
@@ -62,7 +65,8 @@ TEST(Baselines, TheMaskSelectsThePixels) {
     for (int y = 0; y < img.height(); ++y)
         for (int x = img.width() / 2; x < img.width(); ++x) {
             const size_t i = size_t(y) * size_t(img.width()) + size_t(x);
-            for (int k = 0; k < 3; ++k) img.values()[3 * i + size_t(k)] = cool.values()[3 * i + size_t(k)];
+            for (int k = 0; k < 3; ++k)
+                img.values()[3 * i + size_t(k)] = cool.values()[3 * i + size_t(k)];
             right[i] = 1;
         }
     const Rgb e = estimateBaseline(img, right, BaselineMethod::GreyWorld).illuminant;
@@ -72,13 +76,14 @@ TEST(Baselines, TheMaskSelectsThePixels) {
 TEST(Baselines, HardInputsFallBackToWhiteWithTheReason) {
     const Image img = greyScene(kWarm);
     const std::vector<uint8_t> none(size_t(img.width() * img.height()), 0);
-    Image saturated(8, 8, 3, 1.0f), black(8, 8, 3, 0.0f), nan(8, 8, 3, std::numeric_limits<float>::quiet_NaN());
+    Image saturated(8, 8, 3, 1.0f), black(8, 8, 3, 0.0f),
+        nan(8, 8, 3, std::numeric_limits<float>::quiet_NaN());
     Image flat(8, 8, 3, 0.4f);
     for (int m = 0; m < 6; ++m) {
         const BaselineMethod method = BaselineMethod(m);
         for (const IlluminantEstimate& e :
-             {estimateBaseline(img, none, method), estimateBaseline(saturated, {}, method), estimateBaseline(black, {}, method),
-              estimateBaseline(nan, {}, method)}) {
+             {estimateBaseline(img, none, method), estimateBaseline(saturated, {}, method),
+              estimateBaseline(black, {}, method), estimateBaseline(nan, {}, method)}) {
             EXPECT_TRUE(e.fallback) << toString(method);
             EXPECT_EQ(e.usedPixels, 0);
             EXPECT_DOUBLE_EQ(e.illuminant.r, 1.0);
@@ -87,7 +92,8 @@ TEST(Baselines, HardInputsFallBackToWhiteWithTheReason) {
         const IlluminantEstimate f = estimateBaseline(flat, {}, method);
         EXPECT_LT(angularErrorDegrees(f.illuminant, {1, 1, 1}), 1e-6) << toString(method);
     }
-    EXPECT_THROW(estimateBaseline(img, std::vector<uint8_t>(3, 1), BaselineMethod::GreyWorld), InputError);
+    EXPECT_THROW(estimateBaseline(img, std::vector<uint8_t>(3, 1), BaselineMethod::GreyWorld),
+                 InputError);
     EXPECT_THROW(parseBaselineMethod("gray-world"), InputError);
 }
 

@@ -11,7 +11,8 @@ namespace {
 TEST(AngularErrorStats, MatchTheirDefinitionsOnAKnownSample) {
     // 1..8: mean 4.5, median 4.5, quartiles 2.75 / 6.25 -> trimean 4.5, best 25% (1, 2) 1.5,
     // worst 25% (7, 8) 7.5. A NaN is ignored.
-    const AngularErrorStats s = summarizeAngularErrors({8, 1, 7, 2, 6, 3, 5, 4, std::numeric_limits<double>::quiet_NaN()});
+    const AngularErrorStats s =
+        summarizeAngularErrors({8, 1, 7, 2, 6, 3, 5, 4, std::numeric_limits<double>::quiet_NaN()});
     EXPECT_EQ(s.count, 8);
     EXPECT_DOUBLE_EQ(s.mean, 4.5);
     EXPECT_DOUBLE_EQ(s.median, 4.5);

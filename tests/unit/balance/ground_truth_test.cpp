@@ -29,14 +29,17 @@ double planck(double nm, double kelvin) {
 }
 
 struct Fixture {
-    SpectralSet refl = sampled({[](double) { return 1.0; }, [](double) { return 0.5; },
-                                [](double nm) { return 0.1 + 0.8 / (1 + std::exp(-(nm - 560) / 20)); },
-                                [](double nm) { return 0.9 - 0.8 / (1 + std::exp(-(nm - 500) / 25)); }});
-    SpectralSet illum = sampled({[](double nm) { return planck(nm, 2856); }, [](double nm) { return planck(nm, 6500); },
+    SpectralSet refl =
+        sampled({[](double) { return 1.0; }, [](double) { return 0.5; },
+                 [](double nm) { return 0.1 + 0.8 / (1 + std::exp(-(nm - 560) / 20)); },
+                 [](double nm) { return 0.9 - 0.8 / (1 + std::exp(-(nm - 500) / 25)); }});
+    SpectralSet illum = sampled({[](double nm) { return planck(nm, 2856); },
+                                 [](double nm) { return planck(nm, 6500); },
                                  [](double nm) { return planck(nm, 12000); }});
-    SpectralSet camera = sampled({[](double nm) { return std::exp(-0.5 * std::pow((nm - 600) / 30, 2)); },
-                                  [](double nm) { return std::exp(-0.5 * std::pow((nm - 540) / 30, 2)); },
-                                  [](double nm) { return std::exp(-0.5 * std::pow((nm - 450) / 30, 2)); }});
+    SpectralSet camera =
+        sampled({[](double nm) { return std::exp(-0.5 * std::pow((nm - 600) / 30, 2)); },
+                 [](double nm) { return std::exp(-0.5 * std::pow((nm - 540) / 30, 2)); },
+                 [](double nm) { return std::exp(-0.5 * std::pow((nm - 450) / 30, 2)); }});
 };
 
 TEST(GroundTruth, TheWhiteReflectorIsTheIlluminantAndBalancingMakesItGrey) {
@@ -69,7 +72,10 @@ TEST(GroundTruth, AComposedGreySceneGivesGreyWorldTheTrueIlluminant) {
     EXPECT_LT(angularErrorDegrees(e, s.illuminant), 0.5);
     // Coloured reflectances bias grey world (what the on-manifold assumption is for).
     const GroundTruthScene c = composeScene(cam, {2}, cam, {2, 3}, 1, p);
-    EXPECT_GT(angularErrorDegrees(estimateBaseline(c.image, c.mask, BaselineMethod::GreyWorld).illuminant, c.illuminant), 3.0);
+    EXPECT_GT(
+        angularErrorDegrees(estimateBaseline(c.image, c.mask, BaselineMethod::GreyWorld).illuminant,
+                            c.illuminant),
+        3.0);
     EXPECT_THROW(composeScene(cam, {}, cam, {0}, 0, p), InputError);
     EXPECT_THROW(composeScene(cam, {0}, cam, {0}, 7, p), InputError);
 }

@@ -17,7 +17,9 @@ std::array<double, 2> logChroma(double x, double y) {
     return {std::log(c.r / c.g), std::log(c.b / c.g)};
 }
 
-double distance(const IlluminantPrior& p, const std::array<double, 2>& q) { return std::sqrt(p.penalty(q[0], q[1]) / p.weight); }
+double distance(const IlluminantPrior& p, const std::array<double, 2>& q) {
+    return std::sqrt(p.penalty(q[0], q[1]) / p.weight);
+}
 
 TEST(IlluminantPrior, TheRec709LightLocusPassesThroughIlluminantAD65AndTheDaylights) {
     const IlluminantPrior p = lightLocusRec709(1.0);
@@ -43,9 +45,9 @@ TEST(IlluminantPrior, PenaltyIsWeightTimesSquaredDistanceToThePolyline) {
     p.weight = 4;
     p.locus = {{0, 0}, {1, 0}, {1, 1}};
     EXPECT_DOUBLE_EQ(p.penalty(0.5, 0.0), 0.0);
-    EXPECT_DOUBLE_EQ(p.penalty(0.5, 0.5), 4 * 0.25);   // above the first segment
-    EXPECT_DOUBLE_EQ(p.penalty(-1.0, 0.0), 4 * 1.0);   // beyond the first point
-    EXPECT_DOUBLE_EQ(p.penalty(1.5, 0.5), 4 * 0.25);   // beside the second segment
+    EXPECT_DOUBLE_EQ(p.penalty(0.5, 0.5), 4 * 0.25);  // above the first segment
+    EXPECT_DOUBLE_EQ(p.penalty(-1.0, 0.0), 4 * 1.0);  // beyond the first point
+    EXPECT_DOUBLE_EQ(p.penalty(1.5, 0.5), 4 * 0.25);  // beside the second segment
     IlluminantPrior off = p;
     off.weight = 0;
     EXPECT_FALSE(off.active());
@@ -56,7 +58,8 @@ TEST(IlluminantPrior, PenaltyIsWeightTimesSquaredDistanceToThePolyline) {
     bad.weight = -1;
     EXPECT_THROW(bad.validate(), InputError);
     // Whites with a non-positive or non-finite channel are skipped, not turned into NaN points.
-    const IlluminantPrior through = priorThroughWhites({{1, 1, 1}, {0, 1, 1}, {2, 1, std::numeric_limits<double>::infinity()}, {2, 1, 0.5}}, 1);
+    const IlluminantPrior through = priorThroughWhites(
+        {{1, 1, 1}, {0, 1, 1}, {2, 1, std::numeric_limits<double>::infinity()}, {2, 1, 0.5}}, 1);
     ASSERT_EQ(through.locus.size(), 2u);
     EXPECT_NEAR(through.locus[1][0], std::log(2.0), 1e-12);
 }

@@ -50,8 +50,9 @@ Image scene(const Rgb& l, std::vector<uint8_t>& mask, uint64_t seed = 3) {
         for (int x = 0; x < w; ++x) {
             const size_t i = size_t(y) * size_t(w) + size_t(x);
             const bool in = std::hypot(x - 40.0, y - 30.0) < 22;
-            Rgb c = in ? classColour(double(x) / w, 0.35 + 0.6 * double(y) / h)
-                       : Rgb{0.2 + 0.3 * rng.uniformDouble(), 0.25, 0.2 + 0.4 * rng.uniformDouble()};
+            Rgb c =
+                in ? classColour(double(x) / w, 0.35 + 0.6 * double(y) / h)
+                   : Rgb{0.2 + 0.3 * rng.uniformDouble(), 0.25, 0.2 + 0.4 * rng.uniformDouble()};
             mask[i] = in ? 1 : 0;
             const double noise = 0.005 * (rng.uniformDouble() - 0.5);
             img.values()[3 * i] = float(c.r * l.r + noise);
@@ -68,7 +69,8 @@ TEST(OnManifold, RecoversACastWhereGreyWorldIsFooledByTheClassColour) {
         const OnManifoldEstimate e = estimateOnManifold(img, {{&classTable(), mask}}, 2);
         ASSERT_FALSE(e.fallback);
         const double err = angularErrorDegrees(e.illuminant, l);
-        const double grey = angularErrorDegrees(estimateBaseline(img, mask, BaselineMethod::GreyWorld).illuminant, l);
+        const double grey = angularErrorDegrees(
+            estimateBaseline(img, mask, BaselineMethod::GreyWorld).illuminant, l);
         EXPECT_LT(err, 2.0) << l;
         EXPECT_LT(err, 0.5 * grey) << l;
         EXPECT_GT(e.confidence, 0.0);
@@ -112,7 +114,8 @@ TEST(OnManifold, HardCasesFallBackOrStayFinite) {
     // Empty mask, a mask of saturated pixels, of black pixels: fallback with a reason.
     const std::vector<uint8_t> empty(mask.size(), 0);
     EXPECT_TRUE(estimateOnManifold(img, {{&classTable(), empty}}, 2).fallback);
-    Image sat(8, 8, 3, 1.0f), black(8, 8, 3, 0.0f), nan(8, 8, 3, std::numeric_limits<float>::quiet_NaN());
+    Image sat(8, 8, 3, 1.0f), black(8, 8, 3, 0.0f),
+        nan(8, 8, 3, std::numeric_limits<float>::quiet_NaN());
     for (const Image* i : {&sat, &black, &nan}) {
         const OnManifoldEstimate e = estimateOnManifold(*i, {{&classTable(), {}}}, 2);
         EXPECT_TRUE(e.fallback);
@@ -125,16 +128,19 @@ TEST(OnManifold, HardCasesFallBackOrStayFinite) {
     Image grey(16, 16, 3, 0.4f);
     Image zero = scene({1.0, 1.0, 0.0}, mask);
     Image hdr = scene({12.0, 10.0, 8.0}, mask);
-    for (const OnManifoldEstimate& e :
-         {estimateOnManifold(img, {{&classTable(), one}}, 2), estimateOnManifold(grey, {{&classTable(), {}}}, 2),
-          estimateOnManifold(zero, {{&classTable(), mask}}, 2), estimateOnManifold(hdr, {{&classTable(), mask}}, 2)}) {
-        EXPECT_TRUE(std::isfinite(e.illuminant.r) && std::isfinite(e.illuminant.g) && std::isfinite(e.illuminant.b));
+    for (const OnManifoldEstimate& e : {estimateOnManifold(img, {{&classTable(), one}}, 2),
+                                        estimateOnManifold(grey, {{&classTable(), {}}}, 2),
+                                        estimateOnManifold(zero, {{&classTable(), mask}}, 2),
+                                        estimateOnManifold(hdr, {{&classTable(), mask}}, 2)}) {
+        EXPECT_TRUE(std::isfinite(e.illuminant.r) && std::isfinite(e.illuminant.g) &&
+                    std::isfinite(e.illuminant.b));
         EXPECT_TRUE(std::isfinite(e.cost));
         EXPECT_GE(e.confidence, 0.0);
         EXPECT_LE(e.confidence, 1.0);
     }
     EXPECT_TRUE(estimateOnManifold(img, {}, 2).fallback);
-    EXPECT_THROW(estimateOnManifold(img, {{&classTable(), std::vector<uint8_t>(5, 1)}}, 2), InputError);
+    EXPECT_THROW(estimateOnManifold(img, {{&classTable(), std::vector<uint8_t>(5, 1)}}, 2),
+                 InputError);
 }
 
 TEST(OnManifold, TwoClassesInOneImageShareTheIlluminant) {
@@ -143,7 +149,8 @@ TEST(OnManifold, TwoClassesInOneImageShareTheIlluminant) {
     const Image img = scene(l, mask);
     std::vector<uint8_t> left(mask.size(), 0), right(mask.size(), 0);
     for (size_t i = 0; i < mask.size(); ++i) (i % 80 < 40 ? left : right)[i] = mask[i];
-    const OnManifoldEstimate e = estimateOnManifold(img, {{&classTable(), left}, {&classTable(), right}}, 2);
+    const OnManifoldEstimate e =
+        estimateOnManifold(img, {{&classTable(), left}, {&classTable(), right}}, 2);
     EXPECT_LT(angularErrorDegrees(e.illuminant, l), 2.0);
 }
 

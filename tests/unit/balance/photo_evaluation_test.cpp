@@ -30,10 +30,12 @@ TEST(PhotoEvaluation, OnClassPhotographsTheManifoldBeatsGreyWorldAndEveryMethodI
             }
         photos.push_back(img), masks.push_back(mask);
     }
-    const std::vector<Rgb> casts = {{1.3, 1.0, 0.6}, {0.8, 1.0, 1.4}, {1.1, 1.0, 0.9}, {1.0, 1.0, 1.0}};
+    const std::vector<Rgb> casts = {
+        {1.3, 1.0, 0.6}, {0.8, 1.0, 1.4}, {1.1, 1.0, 0.9}, {1.0, 1.0, 1.0}};
     PhotoEvaluationParams p;
     p.castsPerPhoto = 3;
-    const Evaluation ev = evaluateOnPhotographs({photos[0], photos[1], photos[2]}, masks, m, casts, p, 2);
+    const Evaluation ev =
+        evaluateOnPhotographs({photos[0], photos[1], photos[2]}, masks, m, casts, p, 2);
     ASSERT_EQ(ev.methods.size(), evaluatedMethods().size());
     EXPECT_EQ(ev.scenes, 9);
     double onManifold = 0, greyMask = 0;
@@ -43,9 +45,11 @@ TEST(PhotoEvaluation, OnClassPhotographsTheManifoldBeatsGreyWorldAndEveryMethodI
         if (e.method == "on-manifold") onManifold = e.stats.median;
         if (e.method == "grey-world (mask)") greyMask = e.stats.median;
     }
-    EXPECT_LT(onManifold, 0.5 * greyMask) << "on-manifold " << onManifold << " grey world (mask) " << greyMask;
+    EXPECT_LT(onManifold, 0.5 * greyMask)
+        << "on-manifold " << onManifold << " grey world (mask) " << greyMask;
     // The same seed, the same casts and errors.
-    const Evaluation again = evaluateOnPhotographs({photos[0], photos[1], photos[2]}, masks, m, casts, p, 1);
+    const Evaluation again =
+        evaluateOnPhotographs({photos[0], photos[1], photos[2]}, masks, m, casts, p, 1);
     EXPECT_EQ(again.methods[0].errors, ev.methods[0].errors);
     EXPECT_THROW(evaluateOnPhotographs({photos[0]}, masks, m, casts, p), InputError);
     EXPECT_THROW(evaluateOnPhotographs({photos[0]}, {masks[0]}, m, {{0, 1, 1}}, p), InputError);

@@ -14,8 +14,8 @@ namespace {
 const Xyz kIlluminantA = xyzFromChromaticity(0.44757, 0.40745);
 
 TEST(Adaptation, MapsTheSourceWhiteOntoTheDestinationWhite) {
-    for (auto m : {AdaptationMethod::XyzScaling, AdaptationMethod::VonKries,
-                   AdaptationMethod::Bradford}) {
+    for (auto m :
+         {AdaptationMethod::XyzScaling, AdaptationMethod::VonKries, AdaptationMethod::Bradford}) {
         const Xyz w = adapt(kIlluminantA, m, kIlluminantA, whiteD65());
         EXPECT_NEAR(w.x, whiteD65().x, 1e-12);
         EXPECT_NEAR(w.y, whiteD65().y, 1e-12);
@@ -45,8 +45,7 @@ TEST(Adaptation, IdentityWhenWhitesAgreeAndInverseWhenSwapped) {
 
 TEST(Adaptation, RejectsDegenerateWhites) {
     EXPECT_THROW(adaptationMatrix(AdaptationMethod::Bradford, {0, 0, 0}, whiteD65()), InputError);
-    EXPECT_THROW(adaptationMatrix(AdaptationMethod::Bradford, whiteD65(), {NAN, 1, 1}),
-                 InputError);
+    EXPECT_THROW(adaptationMatrix(AdaptationMethod::Bradford, whiteD65(), {NAN, 1, 1}), InputError);
 }
 
 TEST(VonKriesRgb, DividesOutTheIlluminant) {

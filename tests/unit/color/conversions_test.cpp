@@ -77,10 +77,18 @@ TEST(Conversions, RoundTripsToOneInAMillionOverADenseGridIncludingOutOfGamutAndH
                 const Rgb viaLab = labToLinearRgb(linearRgbToLab(c));
                 const Rgb viaSrgb = srgbDecode(srgbEncode(c));
                 const Rgb labFromSrgb = labToSrgb(srgbToLab(c));
-                for (auto [x, y] : {std::pair{viaXyz.r, r}, {viaXyz.g, g}, {viaXyz.b, b},
-                                    {viaLab.r, r}, {viaLab.g, g}, {viaLab.b, b},
-                                    {viaSrgb.r, r}, {viaSrgb.g, g}, {viaSrgb.b, b},
-                                    {labFromSrgb.r, r}, {labFromSrgb.g, g}, {labFromSrgb.b, b}}) {
+                for (auto [x, y] : {std::pair{viaXyz.r, r},
+                                    {viaXyz.g, g},
+                                    {viaXyz.b, b},
+                                    {viaLab.r, r},
+                                    {viaLab.g, g},
+                                    {viaLab.b, b},
+                                    {viaSrgb.r, r},
+                                    {viaSrgb.g, g},
+                                    {viaSrgb.b, b},
+                                    {labFromSrgb.r, r},
+                                    {labFromSrgb.g, g},
+                                    {labFromSrgb.b, b}}) {
                     expectClose(x, y, 1e-6, "round trip", r);
                 }
                 ++tested;
@@ -98,7 +106,8 @@ TEST(Conversions, RoundTripsToOneInAMillionOverADenseGridIncludingOutOfGamutAndH
 }
 
 TEST(Conversions, NearTheBreakPointsTheRoundTripIsContinuous) {
-    for (double v = 0.0030; v < 0.0033; v += 1e-7) expectClose(srgbDecode(srgbEncode(v)), v, 1e-9, "sRGB break", v);
+    for (double v = 0.0030; v < 0.0033; v += 1e-7)
+        expectClose(srgbDecode(srgbEncode(v)), v, 1e-9, "sRGB break", v);
     // Around the Lab break Y/Yn = 216/24389.
     for (double y = 0.0088; y < 0.0090; y += 1e-7) {
         const Xyz c{y, y, y};

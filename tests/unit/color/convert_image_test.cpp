@@ -81,7 +81,8 @@ TEST(DeltaEMap, ZeroForIdenticalAndMatchesScalarOtherwise) {
     ASSERT_EQ(map.channels(), 1);
     const float* p = a.pixel(3, 4);
     const float* q = b.pixel(3, 4);
-    const double e = deltaE2000(linearRgbToLab({p[0], p[1], p[2]}), linearRgbToLab({q[0], q[1], q[2]}));
+    const double e =
+        deltaE2000(linearRgbToLab({p[0], p[1], p[2]}), linearRgbToLab({q[0], q[1], q[2]}));
     EXPECT_NEAR(map.at(3, 4, 0), e, 1e-3);
     const DeltaEStats s = summarizeDeltaE(map);
     EXPECT_GT(s.mean, 0);

@@ -11,7 +11,6 @@
 namespace appear {
 namespace {
 
-
 TEST(DeltaE2000, MatchesSharmaWuDalalTableToTheFourPublishedDecimals) {
     int pair = 1;
     for (const Ciede2000TestPair& p : sharma2005TestPairs()) {
@@ -39,17 +38,18 @@ TEST(DeltaE2000, HueDiscontinuityIsBoundedAsThePaperDescribes) {
 }
 
 TEST(DeltaE2000, IsFiniteOnAchromaticAndExtremeInputs) {
-    const Lab extremes[] = {{0, 0, 0}, {100, 0, 0}, {50, 0, 1e-12}, {50, -1e-12, 0},
+    const Lab extremes[] = {{0, 0, 0},        {100, 0, 0}, {50, 0, 1e-12}, {50, -1e-12, 0},
                             {1e3, 300, -300}, {-10, 0, 0}, {50, 128, 128}};
     for (const Lab& a : extremes)
         for (const Lab& b : extremes) EXPECT_TRUE(std::isfinite(deltaE2000(a, b)));
 }
 
-TEST(DeltaE76, IsEuclidean) { EXPECT_DOUBLE_EQ(deltaE76({50, 0, 0}, {53, 4, 0}), 5.0); }
+TEST(DeltaE76, IsEuclidean) {
+    EXPECT_DOUBLE_EQ(deltaE76({50, 0, 0}, {53, 4, 0}), 5.0);
+}
 
 }  // namespace
 }  // namespace appear
-
 
 namespace appear {
 namespace {
@@ -59,11 +59,13 @@ TEST(DeltaE2000Fast, StaysWithinTwoThousandthsOfTheReference) {
     double worst = 0;
     auto check = [&](const Lab& x, const Lab& y) {
         const double ref = deltaE2000(x, y);
-        const double fast = deltaE2000Fast(float(x.L), float(x.a), float(x.b), float(y.L), float(y.a), float(y.b));
+        const double fast =
+            deltaE2000Fast(float(x.L), float(x.a), float(x.b), float(y.L), float(y.a), float(y.b));
         worst = std::max(worst, std::abs(ref - fast));
     };
     for (int i = 0; i < 200000; ++i) {
-        const Lab x{100 * rng.uniformDouble(), 256 * rng.uniformDouble() - 128, 256 * rng.uniformDouble() - 128};
+        const Lab x{100 * rng.uniformDouble(), 256 * rng.uniformDouble() - 128,
+                    256 * rng.uniformDouble() - 128};
         // Near pairs (what a best-matching-unit search compares) and far pairs.
         const double r = i % 2 ? 5.0 : 100.0;
         const Lab y{x.L + r * (rng.uniformDouble() - 0.5), x.a + r * (rng.uniformDouble() - 0.5),

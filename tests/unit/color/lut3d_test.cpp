@@ -55,8 +55,8 @@ TEST(Lut3D, ErrorShrinksQuadraticallyWithSizeOnASmoothCurve) {
                 const Rgb c{0.1 + 0.9 * rng.uniformDouble(), 0.1 + 0.9 * rng.uniformDouble(),
                             0.1 + 0.9 * rng.uniformDouble()};
                 const Rgb o = lut.apply(c, interp), e = curve(c);
-                maxErr = std::max({maxErr, std::fabs(o.r - e.r), std::fabs(o.g - e.g),
-                                   std::fabs(o.b - e.b)});
+                maxErr = std::max(
+                    {maxErr, std::fabs(o.r - e.r), std::fabs(o.g - e.g), std::fabs(o.b - e.b)});
             }
             EXPECT_LT(maxErr, prev / 3.0) << "size " << size;  // ~4x per doubling
             prev = maxErr;

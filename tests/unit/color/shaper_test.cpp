@@ -30,7 +30,7 @@ TEST(Shaper, WithoutHighlightsItIsPlainLightness) {
     s.stops = 0;
     s.sdrFraction = 1;
     s.validate();
-    EXPECT_NEAR(s.encode(0.18), 0.4949610, 1e-6);  // L*(0.18) = 49.496
+    EXPECT_NEAR(s.encode(0.18), 0.4949610, 1e-6);                       // L*(0.18) = 49.496
     EXPECT_NEAR(s.encode(0.001), 24389.0 / 27.0 * 0.001 / 100, 1e-12);  // the linear toe
     EXPECT_DOUBLE_EQ(s.encode(2.0), 1.0);
 }

@@ -14,7 +14,8 @@ namespace {
 
 Manifold curve(int dim = 1) {
     Histogram3 h(SourceSpace::Lab, 16);
-    for (const auto& s : syntheticColours(SyntheticShape::Helix, 4000, true, 5)) h.add(toSourceSpace(SourceSpace::Lab, s.rgb));
+    for (const auto& s : syntheticColours(SyntheticShape::Helix, 4000, true, 5))
+        h.add(toSourceSpace(SourceSpace::Lab, s.rgb));
     ReductionParams p;
     p.method = ReductionMethod::Som;
     p.dim = dim;
@@ -35,7 +36,8 @@ TEST(ChromaFile, RoundTripsCodesRangesLightnessAndAlpha) {
             files::ChromaFile f;
             f.manifold = curve(dim);
             ChromaBits bits;
-            bits.lightness = lightness, bits.t[0] = 5, bits.t[1] = dim == 2 ? 3 : 0, bits.residual[0] = 7, bits.residual[1] = dim == 2 ? 2 : 1;
+            bits.lightness = lightness, bits.t[0] = 5, bits.t[1] = dim == 2 ? 3 : 0,
+            bits.residual[0] = 7, bits.residual[1] = dim == 2 ? 2 : 1;
             f.codes = encodeChroma(photo(37, 23), ChromaCoordinates(f.manifold), bits, {}, 1);
             for (int i = 0; i < 37 * 23; ++i) f.alpha.push_back(uint8_t(i * 7));
             const std::string bytes = files::encodeChromaFile(f);
@@ -57,7 +59,8 @@ TEST(ChromaFile, RoundTripsCodesRangesLightnessAndAlpha) {
 // Rewrites the version field and the checksum, as an older writer would have written the file.
 std::string withVersion(std::string bytes, char version) {
     bytes[8] = version;
-    const uint32_t crc = uint32_t(crc32(0, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size() - 4)));
+    const uint32_t crc =
+        uint32_t(crc32(0, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size() - 4)));
     for (int b = 0; b < 4; ++b) bytes[bytes.size() - 4 + size_t(b)] = char((crc >> (8 * b)) & 0xff);
     return bytes;
 }
@@ -66,7 +69,8 @@ bool refusedFor(const std::string& bytes, const std::string& reason) {
     try {
         (void)files::decodeChromaFile(bytes, "x.apc");
     } catch (const InputError& e) {
-        return std::string(e.what()).find(reason) != std::string::npos && std::string(e.what()).find("x.apc") == 0;
+        return std::string(e.what()).find(reason) != std::string::npos &&
+               std::string(e.what()).find("x.apc") == 0;
     }
     return false;
 }
@@ -78,7 +82,8 @@ TEST(ChromaFile, TrainedCodebooksRoundTripAndDecodeTheSameImage) {
     ChromaBits bits;
     bits.t[0] = 4, bits.residual[0] = 3, bits.residual[1] = 1;
     const Image train = photo(40, 30), img = photo(21, 13);
-    const ConditionalCodebooks cb = fitChromaCodebooks({train.view()}, {std::span<const uint8_t>{}}, coords, bits, 1);
+    const ConditionalCodebooks cb =
+        fitChromaCodebooks({train.view()}, {std::span<const uint8_t>{}}, coords, bits, 1);
     f.codes = encodeChromaTrained(img, coords, bits, cb, 1);
     const std::string bytes = files::encodeChromaFile(f);
     const files::ChromaFile back = files::decodeChromaFile(bytes);
@@ -86,16 +91,19 @@ TEST(ChromaFile, TrainedCodebooksRoundTripAndDecodeTheSameImage) {
     EXPECT_EQ(back.codes.codebooks.first.levels(), cb.first.levels());
     for (int g = 0; g < 3; ++g) {
         ASSERT_EQ(back.codes.codebooks.given[g].size(), cb.given[g].size()) << g;
-        for (size_t k = 0; k < cb.given[g].size(); ++k) EXPECT_EQ(back.codes.codebooks.given[g][k].levels(), cb.given[g][k].levels());
+        for (size_t k = 0; k < cb.given[g].size(); ++k)
+            EXPECT_EQ(back.codes.codebooks.given[g][k].levels(), cb.given[g][k].levels());
     }
     const Image a = decodeChroma(f.codes, coords, 1), b = decodeChroma(back.codes, coords, 1);
-    EXPECT_EQ(std::vector<float>(a.values().begin(), a.values().end()), std::vector<float>(b.values().begin(), b.values().end()));
+    EXPECT_EQ(std::vector<float>(a.values().begin(), a.values().end()),
+              std::vector<float>(b.values().begin(), b.values().end()));
     EXPECT_EQ(files::encodeChromaFile(back), bytes);
     // A version 1 file has no codebooks: the flag is refused there, and a plain file still reads.
     EXPECT_TRUE(refusedFor(withVersion(bytes, 1), "unknown flags"));
     files::ChromaFile plain = f;
     plain.codes = encodeChroma(img, coords, bits, {}, 1);
-    EXPECT_NO_THROW((void)files::decodeChromaFile(withVersion(files::encodeChromaFile(plain), 1), "old.apc"));
+    EXPECT_NO_THROW(
+        (void)files::decodeChromaFile(withVersion(files::encodeChromaFile(plain), 1), "old.apc"));
     // The reader builds each codebook through ScalarCodebook, which refuses levels that do not
     // ascend; codebooks that do not match the bits are refused on writing.
     files::ChromaFile bad = f;
@@ -115,7 +123,8 @@ TEST(ChromaFile, DamageIsRefusedWithTheReason) {
         try {
             (void)files::decodeChromaFile(bytes, "x.apc");
         } catch (const InputError& e) {
-            return std::string(e.what()).find(reason) != std::string::npos && std::string(e.what()).find("x.apc") == 0;
+            return std::string(e.what()).find(reason) != std::string::npos &&
+                   std::string(e.what()).find("x.apc") == 0;
         }
         return false;
     };

@@ -16,7 +16,8 @@ namespace {
 
 Manifold sample(int dim, ReductionMethod method = ReductionMethod::Som) {
     Histogram3 h(SourceSpace::Lab, 16);
-    for (const auto& s : syntheticColours(SyntheticShape::Helix, 5000, true, 2)) h.add(toSourceSpace(SourceSpace::Lab, s.rgb));
+    for (const auto& s : syntheticColours(SyntheticShape::Helix, 5000, true, 2))
+        h.add(toSourceSpace(SourceSpace::Lab, s.rgb));
     ReductionParams p;
     p.method = method;
     p.dim = dim;
@@ -31,7 +32,8 @@ Manifold sample(int dim, ReductionMethod method = ReductionMethod::Som) {
 
 TEST(CmfFormat, RoundTripsBitForBitAndStaysSmall) {
     for (int dim : {1, 2})
-        for (ReductionMethod method : {ReductionMethod::Pca, ReductionMethod::Mds, ReductionMethod::Som}) {
+        for (ReductionMethod method :
+             {ReductionMethod::Pca, ReductionMethod::Mds, ReductionMethod::Som}) {
             const Manifold m = sample(dim, method);
             const std::string bytes = files::encodeCmf(m);
             const Manifold back = files::decodeCmf(bytes);
@@ -45,7 +47,8 @@ TEST(CmfFormat, RoundTripsBitForBitAndStaysSmall) {
 TEST(CmfFormat, EveryTruncationAndEverySingleByteFlipIsRejectedWithAMessage) {
     const std::string bytes = files::encodeCmf(sample(1));
     for (size_t n = 0; n < bytes.size(); ++n)
-        EXPECT_THROW(files::decodeCmf(bytes.substr(0, n), "t.cmf"), InputError) << "truncated at " << n;
+        EXPECT_THROW(files::decodeCmf(bytes.substr(0, n), "t.cmf"), InputError)
+            << "truncated at " << n;
     for (size_t i = 0; i < bytes.size(); ++i) {
         std::string bad = bytes;
         bad[i] = char(bad[i] ^ 0x20);
@@ -91,7 +94,9 @@ TEST(HistogramFile, RoundTripsExactlyAndRejectsMalformed) {
     files::HistogramFile f;
     f.histogram = Histogram3(SourceSpace::SrgbEncoded, 16);
     Rng rng(4);
-    for (int i = 0; i < 10000; ++i) f.histogram.add({rng.uniformDouble(), rng.uniformDouble(), rng.uniformDouble()}, 0.1 + rng.uniformDouble());
+    for (int i = 0; i < 10000; ++i)
+        f.histogram.add({rng.uniformDouble(), rng.uniformDouble(), rng.uniformDouble()},
+                        0.1 + rng.uniformDouble());
     f.histogram.add({2, 0, 0});
     f.inputs = {"a.png", "b.png"};
     f.images = 2;
@@ -102,12 +107,15 @@ TEST(HistogramFile, RoundTripsExactlyAndRejectsMalformed) {
     EXPECT_EQ(back.histogram.outOfRangeWeight(), f.histogram.outOfRangeWeight());
     EXPECT_EQ(back.inputs, f.inputs);
     EXPECT_EQ(back.settings, f.settings);
-    for (const char* bad : {"", "{}", "[1,2]", "{\"format\":\"appear-histogram\",\"version\":9}",
-                            "{\"format\":\"appear-histogram\",\"version\":1,\"space\":\"lab\",\"bins\":7}",
-                            "{\"format\":\"appear-histogram\",\"version\":1,\"space\":\"lab\",\"bins\":16,\"out_of_range\":0,"
-                            "\"images\":1,\"settings\":\"\",\"inputs\":[],\"cells\":[[99999,1,0,0,0]]}",
-                            "{\"format\":\"appear-histogram\",\"version\":1,\"space\":\"lab\",\"bins\":16,\"out_of_range\":0,"
-                            "\"images\":1,\"settings\":\"\",\"inputs\":[],\"cells\":[[1,-1,0,0,0]]}"})
+    for (const char* bad :
+         {"", "{}", "[1,2]", "{\"format\":\"appear-histogram\",\"version\":9}",
+          "{\"format\":\"appear-histogram\",\"version\":1,\"space\":\"lab\",\"bins\":7}",
+          "{\"format\":\"appear-histogram\",\"version\":1,\"space\":\"lab\",\"bins\":16,\"out_of_"
+          "range\":0,"
+          "\"images\":1,\"settings\":\"\",\"inputs\":[],\"cells\":[[99999,1,0,0,0]]}",
+          "{\"format\":\"appear-histogram\",\"version\":1,\"space\":\"lab\",\"bins\":16,\"out_of_"
+          "range\":0,"
+          "\"images\":1,\"settings\":\"\",\"inputs\":[],\"cells\":[[1,-1,0,0,0]]}"})
         EXPECT_THROW(files::decodeHistogram(bad, "h.cmh"), InputError) << bad;
 }
 

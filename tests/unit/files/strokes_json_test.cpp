@@ -23,7 +23,8 @@ std::string refusal(const std::string& text) {
 TEST(StrokesJson, ReadsColoursWidthsOpacityAndPoints) {
     const auto s = files::parseStrokesJson(R"({"strokes": [
         {"colour": "#ff8000", "width": 12, "points": [[40, 60], [80, 64.5]]},
-        {"colour": [0.2, 0.6, 0.2], "width": 6, "opacity": 0.8, "points": [[30, 90]]}]})", "s.json");
+        {"colour": [0.2, 0.6, 0.2], "width": 6, "opacity": 0.8, "points": [[30, 90]]}]})",
+                                           "s.json");
     ASSERT_EQ(s.size(), 2u);
     EXPECT_FLOAT_EQ(s[0].rgba[0], 1.0f);
     EXPECT_NEAR(s[0].rgba[1], srgbDecode(128.0 / 255), 1e-6);  // linear, decoded from sRGB
@@ -44,16 +45,35 @@ TEST(StrokesJson, EveryMistakeIsNamedWithTheFileAndTheStroke) {
     EXPECT_NE(refusal("{").find("s.json: not JSON"), std::string::npos);
     EXPECT_NE(refusal("[]").find("expected {\"strokes\""), std::string::npos);
     EXPECT_NE(refusal(R"({"strokes": []})").find("no strokes"), std::string::npos);
-    const std::string one = R"({"strokes": [{"colour": "#ff8000", "width": 3, "points": [[1, 2]]}, )";
-    EXPECT_NE(refusal(one + R"({"colour": "#ff80", "width": 3, "points": [[1, 2]]}]})").find("stroke 2: \"colour\""), std::string::npos);
-    EXPECT_NE(refusal(one + R"({"colour": [1, 2, 0], "width": 3, "points": [[1, 2]]}]})").find("stroke 2: \"colour\""), std::string::npos);
-    EXPECT_NE(refusal(one + R"({"colour": "#zz8000", "width": 3, "points": [[1, 2]]}]})").find("\"colour\""), std::string::npos);
-    EXPECT_NE(refusal(one + R"({"colour": "#ff8000", "width": 0, "points": [[1, 2]]}]})").find("\"width\""), std::string::npos);
-    EXPECT_NE(refusal(one + R"({"colour": "#ff8000", "points": [[1, 2]]}]})").find("\"width\""), std::string::npos);
-    EXPECT_NE(refusal(one + R"({"colour": "#ff8000", "width": 3, "opacity": 2, "points": [[1, 2]]}]})").find("\"opacity\""), std::string::npos);
-    EXPECT_NE(refusal(one + R"({"colour": "#ff8000", "width": 3, "points": []}]})").find("\"points\""), std::string::npos);
-    EXPECT_NE(refusal(one + R"({"colour": "#ff8000", "width": 3, "points": [[1]]}]})").find("[x, y]"), std::string::npos);
-    EXPECT_NE(refusal(one + R"({"colour": "#ff8000", "width": 3, "points": [["a", 2]]}]})").find("[x, y]"), std::string::npos);
+    const std::string one =
+        R"({"strokes": [{"colour": "#ff8000", "width": 3, "points": [[1, 2]]}, )";
+    EXPECT_NE(refusal(one + R"({"colour": "#ff80", "width": 3, "points": [[1, 2]]}]})")
+                  .find("stroke 2: \"colour\""),
+              std::string::npos);
+    EXPECT_NE(refusal(one + R"({"colour": [1, 2, 0], "width": 3, "points": [[1, 2]]}]})")
+                  .find("stroke 2: \"colour\""),
+              std::string::npos);
+    EXPECT_NE(refusal(one + R"({"colour": "#zz8000", "width": 3, "points": [[1, 2]]}]})")
+                  .find("\"colour\""),
+              std::string::npos);
+    EXPECT_NE(refusal(one + R"({"colour": "#ff8000", "width": 0, "points": [[1, 2]]}]})")
+                  .find("\"width\""),
+              std::string::npos);
+    EXPECT_NE(refusal(one + R"({"colour": "#ff8000", "points": [[1, 2]]}]})").find("\"width\""),
+              std::string::npos);
+    EXPECT_NE(
+        refusal(one + R"({"colour": "#ff8000", "width": 3, "opacity": 2, "points": [[1, 2]]}]})")
+            .find("\"opacity\""),
+        std::string::npos);
+    EXPECT_NE(
+        refusal(one + R"({"colour": "#ff8000", "width": 3, "points": []}]})").find("\"points\""),
+        std::string::npos);
+    EXPECT_NE(
+        refusal(one + R"({"colour": "#ff8000", "width": 3, "points": [[1]]}]})").find("[x, y]"),
+        std::string::npos);
+    EXPECT_NE(refusal(one + R"({"colour": "#ff8000", "width": 3, "points": [["a", 2]]}]})")
+                  .find("[x, y]"),
+              std::string::npos);
     EXPECT_NE(refusal(one + R"(7]})").find("stroke 2 is not an object"), std::string::npos);
     EXPECT_THROW(files::readStrokesJson("/nonexistent/strokes.json"), InputError);
 }

@@ -40,7 +40,8 @@ bool refused(const std::string& bytes, const std::string& reason) {
     try {
         (void)files::decodeSubspaceFile(bytes, "x.subspace");
     } catch (const InputError& e) {
-        return std::string(e.what()).find(reason) != std::string::npos && std::string(e.what()).find("x.subspace") == 0;
+        return std::string(e.what()).find(reason) != std::string::npos &&
+               std::string(e.what()).find("x.subspace") == 0;
     }
     return false;
 }
@@ -101,15 +102,19 @@ files::SubspaceFile withTraining() {
         Image c(16, 16, 4);
         for (int y = 0; y < 16; ++y)
             for (int x = 0; x < 16; ++x)
-                for (int k = 0; k < 4; ++k) c.at(x, y, k) = float(0.5 + 0.45 * std::sin(0.3 * x + 0.2 * y + k + i));
+                for (int k = 0; k < 4; ++k)
+                    c.at(x, y, k) = float(0.5 + 0.45 * std::sin(0.3 * x + 0.2 * y + k + i));
         t.canvases.push_back(std::move(c));
     }
-    const std::vector<std::vector<double>> d = {{0, 1, 1, 1}, {1, 0, 3, 3}, {1, 3, 0, 3}, {1, 3, 3, 0}};
+    const std::vector<std::vector<double>> d = {
+        {0, 1, 1, 1}, {1, 0, 3, 3}, {1, 3, 0, 3}, {1, 3, 3, 0}};
     t.alignment.graph = buildAlignmentGraph(d, 0.1);
     for (int i = 0; i < 4; ++i) {
         Flow b(16, 16), fw(16, 16);
         for (int y = 0; y < 16; ++y)
-            for (int x = 0; x < 16; ++x) b.set(x, y, float(0.1 * i * x), float(0.05 * y)), fw.set(x, y, float(-0.1 * i * x), 0.5f);
+            for (int x = 0; x < 16; ++x)
+                b.set(x, y, float(0.1 * i * x), float(0.05 * y)),
+                    fw.set(x, y, float(-0.1 * i * x), 0.5f);
         t.alignment.backward.push_back(b), t.alignment.forward.push_back(fw);
     }
     t.alignment.ssim = f.record.ssim, t.alignment.kept = f.record.kept;
@@ -118,11 +123,13 @@ files::SubspaceFile withTraining() {
 
 TEST(SubspaceFile, TheTrainingSetRoundTripsWithinItsDocumentedPrecision) {
     const files::SubspaceFile f = withTraining();
-    const files::SubspaceFile g = files::decodeSubspaceFile(files::encodeSubspaceFile(f), "t.subspace");
+    const files::SubspaceFile g =
+        files::decodeSubspaceFile(files::encodeSubspaceFile(f), "t.subspace");
     ASSERT_EQ(g.training.canvases.size(), 4u);
     for (size_t i = 0; i < 4; ++i) {
         for (size_t v = 0; v < f.training.canvases[i].values().size(); ++v) {
-            const float a = f.training.canvases[i].values()[v], b = g.training.canvases[i].values()[v];
+            const float a = f.training.canvases[i].values()[v],
+                        b = g.training.canvases[i].values()[v];
             // 8 bits: colour sRGB-encoded (a step is at most 1/255 of the encoding), alpha linear.
             EXPECT_NEAR(srgbEncodeF(b), srgbEncodeF(a), v % 4 < 3 ? 0.5f / 255 + 1e-5f : 1.0f);
             if (v % 4 == 3) {
@@ -130,8 +137,12 @@ TEST(SubspaceFile, TheTrainingSetRoundTripsWithinItsDocumentedPrecision) {
             }
         }
         // Smooth flows survive the reduced grid (here the canvas itself, 16 < 64) exactly enough.
-        EXPECT_LT(meanEndPointError(g.training.alignment.backward[i], f.training.alignment.backward[i]), 0.01);
-        EXPECT_LT(meanEndPointError(g.training.alignment.forward[i], f.training.alignment.forward[i]), 0.01);
+        EXPECT_LT(
+            meanEndPointError(g.training.alignment.backward[i], f.training.alignment.backward[i]),
+            0.01);
+        EXPECT_LT(
+            meanEndPointError(g.training.alignment.forward[i], f.training.alignment.forward[i]),
+            0.01);
     }
     EXPECT_EQ(g.training.alignment.graph.reference, 0);
     EXPECT_EQ(g.training.alignment.graph.parent, f.training.alignment.graph.parent);
@@ -142,7 +153,8 @@ TEST(SubspaceFile, TheTrainingSetRoundTripsWithinItsDocumentedPrecision) {
 TEST(SubspaceFile, VersionOneFilesAreStillRead) {
     std::string v1 = files::encodeSubspaceFile(sample());
     v1[8] = 1;
-    const uint32_t crc = uint32_t(crc32(0, reinterpret_cast<const Bytef*>(v1.data()), uInt(v1.size() - 4)));
+    const uint32_t crc =
+        uint32_t(crc32(0, reinterpret_cast<const Bytef*>(v1.data()), uInt(v1.size() - 4)));
     for (int b = 0; b < 4; ++b) v1[v1.size() - 4 + size_t(b)] = char((crc >> (8 * b)) & 0xff);
     const files::SubspaceFile g = files::decodeSubspaceFile(v1, "old.subspace");
     EXPECT_TRUE(g.training.empty());

@@ -15,7 +15,8 @@ TEST(Components, LabelsRegionsOfEqualValue) {
     // 0 1 1 0
     // 2 2 0 0   -> with 4-connectivity: {0s top-left}, {1s}, {2s}, {0s bottom-right + right}
     const int v[12] = {0, 0, 1, 1, 0, 1, 1, 0, 2, 2, 0, 0};
-    const Components c = connectedComponents(4, 3, [&](int64_t a, int64_t b) { return v[a] == v[b]; });
+    const Components c =
+        connectedComponents(4, 3, [&](int64_t a, int64_t b) { return v[a] == v[b]; });
     EXPECT_EQ(c.count, 4);
     EXPECT_EQ(c.labels[0], 0);
     EXPECT_EQ(c.labels[2], 1);
@@ -36,8 +37,8 @@ TEST(Components, EightConnectivityJoinsDiagonals) {
 
 TEST(Components, ExcludedPixelsGetMinusOne) {
     ComponentLabeler labeler(3, 1);
-    const Components c = labeler.label([](int64_t i) { return i != 1; },
-                                       [](int64_t, int64_t) { return true; });
+    const Components c =
+        labeler.label([](int64_t i) { return i != 1; }, [](int64_t, int64_t) { return true; });
     EXPECT_EQ(c.count, 2);
     EXPECT_EQ(c.labels[1], -1);
 }
@@ -49,7 +50,8 @@ TEST(Components, ASnakeIsOneComponent) {
     for (int y = 0; y < h; y += 2)
         for (int x = 0; x < w; ++x) v[size_t(y * w + x)] = 1;
     for (int y = 1; y < h; y += 2) v[size_t(y * w + ((y / 2) % 2 ? 0 : w - 1))] = 1;
-    const Components c = connectedComponents(w, h, [&](int64_t a, int64_t b) { return v[size_t(a)] == v[size_t(b)]; });
+    const Components c = connectedComponents(
+        w, h, [&](int64_t a, int64_t b) { return v[size_t(a)] == v[size_t(b)]; });
     EXPECT_EQ(c.labels[0], c.labels[size_t((h - 2) * w)]);
 }
 
@@ -59,7 +61,9 @@ Image noisy(int w, int h, double sigma, uint64_t seed, const Image* base = nullp
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
             for (int c = 0; c < 3; ++c) {
-                const float b = base ? base->at(x, y, c) : float(0.5 + 0.3 * std::sin(x * 0.2 + c) * std::cos(y * 0.15));
+                const float b = base
+                                    ? base->at(x, y, c)
+                                    : float(0.5 + 0.3 * std::sin(x * 0.2 + c) * std::cos(y * 0.15));
                 img.at(x, y, c) = b + float(sigma * rng.normal());
             }
     return img;

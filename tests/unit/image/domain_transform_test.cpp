@@ -9,7 +9,8 @@ TEST(DomainTransform, KeepsConstantsAndStopsAtEdges) {
     Image flat(w, h, 1, 0.5f), guide(w, h, 3, 0.2f), step(w, h, 1, 0.0f);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            if (x >= 32) guide.at(x, y, 0) = guide.at(x, y, 1) = guide.at(x, y, 2) = 0.9f;  // an edge
+            if (x >= 32)
+                guide.at(x, y, 0) = guide.at(x, y, 1) = guide.at(x, y, 2) = 0.9f;  // an edge
             if (x < 4) step.at(x, y, 0) = 1.0f;
         }
     const Image f = domainTransformFilter(flat.view(), guide.view());

@@ -17,10 +17,11 @@ TEST(DrawPolyline, CoversItsWidthAntialiasedAndNoMore) {
     const float red[4] = {1, 0, 0, 1};
     const Point2 line[2] = {{5, 10}, {35, 10}};
     drawPolyline(img.view(), line, 4, red);
-    EXPECT_FLOAT_EQ(img.at(20, 9, 3), 1.0f);   // centre 9.5: 0.5 from the line
+    EXPECT_FLOAT_EQ(img.at(20, 9, 3), 1.0f);  // centre 9.5: 0.5 from the line
     EXPECT_FLOAT_EQ(img.at(20, 9, 0), 1.0f);
-    EXPECT_FLOAT_EQ(img.at(20, 7, 3), 0.0f);   // centre 7.5: 2.5 from the line, width/2 + 0.5 = 2.5
-    EXPECT_NEAR(img.at(20, 8, 3), 1.0f, 1e-6); // 1.5 from the line: fully inside the 2-pixel half width
+    EXPECT_FLOAT_EQ(img.at(20, 7, 3), 0.0f);  // centre 7.5: 2.5 from the line, width/2 + 0.5 = 2.5
+    EXPECT_NEAR(img.at(20, 8, 3), 1.0f,
+                1e-6);  // 1.5 from the line: fully inside the 2-pixel half width
     EXPECT_FLOAT_EQ(img.at(20, 2, 3), 0.0f);
     EXPECT_FLOAT_EQ(img.at(38, 10, 3), 0.0f);  // past the round cap
     EXPECT_GT(img.at(36, 10, 3), 0.0f);        // within it

@@ -48,7 +48,8 @@ TEST(GaussianBlur, ImpulseResponseHasTheRequestedVariance) {
     // discrete kernel's own second moment, and with sigma^2 loosely.
     const auto k = gaussianKernel(sigma);
     double kernelVar = 0;
-    for (size_t i = 0; i < k.size(); ++i) kernelVar += double(k[i]) * std::pow(double(i) - double(k.size() / 2), 2);
+    for (size_t i = 0; i < k.size(); ++i)
+        kernelVar += double(k[i]) * std::pow(double(i) - double(k.size() / 2), 2);
     EXPECT_NEAR(var, kernelVar, 1e-4);
     EXPECT_NEAR(var, sigma * sigma, 0.05 * sigma * sigma);
 }

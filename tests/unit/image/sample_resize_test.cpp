@@ -13,7 +13,7 @@ Image ramp(int w, int h) {
     Image img(w, h, 2);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            img.at(x, y, 0) = float(x + 0.5);   // value = x coordinate of the pixel centre
+            img.at(x, y, 0) = float(x + 0.5);  // value = x coordinate of the pixel centre
             img.at(x, y, 1) = float(2 * (y + 0.5));
         }
     return img;

@@ -42,14 +42,16 @@ TEST(BackgroundRemoval, DropsTheBorderConnectedBackgroundAndKeepsTheObject) {
 
 TEST(Sampling, ShardsDrawExactlyWhatTheWholeRunDraws) {
     const Image a = discOnBackground(64), b = discOnBackground(80);
-    Histogram3 whole(SourceSpace::Lab, 16), shard0(SourceSpace::Lab, 16), shard1(SourceSpace::Lab, 16);
+    Histogram3 whole(SourceSpace::Lab, 16), shard0(SourceSpace::Lab, 16),
+        shard1(SourceSpace::Lab, 16);
     addImageSamples(whole, a, {}, 500, 7, 0);
     addImageSamples(whole, b, {}, 500, 7, 1);
     addImageSamples(shard0, a, {}, 500, 7, 0);
     addImageSamples(shard1, b, {}, 500, 7, 1);
     shard0.merge(shard1);
     EXPECT_EQ(whole.weights(), shard0.weights());
-    for (size_t i = 0; i < whole.sums().size(); ++i) EXPECT_NEAR(whole.sums()[i], shard0.sums()[i], 1e-9 * (1 + std::abs(whole.sums()[i])));
+    for (size_t i = 0; i < whole.sums().size(); ++i)
+        EXPECT_NEAR(whole.sums()[i], shard0.sums()[i], 1e-9 * (1 + std::abs(whole.sums()[i])));
 }
 
 TEST(Sampling, SmallImagesWeighTheSameAsLargeOnes) {
@@ -59,7 +61,8 @@ TEST(Sampling, SmallImagesWeighTheSameAsLargeOnes) {
     EXPECT_EQ(small.drawn, 100);
     EXPECT_EQ(large.drawn, 1000);
     EXPECT_DOUBLE_EQ(h.totalWeight(), 2000.0);
-    EXPECT_THROW(addImageSamples(h, Image(4, 4, 3), std::vector<uint8_t>(3, 1), 10, 1, 0), InputError);
+    EXPECT_THROW(addImageSamples(h, Image(4, 4, 3), std::vector<uint8_t>(3, 1), 10, 1, 0),
+                 InputError);
 }
 
 }  // namespace

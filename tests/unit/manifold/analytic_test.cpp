@@ -41,8 +41,8 @@ ReductionParams params(ReductionMethod m, int dim) {
 
 // Spearman correlation between the true curve parameter and the manifold coordinate of every
 // sample's projection (a subsample keeps the test fast).
-double recovered(const Manifold& m, const std::vector<SyntheticColour>& s, std::vector<double>* tOut = nullptr,
-                 std::vector<double>* paramOut = nullptr) {
+double recovered(const Manifold& m, const std::vector<SyntheticColour>& s,
+                 std::vector<double>* tOut = nullptr, std::vector<double>* paramOut = nullptr) {
     const ManifoldProjector proj(m);
     std::vector<double> t, param;
     for (size_t i = 0; i < s.size(); i += 20) {
@@ -66,20 +66,24 @@ double shareOfFirstHalf(const Manifold& m, const std::vector<SyntheticColour>& s
     return (hi - lo) / (all_hi - all_lo);
 }
 
-class NonCyclicCurves : public ::testing::TestWithParam<std::tuple<SyntheticShape, ReductionMethod, bool>> {};
+class NonCyclicCurves
+    : public ::testing::TestWithParam<std::tuple<SyntheticShape, ReductionMethod, bool>> {};
 
 TEST_P(NonCyclicCurves, OneDimensionalManifoldRecoversTheParameterMonotonically) {
     const auto [shape, method, varying] = GetParam();
     const Built b = build(shape, varying);
     const Manifold m = reduce(b.colours, params(method, 1));
     const double rho = recovered(m, b.samples);
-    EXPECT_GE(std::abs(rho), 0.99) << toString(shape) << " " << toString(method) << (varying ? " varying" : " constant");
+    EXPECT_GE(std::abs(rho), 0.99)
+        << toString(shape) << " " << toString(method) << (varying ? " varying" : " constant");
 }
 
 INSTANTIATE_TEST_SUITE_P(
     HelixSineSpiral, NonCyclicCurves,
-    ::testing::Combine(::testing::Values(SyntheticShape::Helix, SyntheticShape::Sine, SyntheticShape::Spiral),
-                       ::testing::Values(ReductionMethod::Mds, ReductionMethod::Som), ::testing::Bool()),
+    ::testing::Combine(::testing::Values(SyntheticShape::Helix, SyntheticShape::Sine,
+                                         SyntheticShape::Spiral),
+                       ::testing::Values(ReductionMethod::Mds, ReductionMethod::Som),
+                       ::testing::Bool()),
     [](const auto& p) {
         return std::string(toString(std::get<0>(p.param))) + "_" + toString(std::get<1>(p.param)) +
                (std::get<2>(p.param) ? "_varying" : "_constant");
@@ -91,8 +95,10 @@ TEST_P(DensityGetsLength, TheDenseHalfOfTheCurveGetsMoreOfTheSliderThanWithConst
     const ReductionMethod method = GetParam();
     const Built constant = build(SyntheticShape::Sine, false);
     const Built varying = build(SyntheticShape::Sine, true);
-    const double shareConstant = shareOfFirstHalf(reduce(constant.colours, params(method, 1)), constant.samples);
-    const double shareVarying = shareOfFirstHalf(reduce(varying.colours, params(method, 1)), varying.samples);
+    const double shareConstant =
+        shareOfFirstHalf(reduce(constant.colours, params(method, 1)), constant.samples);
+    const double shareVarying =
+        shareOfFirstHalf(reduce(varying.colours, params(method, 1)), varying.samples);
     EXPECT_GT(shareVarying, shareConstant + 0.05) << toString(method);
 }
 
@@ -102,8 +108,10 @@ INSTANTIATE_TEST_SUITE_P(MdsAndSom, DensityGetsLength,
 
 TEST(CyclicDistribution, SomCoversALoopWhereMdsCannot) {
     const Built b = build(SyntheticShape::Circle, false);
-    const ManifoldQuality som = measureQuality(reduce(b.colours, params(ReductionMethod::Som, 1)), b.colours);
-    const ManifoldQuality mds = measureQuality(reduce(b.colours, params(ReductionMethod::Mds, 1)), b.colours);
+    const ManifoldQuality som =
+        measureQuality(reduce(b.colours, params(ReductionMethod::Som, 1)), b.colours);
+    const ManifoldQuality mds =
+        measureQuality(reduce(b.colours, params(ReductionMethod::Mds, 1)), b.colours);
     // MDS embeds the loop's geodesic distances on a line: both sides of the loop fold onto the
     // same coordinates and the reconstruction averages them into the loop's interior.
     EXPECT_LT(som.coverageMean, 2.0);

@@ -15,10 +15,13 @@ namespace appear {
 namespace {
 
 Manifold synthetic(int dim) {
-    return test::syntheticManifold(dim == 1 ? SyntheticShape::Helix : SyntheticShape::SwissRoll, dim, ReductionMethod::Som, 2);
+    return test::syntheticManifold(dim == 1 ? SyntheticShape::Helix : SyntheticShape::SwissRoll,
+                                   dim, ReductionMethod::Som, 2);
 }
 
-double distance(const Lab& a, const Lab& b) { return std::hypot(a.L - b.L, a.a - b.a, a.b - b.b); }
+double distance(const Lab& a, const Lab& b) {
+    return std::hypot(a.L - b.L, a.a - b.a, a.b - b.b);
+}
 
 TEST(Chart, DecodeOfEncodeIsTheColourEverywhereInTheCube) {
     for (int dim : {1, 2}) {
@@ -29,8 +32,9 @@ TEST(Chart, DecodeOfEncodeIsTheColourEverywhereInTheCube) {
         for (int i = 0; i < 400; ++i) {
             // The whole cube, plus HDR and slightly negative colours (beyond the manifold's ends).
             const double scale = i % 4 == 0 ? 16.0 : 1.0;
-            const Lab c = linearRgbToLab({scale * rng.uniformDouble() - 0.05, scale * rng.uniformDouble(),
-                                          scale * rng.uniformDouble()});
+            const Lab c =
+                linearRgbToLab({scale * rng.uniformDouble() - 0.05, scale * rng.uniformDouble(),
+                                scale * rng.uniformDouble()});
             worst = std::max(worst, distance(chart.decode(chart.encode(c)), c));
         }
         // A curve's residual is exactly normal; a patch's Newton polish near its edges stops
@@ -88,7 +92,8 @@ TEST(Chart, ADegenerateCurveOfRepeatedNodesStillDecodesWhatItEncodes) {
     const ManifoldChart chart(m);
     Rng rng(3);
     for (int i = 0; i < 50; ++i) {
-        const Lab c = linearRgbToLab({rng.uniformDouble(), rng.uniformDouble(), rng.uniformDouble()});
+        const Lab c =
+            linearRgbToLab({rng.uniformDouble(), rng.uniformDouble(), rng.uniformDouble()});
         const ChartCoords x = chart.encode(c);
         for (double v : {x.t[0], x.offset[0], x.offset[1]}) EXPECT_TRUE(std::isfinite(v));
         const Lab back = chart.decode(x);

@@ -36,7 +36,8 @@ CodebookPrior noPrior() {
 
 TEST(ScalarCodebook, LloydPutsOneLevelOnEachClusterAndWeightsMoveIt) {
     std::vector<float> v, w;
-    for (int i = 0; i < 100; ++i) v.push_back(float(-2.0 + 0.001 * i)), v.push_back(float(5.0 + 0.001 * i));
+    for (int i = 0; i < 100; ++i)
+        v.push_back(float(-2.0 + 0.001 * i)), v.push_back(float(5.0 + 0.001 * i));
     const ScalarCodebook cb = ScalarCodebook::fit(v, {}, 1, noPrior());
     ASSERT_EQ(cb.levels().size(), 2u);
     EXPECT_NEAR(cb.levels()[0], -2.0 + 0.0495, 1e-4);
@@ -54,9 +55,11 @@ TEST(ScalarCodebook, OnAPeakedDistributionItBeatsAUniformQuantiserOnNewSamples) 
     const std::vector<float> train = gaussian(1, 20000, 1.0), test = gaussian(2, 20000, 1.0);
     for (int bits : {2, 3, 4}) {
         const ScalarCodebook lloyd = ScalarCodebook::fit(train, {}, bits, noPrior());
-        const float lo = *std::min_element(train.begin(), train.end()), hi = *std::max_element(train.begin(), train.end());
+        const float lo = *std::min_element(train.begin(), train.end()),
+                    hi = *std::max_element(train.begin(), train.end());
         std::vector<double> uniform(size_t(1) << bits);
-        for (size_t k = 0; k < uniform.size(); ++k) uniform[k] = lo + (hi - lo) * double(k) / double(uniform.size() - 1);
+        for (size_t k = 0; k < uniform.size(); ++k)
+            uniform[k] = lo + (hi - lo) * double(k) / double(uniform.size() - 1);
         const double gain = mse(ScalarCodebook(uniform), test) / mse(lloyd, test);
         EXPECT_GT(gain, 1.5) << bits << " bits";
     }
@@ -79,21 +82,24 @@ TEST(ScalarCodebook, ThePriorKeepsLevelsWhereTheTrainingSamplesWereSparse) {
 }
 
 TEST(ScalarCodebook, HardInputsCodeToLevelsAndBadLevelsAreRefused) {
-    const std::vector<float> v = {1.0f, 2.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), 3.0f};
+    const std::vector<float> v = {1.0f, 2.0f, std::numeric_limits<float>::quiet_NaN(),
+                                  std::numeric_limits<float>::infinity(), 3.0f};
     const ScalarCodebook cb = ScalarCodebook::fit(v, {}, 2, noPrior());
     for (double l : cb.levels()) EXPECT_TRUE(std::isfinite(l));
     EXPECT_EQ(cb.code(std::numeric_limits<double>::quiet_NaN()), 0);
     EXPECT_EQ(cb.code(-1e30), 0);
     EXPECT_EQ(cb.code(1e30), 3);
     // Nothing usable: all levels at 0, still 2^bits of them.
-    const ScalarCodebook none = ScalarCodebook::fit(std::vector<float>{std::numeric_limits<float>::quiet_NaN()}, {}, 3);
+    const ScalarCodebook none =
+        ScalarCodebook::fit(std::vector<float>{std::numeric_limits<float>::quiet_NaN()}, {}, 3);
     EXPECT_EQ(none.levels(), std::vector<double>(8, 0.0));
     // One distinct value: every level at it, and it is reproduced.
     const ScalarCodebook one = ScalarCodebook::fit(std::vector<float>(50, 0.25f), {}, 4);
     EXPECT_DOUBLE_EQ(one.value(one.code(0.25)), 0.25);
     EXPECT_THROW(ScalarCodebook(std::vector<double>{0, 1, 2}), InputError);
     EXPECT_THROW(ScalarCodebook(std::vector<double>{1, 0}), InputError);
-    EXPECT_THROW(ScalarCodebook(std::vector<double>{0, std::numeric_limits<double>::infinity()}), InputError);
+    EXPECT_THROW(ScalarCodebook(std::vector<double>{0, std::numeric_limits<double>::infinity()}),
+                 InputError);
     EXPECT_THROW(ScalarCodebook::fit(v, {}, 0), InputError);
     EXPECT_THROW(ScalarCodebook::fit(v, {}, 17), InputError);
     EXPECT_THROW(ScalarCodebook::fit(v, std::vector<float>{1.0f}, 2), InputError);
@@ -104,7 +110,8 @@ TEST(ScalarCodebook, TheGridLookupGivesTheNearestLevelEverywhere) {
     // values, at every threshold and at the levels themselves.
     std::vector<double> levels;
     Rng rng(5);
-    for (int k = 0; k < 64; ++k) levels.push_back(k < 40 ? 0.001 * k : k < 44 ? 0.5 : std::pow(double(k - 43), 2.0));
+    for (int k = 0; k < 64; ++k)
+        levels.push_back(k < 40 ? 0.001 * k : k < 44 ? 0.5 : std::pow(double(k - 43), 2.0));
     const ScalarCodebook cb(levels);
     auto brute = [&](double v) {
         size_t best = 0;
@@ -113,7 +120,8 @@ TEST(ScalarCodebook, TheGridLookupGivesTheNearestLevelEverywhere) {
         return best;
     };
     std::vector<double> probes = levels;
-    for (size_t k = 0; k + 1 < levels.size(); ++k) probes.push_back(0.5 * (levels[k] + levels[k + 1]));
+    for (size_t k = 0; k + 1 < levels.size(); ++k)
+        probes.push_back(0.5 * (levels[k] + levels[k + 1]));
     for (int i = 0; i < 20000; ++i) probes.push_back(-10 + 450 * rng.uniformDouble());
     for (double v : probes) ASSERT_EQ(cb.code(v), brute(v)) << v;
     EXPECT_DOUBLE_EQ(cb.value(cb.code(0.5)), 0.5);

@@ -71,7 +71,8 @@ TEST(ChromaCoordinates, TheTableAndRefinementFindTheNearestPointAndTheFrameRebui
         coords.nearest(q, t);
         const RelativeChroma on = coords.at(t);
         double best = 1e300;
-        for (const RelativeChroma& d : dense) best = std::min(best, std::hypot(d.a - q.a, d.b - q.b));
+        for (const RelativeChroma& d : dense)
+            best = std::min(best, std::hypot(d.a - q.a, d.b - q.b));
         const double got = std::hypot(on.a - q.a, on.b - q.b);
         if (got <= best + 1e-3) ++agree;
         // Residual in the frame at t, and back: exact whatever t is.
@@ -79,12 +80,14 @@ TEST(ChromaCoordinates, TheTableAndRefinementFindTheNearestPointAndTheFrameRebui
         coords.frame(t, e0, e1);
         EXPECT_NEAR(e0.a * e0.a + e0.b * e0.b, 1.0, 1e-12);
         EXPECT_NEAR(e0.a * e1.a + e0.b * e1.b, 0.0, 1e-12);
-        const double r0 = (q.a - on.a) * e0.a + (q.b - on.b) * e0.b, r1 = (q.a - on.a) * e1.a + (q.b - on.b) * e1.b;
+        const double r0 = (q.a - on.a) * e0.a + (q.b - on.b) * e0.b,
+                     r1 = (q.a - on.a) * e1.a + (q.b - on.b) * e1.b;
         EXPECT_NEAR(on.a + r0 * e0.a + r1 * e1.a, q.a, 1e-12);
         EXPECT_NEAR(on.b + r0 * e0.b + r1 * e1.b, q.b, 1e-12);
     }
     // The documented exception is the medial axis of a fold, where a local nearest point is kept.
-    EXPECT_GE(agree, 1960) << "table + refinement found the global nearest point for " << agree << " of 2000";
+    EXPECT_GE(agree, 1960) << "table + refinement found the global nearest point for " << agree
+                           << " of 2000";
 }
 
 TEST(Compression, NoResidualBitsPutEveryColourOnTheManifoldAtItsLightness) {
@@ -98,9 +101,10 @@ TEST(Compression, NoResidualBitsPutEveryColourOnTheManifoldAtItsLightness) {
     for (int64_t i = 0; i < back.pixelCount(); i += 97) {
         const float* p = back.data() + 3 * i;
         const RelativeChroma got = relativeChroma(linearRgbToLab({p[0], p[1], p[2]}));
-        const double t[2] = {codes.ranges.lo[kCodeT1] + (codes.ranges.hi[kCodeT1] - codes.ranges.lo[kCodeT1]) *
-                                                            codes.codes[kCodeT1][size_t(i)] / 255.0,
-                             0};
+        const double t[2] = {
+            codes.ranges.lo[kCodeT1] + (codes.ranges.hi[kCodeT1] - codes.ranges.lo[kCodeT1]) *
+                                           codes.codes[kCodeT1][size_t(i)] / 255.0,
+            0};
         const RelativeChroma on = coords.at(t);
         EXPECT_NEAR(got.a, on.a, 1e-3) << i;
         EXPECT_NEAR(got.b, on.b, 1e-3) << i;
@@ -115,7 +119,8 @@ TEST(Compression, OnClassContentFewManifoldBitsBeatCielabAtTheSameBits) {
     const ChromaCoordinates coords(f.manifold);
     ChromaBits bits;
     bits.t[0] = 6, bits.residual[0] = 0;
-    const double manifold = meanDeltaE(decodeChroma(encodeChroma(f.image, coords, bits, {}, 2), coords, 2), f.image);
+    const double manifold =
+        meanDeltaE(decodeChroma(encodeChroma(f.image, coords, bits, {}, 2), coords, 2), f.image);
     const double lab = meanDeltaE(quantizeLabChroma(f.image, 0, 3, 3, {}, 2), f.image);
     EXPECT_LT(manifold, lab) << "manifold " << manifold << " vs CIELAB " << lab;
 }
@@ -125,7 +130,8 @@ TEST(Compression, ClassRangesNeedNoSideInformationAndClampWhatLiesOutside) {
     const ChromaCoordinates coords(f.manifold);
     ChromaBits bits;
     bits.lightness = 8, bits.t[0] = 6, bits.residual[0] = 3;
-    const ChromaRanges ranges = fitChromaRanges({f.image.view()}, {std::span<const uint8_t>{}}, coords, bits, 2);
+    const ChromaRanges ranges =
+        fitChromaRanges({f.image.view()}, {std::span<const uint8_t>{}}, coords, bits, 2);
     const ChromaCodes own = encodeChroma(f.image, coords, bits, {}, 2);
     const ChromaCodes fixed = encodeChroma(f.image, coords, bits, {}, 2, &ranges);
     // Fitted on the image alone, the class ranges are the image's own.
@@ -136,13 +142,15 @@ TEST(Compression, ClassRangesNeedNoSideInformationAndClampWhatLiesOutside) {
     EXPECT_EQ(fixed.codes[kCodeT1], own.codes[kCodeT1]);
     // A green the class never had is clamped to the ranges, finite and no error thrown.
     Image green(2, 1, 3);
-    green.at(0, 0, 1) = 0.5f, green.at(1, 0, 0) = 0.4f, green.at(1, 0, 1) = 0.3f, green.at(1, 0, 2) = 0.1f;
+    green.at(0, 0, 1) = 0.5f, green.at(1, 0, 0) = 0.4f, green.at(1, 0, 1) = 0.3f,
+                   green.at(1, 0, 2) = 0.1f;
     const Image back = decodeChroma(encodeChroma(green, coords, bits, {}, 1, &ranges), coords, 1);
     for (float v : back.values()) EXPECT_TRUE(std::isfinite(v));
     ChromaRanges empty;
     EXPECT_THROW(encodeChroma(green, coords, bits, {}, 1, &empty), InputError);
     // The CIELAB baseline with the ICC encoding's range and with a class range.
-    const LabRanges icc = labEncodingRanges(), fitted = fitLabRanges({f.image.view()}, {std::span<const uint8_t>{}});
+    const LabRanges icc = labEncodingRanges(),
+                    fitted = fitLabRanges({f.image.view()}, {std::span<const uint8_t>{}});
     const double atIcc = meanDeltaE(quantizeLabChroma(f.image, 0, 4, 4, {}, 1, &icc), f.image);
     const double atClass = meanDeltaE(quantizeLabChroma(f.image, 0, 4, 4, {}, 1, &fitted), f.image);
     EXPECT_LT(atClass, atIcc);
@@ -158,7 +166,8 @@ Image noisyClassImage(int w, int h, uint64_t seed, double jitter) {
             const Rgb c = warmRampColour(rng.uniformDouble(), 0.3 + 0.65 * rng.uniformDouble());
             float* px = img.data() + 3 * (size_t(y) * size_t(w) + size_t(x));
             const double rgb[3] = {c.r, c.g, c.b};
-            for (int k = 0; k < 3; ++k) px[k] = float(rgb[k] * (1.0 + jitter * (2.0 * rng.uniformDouble() - 1.0)));
+            for (int k = 0; k < 3; ++k)
+                px[k] = float(rgb[k] * (1.0 + jitter * (2.0 * rng.uniformDouble() - 1.0)));
         }
     return img;
 }
@@ -180,14 +189,17 @@ TEST(Compression, TrainedCodebooksBeatClassRangesOnANewImageOfTheClass) {
         const ChromaCodes codes = encodeChromaTrained(test, coords, bits, cb, 2);
         EXPECT_FALSE(codes.codebooks.empty());
         const double trained = meanDeltaE(decodeChroma(codes, coords, 2), test);
-        const double uniform = meanDeltaE(decodeChroma(encodeChroma(test, coords, bits, {}, 2, &ranges), coords, 2), test);
+        const double uniform = meanDeltaE(
+            decodeChroma(encodeChroma(test, coords, bits, {}, 2, &ranges), coords, 2), test);
         const LabRanges lab = fitLabRanges(images, masks);
         const int half = bits.chromaBits() / 2;
-        const double cielab = meanDeltaE(quantizeLabChroma(test, 0, half, bits.chromaBits() - half, {}, 2, &lab), test);
+        const double cielab = meanDeltaE(
+            quantizeLabChroma(test, 0, half, bits.chromaBits() - half, {}, 2, &lab), test);
         EXPECT_LT(trained, uniform) << t << " bits of t";
         EXPECT_LT(trained, cielab) << t << " bits of t";
         // CIELAB's trained quantisers are finite and better than its uniform class ranges here.
-        const ConditionalCodebooks labBooks = fitLabCodebooks(images, masks, half, bits.chromaBits() - half, 2);
+        const ConditionalCodebooks labBooks =
+            fitLabCodebooks(images, masks, half, bits.chromaBits() - half, 2);
         EXPECT_LT(meanDeltaE(quantizeLabTrained(test, labBooks, 2), test), cielab);
     }
 }
@@ -197,19 +209,25 @@ TEST(Compression, TrainedCodebooksStayFiniteOnHardInputAndMustMatchTheBits) {
     const ChromaCoordinates coords(f.manifold);
     ChromaBits bits;
     bits.t[0] = 4, bits.residual[0] = 2;
-    const ConditionalCodebooks cb = fitChromaCodebooks({f.image.view()}, {std::span<const uint8_t>{}}, coords, bits, 1);
+    const ConditionalCodebooks cb =
+        fitChromaCodebooks({f.image.view()}, {std::span<const uint8_t>{}}, coords, bits, 1);
     Image img(4, 2, 3);
-    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-    const float values[24] = {0, 0, 0, 1, 1, 1, nan, 0.5f, 0.5f, inf, 0, 0, 16, 16, 16, -0.2f, 0.3f, 0.1f, 0.5f, 0.2f, 0.1f, 0.01f, 0.01f, 0.01f};
+    const float nan = std::numeric_limits<float>::quiet_NaN(),
+                inf = std::numeric_limits<float>::infinity();
+    const float values[24] = {0,  0,  0,  1,     1,    1,    nan,  0.5f, 0.5f, inf,   0,     0,
+                              16, 16, 16, -0.2f, 0.3f, 0.1f, 0.5f, 0.2f, 0.1f, 0.01f, 0.01f, 0.01f};
     std::copy(values, values + 24, img.data());
     const Image back = decodeChroma(encodeChromaTrained(img, coords, bits, cb, 1), coords, 1);
     for (float v : back.values()) EXPECT_TRUE(std::isfinite(v));
-    const Image lab = quantizeLabTrained(img, fitLabCodebooks({f.image.view()}, {std::span<const uint8_t>{}}, 3, 3, 1), 1);
+    const Image lab = quantizeLabTrained(
+        img, fitLabCodebooks({f.image.view()}, {std::span<const uint8_t>{}}, 3, 3, 1), 1);
     for (float v : lab.values()) EXPECT_TRUE(std::isfinite(v));
     // A training set with no pixel in its masks still gives finite levels.
     const std::vector<uint8_t> none(size_t(f.image.pixelCount()), 0);
-    const ConditionalCodebooks empty = fitChromaCodebooks({f.image.view()}, {std::span<const uint8_t>(none)}, coords, bits, 1);
-    const Image fromEmpty = decodeChroma(encodeChromaTrained(f.image, coords, bits, empty, 1), coords, 1);
+    const ConditionalCodebooks empty =
+        fitChromaCodebooks({f.image.view()}, {std::span<const uint8_t>(none)}, coords, bits, 1);
+    const Image fromEmpty =
+        decodeChroma(encodeChromaTrained(f.image, coords, bits, empty, 1), coords, 1);
     for (float v : fromEmpty.values()) EXPECT_TRUE(std::isfinite(v));
     ChromaBits other = bits;
     other.residual[0] = 3;
@@ -218,14 +236,17 @@ TEST(Compression, TrainedCodebooksStayFiniteOnHardInputAndMustMatchTheBits) {
     codes.codebooks.given[1].pop_back();
     EXPECT_THROW(decodeChroma(codes, coords, 1), InputError);
     EXPECT_THROW(quantizeLabTrained(img, ConditionalCodebooks{}, 1), InputError);
-    EXPECT_THROW(fitLabCodebooks({f.image.view()}, {std::span<const uint8_t>{}}, 0, 3, 1), InputError);
+    EXPECT_THROW(fitLabCodebooks({f.image.view()}, {std::span<const uint8_t>{}}, 0, 3, 1),
+                 InputError);
 }
 
 TEST(Compression, HardInputsStayFiniteAndBadInputIsRefused) {
     Fixture f;
     Image img(4, 2, 3);
-    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-    const float values[24] = {0, 0, 0, 1, 1, 1, nan, 0.5f, 0.5f, inf, 0, 0, 16, 16, 16, -0.2f, 0.3f, 0.1f, 0.5f, 0.2f, 0.1f, 0.01f, 0.01f, 0.01f};
+    const float nan = std::numeric_limits<float>::quiet_NaN(),
+                inf = std::numeric_limits<float>::infinity();
+    const float values[24] = {0,  0,  0,  1,     1,    1,    nan,  0.5f, 0.5f, inf,   0,     0,
+                              16, 16, 16, -0.2f, 0.3f, 0.1f, 0.5f, 0.2f, 0.1f, 0.01f, 0.01f, 0.01f};
     std::copy(values, values + 24, img.data());
     const ChromaCoordinates coords(f.manifold);
     for (int lightness : {0, 6}) {

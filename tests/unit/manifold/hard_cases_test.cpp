@@ -15,7 +15,8 @@ namespace appear {
 namespace {
 
 void expectFinite(const Manifold& m, const std::string& what) {
-    for (const Rgb& c : m.nodes()) ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)) << what;
+    for (const Rgb& c : m.nodes())
+        ASSERT_TRUE(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)) << what;
     for (double d : m.density()) ASSERT_TRUE(std::isfinite(d) && d >= 0 && d <= 1) << what;
     for (double t : {0.0, 0.37, 1.0}) {
         const Lab l = m.evaluateLab(t, t);
@@ -23,23 +24,28 @@ void expectFinite(const Manifold& m, const std::string& what) {
     }
 }
 
-CompactColors fromColours(const std::vector<Rgb>& labColours, const std::vector<double>& weights = {}) {
+CompactColors fromColours(const std::vector<Rgb>& labColours,
+                          const std::vector<double>& weights = {}) {
     Histogram3 h(SourceSpace::Lab, 16);
-    for (size_t i = 0; i < labColours.size(); ++i) h.add(labColours[i], weights.empty() ? 1.0 : weights[i]);
+    for (size_t i = 0; i < labColours.size(); ++i)
+        h.add(labColours[i], weights.empty() ? 1.0 : weights[i]);
     DensityParams dp;
     dp.keepFraction = 1;
     return compactColors(h, dp);
 }
 
 // Every method and dimension, on one input.
-void forAll(const CompactColors& c, const std::function<void(const Manifold&, const std::string&)>& check) {
+void forAll(const CompactColors& c,
+            const std::function<void(const Manifold&, const std::string&)>& check) {
     for (int dim : {1, 2})
-        for (ReductionMethod method : {ReductionMethod::Pca, ReductionMethod::Mds, ReductionMethod::Som}) {
+        for (ReductionMethod method :
+             {ReductionMethod::Pca, ReductionMethod::Mds, ReductionMethod::Som}) {
             ReductionParams p;
             p.method = method;
             p.dim = dim;
             p.som.steps1D = p.som.steps2D = 300;
-            const std::string what = std::string(toString(method)) + " " + std::to_string(dim) + "D";
+            const std::string what =
+                std::string(toString(method)) + " " + std::to_string(dim) + "D";
             const Manifold m = reduce(c, p);
             expectFinite(m, what);
             check(m, what);
@@ -64,14 +70,17 @@ TEST(HardCases, ASingleColourGivesAConstantManifold) {
 TEST(HardCases, TwoColoursAreBothReachedUnlessMdsSeesTwoComponents) {
     // Neighbouring lattice cells: one component, every method reaches both colours.
     const CompactColors near = fromColours({{40, 0, 10}, {46, 0, 10}});
-    forAll(near, [&](const Manifold& m, const std::string& what) { EXPECT_LT(measureQuality(m, near).coverageMean, 1.0) << what; });
+    forAll(near, [&](const Manifold& m, const std::string& what) {
+        EXPECT_LT(measureQuality(m, near).coverageMean, 1.0) << what;
+    });
     // Far apart: PCA and SOM span both; MDS's graph has two components and keeps one (the
     // documented rule), so it is a constant manifold at one colour and says so.
     const CompactColors far = fromColours({{30, -20, 10}, {70, 20, 40}});
     forAll(far, [&](const Manifold& m, const std::string& what) {
         const ManifoldQuality q = measureQuality(m, far);
         if (m.info().method == ReductionMethod::Mds) {
-            EXPECT_NE(m.info().provenance.front().find("1 of 2 colours"), std::string::npos) << what;
+            EXPECT_NE(m.info().provenance.front().find("1 of 2 colours"), std::string::npos)
+                << what;
         } else {
             EXPECT_LT(q.coverageMean, 1.0) << what;
         }
@@ -81,13 +90,14 @@ TEST(HardCases, TwoColoursAreBothReachedUnlessMdsSeesTwoComponents) {
 TEST(HardCases, ColoursOnAPlaneAndMoreDimensionsThanColours) {
     std::vector<Rgb> plane;
     for (int i = 0; i < 8; ++i)
-        for (int j = 0; j < 8; ++j) plane.push_back({50, -40 + 10.0 * i, -40 + 10.0 * j});  // L constant
+        for (int j = 0; j < 8; ++j)
+            plane.push_back({50, -40 + 10.0 * i, -40 + 10.0 * j});  // L constant
     forAll(fromColours(plane), [](const Manifold&, const std::string&) {});
 }
 
 TEST(HardCases, ADisconnectedLatticeKeepsTheLargestPartForMdsAndSaysSo) {
     std::vector<Rgb> c;
-    for (int i = 0; i < 10; ++i) c.push_back({20 + 3.0 * i, 0, 0});  // 10 colours
+    for (int i = 0; i < 10; ++i) c.push_back({20 + 3.0 * i, 0, 0});   // 10 colours
     for (int i = 0; i < 4; ++i) c.push_back({80, 60 + 8.0 * i, 60});  // 4 far away
     ReductionParams p;
     p.method = ReductionMethod::Mds;
@@ -101,16 +111,19 @@ TEST(HardCases, ADisconnectedLatticeKeepsTheLargestPartForMdsAndSaysSo) {
 TEST(HardCases, AnExtremelySkewedDensityIsClampedAndStaysFinite) {
     std::vector<Rgb> c;
     std::vector<double> w;
-    for (int i = 0; i < 20; ++i) c.push_back({30 + 2.5 * i, 10, -10}), w.push_back(i == 3 ? 1e12 : 1e-6);
+    for (int i = 0; i < 20; ++i)
+        c.push_back({30 + 2.5 * i, 10, -10}), w.push_back(i == 3 ? 1e12 : 1e-6);
     const CompactColors cc = fromColours(c, w);
     for (double d : cc.density) EXPECT_TRUE(d >= 0.1 && d <= 2.0);
     forAll(cc, [](const Manifold&, const std::string&) {});
 }
 
 TEST(HardCases, NonFiniteQueriesAndPixelsNeverProduceNaN) {
-    const Manifold m = reduce(fromColours({{30, 0, 0}, {60, 10, 10}, {90, 0, 20}}), ReductionParams{});
+    const Manifold m =
+        reduce(fromColours({{30, 0, 0}, {60, 10, 10}, {90, 0, 20}}), ReductionParams{});
     const ManifoldProjector proj(m);
-    for (const Lab q : {Lab{NAN, 0, 0}, Lab{INFINITY, 0, 0}, Lab{50, -INFINITY, NAN}, Lab{1e30, 1e30, -1e30}}) {
+    for (const Lab q :
+         {Lab{NAN, 0, 0}, Lab{INFINITY, 0, 0}, Lab{50, -INFINITY, NAN}, Lab{1e30, 1e30, -1e30}}) {
         const Projection p = proj.project(q);
         EXPECT_TRUE(std::isfinite(p.t[0]) && std::isfinite(p.lab.L) && std::isfinite(p.coords.r));
     }
@@ -171,8 +184,10 @@ TEST(Family, InterpolatesBetweenMembersAndClampsAtTheEnds) {
     EXPECT_NEAR(f.at(0.25).node(0).r, 40, 0.01);
     EXPECT_NEAR(f.at(0.25).node(1).g, 40, 0.01);
     EXPECT_THROW(ManifoldFamily({0, 0}, {line(1), line(2)}), InputError);
-    EXPECT_THROW(ManifoldFamily({0, 1}, {line(1), Manifold(SourceSpace::Lab, 1, 3, 1, {{1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, {1, 1, 1})}),
-                 InputError);
+    EXPECT_THROW(
+        ManifoldFamily({0, 1}, {line(1), Manifold(SourceSpace::Lab, 1, 3, 1,
+                                                  {{1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, {1, 1, 1})}),
+        InputError);
     EXPECT_THROW(ManifoldFamily({NAN}, {line(1)}), InputError);
 }
 

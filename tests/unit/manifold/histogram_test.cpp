@@ -38,9 +38,11 @@ TEST(Histogram3, OutOfRangeAndNaNAreCountedNotBinned) {
 
 TEST(Histogram3, MergingShardsEqualsOneHistogramOfEverything) {
     Rng rng(9);
-    Histogram3 all(SourceSpace::SrgbEncoded, 12), a(SourceSpace::SrgbEncoded, 12), b(SourceSpace::SrgbEncoded, 12);
+    Histogram3 all(SourceSpace::SrgbEncoded, 12), a(SourceSpace::SrgbEncoded, 12),
+        b(SourceSpace::SrgbEncoded, 12);
     for (int i = 0; i < 5000; ++i) {
-        const Rgb c{rng.uniformDouble(), rng.uniformDouble() * 0.5, 0.2 + 0.1 * rng.uniformDouble()};
+        const Rgb c{rng.uniformDouble(), rng.uniformDouble() * 0.5,
+                    0.2 + 0.1 * rng.uniformDouble()};
         all.add(c);
         (i % 3 ? a : b).add(c);
     }

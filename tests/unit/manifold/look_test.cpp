@@ -18,11 +18,13 @@ namespace appear {
 namespace {
 
 const Manifold& curve() {
-    static const Manifold m = test::syntheticManifold(SyntheticShape::Helix, 1, ReductionMethod::Som, 2);
+    static const Manifold m =
+        test::syntheticManifold(SyntheticShape::Helix, 1, ReductionMethod::Som, 2);
     return m;
 }
 
-LookParams project(double strength, double radius = 0, bool keepLightness = false, double softness = 0) {
+LookParams project(double strength, double radius = 0, bool keepLightness = false,
+                   double softness = 0) {
     LookParams p;
     p.softness = softness;
     p.style = LookStyle::Project;
@@ -32,8 +34,12 @@ LookParams project(double strength, double radius = 0, bool keepLightness = fals
     return p;
 }
 
-double dE(const Rgb& a, const Rgb& b) { return deltaE2000(linearRgbToLab(a), linearRgbToLab(b)); }
-bool finite(const Rgb& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
+double dE(const Rgb& a, const Rgb& b) {
+    return deltaE2000(linearRgbToLab(a), linearRgbToLab(b));
+}
+bool finite(const Rgb& c) {
+    return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
+}
 
 TEST(Look, ProjectAtFullStrengthLandsOnTheManifoldAndAtZeroChangesNothing) {
     const ManifoldLook full(curve(), project(1)), none(curve(), project(0));
@@ -101,7 +107,8 @@ TEST(Look, SoftnessStaysCloseToTheNearestColourNearTheManifoldAndMakesTiesContin
     int near = 0;
     for (int i = 0; i < 400 && near < 40; ++i) {
         const Rgb on = curve().evaluateLinear(rng.uniformDouble());
-        const Rgb c{on.r + 0.04 * (rng.uniformDouble() - 0.5), on.g + 0.04 * (rng.uniformDouble() - 0.5), on.b};
+        const Rgb c{on.r + 0.04 * (rng.uniformDouble() - 0.5),
+                    on.g + 0.04 * (rng.uniformDouble() - 0.5), on.b};
         if (projector.projectLinear(c).deltaE > 5) continue;
         ++near;
         worstNear = std::max(worstNear, dE(hard.apply(c), soft.apply(c)));
@@ -126,10 +133,12 @@ TEST(Look, SoftnessStaysCloseToTheNearestColourNearTheManifoldAndMakesTiesContin
 }
 
 TEST(Look, HardInputsGiveFiniteOutputForEveryStyle) {
-    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
-    const Rgb inputs[] = {{0, 0, 0}, {-0.5, -1, -0.2}, {16, 16, 16}, {40, 2, 0.1}, {nan, 0.5, 0.5},
-                          {inf, -inf, 0.3}, {1e30, 1e-30, 0}, {1, 1, 1}};
-    for (LookStyle style : {LookStyle::Project, LookStyle::Encode, LookStyle::Decode, LookStyle::Shift}) {
+    const double inf = std::numeric_limits<double>::infinity(),
+                 nan = std::numeric_limits<double>::quiet_NaN();
+    const Rgb inputs[] = {{0, 0, 0},       {-0.5, -1, -0.2}, {16, 16, 16},     {40, 2, 0.1},
+                          {nan, 0.5, 0.5}, {inf, -inf, 0.3}, {1e30, 1e-30, 0}, {1, 1, 1}};
+    for (LookStyle style :
+         {LookStyle::Project, LookStyle::Encode, LookStyle::Decode, LookStyle::Shift}) {
         LookParams p;
         p.style = style;
         p.shift[0] = 0.2;

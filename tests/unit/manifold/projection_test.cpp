@@ -17,7 +17,8 @@ namespace appear {
 namespace {
 
 Manifold helix(int dim) {
-    return test::syntheticManifold(dim == 1 ? SyntheticShape::Helix : SyntheticShape::SwissRoll, dim, ReductionMethod::Mds);
+    return test::syntheticManifold(dim == 1 ? SyntheticShape::Helix : SyntheticShape::SwissRoll,
+                                   dim, ReductionMethod::Mds);
 }
 
 // The brute force: CIEDE2000 to f at 64 samples per grid segment (8 per cell side in 2D).
@@ -27,7 +28,9 @@ double bruteForce(const Manifold& m, const Lab& q) {
     const int n2 = m.dim() == 1 ? 1 : (m.height() - 1) * 8 + 1;
     for (int j = 0; j < n2; ++j)
         for (int i = 0; i < n1; ++i)
-            best = std::min(best, deltaE2000(q, m.evaluateLab(double(i) / (n1 - 1), n2 > 1 ? double(j) / (n2 - 1) : 0.0)));
+            best =
+                std::min(best, deltaE2000(q, m.evaluateLab(double(i) / (n1 - 1),
+                                                           n2 > 1 ? double(j) / (n2 - 1) : 0.0)));
     return best;
 }
 
@@ -38,7 +41,8 @@ TEST(Projection, IsNeverMoreThanAHundredthOfADeltaEWorseThanBruteForce) {
         Rng rng(8);
         double worst = -INFINITY;
         for (int i = 0; i < (dim == 1 ? 150 : 25); ++i) {
-            const Lab q = linearRgbToLab({rng.uniformDouble(), rng.uniformDouble(), rng.uniformDouble()});
+            const Lab q =
+                linearRgbToLab({rng.uniformDouble(), rng.uniformDouble(), rng.uniformDouble()});
             const Projection p = proj.project(q);
             EXPECT_NEAR(p.deltaE, deltaE2000(q, m.evaluateLab(p.t[0], p.t[1])), 1e-12);
             worst = std::max(worst, p.deltaE - bruteForce(m, q));
@@ -79,7 +83,8 @@ TEST(Palette, IsEquallySpacedInPerceptualArcLength) {
         double len = 0;
         Lab prev = m.evaluateLab(pal[i - 1].t[0]);
         for (int k = 1; k <= 200; ++k) {
-            const Lab c = m.evaluateLab(pal[i - 1].t[0] + (pal[i].t[0] - pal[i - 1].t[0]) * k / 200.0);
+            const Lab c =
+                m.evaluateLab(pal[i - 1].t[0] + (pal[i].t[0] - pal[i - 1].t[0]) * k / 200.0);
             len += deltaE2000(prev, c);
             prev = c;
         }

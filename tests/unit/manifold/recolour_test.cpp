@@ -26,7 +26,8 @@ struct Fixture {
     Fixture() {
         for (int y = 0; y < 32; ++y)
             for (int x = 0; x < 48; ++x) {
-                const Rgb c = warmRampColour(x < 24 ? 0.15 : 0.85, 0.4 + 0.5 * ((x * 7 + y * 3) % 11) / 10.0);
+                const Rgb c =
+                    warmRampColour(x < 24 ? 0.15 : 0.85, 0.4 + 0.5 * ((x * 7 + y * 3) % 11) / 10.0);
                 float* px = image.data() + 3 * (size_t(y) * 48 + size_t(x));
                 px[0] = float(c.r), px[1] = float(c.g), px[2] = float(c.b);
             }
@@ -44,7 +45,8 @@ TEST(Recolour, NoShiftGivesTheImageBack) {
     const ChromaLayers l = analyseChroma(f.image, coords, 2);
     const Image back = recolour(l, coords, {}, 2);
     double worst = 0;
-    for (int64_t i = 0; i < back.pixelCount(); ++i) worst = std::max(worst, deltaE2000(labAt(back, i), labAt(f.image, i)));
+    for (int64_t i = 0; i < back.pixelCount(); ++i)
+        worst = std::max(worst, deltaE2000(labAt(back, i), labAt(f.image, i)));
     EXPECT_LT(worst, 0.01);
 }
 
@@ -68,14 +70,16 @@ TEST(Recolour, ARegionMovesToItsTargetKeepingLightnessAndTheRestStaysExactly) {
     for (size_t i = 0; i < weight.size(); i += 37)
         if (weight[i] == 1.0f) {
             const double was = std::remainder(hue(l.qa[i], l.qb[i]) - hue(c0.a, c0.b), 360.0);
-            const double is = std::remainder(hue(after.qa[i], after.qb[i]) - hue(c1.a, c1.b), 360.0);
+            const double is =
+                std::remainder(hue(after.qa[i], after.qb[i]) - hue(c1.a, c1.b), 360.0);
             EXPECT_NEAR(is, was, 0.1) << i;
             EXPECT_NEAR(std::hypot(after.qa[i], after.qb[i]) / std::hypot(c1.a, c1.b),
                         std::hypot(l.qa[i], l.qb[i]) / std::hypot(c0.a, c0.b), 2e-3)
                 << i;
         }
     for (int64_t i = 0; i < out.pixelCount(); ++i) {
-        EXPECT_NEAR(labAt(out, i).L, labAt(f.image, i).L, 1e-3) << i;  // shading and texture survive
+        EXPECT_NEAR(labAt(out, i).L, labAt(f.image, i).L, 1e-3)
+            << i;  // shading and texture survive
         if (weight[size_t(i)] == 0.0f) {
             EXPECT_LT(deltaE2000(labAt(out, i), labAt(f.image, i)), 0.01) << i;
         }
@@ -94,7 +98,9 @@ TEST(Recolour, StylizationSegmentsByPositionAndIsSeeded) {
     const Segments s = segmentByPosition(l, {}, 2, 0.01);
     ASSERT_GE(s.count, 2);
     EXPECT_NE(s.labels[0], s.labels[47]);  // the two halves are different segments
-    const Moves a = stylizeMoves(l, s.labels, s.count, 7), b = stylizeMoves(l, s.labels, s.count, 7), c = stylizeMoves(l, s.labels, s.count, 8);
+    const Moves a = stylizeMoves(l, s.labels, s.count, 7),
+                b = stylizeMoves(l, s.labels, s.count, 7),
+                c = stylizeMoves(l, s.labels, s.count, 8);
     EXPECT_EQ(a.to, b.to);
     EXPECT_NE(a.to, c.to);
     // Every pixel of a segment moves alike; unlabelled pixels do not move.
@@ -112,8 +118,10 @@ TEST(Recolour, HardInputsStayFinite) {
     Fixture f;
     const ChromaCoordinates coords(f.manifold);
     Image img(3, 2, 3);
-    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-    const float v[18] = {nan, 0, 0, inf, 1, 1, 0, 0, 0, 0.18f, 0.18f, 0.18f, 16, 16, 16, 0.5f, 0.01f, 0.3f};
+    const float nan = std::numeric_limits<float>::quiet_NaN(),
+                inf = std::numeric_limits<float>::infinity();
+    const float v[18] = {nan,   0,     0,     inf, 1,  1,  0,    0,     0,
+                         0.18f, 0.18f, 0.18f, 16,  16, 16, 0.5f, 0.01f, 0.3f};
     std::copy(v, v + 18, img.data());
     const ChromaLayers l = analyseChroma(img, coords, 1);
     std::vector<float> weight = {nan, 1, 1, 1, 1, 0.5f};
@@ -122,7 +130,9 @@ TEST(Recolour, HardInputsStayFinite) {
         for (float x : out.values()) EXPECT_TRUE(std::isfinite(x));
     }
     EXPECT_THROW(regionMoves(l, weight, std::numeric_limits<double>::quiet_NaN()), InputError);
-    EXPECT_THROW(recolour(l, coords, Moves{std::vector<float>(5, 0.0f), std::vector<float>(5, 0.0f)}), InputError);
+    EXPECT_THROW(
+        recolour(l, coords, Moves{std::vector<float>(5, 0.0f), std::vector<float>(5, 0.0f)}),
+        InputError);
     const Segments s = segmentByPosition(l, std::vector<uint8_t>(6, 0), 3, 0.01);  // an empty mask
     EXPECT_EQ(s.count, 0);
     EXPECT_THROW(segmentByPosition(l, {}, 0, 0.01), InputError);

@@ -45,7 +45,8 @@ TEST(GpuPath, OsmesaRunsOcioGlslOfABakedLookAndMatchesTheCpuProcessor) {
     double worst = 0;
     for (size_t i = 0; i < img.size(); ++i) {
         ASSERT_TRUE(std::isfinite(gpu[i])) << i;
-        worst = std::max(worst, std::abs(double(gpu[i]) - double(cpu[i])) / std::max(1.0, std::abs(double(cpu[i]))));
+        worst = std::max(worst, std::abs(double(gpu[i]) - double(cpu[i])) /
+                                    std::max(1.0, std::abs(double(cpu[i]))));
     }
     EXPECT_LT(worst, 1e-3);
     EXPECT_FLOAT_EQ(gpu[3], img[3]);  // alpha untouched

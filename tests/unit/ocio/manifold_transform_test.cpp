@@ -1,8 +1,8 @@
 #include <appear/ocio/ManifoldTransform.h>
 
 #include <cmath>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -11,10 +11,10 @@
 
 #include <appear/color/delta_e.h>
 #include <appear/color/lab.h>
-#include <appear/ocio/Bake.h>
-#include <appear/ocio/Config.h>
 #include <appear/manifold/reduce.h>
 #include <appear/manifold/synthetic.h>
+#include <appear/ocio/Bake.h>
+#include <appear/ocio/Config.h>
 #include <appear/util/rng.h>
 
 namespace appear::ocio {
@@ -107,7 +107,8 @@ TEST(ManifoldProcessor, AppliesToPackedRgbaKeepingAlphaAndRejectsOtherLayouts) {
     for (int i = 0; i < 8; ++i) EXPECT_FLOAT_EQ(img[size_t(i)], expect[size_t(i)]) << i;
     EXPECT_FLOAT_EQ(img[3], 0.25f);
     std::vector<uint8_t> bytes(6);
-    OCIO::PackedImageDesc u8(bytes.data(), 2, 1, OCIO::CHANNEL_ORDERING_RGB, OCIO::BIT_DEPTH_UINT8, 1, 3, 6);
+    OCIO::PackedImageDesc u8(bytes.data(), 2, 1, OCIO::CHANNEL_ORDERING_RGB, OCIO::BIT_DEPTH_UINT8,
+                             1, 3, 6);
     EXPECT_THROW(p->apply(u8), OCIO::Exception);
 }
 
@@ -117,9 +118,10 @@ TEST(ManifoldProcessor, BothQualitiesGiveFiniteOutputForHardInputsAndAgreeOnOrdi
     t->setRadius(10);
     const auto exact = t->getProcessor(MANIFOLD_PROCESSOR_EXACT);
     const auto table = t->getProcessor(MANIFOLD_PROCESSOR_TABLE, 33, 2);
-    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
-    std::vector<float> hard = {0, 0, 0, -0.5f, -1, -0.2f, 16, 16, 16, 40, 2, 0.1f, nan, 0.5f, 0.5f,
-                               inf, -inf, 0.3f, 1e30f, 1e-30f, 0, 1, 1, 1};
+    const float inf = std::numeric_limits<float>::infinity(),
+                nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<float> hard = {0,   0,    0,    -0.5f, -1,   -0.2f, 16,    16,     16, 40, 2, 0.1f,
+                               nan, 0.5f, 0.5f, inf,   -inf, 0.3f,  1e30f, 1e-30f, 0,  1,  1, 1};
     for (const auto& p : {exact, table}) {
         std::vector<float> buf = hard;
         OCIO::PackedImageDesc d(buf.data(), long(buf.size() / 3), 1, 3);
@@ -130,11 +132,13 @@ TEST(ManifoldProcessor, BothQualitiesGiveFiniteOutputForHardInputsAndAgreeOnOrdi
     Rng rng(7);
     double worst = 0;
     for (int i = 0; i < 200; ++i) {
-        float a[3] = {float(rng.uniformDouble()), float(rng.uniformDouble()), float(rng.uniformDouble())};
+        float a[3] = {float(rng.uniformDouble()), float(rng.uniformDouble()),
+                      float(rng.uniformDouble())};
         float b[3] = {a[0], a[1], a[2]};
         exact->applyRGB(a);
         table->applyRGB(b);
-        worst = std::max(worst, deltaE2000(linearRgbToLab({a[0], a[1], a[2]}), linearRgbToLab({b[0], b[1], b[2]})));
+        worst = std::max(worst, deltaE2000(linearRgbToLab({a[0], a[1], a[2]}),
+                                           linearRgbToLab({b[0], b[1], b[2]})));
     }
     EXPECT_LT(worst, 5.0);
 }

@@ -26,14 +26,18 @@ TEST(MinPooledDistance, ZeroForIdenticalAndSmallShifts) {
 
 TEST(MinPooledDistance, GrowsWithAppearanceDifference) {
     const Image a = test::texturedLab(32, 32, 4), b = test::texturedLab(32, 32, 5);
-    EXPECT_GT(minPooledDistance(a.view(), b.view(), 1), minPooledDistance(a.view(), a.view(), 1) + 5.0);  // ΔE
+    EXPECT_GT(minPooledDistance(a.view(), b.view(), 1),
+              minPooledDistance(a.view(), a.view(), 1) + 5.0);  // ΔE
 }
 
 TEST(AlignmentGraph, ChainPicksTheMiddleAndShortcutsThroughNeighbours) {
     // Five images on a line: neighbours are 1 apart, far pairs much further (a poor direct match).
     std::vector<std::vector<double>> d(5, std::vector<double>(5));
     for (int i = 0; i < 5; ++i)
-        for (int j = 0; j < 5; ++j) d[size_t(i)][size_t(j)] = i == j ? 0 : std::abs(i - j) == 1 ? 1.0 : 10.0 * std::abs(i - j);
+        for (int j = 0; j < 5; ++j)
+            d[size_t(i)][size_t(j)] = i == j                 ? 0
+                                      : std::abs(i - j) == 1 ? 1.0
+                                                             : 10.0 * std::abs(i - j);
     const AlignmentGraph g = buildAlignmentGraph(d, 0.1);
     EXPECT_EQ(g.reference, 2);
     EXPECT_EQ(g.pathToReference(0), (std::vector<int>{0, 1, 2}));

@@ -13,7 +13,8 @@ TEST(RigidMls, IdentityTranslationAndRotation) {
     // One move: a translation everywhere (backward: the output samples the source 3 px left).
     // Every pixel: with one move μ is rounding noise, and once its direction was taken for a
     // rotation, scattering pixels of a 131 x 100 image (the demo's fish) across it.
-    for (const auto& [w, h, m] : {std::tuple{20, 20, PointMove{5.5, 5.5, 8.5, 5.5}}, std::tuple{131, 100, PointMove{10, 45, 10, 30}}}) {
+    for (const auto& [w, h, m] : {std::tuple{20, 20, PointMove{5.5, 5.5, 8.5, 5.5}},
+                                  std::tuple{131, 100, PointMove{10, 45, 10, 30}}}) {
         const Flow t = rigidMlsFlow(w, h, {m});
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
@@ -43,7 +44,9 @@ TEST(PropagateStrokes, NoStrokeKeepsTheQueryAndAStrokeColoursItsRegion) {
     for (int64_t i = 0; i < same.pixelCount(); ++i)
         for (int c = 0; c < 4; ++c) ASSERT_NEAR(same.data()[4 * i + c], q.data()[4 * i + c], 1e-4);
     for (int y = 8; y < 16; ++y)
-        for (int x = 4; x < 10; ++x) strokes.at(x, y, 0) = 0.8f, strokes.at(x, y, 1) = 0.1f, strokes.at(x, y, 2) = 0.1f, strokes.at(x, y, 3) = 1;
+        for (int x = 4; x < 10; ++x)
+            strokes.at(x, y, 0) = 0.8f, strokes.at(x, y, 1) = 0.1f, strokes.at(x, y, 2) = 0.1f,
+                             strokes.at(x, y, 3) = 1;
     const Image red = propagateStrokes(q.view(), strokes.view());
     EXPECT_GT(red.at(18, 12, 0), red.at(18, 12, 1) + 0.05f);  // the stroke's region turns red
     EXPECT_LT(std::abs(red.at(40, 12, 0) - red.at(40, 12, 1)), 0.05f);  // across the edge, grey

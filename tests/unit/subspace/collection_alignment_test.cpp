@@ -35,7 +35,8 @@ CollectionParams smallParams() {
 }  // namespace
 
 TEST(AlignCollection, OneImageIsItsOwnReference) {
-    const SyntheticCollection c = makeSyntheticCollection(texturedCanvas(48, 1).view(), SyntheticCollectionParams{1}, 2);
+    const SyntheticCollection c =
+        makeSyntheticCollection(texturedCanvas(48, 1).view(), SyntheticCollectionParams{1}, 2);
     const CollectionAlignment al = alignCollection(c.labs, smallParams(), 2);
     EXPECT_EQ(al.graph.reference, 0);
     EXPECT_EQ(al.edgesAligned, 0);
@@ -62,20 +63,25 @@ TEST(AlignCollection, AFamilyAlignsBetterThanNoAlignmentAndStaysFinite) {
     double identity = 0;
     for (size_t i = 0; i < 5; ++i)
         if (int(i) != al.graph.reference)
-            identity += meanEndPointError(Flow(64, 64), trueFlow(c.deformation[size_t(al.graph.reference)], c.deformation[i], 2),
-                                          c.object[size_t(al.graph.reference)]) / 4;
+            identity += meanEndPointError(Flow(64, 64),
+                                          trueFlow(c.deformation[size_t(al.graph.reference)],
+                                                   c.deformation[i], 2),
+                                          c.object[size_t(al.graph.reference)]) /
+                        4;
     // At 64 px with turned hues the gain is modest (1.28 against 1.74 px when written); the
     // ground-truth sweep measures it at 256.
     EXPECT_LT(s.mean, 0.85 * identity) << "identity " << identity;
     EXPECT_EQ(al.edgesAligned, 4);
     for (size_t i = 0; i < 5; ++i) {
-        EXPECT_TRUE(int(i) == al.graph.reference ? std::isnan(s.endPointError[i]) : std::isfinite(s.endPointError[i]));
+        EXPECT_TRUE(int(i) == al.graph.reference ? std::isnan(s.endPointError[i])
+                                                 : std::isfinite(s.endPointError[i]));
         for (float v : al.forward[i].field.values()) ASSERT_TRUE(std::isfinite(v));
     }
 }
 
 TEST(AlignCollection, TwoImagesAndBadInput) {
-    const SyntheticCollection c = makeSyntheticCollection(texturedCanvas(48, 4).view(), SyntheticCollectionParams{2}, 2);
+    const SyntheticCollection c =
+        makeSyntheticCollection(texturedCanvas(48, 4).view(), SyntheticCollectionParams{2}, 2);
     const CollectionAlignment al = alignCollection(c.labs, smallParams(), 2);
     EXPECT_EQ(al.edgesAligned, 1);
     EXPECT_THROW(alignCollection({}, smallParams()), InputError);
@@ -90,8 +96,10 @@ TEST(TrueFlow, InvertsTheDeformations) {
     sp.images = 3;
     const SyntheticCollection c = makeSyntheticCollection(texturedCanvas(48, 5).view(), sp, 2);
     // Going 0 -> 2 and back lands where it started.
-    const Flow there = trueFlow(c.deformation[0], c.deformation[2], 2), back = trueFlow(c.deformation[2], c.deformation[0], 2);
+    const Flow there = trueFlow(c.deformation[0], c.deformation[2], 2),
+               back = trueFlow(c.deformation[2], c.deformation[0], 2);
     EXPECT_LT(meanEndPointError(composeFlows(there, back), Flow(48, 48)), 0.05);
     // To itself: the identity, up to the bilinear sampling of the inverse.
-    EXPECT_LT(meanEndPointError(trueFlow(c.deformation[1], c.deformation[1], 2), Flow(48, 48)), 1e-3);
+    EXPECT_LT(meanEndPointError(trueFlow(c.deformation[1], c.deformation[1], 2), Flow(48, 48)),
+              1e-3);
 }

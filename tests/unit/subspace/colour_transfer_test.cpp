@@ -4,8 +4,8 @@
 
 #include <appear/color/convert_image.h>
 #include <appear/subspace/colour_transfer.h>
-#include <Eigen/Geometry>
 #include <appear/util/error.h>
+#include <Eigen/Geometry>
 
 #include "textured_lab.h"
 
@@ -28,7 +28,8 @@ TEST(RigidColourTransfer, FlatPatchIsATranslationAndFinite) {
     // A flat source has A_pq = 0: δ keeps the fit rigid, and the colour moves to the guidance's.
     Image src(48, 48, 4), guide(48, 48, 3);
     for (int64_t i = 0; i < src.pixelCount(); ++i) {
-        src.data()[4 * i] = 0.2f, src.data()[4 * i + 1] = 0.3f, src.data()[4 * i + 2] = 0.4f, src.data()[4 * i + 3] = 1;
+        src.data()[4 * i] = 0.2f, src.data()[4 * i + 1] = 0.3f, src.data()[4 * i + 2] = 0.4f,
+                       src.data()[4 * i + 3] = 1;
         guide.data()[3 * i] = 0.7f, guide.data()[3 * i + 1] = 0.1f, guide.data()[3 * i + 2] = 0.5f;
     }
     for (int step : {1, 4}) {
@@ -86,7 +87,8 @@ TEST(RigidColourTransfer, AntiCorrelatedGuidanceDoesNotInvertContrast) {
     for (int y = 0; y < 48; ++y)
         for (int x = 0; x < 47; ++x)
             for (int k = 0; k < 3; ++k) {
-                const double ds = double(src.at(x + 1, y, k)) - src.at(x, y, k), dout = double(out.at(x + 1, y, k)) - out.at(x, y, k);
+                const double ds = double(src.at(x + 1, y, k)) - src.at(x, y, k),
+                             dout = double(out.at(x + 1, y, k)) - out.at(x, y, k);
                 sxy += ds * dout, sxx += ds * ds, syy += dout * dout;
             }
     EXPECT_GT(sxy / std::sqrt(sxx * syy), 0.8);

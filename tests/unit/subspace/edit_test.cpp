@@ -35,12 +35,14 @@ Class discClass(int size = 48, bool colourFollows = true) {
     Class c;
     CollectionAlignment al;
     const int n = 5;
-    al.graph = buildAlignmentGraph(std::vector<std::vector<double>>(n, std::vector<double>(n, 0.0)));
+    al.graph =
+        buildAlignmentGraph(std::vector<std::vector<double>>(n, std::vector<double>(n, 0.0)));
     for (int k = 0; k < n; ++k) {
         const double t = double(k) / (n - 1);
         const double cx = 0.4 + 0.2 * t;
         const double tc = colourFollows ? t : 0.0;
-        c.canvases.push_back(disc(size, float(0.9 - 0.8 * tc), float(0.1 + 0.8 * tc), 0.2f, 0.3, cx));
+        c.canvases.push_back(
+            disc(size, float(0.9 - 0.8 * tc), float(0.1 + 0.8 * tc), 0.2f, 0.3, cx));
         Flow f(size, size);  // reference (k = 0, centre 0.4) -> image k: a shift right
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x) f.set(x, y, float((cx - 0.4) * size), 0.0f);
@@ -64,7 +66,8 @@ Flow shift(int size, float dx) {
 
 TEST(SolveEdit, ATrainingImageIsItsOwnClosestPoint) {
     const Class c = discClass();
-    const EditTarget t = editTarget(c.subspace, c.canvases[2], shift(48, 0.1f * 48), Image(), {}, EditParams{}, 2);
+    const EditTarget t =
+        editTarget(c.subspace, c.canvases[2], shift(48, 0.1f * 48), Image(), {}, EditParams{}, 2);
     const std::vector<float> x = solveEdit(c.subspace, t, EditParams{});
     ASSERT_EQ(x.size(), c.subspace.coordinates[2].size());
     // The main coordinate matches (the minor ones carry the edge samples' differences between
@@ -76,7 +79,8 @@ TEST(SolveEdit, ATrainingImageIsItsOwnClosestPoint) {
     const std::vector<float> r = reconstruct(c.subspace, x);
     for (int i = 0; i < 64; ++i) {
         if (alpha[size_t(i)] <= 0.99f) continue;
-        for (int k = 0; k < 3; ++k) EXPECT_NEAR(r[size_t(3 * i + k)], v[size_t(3 * i + k)], 0.03) << i;
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(r[size_t(3 * i + k)], v[size_t(3 * i + k)], 0.03) << i;
     }
 }
 
@@ -86,11 +90,14 @@ TEST(SolveEdit, AGreenStrokeMovesTheDiscRightToo) {
     const Class c = discClass();
     Image strokes(48, 48, 4, 0.0f);
     for (int y = 14; y < 34; ++y)
-        for (int x = 10; x < 28; ++x) strokes.at(x, y, 1) = 0.9f, strokes.at(x, y, 0) = 0.1f, strokes.at(x, y, 2) = 0.2f, strokes.at(x, y, 3) = 1;
-    const EditTarget t = editTarget(c.subspace, c.canvases[0], Flow(48, 48), strokes, {}, EditParams{}, 2);
+        for (int x = 10; x < 28; ++x)
+            strokes.at(x, y, 1) = 0.9f, strokes.at(x, y, 0) = 0.1f, strokes.at(x, y, 2) = 0.2f,
+                             strokes.at(x, y, 3) = 1;
+    const EditTarget t =
+        editTarget(c.subspace, c.canvases[0], Flow(48, 48), strokes, {}, EditParams{}, 2);
     const std::vector<float> v = reconstruct(c.subspace, solveEdit(c.subspace, t, EditParams{}));
-    const int centre = 4 * 8 + 3;  // inside the disc on the 8 x 8 grid
-    EXPECT_GT(v[size_t(3 * centre + 1)], 0.6f);  // green
+    const int centre = 4 * 8 + 3;                          // inside the disc on the 8 x 8 grid
+    EXPECT_GT(v[size_t(3 * centre + 1)], 0.6f);            // green
     EXPECT_GT(v[size_t(3 * 64 + 2 * centre)] * 48, 3.0f);  // moved right by several pixels
 }
 
@@ -104,9 +111,11 @@ TEST(SolveEdit, AMoveAsksForItsOwnOffsetWhereverItLiesBetweenSamples) {
     EditParams p;
     auto shiftFor = [&](double fromX) {
         const std::vector<PointMove> moves = {{fromX, 24.0, fromX + 4.8, 24.0}};
-        const EditTarget t = editTarget(c.subspace, c.canvases[0], Flow(48, 48), Image(), moves, p, 2);
+        const EditTarget t =
+            editTarget(c.subspace, c.canvases[0], Flow(48, 48), Image(), moves, p, 2);
         const std::vector<float> v = reconstruct(c.subspace, solveEdit(c.subspace, t, p));
-        return double(v[size_t(3 * 64 + 2 * (4 * 8 + 3))]) * 48;  // the class's shift, read at one sample
+        return double(v[size_t(3 * 64 + 2 * (4 * 8 + 3))]) *
+               48;  // the class's shift, read at one sample
     };
     const double between = shiftFor(18.2), onCentre = shiftFor(21.0);
     EXPECT_NEAR(between, onCentre, 0.1 * onCentre);
@@ -131,7 +140,8 @@ TEST(SolveEdit, HardCasesStayFinite) {
     const EditTarget none = editTarget(c.subspace, c.canvases[1], Flow(48, 48), Image(), {}, p, 2);
     for (float x : solveEdit(c.subspace, none, p)) EXPECT_TRUE(std::isfinite(x));
     PointMove bad{0, NAN, 1, 1};
-    EXPECT_THROW(editTarget(c.subspace, c.canvases[1], Flow(48, 48), Image(), {bad}, p, 2), InputError);
+    EXPECT_THROW(editTarget(c.subspace, c.canvases[1], Flow(48, 48), Image(), {bad}, p, 2),
+                 InputError);
     EditParams negative;
     negative.prior = -1;
     EXPECT_THROW(negative.validate(), InputError);

@@ -10,9 +10,7 @@
 
 using namespace appear;
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 TEST(Flow, IntegerShiftWarpsExactlyInside) {
     const Image a = test::texturedLab(40, 30, 1);
@@ -23,7 +21,8 @@ TEST(Flow, IntegerShiftWarpsExactlyInside) {
 }
 
 TEST(Flow, ComposingShiftsAddsThem) {
-    const Flow f = composeFlows(test::constantFlow(20, 20, 1.5f, 0), test::constantFlow(20, 20, -4, 2));
+    const Flow f =
+        composeFlows(test::constantFlow(20, 20, 1.5f, 0), test::constantFlow(20, 20, -4, 2));
     EXPECT_NEAR(f.dx(10, 10), -2.5f, 1e-6);
     EXPECT_NEAR(f.dy(10, 10), 2.0f, 1e-6);
 }
@@ -71,8 +70,10 @@ TEST(Flow, RgbaWarpsKeepHiddenColourOutOfTheSilhouette) {
     for (int y = 0; y < 4; ++y)
         for (int x = 0; x < 8; ++x) {
             float* p = img.pixel(x, y);
-            if (x < 4) p[0] = p[1] = p[2] = 1, p[3] = 0;
-            else p[0] = 1, p[1] = p[2] = 0, p[3] = 1;
+            if (x < 4)
+                p[0] = p[1] = p[2] = 1, p[3] = 0;
+            else
+                p[0] = 1, p[1] = p[2] = 0, p[3] = 1;
         }
     Flow half(8, 4);
     for (int y = 0; y < 4; ++y)
@@ -82,6 +83,6 @@ TEST(Flow, RgbaWarpsKeepHiddenColourOutOfTheSilhouette) {
     EXPECT_NEAR(rgba.at(3, 1, 3), 0.5f, 1e-5);   // the same coverage
     EXPECT_NEAR(rgba.at(3, 1, 0), 1.0f, 1e-5);   // but pure red
     EXPECT_NEAR(rgba.at(3, 1, 1), 0.0f, 1e-5);
-    EXPECT_EQ(rgba.at(0, 1, 0), 0.0f);           // nothing there: colour 0, not NaN
+    EXPECT_EQ(rgba.at(0, 1, 0), 0.0f);  // nothing there: colour 0, not NaN
     EXPECT_EQ(countNonFinite(rgba.view()), 0);
 }

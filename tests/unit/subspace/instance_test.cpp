@@ -27,9 +27,15 @@ struct Scene {
 TEST(Instance, TheBoxHoldsTheMaskWithAMarginClippedToThePhoto) {
     const Scene s;
     const PixelBox b = instanceBox(s.mask, 40, 30, 0.1);
-    EXPECT_EQ(b.x, 9); EXPECT_EQ(b.y, 4); EXPECT_EQ(b.width, 12); EXPECT_EQ(b.height, 12);
+    EXPECT_EQ(b.x, 9);
+    EXPECT_EQ(b.y, 4);
+    EXPECT_EQ(b.width, 12);
+    EXPECT_EQ(b.height, 12);
     const PixelBox wide = instanceBox(s.mask, 40, 30, 2.0);
-    EXPECT_EQ(wide.x, 0); EXPECT_EQ(wide.y, 0); EXPECT_EQ(wide.width, 40); EXPECT_EQ(wide.height, 30);
+    EXPECT_EQ(wide.x, 0);
+    EXPECT_EQ(wide.y, 0);
+    EXPECT_EQ(wide.width, 40);
+    EXPECT_EQ(wide.height, 30);
     std::vector<float> none(40 * 30, 0.0f);
     none[7] = NAN, none[8] = 0.001f;  // NaN and coverage below 1/255 mark nothing
     EXPECT_THROW(instanceBox(none, 40, 30), InputError);
@@ -52,7 +58,8 @@ TEST(Instance, TheCutTakesTheMaskTimesThePhotosAlphaAndTheEditFollows) {
     e.strokes = Image(40, 30, 4, 0.0f);
     e.strokes.at(14, 9, 3) = 1;
     const ImageEdit local = editOfInstance(e, b);
-    EXPECT_DOUBLE_EQ(local.moves[0].fromX, 6); EXPECT_DOUBLE_EQ(local.moves[0].toY, 8);
+    EXPECT_DOUBLE_EQ(local.moves[0].fromX, 6);
+    EXPECT_DOUBLE_EQ(local.moves[0].toY, 8);
     EXPECT_EQ(local.strokes.width(), 12);
     EXPECT_FLOAT_EQ(local.strokes.at(14 - b.x, 9 - b.y, 3), 1.0f);
 }
@@ -63,13 +70,16 @@ TEST(Instance, InPlaceLeavesBackgroundWhereTheEditNoLongerCovers) {
     // The edit keeps only the left half of the square, painted red.
     Image edited(b.width, b.height, 4, 0.0f);
     for (int y = 5; y < 15; ++y)
-        for (int x = 10; x < 15; ++x) edited.at(x - b.x, y - b.y, 0) = 1, edited.at(x - b.x, y - b.y, 3) = 1;
+        for (int x = 10; x < 15; ++x)
+            edited.at(x - b.x, y - b.y, 0) = 1, edited.at(x - b.x, y - b.y, 3) = 1;
     const Image out = pasteInstance(s.photo.view(), s.mask, b, edited, PasteMode::InPlace);
     EXPECT_EQ(out.channels(), 3);
-    EXPECT_FLOAT_EQ(out.at(12, 10, 0), 1.0f); EXPECT_FLOAT_EQ(out.at(12, 10, 1), 0.0f);
+    EXPECT_FLOAT_EQ(out.at(12, 10, 0), 1.0f);
+    EXPECT_FLOAT_EQ(out.at(12, 10, 1), 0.0f);
     for (int y = 5; y < 15; ++y)
-        for (int x = 15; x < 20; ++x) EXPECT_NEAR(out.at(x, y, 1), 0.2f, 1e-4) << x << "," << y;  // no trace of the 0.9
-    EXPECT_EQ(out.at(30, 25, 1), 0.2f);  // far away: untouched
+        for (int x = 15; x < 20; ++x)
+            EXPECT_NEAR(out.at(x, y, 1), 0.2f, 1e-4) << x << "," << y;  // no trace of the 0.9
+    EXPECT_EQ(out.at(30, 25, 1), 0.2f);                                 // far away: untouched
 }
 
 TEST(Instance, AClonePastesADisplacedCopyAndClipsAtTheBorder) {
@@ -81,20 +91,22 @@ TEST(Instance, AClonePastesADisplacedCopyAndClipsAtTheBorder) {
     EXPECT_FLOAT_EQ(out.at(27, 22, 0), 0.9f);  // the copy, cut at the bottom border
     EXPECT_FLOAT_EQ(out.at(27, 16, 0), 0.2f);  // above the copy: the photo
     EXPECT_NO_THROW(pasteInstance(s.photo.view(), s.mask, b, cut, PasteMode::Clone, 1000, -1000));
-    EXPECT_THROW(pasteInstance(s.photo.view(), s.mask, b, Image(3, 3, 4), PasteMode::Clone), InputError);
+    EXPECT_THROW(pasteInstance(s.photo.view(), s.mask, b, Image(3, 3, 4), PasteMode::Clone),
+                 InputError);
 }
 
 TEST(Instance, WithoutAMaskTheImageIsTheInstance) {
     Image img(8, 6, 4, 0.5f);
     const InstanceCut cut = cutOut(img.view(), {}, ImageEdit{});
-    EXPECT_EQ(cut.box.width, 8); EXPECT_EQ(cut.instance.channels(), 4);
+    EXPECT_EQ(cut.box.width, 8);
+    EXPECT_EQ(cut.instance.channels(), 4);
     Image edited(8, 6, 4, 0.0f);
     edited.at(1, 1, 3) = 1;
     const Image same = placeEdited(img.view(), {}, cut, edited, PasteMode::InPlace);
     EXPECT_EQ(same.values(), edited.values());
     const Image clone = placeEdited(img.view(), {}, cut, edited, PasteMode::Clone, 2, 0);
-    EXPECT_FLOAT_EQ(clone.at(3, 1, 3), 1.0f);    // the copy over the image
-    EXPECT_FLOAT_EQ(clone.at(1, 1, 3), 0.5f);    // the image itself untouched
+    EXPECT_FLOAT_EQ(clone.at(3, 1, 3), 1.0f);  // the copy over the image
+    EXPECT_FLOAT_EQ(clone.at(1, 1, 3), 0.5f);  // the image itself untouched
 }
 
 }  // namespace

@@ -41,7 +41,8 @@ TEST(MatchPatches, FindsAnIntegerShiftExhaustivelyAndCoarseToFine) {
         int exact = 0, total = 0;
         for (int y = 0; y < 64; ++y)
             for (int x = 0; x < 64; ++x)
-                if (mask[size_t(y) * 64 + size_t(x)]) exact += m.flow.dx(x, y) == 5.0f && m.flow.dy(x, y) == -3.0f, ++total;
+                if (mask[size_t(y) * 64 + size_t(x)])
+                    exact += m.flow.dx(x, y) == 5.0f && m.flow.dy(x, y) == -3.0f, ++total;
         EXPECT_GT(double(exact) / total, 0.97) << "levels " << levels;
         EXPECT_GT(m.curvature.at(32, 32, 0), 0.0f);
     }
@@ -64,7 +65,8 @@ TEST(MatchPatches, RefusesBadInput) {
     Image nan = a;
     nan.at(3, 3, 1) = NAN;
     EXPECT_THROW(matchPatches(a.view(), nan.view(), PairwiseParams{}), InputError);
-    EXPECT_THROW(matchPatches(a.view(), test::texturedLab(16, 12, 1).view(), PairwiseParams{}), InputError);
+    EXPECT_THROW(matchPatches(a.view(), test::texturedLab(16, 12, 1).view(), PairwiseParams{}),
+                 InputError);
     PairwiseParams bad;
     bad.levels = 0;
     EXPECT_THROW(matchPatches(a.view(), a.view(), bad), InputError);
@@ -80,7 +82,8 @@ TEST(ConfidenceBlur, FillsUnconfidentPixelsFromConfidentOnes) {
     Flow f = test::constantFlow(48, 48, 2, -1);
     Image c(48, 48, 1, 1.0f);
     for (int y = 20; y < 28; ++y)
-        for (int x = 20; x < 28; ++x) f.set(x, y, 40, 40), c.at(x, y, 0) = 0.0f;  // wrong and unconfident
+        for (int x = 20; x < 28; ++x)
+            f.set(x, y, 40, 40), c.at(x, y, 0) = 0.0f;  // wrong and unconfident
     const Flow g = confidenceBlur(f, c, PairwiseParams{});
     EXPECT_NEAR(g.dx(24, 24), 2.0f, 1e-4);
     EXPECT_NEAR(g.dy(24, 24), -1.0f, 1e-4);
@@ -98,7 +101,8 @@ TEST(RigidRegularize, KeepsARotationAndRemovesShear) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const double px = x + 0.5 - 32, py = y + 0.5 - 32;
-            rot.set(x, y, float(std::cos(t) * px - std::sin(t) * py - px + 2), float(std::sin(t) * px + std::cos(t) * py - py - 1));
+            rot.set(x, y, float(std::cos(t) * px - std::sin(t) * py - px + 2),
+                    float(std::sin(t) * px + std::cos(t) * py - py - 1));
             shear.set(x, y, float(0.3 * py), 0.0f);
         }
     const Flow r = rigidRegularize(rot, 32);

@@ -43,7 +43,8 @@ struct Class {
         sp.images = 6, sp.deformation = 0.25, sp.hueTurn = 1.2;
         family = makeSyntheticCollection(toCanvas(base.view(), CanvasParams{kSize}).view(), sp, 2);
         std::vector<Image> labs;
-        for (int k = 1; k <= 4; ++k) canvases.push_back(rgba(k)), labs.push_back(family.labs[size_t(k)]);
+        for (int k = 1; k <= 4; ++k)
+            canvases.push_back(rgba(k)), labs.push_back(family.labs[size_t(k)]);
         alignment = alignCollection(labs, smallParams(), 2);
         const float white[3] = {1, 1, 1};
         SubspaceParams p;
@@ -62,12 +63,15 @@ TEST(QueryAlignment, AQueryLikeATrainingImageTakesItsPathAndGetsItsFlow) {
     const TrainingSet training{c.canvases, c.alignment};
     const AlignmentGraph& g = c.alignment.graph;
     for (int t = 0; t < 4; ++t) {
-        const QueryAlignment q = alignQuery(c.subspace, &training, c.canvases[size_t(t)], smallParams(), 2);
+        const QueryAlignment q =
+            alignQuery(c.subspace, &training, c.canvases[size_t(t)], smallParams(), 2);
         // A hop to t itself would add ε at no distance, so the query joins t's path after t: it is
         // aligned to t's parent exactly as t was, and gets t's backward flow.
         const int via = t == g.reference ? t : g.parent[size_t(t)];
         EXPECT_EQ(q.path, g.pathToReference(via)) << t;
-        EXPECT_NEAR(q.pathLength, t == g.reference ? smallParams().epsilon : g.pathLength[size_t(t)], 1e-4);  // the canvases went through RGB and back
+        EXPECT_NEAR(q.pathLength,
+                    t == g.reference ? smallParams().epsilon : g.pathLength[size_t(t)],
+                    1e-4);  // the canvases went through RGB and back
         EXPECT_LT(meanEndPointError(q.toQuery, c.alignment.backward[size_t(t)]), 1e-3) << t;
     }
 }
@@ -84,8 +88,12 @@ TEST(QueryAlignment, TheRouteIsTheShortestPathThroughTheGraph) {
         double best = INFINITY;
         int via = -1;
         for (int t = 0; t < 4; ++t) {
-            const double l = minPooledDistance(small.view(), distanceImage(canvasLab(c.canvases[size_t(t)].view()), p, 2).view(), poolingPixels(p), 2) +
-                             p.epsilon + c.alignment.graph.pathLength[size_t(t)];
+            const double l =
+                minPooledDistance(
+                    small.view(),
+                    distanceImage(canvasLab(c.canvases[size_t(t)].view()), p, 2).view(),
+                    poolingPixels(p), 2) +
+                p.epsilon + c.alignment.graph.pathLength[size_t(t)];
             if (l < best) best = l, via = t;
         }
         EXPECT_EQ(q.path.front(), via) << k;
@@ -93,7 +101,8 @@ TEST(QueryAlignment, TheRouteIsTheShortestPathThroughTheGraph) {
         EXPECT_EQ(countNonFinite(q.toQuery.field.view()), 0);
         // Better than not aligning at all, against the true flow.
         const int ref = 1 + c.alignment.graph.reference;
-        const Flow truth = trueFlow(c.family.deformation[size_t(ref)], c.family.deformation[size_t(k)], 2);
+        const Flow truth =
+            trueFlow(c.family.deformation[size_t(ref)], c.family.deformation[size_t(k)], 2);
         EXPECT_LT(meanEndPointError(q.toQuery, truth, c.family.object[size_t(ref)]),
                   meanEndPointError(Flow(kSize, kSize), truth, c.family.object[size_t(ref)]));
     }
@@ -130,7 +139,8 @@ TEST(QueryAlignment, PointPairsGiveAnExactRigidAlignment) {
     EXPECT_TRUE(q.path.empty());
     for (int y = 0; y < kSize; y += 7)
         for (int x = 0; x < kSize; x += 7) {
-            EXPECT_NEAR(q.toQuery.dx(x, y), 5.0f, 1e-3) << x << "," << y;  // a translation everywhere
+            EXPECT_NEAR(q.toQuery.dx(x, y), 5.0f, 1e-3)
+                << x << "," << y;  // a translation everywhere
             EXPECT_NEAR(q.toQuery.dy(x, y), -3.0f, 1e-3);
         }
     EXPECT_THROW(alignQueryByPoints(c.subspace, {}, 2), InputError);
@@ -139,7 +149,8 @@ TEST(QueryAlignment, PointPairsGiveAnExactRigidAlignment) {
 
 TEST(CollectionParamsText, RoundTripsAndRefusesWhatItDoesNotKnow) {
     CollectionParams p;
-    p.pair.levels = 2, p.pair.searchRadius = 0.25, p.pair.useAgreement = false, p.distanceSize = 48, p.epsilon = 0.3, p.indirect = false;
+    p.pair.levels = 2, p.pair.searchRadius = 0.25, p.pair.useAgreement = false, p.distanceSize = 48,
+    p.epsilon = 0.3, p.indirect = false;
     const CollectionParams q = CollectionParams::fromString(p.toString());
     EXPECT_EQ(q.toString(), p.toString());
     EXPECT_EQ(q.pair.levels, 2);
@@ -149,7 +160,8 @@ TEST(CollectionParamsText, RoundTripsAndRefusesWhatItDoesNotKnow) {
     EXPECT_THROW(CollectionParams::fromString("r=0.3 colour=2"), InputError);
     EXPECT_THROW(CollectionParams::fromString("levels=2.5"), InputError);
     EXPECT_THROW(CollectionParams::fromString("levels=x"), InputError);
-    EXPECT_THROW(CollectionParams::fromString("levels=0"), InputError);  // parses, does not validate
+    EXPECT_THROW(CollectionParams::fromString("levels=0"),
+                 InputError);  // parses, does not validate
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ Image disc(int size, float r, float g, float b, double radius = 0.35) {
 // An alignment that keeps every image with the given backward flows (identity by default).
 CollectionAlignment alignmentOf(size_t n, int size, std::vector<Flow> flows = {}) {
     CollectionAlignment al;
-    al.graph = buildAlignmentGraph(std::vector<std::vector<double>>(n, std::vector<double>(n, 0.0)));
+    al.graph =
+        buildAlignmentGraph(std::vector<std::vector<double>>(n, std::vector<double>(n, 0.0)));
     al.backward = flows.empty() ? std::vector<Flow>(n, Flow(size, size)) : flows;
     al.forward.assign(n, Flow(size, size));
     al.kept.assign(n, true), al.ssim.assign(n, 1.0);
@@ -41,7 +42,8 @@ CollectionAlignment alignmentOf(size_t n, int size, std::vector<Flow> flows = {}
 TEST(Subspace, OneColourDirectionIsOneBasisVector) {
     // Discs whose colour moves along one line in RGB: one direction explains all the variance.
     std::vector<Image> canvases;
-    for (int k = 0; k < 5; ++k) canvases.push_back(disc(32, 0.2f + 0.1f * float(k), 0.5f, 0.6f - 0.1f * float(k)));
+    for (int k = 0; k < 5; ++k)
+        canvases.push_back(disc(32, 0.2f + 0.1f * float(k), 0.5f, 0.6f - 0.1f * float(k)));
     SubspaceParams p;
     p.resolution = 8;
     const Subspace s = buildSubspace(canvases, alignmentOf(5, 32), p, kWhite, 2);
@@ -65,7 +67,8 @@ TEST(Subspace, OneColourDirectionIsOneBasisVector) {
 }
 
 TEST(Subspace, FewerImagesThanBasisVectorsAndOneImage) {
-    std::vector<Image> canvases = {disc(32, 0.9f, 0.2f, 0.1f), disc(32, 0.2f, 0.9f, 0.1f, 0.3), disc(32, 0.1f, 0.2f, 0.9f, 0.25)};
+    std::vector<Image> canvases = {disc(32, 0.9f, 0.2f, 0.1f), disc(32, 0.2f, 0.9f, 0.1f, 0.3),
+                                   disc(32, 0.1f, 0.2f, 0.9f, 0.25)};
     SubspaceParams p;
     p.resolution = 8;
     const Subspace s = buildSubspace(canvases, alignmentOf(3, 32), p, kWhite, 2);
@@ -116,7 +119,8 @@ TEST(Subspace, WeightsSeparateColourAndShape) {
 TEST(Subspace, TransparentSamplesTakeTheOthersMeanColour) {
     // Image 0 is a small disc, image 1 a large one: outside the small disc, image 0's colour
     // is image 1's there.
-    std::vector<Image> canvases = {disc(32, 0.1f, 0.1f, 0.1f, 0.15), disc(32, 0.8f, 0.6f, 0.4f, 0.45)};
+    std::vector<Image> canvases = {disc(32, 0.1f, 0.1f, 0.1f, 0.15),
+                                   disc(32, 0.8f, 0.6f, 0.4f, 0.45)};
     SubspaceParams p;
     p.resolution = 8;
     const Subspace s = buildSubspace(canvases, alignmentOf(2, 32), p, kWhite, 2);
@@ -132,5 +136,7 @@ TEST(Subspace, RefusesBadInput) {
     CollectionAlignment none = alignmentOf(1, 32);
     none.kept[0] = false;
     EXPECT_THROW(buildSubspace({disc(32, 1, 0, 0)}, none, SubspaceParams{}, kWhite), InputError);
-    EXPECT_THROW(buildSubspace({disc(32, 1, 0, 0), disc(16, 1, 0, 0)}, alignmentOf(2, 32), SubspaceParams{}, kWhite), InputError);
+    EXPECT_THROW(buildSubspace({disc(32, 1, 0, 0), disc(16, 1, 0, 0)}, alignmentOf(2, 32),
+                               SubspaceParams{}, kWhite),
+                 InputError);
 }

@@ -20,7 +20,8 @@ Subspace handMade() {
         s.basis.emplace_back(20, 0.0f);
         s.basis.back()[size_t(j)] = 1;
     }
-    s.coordinates = {{2, 0, 0}, {0, -1.5f, 0}, {-1, 0.5f, 0.1f}};  // whitened norms over 2 dims: 1, 1.5, ~0.707
+    s.coordinates = {
+        {2, 0, 0}, {0, -1.5f, 0}, {-1, 0.5f, 0.1f}};  // whitened norms over 2 dims: 1, 1.5, ~0.707
     return s;
 }
 
@@ -44,7 +45,7 @@ TEST(Suggest, PointsLieOnTheSphereOfTheMostExtremeTrainingImage) {
     for (const Suggestion& g : sg) {
         const double z0 = g.coordinates[0] / 2.0, z1 = g.coordinates[1] / 1.0;
         EXPECT_NEAR(std::sqrt(z0 * z0 + z1 * z1), 1.5, 1e-5);  // ρ = 1.5
-        EXPECT_FLOAT_EQ(g.coordinates[2], 0.2f);  // beyond n_d: the query's
+        EXPECT_FLOAT_EQ(g.coordinates[2], 0.2f);               // beyond n_d: the query's
     }
     EXPECT_NEAR(sg[0].step, -1.5, 1e-9);
     EXPECT_NEAR(sg[1].step, 1.5, 1e-9);

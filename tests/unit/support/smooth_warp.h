@@ -24,8 +24,10 @@ inline Flow smoothWarp(int w, int h, double amplitude, uint32_t seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     double fx[3][4], fy[3][4];
-    for (auto& t : fx) t[0] = u(rng) * 1.5, t[1] = u(rng) * 1.5, t[2] = u(rng) * 6.3, t[3] = 2 * u(rng) - 1;
-    for (auto& t : fy) t[0] = u(rng) * 1.5, t[1] = u(rng) * 1.5, t[2] = u(rng) * 6.3, t[3] = 2 * u(rng) - 1;
+    for (auto& t : fx)
+        t[0] = u(rng) * 1.5, t[1] = u(rng) * 1.5, t[2] = u(rng) * 6.3, t[3] = 2 * u(rng) - 1;
+    for (auto& t : fy)
+        t[0] = u(rng) * 1.5, t[1] = u(rng) * 1.5, t[2] = u(rng) * 6.3, t[3] = 2 * u(rng) - 1;
     Flow f(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {

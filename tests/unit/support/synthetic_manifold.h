@@ -8,7 +8,8 @@
 
 namespace appear::test {
 
-inline Manifold syntheticManifold(SyntheticShape shape, int dim, ReductionMethod method, int nthreads = 0) {
+inline Manifold syntheticManifold(SyntheticShape shape, int dim, ReductionMethod method,
+                                  int nthreads = 0) {
     Histogram3 h(SourceSpace::LinearRgb, 16);
     for (const auto& s : syntheticColours(shape, 20000, false, 3)) h.add(s.rgb);
     DensityParams dp;

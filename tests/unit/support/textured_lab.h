@@ -22,7 +22,8 @@ inline Image texturedLab(int w, int h, uint32_t seed, int blobs = 60) {
     };
     std::vector<Blob> list;
     for (int i = 0; i < blobs; ++i)
-        list.push_back({u(rng) * w, u(rng) * h, (0.02 + 0.08 * u(rng)) * w, 40 * (u(rng) - 0.5), 60 * (u(rng) - 0.5), 60 * (u(rng) - 0.5)});
+        list.push_back({u(rng) * w, u(rng) * h, (0.02 + 0.08 * u(rng)) * w, 40 * (u(rng) - 0.5),
+                        60 * (u(rng) - 0.5), 60 * (u(rng) - 0.5)});
     Image img(w, h, 3);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
@@ -45,7 +46,8 @@ inline Image texturedRgba(int size, uint32_t seed, int blobs = 40) {
     labToLinearRgbImage(lab.view(), rgb.view(), 1);
     Image out(size, size, 4);
     for (int64_t i = 0; i < rgb.pixelCount(); ++i) {
-        for (int c = 0; c < 3; ++c) out.data()[4 * i + c] = std::clamp(rgb.data()[3 * i + c], 0.0f, 1.0f);
+        for (int c = 0; c < 3; ++c)
+            out.data()[4 * i + c] = std::clamp(rgb.data()[3 * i + c], 0.0f, 1.0f);
         out.data()[4 * i + 3] = 1.0f;
     }
     return out;

@@ -17,7 +17,8 @@ inline Rgb warmRampColour(double t, double shade) {
 inline Manifold warmRampManifold(uint64_t seed = 1) {
     Histogram3 h(SourceSpace::LinearRgb, 16);
     Rng rng(seed);
-    for (int i = 0; i < 20000; ++i) h.add(warmRampColour(rng.uniformDouble(), 0.3 + 0.7 * rng.uniformDouble()));
+    for (int i = 0; i < 20000; ++i)
+        h.add(warmRampColour(rng.uniformDouble(), 0.3 + 0.7 * rng.uniformDouble()));
     ReductionParams p;
     p.method = ReductionMethod::Som;
     return reduce(compactColors(h, DensityParams{}), p, 2);

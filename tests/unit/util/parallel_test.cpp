@@ -16,7 +16,8 @@ namespace {
 TEST(ParallelFor, VisitsEveryIndexExactlyOnce) {
     for (int threads : {0, 1, 2, 3}) {
         std::vector<std::atomic<int>> hits(10007);
-        parallelFor(0, 10007, [&](int64_t i) { hits[size_t(i)]++; }, threads);
+        parallelFor(
+            0, 10007, [&](int64_t i) { hits[size_t(i)]++; }, threads);
         for (auto& h : hits) ASSERT_EQ(h.load(), 1) << "threads=" << threads;
     }
 }
@@ -44,7 +45,8 @@ TEST(ParallelFor, RangesAreDisjointAndCoverTheInterval) {
 TEST(ParallelFor, OneThreadRunsOnTheCaller) {
     const auto caller = std::this_thread::get_id();
     std::set<std::thread::id> ids;
-    parallelFor(0, 1000, [&](int64_t) { ids.insert(std::this_thread::get_id()); }, 1);
+    parallelFor(
+        0, 1000, [&](int64_t) { ids.insert(std::this_thread::get_id()); }, 1);
     ASSERT_EQ(ids.size(), 1u);
     EXPECT_EQ(*ids.begin(), caller);
 }
@@ -56,7 +58,8 @@ TEST(ParallelFor, ConcurrencyIsCappedByNthreads) {
         [&](int64_t) {
             const int now = ++active;
             int p = peak.load();
-            while (now > p && !peak.compare_exchange_weak(p, now)) {}
+            while (now > p && !peak.compare_exchange_weak(p, now)) {
+            }
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
             --active;
         },
@@ -65,9 +68,10 @@ TEST(ParallelFor, ConcurrencyIsCappedByNthreads) {
 }
 
 TEST(ParallelFor, ExceptionsReachTheCaller) {
-    EXPECT_THROW(parallelFor(0, 100, [](int64_t i) {
-                     if (i == 57) throw InputError("bad item 57");
-                 }),
+    EXPECT_THROW(parallelFor(0, 100,
+                             [](int64_t i) {
+                                 if (i == 57) throw InputError("bad item 57");
+                             }),
                  InputError);
 }
 
@@ -75,7 +79,9 @@ TEST(ParallelFor, EmptyAndNegativeThreadCounts) {
     int calls = 0;
     parallelFor(3, 3, [&](int64_t) { ++calls; });
     EXPECT_EQ(calls, 0);
-    EXPECT_THROW(parallelFor(0, 1, [](int64_t) {}, -1), InputError);
+    EXPECT_THROW(parallelFor(
+                     0, 1, [](int64_t) {}, -1),
+                 InputError);
     EXPECT_GE(resolveThreadCount(0), 1);
 }
 

@@ -13,11 +13,14 @@ namespace {
 
 TEST(Progress, ReportsMonotonicFractionsEndingAtOne) {
     std::vector<double> seen;
-    ProgressCounter counter([&](double f, const std::string& stage) {
-        EXPECT_EQ(stage, "work");
-        seen.push_back(f);
-    }, "work", 1000, 0.1);
-    parallelFor(0, 1000, [&](int64_t) { counter.add(); }, 2);
+    ProgressCounter counter(
+        [&](double f, const std::string& stage) {
+            EXPECT_EQ(stage, "work");
+            seen.push_back(f);
+        },
+        "work", 1000, 0.1);
+    parallelFor(
+        0, 1000, [&](int64_t) { counter.add(); }, 2);
     counter.finish();
     counter.finish();  // idempotent
     ASSERT_GE(seen.size(), 3u);

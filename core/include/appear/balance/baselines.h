@@ -45,12 +45,13 @@ bool usableForIlluminant(const float* rgb, double clip, double dark);
 struct IlluminantEstimate {
     Rgb illuminant{1, 1, 1};  // unit luminance; white when nothing was usable
     int64_t usedPixels = 0;
-    bool fallback = false;    // true when no usable pixel (or edge) was found: white returned
+    bool fallback = false;  // true when no usable pixel (or edge) was found: white returned
 };
 
 // `mask`: empty, or one byte per pixel (non-zero = use), row-major, size width * height.
-IlluminantEstimate estimateBaseline(ConstImageView linear, const std::vector<uint8_t>& mask, BaselineMethod method,
-                                    const BaselineParams& params = {}, int nthreads = 0);
+IlluminantEstimate estimateBaseline(ConstImageView linear, const std::vector<uint8_t>& mask,
+                                    BaselineMethod method, const BaselineParams& params = {},
+                                    int nthreads = 0);
 
 // Normalises an illuminant to unit Rec.709 luminance; non-positive or non-finite channels are
 // raised to a floor of 1e-6 of the largest (a zero channel would divide by zero when correcting).

@@ -21,7 +21,7 @@ struct EvaluationParams {
     int scenes = 200;
     double trainFraction = 0.5;
     SceneParams scene;
-    ReductionParams reduction;     // the class manifold (default: SOM 1D)
+    ReductionParams reduction;  // the class manifold (default: SOM 1D)
     OnManifoldParams onManifold;
     // The on-manifold search is also run with the camera's blackbody-locus prior at this weight
     // (an extra row, "on-manifold + prior"); 0: not run.
@@ -31,27 +31,30 @@ struct EvaluationParams {
 };
 
 struct MethodErrors {
-    std::string method;            // "grey-world", ..., "on-manifold"; "(mask)" when given the class mask
-    std::vector<double> errors;    // degrees, per scene
+    std::string method;  // "grey-world", ..., "on-manifold"; "(mask)" when given the class mask
+    std::vector<double> errors;  // degrees, per scene
     AngularErrorStats stats;
 };
 
 struct Evaluation {
     std::vector<MethodErrors> methods;
     int trainReflectances = 0, testReflectances = 0, illuminants = 0, scenes = 0;
-    Manifold manifold;             // the learnt class manifold
+    Manifold manifold;  // the learnt class manifold
 };
 
 // The methods every evaluation runs, in this order (the last only with an active prior), and
 // their estimates for one image (mask: the class pixels, for the masked grey world and the
 // on-manifold estimates).
 std::vector<std::string> evaluatedMethods(bool withPrior = false);
-std::vector<Rgb> estimateWithEveryMethod(ConstImageView linear, const std::vector<uint8_t>& mask, const OnManifoldClass& cls,
+std::vector<Rgb> estimateWithEveryMethod(ConstImageView linear, const std::vector<uint8_t>& mask,
+                                         const OnManifoldClass& cls,
                                          const IlluminantPrior& prior = {});
 
-Evaluation evaluateWhiteBalance(const SpectralSet& classReflectances, const SpectralSet& backgroundReflectances,
-                                const SpectralSet& illuminants, const SpectralSet& canonicalIlluminant,
-                                const SpectralSet& camera, const EvaluationParams& params, int nthreads = 0);
+Evaluation evaluateWhiteBalance(const SpectralSet& classReflectances,
+                                const SpectralSet& backgroundReflectances,
+                                const SpectralSet& illuminants,
+                                const SpectralSet& canonicalIlluminant, const SpectralSet& camera,
+                                const EvaluationParams& params, int nthreads = 0);
 
 // Real photographs with known casts (issue 5): each photograph (linear RGB, taken as white-
 // balanced; its class mask, e.g. its alpha) is multiplied channel-wise by `castsPerPhoto` casts
@@ -63,8 +66,9 @@ struct PhotoEvaluationParams {
     OnManifoldParams onManifold;
     IlluminantPrior prior;  // in the casts' RGB; when active, an extra row "on-manifold + prior"
 };
-Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos, const std::vector<std::vector<uint8_t>>& masks,
-                                 const Manifold& manifold, const std::vector<Rgb>& casts, const PhotoEvaluationParams& params,
-                                 int nthreads = 0);
+Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
+                                 const std::vector<std::vector<uint8_t>>& masks,
+                                 const Manifold& manifold, const std::vector<Rgb>& casts,
+                                 const PhotoEvaluationParams& params, int nthreads = 0);
 
 }  // namespace appear

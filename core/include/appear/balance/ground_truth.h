@@ -16,7 +16,8 @@ namespace appear {
 // normalised per illuminant so that the perfect white reflector has G = 1, and the illuminants'
 // own RGB (the white's), which is the ground truth a white-balance method must find.
 struct CameraRenderer {
-    CameraRenderer(const SpectralSet& reflectances, const SpectralSet& illuminants, const SpectralSet& camera);
+    CameraRenderer(const SpectralSet& reflectances, const SpectralSet& illuminants,
+                   const SpectralSet& camera);
     Rgb reflectance(size_t r, size_t illuminant) const { return m_rgb[illuminant * m_count + r]; }
     Rgb illuminant(size_t i) const { return m_white[i]; }
     // White-balanced RGB under illuminant i: the camera RGB divided by the white's (what the
@@ -25,9 +26,9 @@ struct CameraRenderer {
     size_t reflectances() const { return m_count; }
     size_t illuminants() const { return m_white.size(); }
 
-private:
+  private:
     size_t m_count = 0;
-    std::vector<Rgb> m_rgb;    // illuminant-major
+    std::vector<Rgb> m_rgb;  // illuminant-major
     std::vector<Rgb> m_white;
 };
 
@@ -42,9 +43,9 @@ struct SceneParams {
 };
 
 struct GroundTruthScene {
-    Image image;                 // linear camera RGB, 3 channels
-    std::vector<uint8_t> mask;   // the class object
-    Rgb illuminant;              // the true illuminant (camera RGB of white)
+    Image image;                // linear camera RGB, 3 channels
+    std::vector<uint8_t> mask;  // the class object
+    Rgb illuminant;             // the true illuminant (camera RGB of white)
 };
 
 // A test image: an elliptical object textured with the class reflectances `classIdx` (cells,
@@ -52,7 +53,8 @@ struct GroundTruthScene {
 // all under illuminant `illuminant`, with noise. Class and background index the renderers'
 // reflectance lists (they may be different renderers over different sets, same illuminants).
 GroundTruthScene composeScene(const CameraRenderer& classes, const std::vector<size_t>& classIdx,
-                              const CameraRenderer& background, const std::vector<size_t>& backgroundIdx,
-                              size_t illuminant, const SceneParams& params);
+                              const CameraRenderer& background,
+                              const std::vector<size_t>& backgroundIdx, size_t illuminant,
+                              const SceneParams& params);
 
 }  // namespace appear

@@ -32,7 +32,8 @@ struct IlluminantPrior {
 
 // Blackbody temperatures spaced evenly in reciprocal temperature (mired) from `coolest` down to
 // `warmest` kelvin: even steps in mired are roughly even steps in chromaticity.
-std::vector<double> blackbodyTemperatures(double warmest = 1667, double coolest = 25000, int count = 64);
+std::vector<double> blackbodyTemperatures(double warmest = 1667, double coolest = 25000,
+                                          int count = 64);
 
 // The locus of common light sources in linear Rec.709 relative to D65 (white (1, 1, 1)), for
 // sRGB and scene-linear Rec.709 images: the Planckian locus from 1667 to 4000 K (Kim et al.'s
@@ -51,6 +52,7 @@ IlluminantPrior blackbodyLocusForCamera(const SpectralSet& camera, double weight
 
 // Planck's law at each temperature, sampled at start, start + step, ... nm (count values),
 // scaled to 1 at 560 nm. One spectrum per temperature, labelled "blackbody <T> K".
-SpectralSet blackbodySpectra(const std::vector<double>& kelvins, double start = 380, double step = 5, int count = 81);
+SpectralSet blackbodySpectra(const std::vector<double>& kelvins, double start = 380,
+                             double step = 5, int count = 81);
 
 }  // namespace appear

@@ -18,7 +18,8 @@ void srgbDecodeImage(ConstImageView src, ImageView dst, int nthreads = 0);
 // 4 RGBA) straight to linear float RGB or RGBA (dst has 3 or 4 channels): colour through a
 // 256-entry table of the exact decode, alpha (alphaChannel, or -1) as value / 255. What an 8-bit
 // file decodes to, without a float copy in between.
-void srgb8ToLinearImage(const uint8_t* src, int srcChannels, int alphaChannel, ImageView dst, int nthreads = 0);
+void srgb8ToLinearImage(const uint8_t* src, int srcChannels, int alphaChannel, ImageView dst,
+                        int nthreads = 0);
 void srgbEncodeImage(ConstImageView src, ImageView dst, int nthreads = 0);
 void linearRgbToXyzImage(ConstImageView src, ImageView dst, int nthreads = 0);
 void xyzToLinearRgbImage(ConstImageView src, ImageView dst, int nthreads = 0);

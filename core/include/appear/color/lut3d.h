@@ -18,7 +18,7 @@ enum class LutInterpolation {
 // Inputs outside the domain are clamped to the cube's faces (as OpenColorIO does); NaN inputs are
 // treated as the domain minimum, so every output is finite when the table is.
 class Lut3D {
-public:
+  public:
     // An identity table of size^3 entries; size in [2, 256].
     explicit Lut3D(int size, const Rgb& domainMin = {0, 0, 0}, const Rgb& domainMax = {1, 1, 1});
     // A table sampling f at the grid nodes (evaluated in parallel; f must be thread-safe).
@@ -42,7 +42,7 @@ public:
     // Applies the table to the first three channels of every pixel, in place.
     void apply(ImageView image, LutInterpolation interpolation, int nthreads = 0) const;
 
-private:
+  private:
     size_t index(int r, int g, int b) const {
         return 3 * ((size_t(b) * size_t(m_size) + size_t(g)) * size_t(m_size) + size_t(r));
     }

@@ -32,12 +32,13 @@ struct HdrShaper {
 // applies it: encode over [0, maxLinear], or decode (inverse) over [0, 1]. NaN and values below
 // the range read the first entry, values above it the last, so every output is finite.
 class ShaperTable {
-public:
-    ShaperTable(const HdrShaper& shaper, bool inverse, int entries = 4096);  // entries in [16, 65536]
+  public:
+    ShaperTable(const HdrShaper& shaper, bool inverse,
+                int entries = 4096);  // entries in [16, 65536]
     float operator()(float x) const;
     const std::vector<float>& values() const { return m_values; }
 
-private:
+  private:
     std::vector<float> m_values;
     float m_scale = 0;  // input -> table index
 };

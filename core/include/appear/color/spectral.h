@@ -32,7 +32,8 @@ Rgb renderReflectance(const SpectralSet& reflectances, size_t index, const Spect
 
 // For a CIE observer: the reflectance as linear Rec.709 RGB, the illuminant's white adapted to
 // D65 by Bradford (so the perfect reflector is D65 white, as a white-balanced camera sees it).
-Rgb reflectanceToLinearRgb(const SpectralSet& reflectances, size_t index, const SpectralSet& illuminant,
-                           size_t illuminantIndex, const SpectralSet& cmfs);
+Rgb reflectanceToLinearRgb(const SpectralSet& reflectances, size_t index,
+                           const SpectralSet& illuminant, size_t illuminantIndex,
+                           const SpectralSet& cmfs);
 
 }  // namespace appear

@@ -20,13 +20,13 @@ struct Components {
 // whether pixel i takes part at all (excluded pixels get label -1). Ids are assigned in scan
 // order of each component's first pixel, so the labelling is deterministic.
 class ComponentLabeler {
-public:
+  public:
     ComponentLabeler(int width, int height, Connectivity connectivity = Connectivity::Four);
 
     template <class Include, class Connected>
     Components label(Include include, Connected connected);
 
-private:
+  private:
     int32_t find(int32_t i);
     void join(int32_t a, int32_t b);
     Components compact(const std::vector<uint8_t>& included);

@@ -16,6 +16,7 @@ struct DomainTransformParams {
     int iterations = 3;
     void validate() const;
 };
-Image domainTransformFilter(ConstImageView src, ConstImageView guide, const DomainTransformParams& params = {}, int nthreads = 0);
+Image domainTransformFilter(ConstImageView src, ConstImageView guide,
+                            const DomainTransformParams& params = {}, int nthreads = 0);
 
 }  // namespace appear

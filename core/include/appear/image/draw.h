@@ -20,7 +20,8 @@ struct Point2 {
 // polyline (the minimum distance over its segments), so joints are not painted twice. One point
 // paints a dot. Points are in pixels, (0, 0) the top-left corner; points outside the image paint
 // what falls inside. Non-finite points or width are refused with InputError.
-void drawPolyline(ImageView image, std::span<const Point2> points, double width, const float rgba[4]);
+void drawPolyline(ImageView image, std::span<const Point2> points, double width,
+                  const float rgba[4]);
 
 // A stroke as a painting tool records it: a polyline, its width in pixels and its colour (linear
 // RGB, alpha the opacity).

@@ -37,8 +37,12 @@ struct ConstImageView {
 
     ConstImageView() = default;
     ConstImageView(const ImageView& v)  // NOLINT: implicit by design, like const T* from T*
-        : data(v.data), width(v.width), height(v.height), channels(v.channels),
-          pixelStride(v.pixelStride), rowStride(v.rowStride) {}
+        : data(v.data),
+          width(v.width),
+          height(v.height),
+          channels(v.channels),
+          pixelStride(v.pixelStride),
+          rowStride(v.rowStride) {}
     static ConstImageView packed(const float* data, int w, int h, int c);
     const float* pixel(int x, int y) const { return data + y * rowStride + x * pixelStride; }
     float at(int x, int y, int c) const { return pixel(x, y)[c]; }
@@ -49,7 +53,7 @@ struct ConstImageView {
 
 // Owning, tightly packed float image (interleaved channels, linear colour by convention).
 class Image {
-public:
+  public:
     Image() = default;
     // A w x h image of c channels, every value set to fill. Throws InputError on negative sizes
     // or c outside [1, 64].
@@ -68,7 +72,9 @@ public:
     std::vector<float>& values() { return m_data; }
     const std::vector<float>& values() const { return m_data; }
 
-    float* pixel(int x, int y) { return m_data.data() + (std::ptrdiff_t(y) * m_width + x) * m_channels; }
+    float* pixel(int x, int y) {
+        return m_data.data() + (std::ptrdiff_t(y) * m_width + x) * m_channels;
+    }
     const float* pixel(int x, int y) const {
         return m_data.data() + (std::ptrdiff_t(y) * m_width + x) * m_channels;
     }
@@ -78,10 +84,10 @@ public:
     ImageView view();
     ConstImageView view() const;
     ConstImageView constView() const { return view(); }
-    operator ImageView() { return view(); }             // NOLINT: pass an Image where a view is taken
+    operator ImageView() { return view(); }  // NOLINT: pass an Image where a view is taken
     operator ConstImageView() const { return view(); }  // NOLINT
 
-private:
+  private:
     int m_width = 0;
     int m_height = 0;
     int m_channels = 0;

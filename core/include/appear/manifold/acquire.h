@@ -36,11 +36,13 @@ std::vector<uint8_t> removeBackground(ConstImageView linearRgb, const Background
 std::vector<uint8_t> alphaMask(ConstImageView rgba);
 
 struct ImageSamples {
-    int64_t pixels = 0;      // in the image
-    int64_t kept = 0;        // after the mask
-    int64_t nonFinite = 0;   // NaN/Inf pixels, never sampled
-    int64_t drawn = 0;       // samples added to the histogram
-    double removedFraction() const { return pixels > 0 ? 1.0 - double(kept) / double(pixels) : 0.0; }
+    int64_t pixels = 0;     // in the image
+    int64_t kept = 0;       // after the mask
+    int64_t nonFinite = 0;  // NaN/Inf pixels, never sampled
+    int64_t drawn = 0;      // samples added to the histogram
+    double removedFraction() const {
+        return pixels > 0 ? 1.0 - double(kept) / double(pixels) : 0.0;
+    }
 };
 
 // Adds `samples` colour samples of one image to the histogram (thesis §7.2.1: k random samples
@@ -49,13 +51,14 @@ struct ImageSamples {
 // collection draws exactly what the whole run would. An image with fewer kept pixels than its
 // share contributes each pixel once, weighted share / kept, so every image weighs the same.
 // `mask` may be empty (keep all). Pixels are linear Rec.709 RGB.
-ImageSamples addImageSamples(Histogram3& histogram, ConstImageView linearRgb, const std::vector<uint8_t>& mask,
-                             int64_t samples, uint64_t seed, uint64_t imageIndex);
+ImageSamples addImageSamples(Histogram3& histogram, ConstImageView linearRgb,
+                             const std::vector<uint8_t>& mask, int64_t samples, uint64_t seed,
+                             uint64_t imageIndex);
 
 // Adds a list of colours (linear Rec.709) with weights >= 0 to the histogram as one input of
 // the collection: the weights are scaled so that the list weighs `share`, like one image.
 // Non-finite colours are skipped and counted.
-ImageSamples addColourSamples(Histogram3& histogram, const std::vector<Rgb>& linear, const std::vector<double>& weights,
-                              int64_t share);
+ImageSamples addColourSamples(Histogram3& histogram, const std::vector<Rgb>& linear,
+                              const std::vector<double>& weights, int64_t share);
 
 }  // namespace appear

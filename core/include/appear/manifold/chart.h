@@ -33,7 +33,7 @@ struct ChartCoords {
 // Outside it decode still returns a finite colour, but it may be nearer another part of the
 // manifold; SHIFT applied there moves colours along the part they are nearest to.
 class ManifoldChart {
-public:
+  public:
     explicit ManifoldChart(const Manifold& manifold);
 
     ChartCoords encode(const Lab& c) const;
@@ -42,14 +42,14 @@ public:
     Lab pointAt(double t1, double t2) const;
     const Manifold& manifold() const { return m_manifold; }
 
-private:
+  private:
     struct Frame {
         Eigen::Vector3d tangent, n1, n2;
     };
-    Eigen::Vector3d point(double t1, double t2) const;              // extended f, CIELAB
+    Eigen::Vector3d point(double t1, double t2) const;  // extended f, CIELAB
     void derivatives(double t1, double t2, Eigen::Vector3d& d1, Eigen::Vector3d& d2) const;
-    Frame curveFrame(double t) const;                               // 1D only
-    Eigen::Vector3d patchNormal(double t1, double t2) const;        // 2D only
+    Frame curveFrame(double t) const;                         // 1D only
+    Eigen::Vector3d patchNormal(double t1, double t2) const;  // 2D only
     void refine(const Eigen::Vector3d& c, double& t1, double& t2) const;
     void polish(const Eigen::Vector3d& c, double& t1, double& t2) const;
 

@@ -17,7 +17,9 @@ struct RelativeChroma {
     double a = 0, b = 0;
 };
 constexpr double kRelativeChromaOffset = 16.0;
-inline double relativeChromaScale(double L) { return L + kRelativeChromaOffset > 1.0 ? L + kRelativeChromaOffset : 1.0; }
+inline double relativeChromaScale(double L) {
+    return L + kRelativeChromaOffset > 1.0 ? L + kRelativeChromaOffset : 1.0;
+}
 // Inline: the coder calls it once per pixel.
 inline RelativeChroma relativeChroma(const Lab& c) {
     const double s = 1.0 / relativeChromaScale(c.L);
@@ -42,7 +44,7 @@ inline RelativeChroma relativeChroma(const Lab& c) {
 // answer can be a local rather than the global nearest; that costs residual range, never
 // correctness, because the residual is always taken against the position actually chosen.
 class ChromaCoordinates {
-public:
+  public:
     static constexpr int kVerticesPerNode = 2;
     static constexpr int kTableSize = 512;
     static constexpr double kTableRange = 2.0;
@@ -60,7 +62,7 @@ public:
     // Both at once (one segment lookup): what the coder's inner loops need.
     RelativeChroma atWithFrame(const double t[2], RelativeChroma& e0, RelativeChroma& e1) const;
 
-private:
+  private:
     // Curve: the vertex index of the segment holding t, and the fraction along it.
     void segmentOf(double t, int& k, double& f) const;
     double projectOnSegment(int k, const RelativeChroma& q, double& dist2) const;  // returns t
@@ -68,13 +70,13 @@ private:
     double nearestOnCurveFrom(int vertex, const RelativeChroma& q) const;  // exact, around a vertex
 
     int m_dim = 1;
-    int m_w = 0, m_h = 1;                     // dense grid (curve: vertices incl. 2 extensions)
-    std::vector<RelativeChroma> m_points;     // t1 fastest
-    std::vector<double> m_t1, m_t2;           // coordinates of each point
-    std::vector<RelativeChroma> m_along;      // curve: unit direction of each segment
-    std::vector<int32_t> m_table;             // nearest point index per cell
-    std::vector<float> m_cornerT;             // curve: nearest position at each cell corner
-    std::vector<int32_t> m_cornerSegment;     // curve: the segment that position lies on
+    int m_w = 0, m_h = 1;                  // dense grid (curve: vertices incl. 2 extensions)
+    std::vector<RelativeChroma> m_points;  // t1 fastest
+    std::vector<double> m_t1, m_t2;        // coordinates of each point
+    std::vector<RelativeChroma> m_along;   // curve: unit direction of each segment
+    std::vector<int32_t> m_table;          // nearest point index per cell
+    std::vector<float> m_cornerT;          // curve: nearest position at each cell corner
+    std::vector<int32_t> m_cornerSegment;  // curve: the segment that position lies on
 };
 
 // One pixel in a manifold's coordinates, as the compression coder and recolouring read it: its
@@ -85,15 +87,15 @@ struct PixelChroma {
     RelativeChroma q;
     double t[2] = {0, 0};
 };
-inline PixelChroma pixelChroma(const float rgb[3], const float lab[3], const ChromaCoordinates& coords) {
+inline PixelChroma pixelChroma(const float rgb[3], const float lab[3],
+                               const ChromaCoordinates& coords) {
     PixelChroma p;
-    const bool finite = std::isfinite(rgb[0]) && std::isfinite(rgb[1]) && std::isfinite(rgb[2]) && std::isfinite(lab[0]) &&
-                        std::isfinite(lab[1]) && std::isfinite(lab[2]);
+    const bool finite = std::isfinite(rgb[0]) && std::isfinite(rgb[1]) && std::isfinite(rgb[2]) &&
+                        std::isfinite(lab[0]) && std::isfinite(lab[1]) && std::isfinite(lab[2]);
     p.lab = finite ? Lab{lab[0], lab[1], lab[2]} : Lab{0, 0, 0};
     p.q = relativeChroma(p.lab);
     coords.nearest(p.q, p.t);
     return p;
 }
-
 
 }  // namespace appear

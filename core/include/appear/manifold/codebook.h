@@ -24,20 +24,21 @@ namespace appear {
 // samples' classes (tests/bench/sweep_compression.cpp) that cost more than the levels gained.
 struct CodebookPrior {
     double uniformShare = kDefaultUniformShare;
-    double lo = std::numeric_limits<double>::quiet_NaN(), hi = std::numeric_limits<double>::quiet_NaN();
+    double lo = std::numeric_limits<double>::quiet_NaN(),
+           hi = std::numeric_limits<double>::quiet_NaN();
     static constexpr double kDefaultUniformShare = 0.3;
 };
 
 class ScalarCodebook {
-public:
+  public:
     ScalarCodebook() = default;  // no levels: codes nothing (0 bits)
     // From ascending finite levels, e.g. as read from a file; throws InputError otherwise (a
     // count that is not a power of two up to 2^16 included).
     explicit ScalarCodebook(std::vector<double> levels);
     // Lloyd–Max on (value, weight) samples; non-finite values and non-positive weights are left
     // out. No usable sample gives 2^bits levels at 0. bits in [1, 16].
-    static ScalarCodebook fit(std::span<const float> values, std::span<const float> weights, int bits,
-                              const CodebookPrior& prior = {});
+    static ScalarCodebook fit(std::span<const float> values, std::span<const float> weights,
+                              int bits, const CodebookPrior& prior = {});
 
     int bits() const { return m_bits; }
     bool empty() const { return m_levels.empty(); }
@@ -50,13 +51,16 @@ public:
         const size_t n = m_thresholds.size();
         if (n == 0 || !(v >= m_thresholds.front())) return 0;  // also NaN
         if (v >= m_thresholds.back()) return uint16_t(n);
-        size_t c = m_grid[std::min(size_t((v - m_thresholds.front()) * m_gridScale), m_grid.size() - 1)];
+        size_t c =
+            m_grid[std::min(size_t((v - m_thresholds.front()) * m_gridScale), m_grid.size() - 1)];
         while (v >= m_thresholds[c]) ++c;  // stops: v < thresholds.back()
         return uint16_t(c);
     }
-    double value(uint16_t code) const { return m_levels[code < m_levels.size() ? code : m_levels.size() - 1]; }
+    double value(uint16_t code) const {
+        return m_levels[code < m_levels.size() ? code : m_levels.size() - 1];
+    }
 
-private:
+  private:
     std::vector<double> m_levels, m_thresholds;  // thresholds[i] between levels i and i + 1
     std::vector<uint16_t> m_grid;                // code at each grid cell's left edge
     double m_gridScale = 0;                      // grid cells per unit
@@ -83,8 +87,9 @@ struct ConditionalCodebooks {
 // b given a varies from image to image, and a cell's own range clamps colours of new images.
 constexpr int kMinSamplesPerLevel = 8;
 enum class CellPrior { OwnRange, PooledRange };
-std::vector<ScalarCodebook> fitGiven(std::span<const uint16_t> firstCodes, int firstLevels, std::span<const float> values,
-                                     std::span<const float> weights, int bits, const CodebookPrior& prior = {},
+std::vector<ScalarCodebook> fitGiven(std::span<const uint16_t> firstCodes, int firstLevels,
+                                     std::span<const float> values, std::span<const float> weights,
+                                     int bits, const CodebookPrior& prior = {},
                                      CellPrior cellRange = CellPrior::OwnRange);
 
 }  // namespace appear

@@ -25,7 +25,14 @@ namespace appear {
 // density the manifold learnt; the residual across it, over the band's width).
 
 // The coded coordinates, in this order in ChromaCodes.
-enum ChromaCoordinate { kCodeLightness = 0, kCodeT1, kCodeT2, kCodeResidual0, kCodeResidual1, kChromaCoordinates };
+enum ChromaCoordinate {
+    kCodeLightness = 0,
+    kCodeT1,
+    kCodeT2,
+    kCodeResidual0,
+    kCodeResidual1,
+    kChromaCoordinates
+};
 
 struct ChromaBits {
     int lightness = 0;         // 0: kept as is (float); 1..16: uniform over the image's range
@@ -51,7 +58,8 @@ struct ChromaCodes {
     ChromaBits bits;
     std::vector<float> lightness;  // CIELAB L per pixel when bits.lightness == 0
     std::vector<uint16_t> codes[kChromaCoordinates];
-    ChromaRanges ranges;  // of lightness always; of the chroma coordinates when `codebooks` is empty
+    ChromaRanges
+        ranges;  // of lightness always; of the chroma coordinates when `codebooks` is empty
     ConditionalCodebooks codebooks;  // a class's trained quantisers (fitChromaCodebooks), or empty
     int bitsOf(int coordinate) const { return bits.of(coordinate); }
 };
@@ -61,16 +69,19 @@ struct ChromaCodes {
 // non-zero = in, or empty for all, e.g. the class's opaque pixels; sent as side information) or
 // fixed for a whole class (`fixed`, from fitChromaRanges over training images: no side
 // information). Pixels outside a range are clamped to it. Non-finite pixels code as black.
-ChromaCodes encodeChroma(ConstImageView linear, const ChromaCoordinates& coords, const ChromaBits& bits,
-                         std::span<const uint8_t> rangeMask = {}, int nthreads = 0, const ChromaRanges* fixed = nullptr);
+ChromaCodes encodeChroma(ConstImageView linear, const ChromaCoordinates& coords,
+                         const ChromaBits& bits, std::span<const uint8_t> rangeMask = {},
+                         int nthreads = 0, const ChromaRanges* fixed = nullptr);
 // Decodes to linear RGB (3 channels); finite for any codes.
 Image decodeChroma(const ChromaCodes& codes, const ChromaCoordinates& coords, int nthreads = 0);
 
 // A class coder's ranges: each coordinate's range over the masked pixels of all the images
 // (masks may be empty = all pixels), the residuals taken at the positions quantised with
 // these bits, as encodeChroma will.
-ChromaRanges fitChromaRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
-                             const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads = 0);
+ChromaRanges fitChromaRanges(const std::vector<ConstImageView>& images,
+                             const std::vector<std::span<const uint8_t>>& masks,
+                             const ChromaCoordinates& coords, const ChromaBits& bits,
+                             int nthreads = 0);
 
 // A class coder's trained quantisers (no side information): Lloyd–Max codebooks fitted on the
 // masked pixels of training images, at most `maxSamples` of them (evenly strided). t1 has one
@@ -78,16 +89,20 @@ ChromaRanges fitChromaRanges(const std::vector<ConstImageView>& images, const st
 // one per t1 code, so the residual's levels follow the class's spread at that place along the
 // manifold. Errors are weighted by (L + 16)^2, i.e. measured in CIELAB units rather than in
 // relative chroma. Lightness, if quantised, keeps the image's own range.
-ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
-                                        const ChromaCoordinates& coords, const ChromaBits& bits, int nthreads = 0,
-                                        double uniformShare = CodebookPrior::kDefaultUniformShare, size_t maxSamples = 400000);
+ConditionalCodebooks fitChromaCodebooks(const std::vector<ConstImageView>& images,
+                                        const std::vector<std::span<const uint8_t>>& masks,
+                                        const ChromaCoordinates& coords, const ChromaBits& bits,
+                                        int nthreads = 0,
+                                        double uniformShare = CodebookPrior::kDefaultUniformShare,
+                                        size_t maxSamples = 400000);
 // Throws InputError unless the codebooks have the shape fitChromaCodebooks gives for these bits
 // (what the encoder, the decoder and a file writer all need).
 void checkChromaCodebooks(const ConditionalCodebooks& codebooks, const ChromaBits& bits);
 // Encodes with trained codebooks (which must have been fitted with these bits; throws InputError
 // otherwise). The codes carry the codebooks, so decodeChroma needs nothing else.
-ChromaCodes encodeChromaTrained(ConstImageView linear, const ChromaCoordinates& coords, const ChromaBits& bits,
-                                const ConditionalCodebooks& codebooks, int nthreads = 0);
+ChromaCodes encodeChromaTrained(ConstImageView linear, const ChromaCoordinates& coords,
+                                const ChromaBits& bits, const ConditionalCodebooks& codebooks,
+                                int nthreads = 0);
 
 // Baselines at the same budget. CIELAB: lightness as in ChromaBits, a and b quantised uniformly
 // over a range: the image's own (`fixed` null; over rangeMask's pixels), or a fixed one such as
@@ -97,17 +112,24 @@ ChromaCodes encodeChromaTrained(ConstImageView linear, const ChromaCoordinates& 
 struct LabRanges {
     double lo[3] = {0, -128, -128}, hi[3] = {100, 127, 127};
 };
-inline LabRanges labEncodingRanges() { return {}; }
-LabRanges fitLabRanges(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks, int nthreads = 0);
+inline LabRanges labEncodingRanges() {
+    return {};
+}
+LabRanges fitLabRanges(const std::vector<ConstImageView>& images,
+                       const std::vector<std::span<const uint8_t>>& masks, int nthreads = 0);
 Image quantizeLabChroma(ConstImageView linear, int lightnessBits, int bitsA, int bitsB,
-                        std::span<const uint8_t> rangeMask = {}, int nthreads = 0, const LabRanges* fixed = nullptr);
+                        std::span<const uint8_t> rangeMask = {}, int nthreads = 0,
+                        const LabRanges* fixed = nullptr);
 // The same trained quantisers for CIELAB, the ablation that tells the coordinates' share of a
 // gain from the trained quantisers' share: a Lloyd–Max codebook for a, and one for b per a code.
 // Lightness is kept.
-ConditionalCodebooks fitLabCodebooks(const std::vector<ConstImageView>& images, const std::vector<std::span<const uint8_t>>& masks,
-                                     int bitsA, int bitsB, int nthreads = 0,
-                                     double uniformShare = CodebookPrior::kDefaultUniformShare, size_t maxSamples = 400000);
-Image quantizeLabTrained(ConstImageView linear, const ConditionalCodebooks& codebooks, int nthreads = 0);
+ConditionalCodebooks fitLabCodebooks(const std::vector<ConstImageView>& images,
+                                     const std::vector<std::span<const uint8_t>>& masks, int bitsA,
+                                     int bitsB, int nthreads = 0,
+                                     double uniformShare = CodebookPrior::kDefaultUniformShare,
+                                     size_t maxSamples = 400000);
+Image quantizeLabTrained(ConstImageView linear, const ConditionalCodebooks& codebooks,
+                         int nthreads = 0);
 Image quantizeSrgb(ConstImageView linear, int bitsPerChannel, int nthreads = 0);
 
 }  // namespace appear

@@ -19,6 +19,7 @@ struct CubeViewParams {
     void validate() const;
 };
 
-Image renderCubeView(const CompactColors* colours, const Manifold* manifold, const CubeViewParams& params = {});
+Image renderCubeView(const CompactColors* colours, const Manifold* manifold,
+                     const CubeViewParams& params = {});
 
 }  // namespace appear

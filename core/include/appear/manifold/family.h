@@ -11,7 +11,7 @@ namespace appear {
 // (time of day, season...), built from (images, t) pairs, with interpolation between members.
 // Members must share space, dimension and grid size.
 class ManifoldFamily {
-public:
+  public:
     // Sorted by t on construction; throws InputError for fewer than one member, equal t values,
     // non-finite t, or members that differ in space, dimension or grid.
     ManifoldFamily(std::vector<double> params, std::vector<Manifold> members);
@@ -22,7 +22,7 @@ public:
     // between the two members around t (clamped to the ends).
     Manifold at(double t) const;
 
-private:
+  private:
     std::vector<double> m_params;
     std::vector<Manifold> m_members;
 };

@@ -11,9 +11,9 @@ namespace appear {
 
 // The colour space a manifold is learnt in (thesis §7.2.1: "source space").
 enum class SourceSpace {
-    LinearRgb,   // linear Rec.709 in [0, 1]^3
-    SrgbEncoded, // sRGB-encoded in [0, 1]^3
-    Lab,         // CIELAB, L in [0, 100], a and b in [-128, 128]
+    LinearRgb,    // linear Rec.709 in [0, 1]^3
+    SrgbEncoded,  // sRGB-encoded in [0, 1]^3
+    Lab,          // CIELAB, L in [0, 100], a and b in [-128, 128]
 };
 
 const char* toString(SourceSpace s);
@@ -31,7 +31,7 @@ Rgb fromSourceSpace(SourceSpace s, const Rgb& coords);
 // the samples' mean (less quantisation error than the bin centre) and histograms of shards of a
 // collection can be merged by adding. Samples outside the box are not binned; they are counted.
 class Histogram3 {
-public:
+  public:
     // bins per axis in [8, 64] (thesis default 16).
     Histogram3(SourceSpace space, int bins = 16);
 
@@ -56,7 +56,7 @@ public:
     static Histogram3 fromRaw(SourceSpace space, int bins, std::vector<double> weights,
                               std::vector<double> sums, double outOfRange);
 
-private:
+  private:
     size_t index(int i, int j, int k) const {
         return (size_t(k) * size_t(m_bins) + size_t(j)) * size_t(m_bins) + size_t(i);
     }
@@ -82,9 +82,9 @@ struct DensityParams {
 struct CompactColors {
     SourceSpace space = SourceSpace::Lab;
     int bins = 16;
-    std::vector<Rgb> points;              // source-space coordinates (bin means)
+    std::vector<Rgb> points;                // source-space coordinates (bin means)
     std::vector<std::array<int, 3>> cells;  // lattice index of each point (for neighbours)
-    std::vector<double> density;          // normalised: mean 1 before clamping
+    std::vector<double> density;            // normalised: mean 1 before clamping
 };
 
 // Keeps the keepFraction densest non-empty bins (at least one; ties broken by lattice order, so

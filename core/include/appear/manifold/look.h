@@ -57,8 +57,9 @@ Rgb sanitizeColour(const Rgb& c);
 // The look on scene-linear Rec.709 colours. Thread-safe; construction precomputes the dense
 // samples the projection and the chart search.
 class ManifoldLook {
-public:
-    ManifoldLook(const Manifold& manifold, const LookParams& params, const ProjectionParams& projection = {});
+  public:
+    ManifoldLook(const Manifold& manifold, const LookParams& params,
+                 const ProjectionParams& projection = {});
 
     Rgb apply(const Rgb& linear) const;
     // Applies the look to `pixels` packed colours of `channels` (3 or 4; alpha is kept) floats
@@ -68,7 +69,7 @@ public:
     const LookParams& params() const { return m_params; }
     const Manifold& manifold() const { return m_projector.manifold(); }
 
-private:
+  private:
     double weight(double distance) const;
     Lab project(const Lab& c) const;
     Lab shift(const Lab& c) const;

@@ -16,7 +16,8 @@ namespace appear {
 // leaves alone come back exactly, whatever the table's size). Encode: shaper in, coordinates out
 // (unencoded). Decode: coordinates in over `domainMin .. domainMax`, linear colour out.
 struct LookTable {
-    bool shaperIn = true;   // the table's input is shaper.encode(linear); else it spans domainMin..Max
+    bool shaperIn =
+        true;  // the table's input is shaper.encode(linear); else it spans domainMin..Max
     bool shaperOut = true;  // the table's output is shaper-encoded; else it is the value itself
     HdrShaper shaper;
     Lut3D table{2};
@@ -31,13 +32,14 @@ struct LookTable {
 // Lut1D), the 3D table in float. Applies in place to packed RGB / RGBA floats, in parallel;
 // NaN reads as 0 and values clamp to the table's range, so every output is finite.
 class PackedLookTable {
-public:
-    explicit PackedLookTable(LookTable table, LutInterpolation interpolation = LutInterpolation::Tetrahedral,
+  public:
+    explicit PackedLookTable(LookTable table,
+                             LutInterpolation interpolation = LutInterpolation::Tetrahedral,
                              int shaperEntries = 4096);
     void apply(float* data, size_t pixels, int channels, int nthreads = 0) const;
     const LookTable& table() const { return m_table; }
 
-private:
+  private:
     void applyPixel(float* p) const;
 
     LookTable m_table;
@@ -51,6 +53,7 @@ void decodeDomain(int manifoldDim, Rgb& lo, Rgb& hi);
 
 // Evaluates the look at every node (size in [3, 129], in parallel). The shaper's display-range
 // fraction is rounded so that linear 1.0 falls on a node (table.shaper holds the one used).
-LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int size, int nthreads = 0);
+LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int size,
+                       int nthreads = 0);
 
 }  // namespace appear

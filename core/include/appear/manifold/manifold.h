@@ -33,7 +33,7 @@ struct ManifoldInfo {
 // maximum, on construction. That is exactly what a .cmf file stores, so a manifold survives a
 // save/load round trip bit for bit. Coordinates outside the box are clamped to it.
 class Manifold {
-public:
+  public:
     Manifold() = default;
     // width nodes along t1, height along t2 (1 for a curve); nodes and density row-major (t1
     // fastest). Throws InputError for a bad grid (width < 2, 2D with height < 2, sizes that do
@@ -49,7 +49,9 @@ public:
     const std::vector<double>& density() const { return m_density; }
     const ManifoldInfo& info() const { return m_info; }
     ManifoldInfo& info() { return m_info; }
-    const Rgb& node(int i, int j = 0) const { return m_nodes[size_t(j) * size_t(m_width) + size_t(i)]; }
+    const Rgb& node(int i, int j = 0) const {
+        return m_nodes[size_t(j) * size_t(m_width) + size_t(i)];
+    }
     bool empty() const { return m_nodes.empty(); }
 
     // f(t) in source-space coordinates; t outside [0, 1] is clamped.
@@ -66,7 +68,7 @@ public:
 
     friend bool operator==(const Manifold& a, const Manifold& b);
 
-private:
+  private:
     SourceSpace m_space = SourceSpace::Lab;
     int m_dim = 0, m_width = 0, m_height = 0;
     std::vector<Rgb> m_nodes;

@@ -20,8 +20,9 @@ std::vector<PaletteEntry> equalArcLengthPalette(const Manifold& manifold, int n)
 
 // The t at which a curve's arc length reaches each fraction in `fractions` (sorted, [0, 1]),
 // along row t2 (or column t1 when alongT2).
-std::vector<double> arcLengthParameters(const Manifold& manifold, const std::vector<double>& fractions,
-                                        double fixed = 0.5, bool alongT2 = false);
+std::vector<double> arcLengthParameters(const Manifold& manifold,
+                                        const std::vector<double>& fractions, double fixed = 0.5,
+                                        bool alongT2 = false);
 
 // The manifold as a picture in linear RGB: a curve as a width x height strip (t along x), a
 // patch as a width x height image (t1 along x, t2 upward).

@@ -39,7 +39,7 @@ struct ProjectionParams {
 // within `tolerance` in t; tests/unit/manifold/projection_test.cpp checks it against a brute
 // force over 64 samples per segment: never more than 0.01 ΔE00 worse.
 class ManifoldProjector {
-public:
+  public:
     explicit ManifoldProjector(const Manifold& manifold, const ProjectionParams& params = {});
 
     Projection project(const Lab& query) const;
@@ -55,7 +55,7 @@ public:
     Lab softNearest(const Lab& query, double softness, double& nearestDeltaE) const;
     const Manifold& manifold() const { return m_manifold; }
 
-private:
+  private:
     // CIEDE2000 (single precision) from the query to every dense sample; returns the query as
     // used (non-finite queries become black).
     Lab coarseDistances(const Lab& query, std::vector<float>& d) const;
@@ -65,8 +65,8 @@ private:
 
     Manifold m_manifold;
     ProjectionParams m_params;
-    int m_sw = 0, m_sh = 1;                // dense sample grid
-    std::vector<float> m_L, m_a, m_b;      // dense samples of f in CIELAB, t1 fastest
+    int m_sw = 0, m_sh = 1;            // dense sample grid
+    std::vector<float> m_L, m_a, m_b;  // dense samples of f in CIELAB, t1 fastest
 };
 
 // alpha_f tabulated for bulk use: sRGB-encoded input in [0, 1]^3 -> sRGB-encoded nearest

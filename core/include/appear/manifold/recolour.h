@@ -20,8 +20,8 @@ namespace appear {
 // neutral, and lightness is kept exactly (shading): no move gives the image back. Where the
 // manifold's colour at the reference is itself near neutral (|c| < 1e-3) the chroma is moved by
 // c(t') - c(t_ref) instead, and the scale is clamped to 8, so nothing divides by zero or blows up.
-// Targets are clamped to the manifold's [0, 1]; a reference may lie beyond its ends (on the straight
-// continuations of ChromaCoordinates), where a region's colours project.
+// Targets are clamped to the manifold's [0, 1]; a reference may lie beyond its ends (on the
+// straight continuations of ChromaCoordinates), where a region's colours project.
 
 struct ChromaLayers {
     int width = 0, height = 0;
@@ -29,7 +29,8 @@ struct ChromaLayers {
 };
 
 // Parallel over rows; non-finite pixels become black.
-ChromaLayers analyseChroma(ConstImageView linear, const ChromaCoordinates& coords, int nthreads = 0);
+ChromaLayers analyseChroma(ConstImageView linear, const ChromaCoordinates& coords,
+                           int nthreads = 0);
 
 // Per-pixel moves: from (the reference position) and to (the target). A pixel with from == to,
 // or empty vectors, is not moved.
@@ -38,7 +39,8 @@ struct Moves {
 };
 
 // Linear RGB with every pixel's chroma moved as `moves` says.
-Image recolour(const ChromaLayers& layers, const ChromaCoordinates& coords, const Moves& moves, int nthreads = 0);
+Image recolour(const ChromaLayers& layers, const ChromaCoordinates& coords, const Moves& moves,
+               int nthreads = 0);
 
 // The weighted median of t1 over pixels with weight >= 0.5 (all when `weight` is empty or
 // selects none): where a region sits on the manifold.
@@ -64,11 +66,13 @@ struct Segments {
 // per pixel, empty = all) are -1.
 Segments segmentsFromLabels(std::span<const float> values, std::span<const uint8_t> mask = {});
 
-Segments segmentByPosition(const ChromaLayers& layers, std::span<const uint8_t> mask, int bins = 4, double minFraction = 0.01);
+Segments segmentByPosition(const ChromaLayers& layers, std::span<const uint8_t> mask, int bins = 4,
+                           double minFraction = 0.01);
 
 // Stylization (hue permutation that stays on the manifold): each segment moves from its median
 // position to a new one drawn uniformly in [0, 1] from `seed`. Labels < 0 are not moved. Same
 // seed, same result.
-Moves stylizeMoves(const ChromaLayers& layers, std::span<const int32_t> labels, int32_t count, uint64_t seed);
+Moves stylizeMoves(const ChromaLayers& layers, std::span<const int32_t> labels, int32_t count,
+                   uint64_t seed);
 
 }  // namespace appear

@@ -43,14 +43,15 @@ SomInit parseSomInit(const std::string& text);
 // (Gaussian with sigma = radius / 3, cut at radius) and shrinks linearly from half the grid to
 // minRadius, never below; eta decays from 0.9 to 0.05.
 struct SomParams {
-    int grid1D = 128;   // h for curves (thesis)
-    int grid2D = 32;    // h per side for patches (thesis)
-    int batch = 64;     // s (thesis)
-    int steps1D = 4000; // t (thesis)
+    int grid1D = 128;    // h for curves (thesis)
+    int grid2D = 32;     // h per side for patches (thesis)
+    int batch = 64;      // s (thesis)
+    int steps1D = 4000;  // t (thesis)
     int steps2D = 2000;
     double minRadius1D = 15;  // r0 (thesis)
-    double minRadius2D = 10;  // r0: the thesis says 10 in §7.2.3 and 20 in Fig. 7.15; 20 > h/2
-                              // breaks its own bound 1 <= r0 <= h/2, the sweep agrees (docs/manifolds.md)
+    double minRadius2D =
+        10;  // r0: the thesis says 10 in §7.2.3 and 20 in Fig. 7.15; 20 > h/2
+             // breaks its own bound 1 <= r0 <= h/2, the sweep agrees (docs/manifolds.md)
     SomInit init = SomInit::Mds;
     // Best-matching unit: CIEDE2000 over the `bmuCandidates` nodes nearest in CIELAB (0 = all
     // nodes by CIEDE2000, the slow reference; the sweep shows what each costs).

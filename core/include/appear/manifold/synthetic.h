@@ -26,8 +26,9 @@ struct SyntheticColour {
     double param2 = 0;  // second parameter for SwissRoll, else 0
 };
 
-// count points, uniform in arc length (constant density); with varyingDensity, the first half of the parameter range is sampled four
-// times as densely as the second (the thesis's "varying density" rows). Seeded.
+// count points, uniform in arc length (constant density); with varyingDensity, the first half of
+// the parameter range is sampled four times as densely as the second (the thesis's "varying
+// density" rows). Seeded.
 std::vector<SyntheticColour> syntheticColours(SyntheticShape shape, int count, bool varyingDensity,
                                               uint64_t seed = 1);
 

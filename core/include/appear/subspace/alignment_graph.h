@@ -29,7 +29,7 @@ double minPooledDistance(ConstImageView labA, ConstImageView labB, int s, int nt
 // shortest-path tree from it, along which every image is aligned to the reference.
 struct AlignmentGraph {
     int reference = 0;
-    std::vector<int> parent;          // next image towards the reference on the tree (-1 at the reference)
+    std::vector<int> parent;  // next image towards the reference on the tree (-1 at the reference)
     std::vector<double> pathLength;   // shortest-path length to the reference
     std::vector<double> totalLength;  // each image's sum of shortest-path lengths to all others
     std::vector<std::vector<double>> edge;  // the weights used, distance + ε (0 on the diagonal)
@@ -42,6 +42,7 @@ struct AlignmentGraph {
 // Throws InputError when the matrix is not square, not symmetric within 1e-9 relative, or holds
 // a negative or non-finite distance, or when ε is negative or not finite. One image gives a
 // graph of one node, its own reference.
-AlignmentGraph buildAlignmentGraph(const std::vector<std::vector<double>>& distance, double epsilon = 0.1);
+AlignmentGraph buildAlignmentGraph(const std::vector<std::vector<double>>& distance,
+                                   double epsilon = 0.1);
 
 }  // namespace appear

@@ -21,20 +21,22 @@ struct SyntheticCollectionParams {
     int images = 12;
     double deformation = 0.12;  // of the canvas size, end to end of the family
     double jitter = 0.015;
-    double hueTurn = 1.5;       // Θ, radians end to end
+    double hueTurn = 1.5;         // Θ, radians end to end
     double lightnessScale = 0.3;  // s_k = 1 + u_k × this
     uint32_t seed = 1;
     void validate() const;
 };
 
 struct SyntheticCollection {
-    std::vector<Image> labs;          // the images' canvases in CIELAB
-    std::vector<Flow> deformation;    // D_k: on image k's grid, into the base canvas
+    std::vector<Image> labs;                   // the images' canvases in CIELAB
+    std::vector<Flow> deformation;             // D_k: on image k's grid, into the base canvas
     std::vector<std::vector<uint8_t>> object;  // image k's object pixels (alpha > 0.5)
 };
 
 // base: a working canvas (toCanvas, 4 channels). Deterministic for a seed.
-SyntheticCollection makeSyntheticCollection(ConstImageView baseCanvas, const SyntheticCollectionParams& params, int nthreads = 0);
+SyntheticCollection makeSyntheticCollection(ConstImageView baseCanvas,
+                                            const SyntheticCollectionParams& params,
+                                            int nthreads = 0);
 
 // Member k as an opaque RGBA canvas (linear RGB, unclamped), whose canvasLab gives back its
 // CIELAB: what a subspace, a training set or a query of the family is made of.
@@ -52,6 +54,8 @@ struct AlignmentScore {
     std::vector<double> endPointError;  // per image; NaN for the reference
     double mean = 0, median = 0, successRate = 0;
 };
-AlignmentScore scoreAlignment(const CollectionAlignment& alignment, const SyntheticCollection& truth, double successPixels, int nthreads = 0);
+AlignmentScore scoreAlignment(const CollectionAlignment& alignment,
+                              const SyntheticCollection& truth, double successPixels,
+                              int nthreads = 0);
 
 }  // namespace appear

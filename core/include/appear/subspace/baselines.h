@@ -30,6 +30,7 @@ struct StrokePropagationParams {
     void validate() const;
 };
 // query: RGBA (linear); strokes: RGBA of the same size, alpha marks the strokes. Returns RGBA.
-Image propagateStrokes(ConstImageView query, ConstImageView strokes, const StrokePropagationParams& params = {}, int nthreads = 0);
+Image propagateStrokes(ConstImageView query, ConstImageView strokes,
+                       const StrokePropagationParams& params = {}, int nthreads = 0);
 
 }  // namespace appear

@@ -23,7 +23,7 @@ struct CollectionParams {
     double poolingFraction = 0.01;  // s (thesis)
     double epsilon = 0.1;           // ε (thesis)
     double minSsim = 0.3;
-    bool indirect = true;           // false: align every image directly to the reference
+    bool indirect = true;  // false: align every image directly to the reference
     void validate() const;
     std::string toString() const;  // "key=value ...", the pairwise settings first
     // The settings toString wrote; keys it does not name keep their defaults. Throws InputError
@@ -39,7 +39,7 @@ struct CollectionAlignment {
     std::vector<Flow> backward, forward;
     std::vector<double> ssim;  // reference against backward-warped image
     std::vector<bool> kept;
-    int edgesAligned = 0;      // pairwise alignments run
+    int edgesAligned = 0;  // pairwise alignments run
 };
 
 // The graph's distance works on small versions of the canvases: distanceSize on the longer side,
@@ -49,7 +49,7 @@ int poolingPixels(const CollectionParams& params);
 
 // labs: the class's working canvases in CIELAB (canvasLab), all of one size. Throws InputError
 // for no images or sizes that differ.
-CollectionAlignment alignCollection(const std::vector<Image>& labs, const CollectionParams& params, int nthreads = 0,
-                                    const ProgressCallback& progress = {});
+CollectionAlignment alignCollection(const std::vector<Image>& labs, const CollectionParams& params,
+                                    int nthreads = 0, const ProgressCallback& progress = {});
 
 }  // namespace appear

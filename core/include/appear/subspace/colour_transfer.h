@@ -30,6 +30,7 @@ struct RigidColourParams {
 // source: RGBA (linear, straight alpha); guidance: RGB or RGBA of the same size (its first three
 // channels are q). Returns RGBA: the transferred colour with the source's alpha. Finite for any
 // finite input; pixels with no opaque source pixel in reach keep their colour.
-Image rigidColourTransfer(ConstImageView source, ConstImageView guidance, const RigidColourParams& params = {}, int nthreads = 0);
+Image rigidColourTransfer(ConstImageView source, ConstImageView guidance,
+                          const RigidColourParams& params = {}, int nthreads = 0);
 
 }  // namespace appear

@@ -27,10 +27,10 @@ struct EditParams {
     // Σ x²/λ ≈ m. μ = 1e-5 lets a one-σ step cost about as much as a 1% colour error. The thesis
     // gives no value; on the samples' fish, μ = 1e-3 washes every edit out to the mean.
     double prior = 1e-5;
-    double strokeWeight = 20;    // thesis
-    bool colourise = false;      // colour weight 0 off the strokes (colourising a grey image)
-    double falloff = 0.1;        // σ of the moves' weights, fraction of the canvas
-    double moveFloor = 0.01;     // deformation weight far from every move (before normalising)
+    double strokeWeight = 20;  // thesis
+    bool colourise = false;    // colour weight 0 off the strokes (colourising a grey image)
+    double falloff = 0.1;      // σ of the moves' weights, fraction of the canvas
+    double moveFloor = 0.01;   // deformation weight far from every move (before normalising)
     // Without moves, the weight of the query's own shape against its colour (both blocks
     // normalised to 1 first): small, so that colour strokes can change the shape through the
     // class's correlations (colour and shape locked together, thesis Fig. 6.16); 1 holds it.
@@ -45,13 +45,15 @@ struct PointMove {
 };
 
 // Moves given in an image's own pixels, on the canvas of `canvasSize` that toCanvas puts it on.
-std::vector<PointMove> movesOnCanvas(const std::vector<PointMove>& moves, int width, int height, int canvasSize);
+std::vector<PointMove> movesOnCanvas(const std::vector<PointMove>& moves, int width, int height,
+                                     int canvasSize);
 
 // The query as the subspace sees it, and what the user asked for, all on the reference grid at
 // the subspace's resolution.
 struct EditTarget {
-    std::vector<float> vector;          // 5n: the query's colour (strokes painted in) and deformation (moves applied)
-    std::vector<float> weight;          // 5n: k, normalised per block
+    std::vector<float>
+        vector;  // 5n: the query's colour (strokes painted in) and deformation (moves applied)
+    std::vector<float> weight;  // 5n: k, normalised per block
 };
 
 // What an interactive session computes once per query: its image vector and alpha on the
@@ -62,20 +64,24 @@ struct PreparedQuery {
     std::vector<float> vector, alpha;
     Flow toQuery, fromQuery;
 };
-PreparedQuery prepareQuery(const Subspace& subspace, const Image& query, const Flow& toQuery, int nthreads = 0);
+PreparedQuery prepareQuery(const Subspace& subspace, const Image& query, const Flow& toQuery,
+                           int nthreads = 0);
 
 // strokes: empty, or an RGBA canvas-sized image whose alpha marks the stroke pixels and whose
 // colour is the wanted colour (linear). Per edit: the strokes are pulled onto the reference grid,
 // the moves placed, the weights set.
-EditTarget editTarget(const Subspace& subspace, const PreparedQuery& query, const Image& strokes, const std::vector<PointMove>& moves,
-                      const EditParams& params, int nthreads = 0);
+EditTarget editTarget(const Subspace& subspace, const PreparedQuery& query, const Image& strokes,
+                      const std::vector<PointMove>& moves, const EditParams& params,
+                      int nthreads = 0);
 // Both steps at once.
-EditTarget editTarget(const Subspace& subspace, const Image& query, const Flow& toQuery, const Image& strokes,
-                      const std::vector<PointMove>& moves, const EditParams& params, int nthreads = 0);
+EditTarget editTarget(const Subspace& subspace, const Image& query, const Flow& toQuery,
+                      const Image& strokes, const std::vector<PointMove>& moves,
+                      const EditParams& params, int nthreads = 0);
 
 // The coordinates x (subspace.size() values) of the closest plausible point. Solved from the
 // m x m normal equations in double by a complete orthogonal decomposition, so that μ = 0 with too
 // few constraints gives the minimum-norm x instead of a failure. Finite for any finite target.
-std::vector<float> solveEdit(const Subspace& subspace, const EditTarget& target, const EditParams& params);
+std::vector<float> solveEdit(const Subspace& subspace, const EditTarget& target,
+                             const EditParams& params);
 
 }  // namespace appear

@@ -25,7 +25,7 @@ struct ImageEdit {
 };
 
 struct ImageEditResult {
-    Image edited;                    // RGBA of the image's size: the edit, with its alpha moved with its shape
+    Image edited;  // RGBA of the image's size: the edit, with its alpha moved with its shape
     QueryAlignment alignment;
     std::vector<float> coordinates;  // the solve's x
     std::vector<float> guidance;     // reconstruct(x): the plausible instance found
@@ -35,7 +35,8 @@ struct ImageEditResult {
 // image: linear RGB or RGBA (alpha = the instance's coverage). alignment: the settings the class
 // was aligned with (CollectionParams::fromString of the file's record). Throws InputError for
 // strokes of another size or without alpha.
-ImageEditResult editImage(const Subspace& subspace, const TrainingSet* training, ConstImageView image, const ImageEdit& edit,
+ImageEditResult editImage(const Subspace& subspace, const TrainingSet* training,
+                          ConstImageView image, const ImageEdit& edit,
                           const CollectionParams& alignment = {}, int nthreads = 0);
 
 struct ImageSuggestions {
@@ -46,8 +47,9 @@ struct ImageSuggestions {
 
 // The image's own coordinates (its projection: no strokes, no moves), the suggestions around
 // them, and each transferred to the image. correspondences: as in ImageEdit.
-ImageSuggestions suggestForImage(const Subspace& subspace, const TrainingSet* training, ConstImageView image,
-                                 const SuggestionParams& params, const TransferParams& transfer,
+ImageSuggestions suggestForImage(const Subspace& subspace, const TrainingSet* training,
+                                 ConstImageView image, const SuggestionParams& params,
+                                 const TransferParams& transfer,
                                  const CollectionParams& alignment = {}, int nthreads = 0,
                                  const std::vector<PointMove>& correspondences = {});
 

@@ -36,15 +36,16 @@ ImageEdit editOfInstance(const ImageEdit& photoEdit, const PixelBox& box);
 enum class PasteMode {
     InPlace,  // the original instance replaced: its pixels (and 2 pixels around them, where an
               // anti-aliased edge mixes it into the background) are first filled from around them
-              // (fillHoles), so where the edit no longer covers, background shows, not the old shape
+              // (fillHoles), so where the edit no longer covers, background shows, not the old
+              // shape
     Clone,    // the photo untouched, the edit composited over it displaced by (dx, dy)
 };
 
 // The photo (RGB or RGBA; the result has its channels) with `edited` (RGBA of the box's size)
 // composited over it at the box, shifted by (dx, dy) for a clone. Whatever falls outside the
 // photo is cut. coverage: as given to cutInstance; a clone does not need it (empty allowed).
-Image pasteInstance(ConstImageView photo, std::span<const float> coverage, const PixelBox& box, const Image& edited, PasteMode mode,
-                    int dx = 0, int dy = 0, int nthreads = 0);
+Image pasteInstance(ConstImageView photo, std::span<const float> coverage, const PixelBox& box,
+                    const Image& edited, PasteMode mode, int dx = 0, int dy = 0, int nthreads = 0);
 
 // Both steps for a host, with or without a mask. An empty mask means the image is the instance
 // (its alpha its coverage): the cut is the image as RGBA, and placing in place returns the edit
@@ -55,8 +56,9 @@ struct InstanceCut {
     ImageEdit edit;  // the edit in the instance's pixels
     PixelBox box;    // where it lies in the photo
 };
-InstanceCut cutOut(ConstImageView photo, std::span<const float> mask, const ImageEdit& photoEdit, double margin = 0.1);
-Image placeEdited(ConstImageView photo, std::span<const float> mask, const InstanceCut& cut, const Image& edited, PasteMode mode,
-                  int dx = 0, int dy = 0, int nthreads = 0);
+InstanceCut cutOut(ConstImageView photo, std::span<const float> mask, const ImageEdit& photoEdit,
+                   double margin = 0.1);
+Image placeEdited(ConstImageView photo, std::span<const float> mask, const InstanceCut& cut,
+                  const Image& edited, PasteMode mode, int dx = 0, int dy = 0, int nthreads = 0);
 
 }  // namespace appear

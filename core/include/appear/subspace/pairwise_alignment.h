@@ -43,9 +43,9 @@ struct PairwiseParams {
     double blurSigmaD = 100;             // σ_d
     double blurSigmaC = 100;             // σ_c
     int blurLevels = 5;                  // kernel widths between which the blur interpolates
-    int rigidSize = 32;                  // neighbourhood of the locally rigid regularisation, pixels
-    int levels = 3;                      // coarse-to-fine levels (1: exhaustive at full size)
-    int refineRadius = 2;                // search at finer levels, pixels around the coarser flow
+    int rigidSize = 32;    // neighbourhood of the locally rigid regularisation, pixels
+    int levels = 3;        // coarse-to-fine levels (1: exhaustive at full size)
+    int refineRadius = 2;  // search at finer levels, pixels around the coarser flow
 
     void validate() const;  // throws InputError naming the parameter
     std::string toString() const;
@@ -58,7 +58,8 @@ struct PatchMatch {
     Image cost;       // 1 channel: E at the minimum
     Image curvature;  // 1 channel: κ
 };
-PatchMatch matchPatches(ConstImageView labB, ConstImageView labA, const PairwiseParams& params, int nthreads = 0);
+PatchMatch matchPatches(ConstImageView labB, ConstImageView labA, const PairwiseParams& params,
+                        int nthreads = 0);
 
 // The confidence c of b's correspondences (1 channel, [0, 1]) from the match b → a and the
 // reverse flow a → b (the agreement check).
@@ -70,7 +71,8 @@ Image flowConfidence(const PatchMatch& ba, const Flow& ab, const PairwiseParams&
 // confident pixel is within reach (the denominator below 1e-12 of its largest value), the
 // confidence-weighted mean flow of the whole image is used, and with no confidence anywhere the
 // identity (zero flow): never a division by zero.
-Flow confidenceBlur(const Flow& flow, const Image& confidence, const PairwiseParams& params, int nthreads = 0);
+Flow confidenceBlur(const Flow& flow, const Image& confidence, const PairwiseParams& params,
+                    int nthreads = 0);
 
 // h: at every pixel, the rigid motion (rotation + translation, 2D orthogonal Procrustes) closest
 // in least squares to the flow's correspondences p -> p + Δ(p) over the size x size
@@ -80,11 +82,12 @@ Flow rigidRegularize(const Flow& flow, int size, int nthreads = 0);
 
 // Both directions at once (the agreement check needs both matches).
 struct PairAlignment {
-    Flow ba, ab;            // final flows: b's grid into a, a's grid into b
+    Flow ba, ab;  // final flows: b's grid into a, a's grid into b
     PatchMatch matchBa, matchAb;
     Image confidenceBa, confidenceAb;
 };
 // a and b: CIELAB images of the same size (3 channels).
-PairAlignment alignPair(ConstImageView labA, ConstImageView labB, const PairwiseParams& params, int nthreads = 0);
+PairAlignment alignPair(ConstImageView labA, ConstImageView labB, const PairwiseParams& params,
+                        int nthreads = 0);
 
 }  // namespace appear

@@ -27,8 +27,9 @@ struct TrainingSet {
 };
 
 struct QueryAlignment {
-    Flow toQuery;           // backward: on the reference's grid, into the query (canvas pixels)
-    std::vector<int> path;  // training images from the query's neighbour to the reference ({reference}: direct)
+    Flow toQuery;  // backward: on the reference's grid, into the query (canvas pixels)
+    std::vector<int>
+        path;  // training images from the query's neighbour to the reference ({reference}: direct)
     double pathLength = 0;  // the query's shortest-path length to the reference in the graph
 };
 
@@ -38,14 +39,16 @@ struct QueryAlignment {
 // flow: one new alignment, whatever the path's length. Without a training set (or with
 // params.indirect false) the query is aligned directly to the reference. queryCanvas: RGBA on
 // the subspace's canvas.
-QueryAlignment alignQuery(const Subspace& subspace, const TrainingSet* training, const Image& queryCanvas,
-                          const CollectionParams& params = {}, int nthreads = 0);
+QueryAlignment alignQuery(const Subspace& subspace, const TrainingSet* training,
+                          const Image& queryCanvas, const CollectionParams& params = {},
+                          int nthreads = 0);
 
 // Manual alignment (§6.3.3 allows it where the automatic one fails): pairs of a point of the query
 // (`from`, its canvas pixels) and the same point on the reference (`to`, the reference canvas's
 // pixels). The flow is the rigid MLS deformation through them (Schaefer et al. 2006): exact at the
 // pairs, as rigid as possible between; one pair is a translation. The path is empty. Throws
 // InputError for no pairs or a point that is not finite.
-QueryAlignment alignQueryByPoints(const Subspace& subspace, const std::vector<PointMove>& queryToReference, int nthreads = 0);
+QueryAlignment alignQueryByPoints(const Subspace& subspace,
+                                  const std::vector<PointMove>& queryToReference, int nthreads = 0);
 
 }  // namespace appear

@@ -19,9 +19,9 @@ namespace appear {
 // colour only; α = 0: shape only); the basis lives in that weighted space, and reconstructions
 // undo the weights (a block of weight 0 stays at the mean).
 struct SubspaceParams {
-    int resolution = 32;      // n = resolution² (thesis 32 x 32)
+    int resolution = 32;        // n = resolution² (thesis 32 x 32)
     double colourWeight = 0.5;  // α
-    int basisVectors = 20;    // m (thesis); fewer when the class has fewer images
+    int basisVectors = 20;      // m (thesis); fewer when the class has fewer images
     void validate() const;
     std::string toString() const;
 };
@@ -31,12 +31,14 @@ struct Subspace {
     double colourWeight = 0.5;
     int canvasSize = 256;
     float background[3] = {1, 1, 1};
-    std::vector<float> mean;                 // 5n, unweighted: colour block (RGB per pixel) then deformation (dx, dy)
-    std::vector<std::vector<float>> basis;   // m unit vectors of 5n in the weighted space, by decreasing eigenvalue
-    std::vector<double> eigenvalues;         // variance along each basis vector (weighted space)
-    double totalVariance = 0;                // of all components, weighted space
+    std::vector<float>
+        mean;  // 5n, unweighted: colour block (RGB per pixel) then deformation (dx, dy)
+    std::vector<std::vector<float>>
+        basis;  // m unit vectors of 5n in the weighted space, by decreasing eigenvalue
+    std::vector<double> eigenvalues;  // variance along each basis vector (weighted space)
+    double totalVariance = 0;         // of all components, weighted space
     double colourVariance = 0, deformationVariance = 0;  // each block's share of it
-    Image reference;                         // the reference canvas (RGBA, canvasSize²)
+    Image reference;                              // the reference canvas (RGBA, canvasSize²)
     std::vector<std::vector<float>> coordinates;  // per training image, its coordinates
 
     int pixels() const { return resolution * resolution; }
@@ -55,13 +57,13 @@ struct Subspace {
 // Builds the subspace from the class's canvases (toCanvas: RGBA, all canvasSize²) and their
 // alignment; only images the alignment kept are used. Throws InputError for no kept image or
 // sizes that differ. One image gives a subspace of the mean alone (m = 0).
-Subspace buildSubspace(const std::vector<Image>& canvases, const CollectionAlignment& alignment, const SubspaceParams& params,
-                       const float background[3], int nthreads = 0);
+Subspace buildSubspace(const std::vector<Image>& canvases, const CollectionAlignment& alignment,
+                       const SubspaceParams& params, const float background[3], int nthreads = 0);
 
 // The image vector of one canvas aligned by `backward` (reference grid into the canvas), and
 // the alpha of its colour samples (n values), before filling.
-std::vector<float> imageVector(const Image& canvas, const Flow& backward, int resolution, std::vector<float>* alpha = nullptr,
-                               int nthreads = 0);
+std::vector<float> imageVector(const Image& canvas, const Flow& backward, int resolution,
+                               std::vector<float>* alpha = nullptr, int nthreads = 0);
 
 // The share of the variance the first m basis vectors explain: of everything, and of the
 // colour and the deformation block separately (the thesis's table).

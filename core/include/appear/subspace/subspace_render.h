@@ -15,7 +15,8 @@ Image vectorColour(const Subspace& subspace, const std::vector<float>& vector);
 
 // The deformation block on a size² grid of the reference, in pixels of that grid: where each
 // reference pixel lies in the instance (bicubic upsampling, as the thesis's transfer does).
-Flow vectorDeformation(const Subspace& subspace, const std::vector<float>& vector, int size, int nthreads = 0);
+Flow vectorDeformation(const Subspace& subspace, const std::vector<float>& vector, int size,
+                       int nthreads = 0);
 
 // The instance the vector describes, on the canvas (RGBA, canvasSize²): its colour upsampled
 // bicubically over the reference canvas's alpha, then moved into the instance's shape (the

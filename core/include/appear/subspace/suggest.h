@@ -19,14 +19,16 @@ struct SuggestionParams {
 };
 
 struct Suggestion {
-    int direction = 0;              // which eigen-direction
-    double step = 0;                // along it, in σ (signed)
-    std::vector<float> coordinates; // x, ready for reconstruct()
+    int direction = 0;               // which eigen-direction
+    double step = 0;                 // along it, in σ (signed)
+    std::vector<float> coordinates;  // x, ready for reconstruct()
 };
 
 // n_d: at least 1 when the subspace has a direction, 0 for a subspace of the mean alone.
 int suggestionDirections(const Subspace& subspace, double varianceShare);
 
-std::vector<Suggestion> suggest(const Subspace& subspace, const std::vector<float>& queryCoordinates, const SuggestionParams& params = {});
+std::vector<Suggestion> suggest(const Subspace& subspace,
+                                const std::vector<float>& queryCoordinates,
+                                const SuggestionParams& params = {});
 
 }  // namespace appear

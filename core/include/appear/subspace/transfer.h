@@ -24,12 +24,14 @@ struct TransferParams {
 // query: the query on a canvas of any size F (toCanvas at full resolution); toQuery: its
 // alignment on the subspace's canvas grid (canvasSize², canvas pixels), resized to F here.
 // Returns the edited canvas (RGBA, F²).
-Image transferEdit(const Subspace& subspace, const Image& query, const Flow& toQuery, const std::vector<float>& guidance,
-                   const TransferParams& params = {}, int nthreads = 0);
+Image transferEdit(const Subspace& subspace, const Image& query, const Flow& toQuery,
+                   const std::vector<float>& guidance, const TransferParams& params = {},
+                   int nthreads = 0);
 
 // The same for a query image at its own size (any, 3 or 4 channels): put on a canvas at its own
 // resolution, edited there, and cut back to its frame (RGBA, the image's size).
-Image transferToImage(const Subspace& subspace, ConstImageView image, const Flow& toQuery, const std::vector<float>& guidance,
-                      const TransferParams& params = {}, int nthreads = 0);
+Image transferToImage(const Subspace& subspace, ConstImageView image, const Flow& toQuery,
+                      const std::vector<float>& guidance, const TransferParams& params = {},
+                      int nthreads = 0);
 
 }  // namespace appear

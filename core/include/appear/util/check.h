@@ -23,18 +23,18 @@ template <class A, class B>
 
 }  // namespace appear::detail
 
-#define APPEAR_CHECK(cond)                                                      \
-    do {                                                                        \
-        if (!(cond)) ::appear::detail::failCheck(__FILE__, __LINE__, #cond);    \
+#define APPEAR_CHECK(cond)                                                   \
+    do {                                                                     \
+        if (!(cond)) ::appear::detail::failCheck(__FILE__, __LINE__, #cond); \
     } while (false)
 
-#define APPEAR_CHECK_OP_(a, b, op)                                                          \
-    do {                                                                                    \
-        const auto& appear_check_a_ = (a);                                                  \
-        const auto& appear_check_b_ = (b);                                                  \
-        if (!(appear_check_a_ op appear_check_b_))                                          \
-            ::appear::detail::failCheckOp(__FILE__, __LINE__, #a " " #op " " #b,            \
-                                          appear_check_a_, appear_check_b_);                \
+#define APPEAR_CHECK_OP_(a, b, op)                                                                \
+    do {                                                                                          \
+        const auto& appear_check_a_ = (a);                                                        \
+        const auto& appear_check_b_ = (b);                                                        \
+        if (!(appear_check_a_ op appear_check_b_))                                                \
+            ::appear::detail::failCheckOp(__FILE__, __LINE__, #a " " #op " " #b, appear_check_a_, \
+                                          appear_check_b_);                                       \
     } while (false)
 
 #define APPEAR_CHECK_EQ(a, b) APPEAR_CHECK_OP_(a, b, ==)

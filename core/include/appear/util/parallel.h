@@ -11,9 +11,8 @@ namespace appear {
 // propagate to the caller. Iterations must be independent.
 
 // Calls body(begin, end) on disjoint chunks covering [begin, end); grain is the smallest chunk.
-void parallelForRange(int64_t begin, int64_t end,
-                      const std::function<void(int64_t, int64_t)>& body, int nthreads = 0,
-                      int64_t grain = 1);
+void parallelForRange(int64_t begin, int64_t end, const std::function<void(int64_t, int64_t)>& body,
+                      int nthreads = 0, int64_t grain = 1);
 
 // Calls body(i) for every i in [begin, end).
 void parallelFor(int64_t begin, int64_t end, const std::function<void(int64_t)>& body,
@@ -22,7 +21,7 @@ void parallelFor(int64_t begin, int64_t end, const std::function<void(int64_t)>&
 // For loops of many short parallel steps (an iterative solver's inner loops): one arena kept for
 // the whole run instead of one per call, so each step costs a task dispatch and nothing more.
 class ThreadArena {
-public:
+  public:
     explicit ThreadArena(int nthreads = 0);
     ~ThreadArena();
     ThreadArena(const ThreadArena&) = delete;
@@ -32,7 +31,7 @@ public:
     // Runs fn inside the arena; parallelForRange calls made by fn (with any nthreads) use it.
     void run(const std::function<void()>& fn);
 
-private:
+  private:
     struct Impl;
     int m_threads;
     std::unique_ptr<Impl> m_impl;

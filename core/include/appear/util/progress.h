@@ -16,7 +16,7 @@ using ProgressCallback = std::function<void(double fraction, const std::string& 
 // Counts finished work items from any thread and forwards the fraction to a callback at most
 // every `step` of the total (default 1%), serialised, so parallel loops can report cheaply.
 class ProgressCounter {
-public:
+  public:
     ProgressCounter(ProgressCallback callback, std::string stage, int64_t total,
                     double step = 0.01);
     // Adds n finished items.
@@ -24,7 +24,7 @@ public:
     // Reports completion (fraction 1) once.
     void finish();
 
-private:
+  private:
     ProgressCallback m_callback;
     std::string m_stage;
     int64_t m_total;

@@ -7,7 +7,7 @@ namespace appear {
 // A small seeded generator (PCG32, O'Neill 2014). Same seed and stream -> same sequence on
 // every platform, unlike std:: distributions whose output is implementation-defined.
 class Rng {
-public:
+  public:
     explicit Rng(uint64_t seed = 0x853c49e6748fea9bULL, uint64_t stream = 0xda3e39cb94b95bdbULL);
 
     uint32_t nextU32();
@@ -20,7 +20,7 @@ public:
     // Standard normal deviate (Box-Muller on two uniforms).
     double normal();
 
-private:
+  private:
     uint64_t m_state = 0;
     uint64_t m_increment = 0;
 };

@@ -6,7 +6,7 @@ namespace appear {
 
 // Monotonic wall-clock timer (steady_clock): immune to system clock changes.
 class Timer {
-public:
+  public:
     Timer() : m_start(std::chrono::steady_clock::now()) {}
     void restart() { m_start = std::chrono::steady_clock::now(); }
     // Seconds since construction or the last restart().
@@ -14,7 +14,7 @@ public:
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
     }
 
-private:
+  private:
     std::chrono::steady_clock::time_point m_start;
 };
 

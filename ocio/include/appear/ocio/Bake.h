@@ -16,12 +16,12 @@
 namespace appear::ocio {
 
 struct BakeOptions {
-    int size = 65;                                           // 3D table nodes per axis, 3..129
+    int size = 65;  // 3D table nodes per axis, 3..129
     OCIO::Interpolation interpolation = OCIO::INTERP_TETRAHEDRAL;
-    HdrShaper shaper;                                        // scene-linear range of the table
-    int shaperSize = 4096;                                   // 1D shaper entries
+    HdrShaper shaper;       // scene-linear range of the table
+    int shaperSize = 4096;  // 1D shaper entries
     int nthreads = 0;
-    void validate() const;                                   // throws OCIO::Exception
+    void validate() const;  // throws OCIO::Exception
 };
 
 // The tabulated look (the science, from core) for the transform.
@@ -33,12 +33,14 @@ OCIO::GroupTransformRcPtr TableToTransforms(const LookTable& table, const BakeOp
 
 // A white-balance correction (von Kries: RGB divided by the illuminant normalised to unit
 // luminance) as a CLF Matrix op, for pipelines that apply the estimate without appear.
-OCIO::GroupTransformRcPtr WhiteBalanceToTransforms(const Rgb& illuminant, const std::string& description);
+OCIO::GroupTransformRcPtr WhiteBalanceToTransforms(const Rgb& illuminant,
+                                                   const std::string& description);
 
 // CLF text through OCIO's GroupTransform::write.
 std::string WriteCLF(const OCIO::ConstGroupTransformRcPtr& group);
 // Resolve .cube text (LUT_1D_SIZE / LUT_1D_INPUT_RANGE shaper, then LUT_3D_SIZE). A .cube has
 // no inverse shaper, so the 3D entries hold the decoded (scene-linear) values.
-std::string WriteResolveCube(const LookTable& table, const BakeOptions& options, const std::string& title);
+std::string WriteResolveCube(const LookTable& table, const BakeOptions& options,
+                             const std::string& title);
 
 }  // namespace appear::ocio

@@ -34,7 +34,8 @@ OCIO::ConfigRcPtr CreateManifoldConfig(const std::vector<BakedLook>& looks);
 // Adds the same looks and colour spaces to an editable copy of `base`; `linearSpace` names the
 // base's scene-linear Rec.709 space (default: its scene_linear role). Throws OCIO::Exception if
 // the base does not validate or the space is unknown.
-OCIO::ConfigRcPtr AddManifoldLooks(const OCIO::ConstConfigRcPtr& base, const std::vector<BakedLook>& looks,
+OCIO::ConfigRcPtr AddManifoldLooks(const OCIO::ConstConfigRcPtr& base,
+                                   const std::vector<BakedLook>& looks,
                                    const std::string& linearSpace = "");
 
 }  // namespace appear::ocio

@@ -44,7 +44,7 @@ class ManifoldProcessor;
 using ConstManifoldProcessorRcPtr = std::shared_ptr<const ManifoldProcessor>;
 
 class ManifoldTransform {
-public:
+  public:
     static ManifoldTransformRcPtr Create();
     ManifoldTransformRcPtr createEditableCopy() const;
 
@@ -84,10 +84,11 @@ public:
 
     // A processor that applies the transform; throws OCIO::Exception if validate() does. A
     // TABLE processor is built in parallel (nthreads, 0 = all cores).
-    ConstManifoldProcessorRcPtr getProcessor(ManifoldProcessorQuality quality = MANIFOLD_PROCESSOR_EXACT,
-                                             int tableSize = 65, int nthreads = 0) const;
+    ConstManifoldProcessorRcPtr getProcessor(
+        ManifoldProcessorQuality quality = MANIFOLD_PROCESSOR_EXACT, int tableSize = 65,
+        int nthreads = 0) const;
 
-private:
+  private:
     ManifoldTransform() = default;
 
     Manifold m_manifold;
@@ -106,8 +107,9 @@ std::ostream& operator<<(std::ostream& os, const ManifoldTransform& t);
 // Applies a ManifoldTransform to packed float RGB / RGBA buffers on the CPU, in parallel, like
 // OCIO's CPUProcessor::apply. Scene-linear Rec.709 in and out for the colour styles.
 class ManifoldProcessor {
-public:
-    ManifoldProcessor(const ManifoldTransform& t, ManifoldProcessorQuality quality, int tableSize, int nthreads);
+  public:
+    ManifoldProcessor(const ManifoldTransform& t, ManifoldProcessorQuality quality, int tableSize,
+                      int nthreads);
 
     // 32-bit float, 3 or 4 channels, packed (OCIO::PackedImageDesc with default strides);
     // throws OCIO::Exception otherwise. nthreads 0 = all cores.
@@ -116,7 +118,7 @@ public:
     const char* getCacheID() const noexcept { return m_cacheId.c_str(); }
     const ManifoldLook& look() const noexcept { return m_look; }
 
-private:
+  private:
     ManifoldLook m_look;
     std::unique_ptr<PackedLookTable> m_table;  // TABLE quality only
     std::string m_cacheId;

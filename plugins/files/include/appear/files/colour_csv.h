@@ -12,8 +12,8 @@ namespace appear::files {
 // Other columns (a name, an id) are ignored. Lines starting with # are comments.
 struct ColourList {
     enum class Space { Lab, Srgb } space = Space::Lab;
-    std::vector<Rgb> values;       // as written (Lab, or sRGB scaled to 0..1)
-    std::vector<double> weights;   // 1 when there is no weight column
+    std::vector<Rgb> values;      // as written (Lab, or sRGB scaled to 0..1)
+    std::vector<double> weights;  // 1 when there is no weight column
 };
 
 // Throws InputError naming the file and line for a missing header, a short row, a value that is

@@ -15,8 +15,10 @@ struct FamilyMemberEntry {
     std::vector<std::string> inputs;  // what it was built from
 };
 
-std::string encodeFamily(const std::string& className, const std::vector<FamilyMemberEntry>& members);
+std::string encodeFamily(const std::string& className,
+                         const std::vector<FamilyMemberEntry>& members);
 // Reads the index and every member file; throws InputError naming what is wrong.
-ManifoldFamily readFamily(const std::string& indexPath, std::vector<FamilyMemberEntry>* entries = nullptr);
+ManifoldFamily readFamily(const std::string& indexPath,
+                          std::vector<FamilyMemberEntry>* entries = nullptr);
 
 }  // namespace appear::files

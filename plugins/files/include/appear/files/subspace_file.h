@@ -25,8 +25,8 @@ struct SubspaceRecord {
     std::vector<std::string> images;  // as given to the build, in order
     std::vector<bool> kept;
     std::vector<double> ssim;
-    int reference = 0;                // index into images
-    std::string alignment;            // CollectionParams::toString()
+    int reference = 0;      // index into images
+    std::string alignment;  // CollectionParams::toString()
 };
 
 struct SubspaceFile {

@@ -24,7 +24,7 @@ struct ReadOptions {
 
 // An image read from a file: linear RGB or RGBA with straight (unassociated) alpha.
 struct LoadedImage {
-    Image image;             // 3 channels, or 4 when the file has alpha
+    Image image;  // 3 channels, or 4 when the file has alpha
     bool hasAlpha = false;
     bool decodedFromSrgb = false;
     std::string format;      // OIIO's format name, e.g. "png", "openexr"
@@ -42,10 +42,10 @@ struct WriteOptions {
     std::string dataType;
 };
 
-// Writes a linear image of 1 (grey), 2 (grey + alpha), 3 (RGB) or 4 (RGBA, straight alpha) channels to any format
-// OpenImageIO writes, chosen by the extension. Atomic: the pixels go to a temporary file in the
-// same folder that is renamed over `path` only once complete, so a failure (bad folder, full
-// disk) leaves no partial file. Throws InputError naming the file; refuses non-finite pixels.
+// Writes a linear image of 1 (grey), 2 (grey + alpha), 3 (RGB) or 4 (RGBA, straight alpha) channels
+// to any format OpenImageIO writes, chosen by the extension. Atomic: the pixels go to a temporary
+// file in the same folder that is renamed over `path` only once complete, so a failure (bad folder,
+// full disk) leaves no partial file. Throws InputError naming the file; refuses non-finite pixels.
 void writeImage(const std::string& path, ConstImageView image, const WriteOptions& options = {});
 
 // Whether OpenImageIO has a writer for this file name's extension.

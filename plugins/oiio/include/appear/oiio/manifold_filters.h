@@ -19,23 +19,29 @@ namespace appear::oiio {
 // What the image looks like after compression at these bits: encode, then decode, in the ROI
 // (the quantisers' ranges are the ROI's own, or a class's trained codebooks, fitted with these
 // bits by fitChromaCodebooks).
-bool chromaRoundTrip(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits,
-                     OIIO::ROI roi = {}, int nthreads = 0, const ConditionalCodebooks* trained = nullptr);
-OIIO::ImageBuf chromaRoundTrip(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, const ChromaBits& bits,
-                               OIIO::ROI roi = {}, int nthreads = 0, const ConditionalCodebooks* trained = nullptr);
+bool chromaRoundTrip(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src,
+                     const ChromaCoordinates& coords, const ChromaBits& bits, OIIO::ROI roi = {},
+                     int nthreads = 0, const ConditionalCodebooks* trained = nullptr);
+OIIO::ImageBuf chromaRoundTrip(const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+                               const ChromaBits& bits, OIIO::ROI roi = {}, int nthreads = 0,
+                               const ConditionalCodebooks* trained = nullptr);
 
 // A region (weights from the first channel of `weight`, same size as src, in [0, 1]; null = the
 // whole ROI) moved to manifold position `target`, keeping lightness and texture.
-bool recolourRegion(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, double target,
-                    const OIIO::ImageBuf* weight = nullptr, OIIO::ROI roi = {}, int nthreads = 0);
-OIIO::ImageBuf recolourRegion(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, double target,
-                              const OIIO::ImageBuf* weight = nullptr, OIIO::ROI roi = {}, int nthreads = 0);
+bool recolourRegion(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+                    double target, const OIIO::ImageBuf* weight = nullptr, OIIO::ROI roi = {},
+                    int nthreads = 0);
+OIIO::ImageBuf recolourRegion(const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+                              double target, const OIIO::ImageBuf* weight = nullptr,
+                              OIIO::ROI roi = {}, int nthreads = 0);
 
 // Stylization: every segment to a new seeded manifold position. Segments are the distinct values
 // of `labels`' first channel (0 = keep; null = automatic, `bins` position bins within `mask`).
-bool stylize(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords, uint64_t seed,
-             const OIIO::ImageBuf* labels = nullptr, int bins = 1, OIIO::ROI roi = {}, int nthreads = 0);
+bool stylize(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+             uint64_t seed, const OIIO::ImageBuf* labels = nullptr, int bins = 1,
+             OIIO::ROI roi = {}, int nthreads = 0);
 OIIO::ImageBuf stylize(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, uint64_t seed,
-                       const OIIO::ImageBuf* labels = nullptr, int bins = 1, OIIO::ROI roi = {}, int nthreads = 0);
+                       const OIIO::ImageBuf* labels = nullptr, int bins = 1, OIIO::ROI roi = {},
+                       int nthreads = 0);
 
 }  // namespace appear::oiio

@@ -21,30 +21,39 @@
 namespace appear::oiio {
 
 struct SubspaceEditRequest {
-    const OIIO::ImageBuf* strokes = nullptr;  // RGBA of src's size, opaque where painted (null: none)
-    std::vector<PointMove> moves;             // in src's pixel coordinates
-    std::vector<PointMove> correspondences;   // manual alignment: src's point -> the reference canvas's (none: automatic)
+    const OIIO::ImageBuf* strokes =
+        nullptr;                   // RGBA of src's size, opaque where painted (null: none)
+    std::vector<PointMove> moves;  // in src's pixel coordinates
+    std::vector<PointMove> correspondences;  // manual alignment: src's point -> the reference
+                                             // canvas's (none: automatic)
     EditParams edit;
     TransferParams transfer;
 };
 
 struct InstancePlacement {
-    const OIIO::ImageBuf* mask = nullptr;  // one channel of src's size, the instance's coverage (null: src is the instance)
+    const OIIO::ImageBuf* mask =
+        nullptr;  // one channel of src's size, the instance's coverage (null: src is the instance)
     PasteMode mode = PasteMode::InPlace;
-    int dx = 0, dy = 0;                    // a clone's displacement, pixels
-    double margin = 0.1;                   // room around the instance for shape edits, of its size
+    int dx = 0, dy = 0;   // a clone's displacement, pixels
+    double margin = 0.1;  // room around the instance for shape edits, of its size
 };
 
 // `report` (optional) receives the alignment path, the coordinates and the timings.
-bool subspaceEdit(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const files::SubspaceFile& subspace, const SubspaceEditRequest& request,
-                  const InstancePlacement& placement = {}, ImageEditResult* report = nullptr, OIIO::ROI roi = {}, int nthreads = 0);
-OIIO::ImageBuf subspaceEdit(const OIIO::ImageBuf& src, const files::SubspaceFile& subspace, const SubspaceEditRequest& request,
-                            const InstancePlacement& placement = {}, OIIO::ROI roi = {}, int nthreads = 0);
+bool subspaceEdit(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src,
+                  const files::SubspaceFile& subspace, const SubspaceEditRequest& request,
+                  const InstancePlacement& placement = {}, ImageEditResult* report = nullptr,
+                  OIIO::ROI roi = {}, int nthreads = 0);
+OIIO::ImageBuf subspaceEdit(const OIIO::ImageBuf& src, const files::SubspaceFile& subspace,
+                            const SubspaceEditRequest& request,
+                            const InstancePlacement& placement = {}, OIIO::ROI roi = {},
+                            int nthreads = 0);
 
 // One image per suggestion, each like subspaceEdit's dst. On failure `dst` is empty and the
 // message is in `error`.
-bool subspaceSuggestions(std::vector<OIIO::ImageBuf>& dst, std::string& error, const OIIO::ImageBuf& src,
-                         const files::SubspaceFile& subspace, const SuggestionParams& params, const TransferParams& transfer,
-                         const InstancePlacement& placement = {}, OIIO::ROI roi = {}, int nthreads = 0);
+bool subspaceSuggestions(std::vector<OIIO::ImageBuf>& dst, std::string& error,
+                         const OIIO::ImageBuf& src, const files::SubspaceFile& subspace,
+                         const SuggestionParams& params, const TransferParams& transfer,
+                         const InstancePlacement& placement = {}, OIIO::ROI roi = {},
+                         int nthreads = 0);
 
 }  // namespace appear::oiio

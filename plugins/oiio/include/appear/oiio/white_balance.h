@@ -17,19 +17,22 @@
 namespace appear::oiio {
 
 // dst = src / illuminant (von Kries, the illuminant normalised to unit luminance), in `roi`.
-bool whiteBalance(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const Rgb& illuminant, OIIO::ROI roi = {},
-                  int nthreads = 0);
-OIIO::ImageBuf whiteBalance(const OIIO::ImageBuf& src, const Rgb& illuminant, OIIO::ROI roi = {}, int nthreads = 0);
+bool whiteBalance(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const Rgb& illuminant,
+                  OIIO::ROI roi = {}, int nthreads = 0);
+OIIO::ImageBuf whiteBalance(const OIIO::ImageBuf& src, const Rgb& illuminant, OIIO::ROI roi = {},
+                            int nthreads = 0);
 
 // A classic estimate over `roi`, of the pixels where `mask` (one channel, same size; null = all)
 // is >= 0.5.
-bool estimateIlluminant(IlluminantEstimate& out, const OIIO::ImageBuf& src, const OIIO::ImageBuf* mask,
-                        BaselineMethod method, const BaselineParams& params = {}, OIIO::ROI roi = {}, int nthreads = 0);
+bool estimateIlluminant(IlluminantEstimate& out, const OIIO::ImageBuf& src,
+                        const OIIO::ImageBuf* mask, BaselineMethod method,
+                        const BaselineParams& params = {}, OIIO::ROI roi = {}, int nthreads = 0);
 
 // The on-manifold estimate from one or more classes, each with its mask (null = the whole image),
 // with an optional prior on the illuminant (e.g. lightLocusRec709 for sRGB images).
-bool estimateIlluminantOnManifold(OnManifoldEstimate& out, const OIIO::ImageBuf& src,
-                                  const std::vector<std::pair<const OnManifoldClass*, const OIIO::ImageBuf*>>& classes,
-                                  OIIO::ROI roi = {}, int nthreads = 0, const IlluminantPrior& prior = {});
+bool estimateIlluminantOnManifold(
+    OnManifoldEstimate& out, const OIIO::ImageBuf& src,
+    const std::vector<std::pair<const OnManifoldClass*, const OIIO::ImageBuf*>>& classes,
+    OIIO::ROI roi = {}, int nthreads = 0, const IlluminantPrior& prior = {});
 
 }  // namespace appear::oiio
