@@ -2,6 +2,8 @@
 
 #include <cstdint>
 #include <cstring>
+#include <iomanip>
+#include <limits>
 #include <ostream>
 #include <sstream>
 
@@ -95,7 +97,10 @@ void ManifoldTransform::validate() const {
 }
 
 std::string ManifoldTransform::getCacheID() const {
+    // Every parameter at max_digits10, so two looks share an id only when their doubles are
+    // equal (a cache keyed by it must never mix up 0.7 and 0.7000001).
     std::ostringstream os;
+    os << std::setprecision(std::numeric_limits<double>::max_digits10);
     os << "appear.manifold:" << std::hex << fingerprint(m_manifold) << std::dec << ":"
        << ManifoldStyleToString(m_style) << ":"
        << (m_direction == OCIO::TRANSFORM_DIR_INVERSE ? "inv" : "fwd") << ":s" << m_strength << ":k"

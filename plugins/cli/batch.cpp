@@ -3,6 +3,7 @@
 #include <atomic>
 #include <filesystem>
 #include <mutex>
+#include <new>
 
 #include <fmt/core.h>
 
@@ -15,6 +16,11 @@
 namespace appear::cli {
 
 namespace fs = std::filesystem;
+
+std::string namingTheInput(const std::string& input, const std::string& message) {
+    if (message.compare(0, input.size() + 1, input + ":") == 0) return message;
+    return input + ": " + message;
+}
 
 int BatchOptions::threadsPerJob() const {
     const int j = std::max(1, jobs);
@@ -76,10 +82,16 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
                 report.push_back(r.row);
                 fmt::print(stderr, "{}: [{}/{}] {} -> {}{}\n", verb, n, inputs.size(), in, out,
                            r.summary.empty() ? "" : " (" + r.summary + ")");
-            } catch (const std::exception& e) {
+            } catch (const InputError& e) {
+                // Only bad input skips an image; a broken invariant (InvariantError) or any
+                // other exception is a bug and stops the whole batch through main's handler.
                 std::lock_guard lock(mutex);
-                failures.push_back(in + ": " + e.what());
-                fmt::print(stderr, "{}: {}: {}\n", verb, in, e.what());
+                failures.push_back(namingTheInput(in, e.what()));
+                fmt::print(stderr, "{}: {}\n", verb, failures.back());
+            } catch (const std::bad_alloc&) {
+                std::lock_guard lock(mutex);
+                failures.push_back(in + ": out of memory (try fewer --jobs)");
+                fmt::print(stderr, "{}: {}\n", verb, failures.back());
             }
         },
         std::max(1, o.jobs));

@@ -2,8 +2,9 @@
 
 // The batch frame every image verb shares (issue 5, point 6): inputs as files, folders or @lists;
 // -o for one input or --out-dir for many; --suffix; --shard i/N for array-job schedulers; --jobs
-// images at once; a progress line per image; a bad file is reported and skipped; a summary at the
-// end, and exit 1 if any failed; never an input overwritten; --json for a report.
+// images at once; a progress line per image; a bad file (InputError) is reported and skipped,
+// while a bug (InvariantError or any other exception) ends the whole run; a summary at the end,
+// and exit 1 if any failed; never an input overwritten; --json for a report.
 
 #include <functional>
 #include <string>
@@ -34,6 +35,10 @@ struct BatchResult {
     nlohmann::json row = nlohmann::json::object();
     std::string summary;
 };
+
+// `message` prefixed with "input: " unless it already starts with it (messages name the input
+// once).
+std::string namingTheInput(const std::string& input, const std::string& message);
 
 // Runs `process(input, output)` for every input of this shard, `jobs` at once. The output is -o,
 // or --out-dir/STEM SUFFIX EXT with EXT `extension` (empty: the input's own). Prints

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include <fmt/core.h>
 
@@ -13,8 +14,8 @@
 int main(int argc, char** argv) {
     using appear::cli::ExitCode;
     CLI::App app{
-        "appear: data-driven appearance editing (colour manifolds, subspaces, "
-        "radiance caching, light-field painting, material transfer).\n"
+        "appear: data-driven appearance editing of images (colour manifolds: OpenColorIO looks, "
+        "white balance, compression, recolouring; shape and colour subspaces).\n"
         "Run `appear VERB --help` for a verb's options and examples.",
         "appear"};
     app.set_version_flag("--version", appear::appearVersion());
@@ -27,7 +28,8 @@ int main(int argc, char** argv) {
         "  appear manifold build fruit/ --class fruit --dim 1 -o fruit.cmf\n"
         "  appear ocio bake fruit.cmf --strength 0.7 -o looks/\n"
         "  appear demo --out report/\n"
-        "Exit codes: 0 ok, 1 failure (bad input, unwritable output), 2 usage error.");
+        "Exit codes: 0 ok, 1 failure (bad input, unwritable output), 2 usage error, 3 internal\n"
+        "error (a bug in appear).");
     ExitCode exit;
     addVersionVerb(app, exit);
     addColorVerb(app, exit);
@@ -49,9 +51,16 @@ int main(int argc, char** argv) {
     } catch (const appear::InputError& e) {
         fmt::print(stderr, "appear: {}\n", e.what());
         return 1;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "appear: internal error: {}\n", e.what());
+    } catch (const std::bad_alloc&) {
+        fmt::print(stderr, "appear: out of memory\n");
         return 1;
+    } catch (const std::exception& e) {
+        // A broken invariant or an unexpected exception is a bug in appear, never bad input.
+        fmt::print(stderr,
+                   "appear: internal error (a bug in appear, please report it with the command "
+                   "line): {}\n",
+                   e.what());
+        return 3;
     }
     return exit.value;
 }

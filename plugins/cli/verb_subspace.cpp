@@ -56,6 +56,9 @@ int runBuild(const BuildOptions& o) {
     if (!o.sheet.empty() && !oiio::canWriteFormat(o.sheet))
         throw InputError(o.sheet + ": no image writer for this extension");
     const std::vector<std::string> inputs = expandInputs(o.inputs);
+    if (inputs.size() < 2)
+        throw InputError("subspace build: a subspace needs at least 2 images of the class, got " +
+                         std::to_string(inputs.size()));
     files::requireNotAnInput(o.out, inputs, false);
     if (!o.sheet.empty()) files::requireNotAnInput(o.sheet, inputs, false);
     o.subspace.validate(), o.alignment.validate();

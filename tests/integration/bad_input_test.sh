@@ -43,6 +43,29 @@ run 1 "$APPEAR" diff "$T/unknown.xyz123" "$T/a.jpg"
 stderr_has "$T/unknown.xyz123"; check_clean
 pass "missing, folder, truncated, non-image, empty, zero-size and unknown-format inputs"
 
+# A header that claims 99999x99999 (30 GB as 8-bit RGB, 120 GB as float) is refused by name
+# and size before anything is allocated, not reported as std::bad_alloc.
+printf 'P6\n99999 99999\n255\n\x01\x02\x03' >"$T/huge.ppm"
+run 1 "$APPEAR" diff "$T/huge.ppm" "$T/a.jpg" -o "$out/m.exr"
+stderr_has "$T/huge.ppm: the header claims 99999x99999 pixels"; check_clean
+grep -q "bad_alloc" "$T/err" && fail "an allocation failure reached the user: $(cat "$T/err")"
+mkdir "$T/batch" && cp "$T/huge.ppm" "$T/batch/"
+run 1 "$APPEAR" wb "$T/batch" --method grey-world --out-dir "$out"
+stderr_has "$T/batch/huge.ppm: the header claims 99999x99999"; check_clean
+pass "an image header claiming 99999x99999 pixels"
+
+# The input is named once in a batch verb's message ("x.png: x.png: ..." before).
+run 1 "$APPEAR" wb "$T/text.png" --method grey-world --out-dir "$out"
+stderr_has "$T/text.png: cannot read as an image"
+grep -qF "$T/text.png: $T/text.png" "$T/err" && fail "the input is named twice: $(cat "$T/err")"
+check_clean
+pass "messages name the input once"
+
+# A subspace of one image spans nothing: refused before any alignment.
+run 1 "$APPEAR" subspace build "$T/a.jpg" -o "$out/one.subspace"
+stderr_has "a subspace needs at least 2 images of the class, got 1"; check_clean
+pass "subspace build refuses a single image"
+
 oiiotool --pattern constant:color=0,0.5,1 8x8 3 --powc -1 --mulc 0 -d float -o "$T/nan.exr"
 oiiotool --pattern constant:color=0,0.5,1 8x8 3 -d float -o "$T/ok.exr"
 run 1 "$APPEAR" diff "$T/nan.exr" "$T/ok.exr" -o "$out/m.exr"

@@ -10,6 +10,17 @@ for verb in version color diff demo; do
 done
 pass "help for every verb, with examples"
 
+# The overview promises only what the binary does: the 3D capabilities add their words when
+# their verbs exist.
+run 0 "$APPEAR" --help
+for missing in "radiance" "light-field" "light field" "material transfer"; do
+  if grep -qiF "$missing" "$T/out"; then
+    grep -qE "^  (render|slf|style|cache)" "$T/out" || fail "--help announces '$missing', which no verb does"
+  fi
+done
+stdout_has "3 internal"
+pass "appear --help describes only what is there, with every exit code"
+
 run 0 "$APPEAR" version
 for lib in OpenImageIO OpenColorIO VTK OpenMesh Eigen oneTBB CLI11 fmt; do stdout_has "$lib"; done
 run 0 "$APPEAR" version --json

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <queue>
@@ -43,20 +44,72 @@ std::vector<std::vector<Edge>> latticeGraph(const CompactColors& c) {
     return g;
 }
 
-// Nodes of the largest connected component (ties: the one with the smallest first index).
-std::vector<int> largestComponent(const std::vector<std::vector<Edge>>& g) {
-    std::vector<int> comp(g.size(), -1), best;
+// Connected components of the graph: a component index per node, numbered in the order of
+// each component's first node.
+std::vector<int> componentsOf(const std::vector<std::vector<Edge>>& g, int& count) {
+    std::vector<int> comp(g.size(), -1);
+    count = 0;
     for (size_t s = 0; s < g.size(); ++s) {
         if (comp[s] >= 0) continue;
         std::vector<int> members{int(s)};
-        comp[s] = int(s);
+        comp[s] = count;
         for (size_t q = 0; q < members.size(); ++q)
             for (const Edge& e : g[size_t(members[q])])
-                if (comp[size_t(e.to)] < 0) comp[size_t(e.to)] = int(s), members.push_back(e.to);
-        if (members.size() > best.size()) best = std::move(members);
+                if (comp[size_t(e.to)] < 0) comp[size_t(e.to)] = count, members.push_back(e.to);
+        ++count;
     }
-    std::sort(best.begin(), best.end());
-    return best;
+    return comp;
+}
+
+// Joins the components by their shortest bridges: for every pair of components the closest
+// pair of cells (Euclidean lattice distance), then a minimum spanning tree over the components
+// (Kruskal), each tree edge added in both directions with the lattice edges' length rule
+// (mean density x lattice distance). Every colour stays on the manifold, and the geodesic
+// distance across a gap is as long as the gap. O(n^2) in the colours (n <= maxColours).
+// Returns the number of bridges added.
+int bridgeComponents(const CompactColors& c, std::vector<std::vector<Edge>>& g) {
+    int count = 0;
+    const std::vector<int> comp = componentsOf(g, count);
+    if (count <= 1) return 0;
+    struct Bridge {
+        double lattice = INFINITY;
+        int from = -1, to = -1;
+    };
+    std::vector<Bridge> best(size_t(count) * size_t(count));
+    for (size_t i = 0; i < g.size(); ++i)
+        for (size_t j = i + 1; j < g.size(); ++j) {
+            const int a = std::min(comp[i], comp[j]), b = std::max(comp[i], comp[j]);
+            if (a == b) continue;
+            double d2 = 0;
+            for (int k = 0; k < 3; ++k) {
+                const double d = c.cells[i][size_t(k)] - c.cells[j][size_t(k)];
+                d2 += d * d;
+            }
+            Bridge& br = best[size_t(a) * size_t(count) + size_t(b)];
+            if (d2 < br.lattice) br = {d2, int(i), int(j)};  // first pair wins ties
+        }
+    std::vector<Bridge> candidates;
+    for (const Bridge& br : best)
+        if (br.from >= 0) candidates.push_back({std::sqrt(br.lattice), br.from, br.to});
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Bridge& x, const Bridge& y) { return x.lattice < y.lattice; });
+    std::vector<int> parent(static_cast<size_t>(count));
+    std::iota(parent.begin(), parent.end(), 0);
+    const std::function<int(int)> root = [&](int x) {
+        return parent[size_t(x)] == x ? x : parent[size_t(x)] = root(parent[size_t(x)]);
+    };
+    int added = 0;
+    for (const Bridge& br : candidates) {
+        const int a = root(comp[size_t(br.from)]), b = root(comp[size_t(br.to)]);
+        if (a == b) continue;
+        parent[size_t(a)] = b;
+        const double length =
+            0.5 * (c.density[size_t(br.from)] + c.density[size_t(br.to)]) * br.lattice;
+        g[size_t(br.from)].push_back({br.to, length});
+        g[size_t(br.to)].push_back({br.from, length});
+        ++added;
+    }
+    return added;
 }
 
 }  // namespace
@@ -68,15 +121,13 @@ Manifold reduceMds(const CompactColors& colours, const ReductionParams& params, 
                          " kept colours exceed the limit of " +
                          std::to_string(params.mds.maxColours) +
                          "; use fewer lattice bins or a smaller keep fraction");
-    const auto graph = latticeGraph(colours);
-    const std::vector<int> keep = largestComponent(graph);
-    const int l = int(keep.size());
-    std::vector<int> local(graph.size(), -1);
-    for (int i = 0; i < l; ++i) local[size_t(keep[size_t(i)])] = i;
+    auto graph = latticeGraph(colours);
     std::vector<std::string> notes;
-    if (l < int(graph.size()))
-        notes.push_back("mds: kept the largest connected component, " + std::to_string(l) + " of " +
-                        std::to_string(graph.size()) + " colours");
+    if (const int bridges = bridgeComponents(colours, graph); bridges > 0)
+        notes.push_back("mds: the lattice graph had " + std::to_string(bridges + 1) +
+                        " connected components, joined by their " + std::to_string(bridges) +
+                        " shortest bridges; all " + std::to_string(graph.size()) + " colours kept");
+    const int l = int(graph.size());
 
     // All-pairs geodesic distances: Dijkstra from every node (sparse graph, in parallel), the
     // same distances as the thesis's Floyd-Warshall at O(l^2 log l) instead of O(l^3).
@@ -93,9 +144,8 @@ Manifold reduceMds(const CompactColors& colours, const ReductionParams& params, 
                 const auto [du, u] = pq.top();
                 pq.pop();
                 if (du > dist[size_t(u)]) continue;
-                for (const Edge& e : graph[size_t(keep[size_t(u)])]) {
-                    const int v = local[size_t(e.to)];
-                    if (v < 0) continue;
+                for (const Edge& e : graph[size_t(u)]) {
+                    const int v = e.to;
                     const double nd = du + e.length;
                     if (nd < dist[size_t(v)]) dist[size_t(v)] = nd, pq.push({nd, v});
                 }
@@ -124,7 +174,7 @@ Manifold reduceMds(const CompactColors& colours, const ReductionParams& params, 
 
     std::vector<double> lum(static_cast<size_t>(l));
     for (int i = 0; i < l; ++i)
-        lum[size_t(i)] = sourceLuminance(colours.space, colours.points[size_t(keep[size_t(i)])]);
+        lum[size_t(i)] = sourceLuminance(colours.space, colours.points[size_t(i)]);
     if (n == 2) {
         // Rotate so the direction along which luminance varies most is the first axis: the
         // covariance of the coordinates with luminance is that direction.
@@ -170,7 +220,7 @@ Manifold reduceMds(const CompactColors& colours, const ReductionParams& params, 
             double ws = 0, acc[3] = {0, 0, 0};
             for (int i = 0; i < l; ++i) {
                 const double r = std::exp(e[size_t(i)] - emax);
-                const Rgb& bp = colours.points[size_t(keep[size_t(i)])];
+                const Rgb& bp = colours.points[size_t(i)];
                 ws += r, acc[0] += r * bp.r, acc[1] += r * bp.g, acc[2] += r * bp.b;
             }
             nodes[size_t(k)] = {acc[0] / ws, acc[1] / ws, acc[2] / ws};

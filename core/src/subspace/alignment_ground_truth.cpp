@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
 
 #include <appear/color/convert_image.h>
 #include <appear/subspace/canvas.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
+#include <appear/util/rng.h>
 
 namespace appear {
 
@@ -27,13 +27,12 @@ void SyntheticCollectionParams::validate() const {
 namespace {
 
 // A smooth random field of at most `amplitude` pixels: three low-frequency sinusoids per axis.
-Flow smoothField(int w, int h, double amplitude, std::mt19937& rng) {
-    std::uniform_real_distribution<double> u(0.0, 1.0);
+Flow smoothField(int w, int h, double amplitude, Rng& rng) {
     double px[3][4], py[3][4];
     for (auto* set : {&px, &py})
         for (auto& t : *set)
-            t[0] = u(rng) * 1.2, t[1] = u(rng) * 1.2, t[2] = u(rng) * 6.2831853,
-            t[3] = 2 * u(rng) - 1;
+            t[0] = rng.uniformDouble() * 1.2, t[1] = rng.uniformDouble() * 1.2,
+            t[2] = rng.uniformDouble() * 6.2831853, t[3] = 2 * rng.uniformDouble() - 1;
     Flow f(w, h);
     const double side = std::max(w, h);
     for (int y = 0; y < h; ++y)
@@ -56,7 +55,7 @@ SyntheticCollection makeSyntheticCollection(ConstImageView base,
         throw InputError("synthetic collection: the base must be a 4-channel canvas");
     const int w = base.width, h = base.height;
     const double side = std::max(w, h);
-    std::mt19937 rng(params.seed);
+    Rng rng(params.seed);
     const Flow A = smoothField(w, h, params.deformation * side, rng);
     const Image baseLab = canvasLab(base, CanvasParams{w}, nthreads);
     // The alpha channel alone, to find each image's object.

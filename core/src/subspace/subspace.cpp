@@ -109,7 +109,11 @@ Subspace buildSubspace(const std::vector<Image>& canvases, const CollectionAlign
             imageVector(canvases[i], al.backward[i], params.resolution, &a, nthreads));
         alphas.push_back(std::move(a));
     }
-    if (vectors.empty()) throw InputError("subspace: the alignment kept no image");
+    // One image spans no direction: its subspace would have no basis and claim all variance.
+    if (vectors.size() < 2)
+        throw InputError("subspace: the alignment kept " + std::to_string(vectors.size()) + " of " +
+                         std::to_string(canvases.size()) +
+                         " images; a subspace needs at least 2 usable images of the class");
     const size_t N = vectors.size();
     // Transparent samples take the mean colour of the other images that are opaque there.
     for (int p = 0; p < n; ++p) {

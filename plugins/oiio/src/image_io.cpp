@@ -65,6 +65,12 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
                          std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) +
                          " channels)");
     const int w = spec.width, h = spec.height, nc = spec.nchannels;
+    if (int64_t(w) * int64_t(h) > options.maxPixels || nc > 64)
+        throw InputError(path + ": the header claims " + std::to_string(w) + "x" +
+                         std::to_string(h) + " pixels of " + std::to_string(nc) +
+                         " channels, beyond the limit of " + std::to_string(options.maxPixels) +
+                         " pixels and 64 channels (corrupt header, or an image too large to "
+                         "hold in memory)");
     LoadedImage out;
     out.format = in->format_name();
     out.storedType = spec.format.c_str();

@@ -67,22 +67,22 @@ TEST(HardCases, ASingleColourGivesAConstantManifold) {
     });
 }
 
-TEST(HardCases, TwoColoursAreBothReachedUnlessMdsSeesTwoComponents) {
+TEST(HardCases, TwoColoursAreBothReachedByEveryMethod) {
     // Neighbouring lattice cells: one component, every method reaches both colours.
     const CompactColors near = fromColours({{40, 0, 10}, {46, 0, 10}});
     forAll(near, [&](const Manifold& m, const std::string& what) {
         EXPECT_LT(measureQuality(m, near).coverageMean, 1.0) << what;
     });
-    // Far apart: PCA and SOM span both; MDS's graph has two components and keeps one (the
-    // documented rule), so it is a constant manifold at one colour and says so.
+    // Far apart: MDS's lattice graph has two components; the bridge joins them, so MDS spans
+    // both colours like PCA and SOM (the RBF reconstruction ends within a few units of each).
     const CompactColors far = fromColours({{30, -20, 10}, {70, 20, 40}});
     forAll(far, [&](const Manifold& m, const std::string& what) {
         const ManifoldQuality q = measureQuality(m, far);
+        EXPECT_LT(q.coverageMean, m.info().method == ReductionMethod::Mds ? 3.0 : 1.0) << what;
         if (m.info().method == ReductionMethod::Mds) {
-            EXPECT_NE(m.info().provenance.front().find("1 of 2 colours"), std::string::npos)
-                << what;
-        } else {
-            EXPECT_LT(q.coverageMean, 1.0) << what;
+            ASSERT_FALSE(m.info().provenance.empty());
+            EXPECT_NE(m.info().provenance.front().find("2 connected components"), std::string::npos)
+                << m.info().provenance.front();
         }
     });
 }
@@ -95,17 +95,31 @@ TEST(HardCases, ColoursOnAPlaneAndMoreDimensionsThanColours) {
     forAll(fromColours(plane), [](const Manifold&, const std::string&) {});
 }
 
-TEST(HardCases, ADisconnectedLatticeKeepsTheLargestPartForMdsAndSaysSo) {
+TEST(HardCases, ADisconnectedLatticeIsBridgedSoMdsCoversEveryColour) {
+    // A curved class (a quarter turn of hue with rising lightness) photographed in three
+    // separate parts: the lattice graph has three components. Keeping only the largest left the
+    // other parts tens of Delta E00 from the manifold; bridged, the curve runs through all three.
     std::vector<Rgb> c;
-    for (int i = 0; i < 10; ++i) c.push_back({20 + 3.0 * i, 0, 0});   // 10 colours
-    for (int i = 0; i < 4; ++i) c.push_back({80, 60 + 8.0 * i, 60});  // 4 far away
+    for (int deg = 0; deg <= 90; deg += 2) {
+        if ((deg > 20 && deg < 40) || (deg > 60 && deg < 74)) continue;  // the two gaps
+        const double th = deg * 3.14159265358979 / 180;
+        c.push_back({25 + 0.6 * deg, 60 * std::cos(th), 60 * std::sin(th)});
+    }
+    const CompactColors colours = fromColours(c);
     ReductionParams p;
     p.method = ReductionMethod::Mds;
-    const Manifold m = reduce(fromColours(c), p);
+    const Manifold m = reduce(colours, p);
     expectFinite(m, "mds");
     ASSERT_FALSE(m.info().provenance.empty());
-    EXPECT_NE(m.info().provenance.front().find("largest connected component"), std::string::npos);
-    for (const Rgb& n : m.nodes()) EXPECT_LT(n.r, 60) << "a node from the dropped component";
+    const std::string note = m.info().provenance.front();
+    EXPECT_NE(note.find("3 connected components"), std::string::npos) << note;
+    EXPECT_NE(note.find("all " + std::to_string(colours.points.size()) + " colours kept"),
+              std::string::npos)
+        << note;
+    // Every colour near the curve: the 95th percentile as well as the mean.
+    const ManifoldQuality q = measureQuality(m, colours);
+    EXPECT_LT(q.coverageMean, 3.0);
+    EXPECT_LT(q.coverageP95, 6.0);
 }
 
 TEST(HardCases, AnExtremelySkewedDensityIsClampedAndStaysFinite) {

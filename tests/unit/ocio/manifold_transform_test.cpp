@@ -72,6 +72,21 @@ TEST(ManifoldTransform, CacheIdFollowsEveryParameterAndOperatorPrintsThem) {
     EXPECT_NE(os.str().find("sine"), std::string::npos) << os.str();
 }
 
+TEST(ManifoldTransform, NearEqualLooksHaveDifferentCacheIds) {
+    // 0.7 and 0.7000001 agree to 6 significant digits: an id printed at that precision mixed
+    // them up, and a cache keyed by it would hand one look's table to the other.
+    auto a = transform(), b = transform();
+    a->setStrength(0.7), b->setStrength(0.7000001);
+    EXPECT_NE(a->getCacheID(), b->getCacheID());
+    a->setStrength(0.7), b->setStrength(0.7);
+    EXPECT_EQ(a->getCacheID(), b->getCacheID());
+    const double s1[2] = {0.25, -0.1}, s2[2] = {0.25, std::nextafter(-0.1, 0.0)};
+    a->setShift(s1), b->setShift(s2);
+    EXPECT_NE(a->getCacheID(), b->getCacheID());
+    a->setRadius(0.1), b->setShift(s1), b->setRadius(0.1 + 1e-12);
+    EXPECT_NE(a->getCacheID(), b->getCacheID());
+}
+
 TEST(ManifoldTransform, InverseEncodeIsDecodeAndInverseShiftGoesBack) {
     auto enc = transform(MANIFOLD_STYLE_ENCODE);
     auto dec = enc->createEditableCopy();

@@ -66,7 +66,7 @@ TEST(Subspace, OneColourDirectionIsOneBasisVector) {
     }
 }
 
-TEST(Subspace, FewerImagesThanBasisVectorsAndOneImage) {
+TEST(Subspace, FewerImagesThanBasisVectorsAndOneImageRefused) {
     std::vector<Image> canvases = {disc(32, 0.9f, 0.2f, 0.1f), disc(32, 0.2f, 0.9f, 0.1f, 0.3),
                                    disc(32, 0.1f, 0.2f, 0.9f, 0.25)};
     SubspaceParams p;
@@ -74,11 +74,18 @@ TEST(Subspace, FewerImagesThanBasisVectorsAndOneImage) {
     const Subspace s = buildSubspace(canvases, alignmentOf(3, 32), p, kWhite, 2);
     EXPECT_EQ(s.size(), 2);  // m = N − 1, not 20
     EXPECT_NEAR(varianceExplained(s, 2).total, 1.0, 1e-6);
-    const Subspace one = buildSubspace({canvases[0]}, alignmentOf(1, 32), p, kWhite, 2);
-    EXPECT_EQ(one.size(), 0);
-    one.validate();
-    EXPECT_EQ(one.totalVariance, 0.0);
-    EXPECT_EQ(reconstruct(one, {}), one.mean);
+    // One image spans nothing: refused, rather than a subspace with no basis that claims to
+    // explain all the variance. So is a collection whose alignment kept only one image.
+    try {
+        buildSubspace({canvases[0]}, alignmentOf(1, 32), p, kWhite, 2);
+        FAIL() << "one image accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("at least 2 usable images"), std::string::npos)
+            << e.what();
+    }
+    CollectionAlignment oneKept = alignmentOf(3, 32);
+    oneKept.kept[1] = oneKept.kept[2] = false;
+    EXPECT_THROW(buildSubspace(canvases, oneKept, p, kWhite, 2), InputError);
 }
 
 TEST(Subspace, IdenticalImagesHaveNoVarianceAndStayFinite) {

@@ -18,7 +18,8 @@ struct PcaParams {
 };
 
 // Geodesic classical MDS (thesis §7.2.3, MDS): lattice-neighbour graph of the kept colours
-// (26-neighbourhood; the largest connected component is kept), edge length = mean density of
+// (26-neighbourhood; disconnected parts are joined by their shortest bridges, a minimum spanning
+// tree over the parts, so every kept colour is on the manifold), edge length = mean density of
 // its ends x lattice distance (1 for face neighbours, so exactly the thesis's (d_i + d_j)/2 there),
 // all-pairs shortest paths, classical MDS, unit interval/square, first axis along the largest
 // luminance variation, and the RBF reconstruction f(x) = sum r b / sum r with

@@ -55,8 +55,8 @@ struct Subspace {
 };
 
 // Builds the subspace from the class's canvases (toCanvas: RGBA, all canvasSize²) and their
-// alignment; only images the alignment kept are used. Throws InputError for no kept image or
-// sizes that differ. One image gives a subspace of the mean alone (m = 0).
+// alignment; only images the alignment kept are used. Throws InputError for fewer than 2 kept
+// images (one image spans no direction) or sizes that differ.
 Subspace buildSubspace(const std::vector<Image>& canvases, const CollectionAlignment& alignment,
                        const SubspaceParams& params, const float background[3], int nthreads = 0);
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include <appear/image/image.h>
@@ -20,6 +21,10 @@ struct ReadOptions {
     ColorEncoding encoding = ColorEncoding::Auto;
     // Non-finite pixels are bad input unless this is set (then they are kept as they are).
     bool allowNonFinite = false;
+    // Images whose header claims more pixels than this are refused before any allocation: a
+    // corrupt or hostile header (99999x99999) would otherwise ask for tens of GiB. The default,
+    // 2^28 = 268 Mpixel, is 4 GiB as 4-channel float, 20x a 12 Mpixel photograph.
+    int64_t maxPixels = int64_t(1) << 28;
 };
 
 // An image read from a file: linear RGB or RGBA with straight (unassociated) alpha.
@@ -32,8 +37,8 @@ struct LoadedImage {
 };
 
 // Reads any format OpenImageIO reads. Grey becomes RGB, grey+alpha RGBA. Throws InputError
-// naming the file for a missing, unreadable, truncated, empty or unknown-format file, and for
-// NaN/Inf pixels (unless allowed).
+// naming the file for a missing, unreadable, truncated, empty or unknown-format file, for a size
+// beyond options.maxPixels, and for NaN/Inf pixels (unless allowed).
 LoadedImage readImage(const std::string& path, const ReadOptions& options = {});
 
 struct WriteOptions {
