@@ -27,14 +27,14 @@ appear_core_component(image
   DEPENDS appear::util)
 
 appear_core_component(color
-  SOURCES src/color/srgb.cpp src/color/xyz.cpp src/color/lab.cpp src/color/delta_e.cpp src/color/delta_e_fast.cpp
+  SOURCES src/color/srgb.cpp src/color/xyz.cpp src/color/lab.cpp src/color/delta_e.cpp src/color/delta_e_fast.cpp src/color/delta_e_batch.cpp
           src/color/adaptation.cpp src/color/angular_error.cpp src/color/lut3d.cpp src/color/shaper.cpp
           src/color/convert_image.cpp src/color/delta_e_image.cpp
           src/color/reference_data.cpp src/color/spectral.cpp src/color/self_check.cpp
   DEPENDS appear::image appear::util Eigen3::Eigen)
 
 appear_core_component(manifold
-  SOURCES src/manifold/histogram.cpp src/manifold/manifold.cpp src/manifold/projection.cpp
+  SOURCES src/manifold/histogram.cpp src/manifold/manifold.cpp src/manifold/projection.cpp src/manifold/soft_nearest_sums.cpp
           src/manifold/reduce.cpp src/manifold/reduce_pca.cpp src/manifold/reduce_mds.cpp src/manifold/reduce_som.cpp
           src/manifold/top_eigen.cpp src/manifold/quality.cpp src/manifold/synthetic.cpp src/manifold/acquire.cpp src/manifold/palette.cpp src/manifold/family.cpp src/manifold/cube_view.cpp
           src/manifold/chart.cpp src/manifold/look.cpp src/manifold/look_table.cpp src/manifold/compression.cpp src/manifold/compression_baselines.cpp src/manifold/codebook.cpp src/manifold/chroma_coords.cpp src/manifold/recolour.cpp
@@ -45,6 +45,10 @@ appear_core_component(subspace
           src/subspace/flow_regularize.cpp src/subspace/pairwise_alignment.cpp src/subspace/canvas.cpp src/subspace/collection_alignment.cpp src/subspace/alignment_ground_truth.cpp src/subspace/subspace.cpp src/subspace/subspace_render.cpp src/subspace/edit.cpp src/subspace/colour_transfer.cpp src/subspace/transfer.cpp src/subspace/suggest.cpp src/subspace/baselines.cpp src/subspace/query_alignment.cpp src/subspace/image_edit.cpp src/subspace/instance.cpp
   DEPENDS appear::color appear::image appear::util Eigen3::Eigen)
 # The patch-matching kernels: vectorised square roots need no errno (inputs are sums of squares).
+# The vectorised kernels: without errno and trapping semantics GCC turns sqrt into one instruction
+# and if-converts the selects, so their loops vectorise (and their AVX2 clones run 8 lanes).
+set_source_files_properties(src/color/delta_e_batch.cpp src/manifold/soft_nearest_sums.cpp
+  PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
 set_source_files_properties(src/subspace/patch_match.cpp src/subspace/alignment_graph.cpp
   PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 

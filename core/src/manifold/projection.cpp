@@ -6,12 +6,14 @@
 #include <sstream>
 
 #include <appear/color/delta_e.h>
-#include <appear/color/delta_e_fast.h>
+#include <appear/color/delta_e_batch.h>
 #include <appear/color/lab.h>
 #include <appear/color/srgb.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 #include <appear/util/rng.h>
+
+#include "soft_nearest_sums.h"
 
 namespace appear {
 
@@ -44,7 +46,7 @@ ManifoldProjector::ManifoldProjector(const Manifold& manifold, const ProjectionP
         m_sh = (manifold.height() - 1) * params.samplesPerSegment2D + 1;
     }
     const size_t n = size_t(m_sw) * size_t(m_sh);
-    m_L.resize(n), m_a.resize(n), m_b.resize(n);
+    m_L.resize(n), m_a.resize(n), m_b.resize(n), m_chroma.resize(n);
     for (int j = 0; j < m_sh; ++j)
         for (int i = 0; i < m_sw; ++i) {
             const double t1 = double(i) / double(m_sw - 1);
@@ -52,6 +54,7 @@ ManifoldProjector::ManifoldProjector(const Manifold& manifold, const ProjectionP
             const Lab c = m_manifold.evaluateLab(t1, t2);
             const size_t k = size_t(j) * size_t(m_sw) + size_t(i);
             m_L[k] = float(c.L), m_a[k] = float(c.a), m_b[k] = float(c.b);
+            m_chroma[k] = std::sqrt(m_a[k] * m_a[k] + m_b[k] * m_b[k]);
         }
 }
 
@@ -106,23 +109,24 @@ void ManifoldProjector::refine2D(const Lab& q, double& t1, double& t2, double sp
     }
 }
 
-Lab ManifoldProjector::coarseDistances(const Lab& query, std::vector<float>& d) const {
+Lab ManifoldProjector::coarseDistances(const Lab& query, std::vector<float>& d,
+                                       float& smallest) const {
     Lab q = query;
     // Non-finite queries have no nearest colour: they are projected as black (documented in
     // docs/cmf.md and the header); the distance is then reported against black.
     if (!std::isfinite(q.L) || !std::isfinite(q.a) || !std::isfinite(q.b)) q = {0, 0, 0};
     // The coarse distance is CIEDE2000 too (single precision): CIELAB distance would rank the
     // basins differently where CIEDE2000 compresses chroma, and miss the nearest one.
-    const size_t n = m_L.size();
-    d.resize(n);
-    const float qL = float(q.L), qa = float(q.a), qb = float(q.b);
-    for (size_t k = 0; k < n; ++k) d[k] = deltaE2000Fast(qL, qa, qb, m_L[k], m_a[k], m_b[k]);
+    d.resize(m_L.size());
+    smallest = deltaE2000FastBatch(float(q.L), float(q.a), float(q.b), m_L.data(), m_a.data(),
+                                   m_b.data(), m_chroma.data(), m_L.size(), d.data());
     return q;
 }
 
 std::vector<Projection> ManifoldProjector::projectBasins(const Lab& query) const {
     std::vector<float> d;
-    const Lab q = coarseDistances(query, d);
+    float smallest = 0;
+    const Lab q = coarseDistances(query, d, smallest);
     // Basins: samples that are no farther than any grid neighbour (plateaus keep the first).
     std::vector<std::pair<float, size_t>> minima;
     for (int j = 0; j < m_sh; ++j)
@@ -173,20 +177,14 @@ Projection ManifoldProjector::project(const Lab& query) const {
 
 Lab ManifoldProjector::softNearest(const Lab& query, double softness, double& nearestDeltaE) const {
     std::vector<float> d;
-    coarseDistances(query, d);
+    float dmin = 0;
+    coarseDistances(query, d, dmin);
     const size_t n = d.size();
-    const float dmin = *std::min_element(d.begin(), d.end());
     nearestDeltaE = dmin;
-    // Long sum of many small weights: double. The nearest sample has weight 1, so sum >= 1.
-    double sum = 0, L = 0, a = 0, b = 0;
-    const double inv = 1.0 / softness;
-    for (size_t k = 0; k < n; ++k) {
-        const double gap = double(d[k] - dmin) * inv;
-        if (gap > 30) continue;  // exp(-30) ~ 1e-13
-        const double w = std::exp(-gap);
-        sum += w, L += w * m_L[k], a += w * m_a[k], b += w * m_b[k];
-    }
-    return {L / sum, a / sum, b / sum};
+    // The nearest sample has weight 1, so the weight sum is at least 1.
+    const detail::SoftNearestSums sums = detail::softNearestSums(
+        d.data(), m_L.data(), m_a.data(), m_b.data(), n, dmin, float(softness));
+    return {sums.L / sums.weight, sums.a / sums.weight, sums.b / sums.weight};
 }
 
 Projection ManifoldProjector::projectLinear(const Rgb& linear) const {

@@ -1,12 +1,15 @@
 #include <appear/manifold/projection.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "synthetic_manifold.h"
 
 #include <appear/color/delta_e.h>
+#include <appear/color/delta_e_fast.h>
 #include <appear/color/lab.h>
 #include <appear/manifold/palette.h>
 #include <appear/manifold/reduce.h>
@@ -48,6 +51,58 @@ TEST(Projection, IsNeverMoreThanAHundredthOfADeltaEWorseThanBruteForce) {
             worst = std::max(worst, p.deltaE - bruteForce(m, q));
         }
         EXPECT_LE(worst, 0.01) << dim << "D";
+    }
+}
+
+// The soft nearest colour by its definition, written plainly: deltaE2000Fast to every dense
+// sample of f (4 per segment on a curve, 1 on a patch), weights e^-(dE - dEmin) / softness in
+// double, samples beyond 30 softness units left out.
+Lab softNearestByDefinition(const Manifold& m, const Lab& q, double softness, double& nearest) {
+    const int sw = (m.width() - 1) * (m.dim() == 1 ? 4 : 1) + 1;
+    const int sh = m.dim() == 1 ? 1 : m.height();
+    std::vector<Lab> samples;
+    std::vector<double> d;
+    for (int j = 0; j < sh; ++j)
+        for (int i = 0; i < sw; ++i) {
+            const Lab c = m.evaluateLab(double(i) / (sw - 1), sh > 1 ? double(j) / (sh - 1) : 0.0);
+            const Lab f{float(c.L), float(c.a), float(c.b)};
+            samples.push_back(f);
+            d.push_back(deltaE2000Fast(float(q.L), float(q.a), float(q.b), float(f.L), float(f.a),
+                                       float(f.b)));
+        }
+    nearest = *std::min_element(d.begin(), d.end());
+    double sum = 0, L = 0, a = 0, b = 0;
+    for (size_t k = 0; k < d.size(); ++k) {
+        const double gap = (d[k] - nearest) / softness;
+        if (gap > 30) continue;
+        const double w = std::exp(-gap);
+        sum += w, L += w * samples[k].L, a += w * samples[k].a, b += w * samples[k].b;
+    }
+    return {L / sum, a / sum, b / sum};
+}
+
+TEST(Projection, TheVectorisedSoftNearestIsItsDefinitionWithinATenThousandth) {
+    // What the exact PROJECT look computes for every pixel: the vectorised kernels must leave
+    // it where the plain definition puts it, for colours in the cube, HDR and far off.
+    for (int dim : {1, 2}) {
+        const Manifold m = helix(dim);
+        const ManifoldProjector proj(m);
+        Rng rng(21);
+        double worst = 0, worstNearest = 0;
+        for (int i = 0; i < 300; ++i) {
+            const double scale = i % 5 == 0 ? 8.0 : 1.0;
+            const Lab q = linearRgbToLab({scale * rng.uniformDouble(), scale * rng.uniformDouble(),
+                                          scale * rng.uniformDouble()});
+            for (double softness : {0.25, 1.0, 4.0}) {
+                double nearest = 0, expectedNearest = 0;
+                const Lab got = proj.softNearest(q, softness, nearest);
+                const Lab want = softNearestByDefinition(m, q, softness, expectedNearest);
+                worst = std::max(worst, deltaE2000(got, want));
+                worstNearest = std::max(worstNearest, std::abs(nearest - expectedNearest));
+            }
+        }
+        EXPECT_LT(worst, 1e-4) << dim << "D";
+        EXPECT_LT(worstNearest, 1e-3) << dim << "D";
     }
 }
 

@@ -56,9 +56,9 @@ class ManifoldProjector {
     const Manifold& manifold() const { return m_manifold; }
 
   private:
-    // CIEDE2000 (single precision) from the query to every dense sample; returns the query as
-    // used (non-finite queries become black).
-    Lab coarseDistances(const Lab& query, std::vector<float>& d) const;
+    // CIEDE2000 (single precision) from the query to every dense sample, and the smallest of
+    // them; returns the query as used (non-finite queries become black).
+    Lab coarseDistances(const Lab& query, std::vector<float>& d, float& smallest) const;
     double distanceAt(const Lab& q, double t1, double t2) const;
     void refine1D(const Lab& q, double& t, double spacing) const;
     void refine2D(const Lab& q, double& t1, double& t2, double spacing) const;
@@ -67,6 +67,7 @@ class ManifoldProjector {
     ProjectionParams m_params;
     int m_sw = 0, m_sh = 1;            // dense sample grid
     std::vector<float> m_L, m_a, m_b;  // dense samples of f in CIELAB, t1 fastest
+    std::vector<float> m_chroma;       // their chroma sqrt(a^2 + b^2)
 };
 
 // alpha_f tabulated for bulk use: sRGB-encoded input in [0, 1]^3 -> sRGB-encoded nearest

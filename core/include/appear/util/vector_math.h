@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstddef>
 #include <cstdint>
 
 namespace appear {
@@ -32,8 +31,5 @@ inline float expNegative(float x) {
     const uint32_t i = std::bit_cast<uint32_t>(shifted) - 0x4B000000u;
     return p * std::bit_cast<float>((127u - i) << 23);
 }
-
-// out[k] = expNegative(x[k]) for k < n; vectorised (AVX2 where the CPU has it).
-void expNegativeBatch(const float* x, size_t n, float* out);
 
 }  // namespace appear
