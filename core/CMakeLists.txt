@@ -53,5 +53,5 @@ set_source_files_properties(src/subspace/patch_match.cpp src/subspace/alignment_
   PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 
 appear_core_component(balance
-  SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/illuminant_prior.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp src/balance/evaluation.cpp
+  SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/illuminant_prior.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp src/balance/evaluation.cpp src/balance/white_balance.cpp
   DEPENDS appear::manifold appear::color appear::image appear::util)

@@ -10,6 +10,7 @@
 #include <appear/balance/baselines.h>
 #include <appear/balance/evaluation.h>
 #include <appear/balance/on_manifold.h>
+#include <appear/balance/white_balance.h>
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
 #include <appear/files/spectra_mat.h>
@@ -49,10 +50,11 @@ struct WbOptions {
 };
 
 int runWb(const WbOptions& o) {
-    const bool onManifold = o.method == "on-manifold";
-    const BaselineMethod fallback = parseBaselineMethod(o.fallback);
-    const BaselineMethod baseline = onManifold ? fallback : parseBaselineMethod(o.method);
-    if (onManifold && o.classes.empty())
+    WhiteBalanceParams params;
+    params.onManifold = o.method == "on-manifold";
+    params.baseline = parseBaselineMethod(params.onManifold ? o.fallback : o.method);
+    if (o.prior == "locus") params.prior = lightLocusRec709(o.priorWeight);
+    if (params.onManifold && o.classes.empty())
         throw InputError("--method on-manifold needs at least one --class M.cmf");
     const int threads = o.batch.threadsPerJob();
     std::vector<ClassSpec> specs;
@@ -62,42 +64,27 @@ int runWb(const WbOptions& o) {
         tables.push_back(std::make_unique<OnManifoldClass>(files::readCmf(specs.back().cmf),
                                                            OnManifoldParams{}, o.batch.threads));
     }
-    const IlluminantPrior prior =
-        o.prior == "locus" ? lightLocusRec709(o.priorWeight) : IlluminantPrior{};
     return runBatch("wb", o.batch, "", [&](const std::string& in, const std::string& out) {
         oiio::LoadedImage img = oiio::readImage(in);
         Timer timer;
-        BatchResult r;
-        Rgb l{1, 1, 1};
-        bool usedFallback = !onManifold;
-        if (onManifold) {
-            std::vector<ClassPixels> cp;
+        std::vector<ClassPixels> classes;
+        if (params.onManifold)
             for (size_t c = 0; c < specs.size(); ++c)
-                cp.push_back({tables[c].get(), readClassMask(specs[c].masks, in, img.image)});
-            const OnManifoldEstimate e = estimateOnManifold(img.image, cp, threads, prior);
-            r.row["prior"] = prior.active() ? o.prior : "none";
-            r.row["class_pixels"] = e.usedPixels;
-            if (e.fallback) {
-                usedFallback = true;
-                r.row["fallback_reason"] = e.reason;
-            } else {
-                l = e.illuminant;
-                r.row["confidence"] = e.confidence;
-                r.row["cost"] = e.cost;
-            }
-        }
-        if (usedFallback) {
-            const IlluminantEstimate e = estimateBaseline(img.image, {}, baseline, {}, threads);
-            l = e.illuminant;
-            if (e.fallback) r.row["fallback_reason"] = "no usable pixel: left as is";
-        }
-        r.row["method"] = usedFallback ? toString(baseline) : "on-manifold";
-        const Rgb n = normaliseIlluminant(l);
-        r.row["illuminant"] = {n.r, n.g, n.b};
-        correctIlluminant(img.image, n, threads);
+                classes.push_back({tables[c].get(), readClassMask(specs[c].masks, in, img.image)});
+        const WhiteBalanceResult wb = whiteBalance(img.image, classes, params, threads);
         oiio::WriteOptions wo;
         wo.dataType = o.dataType;
         oiio::writeImage(out, img.image, wo);
+        BatchResult r;
+        const Rgb& n = wb.illuminant;
+        r.row = {{"method", wb.method}, {"illuminant", {n.r, n.g, n.b}}};
+        if (!wb.fallbackReason.empty()) r.row["fallback_reason"] = wb.fallbackReason;
+        if (params.onManifold) {
+            r.row["prior"] = params.prior.active() ? o.prior : "none";
+            r.row["class_pixels"] = wb.classPixels;
+            if (wb.method == "on-manifold")
+                r.row["confidence"] = wb.confidence, r.row["cost"] = wb.cost;
+        }
         if (o.clf) {
             const std::string clf = fs::path(out).replace_extension(".wb.clf").string();
             files::writeFileAtomic(clf,
@@ -106,8 +93,7 @@ int runWb(const WbOptions& o) {
             r.row["clf"] = clf;
         }
         r.row["seconds"] = timer.seconds();
-        r.summary = fmt::format("{}, illuminant {:.3f} {:.3f} {:.3f}",
-                                r.row["method"].get<std::string>(), n.r, n.g, n.b);
+        r.summary = fmt::format("{}, illuminant {:.3f} {:.3f} {:.3f}", wb.method, n.r, n.g, n.b);
         return r;
     });
 }

@@ -104,5 +104,44 @@ TEST(OiioWhiteBalance, TheOnManifoldEstimateTakesThePriorAndReportsABadOne) {
     EXPECT_NE(src.geterror().find("prior"), std::string::npos) << src.geterror();
 }
 
+TEST(OiioWhiteBalance, ThePipelineFallsBackToTheBaselineWhereNoClassPixelIsUsable) {
+    // What `appear wb` does, as one filter: the class answers where its pixels are, and grey
+    // world takes over, saying why, where the mask leaves none.
+    const OnManifoldClass cls(test::warmRampManifold(), OnManifoldParams{}, 2);
+    const Rgb cast{1.15, 1.0, 0.8};
+    const OIIO::ImageBuf src = classUnder(cast);
+    WhiteBalanceParams params;
+    WhiteBalanceResult onClass, fellBack;
+    const OIIO::ImageBuf balanced = whiteBalance(src, {{&cls, nullptr}}, params, &onClass, {}, 2);
+    ASSERT_FALSE(balanced.has_error()) << balanced.geterror();
+    EXPECT_EQ(onClass.method, "on-manifold");
+    EXPECT_TRUE(onClass.fallbackReason.empty());
+    EXPECT_LT(angularErrorDegrees(onClass.illuminant, cast), 3.0);
+    float px[3];
+    src.getpixel(20, 15, px);
+    float out[3];
+    balanced.getpixel(20, 15, out);
+    const Rgb gains = correctionGains(onClass.illuminant);
+    EXPECT_NEAR(out[0], px[0] * gains.r, 1e-5);
+    EXPECT_NEAR(out[2], px[2] * gains.b, 1e-5);
+
+    OIIO::ImageBuf empty(OIIO::ImageSpec(40, 30, 1, OIIO::TypeDesc::FLOAT));
+    OIIO::ImageBufAlgo::zero(empty);
+    OIIO::ImageBuf dst;
+    ASSERT_TRUE(whiteBalance(dst, src, {{&cls, &empty}}, params, &fellBack, {}, 2))
+        << dst.geterror();
+    EXPECT_EQ(fellBack.method, "grey-world");
+    EXPECT_FALSE(fellBack.fallbackReason.empty());
+    IlluminantEstimate grey;
+    ASSERT_TRUE(estimateIlluminant(grey, src, nullptr, BaselineMethod::GreyWorld));
+    EXPECT_LT(angularErrorDegrees(fellBack.illuminant, grey.illuminant), 1e-6);
+
+    // On-manifold without a class is a usage error on dst.
+    OIIO::ImageBuf none;
+    EXPECT_FALSE(whiteBalance(none, src, {}, params, nullptr, {}, 2));
+    EXPECT_NE(none.geterror().find("needs at least one class"), std::string::npos)
+        << none.geterror();
+}
+
 }  // namespace
 }  // namespace appear::oiio

@@ -63,20 +63,28 @@ bool estimateIlluminant(IlluminantEstimate& out, const OIIO::ImageBuf& src,
     return true;
 }
 
-bool estimateIlluminantOnManifold(
-    OnManifoldEstimate& out, const OIIO::ImageBuf& src,
-    const std::vector<std::pair<const OnManifoldClass*, const OIIO::ImageBuf*>>& classes,
-    OIIO::ROI roi, int nthreads, const IlluminantPrior& prior) {
-    roi = resolve(src, roi);
-    Image img;
-    if (!toImage(src, roi, img)) return false;
-    std::vector<ClassPixels> cp;
+namespace {
+
+bool toClassPixels(const ManifoldClasses& classes, const OIIO::ImageBuf& src, OIIO::ROI roi,
+                   std::vector<ClassPixels>& out) {
     for (const auto& [cls, mask] : classes) {
         ClassPixels c;
         c.manifold = cls;
         if (!toMask(mask, src, roi, c.mask)) return false;
-        cp.push_back(std::move(c));
+        out.push_back(std::move(c));
     }
+    return true;
+}
+
+}  // namespace
+
+bool estimateIlluminantOnManifold(OnManifoldEstimate& out, const OIIO::ImageBuf& src,
+                                  const ManifoldClasses& classes, OIIO::ROI roi, int nthreads,
+                                  const IlluminantPrior& prior) {
+    roi = resolve(src, roi);
+    Image img;
+    std::vector<ClassPixels> cp;
+    if (!toImage(src, roi, img) || !toClassPixels(classes, src, roi, cp)) return false;
     try {
         out = estimateOnManifold(img, cp, nthreads, prior);
     } catch (const InputError& e) {
@@ -84,6 +92,29 @@ bool estimateIlluminantOnManifold(
         return false;
     }
     return true;
+}
+
+bool whiteBalance(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ManifoldClasses& classes,
+                  const WhiteBalanceParams& params, WhiteBalanceResult* result, OIIO::ROI roi,
+                  int nthreads) {
+    roi = resolve(src, roi);
+    Image img;
+    std::vector<ClassPixels> cp;
+    if (!toImage(src, roi, img) || !toClassPixels(classes, src, roi, cp)) return false;
+    WhiteBalanceResult r;
+    if (!detail::guarded(dst, "white balance",
+                         [&] { r = estimateWhiteBalance(img, cp, params, nthreads); }))
+        return false;
+    if (result) *result = r;
+    return whiteBalance(dst, src, r.illuminant, roi, nthreads);
+}
+
+OIIO::ImageBuf whiteBalance(const OIIO::ImageBuf& src, const ManifoldClasses& classes,
+                            const WhiteBalanceParams& params, WhiteBalanceResult* result,
+                            OIIO::ROI roi, int nthreads) {
+    OIIO::ImageBuf dst;
+    whiteBalance(dst, src, classes, params, result, roi, nthreads);
+    return dst;
 }
 
 }  // namespace appear::oiio
