@@ -12,6 +12,7 @@
 #include <appear/files/cmf_format.h>
 #include <appear/files/output_guard.h>
 #include <appear/ocio/Bake.h>
+#include <appear/ocio/BakeLooks.h>
 #include <appear/ocio/Config.h>
 #include <appear/ocio/ManifoldTransform.h>
 #include <appear/oiio/image_io.h>
@@ -83,31 +84,6 @@ ocio::ManifoldTransformRcPtr makeTransform(const std::string& path, const LookOp
     return t;
 }
 
-std::string safeName(const std::string& s) {
-    std::string out;
-    for (char c : s)
-        out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-    return out.empty() ? "manifold" : out;
-}
-
-std::string lookName(const ocio::ManifoldTransform& t, const std::string& path) {
-    const std::string cls = t.getManifold().info().className;
-    return safeName(cls.empty() ? fs::path(path).stem().string() : cls) + "_" +
-           ocio::ManifoldStyleToString(t.getStyle());
-}
-
-// Files to write, all prepared in memory first, so a failure writes nothing.
-struct PendingFile {
-    std::string path, bytes;
-};
-
-void writeAll(const std::vector<PendingFile>& files) {
-    AllOrNothing out;
-    for (const PendingFile& f : files)
-        out.write(f.path, [&](const std::string& p) { files::writeFileAtomic(p, f.bytes); });
-    out.commit();
-}
-
 struct BakeVerbOptions {
     std::vector<std::string> manifolds;
     LookOptions look;
@@ -119,93 +95,50 @@ struct BakeVerbOptions {
 
 int runBake(const BakeVerbOptions& o, bool withBase) {
     if (o.outDir.empty())
-        throw InputError("-o/--out-dir: give the folder to write the LUTs and config.ocio into");
+        throw InputError("--out-dir: give the folder to write the LUTs and config.ocio into");
     std::error_code ec;
     if (!fs::is_directory(o.outDir, ec))
         throw InputError(o.outDir + ": the output folder does not exist");
-    ocio::BakeOptions bo;
-    bo.size = o.size;
-    bo.shaperSize = o.shaperSize;
-    bo.shaper.stops = o.stops;
-    bo.shaper.sdrFraction = o.stops == 0 ? 1.0 : 0.85;
-    bo.interpolation = o.interp == "trilinear" ? OCIO::INTERP_LINEAR : OCIO::INTERP_TETRAHEDRAL;
-    bo.nthreads = o.threads;
-    ocioCall("bake", [&] { bo.validate(); });
-    OCIO::ConstConfigRcPtr base;
+    ocio::LookSetOptions ls;
+    ls.bake.size = o.size;
+    ls.bake.shaperSize = o.shaperSize;
+    ls.bake.shaper = ocio::ShaperForStops(o.stops);
+    ls.bake.interpolation =
+        o.interp == "trilinear" ? OCIO::INTERP_LINEAR : OCIO::INTERP_TETRAHEDRAL;
+    ls.bake.nthreads = o.threads;
+    ls.cube = std::find(o.formats.begin(), o.formats.end(), "cube") != o.formats.end();
+    ocioCall("bake", [&] { ls.bake.validate(); });
     if (withBase) {
-        base = ocioCall(o.base, [&] { return OCIO::Config::CreateFromFile(o.base.c_str()); });
-        ocioCall(o.base, [&] { base->validate(); });
+        ls.base = ocioCall(o.base, [&] { return OCIO::Config::CreateFromFile(o.base.c_str()); });
+        ocioCall(o.base, [&] { ls.base->validate(); });
+        ls.basePath = o.base, ls.linearSpace = o.linearSpace;
+        files::requireNotAnInput(o.outDir + "/config.ocio", {o.base}, false);
     }
-    const bool wantCube = std::find(o.formats.begin(), o.formats.end(), "cube") != o.formats.end();
-    std::vector<PendingFile> pending;
-    std::vector<ocio::BakedLook> looks;
+    std::vector<ocio::ConstManifoldTransformRcPtr> transforms;
+    for (const std::string& path : o.manifolds) transforms.push_back(makeTransform(path, o.look));
+    const ocio::BakedLookSet baked =
+        ocioCall(withBase ? o.base : "bake", [&] { return ocio::BakeLookSet(transforms, ls); });
+    AllOrNothing out;
+    for (const ocio::BakedFile& f : baked.files)
+        out.write(o.outDir + "/" + f.name,
+                  [&](const std::string& p) { files::writeFileAtomic(p, f.bytes); });
+    out.commit();
     nlohmann::json report = nlohmann::json::array();
-    for (const std::string& path : o.manifolds) {
-        auto t = makeTransform(path, o.look);
-        if (t->getStyle() == ocio::MANIFOLD_STYLE_DECODE) {
-            // Bake decode as the inverse of an encode look: one coordinates space, both ways.
-            t->setStyle(ocio::MANIFOLD_STYLE_ENCODE);
-        }
-        const std::string name = lookName(*t, path);
-        Timer timer;
-        const LookTable table = ocioCall(path, [&] { return ocio::TabulateTransform(*t, bo); });
-        const std::string desc =
-            fmt::format("{} ({} {}D): {}", t->getManifold().info().className,
-                        toString(t->getManifold().info().method), t->getManifold().dim(),
-                        t->resolvedParams().toString());
-        auto group = ocio::TableToTransforms(table, bo, desc);
-        ocio::BakedLook look{name, name + ".clf", desc,
-                             t->getStyle() != ocio::MANIFOLD_STYLE_ENCODE, ""};
-        pending.push_back(
-            {o.outDir + "/" + look.file, ocioCall(name, [&] { return ocio::WriteCLF(group); })});
-        if (t->getStyle() == ocio::MANIFOLD_STYLE_ENCODE) {
-            auto inv = t->createEditableCopy();
-            inv->setStyle(ocio::MANIFOLD_STYLE_DECODE);
-            const LookTable back =
-                ocioCall(path, [&] { return ocio::TabulateTransform(*inv, bo); });
-            look.inverseFile = lookName(*inv, path) + ".clf";
-            pending.push_back({o.outDir + "/" + look.inverseFile, ocioCall(name, [&] {
-                                   return ocio::WriteCLF(ocio::TableToTransforms(back, bo, desc));
-                               })});
-        }
-        if (wantCube && look.colourToColour)
-            pending.push_back(
-                {o.outDir + "/" + name + ".cube", ocio::WriteResolveCube(table, bo, desc)});
-        report.push_back({{"manifold", path},
-                          {"look", name},
-                          {"style", ocio::ManifoldStyleToString(t->getStyle())},
+    for (const ocio::BakedLookReport& l : baked.looks) {
+        report.push_back({{"manifold", l.src},
+                          {"look", l.name},
+                          {"style", l.style},
                           {"size", o.size},
-                          {"seconds", timer.seconds()}});
-        looks.push_back(look);
-        fmt::print(stderr, "bake: {} -> {} ({}^3, {:.1f} s)\n", path, name, o.size,
-                   timer.seconds());
+                          {"seconds", l.seconds}});
+        fmt::print(stderr, "bake: {} -> {} ({}^3, {:.1f} s)\n", l.src, l.name, o.size, l.seconds);
     }
-    OCIO::ConfigRcPtr cfg = ocioCall(withBase ? o.base : "config", [&] {
-        return withBase ? ocio::AddManifoldLooks(base, looks, o.linearSpace)
-                        : ocio::CreateManifoldConfig(looks);
-    });
-    if (withBase) {
-        // The base's own relative LUT paths resolve against its folder: keep them reachable.
-        const fs::path baseDir = fs::absolute(o.base).parent_path();
-        std::string paths = ".";
-        for (int i = 0; i < base->getNumSearchPaths(); ++i) {
-            fs::path p = base->getSearchPath(i);
-            paths += ":" + (p.is_absolute() ? p : baseDir / p).lexically_normal().string();
-        }
-        cfg->setSearchPath(paths.c_str());
-    }
-    std::ostringstream os;
-    cfg->serialize(os);
     const std::string cfgPath = o.outDir + "/config.ocio";
-    if (withBase) files::requireNotAnInput(cfgPath, {o.base}, false);
-    pending.push_back({cfgPath, os.str()});
-    writeAll(pending);
     if (o.json) {
         fmt::print("{}\n", nlohmann::json{{"config", cfgPath}, {"looks", report}}.dump(2));
     } else {
-        fmt::print("wrote {} ({} look{}) and {} LUT file{} in {}\n", cfgPath, looks.size(),
-                   looks.size() == 1 ? "" : "s", pending.size() - 1, pending.size() == 2 ? "" : "s",
-                   o.outDir);
+        const size_t luts = baked.files.size() - 1;
+        fmt::print("wrote {} ({} look{}) and {} LUT file{} in {}\n", cfgPath, baked.looks.size(),
+                   baked.looks.size() == 1 ? "" : "s", luts, luts == 1 ? "" : "s", o.outDir);
     }
     return 0;
 }
