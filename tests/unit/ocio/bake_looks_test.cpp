@@ -2,9 +2,9 @@
 // makes of them.
 #include <appear/ocio/BakeLooks.h>
 
-#include <filesystem>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
