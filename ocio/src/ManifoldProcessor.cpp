@@ -7,11 +7,13 @@
 namespace appear::ocio {
 
 ManifoldProcessor::ManifoldProcessor(const ManifoldTransform& t, ManifoldProcessorQuality quality,
-                                     int tableSize, int nthreads)
+                                     int tableSize)
     : m_look(t.getManifold(), t.resolvedParams()), m_cacheId(t.getCacheID()) {
     if (quality == MANIFOLD_PROCESSOR_TABLE) {
+        // Evaluated on demand: applying the table to one image costs what its colours need
+        // (the same values as the whole table, which a bake writes).
         m_table = std::make_unique<PackedLookTable>(
-            tabulateLook(m_look, HdrShaper{}, tableSize, nthreads));
+            PackedLookTable::onDemand(m_look, HdrShaper{}, tableSize));
         m_cacheId += ":table" + std::to_string(tableSize);
     }
 }

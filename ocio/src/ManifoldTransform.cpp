@@ -110,10 +110,10 @@ std::string ManifoldTransform::getCacheID() const {
 }
 
 ConstManifoldProcessorRcPtr ManifoldTransform::getProcessor(ManifoldProcessorQuality quality,
-                                                            int tableSize, int nthreads) const {
+                                                            int tableSize) const {
     validate();
     try {
-        return std::make_shared<const ManifoldProcessor>(*this, quality, tableSize, nthreads);
+        return std::make_shared<const ManifoldProcessor>(*this, quality, tableSize);
     } catch (const InputError& e) {
         throw OCIO::Exception(e.what());
     }

@@ -156,7 +156,7 @@ int runApply(const ApplyVerbOptions& o) {
     const auto processor = ocioCall(o.manifold, [&] {
         return t->getProcessor(
             o.quality == "table" ? ocio::MANIFOLD_PROCESSOR_TABLE : ocio::MANIFOLD_PROCESSOR_EXACT,
-            o.tableSize, o.batch.threads);
+            o.tableSize);
     });
     const int threadsPerJob = o.batch.threadsPerJob();
     return runBatch("apply", o.batch, "", [&](const std::string& in, const std::string& out) {

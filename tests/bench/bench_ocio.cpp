@@ -46,7 +46,7 @@ const Fixture& fixture() {
 
 void BM_ProjectTable(benchmark::State& state) {
     const Fixture& f = fixture();
-    const auto proc = f.transform->getProcessor(ocio::MANIFOLD_PROCESSOR_TABLE, 65, 2);
+    const auto proc = f.transform->getProcessor(ocio::MANIFOLD_PROCESSOR_TABLE, 65);
     std::vector<float> buf = f.photo;
     for (auto _ : state) {
         buf = f.photo;
@@ -106,7 +106,7 @@ BENCHMARK(BM_ProjectExact)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_SmokeProjectTable(benchmark::State& state) {
     auto t = ocio::ManifoldTransform::Create();
     t->setManifold(bench::fruitData(true, 0).manifold);
-    const auto proc = t->getProcessor(ocio::MANIFOLD_PROCESSOR_TABLE, 9, 2);
+    const auto proc = t->getProcessor(ocio::MANIFOLD_PROCESSOR_TABLE, 9);
     std::vector<float> buf(3 * 1024, 0.5f);
     for (auto _ : state) {
         OCIO::PackedImageDesc d(buf.data(), 1024, 1, 3);

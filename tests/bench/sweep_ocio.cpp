@@ -133,8 +133,13 @@ int main(int argc, char** argv) {
         }
     }
     for (int size : opt.smoke ? std::vector<int>{17} : std::vector<int>{33, 65}) {
+        // The table fills on demand: its build is the first application's extra time, the
+        // nodes these pixels need (the later ones are the timed applications).
+        const auto proc = t->getProcessor(ocio::MANIFOLD_PROCESSOR_TABLE, size);
+        std::vector<float> first = input;
+        OCIO::PackedImageDesc firstDesc(first.data(), long(first.size() / 3), 1, 3);
         Timer timer;
-        const auto proc = t->getProcessor(ocio::MANIFOLD_PROCESSOR_TABLE, size, 2);
+        proc->apply(firstDesc, 2);
         const double build = timer.seconds();
         addRow(
             "appear TABLE processor", "size=" + std::to_string(size),

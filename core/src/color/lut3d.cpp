@@ -59,18 +59,9 @@ void Lut3D::setEntry(int r, int g, int b, const Rgb& v) {
 }
 
 void Lut3D::applyFloat(const float in[3], float out[3], LutInterpolation interpolation) const {
-    const float last = float(m_size - 1);
     int i0[3];
     float f[3];
-    for (int k = 0; k < 3; ++k) {
-        float t = float((double(in[k]) - m_lo[k]) * m_scale[k]);
-        // NaN fails the first test and lands on 0; documented in the header.
-        t = t > 0.0f ? (t < last ? t : last) : 0.0f;
-        int i = int(t);
-        if (i > m_size - 2) i = m_size - 2;
-        i0[k] = i;
-        f[k] = t - float(i);
-    }
+    locate(in, i0, f);
     const size_t dr = 3, dg = 3 * size_t(m_size), db = 3 * size_t(m_size) * size_t(m_size);
     const float* p = &m_table[index(i0[0], i0[1], i0[2])];
     if (interpolation == LutInterpolation::Trilinear) {

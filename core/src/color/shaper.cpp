@@ -74,14 +74,4 @@ ShaperTable::ShaperTable(const HdrShaper& shaper, bool inverse, int entries) {
     m_scale = float(double(n - 1) / (inverse ? 1.0 : shaper.maxLinear()));
 }
 
-float ShaperTable::operator()(float x) const {
-    float u = x * m_scale;
-    const float last = float(m_values.size() - 1);
-    u = u > 0.0f ? (u < last ? u : last) : 0.0f;  // NaN fails the first test
-    size_t i = size_t(u);
-    if (i >= m_values.size() - 1) i = m_values.size() - 2;
-    const float f = u - float(i);
-    return m_values[i] + f * (m_values[i + 1] - m_values[i]);
-}
-
 }  // namespace appear

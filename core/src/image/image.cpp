@@ -1,5 +1,9 @@
 #include <appear/image/image.h>
 
+#include <sys/mman.h>
+
+#include <cstdint>
+
 #include <cmath>
 #include <string>
 
@@ -7,6 +11,26 @@
 #include <appear/util/error.h>
 
 namespace appear {
+
+namespace {
+
+// Large images are touched page by page as they fill, and every 4 KiB page costs a fault (on a
+// virtual machine a costly one: a 12 Mpixel RGB float image is 35,000 of them). Transparent huge
+// pages, where the kernel offers them on request, cut that 512-fold. Only a hint: nothing
+// changes where it is refused.
+void adviseHugePages(void* data, size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr uintptr_t kHuge = uintptr_t(2) << 20;
+    if (bytes < 4 * kHuge) return;
+    const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+    const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHuge - 1);
+    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+    (void)data, (void)bytes;
+#endif
+}
+
+}  // namespace
 
 ImageView ImageView::packed(float* data, int w, int h, int c) {
     return {data, w, h, c, c, std::ptrdiff_t(w) * c};
@@ -44,7 +68,10 @@ Image::Image(int width, int height, int channels, float fill)
                          std::to_string(height));
     if (channels < 1 || channels > 64)
         throw InputError("image channel count must be in [1, 64], got " + std::to_string(channels));
-    m_data.assign(size_t(width) * size_t(height) * size_t(channels), fill);
+    const size_t n = size_t(width) * size_t(height) * size_t(channels);
+    m_data.reserve(n);
+    adviseHugePages(m_data.data(), n * sizeof(float));
+    m_data.assign(n, fill);
 }
 
 Image Image::copyOf(ConstImageView v) {

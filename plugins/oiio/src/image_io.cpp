@@ -111,8 +111,8 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
                     for (int c = 0; c < 3; ++c) d[c] = s[colourChannels >= 3 ? c : 0];
                     if (out.hasAlpha) d[3] = s[alpha];
                 }
-        const std::ptrdiff_t bad = countNonFinite(img);
-        if (bad > 0 && !options.allowNonFinite)
+        const std::ptrdiff_t bad = options.allowNonFinite ? 0 : countNonFinite(img);
+        if (bad > 0)
             throw InputError(path + ": " + std::to_string(bad) +
                              " pixel values are NaN or infinite (not a valid image here)");
         if (srgb) srgbDecodeImage(img, img);
@@ -168,22 +168,36 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
 
     bool srgb = options.encoding == ColorEncoding::Srgb;
     if (options.encoding == ColorEncoding::Auto) srgb = !isFloatType(type);
-    Image pixels(image.width, image.height, nc);
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
-            for (int c = 0; c < nc; ++c) {
-                const int from = c < colour ? (image.channels >= 3 ? c : 0) : image.channels - 1;
-                pixels.at(x, y, c) = image.at(x, y, from);
+    // The stored channels are the view's first ones, in order (RGB of RGBA, Y of YA, alpha
+    // last), so linear output is written straight from the view through its strides: no copy
+    // of a large image. sRGB encoding, and grey written as RGB, go through a packed copy.
+    const bool direct = !srgb && !(colour == 3 && image.channels < 3);
+    Image pixels;
+    if (!direct) {
+        pixels = Image(image.width, image.height, nc);
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x)
+                for (int c = 0; c < nc; ++c) {
+                    const int from =
+                        c < colour ? (image.channels >= 3 ? c : 0) : image.channels - 1;
+                    pixels.at(x, y, c) = image.at(x, y, from);
+                }
+        if (srgb) {
+            if (colour == 3) {
+                srgbEncodeImage(pixels, pixels);
+            } else {
+                for (int y = 0; y < pixels.height(); ++y)
+                    for (int x = 0; x < pixels.width(); ++x)
+                        pixels.at(x, y, 0) = srgbEncodeF(pixels.at(x, y, 0));
             }
-    if (srgb) {
-        if (colour == 3) {
-            srgbEncodeImage(pixels, pixels);
-        } else {
-            for (int y = 0; y < pixels.height(); ++y)
-                for (int x = 0; x < pixels.width(); ++x)
-                    pixels.at(x, y, 0) = srgbEncodeF(pixels.at(x, y, 0));
         }
     }
+    const ConstImageView source = direct ? image : pixels.view();
+    const auto xstride = OIIO::stride_t(source.pixelStride * OIIO::stride_t(sizeof(float)));
+    const auto ystride = OIIO::stride_t(source.rowStride * OIIO::stride_t(sizeof(float)));
+    auto writePixels = [&] {
+        return out->write_image(TypeDesc::FLOAT, source.data, xstride, ystride);
+    };
 
     ImageSpec spec(image.width, image.height, nc, type);
     if (keepAlpha) spec.alpha_channel = colour;
@@ -199,10 +213,12 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
     if (memoryEncoder) {
         // Encode in memory, then write the bytes ourselves: OIIO's writers do not all report
         // a full disk (PNG silently truncates), our writer checks every write and fsync.
+        // Room for the uncompressed pixels up front, so the buffer is not regrown and copied
+        // while the encoder writes (reserved pages cost nothing until written).
         std::vector<unsigned char> encoded;
+        encoded.reserve(size_t(image.pixelCount()) * size_t(nc) * type.size() + (size_t(1) << 16));
         OIIO::Filesystem::IOVecOutput memory(encoded);
-        if (!out->set_ioproxy(&memory) || !out->open(path, spec) ||
-            !out->write_image(TypeDesc::FLOAT, pixels.data()) || !out->close())
+        if (!out->set_ioproxy(&memory) || !out->open(path, spec) || !writePixels() || !out->close())
             throw InputError(path + ": cannot encode: " + oiioError(out->geterror()));
         files::writeFileAtomic(
             path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()));
@@ -218,7 +234,7 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
         throw InputError(path + ": cannot write: " + what);
     };
     if (!out->open(tmp, spec)) fail(oiioError(out->geterror()));
-    if (!out->write_image(TypeDesc::FLOAT, pixels.data())) {
+    if (!writePixels()) {
         const std::string e = oiioError(out->geterror());
         out->close();
         fail(e);
@@ -226,7 +242,7 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
     if (!out->close()) fail(oiioError(out->geterror()));
     {
         auto check = ImageInput::open(tmp);
-        std::vector<float> back(pixels.values().size());
+        std::vector<float> back(size_t(image.pixelCount()) * size_t(nc));
         if (!check || !check->read_image(0, 0, 0, nc, TypeDesc::FLOAT, back.data()))
             fail("the written file does not read back (disk full?)");
     }

@@ -132,7 +132,7 @@ TEST(ManifoldProcessor, BothQualitiesGiveFiniteOutputForHardInputsAndAgreeOnOrdi
     t->setStrength(0.7);
     t->setRadius(10);
     const auto exact = t->getProcessor(MANIFOLD_PROCESSOR_EXACT);
-    const auto table = t->getProcessor(MANIFOLD_PROCESSOR_TABLE, 33, 2);
+    const auto table = t->getProcessor(MANIFOLD_PROCESSOR_TABLE, 33);
     const float inf = std::numeric_limits<float>::infinity(),
                 nan = std::numeric_limits<float>::quiet_NaN();
     std::vector<float> hard = {0,   0,    0,    -0.5f, -1,   -0.2f, 16,    16,     16, 40, 2, 0.1f,

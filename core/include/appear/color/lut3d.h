@@ -39,10 +39,32 @@ class Lut3D {
     Rgb apply(const Rgb& c, LutInterpolation interpolation) const;
     // The float inner loop: one colour (in and out may alias).
     void applyFloat(const float in[3], float out[3], LutInterpolation interpolation) const;
+    // The node index r + size (g + size b) of the lower corner of the cell applyFloat
+    // interpolates in for `in` (the same clamping and NaN rule): a lazily filled table needs that
+    // cell's 8 corners.
+    size_t cellIndex(const float in[3]) const {
+        int i0[3];
+        float f[3];
+        locate(in, i0, f);
+        return (size_t(i0[2]) * size_t(m_size) + size_t(i0[1])) * size_t(m_size) + size_t(i0[0]);
+    }
     // Applies the table to the first three channels of every pixel, in place.
     void apply(ImageView image, LutInterpolation interpolation, int nthreads = 0) const;
 
   private:
+    // The cell's lower corner and the fractions within it, per axis (inline: per pixel).
+    void locate(const float in[3], int i0[3], float f[3]) const {
+        const float last = float(m_size - 1);
+        for (int k = 0; k < 3; ++k) {
+            float t = float((double(in[k]) - m_lo[k]) * m_scale[k]);
+            // NaN fails the first test and lands on 0; documented in the header.
+            t = t > 0.0f ? (t < last ? t : last) : 0.0f;
+            int i = int(t);
+            if (i > m_size - 2) i = m_size - 2;
+            i0[k] = i;
+            f[k] = t - float(i);
+        }
+    }
     size_t index(int r, int g, int b) const {
         return 3 * ((size_t(b) * size_t(m_size) + size_t(g)) * size_t(m_size) + size_t(r));
     }

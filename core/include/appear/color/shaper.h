@@ -35,7 +35,16 @@ class ShaperTable {
   public:
     ShaperTable(const HdrShaper& shaper, bool inverse,
                 int entries = 4096);  // entries in [16, 65536]
-    float operator()(float x) const;
+    // Inline: hosts' inner loops call it three times a pixel.
+    float operator()(float x) const {
+        float u = x * m_scale;
+        const float last = float(m_values.size() - 1);
+        u = u > 0.0f ? (u < last ? u : last) : 0.0f;  // NaN fails the first test
+        size_t i = size_t(u);
+        if (i >= m_values.size() - 1) i = m_values.size() - 2;
+        const float f = u - float(i);
+        return m_values[i] + f * (m_values[i + 1] - m_values[i]);
+    }
     const std::vector<float>& values() const { return m_values; }
 
   private:

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include <appear/color/lut3d.h>
@@ -36,15 +37,32 @@ class PackedLookTable {
     explicit PackedLookTable(LookTable table,
                              LutInterpolation interpolation = LutInterpolation::Tetrahedral,
                              int shaperEntries = 4096);
+    ~PackedLookTable();
+    PackedLookTable(PackedLookTable&&) noexcept;
+    PackedLookTable& operator=(PackedLookTable&&) noexcept;
+    // A table of `look` (tabulateLook's nodes) whose nodes are evaluated on demand: each apply
+    // first evaluates the corners of the cells its pixels fall in that no earlier apply needed,
+    // so one image costs what its colours need instead of size^3 evaluations of the look, with
+    // exactly the full table's result. `look` must outlive the table. Thread-safe.
+    static PackedLookTable onDemand(const ManifoldLook& look, const HdrShaper& shaper, int size,
+                                    LutInterpolation interpolation = LutInterpolation::Tetrahedral,
+                                    int shaperEntries = 4096);
     void apply(float* data, size_t pixels, int channels, int nthreads = 0) const;
+    // The table; on demand, only the nodes evaluated so far hold the look.
     const LookTable& table() const { return m_table; }
+    // Nodes evaluated so far (size^3 for a table built whole).
+    size_t nodesEvaluated() const;
 
   private:
-    void applyPixel(float* p) const;
+    // `shaped`: the pixel already holds the shaper's output (evaluateNeededNodes left it there).
+    void applyPixel(float* p, bool shaped) const;
+    void evaluateNeededNodes(float* data, size_t pixels, int channels, int nthreads) const;
 
-    LookTable m_table;
+    mutable LookTable m_table;  // on demand: nodes are filled in by apply, under m_fill
     LutInterpolation m_interpolation;
     ShaperTable m_forward, m_inverse;
+    struct OnDemand;
+    std::unique_ptr<OnDemand> m_onDemand;  // null for a table built whole (so move-only)
 };
 
 // The coordinate box a decode table covers: t in [0, 1] and offsets of +-0.5 (+-50 CIELAB
@@ -55,5 +73,10 @@ void decodeDomain(int manifoldDim, Rgb& lo, Rgb& hi);
 // fraction is rounded so that linear 1.0 falls on a node (table.shaper holds the one used).
 LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int size,
                        int nthreads = 0);
+
+// tabulateLook's table with no node evaluated yet (every entry the identity), and the value of
+// one node: what tabulateLook computes node by node.
+LookTable untabulatedLook(const ManifoldLook& look, const HdrShaper& shaper, int size);
+Rgb lookTableNode(const ManifoldLook& look, const LookTable& table, const Rgb& nodeInput);
 
 }  // namespace appear

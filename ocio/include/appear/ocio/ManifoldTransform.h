@@ -83,10 +83,10 @@ class ManifoldTransform {
     LookParams resolvedParams() const;
 
     // A processor that applies the transform; throws OCIO::Exception if validate() does. A
-    // TABLE processor is built in parallel (nthreads, 0 = all cores).
+    // TABLE processor evaluates its table's nodes on demand, as its applications need them (the
+    // same values as the baked table), in the threads of apply.
     ConstManifoldProcessorRcPtr getProcessor(
-        ManifoldProcessorQuality quality = MANIFOLD_PROCESSOR_EXACT, int tableSize = 65,
-        int nthreads = 0) const;
+        ManifoldProcessorQuality quality = MANIFOLD_PROCESSOR_EXACT, int tableSize = 65) const;
 
   private:
     ManifoldTransform() = default;
@@ -108,8 +108,7 @@ std::ostream& operator<<(std::ostream& os, const ManifoldTransform& t);
 // OCIO's CPUProcessor::apply. Scene-linear Rec.709 in and out for the colour styles.
 class ManifoldProcessor {
   public:
-    ManifoldProcessor(const ManifoldTransform& t, ManifoldProcessorQuality quality, int tableSize,
-                      int nthreads);
+    ManifoldProcessor(const ManifoldTransform& t, ManifoldProcessorQuality quality, int tableSize);
 
     // 32-bit float, 3 or 4 channels, packed (OCIO::PackedImageDesc with default strides);
     // throws OCIO::Exception otherwise. nthreads 0 = all cores.
@@ -117,6 +116,8 @@ class ManifoldProcessor {
     void applyRGB(float* pixel) const;
     const char* getCacheID() const noexcept { return m_cacheId.c_str(); }
     const ManifoldLook& look() const noexcept { return m_look; }
+    // TABLE quality: the table's nodes evaluated so far (0 for EXACT).
+    size_t tableNodesEvaluated() const { return m_table ? m_table->nodesEvaluated() : 0; }
 
   private:
     ManifoldLook m_look;
