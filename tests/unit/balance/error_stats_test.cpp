@@ -26,5 +26,18 @@ TEST(AngularErrorStats, MatchTheirDefinitionsOnAKnownSample) {
     EXPECT_EQ(summarizeAngularErrors({}).count, 0);
 }
 
+TEST(AngularErrorStats, TellMeanMedianAndTrimeanApartOnASkewedSample) {
+    // 1 1 2 3 5 8 13 21 (a long tail, as angular errors have): mean 54 / 8 = 6.75; median at
+    // 3.5 -> 3 + 0.5 (5 - 3) = 4; Q1 at 1.75 -> 1.75, Q3 at 5.25 -> 8 + 0.25 (13 - 8) = 9.25;
+    // trimean (1.75 + 8 + 9.25) / 4 = 4.75; best 25% (1, 1) 1, worst 25% (13, 21) 17.
+    const AngularErrorStats s = summarizeAngularErrors({13, 1, 21, 2, 8, 1, 5, 3});
+    EXPECT_DOUBLE_EQ(s.mean, 6.75);
+    EXPECT_DOUBLE_EQ(s.median, 4.0);
+    EXPECT_DOUBLE_EQ(s.trimean, 4.75);
+    EXPECT_DOUBLE_EQ(s.best25, 1.0);
+    EXPECT_DOUBLE_EQ(s.worst25, 17.0);
+    EXPECT_DOUBLE_EQ(s.max, 21.0);
+}
+
 }  // namespace
 }  // namespace appear

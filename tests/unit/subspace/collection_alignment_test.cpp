@@ -103,3 +103,25 @@ TEST(TrueFlow, InvertsTheDeformations) {
     EXPECT_LT(meanEndPointError(trueFlow(c.deformation[1], c.deformation[1], 2), Flow(48, 48)),
               1e-3);
 }
+
+namespace appear {
+namespace {
+
+TEST(AlignCollection, OneThreadAndTwoGiveTheSameAlignmentBitForBit) {
+    SyntheticCollectionParams sp;
+    sp.images = 4, sp.deformation = 0.3, sp.hueTurn = 1.0;
+    const SyntheticCollection c = makeSyntheticCollection(texturedCanvas(48, 5).view(), sp, 2);
+    const CollectionAlignment one = alignCollection(c.labs, smallParams(), 1);
+    const CollectionAlignment two = alignCollection(c.labs, smallParams(), 2);
+    EXPECT_EQ(one.graph.reference, two.graph.reference);
+    EXPECT_EQ(one.kept, two.kept);
+    EXPECT_EQ(one.ssim, two.ssim);
+    ASSERT_EQ(one.backward.size(), two.backward.size());
+    for (size_t i = 0; i < one.backward.size(); ++i) {
+        EXPECT_EQ(one.backward[i].field.values(), two.backward[i].field.values()) << i;
+        EXPECT_EQ(one.forward[i].field.values(), two.forward[i].field.values()) << i;
+    }
+}
+
+}  // namespace
+}  // namespace appear
