@@ -12,7 +12,7 @@ endfunction()
 
 appear_core_component(util
   SOURCES src/util/build_info.cpp src/util/check.cpp src/util/parallel.cpp src/util/progress.cpp src/util/rng.cpp
-          src/util/statistics.cpp
+          src/util/statistics.cpp src/util/memory.cpp
   DEPENDS TBB::tbb Threads::Threads)
 
 target_compile_definitions(appear_util PRIVATE APPEAR_VERSION_STRING="${PROJECT_VERSION}")

@@ -1,7 +1,6 @@
 #include <appear/image/image.h>
 
-#include <sys/mman.h>
-
+#include <bit>
 #include <cstdint>
 
 #include <cmath>
@@ -9,28 +8,9 @@
 
 #include <appear/util/check.h>
 #include <appear/util/error.h>
+#include <appear/util/memory.h>
 
 namespace appear {
-
-namespace {
-
-// Large images are touched page by page as they fill, and every 4 KiB page costs a fault (on a
-// virtual machine a costly one: a 12 Mpixel RGB float image is 35,000 of them). Transparent huge
-// pages, where the kernel offers them on request, cut that 512-fold. Only a hint: nothing
-// changes where it is refused.
-void adviseHugePages(void* data, size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr uintptr_t kHuge = uintptr_t(2) << 20;
-    if (bytes < 4 * kHuge) return;
-    const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-    const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHuge - 1);
-    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-    (void)data, (void)bytes;
-#endif
-}
-
-}  // namespace
 
 ImageView ImageView::packed(float* data, int w, int h, int c) {
     return {data, w, h, c, c, std::ptrdiff_t(w) * c};
@@ -132,10 +112,24 @@ void requireChannels(ConstImageView v, int minChannels, const char* what) {
 }
 
 std::ptrdiff_t countNonFinite(ConstImageView v) {
+    // A float is NaN or infinite when its exponent bits are all ones: an integer test, so the
+    // loop over a packed row vectorises (a writer checks every image it writes).
+    auto nonFinite = [](float f) {
+        return int64_t((std::bit_cast<uint32_t>(f) & 0x7f800000u) == 0x7f800000u);
+    };
     std::ptrdiff_t n = 0;
-    for (int y = 0; y < v.height; ++y)
-        for (int x = 0; x < v.width; ++x)
-            for (int c = 0; c < v.channels; ++c) n += std::isfinite(v.at(x, y, c)) ? 0 : 1;
+    for (int y = 0; y < v.height; ++y) {
+        const float* row = v.pixel(0, y);
+        if (v.pixelStride == v.channels) {
+            const std::ptrdiff_t count = std::ptrdiff_t(v.width) * v.channels;
+            int64_t rowCount = 0;
+            for (std::ptrdiff_t i = 0; i < count; ++i) rowCount += nonFinite(row[i]);
+            n += std::ptrdiff_t(rowCount);
+        } else {
+            for (int x = 0; x < v.width; ++x)
+                for (int c = 0; c < v.channels; ++c) n += nonFinite(v.at(x, y, c));
+        }
+    }
     return n;
 }
 

@@ -15,6 +15,7 @@
 #include <appear/color/srgb.h>
 #include <appear/files/atomic_file.h>
 #include <appear/util/error.h>
+#include <appear/util/memory.h>
 
 namespace appear::oiio {
 
@@ -217,6 +218,7 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
         // while the encoder writes (reserved pages cost nothing until written).
         std::vector<unsigned char> encoded;
         encoded.reserve(size_t(image.pixelCount()) * size_t(nc) * type.size() + (size_t(1) << 16));
+        adviseHugePages(encoded.data(), encoded.capacity());
         OIIO::Filesystem::IOVecOutput memory(encoded);
         if (!out->set_ioproxy(&memory) || !out->open(path, spec) || !writePixels() || !out->close())
             throw InputError(path + ": cannot encode: " + oiioError(out->geterror()));
