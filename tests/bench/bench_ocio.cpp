@@ -45,9 +45,13 @@ const Fixture& fixture() {
 }
 
 void BM_ProjectTable(benchmark::State& state) {
+    // Steady state: a first application outside the loop evaluates the nodes the photograph
+    // needs (BM_ProjectTableFirst times that).
     const Fixture& f = fixture();
     const auto proc = f.transform->getProcessor(ocio::MANIFOLD_PROCESSOR_TABLE, 65);
     std::vector<float> buf = f.photo;
+    OCIO::PackedImageDesc warm(buf.data(), f.width, f.height, 3);
+    proc->apply(warm, 2);
     for (auto _ : state) {
         buf = f.photo;
         OCIO::PackedImageDesc d(buf.data(), f.width, f.height, 3);
@@ -57,6 +61,22 @@ void BM_ProjectTable(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * f.width * f.height);
 }
 BENCHMARK(BM_ProjectTable)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ProjectTableFirst(benchmark::State& state) {
+    // A new processor's first application: the table's nodes this photograph needs are
+    // evaluated on demand, then applied.
+    const Fixture& f = fixture();
+    std::vector<float> buf;
+    for (auto _ : state) {
+        const auto proc = f.transform->getProcessor(ocio::MANIFOLD_PROCESSOR_TABLE, 65);
+        buf = f.photo;
+        OCIO::PackedImageDesc d(buf.data(), f.width, f.height, 3);
+        proc->apply(d, 2);
+        benchmark::DoNotOptimize(buf.data());
+    }
+    state.SetItemsProcessed(state.iterations() * f.width * f.height);
+}
+BENCHMARK(BM_ProjectTableFirst)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ProjectOcioClf(benchmark::State& state) {
     // The baseline: stock OCIO's CPU processor on the same baked transforms (single-threaded per

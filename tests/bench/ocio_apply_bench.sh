@@ -2,9 +2,9 @@
 # `appear ocio apply --quality table` against stock `ocioconvert` applying the same look baked by
 # `appear ocio bake`, as whole processes on one 12 Mpixel half-float EXR (OpenCV's baboon resized
 # to 4000x3000 with the real oiiotool), for the fruit PROJECT look (strength 0.7) of a 1D and a
-# 2D manifold. Alternating runs, medians; the first run of each after dropping the page cache
-# where that is allowed (root), so "first" is cold for both tools. appear keeps no table between
-# processes, so its first and repeat runs do the same work.
+# 2D manifold. Alternating runs, medians; "first" runs (3 of each, median) start after dropping
+# the page cache where that is allowed (root), so they are cold for both tools. appear keeps no
+# table between processes, so its first and repeat runs do the same work.
 # Usage: ocio_apply_bench.sh APPEAR OUT_DIR [RUNS]    Writes OUT_DIR/ocio_apply.csv.
 set -euo pipefail
 appear=$1 out=$2 runs=${3:-5}
@@ -25,8 +25,12 @@ for dim in 1 2; do
   bake=$(ms_of "$appear" ocio bake "$work/f$dim.cmf" --strength 0.7 --out-dir "$work/looks$dim")
   stock=(env OCIO="$work/looks$dim/config.ocio" ocioconvert "$work/big.exr" "Linear Rec.709" "$work/stock.exr" fruit_project)
   ours=("$appear" ocio apply "$work/f$dim.cmf" "$work/big.exr" --strength 0.7 --quality table --type half -o "$work/ours.exr")
-  cold; stockFirst=$(ms_of "${stock[@]}")
-  cold; oursFirst=$(ms_of "${ours[@]}")
+  sf=() of=()
+  for ((r = 0; r < 3; ++r)); do
+    cold; sf+=("$(ms_of "${stock[@]}")")
+    cold; of+=("$(ms_of "${ours[@]}")")
+  done
+  stockFirst=$(printf '%s\n' "${sf[@]}" | median) oursFirst=$(printf '%s\n' "${of[@]}" | median)
   st=() ou=()
   for ((r = 0; r < runs; ++r)); do st+=("$(ms_of "${stock[@]}")"); ou+=("$(ms_of "${ours[@]}")"); done
   sm=$(printf '%s\n' "${st[@]}" | median) om=$(printf '%s\n' "${ou[@]}" | median)

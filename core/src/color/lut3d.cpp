@@ -59,9 +59,12 @@ void Lut3D::setEntry(int r, int g, int b, const Rgb& v) {
 }
 
 void Lut3D::applyFloat(const float in[3], float out[3], LutInterpolation interpolation) const {
-    int i0[3];
-    float f[3];
-    locate(in, i0, f);
+    interpolate(cellOf(in), out, interpolation);
+}
+
+void Lut3D::interpolate(const Cell& cell, float out[3], LutInterpolation interpolation) const {
+    const int* i0 = cell.i0;
+    const float* f = cell.f;
     const size_t dr = 3, dg = 3 * size_t(m_size), db = 3 * size_t(m_size) * size_t(m_size);
     const float* p = &m_table[index(i0[0], i0[1], i0[2])];
     if (interpolation == LutInterpolation::Trilinear) {

@@ -29,9 +29,12 @@ Rgb LookTable::apply(const Rgb& input, LutInterpolation interpolation) const {
 
 struct PackedLookTable::OnDemand {
     const ManifoldLook* look = nullptr;
-    std::mutex fill;
-    std::vector<uint8_t> evaluated;  // per node
-    size_t count = 0;
+    std::mutex fill;                 // held while nodes are evaluated
+    std::vector<uint8_t> evaluated;  // per node (under fill)
+    // Per cell: its 8 corners hold the look. Read without the lock (acquire), set after the
+    // corners are written (release), so a reader that sees 1 sees the corners' values.
+    std::vector<uint8_t> ready;
+    size_t count = 0;  // nodes evaluated (under fill)
 };
 
 PackedLookTable::PackedLookTable(LookTable table, LutInterpolation interpolation, int shaperEntries)
@@ -50,7 +53,9 @@ PackedLookTable PackedLookTable::onDemand(const ManifoldLook& look, const HdrSha
     PackedLookTable t(untabulatedLook(look, shaper, size), interpolation, shaperEntries);
     t.m_onDemand = std::make_unique<OnDemand>();
     t.m_onDemand->look = &look;
-    t.m_onDemand->evaluated.assign(size_t(size) * size_t(size) * size_t(size), 0);
+    const size_t nodes = size_t(size) * size_t(size) * size_t(size);
+    t.m_onDemand->evaluated.assign(nodes, 0);
+    t.m_onDemand->ready.assign(nodes, 0);
     return t;
 }
 
@@ -60,26 +65,33 @@ size_t PackedLookTable::nodesEvaluated() const {
     return m_onDemand->count;
 }
 
-void PackedLookTable::evaluateNeededNodes(float* data, size_t pixels, int channels,
-                                          int nthreads) const {
+void PackedLookTable::shape(const float* p, float in[3]) const {
+    for (int k = 0; k < 3; ++k) in[k] = m_table.shaperIn ? m_forward(p[k]) : p[k];
+}
+
+void PackedLookTable::interpolate(const Lut3D::Cell& cell, float* p) const {
+    m_table.table.interpolate(cell, p, m_interpolation);
+    if (m_table.shaperOut)
+        for (int k = 0; k < 3; ++k) p[k] = m_inverse(p[k]);
+}
+
+void PackedLookTable::evaluateCells(float* data, const std::vector<PixelRun>& deferred,
+                                    int channels, int nthreads) const {
     const Lut3D& lut = m_table.table;
     const int n = lut.size();
     const size_t nodes = size_t(n) * size_t(n) * size_t(n);
-    // The cells the pixels fall in (concurrent stores of the same 1: atomic, relaxed). The
-    // shaper's output is left in the pixels, for the table to take without computing it again.
+    // The cells the deferred pixels (holding their shaper output) fall in; concurrent stores of
+    // the same 1 are atomic, relaxed.
     std::vector<uint8_t> cells(nodes, 0);
-    parallelForRange(
-        0, int64_t(pixels),
-        [&](int64_t b, int64_t e) {
-            for (int64_t i = b; i < e; ++i) {
-                float* p = data + size_t(i) * size_t(channels);
-                if (m_table.shaperIn)
-                    for (int k = 0; k < 3; ++k) p[k] = m_forward(p[k]);
-                std::atomic_ref<uint8_t>(cells[lut.cellIndex(p)])
+    parallelFor(
+        0, int64_t(deferred.size()),
+        [&](int64_t r) {
+            for (int64_t i = deferred[size_t(r)].begin; i < deferred[size_t(r)].end; ++i)
+                std::atomic_ref<uint8_t>(
+                    cells[lut.cellOf(data + size_t(i) * size_t(channels)).node])
                     .store(1, std::memory_order_relaxed);
-            }
         },
-        nthreads, 1 << 14);
+        nthreads, 1);
     std::lock_guard lock(m_onDemand->fill);
     std::vector<uint8_t>& done = m_onDemand->evaluated;
     std::vector<size_t> todo;
@@ -99,27 +111,68 @@ void PackedLookTable::evaluateNeededNodes(float* data, size_t pixels, int channe
         },
         nthreads, 64);
     m_onDemand->count += todo.size();
-}
-
-void PackedLookTable::applyPixel(float* p, bool shaped) const {
-    float in[3];
-    for (int k = 0; k < 3; ++k) in[k] = m_table.shaperIn && !shaped ? m_forward(p[k]) : p[k];
-    m_table.table.applyFloat(in, p, m_interpolation);
-    if (m_table.shaperOut)
-        for (int k = 0; k < 3; ++k) p[k] = m_inverse(p[k]);
+    for (size_t c = 0; c < nodes; ++c)
+        if (cells[c])
+            std::atomic_ref<uint8_t>(m_onDemand->ready[c]).store(1, std::memory_order_release);
 }
 
 void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthreads) const {
     if (channels != 3 && channels != 4)
         throw InputError("look table: packed buffers must have 3 or 4 channels");
-    const bool shaped = m_onDemand != nullptr;
-    if (m_onDemand) evaluateNeededNodes(data, pixels, channels, nthreads);
+    auto at = [&](int64_t i) { return data + size_t(i) * size_t(channels); };
+    if (!m_onDemand) {
+        parallelForRange(
+            0, int64_t(pixels),
+            [&](int64_t b, int64_t e) {
+                for (int64_t i = b; i < e; ++i) {
+                    float in[3];
+                    shape(at(i), in);
+                    interpolate(m_table.table.cellOf(in), at(i));
+                }
+            },
+            nthreads, 4096);
+        return;
+    }
+    // One pass: pixels whose cell is ready are done; the others keep their shaper output and
+    // are deferred (as runs, at most one range long) until their cells' corners are evaluated.
+    const Lut3D& lut = m_table.table;
+    std::mutex deferredMutex;
+    std::vector<PixelRun> deferred;
     parallelForRange(
         0, int64_t(pixels),
         [&](int64_t b, int64_t e) {
-            for (int64_t i = b; i < e; ++i) applyPixel(data + size_t(i) * size_t(channels), shaped);
+            std::vector<PixelRun> mine;
+            for (int64_t i = b; i < e; ++i) {
+                float in[3];
+                shape(at(i), in);
+                const Lut3D::Cell cell = lut.cellOf(in);
+                const bool ready = std::atomic_ref<uint8_t>(m_onDemand->ready[cell.node])
+                                       .load(std::memory_order_acquire);
+                if (ready) {
+                    interpolate(cell, at(i));
+                    continue;
+                }
+                std::copy(in, in + 3, at(i));
+                if (!mine.empty() && mine.back().end == i)
+                    ++mine.back().end;
+                else
+                    mine.push_back({i, i + 1});
+            }
+            if (mine.empty()) return;
+            std::lock_guard lock(deferredMutex);
+            deferred.insert(deferred.end(), mine.begin(), mine.end());
         },
-        nthreads, 4096);
+        nthreads, 1 << 14);
+    if (deferred.empty()) return;
+    evaluateCells(data, deferred, channels, nthreads);
+    parallelFor(
+        0, int64_t(deferred.size()),
+        [&](int64_t r) {
+            for (int64_t i = deferred[size_t(r)].begin; i < deferred[size_t(r)].end; ++i) {
+                interpolate(lut.cellOf(at(i)), at(i));
+            }
+        },
+        nthreads, 1);
 }
 
 LookTable untabulatedLook(const ManifoldLook& look, const HdrShaper& shaper, int size) {

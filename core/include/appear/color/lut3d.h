@@ -39,15 +39,23 @@ class Lut3D {
     Rgb apply(const Rgb& c, LutInterpolation interpolation) const;
     // The float inner loop: one colour (in and out may alias).
     void applyFloat(const float in[3], float out[3], LutInterpolation interpolation) const;
-    // The node index r + size (g + size b) of the lower corner of the cell applyFloat
-    // interpolates in for `in` (the same clamping and NaN rule): a lazily filled table needs that
-    // cell's 8 corners.
-    size_t cellIndex(const float in[3]) const {
+    // Where applyFloat interpolates for `in` (the same clamping and NaN rule): the cell's lower
+    // corner, its node index r + size (g + size b), and the fractions within it. A lazily filled
+    // table checks that cell's corners before interpolating there.
+    struct Cell {
         int i0[3];
         float f[3];
-        locate(in, i0, f);
-        return (size_t(i0[2]) * size_t(m_size) + size_t(i0[1])) * size_t(m_size) + size_t(i0[0]);
+        size_t node;
+    };
+    Cell cellOf(const float in[3]) const {
+        Cell c;
+        locate(in, c.i0, c.f);
+        c.node =
+            (size_t(c.i0[2]) * size_t(m_size) + size_t(c.i0[1])) * size_t(m_size) + size_t(c.i0[0]);
+        return c;
     }
+    // applyFloat at a cell found by cellOf.
+    void interpolate(const Cell& cell, float out[3], LutInterpolation interpolation) const;
     // Applies the table to the first three channels of every pixel, in place.
     void apply(ImageView image, LutInterpolation interpolation, int nthreads = 0) const;
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -54,9 +55,18 @@ class PackedLookTable {
     size_t nodesEvaluated() const;
 
   private:
-    // `shaped`: the pixel already holds the shaper's output (evaluateNeededNodes left it there).
-    void applyPixel(float* p, bool shaped) const;
-    void evaluateNeededNodes(float* data, size_t pixels, int channels, int nthreads) const;
+    struct PixelRun {
+        int64_t begin, end;
+    };
+    // The table's input for pixel p (the shaper's output, or the pixel itself for decode).
+    void shape(const float* p, float in[3]) const;
+    // p = the table at a cell (Lut3D::cellOf the table's input), through the inverse shaper
+    // for colour looks.
+    void interpolate(const Lut3D::Cell& cell, float* p) const;
+    // Evaluates the missing corners of the cells the deferred pixels (holding their shaper
+    // output) fall in, and marks those cells ready.
+    void evaluateCells(float* data, const std::vector<PixelRun>& deferred, int channels,
+                       int nthreads) const;
 
     mutable LookTable m_table;  // on demand: nodes are filled in by apply, under m_fill
     LutInterpolation m_interpolation;
