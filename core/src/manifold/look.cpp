@@ -88,7 +88,9 @@ Lab ManifoldLook::project(const Lab& c) const {
     Lab target;
     double nearest = 0;
     if (m_params.softness > 0) {
-        target = m_projector.softNearest(c, m_params.softness, nearest);
+        // Colours beyond the radius are left alone: their weighted mean is not needed.
+        const double beyond = m_params.radius > 0 ? m_params.radius : INFINITY;
+        target = m_projector.softNearest(c, m_params.softness, nearest, beyond);
     } else {
         const Projection p = m_projector.project(c);
         target = p.lab, nearest = p.deltaE;

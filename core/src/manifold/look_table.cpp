@@ -75,23 +75,10 @@ void PackedLookTable::interpolate(const Lut3D::Cell& cell, float* p) const {
         for (int k = 0; k < 3; ++k) p[k] = m_inverse(p[k]);
 }
 
-void PackedLookTable::evaluateCells(float* data, const std::vector<PixelRun>& deferred,
-                                    int channels, int nthreads) const {
+void PackedLookTable::evaluateCells(const std::vector<uint8_t>& cells, int nthreads) const {
     const Lut3D& lut = m_table.table;
     const int n = lut.size();
-    const size_t nodes = size_t(n) * size_t(n) * size_t(n);
-    // The cells the deferred pixels (holding their shaper output) fall in; concurrent stores of
-    // the same 1 are atomic, relaxed.
-    std::vector<uint8_t> cells(nodes, 0);
-    parallelFor(
-        0, int64_t(deferred.size()),
-        [&](int64_t r) {
-            for (int64_t i = deferred[size_t(r)].begin; i < deferred[size_t(r)].end; ++i)
-                std::atomic_ref<uint8_t>(
-                    cells[lut.cellOf(data + size_t(i) * size_t(channels)).node])
-                    .store(1, std::memory_order_relaxed);
-        },
-        nthreads, 1);
+    const size_t nodes = cells.size();
     std::lock_guard lock(m_onDemand->fill);
     std::vector<uint8_t>& done = m_onDemand->evaluated;
     std::vector<size_t> todo;
@@ -138,6 +125,8 @@ void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthrea
     const Lut3D& lut = m_table.table;
     std::mutex deferredMutex;
     std::vector<PixelRun> deferred;
+    // The cells of the deferred pixels; concurrent stores of the same 1 are atomic, relaxed.
+    std::vector<uint8_t> cells(m_onDemand->ready.size(), 0);
     parallelForRange(
         0, int64_t(pixels),
         [&](int64_t b, int64_t e) {
@@ -153,6 +142,7 @@ void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthrea
                     continue;
                 }
                 std::copy(in, in + 3, at(i));
+                std::atomic_ref<uint8_t>(cells[cell.node]).store(1, std::memory_order_relaxed);
                 if (!mine.empty() && mine.back().end == i)
                     ++mine.back().end;
                 else
@@ -164,7 +154,7 @@ void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthrea
         },
         nthreads, 1 << 14);
     if (deferred.empty()) return;
-    evaluateCells(data, deferred, channels, nthreads);
+    evaluateCells(cells, nthreads);
     parallelFor(
         0, int64_t(deferred.size()),
         [&](int64_t r) {

@@ -175,12 +175,14 @@ Projection ManifoldProjector::project(const Lab& query) const {
     return projectBasins(query).front();
 }
 
-Lab ManifoldProjector::softNearest(const Lab& query, double softness, double& nearestDeltaE) const {
+Lab ManifoldProjector::softNearest(const Lab& query, double softness, double& nearestDeltaE,
+                                   double unneededBeyond) const {
     std::vector<float> d;
     float dmin = 0;
     coarseDistances(query, d, dmin);
     const size_t n = d.size();
     nearestDeltaE = dmin;
+    if (double(dmin) >= unneededBeyond) return query;
     // The nearest sample has weight 1, so the weight sum is at least 1.
     const detail::SoftNearestSums sums = detail::softNearestSums(
         d.data(), m_L.data(), m_a.data(), m_b.data(), n, dmin, float(softness));

@@ -54,7 +54,7 @@ class Lut3D {
             (size_t(c.i0[2]) * size_t(m_size) + size_t(c.i0[1])) * size_t(m_size) + size_t(c.i0[0]);
         return c;
     }
-    // applyFloat at a cell found by cellOf.
+    // applyFloat at a cell found by cellOf (inline, below: the per-pixel kernel of every table).
     void interpolate(const Cell& cell, float out[3], LutInterpolation interpolation) const;
     // Applies the table to the first three channels of every pixel, in place.
     void apply(ImageView image, LutInterpolation interpolation, int nthreads = 0) const;
@@ -83,5 +83,79 @@ class Lut3D {
     double m_scale[3];  // (size - 1) / (max - min) per axis: input -> grid coordinate
     std::vector<float> m_table;
 };
+
+inline void Lut3D::interpolate(const Cell& cell, float out[3],
+                               LutInterpolation interpolation) const {
+    const int* i0 = cell.i0;
+    const float* f = cell.f;
+    const size_t dr = 3, dg = 3 * size_t(m_size), db = 3 * size_t(m_size) * size_t(m_size);
+    const float* p = &m_table[index(i0[0], i0[1], i0[2])];
+    if (interpolation == LutInterpolation::Trilinear) {
+        for (int c = 0; c < 3; ++c) {
+            const float c00 = p[c] + f[0] * (p[dr + c] - p[c]);
+            const float c10 = p[dg + c] + f[0] * (p[dg + dr + c] - p[dg + c]);
+            const float c01 = p[db + c] + f[0] * (p[db + dr + c] - p[db + c]);
+            const float c11 = p[db + dg + c] + f[0] * (p[db + dg + dr + c] - p[db + dg + c]);
+            const float c0 = c00 + f[1] * (c10 - c00);
+            const float c1 = c01 + f[1] * (c11 - c01);
+            out[c] = c0 + f[2] * (c1 - c0);
+        }
+        return;
+    }
+    // Tetrahedral: walk from corner 000 to 111 along the axes in order of decreasing fraction.
+    const float fr = f[0], fg = f[1], fb = f[2];
+    size_t s1, s2;  // offsets of the 2nd and 3rd vertices of the tetrahedron
+    float w0, w1, w2, w3;
+    if (fr >= fg) {
+        if (fg >= fb) {
+            s1 = dr;
+            s2 = dr + dg;
+            w0 = 1 - fr;
+            w1 = fr - fg;
+            w2 = fg - fb;
+            w3 = fb;
+        } else if (fr >= fb) {
+            s1 = dr;
+            s2 = dr + db;
+            w0 = 1 - fr;
+            w1 = fr - fb;
+            w2 = fb - fg;
+            w3 = fg;
+        } else {
+            s1 = db;
+            s2 = dr + db;
+            w0 = 1 - fb;
+            w1 = fb - fr;
+            w2 = fr - fg;
+            w3 = fg;
+        }
+    } else {
+        if (fb >= fg) {
+            s1 = db;
+            s2 = dg + db;
+            w0 = 1 - fb;
+            w1 = fb - fg;
+            w2 = fg - fr;
+            w3 = fr;
+        } else if (fb >= fr) {
+            s1 = dg;
+            s2 = dg + db;
+            w0 = 1 - fg;
+            w1 = fg - fb;
+            w2 = fb - fr;
+            w3 = fr;
+        } else {
+            s1 = dg;
+            s2 = dg + dr;
+            w0 = 1 - fg;
+            w1 = fg - fr;
+            w2 = fr - fb;
+            w3 = fb;
+        }
+    }
+    const size_t s3 = dr + dg + db;
+    for (int c = 0; c < 3; ++c)
+        out[c] = w0 * p[c] + w1 * p[s1 + c] + w2 * p[s2 + c] + w3 * p[s3 + c];
+}
 
 }  // namespace appear

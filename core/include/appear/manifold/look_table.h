@@ -63,10 +63,9 @@ class PackedLookTable {
     // p = the table at a cell (Lut3D::cellOf the table's input), through the inverse shaper
     // for colour looks.
     void interpolate(const Lut3D::Cell& cell, float* p) const;
-    // Evaluates the missing corners of the cells the deferred pixels (holding their shaper
-    // output) fall in, and marks those cells ready.
-    void evaluateCells(float* data, const std::vector<PixelRun>& deferred, int channels,
-                       int nthreads) const;
+    // Evaluates the missing corners of the cells marked in `cells` (one byte per cell) and
+    // marks those cells ready.
+    void evaluateCells(const std::vector<uint8_t>& cells, int nthreads) const;
 
     mutable LookTable m_table;  // on demand: nodes are filled in by apply, under m_fill
     LutInterpolation m_interpolation;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,10 @@ class ManifoldProjector {
     // query everywhere (no jump where two parts of the manifold are equally near, nor where a new
     // local minimum appears), within about curvature x softness^2 of f. `nearestDeltaE` gets
     // dE_min, the CIEDE2000 to the nearest dense sample (continuous in the query).
-    Lab softNearest(const Lab& query, double softness, double& nearestDeltaE) const;
+    // When dE_min >= `unneededBeyond` the weighted mean is not computed and the query is
+    // returned (a look whose radius leaves such colours alone does not use it).
+    Lab softNearest(const Lab& query, double softness, double& nearestDeltaE,
+                    double unneededBeyond = INFINITY) const;
     const Manifold& manifold() const { return m_manifold; }
 
   private:
