@@ -245,8 +245,9 @@ void addOcioVerb(CLI::App& app, ExitCode& exit) {
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
     apply
         ->add_option("--quality", a->quality,
-                     "exact: the look per pixel (reference); table: tabulated once, ~600x faster, "
-                     "mean error ~0.1 CIEDE2000 at 65 (docs/ocio.md)")
+                     "exact: the look per pixel (reference); table: a 3D table whose nodes are "
+                     "evaluated as the images need them, ~45x faster, mean error ~0.1 CIEDE2000 "
+                     "at 65 (docs/ocio.md)")
         ->check(CLI::IsMember({"exact", "table"}))
         ->capture_default_str();
     apply
