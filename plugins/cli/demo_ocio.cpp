@@ -80,7 +80,7 @@ std::string ocioSection(DemoContext& ctx) {
     std::string html =
         "<h2>Manifold looks in OpenColorIO</h2>\n<p>The fruit SOM curve as a PROJECT look "
         "(strength 0.7, radius 10 "
-        "&Delta;E00, softness 1): <code>appear ocio bake fruit-som1.cmf --strength 0.7 -o "
+        "&Delta;E00, softness 1): <code>appear ocio bake fruit-som1.cmf --strength 0.7 --out-dir "
         "ocio/</code> writes a CLF "
         "(Range, 1D L* shaper with 4 stops of HDR headroom, 65<sup>3</sup> Lut3D, inverse shaper), "
         "a .cube and "

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
         "  appear color delta-e --lab 50 2.6772 -79.7751 50 0 -82.7485\n"
         "  appear diff before.png after.png -o delta.exr --json\n"
         "  appear manifold build fruit/ --class fruit --dim 1 -o fruit.cmf\n"
-        "  appear ocio bake fruit.cmf --strength 0.7 -o looks/\n"
+        "  appear ocio bake fruit.cmf --strength 0.7 --out-dir looks/\n"
         "  appear demo --out report/\n"
         "Exit codes: 0 ok, 1 failure (bad input, unwritable output), 2 usage error, 3 internal\n"
         "error (a bug in appear).");

@@ -88,7 +88,7 @@ struct BakeVerbOptions {
     std::vector<std::string> manifolds;
     LookOptions look;
     int size = 65, shaperSize = 4096, stops = 4, threads = 0;
-    std::string interp = "tetrahedral", outDir, base, linearSpace;
+    std::string interp = "tetrahedral", outDir, base, linearSpace, refusedOut;
     std::vector<std::string> formats = {"clf", "cube"};
     bool json = false;
 };
@@ -204,9 +204,17 @@ void addOcioVerb(CLI::App& app, ExitCode& exit) {
             ->delimiter(',')
             ->check(CLI::IsMember({"clf", "cube"}))
             ->capture_default_str();
-        cmd->add_option("-o,--out-dir", o->outDir,
-                        "Folder for the LUTs and config.ocio (must exist)")
+        cmd->add_option("--out-dir", o->outDir, "Folder for the LUTs and config.ocio (must exist)")
             ->required();
+        // The verb writes a folder: -o (a file everywhere else) is refused with the spelling.
+        cmd->add_option("-o,--out", o->refusedOut, "Refused: use --out-dir DIR")
+            ->check(CLI::Validator(
+                [](std::string&) {
+                    return std::string(
+                        "ocio bake and ocio config write a folder of LUTs and a "
+                        "config.ocio: give it with --out-dir DIR");
+                },
+                "", "folder"));
         cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")
             ->check(CLI::NonNegativeNumber);
         cmd->add_flag("--json", o->json, "Print a JSON report");
@@ -218,14 +226,16 @@ void addOcioVerb(CLI::App& app, ExitCode& exit) {
                 "--linear-space", o->linearSpace,
                 "The base's scene-linear Rec.709 colour space (default: its scene_linear role)");
             cmd->footer(
-                "Examples:\n  appear ocio config banana.cmf --base studio/config.ocio -o out/\n"
+                "Examples:\n  appear ocio config banana.cmf --base studio/config.ocio --out-dir "
+                "out/\n"
                 "  appear ocio config sky.cmf --style shift --shift 0.2 --base studio.ocio "
                 "--linear-space 'lin_rec709' -o out/");
         } else {
             cmd->footer(
-                "Examples:\n  appear ocio bake banana.cmf --style project --strength 0.7 -o "
+                "Examples:\n  appear ocio bake banana.cmf --style project --strength 0.7 --out-dir "
                 "looks/\n"
-                "  appear ocio bake banana.cmf --style shift --shift 0.2 --radius 15 --size 33 -o "
+                "  appear ocio bake banana.cmf --style shift --shift 0.2 --radius 15 --size 33 "
+                "--out-dir "
                 "looks/\n"
                 "  ociocheck --iconfig looks/config.ocio\n"
                 "  ocioconvert in.exr 'Linear Rec.709' out.exr banana_project");

@@ -8,7 +8,7 @@ fruit=$(dirname "$(need_sample Apricot_whole.png)")
 "$APPEAR" manifold build "$fruit" --class fruit --dim 1 --method som -o "$T/fruit.cmf" >/dev/null
 
 mkdir "$T/looks"
-"$APPEAR" ocio bake "$T/fruit.cmf" --strength 0.7 --size 65 --json -o "$T/looks" >"$T/bake.json" 2>/dev/null
+"$APPEAR" ocio bake "$T/fruit.cmf" --strength 0.7 --size 65 --json --out-dir "$T/looks" >"$T/bake.json" 2>/dev/null
 for f in config.ocio fruit_project.clf fruit_project.cube; do [[ -s "$T/looks/$f" ]] || fail "bake did not write $f"; done
 ociocheck --iconfig "$T/looks/config.ocio" >"$T/check.txt" 2>&1 || fail "ociocheck failed: $(cat "$T/check.txt")"
 grep -q "^passed" "$T/check.txt" || fail "ociocheck did not pass: $(cat "$T/check.txt")"
@@ -75,7 +75,7 @@ colorspaces:
 OCIO_EOF
 ociocheck --iconfig "$T/studio/config.ocio" >/dev/null 2>&1 || fail "the test's own studio config does not validate"
 before=$(sha256sum "$T/studio/config.ocio")
-"$APPEAR" ocio config "$T/fruit.cmf" --strength 0.7 --style project --base "$T/studio/config.ocio" -o "$T/out2" >/dev/null 2>&1
+"$APPEAR" ocio config "$T/fruit.cmf" --strength 0.7 --style project --base "$T/studio/config.ocio" --out-dir "$T/out2" >/dev/null 2>&1
 [[ $(sha256sum "$T/studio/config.ocio") == "$before" ]] || fail "the base config was modified"
 ociocheck --iconfig "$T/out2/config.ocio" >"$T/check2.txt" 2>&1 || fail "ociocheck failed on the extended config: $(cat "$T/check2.txt")"
 grep -q "lin_rec709" "$T/out2/config.ocio" || fail "the base's colour spaces were lost"
@@ -88,7 +88,7 @@ pass "ocio config extends a copy of a studio config"
 # manifold (here the manifold's own colours, as a strip; far colours clamp at the table's
 # offset range of +-50, documented in docs/ocio.md).
 mkdir "$T/enc"
-"$APPEAR" ocio bake "$T/fruit.cmf" --style encode --size 65 -o "$T/enc" >/dev/null 2>&1
+"$APPEAR" ocio bake "$T/fruit.cmf" --style encode --size 65 --out-dir "$T/enc" >/dev/null 2>&1
 ociocheck --iconfig "$T/enc/config.ocio" >/dev/null 2>&1 || fail "ociocheck failed on the encode config"
 "$APPEAR" manifold inspect "$T/fruit.cmf" --strip "$T/strip.png" >/dev/null
 oiiotool "$T/strip.png" --ch R,G,B -d float -o "$T/strip.srgb.exr"
