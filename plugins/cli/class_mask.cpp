@@ -1,7 +1,9 @@
 #include "class_mask.h"
 
 #include <filesystem>
+#include <utility>
 
+#include <appear/image/mask.h>
 #include <appear/manifold/acquire.h>
 #include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
@@ -12,8 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The mask file's first channel, or an empty image when the masks are "auto"/"all".
-Image maskImage(const std::string& masks, const std::string& image, ConstImageView img) {
+// The mask file as read, or an empty image when the masks are "auto"/"all"; its first channel
+// is the mask.
+Image maskFile(const std::string& masks, const std::string& image, ConstImageView img) {
     if (masks == "all" || masks == "auto") return {};
     const fs::path stem = fs::path(image).stem();
     for (const char* ext : {".png", ".tif", ".tiff", ".exr", ".jpg"}) {
@@ -22,15 +25,12 @@ Image maskImage(const std::string& masks, const std::string& image, ConstImageVi
         if (!fs::exists(p, ec)) continue;
         oiio::ReadOptions ro;
         ro.encoding = oiio::ColorEncoding::Linear;  // a mask's values are weights, not colours
-        const oiio::LoadedImage m = oiio::readImage(p.string(), ro);
+        oiio::LoadedImage m = oiio::readImage(p.string(), ro);
         if (m.image.width() != img.width || m.image.height() != img.height)
             throw InputError(p.string() + ": the mask is " + std::to_string(m.image.width()) + "x" +
                              std::to_string(m.image.height()) + ", the image " +
                              std::to_string(img.width) + "x" + std::to_string(img.height));
-        Image out(img.width, img.height, 1);
-        for (int64_t i = 0; i < out.pixelCount(); ++i)
-            out.data()[i] = m.image.data()[size_t(m.image.channels()) * size_t(i)];
-        return out;
+        return std::move(m.image);
     }
     throw InputError(image + ": no mask named " + stem.string() + ".png (or .tif, .exr, .jpg) in " +
                      masks);
@@ -42,25 +42,16 @@ std::vector<uint8_t> readClassMask(const std::string& masks, const std::string& 
                                    ConstImageView img) {
     if (masks == "all") return {};
     if (masks == "auto") return img.channels < 4 ? std::vector<uint8_t>{} : alphaMask(img);
-    const Image m = maskImage(masks, image, img);
-    std::vector<uint8_t> out(size_t(m.pixelCount()));
-    for (size_t i = 0; i < out.size(); ++i) out[i] = m.data()[i] >= 0.5f ? 1 : 0;
-    return out;
+    return maskFromChannel(maskFile(masks, image, img), 0);
 }
 
 std::vector<float> readRegionWeights(const std::string& masks, const std::string& image,
                                      ConstImageView img) {
     if (masks == "all") return {};
     if (masks == "auto") {
-        if (img.channels < 4) return {};
-        std::vector<float> w(size_t(img.width) * size_t(img.height));
-        for (int y = 0; y < img.height; ++y)
-            for (int x = 0; x < img.width; ++x)
-                w[size_t(y) * size_t(img.width) + size_t(x)] = img.pixel(x, y)[3];
-        return w;
+        return img.channels < 4 ? std::vector<float>{} : channelValues(img, 3);
     }
-    const Image m = maskImage(masks, image, img);
-    return {m.values().begin(), m.values().end()};
+    return channelValues(maskFile(masks, image, img), 0);
 }
 
 }  // namespace appear::cli

@@ -12,6 +12,7 @@
 #include <appear/color/srgb.h>
 #include <appear/files/colour_csv.h>
 #include <appear/files/spectra_mat.h>
+#include <appear/image/mask.h>
 #include <appear/manifold/family.h>
 #include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
@@ -193,21 +194,13 @@ AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
                     std::vector<uint8_t> mask;
                     if (used == "alpha") mask = alphaMask(img.image);
                     if (used == "background") mask = removeBackground(img.image, o.background, 1);
-                    if (o.region == "top") {
-                        const std::vector<uint8_t> top =
-                            topRowsMask(img.image.width(), img.image.height(), 0.5);
-                        if (mask.empty())
-                            mask = top;
-                        else
-                            for (size_t i = 0; i < mask.size(); ++i)
-                                mask[i] = uint8_t(mask[i] && top[i]);
-                    }
+                    if (o.region == "top")
+                        mask = intersectMasks(
+                            mask, topRowsMask(img.image.width(), img.image.height(), 0.5));
                     const ImageSamples s =
                         addImageSamples(parts[j], img.image, mask, perImage, o.seed, index);
                     if (!o.maskDir.empty() && !mask.empty()) {
-                        Image m(img.image.width(), img.image.height(), 1);
-                        for (size_t i = 0; i < mask.size(); ++i)
-                            m.values()[i] = mask[i] ? 1.0f : 0.0f;
+                        const Image m = maskImage(mask, img.image.width(), img.image.height());
                         const std::string name =
                             std::filesystem::path(path).stem().string() + ".mask.png";
                         oiio::writeImage((std::filesystem::path(o.maskDir) / name).string(), m,

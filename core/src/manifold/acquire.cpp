@@ -7,6 +7,7 @@
 #include <appear/color/convert_image.h>
 #include <appear/color/delta_e.h>
 #include <appear/image/components.h>
+#include <appear/image/mask.h>
 #include <appear/image/resize.h>
 #include <appear/util/check.h>
 #include <appear/util/error.h>
@@ -87,11 +88,7 @@ std::vector<uint8_t> removeBackground(ConstImageView src, const BackgroundParams
 
 std::vector<uint8_t> alphaMask(ConstImageView rgba) {
     requireChannels(rgba, 4, "alpha mask");
-    std::vector<uint8_t> keep(size_t(rgba.width) * size_t(rgba.height));
-    for (int y = 0; y < rgba.height; ++y)
-        for (int x = 0; x < rgba.width; ++x)
-            keep[size_t(y) * size_t(rgba.width) + size_t(x)] = rgba.at(x, y, 3) >= 0.5f;
-    return keep;
+    return maskFromChannel(rgba, 3);
 }
 
 ImageSamples addImageSamples(Histogram3& hist, ConstImageView img, const std::vector<uint8_t>& mask,

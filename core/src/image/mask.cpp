@@ -1,0 +1,59 @@
+#include <appear/image/mask.h>
+
+#include <string>
+
+#include <appear/util/error.h>
+
+namespace appear {
+
+namespace {
+
+void requireChannel(ConstImageView image, int channel, const char* what) {
+    if (channel < 0 || channel >= image.channels)
+        throw InputError(std::string(what) + ": channel " + std::to_string(channel) +
+                         " asked of an image of " + std::to_string(image.channels) + " channel(s)");
+}
+
+}  // namespace
+
+std::vector<float> channelValues(ConstImageView image, int channel) {
+    requireChannel(image, channel, "channel values");
+    std::vector<float> out(size_t(image.pixelCount()));
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            out[size_t(y) * size_t(image.width) + size_t(x)] = image.at(x, y, channel);
+    return out;
+}
+
+Mask maskFromChannel(ConstImageView image, int channel, float threshold) {
+    requireChannel(image, channel, "mask");
+    Mask out(size_t(image.pixelCount()));
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            out[size_t(y) * size_t(image.width) + size_t(x)] =
+                image.at(x, y, channel) >= threshold ? 1 : 0;
+    return out;
+}
+
+Mask intersectMasks(const Mask& a, const Mask& b) {
+    if (a.empty()) return b;
+    if (b.empty()) return a;
+    if (a.size() != b.size())
+        throw InputError("masks of " + std::to_string(a.size()) + " and " +
+                         std::to_string(b.size()) + " pixels cannot be combined");
+    Mask out(a.size());
+    for (size_t i = 0; i < a.size(); ++i) out[i] = uint8_t(a[i] && b[i]);
+    return out;
+}
+
+Image maskImage(const Mask& mask, int width, int height) {
+    Image out(width, height, 1, 1.0f);
+    if (mask.empty()) return out;
+    if (mask.size() != size_t(out.pixelCount()))
+        throw InputError("mask image: " + std::to_string(mask.size()) + " mask bytes for " +
+                         std::to_string(width) + "x" + std::to_string(height) + " pixels");
+    for (size_t i = 0; i < mask.size(); ++i) out.values()[i] = mask[i] ? 1.0f : 0.0f;
+    return out;
+}
+
+}  // namespace appear

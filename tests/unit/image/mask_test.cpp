@@ -1,0 +1,38 @@
+#include <appear/image/mask.h>
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <appear/util/error.h>
+
+namespace appear {
+namespace {
+
+TEST(Mask, FromAChannelWithItsThresholdAndNaNLeftOut) {
+    Image img(3, 2, 2);
+    const float alpha[6] = {0.0f, 0.49f, 0.5f, 1.0f, NAN, 0.75f};
+    for (int i = 0; i < 6; ++i) img.values()[size_t(2 * i + 1)] = alpha[i];
+    EXPECT_EQ(maskFromChannel(img, 1), (Mask{0, 0, 1, 1, 0, 1}));
+    EXPECT_EQ(maskFromChannel(img, 1, 0.8f), (Mask{0, 0, 0, 1, 0, 0}));
+    const std::vector<float> values = channelValues(img, 1);
+    EXPECT_FLOAT_EQ(values[3], 1.0f);
+    EXPECT_TRUE(std::isnan(values[4]));
+    EXPECT_THROW(maskFromChannel(img, 2), InputError);
+    EXPECT_THROW(channelValues(img, -1), InputError);
+}
+
+TEST(Mask, IntersectionAndTheEmptyMaskThatSelectsAll) {
+    const Mask a{1, 1, 0, 0}, b{1, 0, 1, 0};
+    EXPECT_EQ(intersectMasks(a, b), (Mask{1, 0, 0, 0}));
+    EXPECT_EQ(intersectMasks({}, b), b);
+    EXPECT_EQ(intersectMasks(a, {}), a);
+    EXPECT_THROW(intersectMasks(a, Mask{1, 0}), InputError);
+    const Image m = maskImage(a, 2, 2);
+    EXPECT_EQ(m.values(), (std::vector<float>{1, 1, 0, 0}));
+    EXPECT_EQ(maskImage({}, 2, 1).values(), (std::vector<float>{1, 1}));
+    EXPECT_THROW(maskImage(a, 3, 3), InputError);
+}
+
+}  // namespace
+}  // namespace appear
