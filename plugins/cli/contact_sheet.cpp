@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <appear/image/compose.h>
 #include <appear/util/error.h>
 
 namespace appear::cli {
@@ -21,22 +22,10 @@ Image contactSheet(const std::vector<SheetTile>& tiles, int columns, int gap, in
         const SheetTile& t = tiles[k];
         const int x0 = gap + int(k % size_t(columns)) * (cw + gap),
                   y0 = gap + int(k / size_t(columns)) * (cellH + gap);
-        for (int y = 0; y < t.image.height; ++y)
-            for (int x = 0; x < t.image.width; ++x) {
-                const float* s = t.image.pixel(x, y);
-                float* d =
-                    sheet.data() + 4 * (size_t(y0 + y) * size_t(sheet.width()) + size_t(x0 + x));
-                d[0] = s[0], d[1] = s[1], d[2] = s[2], d[3] = t.image.channels >= 4 ? s[3] : 1.0f;
-            }
+        pasteRgba(sheet, t.image, x0, y0);
         if (!t.swatch) continue;
-        for (int y = 0; y < swatchHeight; ++y)
-            for (int x = 0; x < t.image.width; ++x) {
-                float* d =
-                    sheet.data() +
-                    4 * (size_t(y0 + ch + gap / 2 + y) * size_t(sheet.width()) + size_t(x0 + x));
-                d[0] = float(t.swatch->r), d[1] = float(t.swatch->g), d[2] = float(t.swatch->b),
-                d[3] = 1.0f;
-            }
+        const float swatch[4] = {float(t.swatch->r), float(t.swatch->g), float(t.swatch->b), 1.0f};
+        fillRect(sheet, x0, y0 + ch + gap / 2, t.image.width, swatchHeight, swatch);
     }
     return sheet;
 }

@@ -12,6 +12,7 @@
 #include <appear/files/cmf_format.h>
 #include <appear/files/histogram_file.h>
 #include <appear/files/output_guard.h>
+#include <appear/image/compose.h>
 #include <appear/manifold/cube_view.h>
 #include <appear/manifold/palette.h>
 #include <appear/manifold/projection.h>
@@ -211,11 +212,8 @@ int runPalette(const PaletteOptions& o) {
         for (int r = 0; r < rows; ++r)
             for (int c = 0; c < cols; ++c) {
                 const Rgb& v = pal[size_t((rows - 1 - r) * cols + c)].linear;  // t2 upward
-                for (int y = 0; y < kSwatch; ++y)
-                    for (int x = 0; x < kSwatch; ++x) {
-                        float* px = img.pixel(c * kSwatch + x, r * kSwatch + y);
-                        px[0] = float(v.r), px[1] = float(v.g), px[2] = float(v.b);
-                    }
+                const float colour[3] = {float(v.r), float(v.g), float(v.b)};
+                fillRect(img, c * kSwatch, r * kSwatch, kSwatch, kSwatch, colour);
             }
         oiio::writeImage(o.out, img);
     }
