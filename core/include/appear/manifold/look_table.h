@@ -41,10 +41,11 @@ class PackedLookTable {
     ~PackedLookTable();
     PackedLookTable(PackedLookTable&&) noexcept;
     PackedLookTable& operator=(PackedLookTable&&) noexcept;
-    // A table of `look` (tabulateLook's nodes) whose nodes are evaluated on demand: each apply
-    // first evaluates the corners of the cells its pixels fall in that no earlier apply needed,
-    // so one image costs what its colours need instead of size^3 evaluations of the look, with
-    // exactly the full table's result. `look` must outlive the table. Thread-safe.
+    // A table of `look` (tabulateLook's nodes) whose nodes are evaluated on demand: an apply
+    // takes the pixels whose cells are ready at once, and evaluates the missing corners of the
+    // others' cells before finishing them, so one image costs what its colours need instead of
+    // size^3 evaluations of the look, with exactly the whole table's result. `look` must outlive
+    // the table. Thread-safe (applies may run concurrently).
     static PackedLookTable onDemand(const ManifoldLook& look, const HdrShaper& shaper, int size,
                                     LutInterpolation interpolation = LutInterpolation::Tetrahedral,
                                     int shaperEntries = 4096);
@@ -67,7 +68,7 @@ class PackedLookTable {
     // marks those cells ready.
     void evaluateCells(const std::vector<uint8_t>& cells, int nthreads) const;
 
-    mutable LookTable m_table;  // on demand: nodes are filled in by apply, under m_fill
+    mutable LookTable m_table;  // on demand: nodes are filled in by apply, under OnDemand::fill
     LutInterpolation m_interpolation;
     ShaperTable m_forward, m_inverse;
     struct OnDemand;
