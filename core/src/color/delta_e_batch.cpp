@@ -7,40 +7,23 @@
 #include <appear/color/delta_e_fast.h>
 #include <appear/util/vector_math.h>
 
-// Compiled with -fno-math-errno (core/CMakeLists.txt) so that sqrt becomes one instruction and
-// the loops below vectorise; target_clones builds an AVX2 copy picked at load time.
+#include "delta_e_terms.h"
+
+// Compiled with -fno-math-errno -fno-trapping-math (core/CMakeLists.txt) so that sqrt becomes one
+// instruction and the selects are if-converted, and the loops below vectorise; target_clones
+// builds AVX-512 and AVX2 copies, one of them picked at load time.
 
 namespace appear {
 
+using detail::hueDegrees;
+using detail::hueWeightT;
+using detail::k25Pow7;
+using detail::kDeg;
+using detail::pow7;
+
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
-constexpr float kDeg = kPi / 180.0f;
-constexpr float k25Pow7 = 6103515625.0f;
 constexpr int kBlock = 64;
-
-inline float pow7(float x) {
-    const float x2 = x * x;
-    return x2 * x2 * x2 * x;
-}
-
-// deltaE2000Fast's atan2 in degrees, with selects instead of branches.
-inline float hueDegrees(float y, float x) {
-    const float ax = std::fabs(x), ay = std::fabs(y);
-    const float hi = std::max(ax, ay), lo = std::min(ax, ay);
-    const float t = lo / std::max(hi, 1e-30f), t2 = t * t;
-    float r = ((((-0.0117212f * t2 + 0.05265332f) * t2 - 0.11643287f) * t2 + 0.19354346f) * t2 -
-               0.33262347f) *
-                  t2 +
-              0.99997726f;
-    r *= t;
-    r = ay > ax ? 0.5f * kPi - r : r;
-    r = x < 0 ? kPi - r : r;
-    r = y < 0 ? -r : r;
-    float h = r / kDeg;
-    h = h < 0 ? h + 360.0f : h;
-    return hi == 0.0f ? 0.0f : h;
-}
 
 // sin z for z in [0, pi / 3] by its odd Taylor series to degree 11 (remainder below 2e-10).
 inline float sinSmall(float z) {
@@ -52,11 +35,10 @@ inline float sinSmall(float z) {
 }
 
 // One block of exactly kBlock colours (a fixed count, so no scalar remainder loop); fallback[k]
-// marks the pairs deltaE2000Fast must redo (hues so nearly opposite that the sum of their unit
-// vectors has no direction). The formula is rearranged to 8 square roots and 6 divisions a pair
-// (deltaE2000Fast: 10 and 10): the query's chroma once, each colour's chroma precomputed, 1/C'1 and
-// 1/C'2 from 1/(C'1 C'2), and the three weightings S_L, S_C, S_H through one reciprocal of their
-// product.
+// marks the pairs deltaE2000Fast must redo (hues opposite to within 6e-4 degrees). The formula is
+// rearranged to 8 square roots and 6 divisions a pair (deltaE2000Fast: 10 and 10): the query's
+// chroma once, each colour's chroma precomputed, 1/C'1 and 1/C'2 from 1/(C'1 C'2), and the three
+// weightings S_L, S_C, S_H through one reciprocal of their product.
 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void block(
     float L1, float a1, float b1, const float* __restrict L2, const float* __restrict a2,
     const float* __restrict b2, const float* __restrict chroma2, float* __restrict out,
@@ -96,12 +78,7 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) void block(
         const float iLen = 1.0f / std::max(len, 1e-12f);
         const float c = hasHue ? vx * iLen : 1.0f, s = hasHue ? vy * iLen : 0.0f;
         const float hMean = hasHue ? hueDegrees(vy, vx) : 0.0f;
-        const float c2 = 2 * c * c - 1, s2 = 2 * s * c;
-        const float c3 = c * (4 * c * c - 3), s3 = s * (3 - 4 * s * s);
-        const float c4 = 2 * c2 * c2 - 1, s4 = 2 * s2 * c2;
-        const float t = 1.0f - 0.17f * (c * 0.8660254f + s * 0.5f) + 0.24f * c2 +
-                        0.32f * (c3 * 0.9945219f - s3 * 0.1045285f) -
-                        0.20f * (c4 * 0.4539905f + s4 * 0.8910065f);
+        const float t = hueWeightT(c, s);
         const float q = (hMean - 275.0f) * 0.04f, q2 = q * q;
         const float dTheta = 30.0f * expNegative(q2);
         const float cm7 = pow7(cMean);
@@ -129,8 +106,7 @@ __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"))) float minimu
     return m;
 }
 
-// A last, partial block copied into full ones, its free places filled with its last colour (so
-// the minimum is unchanged).
+// A last, partial block copied into a full one, its free places filled with its last colour.
 struct PaddedBlock {
     float L[kBlock], a[kBlock], b[kBlock], chroma[kBlock], out[kBlock];
     PaddedBlock(const float* L2, const float* a2, const float* b2, const float* chroma2, int m) {
@@ -162,9 +138,7 @@ float deltaE2000FastBatch(float L1, float a1, float b1, const float* L2, const f
                 const size_t i = start + size_t(k);
                 out[i] = deltaE2000Fast(L1, a1, b1, L2[i], a2[i], b2[i]);
             }
-        float tail[kBlock];
-        if (m < kBlock) std::fill(std::copy(o, o + m, tail), tail + kBlock, o[m - 1]);
-        smallest = std::min(smallest, minimum(m == kBlock ? o : tail));
+        smallest = std::min(smallest, m == kBlock ? minimum(o) : *std::min_element(o, o + m));
     }
     return smallest;
 }

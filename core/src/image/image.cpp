@@ -1,9 +1,8 @@
 #include <appear/image/image.h>
 
 #include <bit>
-#include <cstdint>
-
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <appear/util/check.h>

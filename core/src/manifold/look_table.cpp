@@ -60,7 +60,8 @@ PackedLookTable PackedLookTable::onDemand(const ManifoldLook& look, const HdrSha
 }
 
 size_t PackedLookTable::nodesEvaluated() const {
-    if (!m_onDemand) return size_t(std::pow(double(m_table.table.size()), 3.0));
+    const size_t n = size_t(m_table.table.size());
+    if (!m_onDemand) return n * n * n;
     std::lock_guard lock(m_onDemand->fill);
     return m_onDemand->count;
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <map>
 #include <numeric>
 #include <queue>
@@ -61,55 +60,53 @@ std::vector<int> componentsOf(const std::vector<std::vector<Edge>>& g, int& coun
     return comp;
 }
 
-// Joins the components by their shortest bridges: for every pair of components the closest
-// pair of cells (Euclidean lattice distance), then a minimum spanning tree over the components
-// (Kruskal), each tree edge added in both directions with the lattice edges' length rule
-// (mean density x lattice distance). Every colour stays on the manifold, and the geodesic
-// distance across a gap is as long as the gap. O(n^2) in the colours (n <= maxColours).
-// Returns the number of bridges added.
+// Joins the components by their shortest bridges, a minimum spanning tree over the components
+// with the closest pair of cells (Euclidean lattice distance) as the length between two of them:
+// Prim's algorithm grown from the first component, each step taking the shortest bridge from
+// the tree to a cell outside it and bringing that cell's whole component in. Each bridge is added
+// in both directions with the lattice edges' length rule (mean density x lattice distance).
+// Every colour stays on the manifold, and the geodesic distance across a gap is as long as the
+// gap. O(n^2) time and O(n) memory in the colours (n <= maxColours). Returns the bridges added.
 int bridgeComponents(const CompactColors& c, std::vector<std::vector<Edge>>& g) {
     int count = 0;
     const std::vector<int> comp = componentsOf(g, count);
     if (count <= 1) return 0;
-    struct Bridge {
-        double lattice = INFINITY;
-        int from = -1, to = -1;
-    };
-    std::vector<Bridge> best(size_t(count) * size_t(count));
-    for (size_t i = 0; i < g.size(); ++i)
-        for (size_t j = i + 1; j < g.size(); ++j) {
-            const int a = std::min(comp[i], comp[j]), b = std::max(comp[i], comp[j]);
-            if (a == b) continue;
-            double d2 = 0;
-            for (int k = 0; k < 3; ++k) {
-                const double d = c.cells[i][size_t(k)] - c.cells[j][size_t(k)];
-                d2 += d * d;
-            }
-            Bridge& br = best[size_t(a) * size_t(count) + size_t(b)];
-            if (d2 < br.lattice) br = {d2, int(i), int(j)};  // first pair wins ties
+    const size_t n = g.size();
+    auto lattice2 = [&](size_t i, size_t j) {
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) {
+            const double d = c.cells[i][size_t(k)] - c.cells[j][size_t(k)];
+            d2 += d * d;
         }
-    std::vector<Bridge> candidates;
-    for (const Bridge& br : best)
-        if (br.from >= 0) candidates.push_back({std::sqrt(br.lattice), br.from, br.to});
-    std::stable_sort(candidates.begin(), candidates.end(),
-                     [](const Bridge& x, const Bridge& y) { return x.lattice < y.lattice; });
-    std::vector<int> parent(static_cast<size_t>(count));
-    std::iota(parent.begin(), parent.end(), 0);
-    const std::function<int(int)> root = [&](int x) {
-        return parent[size_t(x)] == x ? x : parent[size_t(x)] = root(parent[size_t(x)]);
+        return d2;
     };
-    int added = 0;
-    for (const Bridge& br : candidates) {
-        const int a = root(comp[size_t(br.from)]), b = root(comp[size_t(br.to)]);
-        if (a == b) continue;
-        parent[size_t(a)] = b;
-        const double length =
-            0.5 * (c.density[size_t(br.from)] + c.density[size_t(br.to)]) * br.lattice;
-        g[size_t(br.from)].push_back({br.to, length});
-        g[size_t(br.to)].push_back({br.from, length});
-        ++added;
+    // For every cell outside the tree: its squared distance to the tree and the tree cell there.
+    std::vector<double> toTree(n, INFINITY);
+    std::vector<int> nearest(n, -1);
+    std::vector<bool> inTree(n, false);
+    auto bringIn = [&](int component) {
+        for (size_t i = 0; i < n; ++i)
+            if (comp[i] == component) inTree[i] = true;
+        for (size_t i = 0; i < n; ++i) {
+            if (comp[i] != component) continue;
+            for (size_t j = 0; j < n; ++j)
+                if (!inTree[j])
+                    if (const double d2 = lattice2(i, j); d2 < toTree[j])
+                        toTree[j] = d2, nearest[j] = int(i);
+        }
+    };
+    bringIn(0);
+    for (int added = 0; added < count - 1; ++added) {
+        size_t next = n;  // the outside cell nearest the tree (the first one on ties)
+        for (size_t j = 0; j < n; ++j)
+            if (!inTree[j] && (next == n || toTree[j] < toTree[next])) next = j;
+        const size_t from = size_t(nearest[next]);
+        const double length = 0.5 * (c.density[from] + c.density[next]) * std::sqrt(toTree[next]);
+        g[from].push_back({int(next), length});
+        g[next].push_back({int(from), length});
+        bringIn(comp[next]);
     }
-    return added;
+    return count - 1;
 }
 
 }  // namespace

@@ -18,9 +18,7 @@ namespace appear {
 namespace {
 
 const Manifold& curve() {
-    static const Manifold m =
-        test::syntheticManifold(SyntheticShape::Helix, 1, ReductionMethod::Som, 2);
-    return m;
+    return test::helixCurve();
 }
 
 LookParams project(double strength, double radius = 0, bool keepLightness = false,

@@ -39,7 +39,7 @@ TEST(ThreadCount, ReductionsGiveTheSameManifoldAtOneAndTwoThreads) {
 }
 
 TEST(ThreadCount, ABakedTableIsTheSameAtOneAndTwoThreads) {
-    const Manifold m = test::syntheticManifold(SyntheticShape::Helix, 1, ReductionMethod::Som, 2);
+    const Manifold& m = test::helixCurve();
     LookParams p;
     p.strength = 0.7;
     const ManifoldLook look(m, p);

@@ -20,4 +20,10 @@ inline Manifold syntheticManifold(SyntheticShape shape, int dim, ReductionMethod
     return reduce(compactColors(h, dp), p, nthreads);
 }
 
+// The helix curve (SOM, 1D) the look tests share, reduced once.
+inline const Manifold& helixCurve() {
+    static const Manifold m = syntheticManifold(SyntheticShape::Helix, 1, ReductionMethod::Som, 2);
+    return m;
+}
+
 }  // namespace appear::test
