@@ -15,11 +15,7 @@
 
 namespace appear {
 
-using detail::hueDegrees;
-using detail::hueWeightT;
-using detail::k25Pow7;
-using detail::kDeg;
-using detail::pow7;
+using namespace detail;  // the shared terms of delta_e_terms.h
 
 namespace {
 

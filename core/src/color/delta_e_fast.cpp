@@ -7,11 +7,7 @@
 
 namespace appear {
 
-using detail::hueDegrees;
-using detail::hueWeightT;
-using detail::k25Pow7;
-using detail::kDeg;
-using detail::pow7;
+using namespace detail;  // the shared terms of delta_e_terms.h
 
 float deltaE2000Fast(float L1, float a1, float b1, float L2, float a2, float b2) {
     const float cAbMean = 0.5f * (std::sqrt(a1 * a1 + b1 * b1) + std::sqrt(a2 * a2 + b2 * b2));
