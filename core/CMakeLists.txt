@@ -30,19 +30,19 @@ appear_core_component(color
   SOURCES src/color/srgb.cpp src/color/xyz.cpp src/color/lab.cpp src/color/delta_e.cpp src/color/delta_e_fast.cpp src/color/delta_e_batch.cpp
           src/color/adaptation.cpp src/color/angular_error.cpp src/color/lut3d.cpp src/color/shaper.cpp
           src/color/convert_image.cpp src/color/delta_e_image.cpp
-          src/color/reference_data.cpp src/color/spectral.cpp src/color/self_check.cpp
+          src/color/spectral.cpp
   DEPENDS appear::image appear::util Eigen3::Eigen)
 
 appear_core_component(manifold
   SOURCES src/manifold/histogram.cpp src/manifold/manifold.cpp src/manifold/projection.cpp src/manifold/soft_nearest_sums.cpp
           src/manifold/reduce.cpp src/manifold/reduce_pca.cpp src/manifold/reduce_mds.cpp src/manifold/reduce_som.cpp
-          src/manifold/top_eigen.cpp src/manifold/quality.cpp src/manifold/synthetic.cpp src/manifold/acquire.cpp src/manifold/palette.cpp src/manifold/family.cpp src/manifold/cube_view.cpp
+          src/manifold/top_eigen.cpp src/manifold/quality.cpp src/manifold/acquire.cpp src/manifold/acquisition.cpp src/manifold/palette.cpp src/manifold/family.cpp src/manifold/cube_view.cpp
           src/manifold/chart.cpp src/manifold/look.cpp src/manifold/look_table.cpp src/manifold/compression.cpp src/manifold/compression_baselines.cpp src/manifold/codebook.cpp src/manifold/chroma_coords.cpp src/manifold/recolour.cpp
   DEPENDS appear::color appear::image appear::util Eigen3::Eigen)
 
 appear_core_component(subspace
   SOURCES src/subspace/flow.cpp src/subspace/alignment_graph.cpp src/subspace/patch_match.cpp
-          src/subspace/flow_regularize.cpp src/subspace/pairwise_alignment.cpp src/subspace/canvas.cpp src/subspace/collection_alignment.cpp src/subspace/alignment_ground_truth.cpp src/subspace/subspace.cpp src/subspace/subspace_render.cpp src/subspace/edit.cpp src/subspace/colour_transfer.cpp src/subspace/transfer.cpp src/subspace/suggest.cpp src/subspace/baselines.cpp src/subspace/query_alignment.cpp src/subspace/image_edit.cpp src/subspace/instance.cpp
+          src/subspace/flow_regularize.cpp src/subspace/pairwise_alignment.cpp src/subspace/canvas.cpp src/subspace/collection_alignment.cpp src/subspace/subspace.cpp src/subspace/subspace_render.cpp src/subspace/edit.cpp src/subspace/colour_transfer.cpp src/subspace/transfer.cpp src/subspace/suggest.cpp src/subspace/baselines.cpp src/subspace/query_alignment.cpp src/subspace/image_edit.cpp src/subspace/instance.cpp
   DEPENDS appear::color appear::image appear::util Eigen3::Eigen)
 # The patch-matching kernels: vectorised square roots need no errno (inputs are sums of squares).
 # The vectorised kernels: without errno and trapping semantics GCC turns sqrt into one instruction
@@ -53,5 +53,5 @@ set_source_files_properties(src/subspace/patch_match.cpp src/subspace/alignment_
   PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 
 appear_core_component(balance
-  SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/illuminant_prior.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp src/balance/evaluation.cpp src/balance/white_balance.cpp
+  SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/illuminant_prior.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp src/balance/evaluation.cpp src/balance/class_photo_evaluation.cpp src/balance/white_balance.cpp
   DEPENDS appear::manifold appear::color appear::image appear::util)

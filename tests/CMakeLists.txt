@@ -1,5 +1,9 @@
 # Tests: unit (gtest, mirrors core/), integration (the built tools with the real host tools),
-# bench (Google Benchmark + accuracy-vs-time sweeps; only a smoke run is in ctest).
+# bench (Google Benchmark + accuracy-vs-time sweeps; only a smoke run is in ctest); fixtures
+# (reference data and known-answer generators) for all three.
+if(APPEAR_WITH_TESTS OR APPEAR_WITH_BENCH)
+  add_subdirectory(fixtures)
+endif()
 if(APPEAR_WITH_TESTS)
   include(GoogleTest)
   add_subdirectory(unit)

@@ -1,15 +1,14 @@
 # The appear command: thin verbs over core and the host packages, one file per verb.
 add_executable(appear
-  main.cpp progress_bar.cpp text_output.cpp html_report.cpp sample_manifest.cpp
-  demo_samples.cpp demo_checks.cpp demo_manifolds.cpp
-  verb_version.cpp verb_color.cpp verb_diff.cpp verb_demo.cpp
+  main.cpp progress_bar.cpp text_output.cpp
+  verb_version.cpp verb_color.cpp verb_diff.cpp
   input_list.cpp batch.cpp class_mask.cpp alignment_sheet.cpp manifold_acquire.cpp manifold_reduce.cpp verb_manifold.cpp verb_manifold_view.cpp
-  verb_manifold_family.cpp verb_compress.cpp verb_recolour.cpp contact_sheet.cpp graph_picture.cpp verb_subspace.cpp demo_subspace.cpp)
+  verb_manifold_family.cpp verb_compress.cpp verb_recolour.cpp contact_sheet.cpp graph_picture.cpp verb_subspace.cpp)
 target_link_libraries(appear PRIVATE appear::oiio appear::files appear::balance appear::subspace appear::manifold appear::color appear::image appear::util
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO
   appear::build_flags)
 if(APPEAR_WITH_OCIO)
-  target_sources(appear PRIVATE verb_ocio.cpp demo_ocio.cpp verb_wb.cpp demo_balance.cpp)
+  target_sources(appear PRIVATE verb_ocio.cpp verb_wb.cpp)
   target_link_libraries(appear PRIVATE appear::ocio PkgConfig::OCIO)
   target_compile_definitions(appear PRIVATE APPEAR_HAVE_OCIO=1)
 endif()

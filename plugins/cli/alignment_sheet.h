@@ -1,7 +1,7 @@
 #pragma once
 
-// The alignment contact sheet of a class (like the thesis's Fig. 6.12), shared by
-// `appear subspace build --sheet` and the demo: per image, the input, the reference in its shape
+// The alignment contact sheet of a class (like the thesis's Fig. 6.12), used by
+// `appear subspace build --sheet`: per image, the input, the reference in its shape
 // (forward), and the input in the reference's shape (backward) over a strip coloured by SSIM
 // (dark: close to the reference). Layout only: the warps are core's.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// The alignment graph of a class as a picture (`appear subspace inspect`, the demo): the
+// The alignment graph of a class as a picture (`appear subspace inspect`): the
 // shortest-path tree from the reference (top row) down, one row per hop, each image a thumbnail
 // framed in its SSIM colour (as on the alignment sheet: dark is close to the reference; images
 // left out are faded) and joined to the image it was aligned to by a line, thicker for a closer

@@ -27,7 +27,6 @@ int main(int argc, char** argv) {
         "  appear diff before.png after.png -o delta.exr --json\n"
         "  appear manifold build fruit/ --class fruit --dim 1 -o fruit.cmf\n"
         "  appear ocio bake fruit.cmf --strength 0.7 --out-dir looks/\n"
-        "  appear demo --out report/\n"
         "Exit codes: 0 ok, 1 failure (bad input, unwritable output), 2 usage error, 3 internal\n"
         "error (a bug in appear).");
     ExitCode exit;
@@ -42,7 +41,13 @@ int main(int argc, char** argv) {
     addOcioVerb(app, exit);
     addWbVerb(app, exit);
 #endif
-    addDemoVerb(app, exit);
+    // The report left the shipped command: say where it went instead of "unexpected argument".
+    app.add_subcommand("demo")->group("")->allow_extras()->callback([&exit] {
+        std::fprintf(stderr,
+                     "appear demo: the report is no longer part of appear: run scripts/report in "
+                     "the source tree (scripts/demo sets up, builds and runs it)\n");
+        exit.value = 2;
+    });
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -22,6 +22,7 @@
 
 #include "batch.h"
 #include "class_mask.h"
+#include "input_list.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -101,29 +102,17 @@ int runWb(const WbOptions& o) {
 struct EvalOptions {
     std::string spectra, label = "skin", background = "sur_nickerson.mat",
                          illuminants = "spd_houser.mat", camera = "T_DCS200.mat",
-                         canonical = "spd_D65.mat", csv;
-    int scenes = 200, dim = 1, threads = 0;
+                         canonical = "spd_D65.mat", csv, photos;
+    int scenes = 200, dim = 1, threads = 0, castsPerPhoto = 4;
     double priorWeight = IlluminantPrior::kDefaultWeight;
     uint64_t seed = 1;
     bool json = false;
 };
 
-int runEvaluate(const EvalOptions& o) {
-    auto read = [&](const std::string& name) {
-        return files::readSpectralMat((fs::path(o.spectra) / name).string());
-    };
-    const SpectralSet all = read("sur_vrhel.mat");
-    const SpectralSet cls = spectraLabelled(all, o.label);
-    if (cls.spectra.size() < 2)
-        throw InputError("sur_vrhel.mat: fewer than two spectra labelled '" + o.label + "'");
-    EvaluationParams ep;
-    ep.scenes = o.scenes;
-    ep.seed = o.seed;
-    ep.reduction.dim = o.dim;
-    ep.priorWeight = o.priorWeight;
-    Timer timer;
-    const Evaluation ev = evaluateWhiteBalance(cls, read(o.background), read(o.illuminants),
-                                               read(o.canonical), read(o.camera), ep, o.threads);
+// The evaluation's table: CSV (--csv), JSON on stdout (--json, `header` plus the methods) or
+// text under `title`.
+int reportEvaluation(const Evaluation& ev, const EvalOptions& o, nlohmann::json header,
+                     const std::string& title) {
     std::string csv = "method,mean,median,trimean,best25,worst25,max\n";
     nlohmann::json methods = nlohmann::json::array();
     for (const MethodErrors& m : ev.methods) {
@@ -140,22 +129,11 @@ int runEvaluate(const EvalOptions& o) {
     }
     if (!o.csv.empty()) files::writeFileAtomic(o.csv, csv);
     if (o.json) {
-        fmt::print("{}\n", nlohmann::json{{"class", o.label},
-                                          {"train", ev.trainReflectances},
-                                          {"test", ev.testReflectances},
-                                          {"illuminants", ev.illuminants},
-                                          {"scenes", ev.scenes},
-                                          {"methods", methods},
-                                          {"seconds", timer.seconds()}}
-                               .dump(2));
+        header["methods"] = methods;
+        fmt::print("{}\n", header.dump(2));
         return 0;
     }
-    fmt::print(
-        "white balance on spectral ground truth: '{}' ({} train / {} test reflectances), {} scenes "
-        "under {} "
-        "measured illuminants, angular error in degrees ({:.1f} s)\n",
-        o.label, ev.trainReflectances, ev.testReflectances, ev.scenes, ev.illuminants,
-        timer.seconds());
+    fmt::print("{}\n", title);
     fmt::print("  {:<22} {:>7} {:>7} {:>7} {:>7} {:>8} {:>7}\n", "method", "mean", "median",
                "trimean", "best25", "worst25", "max");
     for (const MethodErrors& m : ev.methods)
@@ -163,6 +141,82 @@ int runEvaluate(const EvalOptions& o) {
                    m.stats.mean, m.stats.median, m.stats.trimean, m.stats.best25, m.stats.worst25,
                    m.stats.max);
     return 0;
+}
+
+SpectralSet readSpectra(const EvalOptions& o, const std::string& name) {
+    return files::readSpectralMat((fs::path(o.spectra) / name).string());
+}
+
+int runSpectralEvaluation(const EvalOptions& o) {
+    const SpectralSet cls = spectraLabelled(readSpectra(o, "sur_vrhel.mat"), o.label);
+    if (cls.spectra.size() < 2)
+        throw InputError("sur_vrhel.mat: fewer than two spectra labelled '" + o.label + "'");
+    EvaluationParams ep;
+    ep.scenes = o.scenes;
+    ep.seed = o.seed;
+    ep.reduction.dim = o.dim;
+    ep.priorWeight = o.priorWeight;
+    Timer timer;
+    const Evaluation ev =
+        evaluateWhiteBalance(cls, readSpectra(o, o.background), readSpectra(o, o.illuminants),
+                             readSpectra(o, o.canonical), readSpectra(o, o.camera), ep, o.threads);
+    return reportEvaluation(
+        ev, o,
+        {{"class", o.label},
+         {"train", ev.trainReflectances},
+         {"test", ev.testReflectances},
+         {"illuminants", ev.illuminants},
+         {"scenes", ev.scenes},
+         {"seconds", timer.seconds()}},
+        fmt::format("white balance on spectral ground truth: '{}' ({} train / {} test "
+                    "reflectances), {} scenes under {} measured illuminants, angular error in "
+                    "degrees ({:.1f} s)",
+                    o.label, ev.trainReflectances, ev.testReflectances, ev.scenes, ev.illuminants,
+                    timer.seconds()));
+}
+
+int runPhotoEvaluation(const EvalOptions& o) {
+    const std::vector<std::string> files = expandInputs({o.photos});
+    std::vector<Image> photos;
+    for (const std::string& f : files) {
+        oiio::LoadedImage img = oiio::readImage(f);
+        if (!img.hasAlpha)
+            throw InputError(f + ": no alpha channel (the class mask of a class photograph)");
+        photos.push_back(std::move(img.image));
+    }
+    ClassPhotoEvaluationParams p;
+    p.photos.castsPerPhoto = o.castsPerPhoto;
+    p.photos.seed = o.seed;
+    p.reduction.dim = o.dim;
+    p.priorWeight = o.priorWeight;
+    Timer timer;
+    const ClassPhotoEvaluation r =
+        evaluateOnClassPhotographs({photos.begin(), photos.end()}, readSpectra(o, o.illuminants),
+                                   readSpectra(o, o.camera), p, o.threads);
+    nlohmann::json train = nlohmann::json::array(), test = nlohmann::json::array(),
+                   casts = nlohmann::json::array();
+    for (size_t i : r.train) train.push_back(files[i]);
+    for (size_t i : r.test) test.push_back(files[i]);
+    for (const Rgb& c : r.casts) casts.push_back({c.r, c.g, c.b});
+    const Evaluation& ev = r.evaluation;
+    return reportEvaluation(
+        ev, o,
+        {{"photos", o.photos},
+         {"train", train},
+         {"test", test},
+         {"casts_per_photo", o.castsPerPhoto},
+         {"casts", casts},
+         {"scenes", ev.scenes},
+         {"seconds", timer.seconds()}},
+        fmt::format("white balance on class photographs with known casts: {} ({} train the "
+                    "manifold, {} tested under {} casts each from {} illuminants through {}), "
+                    "angular error in degrees ({:.1f} s)",
+                    o.photos, r.train.size(), r.test.size(), o.castsPerPhoto, ev.illuminants,
+                    o.camera, timer.seconds()));
+}
+
+int runEvaluate(const EvalOptions& o) {
+    return o.photos.empty() ? runSpectralEvaluation(o) : runPhotoEvaluation(o);
 }
 
 }  // namespace
@@ -221,7 +275,9 @@ void addWbVerb(CLI::App& app, ExitCode& exit) {
 
     auto e = std::make_shared<EvalOptions>();
     auto* ev = cmd->add_subcommand(
-        "evaluate", "Angular error of every method on spectral ground truth (psychtoolbox data)");
+        "evaluate",
+        "Angular error of every method on spectral ground truth (psychtoolbox data) or on class "
+        "photographs with known casts");
     ev->add_option("--spectra", e->spectra,
                    "Folder of the psychtoolbox .mat files (sur_vrhel, spd_houser, T_DCS200...)")
         ->required()
@@ -247,10 +303,22 @@ void addWbVerb(CLI::App& app, ExitCode& exit) {
                    "'on-manifold + prior'; 0: no such row")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
+    ev->add_option("--photos", e->photos,
+                   "Evaluate on class photographs with alpha instead (a folder or @list): the "
+                   "even-numbered train the class manifold, the odd-numbered are cast by the "
+                   "--illuminants as the --camera sees them and balanced again");
+    ev->add_option("--casts", e->castsPerPhoto, "--photos: casts per tested photograph")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
     ev->add_option("--csv", e->csv, "Write the table as CSV");
     ev->add_option("--threads", e->threads, "Threads (0 = all cores)")
         ->check(CLI::NonNegativeNumber);
     ev->add_flag("--json", e->json, "Print a JSON report");
+    ev->footer(
+        "Examples:\n  appear wb evaluate --spectra SPECTRA --label skin --scenes 200 --json\n"
+        "  appear wb evaluate --spectra SPECTRA --photos fruit/ --casts 4 --csv fruit-wb.csv\n"
+        "SPECTRA: psychtoolbox's PsychColorimetricMatFiles folder (scripts/fetch-samples puts it "
+        "under ~/.cache/appear/samples).");
     ev->callback([e, &exit] { exit.value = runEvaluate(*e); });
 }
 

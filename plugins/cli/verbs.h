@@ -14,7 +14,6 @@ struct ExitCode {
 void addVersionVerb(CLI::App& app, ExitCode& exit);
 void addColorVerb(CLI::App& app, ExitCode& exit);
 void addDiffVerb(CLI::App& app, ExitCode& exit);
-void addDemoVerb(CLI::App& app, ExitCode& exit);
 void addManifoldVerb(CLI::App& app, ExitCode& exit);
 void addCompressVerbs(CLI::App& app, ExitCode& exit);  // compress, decompress
 void addRecolourVerbs(CLI::App& app, ExitCode& exit);  // suggest, stylize

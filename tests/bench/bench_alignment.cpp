@@ -9,12 +9,12 @@
 
 #include <appear/color/convert_image.h>
 
-#include <appear/subspace/alignment_ground_truth.h>
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/edit.h>
 #include <appear/subspace/instance.h>
 #include <appear/subspace/pairwise_alignment.h>
 #include <appear/subspace/transfer.h>
+#include "fixtures/alignment_ground_truth.h"
 
 #include "bench_images.h"
 

@@ -2,8 +2,8 @@
 
 #include <appear/manifold/acquire.h>
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
 #include <appear/util/rng.h>
+#include "fixtures/synthetic.h"
 
 #include "bench_images.h"
 

@@ -23,11 +23,11 @@
 #include <fstream>
 
 #include <appear/files/subspace_file.h>
-#include <appear/subspace/alignment_ground_truth.h>
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/query_alignment.h>
 #include <appear/subspace/subspace.h>
 #include <appear/util/timer.h>
+#include "fixtures/alignment_ground_truth.h"
 
 #include "bench_images.h"
 #include "sweep.h"

@@ -13,9 +13,9 @@
 #include <appear/manifold/projection.h>
 #include <appear/manifold/quality.h>
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
 #include <appear/util/parallel.h>
 #include <appear/util/rng.h>
+#include "fixtures/synthetic.h"
 
 #include "bench_images.h"
 #include "sweep.h"

@@ -6,7 +6,8 @@ find_program(IINFO iinfo REQUIRED)
 find_program(IDIFF idiff REQUIRED)
 
 set(_env "APPEAR=$<TARGET_FILE:appear>" "APPEAR_SAMPLES=${APPEAR_SAMPLES_DIR}"
-         "APPEAR_SOURCE=${PROJECT_SOURCE_DIR}" "APPEAR_OIIO_PLUGINS=$<TARGET_FILE_DIR:cmf_imageio>")
+         "APPEAR_SOURCE=${PROJECT_SOURCE_DIR}" "APPEAR_BUILD=${CMAKE_BINARY_DIR}"
+         "APPEAR_OIIO_PLUGINS=$<TARGET_FILE_DIR:cmf_imageio>")
 file(GLOB _scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh)
 foreach(_script ${_scripts})
   get_filename_component(_name ${_script} NAME_WE)
@@ -14,10 +15,13 @@ foreach(_script ${_scripts})
   set_tests_properties(integration.${_name} PROPERTIES LABELS integration
     ENVIRONMENT "${_env}" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
+# The report runs every verb on the samples: its quick mode takes ~1.5 min on an idle 2-core
+# machine, so a loaded one has room.
+set_tests_properties(integration.report_test PROPERTIES TIMEOUT 900)
 
 add_executable(appear_integration_oiio oiio_io_test.cpp oiio_wb_test.cpp oiio_filters_test.cpp oiio_subspace_test.cpp)
 target_include_directories(appear_integration_oiio PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/support)
-target_link_libraries(appear_integration_oiio PRIVATE appear::oiio appear::manifold appear::subspace appear::color
+target_link_libraries(appear_integration_oiio PRIVATE appear::oiio appear::fixtures appear::manifold appear::subspace appear::color
   OpenImageIO::OpenImageIO GTest::gtest GTest::gtest_main appear::build_flags)
 gtest_discover_tests(appear_integration_oiio TEST_PREFIX "integration.oiio."
   PROPERTIES LABELS integration ENVIRONMENT "APPEAR_SAMPLES=${APPEAR_SAMPLES_DIR}"

@@ -78,8 +78,6 @@ run 1 "$APPEAR" diff "$T/a.jpg" "$T/a.jpg" -o "$out/m.unknownext"
 stderr_has "$out/m.unknownext"; check_clean
 run 1 "$APPEAR" diff "$T/a.jpg" "$apple" -o "$T/a.jpg"
 stderr_has "refusing to overwrite an input"; check_clean
-run 1 "$APPEAR" demo --out "$T/a.jpg/report"
-stderr_has "$T/a.jpg/report"; check_clean
 pass "unwritable outputs and input protection"
 
 # A full disk: a 64 KiB tmpfs, which a 512x512 float map cannot fit.
@@ -96,7 +94,5 @@ for ext in exr png tif; do
   [[ $ext == tif ]] || stderr_has "No space left on device"
   [[ -z "$(ls -A "$T/full")" ]] || fail "disk-full write left $(ls -A "$T/full")"
 done
-run 1 "$APPEAR" demo --out "$T/full/report" --thumbs 3
-[[ ! -e "$T/full/report/index.html" ]] || fail "a failed demo must not leave an index.html"
 no_temporaries "$T/full"
 pass "disk full: clear message, no partial file"

@@ -2,13 +2,19 @@
 source "$(dirname "$0")/lib.sh"
 
 run 0 "$APPEAR" --help
-stdout_has "demo"
 stdout_has "Exit codes"
-for verb in version color diff demo; do
+grep -q "demo" "$T/out" && fail "appear --help still lists the demo"
+for verb in version color diff manifold compress decompress suggest stylize subspace ocio wb; do
   run 0 "$APPEAR" $verb --help
   stdout_has "Example"
 done
 pass "help for every verb, with examples"
+
+# The report left the shipped command: the old verb says where it went.
+run 2 "$APPEAR" demo --out "$T/r"
+stderr_has "scripts/report"
+[[ ! -e "$T/r" ]] || fail "appear demo wrote $T/r"
+pass "appear demo points to scripts/report"
 
 # The overview promises only what the binary does: the 3D capabilities add their words when
 # their verbs exist.

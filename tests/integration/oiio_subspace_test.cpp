@@ -9,8 +9,8 @@
 
 #include <OpenImageIO/imagebufalgo.h>
 
-#include <appear/subspace/alignment_ground_truth.h>
 #include <appear/subspace/canvas.h>
+#include "fixtures/alignment_ground_truth.h"
 
 #include "textured_lab.h"
 

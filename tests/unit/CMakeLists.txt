@@ -2,7 +2,7 @@
 function(appear_unit_test component)
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/*.cpp)
   add_executable(appear_unit_${component} ${_sources})
-  target_link_libraries(appear_unit_${component} PRIVATE appear::${component}
+  target_link_libraries(appear_unit_${component} PRIVATE appear::${component} appear::fixtures
     GTest::gtest GTest::gtest_main appear::build_flags ${ARGN})
   target_include_directories(appear_unit_${component} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   gtest_discover_tests(appear_unit_${component}

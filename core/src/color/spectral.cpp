@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <regex>
 
 #include <appear/color/adaptation.h>
 #include <appear/color/xyz.h>
@@ -77,6 +78,39 @@ SpectralSet spectraLabelled(const SpectralSet& all, const std::string& needle) {
     for (size_t i = 0; i < all.spectra.size(); ++i)
         if (i < all.labels.size() && lower(all.labels[i]).find(n) != std::string::npos)
             out.spectra.push_back(all.spectra[i]), out.labels.push_back(all.labels[i]);
+    return out;
+}
+
+SpectralSet spectraMatching(const SpectralSet& all, const std::string& pattern) {
+    if (pattern.empty()) return all;
+    std::regex want;
+    try {
+        want = std::regex(pattern, std::regex::icase | std::regex::ECMAScript);
+    } catch (const std::regex_error& e) {
+        throw InputError("label pattern '" + pattern + "': not a regular expression (" + e.what() +
+                         ")");
+    }
+    SpectralSet out;
+    out.start = all.start, out.step = all.step, out.count = all.count;
+    for (size_t i = 0; i < all.spectra.size(); ++i)
+        if (i < all.labels.size() && std::regex_search(all.labels[i], want))
+            out.spectra.push_back(all.spectra[i]), out.labels.push_back(all.labels[i]);
+    return out;
+}
+
+std::vector<Rgb> renderReflectances(const SpectralSet& reflectances, const SpectralSet& illuminant,
+                                    size_t illuminantIndex, const SpectralSet& sensitivities,
+                                    bool cieObserver) {
+    if (illuminantIndex >= illuminant.spectra.size())
+        throw InputError("the illuminant file has " + std::to_string(illuminant.spectra.size()) +
+                         " spectra, column " + std::to_string(illuminantIndex) + " asked");
+    std::vector<Rgb> out;
+    out.reserve(reflectances.spectra.size());
+    for (size_t i = 0; i < reflectances.spectra.size(); ++i)
+        out.push_back(cieObserver ? reflectanceToLinearRgb(reflectances, i, illuminant,
+                                                           illuminantIndex, sensitivities)
+                                  : renderReflectance(reflectances, i, illuminant, illuminantIndex,
+                                                      sensitivities));
     return out;
 }
 

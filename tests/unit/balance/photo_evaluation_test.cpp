@@ -1,5 +1,8 @@
 #include <appear/balance/evaluation.h>
 
+#include <cmath>
+#include <functional>
+
 #include <gtest/gtest.h>
 
 #include <appear/util/error.h>
@@ -53,6 +56,59 @@ TEST(PhotoEvaluation, OnClassPhotographsTheManifoldBeatsGreyWorldAndEveryMethodI
     EXPECT_EQ(again.methods[0].errors, ev.methods[0].errors);
     EXPECT_THROW(evaluateOnPhotographs({photos[0]}, masks, m, casts, p), InputError);
     EXPECT_THROW(evaluateOnPhotographs({photos[0]}, {masks[0]}, m, {{0, 1, 1}}, p), InputError);
+}
+
+// Spectra on 380..780 nm in 10 nm steps: a camera of three overlapping bumps and illuminants
+// from warm to cool, so the camera's whites are known to differ.
+SpectralSet spectra(const std::vector<std::function<double(double)>>& curves) {
+    SpectralSet s;
+    s.start = 380, s.step = 10, s.count = 41;
+    for (const auto& f : curves) {
+        s.spectra.emplace_back();
+        for (int i = 0; i < s.count; ++i) s.spectra.back().push_back(f(s.start + s.step * i));
+    }
+    return s;
+}
+
+TEST(ClassPhotoEvaluation, EvenPhotographsTrainOddOnesAreTestedUnderTheCamerasWhites) {
+    auto bump = [](double centre) {
+        return [centre](double nm) { return std::exp(-0.5 * std::pow((nm - centre) / 40, 2)); };
+    };
+    const SpectralSet camera = spectra({bump(600), bump(540), bump(450)});
+    const SpectralSet lights =
+        spectra({[](double nm) { return 0.3 + (nm - 380) / 400; }, [](double) { return 1.0; },
+                 [](double nm) { return 1.3 - (nm - 380) / 400; }});
+    std::vector<Image> photos;
+    for (int k = 0; k < 4; ++k) {
+        Image img(24, 20, 4, 0.0f);  // transparent around an opaque class object
+        for (int y = 4; y < 16; ++y)
+            for (int x = 4; x < 20; ++x) {
+                const Rgb c = test::warmRampColour(0.2 + 0.15 * k + 0.02 * x, 0.4 + 0.03 * y);
+                img.at(x, y, 0) = float(c.r), img.at(x, y, 1) = float(c.g),
+                             img.at(x, y, 2) = float(c.b), img.at(x, y, 3) = 1;
+            }
+        photos.push_back(img);
+    }
+    ClassPhotoEvaluationParams p;
+    p.photos.castsPerPhoto = 2;
+    const std::vector<ConstImageView> views(photos.begin(), photos.end());
+    const ClassPhotoEvaluation r = evaluateOnClassPhotographs(views, lights, camera, p, 2);
+    EXPECT_EQ(r.train, (std::vector<size_t>{0, 2}));
+    EXPECT_EQ(r.test, (std::vector<size_t>{1, 3}));
+    ASSERT_EQ(r.casts.size(), 3u);
+    EXPECT_GT(r.casts[0].r / r.casts[0].b, r.casts[2].r / r.casts[2].b) << "warm to cool";
+    EXPECT_EQ(r.evaluation.scenes, 4);  // 2 tested photographs x 2 casts
+    EXPECT_EQ(r.evaluation.methods.back().method, "on-manifold + prior");
+    for (const MethodErrors& e : r.evaluation.methods)
+        for (double x : e.errors) EXPECT_TRUE(std::isfinite(x) && x >= 0) << e.method;
+    // Without a prior, no such row; with one photograph, or one without alpha, refused.
+    p.priorWeight = 0;
+    EXPECT_EQ(
+        evaluateOnClassPhotographs(views, lights, camera, p, 1).evaluation.methods.back().method,
+        "on-manifold");
+    EXPECT_THROW(evaluateOnClassPhotographs({views[0]}, lights, camera, p), InputError);
+    const Image rgb(24, 20, 3, 0.5f);
+    EXPECT_THROW(evaluateOnClassPhotographs({views[0], rgb}, lights, camera, p), InputError);
 }
 
 }  // namespace

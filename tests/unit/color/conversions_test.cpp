@@ -1,6 +1,10 @@
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
+
+#include "measured_property.h"
 
 #include <appear/color/lab.h>
 #include <appear/color/srgb.h>
@@ -61,14 +65,19 @@ TEST(Conversions, LChRoundTripAndHueRange) {
     EXPECT_EQ(labToLch({50, 0, 0}).h, 0.0);
 }
 
-// Relative-or-absolute closeness: |a - b| <= tol * max(1, |b|).
-void expectClose(double a, double b, double tol, const char* what, double input) {
-    EXPECT_LE(std::fabs(a - b), tol * std::max(1.0, std::fabs(b))) << what << " at " << input;
+// Relative-or-absolute closeness: |a - b| <= tol * max(1, |b|); the largest relative error seen
+// is kept in `worst` (the report shows it).
+void expectClose(double a, double b, double tol, const char* what, double input,
+                 double* worst = nullptr) {
+    const double relative = std::fabs(a - b) / std::max(1.0, std::fabs(b));
+    EXPECT_LE(relative, tol) << what << " at " << input;
+    if (worst) *worst = std::max(*worst, relative);
 }
 
 TEST(Conversions, RoundTripsToOneInAMillionOverADenseGridIncludingOutOfGamutAndHdr) {
     // A dense grid over [-0.5, 16] per channel: negative (out of gamut) and HDR values included.
     int tested = 0;
+    double worst = 0;
     for (double r = -0.5; r <= 16.0; r += 0.37)
         for (double g = -0.5; g <= 16.0; g += 0.41)
             for (double b = -0.5; b <= 16.0; b += 0.43) {
@@ -89,7 +98,7 @@ TEST(Conversions, RoundTripsToOneInAMillionOverADenseGridIncludingOutOfGamutAndH
                                     {labFromSrgb.r, r},
                                     {labFromSrgb.g, g},
                                     {labFromSrgb.b, b}}) {
-                    expectClose(x, y, 1e-6, "round trip", r);
+                    expectClose(x, y, 1e-6, "round trip", r, &worst);
                 }
                 ++tested;
             }
@@ -99,10 +108,12 @@ TEST(Conversions, RoundTripsToOneInAMillionOverADenseGridIncludingOutOfGamutAndH
         for (double a = -200; a <= 200; a += 7.3)
             for (double b = -200; b <= 200; b += 7.9) {
                 const Lab back = linearRgbToLab(labToLinearRgb({L, a, b}));
-                expectClose(back.L, L, 1e-6, "Lab L", L);
-                expectClose(back.a, a, 1e-6, "Lab a", a);
-                expectClose(back.b, b, 1e-6, "Lab b", b);
+                expectClose(back.L, L, 1e-6, "Lab L", L, &worst);
+                expectClose(back.a, a, 1e-6, "Lab a", a, &worst);
+                expectClose(back.b, b, 1e-6, "Lab b", b, &worst);
             }
+    RecordProperty("rgb_colours", tested);
+    recordMeasured("max_rel_error", worst);
 }
 
 TEST(Conversions, NearTheBreakPointsTheRoundTripIsContinuous) {

@@ -3,26 +3,35 @@
 #include <appear/color/delta_e_fast.h>
 #include <appear/util/rng.h>
 
-#include <appear/color/reference_data.h>
+#include "fixtures/reference_data.h"
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "measured_property.h"
 
 namespace appear {
 namespace {
 
 TEST(DeltaE2000, MatchesSharmaWuDalalTableToTheFourPublishedDecimals) {
     int pair = 1;
+    double maxError = 0;
     for (const Ciede2000TestPair& p : sharma2005TestPairs()) {
         // The table is rounded to 4 decimals, so a correct formula is within 5e-5 (< 1e-4).
         EXPECT_NEAR(deltaE2000(p.a, p.b), p.deltaE, 1e-4) << "pair " << pair;
         EXPECT_NEAR(deltaE2000(p.b, p.a), p.deltaE, 1e-4) << "pair " << pair << " swapped";
+        maxError = std::max({maxError, std::fabs(deltaE2000(p.a, p.b) - p.deltaE),
+                             std::fabs(deltaE2000(p.b, p.a) - p.deltaE)});
         ++pair;
     }
     EXPECT_EQ(pair, 35);
+    // What the report (scripts/report) shows from this test's JSON output.
+    RecordProperty("pairs", pair - 1);
+    recordMeasured("max_error", maxError);
 }
 
 TEST(DeltaE2000, IdenticalColoursGiveZeroAndBlackWhiteIsOneHundred) {

@@ -5,9 +5,9 @@
 
 #include <appear/files/cmf_format.h>
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
 #include <appear/util/error.h>
 #include <appear/util/rng.h>
+#include "fixtures/synthetic.h"
 
 namespace appear {
 namespace {

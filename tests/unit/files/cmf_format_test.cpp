@@ -7,9 +7,9 @@
 
 #include <appear/files/histogram_file.h>
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
 #include <appear/util/error.h>
 #include <appear/util/rng.h>
+#include "fixtures/synthetic.h"
 
 namespace appear {
 namespace {

@@ -9,8 +9,8 @@
 #include <appear/manifold/projection.h>
 #include <appear/manifold/quality.h>
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
 #include <appear/util/statistics.h>
+#include "fixtures/synthetic.h"
 
 namespace appear {
 namespace {

@@ -8,8 +8,8 @@
 
 #include <appear/color/lab.h>
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
 #include <appear/util/rng.h>
+#include "fixtures/synthetic.h"
 
 namespace appear {
 namespace {

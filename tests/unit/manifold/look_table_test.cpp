@@ -11,8 +11,8 @@
 #include "synthetic_manifold.h"
 
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
 #include <appear/util/rng.h>
+#include "fixtures/synthetic.h"
 
 namespace appear {
 namespace {

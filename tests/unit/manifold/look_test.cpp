@@ -10,9 +10,9 @@
 #include <appear/color/delta_e.h>
 #include <appear/color/lab.h>
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
 #include <appear/util/error.h>
 #include <appear/util/rng.h>
+#include "fixtures/synthetic.h"
 
 namespace appear {
 namespace {

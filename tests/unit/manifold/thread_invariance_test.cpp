@@ -8,7 +8,7 @@
 
 #include <appear/manifold/look_table.h>
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
+#include "fixtures/synthetic.h"
 
 namespace appear {
 namespace {

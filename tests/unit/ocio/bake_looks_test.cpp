@@ -12,8 +12,8 @@
 #include "synthetic_manifold.h"
 
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
 #include <appear/ocio/Config.h>
+#include "fixtures/synthetic.h"
 
 namespace appear::ocio {
 namespace {

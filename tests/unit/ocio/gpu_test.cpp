@@ -7,9 +7,9 @@
 #include "synthetic_manifold.h"
 
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
 #include <appear/ocio/Bake.h>
 #include <appear/util/rng.h>
+#include "fixtures/synthetic.h"
 
 namespace appear::ocio {
 namespace {

@@ -12,10 +12,10 @@
 #include <appear/color/delta_e.h>
 #include <appear/color/lab.h>
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
 #include <appear/ocio/Bake.h>
 #include <appear/ocio/Config.h>
 #include <appear/util/rng.h>
+#include "fixtures/synthetic.h"
 
 namespace appear::ocio {
 namespace {

@@ -3,10 +3,10 @@
 #include <cmath>
 
 #include <appear/color/convert_image.h>
-#include <appear/subspace/alignment_ground_truth.h>
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/collection_alignment.h>
 #include <appear/util/error.h>
+#include "fixtures/alignment_ground_truth.h"
 
 #include "textured_lab.h"
 

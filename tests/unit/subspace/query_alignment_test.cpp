@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include <appear/subspace/alignment_ground_truth.h>
 #include <appear/subspace/canvas.h>
 #include <appear/util/error.h>
+#include "fixtures/alignment_ground_truth.h"
 
 #include "textured_lab.h"
 

@@ -4,7 +4,7 @@
 // fixture several test files share.
 
 #include <appear/manifold/reduce.h>
-#include <appear/manifold/synthetic.h>
+#include "fixtures/synthetic.h"
 
 namespace appear::test {
 

@@ -71,4 +71,27 @@ Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
                                  const Manifold& manifold, const std::vector<Rgb>& casts,
                                  const PhotoEvaluationParams& params, int nthreads = 0);
 
+// Class photographs with known casts, end to end (`appear wb evaluate --photos`): of the
+// photographs (linear RGBA, taken as white-balanced, alpha the class mask), the even-numbered
+// (0, 2, ...) train the class manifold (a 16^3 CIELAB histogram of their class pixels reduced by
+// `reduction`), and the odd-numbered are cast by the illuminants as the camera sees them
+// (CameraRenderer's whites) and balanced again by every method; `priorWeight` > 0 adds the
+// camera's blackbody locus as the prior of the row "on-manifold + prior".
+struct ClassPhotoEvaluationParams {
+    PhotoEvaluationParams photos;
+    ReductionParams reduction;  // default: SOM 1D
+    double priorWeight = IlluminantPrior::kDefaultWeight;
+    int64_t samplesPerPhoto = 200000;
+};
+struct ClassPhotoEvaluation {
+    Evaluation evaluation;  // its manifold is the one trained on the even-numbered photographs
+    std::vector<size_t> train, test;  // indices into the photographs
+    std::vector<Rgb> casts;           // the camera's illuminant whites
+};
+ClassPhotoEvaluation evaluateOnClassPhotographs(const std::vector<ConstImageView>& rgbaPhotos,
+                                                const SpectralSet& illuminants,
+                                                const SpectralSet& camera,
+                                                const ClassPhotoEvaluationParams& params,
+                                                int nthreads = 0);
+
 }  // namespace appear

@@ -36,4 +36,17 @@ Rgb reflectanceToLinearRgb(const SpectralSet& reflectances, size_t index,
                            const SpectralSet& illuminant, size_t illuminantIndex,
                            const SpectralSet& cmfs);
 
+// The spectra whose label matches `pattern` (an ECMAScript regular expression, any case, found
+// anywhere in the label); all of them when the pattern is empty. Throws InputError naming a
+// malformed pattern.
+SpectralSet spectraMatching(const SpectralSet& all, const std::string& pattern);
+
+// Every reflectance of the set under illuminant `illuminantIndex`: through CIE matching
+// functions as linear Rec.709 (reflectanceToLinearRgb) when `cieObserver`, else as the camera
+// with these sensitivities sees it (renderReflectance). Throws InputError when the illuminant
+// set has no such spectrum.
+std::vector<Rgb> renderReflectances(const SpectralSet& reflectances, const SpectralSet& illuminant,
+                                    size_t illuminantIndex, const SpectralSet& sensitivities,
+                                    bool cieObserver);
+
 }  // namespace appear

@@ -1,0 +1,84 @@
+#pragma once
+
+// Acquisition of a class's colours from a collection (thesis §7.2.1), the pipeline behind
+// `appear manifold histogram | build | family` and the OIIO acquisition call: per input the
+// mask (alpha, background removal or none; only the upper half for an environment map's sky),
+// the exposure of HDR images, and k seeded samples into a histogram. Inputs are read and sampled
+// a few at a time in parallel and added in input order, so the histogram does not depend on the
+// thread count, and memory stays at a few lattices whatever the collection's size.
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <appear/color/types.h>
+#include <appear/image/image.h>
+#include <appear/manifold/acquire.h>
+#include <appear/manifold/histogram.h>
+#include <appear/util/progress.h>
+
+namespace appear {
+
+// Which pixels of an image count. Auto: its alpha if it has one, else background removal.
+enum class MaskChoice { Auto, Alpha, Background, None };
+MaskChoice parseMaskChoice(const std::string& text);  // auto | alpha | background | none
+const char* toString(MaskChoice m);
+
+struct AcquisitionParams {
+    SourceSpace space = SourceSpace::Lab;
+    int bins = 16;
+    int64_t samples = 4000000;  // k over the whole collection (the thesis: millions)
+    uint64_t seed = 1;
+    MaskChoice mask = MaskChoice::Auto;
+    BackgroundParams background;
+    bool topHalfOnly = false;   // the sky of an equirectangular environment map
+    bool autoExposure = true;   // float (HDR) images scaled so their 99th percentile is 1
+
+    void validate() const;
+    // The settings as stored with a histogram, so shards made alike can be told apart.
+    std::string toString(size_t collectionSize) const;
+};
+
+// One input as its reader delivers it: an image, or a list of colours (a CSV file, rendered
+// reflectances), which counts as one input of the collection like an image.
+struct AcquisitionInput {
+    Image image;  // linear RGB(A); empty for a colour list
+    bool hasAlpha = false;
+    bool floatStorage = false;  // half/float files: HDR, exposed when autoExposure
+    std::vector<Rgb> colours;   // linear Rec.709, for a colour list
+    std::vector<double> weights;
+    std::string kind = "image";  // "image", "colour list", "spectra": for reports
+    std::string name;            // e.g. its path: messages about it start with it
+};
+
+// What one input contributed.
+struct InputAcquired {
+    std::string kind;
+    MaskChoice mask = MaskChoice::None;  // the mask used (images)
+    ImageSamples samples;
+    double exposureScale = 1.0;
+};
+
+struct Acquisition {
+    Histogram3 histogram;
+    std::vector<InputAcquired> inputs;  // in the order of the indices given
+};
+
+// Reads input `index` of the collection; throws InputError naming it when it cannot.
+using InputReader = std::function<AcquisitionInput(size_t index)>;
+// Sees each image's mask (1 = kept, row-major) as it is used, e.g. to save it; called from
+// worker threads, one input at a time each.
+using MaskObserver =
+    std::function<void(size_t index, const std::vector<uint8_t>& mask, int width, int height)>;
+
+// Samples the inputs `indices` of a collection of `collectionSize` (all of them, or one shard):
+// each gets samples / collectionSize samples seeded by (seed, index), so shards merged give the
+// whole run's histogram. The first failing input (in order) stops the run with its InputError.
+Acquisition acquireCollection(size_t collectionSize, const std::vector<size_t>& indices,
+                              const InputReader& read, const AcquisitionParams& params,
+                              int nthreads = 0, const ProgressCallback& progress = {},
+                              const MaskObserver& onMask = {});
+
+}  // namespace appear

@@ -1,0 +1,156 @@
+"""The manifold image filters (thesis §7.4.2): white balance by the on-manifold assumption
+against the classic methods, on spectral ground truth and on real photographs with known casts,
+with a before/after picture; compression in manifold coordinates; recolouring suggestions and
+stylization. Everything through `appear wb`, `wb evaluate`, `compress`, `suggest`, `stylize`."""
+
+import math
+import os
+
+from .page import bar_chart, csv_table, esc, figure, table, thumbs
+
+HIGHLIGHT = ("on-manifold", "on-manifold + prior", "grey-world (mask)")
+
+
+def stats_table(methods):
+    rows = [[esc(m["method"])] + [f"{m[k]:.2f}" for k in
+                                  ("mean", "median", "trimean", "best25", "worst25", "max")]
+            for m in methods]
+    bars = [(m["method"], m["median"]) for m in methods]
+    return (table(["method", "mean", "median", "tri-mean", "best 25%", "worst 25%", "max"], rows) +
+            "<p>Median angular error (degrees):</p>" + bar_chart(bars, "°", HIGHLIGHT) + "\n")
+
+
+def median_of(methods, name):
+    return next(m["median"] for m in methods if m["method"] == name)
+
+
+def angle_deg(a, b):
+    dot = sum(x * y for x, y in zip(a, b))
+    na, nb = math.sqrt(sum(x * x for x in a)), math.sqrt(sum(y * y for y in b))
+    return math.degrees(math.acos(max(-1.0, min(1.0, dot / (na * nb)))))
+
+
+def spectral(ctx, spectra):
+    html = ("<h3>White balance on spectral ground truth</h3>\n<p>Camera RGB = Σ reflectance × "
+            "illuminant × sensitivity, from psychtoolbox's measured spectra: Vrhel's reflectances "
+            "of the class (half train the class manifold under D65, half make the test scenes), "
+            "Nickerson's Munsell chips as backgrounds, Houser's 401 measured illuminants, the "
+            "Kodak DCS200's sensitivities (<code>appear wb evaluate</code>). Angular error of the "
+            "estimated illuminant, in degrees.</p>\n")
+    scenes = 20 if ctx.quick else 40
+    for label in ("skin",) if ctx.quick else ("skin", "leaf"):
+        ctx.progress(f"spectral ground truth: {label}")
+        e = ctx.appear("wb", "evaluate", "--spectra", spectra, "--label", label, "--scenes",
+                       scenes, "--csv", ctx.path(f"spectral-{label}.csv"))
+        ctx.numbers.setdefault("spectral", {})[label] = e["methods"]
+        om, gw = median_of(e["methods"], "on-manifold"), median_of(e["methods"],
+                                                                     "grey-world (mask)")
+        html += (f"<h4>{esc(label)} ({e['train']} train / {e['test']} test reflectances, "
+                 f"{e['scenes']} scenes)</h4>\n" + stats_table(e["methods"]) +
+                 f"<p>On the class pixels, the on-manifold median is {om / max(gw, 1e-9):.2f}× "
+                 f"grey world's ({om:.2f}° against {gw:.2f}°).</p>\n")
+    return html
+
+
+def photographs(ctx, spectra, fruit):
+    ctx.progress("photographs with known casts")
+    casts = 1 if ctx.quick else 4
+    e = ctx.appear("wb", "evaluate", "--spectra", spectra, "--photos", fruit, "--casts", casts,
+                   "--csv", ctx.path("photographs.csv"))
+    ctx.numbers["photographs"] = e["methods"]
+    html = ("<h3>White balance on real photographs with known casts</h3>\n"
+            f"<p><code>appear wb evaluate --photos</code>: {len(e['test'])} tuxpaint fruit "
+            f"photographs (the odd-numbered; the even-numbered {len(e['train'])} train the fruit "
+            f"SOM 1D manifold), each under {casts} casts drawn from Houser's illuminants seen by "
+            f"the DCS200, the alpha as class mask: {e['scenes']} estimates per method. "
+            "“+ prior” adds the DCS200's blackbody locus.</p>\n" + stats_table(e["methods"]))
+    return html, e
+
+
+def before_after(ctx, e, cmf):
+    """One tested photograph under one of the evaluation's casts, balanced by `appear wb`."""
+    photo = e["test"][len(e["test"]) // 2]
+    cast = e["casts"][len(e["casts"]) // 3]
+    luminance = 0.2126 * cast[0] + 0.7152 * cast[1] + 0.0722 * cast[2]
+    cast = [c / luminance for c in cast]
+    stem = os.path.splitext(os.path.basename(photo))[0]
+    original, cast_png = ctx.path("original.png"), ctx.path("cast.png")
+    ctx.tool("oiiotool", photo, "-o", original)
+    ctx.tool("oiiotool", photo, "--colorconvert", "sRGB", "linear", "--mulc",
+             ",".join(f"{c:.6f}" for c in cast) + ",1", "--colorconvert", "linear", "sRGB",
+             "-d", "uint8", "-o", cast_png)
+    shown, rows = [figure(ctx.rel(original), "original"),
+                   figure(ctx.rel(cast_png), "with the cast")], []
+    for name, args, caption in (
+            ("on_manifold", ["--class", cmf], "on-manifold"),
+            ("on_manifold_locus", ["--class", cmf, "--prior", "locus"], "on-manifold + locus"),
+            ("grey_world", ["--method", "grey-world"], "grey world")):
+        out = ctx.path(name + ".png")
+        r = ctx.appear("wb", cast_png, *args, "-o", out)["images"][0]
+        err = angle_deg(r["illuminant"], cast)
+        rows.append({"result": name, "error_deg": err, "confidence": r.get("confidence")})
+        shown.append(figure(ctx.rel(out), f"{caption}: {err:.1f}°"))
+    ctx.numbers["before_after"] = {"image": os.path.basename(photo), "cast": cast, "rows": rows}
+    return (f"<p>{esc(stem)} under the cast ({', '.join(f'{c:.2f}' for c in cast)}), balanced "
+            "by <code>appear wb</code> with the fruit manifold of the training photographs "
+            "(without a prior, with <code>--prior locus</code>, the Rec.709 light locus) and by "
+            "grey world; angular error of each estimate:</p>\n" + thumbs(shown))
+
+
+def compression(ctx, cmf, train_list, fruit):
+    photo = os.path.join(fruit, "mandarine.png")
+    if not os.path.exists(photo):
+        return ""
+    shown, records = [figure(ctx.rel(ctx.path("compress-original.png")), "original")], {}
+    ctx.tool("oiiotool", photo, "-o", ctx.path("compress-original.png"))
+    for name, extra, caption in (("trained", ["--train", "@" + train_list],
+                                  "codebooks trained on the class, t 4 bits"),
+                                 ("image", [], "the image's own ranges, t 4 bits")):
+        apc, png = ctx.path(f"compress-{name}.apc"), ctx.path(f"compress-{name}.png")
+        r = ctx.appear("compress", photo, "--class", cmf, *extra, "--t-bits", 4,
+                       "--residual-bits", 0, "-o", apc)["images"][0]
+        ctx.appear("decompress", apc, "-o", png)
+        records[name] = r["mean_de00"]
+        shown.append(figure(ctx.rel(png), f"{caption}: ΔE00 {r['mean_de00']:.2f}"))
+    ctx.numbers["compression_example"] = records
+    rd = csv_table(os.path.join(ctx.bench_dir, "compression_rd.csv"))
+    return ("<h3>Compression in manifold coordinates</h3>\n<p>Lightness kept; chroma as the "
+            "manifold position t and a residual across the curve, each quantised to a few bits "
+            "(<code>appear compress</code>). mandarine.png (not among the photographs the "
+            "manifold and the codebooks were trained on) at 4 chroma bits per pixel:</p>\n" +
+            thumbs(shown) + ("<p>Rate-distortion against uniform CIELAB and sRGB "
+                             "(<code>appear_sweep_compression</code>):</p>\n" + rd if rd else
+                             "<p>The rate-distortion curves appear here after "
+                             "<code>scripts/bench</code>.</p>\n"))
+
+
+def recolouring(ctx, cmf, fruit):
+    apple, lemon = os.path.join(fruit, "apple_red.png"), os.path.join(fruit, "lemon.png")
+    if not (os.path.exists(apple) and os.path.exists(lemon)):
+        return ""
+    suggestions, stylized = ctx.path("suggestions.png"), ctx.path("stylized.png")
+    s = ctx.appear("suggest", apple, "--class", cmf, "-n", 8, "--columns", 9, "-o", suggestions)
+    ctx.appear("stylize", lemon, "--class", cmf, "--segments", 3, "--variants", 3,
+               "-o", stylized)
+    ctx.numbers["suggestions"] = s["images"][0]
+    return ("<h3>Recolouring suggestions and stylization</h3>\n<p>The apple at 8 equally spaced "
+            "positions of the fruit manifold (<code>appear suggest</code>): one similarity of the "
+            "chroma plane moves its typical colour to the manifold colour shown under each tile; "
+            "lightness, shading and texture are the photograph's own. Below, <code>appear "
+            "stylize</code> on the lemon with 3 position bins as segments and seeds 1, 2, 3.</p>\n" +
+            figure(ctx.rel(suggestions), "", "wide") + figure(ctx.rel(stylized), "", "wide") + "\n")
+
+
+def run(ctx):
+    spectra = os.path.dirname(ctx.samples.need("sur_vrhel.mat"))
+    fruit = ctx.samples.need_folder("stamps/food/fruit/")
+    html = spectral(ctx, spectra)
+    text, e = photographs(ctx, spectra, fruit)
+    train_list = ctx.path("train.txt")
+    with open(train_list, "w") as f:
+        f.write("\n".join(e["train"]) + "\n")
+    cmf = ctx.path("fruit-train.cmf")
+    ctx.appear("manifold", "build", "@" + train_list, "--mask", "alpha", "--class", "fruit",
+               "-o", cmf)
+    return (html + text + before_after(ctx, e, cmf) + compression(ctx, cmf, train_list, fruit) +
+            recolouring(ctx, cmf, fruit))
