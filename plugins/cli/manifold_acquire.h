@@ -1,7 +1,8 @@
 #pragma once
 
-// Acquisition for `appear manifold histogram|build`: reads images, masks them and samples them
-// into a histogram (the science is core's acquire/histogram; this file only moves data).
+// The acquisition options of `appear manifold histogram | build | family`, and the call that
+// turns them into a histogram file (the pipeline is core's acquireCollection, fed by
+// oiio::acquireFiles; this file only maps options).
 
 #include <string>
 #include <vector>
@@ -15,8 +16,6 @@
 #include "input_list.h"
 
 namespace appear::cli {
-
-enum class MaskMode { Auto, Alpha, Background, None };
 
 struct AcquireOptions {
     std::vector<std::string> inputs;  // as given (files, folders, lists)

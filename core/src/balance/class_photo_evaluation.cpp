@@ -16,9 +16,10 @@ ClassPhotoEvaluation evaluateOnClassPhotographs(const std::vector<ConstImageView
                                                 const ClassPhotoEvaluationParams& params,
                                                 int nthreads) {
     if (rgbaPhotos.size() < 2)
-        throw InputError("photograph evaluation: need at least two photographs (one trains the "
-                         "class manifold, one is tested), got " +
-                         std::to_string(rgbaPhotos.size()));
+        throw InputError(
+            "photograph evaluation: need at least two photographs (one trains the "
+            "class manifold, one is tested), got " +
+            std::to_string(rgbaPhotos.size()));
     ClassPhotoEvaluation out;
     Histogram3 train(SourceSpace::Lab, 16);
     std::vector<ConstImageView> test;
@@ -37,8 +38,8 @@ ClassPhotoEvaluation evaluateOnClassPhotographs(const std::vector<ConstImageView
             testMasks.push_back(std::move(mask));
         }
     }
-    const Manifold manifold = reduce(compactColors(train, DensityParams{}), params.reduction,
-                                     nthreads);
+    const Manifold manifold =
+        reduce(compactColors(train, DensityParams{}), params.reduction, nthreads);
     // The camera's whites need reflectances only for CameraRenderer's table: one white suffices.
     SpectralSet white = illuminants;
     white.labels = {"white"};

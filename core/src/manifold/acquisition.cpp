@@ -59,8 +59,7 @@ InputAcquired sampleInput(Histogram3& h, AcquisitionInput& in, const Acquisition
         out.samples = addColourSamples(h, in.colours, in.weights, share);
         return out;
     }
-    if (p.autoExposure && in.floatStorage)
-        out.exposureScale = exposeToPercentile(in.image, 0.99);
+    if (p.autoExposure && in.floatStorage) out.exposureScale = exposeToPercentile(in.image, 0.99);
     out.mask = p.mask == MaskChoice::Auto
                    ? (in.hasAlpha ? MaskChoice::Alpha : MaskChoice::Background)
                    : p.mask;
@@ -84,8 +83,7 @@ Acquisition acquireCollection(size_t collectionSize, const std::vector<size_t>& 
                               const ProgressCallback& progress, const MaskObserver& onMask) {
     p.validate();
     if (collectionSize == 0) throw InputError("acquisition: no inputs");
-    for (size_t i : indices)
-        APPEAR_CHECK_LT(i, collectionSize);
+    for (size_t i : indices) APPEAR_CHECK_LT(i, collectionSize);
     // k over the collection: every input, in every shard, gets the same share.
     const int64_t share = std::max<int64_t>(1, p.samples / int64_t(collectionSize));
     Acquisition result{Histogram3(p.space, p.bins), {}};
@@ -96,7 +94,8 @@ Acquisition acquireCollection(size_t collectionSize, const std::vector<size_t>& 
     ProgressCounter counter(progress, "sampling images", int64_t(indices.size()));
     for (size_t first = 0; first < indices.size(); first += chunk) {
         const size_t count = std::min(chunk, indices.size() - first);
-        for (size_t j = 0; j < count; ++j) parts[j] = Histogram3(p.space, p.bins), errors[j].clear();
+        for (size_t j = 0; j < count; ++j)
+            parts[j] = Histogram3(p.space, p.bins), errors[j].clear();
         parallelFor(
             0, int64_t(count),
             [&](int64_t jj) {

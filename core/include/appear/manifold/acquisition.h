@@ -33,8 +33,8 @@ struct AcquisitionParams {
     uint64_t seed = 1;
     MaskChoice mask = MaskChoice::Auto;
     BackgroundParams background;
-    bool topHalfOnly = false;   // the sky of an equirectangular environment map
-    bool autoExposure = true;   // float (HDR) images scaled so their 99th percentile is 1
+    bool topHalfOnly = false;  // the sky of an equirectangular environment map
+    bool autoExposure = true;  // float (HDR) images scaled so their 99th percentile is 1
 
     void validate() const;
     // The settings as stored with a histogram, so shards made alike can be told apart.
