@@ -23,11 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The recoloured RGB with the input's alpha put back.
-Image withInputAlpha(const Image& rgb, const Image& input) {
-    return withColourOf(input, rgb);
-}
-
 std::string numbered(const std::string& out, int k) {
     const fs::path p(out);
     return (p.parent_path() /
@@ -50,11 +45,9 @@ int runSuggest(const SuggestOptions& o) {
     return runBatch("suggest", o.batch, ".png", [&](const std::string& in, const std::string& out) {
         const oiio::LoadedImage img = oiio::readImage(in);
         const std::vector<float> weight = readRegionWeights(o.masks, in, img.image);
-        const ChromaLayers layers = analyseChroma(img.image, coords, threads);
+        const Suggestions sg = suggestRecolourings(img.image, coords, weight, targets, threads);
         std::vector<Image> recoloured;
-        for (double t : targets)
-            recoloured.push_back(withInputAlpha(
-                recolour(layers, coords, regionMoves(layers, weight, t), threads), img.image));
+        for (const Image& rgb : sg.images) recoloured.push_back(withColourOf(img.image, rgb));
         std::vector<SheetTile> tiles = {{img.image, std::nullopt}};
         for (size_t k = 0; k < targets.size(); ++k)
             tiles.push_back({recoloured[k], m.evaluateLinear(targets[k])});
@@ -70,10 +63,10 @@ int runSuggest(const SuggestOptions& o) {
         size_t region = 0;
         for (float w : weight) region += w >= 0.5f ? 1 : 0;
         r.row["region_pixels"] = weight.empty() ? size_t(img.image.pixelCount()) : region;
-        r.row["region_position"] = medianPosition(layers, weight);
+        r.row["region_position"] = sg.regionPosition;
         r.row["targets"] = targets;
         r.summary = fmt::format("{} recolourings of a region at t = {:.2f}", targets.size(),
-                                r.row["region_position"].get<double>());
+                                sg.regionPosition);
         return r;
     });
 }
@@ -85,47 +78,39 @@ struct StylizeOptions {
     uint64_t seed = 1;
 };
 
-// A label image's distinct values as segments (0 and transparent pixels: not stylized).
-Segments readLabels(const std::string& folder, const std::string& image, const Image& img) {
-    return segmentsFromLabels(readRegionWeights(folder, image, img),
-                              readClassMask("auto", image, img));
-}
-
 int runStylize(const StylizeOptions& o) {
     const Manifold m = files::readCmf(o.manifold);
     const ChromaCoordinates coords(m);
     const int threads = o.batch.threadsPerJob();
-    return runBatch(
-        "stylize", o.batch, o.variants > 1 ? ".png" : "",
-        [&](const std::string& in, const std::string& out) {
-            const oiio::LoadedImage img = oiio::readImage(in);
-            const ChromaLayers layers = analyseChroma(img.image, coords, threads);
-            const Segments seg =
-                o.labels.empty()
-                    ? segmentByPosition(layers, readClassMask("auto", in, img.image), o.segments)
-                    : readLabels(o.labels, in, img.image);
-            std::vector<Image> variants;
-            for (int k = 0; k < o.variants; ++k)
-                variants.push_back(withInputAlpha(
-                    recolour(layers, coords,
-                             stylizeMoves(layers, seg.labels, seg.count, o.seed + uint64_t(k)),
-                             threads),
-                    img.image));
-            if (o.variants == 1)
-                oiio::writeImage(out, variants[0]);
-            else {
-                std::vector<SheetTile> tiles = {{img.image, std::nullopt}};
-                for (const Image& v : variants) tiles.push_back({v, std::nullopt});
-                oiio::writeImage(out, contactSheet(tiles, int(tiles.size())));
-            }
-            BatchResult r;
-            r.row["segments"] = seg.count;
-            r.row["seeds"] = nlohmann::json::array();
-            for (int k = 0; k < o.variants; ++k) r.row["seeds"].push_back(o.seed + uint64_t(k));
-            r.summary = fmt::format("{} segments, {} variant{}", seg.count, o.variants,
-                                    o.variants == 1 ? "" : "s");
-            return r;
-        });
+    return runBatch("stylize", o.batch, o.variants > 1 ? ".png" : "",
+                    [&](const std::string& in, const std::string& out) {
+                        const oiio::LoadedImage img = oiio::readImage(in);
+                        StylizeParams p;
+                        p.mask = readClassMask("auto", in, img.image);  // transparent pixels stay
+                        p.bins = o.segments;
+                        if (!o.labels.empty())
+                            p.labelValues = readRegionWeights(o.labels, in, img.image);
+                        p.seeds.clear();
+                        for (int k = 0; k < o.variants; ++k)
+                            p.seeds.push_back(o.seed + uint64_t(k));
+                        const Stylized st = stylizeImage(img.image, coords, p, threads);
+                        std::vector<Image> variants;
+                        for (const Image& rgb : st.images)
+                            variants.push_back(withColourOf(img.image, rgb));
+                        if (o.variants == 1)
+                            oiio::writeImage(out, variants[0]);
+                        else {
+                            std::vector<SheetTile> tiles = {{img.image, std::nullopt}};
+                            for (const Image& v : variants) tiles.push_back({v, std::nullopt});
+                            oiio::writeImage(out, contactSheet(tiles, int(tiles.size())));
+                        }
+                        BatchResult r;
+                        r.row["segments"] = st.segments;
+                        r.row["seeds"] = p.seeds;
+                        r.summary = fmt::format("{} segments, {} variant{}", st.segments,
+                                                o.variants, o.variants == 1 ? "" : "s");
+                        return r;
+                    });
 }
 
 }  // namespace

@@ -225,4 +225,28 @@ Moves stylizeMoves(const ChromaLayers& l, std::span<const int32_t> labels, int32
     return m;
 }
 
+Suggestions suggestRecolourings(ConstImageView linear, const ChromaCoordinates& coords,
+                                std::span<const float> weight, const std::vector<double>& targets,
+                                int nthreads) {
+    const ChromaLayers layers = analyseChroma(linear, coords, nthreads);
+    Suggestions s;
+    s.regionPosition = medianPosition(layers, weight);
+    for (double t : targets)
+        s.images.push_back(recolour(layers, coords, regionMoves(layers, weight, t), nthreads));
+    return s;
+}
+
+Stylized stylizeImage(ConstImageView linear, const ChromaCoordinates& coords,
+                      const StylizeParams& p, int nthreads) {
+    const ChromaLayers layers = analyseChroma(linear, coords, nthreads);
+    const Segments seg = p.labelValues.empty() ? segmentByPosition(layers, p.mask, p.bins)
+                                               : segmentsFromLabels(p.labelValues, p.mask);
+    Stylized out;
+    out.segments = seg.count;
+    for (uint64_t seed : p.seeds)
+        out.images.push_back(
+            recolour(layers, coords, stylizeMoves(layers, seg.labels, seg.count, seed), nthreads));
+    return out;
+}
+
 }  // namespace appear

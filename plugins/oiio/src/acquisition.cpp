@@ -40,8 +40,8 @@ AcquisitionInput colourList(const std::string& path) {
 
 AcquisitionInput spectra(const std::string& path, const SpectraLighting& lighting) {
     const fs::path folder = fs::path(path).parent_path();
-    std::string light = lighting.illuminant.empty() ? (folder / "spd_D65.mat").string()
-                                                    : lighting.illuminant;
+    std::string light =
+        lighting.illuminant.empty() ? (folder / "spd_D65.mat").string() : lighting.illuminant;
     size_t column = 0;
     if (const size_t colon = light.rfind(':'); colon != std::string::npos && colon > 1) {
         const std::string digits = light.substr(colon + 1);

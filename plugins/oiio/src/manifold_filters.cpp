@@ -49,8 +49,7 @@ bool recolourRegion(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const Chroma
     }
     Image out;
     if (!guarded(dst, "recolour", [&] {
-            const ChromaLayers l = analyseChroma(rgb, coords, nthreads);
-            out = recolour(l, coords, regionMoves(l, w, target), nthreads);
+            out = std::move(suggestRecolourings(rgb, coords, w, {target}, nthreads).images[0]);
         }))
         return false;
     return detail::writeRgb(dst, src, roi, out, "recolour");
@@ -76,9 +75,11 @@ bool stylize(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordin
     }
     Image out;
     if (!guarded(dst, "stylize", [&] {
-            const ChromaLayers l = analyseChroma(rgb, coords, nthreads);
-            const Segments s = labels ? segmentsFromLabels(lv) : segmentByPosition(l, {}, bins);
-            out = recolour(l, coords, stylizeMoves(l, s.labels, s.count, seed), nthreads);
+            StylizeParams p;
+            p.labelValues = lv;
+            p.bins = bins;
+            p.seeds = {seed};
+            out = std::move(stylizeImage(rgb, coords, p, nthreads).images[0]);
         }))
         return false;
     return detail::writeRgb(dst, src, roi, out, "stylize");

@@ -29,7 +29,7 @@ AcquisitionInput input(size_t i) {
         for (int x = 8; x < 24; ++x) {
             const float v = alpha ? 0.5f : 8.0f;  // the HDR one is exposed down to ~1
             in.image.at(x, y, 0) = v * (0.6f + 0.01f * float(i)), in.image.at(x, y, 1) = v * 0.3f,
-                        in.image.at(x, y, 2) = v * 0.1f;
+                              in.image.at(x, y, 2) = v * 0.1f;
             if (alpha) in.image.at(x, y, 3) = 1;
         }
     return in;

@@ -114,6 +114,35 @@ TEST(Recolour, StylizationSegmentsByPositionAndIsSeeded) {
     EXPECT_THROW(stylizeMoves(l, labels, s.count, 7), InputError);
 }
 
+// The one-call pipelines the hosts use give what the steps give, and a suggestion at the
+// region's own position gives the region back.
+TEST(Recolour, ThePipelinesAreTheirStepsComposed) {
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    const ChromaLayers l = analyseChroma(f.image, coords, 2);
+    std::vector<float> left(48 * 32, 0.0f);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 24; ++x) left[size_t(y) * 48 + size_t(x)] = 1;
+    const Suggestions sg = suggestRecolourings(f.image, coords, left, {0.2, 0.7}, 2);
+    ASSERT_EQ(sg.images.size(), 2u);
+    EXPECT_EQ(sg.regionPosition, medianPosition(l, left));
+    EXPECT_EQ(sg.images[1].values(), recolour(l, coords, regionMoves(l, left, 0.7), 2).values());
+    StylizeParams p;
+    p.bins = 2;
+    p.seeds = {7, 8};
+    const Stylized st = stylizeImage(f.image, coords, p, 1);
+    const Segments seg = segmentByPosition(l, {}, 2);
+    EXPECT_EQ(st.segments, seg.count);
+    ASSERT_EQ(st.images.size(), 2u);
+    EXPECT_EQ(st.images[1].values(),
+              recolour(l, coords, stylizeMoves(l, seg.labels, seg.count, 8), 2).values());
+    // Labels instead: the left half one segment, the right half kept.
+    p.labelValues = left;
+    const Stylized byLabels = stylizeImage(f.image, coords, p, 2);
+    EXPECT_EQ(byLabels.segments, 1);
+    EXPECT_EQ(byLabels.images[0].at(40, 10, 0), f.image.at(40, 10, 0)) << "label 0 is kept";
+}
+
 TEST(Recolour, HardInputsStayFinite) {
     Fixture f;
     const ChromaCoordinates coords(f.manifold);

@@ -75,4 +75,31 @@ Segments segmentByPosition(const ChromaLayers& layers, std::span<const uint8_t> 
 Moves stylizeMoves(const ChromaLayers& layers, std::span<const int32_t> labels, int32_t count,
                    uint64_t seed);
 
+// The pipelines, one call each for the hosts (the analysis is done once per image).
+// Suggestions: a region (weights as regionMoves; empty = the whole image) at each target. The
+// images are linear RGB, 3 channels (a host puts the input's alpha back).
+struct Suggestions {
+    std::vector<Image> images;  // one per target
+    double regionPosition = 0;  // where the region sat: medianPosition
+};
+Suggestions suggestRecolourings(ConstImageView linear, const ChromaCoordinates& coords,
+                                std::span<const float> weight, const std::vector<double>& targets,
+                                int nthreads = 0);
+
+// Stylization: the segments of a label image's values when given (segmentsFromLabels), else
+// segmentByPosition into `bins`, both within `mask` (one byte per pixel, empty = all); one image
+// per seed.
+struct StylizeParams {
+    std::vector<float> labelValues;
+    std::vector<uint8_t> mask;
+    int bins = 1;
+    std::vector<uint64_t> seeds{1};
+};
+struct Stylized {
+    std::vector<Image> images;  // one per seed, linear RGB, 3 channels
+    int32_t segments = 0;
+};
+Stylized stylizeImage(ConstImageView linear, const ChromaCoordinates& coords,
+                      const StylizeParams& params, int nthreads = 0);
+
 }  // namespace appear
