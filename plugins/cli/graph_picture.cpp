@@ -4,6 +4,7 @@
 #include <map>
 
 #include <appear/image/colormap.h>
+#include <appear/image/compose.h>
 #include <appear/image/draw.h>
 #include <appear/image/resize.h>
 
@@ -76,15 +77,11 @@ Image alignmentGraphPicture(const std::vector<Image>& canvases, const Collection
         const Image t = resize(asRgba(canvases[size_t(i)].view()).view(), thumb, thumb, threads);
         const int cx = int(corner[size_t(i)].x), cy = int(corner[size_t(i)].y);
         const float fade = al.kept[size_t(i)] ? 1.0f : 0.35f;
-        for (int y = 0; y < cell; ++y)
-            for (int x = 0; x < cell; ++x) {
-                float* q = out.pixel(cx + x, cy + y);
-                const bool inside =
-                    x >= frame && y >= frame && x < frame + thumb && y < frame + thumb;
-                const float* c = inside ? t.pixel(x - frame, y - frame) : colours.pixel(i, 0);
-                for (int k = 0; k < 3; ++k) q[k] = inside ? c[k] * c[3] + (1 - c[3]) : c[k];
-                q[3] = fade;
-            }
+        // The frame in the image's SSIM colour, the thumbnail over white inside it.
+        const float* c = colours.pixel(i, 0);
+        const float frameColour[4] = {c[0], c[1], c[2], fade}, white[3] = {1, 1, 1};
+        fillRect(out.view(), cx, cy, cell, cell, frameColour);
+        pasteRgba(out.view(), flattenOver(t.view(), white, fade).view(), cx + frame, cy + frame);
     }
     return out;
 }

@@ -10,6 +10,7 @@
 #include <appear/color/delta_e_image.h>
 #include <appear/files/chroma_file.h>
 #include <appear/files/cmf_format.h>
+#include <appear/image/mask.h>
 #include <appear/manifold/acquire.h>
 #include <appear/manifold/compression.h>
 #include <appear/oiio/image_io.h>
@@ -41,27 +42,6 @@ ChromaBits bitsOf(const CompressOptions& o) {
     b.residual[0] = o.residualBits.empty() ? 0 : o.residualBits[0];
     b.residual[1] = o.residualBits.size() > 1 ? o.residualBits[1] : 0;
     return b;
-}
-
-// 8-bit alpha: the straight alpha channel rounded (the format keeps it at 8 bits).
-std::vector<uint8_t> alphaBytes(const Image& img) {
-    std::vector<uint8_t> a(size_t(img.pixelCount()));
-    for (size_t i = 0; i < a.size(); ++i) {
-        const float v = img.data()[4 * i + 3];
-        a[i] = uint8_t(v >= 1.0f ? 255 : v > 0.0f ? int(v * 255.0f + 0.5f) : 0);
-    }
-    return a;
-}
-
-// RGB (and alpha, if stored) as the image a decoder hands back.
-Image withAlpha(const Image& rgb, const std::vector<uint8_t>& alpha) {
-    if (alpha.empty()) return rgb;
-    Image out(rgb.width(), rgb.height(), 4);
-    for (int64_t i = 0; i < rgb.pixelCount(); ++i) {
-        for (int c = 0; c < 3; ++c) out.data()[4 * i + c] = rgb.data()[3 * i + c];
-        out.data()[4 * i + 3] = float(alpha[size_t(i)]) / 255.0f;
-    }
-    return out;
 }
 
 // The class coder's trained codebooks, fitted once on the --train photographs (their alpha, if
@@ -116,7 +96,7 @@ int runCompress(const CompressOptions& o) {
                           ? encodeChroma(img.image, coords, bits, mask, threads)
                           : encodeChromaTrained(img.image, coords, bits, codebooks, threads);
             f.manifold = m;
-            if (img.hasAlpha) f.alpha = alphaBytes(img.image);
+            if (img.hasAlpha) f.alpha = channelBytes(img.image, 3);
             const double seconds = timer.seconds();
             files::writeChromaFile(out, f);
             // What the decoder will see, against the input (over the opaque pixels): the price of
@@ -152,7 +132,8 @@ int runDecompress(const DecompressOptions& o) {
     return runBatch("decompress", o.batch, ext, [&](const std::string& in, const std::string& out) {
         const files::ChromaFile f = files::readChromaFile(in);
         const ChromaCoordinates coords(f.manifold);
-        const Image img = withAlpha(decodeChroma(f.codes, coords, threads), f.alpha);
+        const Image rgb = decodeChroma(f.codes, coords, threads);
+        const Image img = f.alpha.empty() ? rgb : withAlphaBytes(rgb, f.alpha);
         oiio::WriteOptions wo;
         wo.dataType = o.dataType;
         oiio::writeImage(out, img, wo);

@@ -14,6 +14,7 @@
 #include <appear/files/strokes_json.h>
 #include <appear/files/subspace_file.h>
 #include <appear/image/draw.h>
+#include <appear/image/mask.h>
 #include <appear/oiio/image_io.h>
 #include <appear/subspace/baselines.h>
 #include <appear/subspace/canvas.h>
@@ -328,9 +329,7 @@ Placement placementFor(const PlacementOptions& o, const Image& mask, int width, 
             throw InputError(o.mask + ": the mask is " + std::to_string(mask.width()) + "x" +
                              std::to_string(mask.height()) + " but the image is " +
                              std::to_string(width) + "x" + std::to_string(height));
-        p.mask.resize(size_t(mask.pixelCount()));
-        for (std::ptrdiff_t i = 0; i < mask.pixelCount(); ++i)
-            p.mask[size_t(i)] = mask.data()[i * mask.channels()];
+        p.mask = channelValues(mask, 0);
     }
     return p;
 }

@@ -25,4 +25,17 @@ void pasteRgba(ImageView dst, ConstImageView src, int x, int y) {
         }
 }
 
+Image flattenOver(ConstImageView rgba, const float background[3], float alpha) {
+    requireChannels(rgba, 4, "flatten");
+    Image out(rgba.width, rgba.height, 4);
+    for (int y = 0; y < rgba.height; ++y)
+        for (int x = 0; x < rgba.width; ++x) {
+            const float* s = rgba.pixel(x, y);
+            float* d = out.pixel(x, y);
+            for (int c = 0; c < 3; ++c) d[c] = s[c] * s[3] + background[c] * (1 - s[3]);
+            d[3] = alpha;
+        }
+    return out;
+}
+
 }  // namespace appear

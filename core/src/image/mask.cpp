@@ -25,6 +25,34 @@ std::vector<float> channelValues(ConstImageView image, int channel) {
     return out;
 }
 
+std::vector<uint8_t> channelBytes(ConstImageView image, int channel) {
+    requireChannel(image, channel, "channel bytes");
+    std::vector<uint8_t> out(size_t(image.pixelCount()));
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const float v = image.at(x, y, channel);
+            out[size_t(y) * size_t(image.width) + size_t(x)] =
+                uint8_t(v >= 1.0f  ? 255
+                        : v > 0.0f ? int(v * 255.0f + 0.5f)
+                                   : 0);
+        }
+    return out;
+}
+
+Image withAlphaBytes(ConstImageView rgb, const std::vector<uint8_t>& alpha) {
+    requireChannel(rgb, 2, "alpha");
+    if (alpha.size() != size_t(rgb.pixelCount()))
+        throw InputError("alpha: " + std::to_string(alpha.size()) + " values for " +
+                         std::to_string(rgb.pixelCount()) + " pixels");
+    Image out(rgb.width, rgb.height, 4);
+    for (int y = 0; y < rgb.height; ++y)
+        for (int x = 0; x < rgb.width; ++x) {
+            for (int c = 0; c < 3; ++c) out.at(x, y, c) = rgb.at(x, y, c);
+            out.at(x, y, 3) = float(alpha[size_t(y) * size_t(rgb.width) + size_t(x)]) / 255.0f;
+        }
+    return out;
+}
+
 Mask maskFromChannel(ConstImageView image, int channel, float threshold) {
     requireChannel(image, channel, "mask");
     Mask out(size_t(image.pixelCount()));

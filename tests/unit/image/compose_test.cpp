@@ -38,5 +38,19 @@ TEST(Compose, PasteRgbaTakesAlphaOrOpaqueAndGreyThrice) {
     EXPECT_THROW(pasteRgba(three, rgb, 0, 0), InputError);
 }
 
+TEST(Compose, FlattenOverCompositesStraightAlphaOnTheBackground) {
+    Image rgba(2, 1, 4, 0.0f);
+    rgba.at(0, 0, 0) = 1, rgba.at(0, 0, 3) = 1;      // opaque red
+    rgba.at(1, 0, 0) = 1, rgba.at(1, 0, 3) = 0.25f;  // a quarter red over the background
+    const float grey[3] = {0.5f, 0.5f, 0.5f};
+    const Image out = flattenOver(rgba, grey, 0.35f);
+    EXPECT_EQ(out.at(0, 0, 0), 1.0f);
+    EXPECT_EQ(out.at(0, 0, 1), 0.0f);
+    EXPECT_FLOAT_EQ(out.at(1, 0, 0), 0.25f + 0.5f * 0.75f);
+    EXPECT_FLOAT_EQ(out.at(1, 0, 2), 0.5f * 0.75f);
+    EXPECT_EQ(out.at(1, 0, 3), 0.35f);
+    EXPECT_THROW(flattenOver(Image(1, 1, 3), grey), InputError);
+}
+
 }  // namespace
 }  // namespace appear

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include <appear/util/error.h>
@@ -32,6 +34,20 @@ TEST(Mask, IntersectionAndTheEmptyMaskThatSelectsAll) {
     EXPECT_EQ(m.values(), (std::vector<float>{1, 1, 0, 0}));
     EXPECT_EQ(maskImage({}, 2, 1).values(), (std::vector<float>{1, 1}));
     EXPECT_THROW(maskImage(a, 3, 3), InputError);
+}
+
+TEST(Mask, ChannelBytesRoundClampAndComeBackAsAlpha) {
+    Image img(4, 1, 4, 0.0f);
+    const float alpha[4] = {-0.5f, 0.5f, 2.0f, std::numeric_limits<float>::quiet_NaN()};
+    for (int x = 0; x < 4; ++x) img.at(x, 0, 3) = alpha[x], img.at(x, 0, 0) = float(x);
+    const std::vector<uint8_t> bytes = channelBytes(img, 3);
+    EXPECT_EQ(bytes, (std::vector<uint8_t>{0, 128, 255, 0}));
+    const Image back = withAlphaBytes(img, bytes);
+    ASSERT_EQ(back.channels(), 4);
+    EXPECT_EQ(back.at(1, 0, 3), 128.0f / 255.0f);
+    EXPECT_EQ(back.at(3, 0, 0), 3.0f);
+    EXPECT_THROW(channelBytes(Image(2, 2, 3), 3), InputError);
+    EXPECT_THROW(withAlphaBytes(img, {1, 2}), InputError);
 }
 
 }  // namespace

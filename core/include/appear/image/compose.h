@@ -16,4 +16,8 @@ void fillRect(ImageView image, int x, int y, int w, int h, const float* values);
 // the alpha (opaque without one).
 void pasteRgba(ImageView dst, ConstImageView src, int x, int y);
 
+// An RGBA image (straight alpha) composited over a solid `background` colour; the result's
+// alpha is `alpha` everywhere (1: opaque).
+Image flattenOver(ConstImageView rgba, const float background[3], float alpha = 1.0f);
+
 }  // namespace appear
