@@ -14,10 +14,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The mask file as read, or an empty image when the masks are "auto"/"all"; its first channel
-// is the mask.
+// "auto", "alpha", "none" or a folder; the former spelling "all" gets a hint.
+void requireKnownSpelling(const std::string& masks, const std::string& image, ConstImageView img) {
+    if (masks == "all")
+        throw InputError(
+            "mask 'all': say 'none' (no mask, every pixel counts); masks are auto, "
+            "alpha, none or a folder of masks");
+    if (masks == "alpha" && img.channels < 4)
+        throw InputError(image + ": mask alpha, but the image has no alpha");
+}
+
+// The mask file named like the image in the folder `masks`; its first channel is the mask.
 Image maskFile(const std::string& masks, const std::string& image, ConstImageView img) {
-    if (masks == "all" || masks == "auto") return {};
     const fs::path stem = fs::path(image).stem();
     for (const char* ext : {".png", ".tif", ".tiff", ".exr", ".jpg"}) {
         const fs::path p = fs::path(masks) / (stem.string() + ext);
@@ -40,17 +48,19 @@ Image maskFile(const std::string& masks, const std::string& image, ConstImageVie
 
 std::vector<uint8_t> readClassMask(const std::string& masks, const std::string& image,
                                    ConstImageView img) {
-    if (masks == "all") return {};
-    if (masks == "auto") return img.channels < 4 ? std::vector<uint8_t>{} : alphaMask(img);
+    requireKnownSpelling(masks, image, img);
+    if (masks == "none") return {};
+    if (masks == "auto" || masks == "alpha")
+        return img.channels < 4 ? std::vector<uint8_t>{} : alphaMask(img);
     return maskFromChannel(maskFile(masks, image, img), 0);
 }
 
 std::vector<float> readRegionWeights(const std::string& masks, const std::string& image,
                                      ConstImageView img) {
-    if (masks == "all") return {};
-    if (masks == "auto") {
+    requireKnownSpelling(masks, image, img);
+    if (masks == "none") return {};
+    if (masks == "auto" || masks == "alpha")
         return img.channels < 4 ? std::vector<float>{} : channelValues(img, 3);
-    }
     return channelValues(maskFile(masks, image, img), 0);
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 
 // Which pixels of an image belong to a class or region, as the image verbs take them on the
-// command line: "auto" (the alpha channel if the image has one, else every pixel), "all", or a
-// folder of masks named like the images (STEM.png, .tif, .tiff, .exr or .jpg; >= 0.5 is in).
+// command line, in the one vocabulary of every verb's --mask: "auto" (the alpha channel if the
+// image has one, else every pixel), "alpha" (the alpha channel; an image without one is an
+// error), "none" (no mask: every pixel), or a folder of masks named like the images (STEM.png,
+// .tif, .tiff, .exr or .jpg; >= 0.5 is in). The former "all" is refused with a hint.
 
 #include <cstdint>
 #include <string>

@@ -126,7 +126,8 @@ void addRecolourVerbs(CLI::App& app, ExitCode& exit) {
         ->check(CLI::ExistingFile);
     s->add_option(
          "--mask", o->masks,
-         "The region: auto (alpha, else all), all, or a folder of masks named like the images")
+         "The region: auto (alpha if the image has one, else every pixel), alpha, none (every "
+         "pixel), or a folder of masks named like the images")
         ->capture_default_str();
     s->add_option("-n,--count", o->count, "Recolourings per image (1..1024)")
         ->check(CLI::Range(1, 1024))

@@ -31,7 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ClassSpec {
-    std::string cmf, masks;  // masks: "auto" (alpha if any, else all), "all", or a folder
+    std::string cmf, masks;  // as every --mask: auto, alpha, none or a folder (class_mask.h)
 };
 
 ClassSpec parseClass(const std::string& text) {
@@ -228,8 +228,9 @@ void addWbVerb(CLI::App& app, ExitCode& exit) {
     addBatchOptions(cmd, o->batch, false);
     cmd->add_option(
         "--class", o->classes,
-        "A class manifold and its pixels: M.cmf (alpha as mask, or the whole image), M.cmf=all, or "
-        "M.cmf=DIR (masks named like the images); repeat for several classes");
+        "A class manifold and its pixels: M.cmf (alpha as mask, or the whole image), "
+        "M.cmf=MASK with MASK as every --mask: auto, alpha, none (every pixel) or DIR (masks named "
+        "like the images); repeat for several classes");
     cmd->add_option("--method", o->method,
                     "on-manifold, grey-world, white-patch, robust-white-patch, shades-of-grey, "
                     "grey-edge-1, grey-edge-2")

@@ -42,6 +42,12 @@ pass "stylize: seeded, variants as a sheet, label 0 kept"
 
 mkdir "$T/bad"
 run 1 "$APPEAR" suggest "$apple" --class "$T/fruit.cmf" --mask "$T/nomasks" --out-dir "$T/bad"; stderr_has "no mask named apple_red"
+# One --mask vocabulary across verbs: the former "all" is refused with the word to use.
+run 1 "$APPEAR" suggest "$apple" --class "$T/fruit.cmf" --mask all --out-dir "$T/bad"; stderr_has "say 'none'"
+run 0 "$APPEAR" suggest "$apple" --class "$T/fruit.cmf" --mask none -n 2 -o "$T/none.png" --json
+read -r w h < <(iinfo "$apple" | sed -E 's/.*: +([0-9]+) x +([0-9]+),.*/\1 \2/')
+[[ $(json_get "$T/out" "['images'][0]['region_pixels']") == $((w * h)) ]] \
+  || fail "--mask none is not every pixel ($w x $h): $(cat "$T/out")"
 run 2 "$APPEAR" suggest "$apple" --class "$T/fruit.cmf" -n 0 --out-dir "$T/bad"
 run 2 "$APPEAR" suggest "$apple" --class "$T/missing.cmf" --out-dir "$T/bad"
 cp "$apple" "$T/notcmf.cmf"
