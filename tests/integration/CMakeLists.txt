@@ -5,7 +5,13 @@ find_program(OIIOTOOL oiiotool REQUIRED)
 find_program(IINFO iinfo REQUIRED)
 find_program(IDIFF idiff REQUIRED)
 
-set(_env "APPEAR=$<TARGET_FILE:appear>" "APPEAR_SAMPLES=${APPEAR_SAMPLES_DIR}"
+# The image filters' outputs on fixed inputs, for golden_test.sh.
+add_executable(appear_golden_filters golden_filters.cpp)
+target_include_directories(appear_golden_filters PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/support)
+target_link_libraries(appear_golden_filters PRIVATE appear::oiio appear::fixtures
+  OpenImageIO::OpenImageIO appear::build_flags)
+
+set(_env "APPEAR=$<TARGET_FILE:appear>" "APPEAR_GOLDEN_FILTERS=$<TARGET_FILE:appear_golden_filters>" "APPEAR_SAMPLES=${APPEAR_SAMPLES_DIR}"
          "APPEAR_SOURCE=${PROJECT_SOURCE_DIR}" "APPEAR_BUILD=${CMAKE_BINARY_DIR}"
          "APPEAR_OIIO_PLUGINS=$<TARGET_FILE_DIR:cmf_imageio>")
 file(GLOB _scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh)
