@@ -25,8 +25,8 @@ OIIO::ImageBuf warmPhoto() {
     for (int y = 0; y < 48; ++y)
         for (int x = 0; x < 64; ++x) {
             const bool object = (x - 32) * (x - 32) / 576.0 + (y - 24) * (y - 24) / 324.0 < 1;
-            const Rgb c = object ? test::warmRampColour(x / 64.0, 0.45 + 0.01 * y)
-                                 : Rgb{0.3, 0.3, 0.3};
+            const Rgb c =
+                object ? test::warmRampColour(x / 64.0, 0.45 + 0.01 * y) : Rgb{0.3, 0.3, 0.3};
             const float px[4] = {float(c.r), float(c.g), float(c.b), object ? 1.0f : 0.25f};
             img.setpixel(x, y, px);
         }
@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
     const OIIO::ImageBuf photo = warmPhoto();
     bool ok = true;
 
-    // White balance: the photo under a known magenta cast (across the warm class, which takes it off its
-    // manifold), balanced on the class (alpha as its mask).
+    // White balance: the photo under a known magenta cast (across the warm class, which takes it
+    // off its manifold), balanced on the class (alpha as its mask).
     const OIIO::ImageBuf cast = OIIO::ImageBufAlgo::mul(photo, {1.15f, 0.85f, 1.15f, 1.0f});
     const OnManifoldClass cls(manifold, OnManifoldParams{}, 2);
     const OIIO::ImageBuf alpha = OIIO::ImageBufAlgo::channels(photo, 1, {3});
@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
     // Subspace: the ellipse class's third member edited by the subspace's first suggestion.
     const files::SubspaceFile& ellipses = test::ellipseClass();
     const Image& member = ellipses.training.canvases[2];
-    OIIO::ImageBuf src(OIIO::ImageSpec(member.width(), member.height(), member.channels(),
-                                       OIIO::TypeDesc::FLOAT));
+    OIIO::ImageBuf src(
+        OIIO::ImageSpec(member.width(), member.height(), member.channels(), OIIO::TypeDesc::FLOAT));
     src.set_pixels(src.roi(), OIIO::TypeDesc::FLOAT, member.data());
     std::vector<OIIO::ImageBuf> ideas;
     std::string error;

@@ -1,14 +1,12 @@
 // Mini-batch self-organising map with CIEDE2000 best-matching units (thesis §7.2.3).
 
 #include <algorithm>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 #include <cmath>
 #include <numeric>
 
 #include <appear/color/convert_image.h>
 #include <appear/color/delta_e_fast.h>
+#include <appear/manifold/two_nearest.h>
 #include <appear/util/parallel.h>
 #include <appear/util/rng.h>
 
@@ -106,60 +104,10 @@ int bestMatch(const SomGrid& g, const Lab& p, int candidates, std::vector<float>
     const float* A = g.a.data();
     const float* B = g.b.data();
     if (c == 2) {
-        // The default: the two nearest in one pass, four nodes at a time (SSE2, part of every
-        // x86-64), each lane keeping its own best two, merged at the end.
-        int k0 = 0, k1 = 0;
-        float d0 = INFINITY, d1 = INFINITY;
-        size_t k = 0;
-#if defined(__SSE2__)
-        // Distances first (independent, throughput-bound), then two minimum passes: shorter
-        // dependency chains than keeping the best two per lane.
-        dist.resize(n);
-        float* d = dist.data();
-        const __m128 qL = _mm_set1_ps(pL), qa = _mm_set1_ps(pa), qb = _mm_set1_ps(pb);
-        for (; k + 4 <= n; k += 4) {
-            const __m128 dL = _mm_sub_ps(_mm_loadu_ps(L + k), qL);
-            const __m128 da = _mm_sub_ps(_mm_loadu_ps(A + k), qa);
-            const __m128 db = _mm_sub_ps(_mm_loadu_ps(B + k), qb);
-            _mm_storeu_ps(d + k, _mm_add_ps(_mm_add_ps(_mm_mul_ps(dL, dL), _mm_mul_ps(da, da)),
-                                            _mm_mul_ps(db, db)));
-        }
-        for (; k < n; ++k) {
-            const float dL = L[k] - pL, da = A[k] - pa, db = B[k] - pb;
-            d[k] = dL * dL + da * da + db * db;
-        }
-        // The smallest value, then its first index (ties: the smaller index, as a scalar scan).
-        auto argmin = [&](float& best) {
-            __m128 m = _mm_set1_ps(INFINITY);
-            size_t j = 0;
-            for (; j + 4 <= n; j += 4) m = _mm_min_ps(m, _mm_loadu_ps(d + j));
-            alignas(16) float lanes[4];
-            _mm_store_ps(lanes, m);
-            best = std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3]));
-            for (; j < n; ++j) best = std::min(best, d[j]);
-            for (size_t i = 0; i < n; ++i)
-                if (d[i] == best) return int(i);
-            return 0;
-        };
-        k0 = argmin(d0);
-        const float keep = d[k0];
-        d[k0] = INFINITY;
-        k1 = argmin(d1);
-        d[k0] = keep;
-        if (n < 2) k1 = k0, d1 = d0;
-#else
-        auto offer = [&](float d, int kk) {
-            if (d < d0)
-                d1 = d0, k1 = k0, d0 = d, k0 = kk;
-            else if (d < d1)
-                d1 = d, k1 = kk;
-        };
-        for (; k < n; ++k) {
-            const float dL = L[k] - pL, da = A[k] - pa, db = B[k] - pb;
-            offer(dL * dL + da * da + db * db, int(k));
-        }
-#endif
-        bestK[0] = k0, bestK[1] = k1, bestD[0] = d0, bestD[1] = d1;
+        // The default: the two nearest by the SSE2 kernel (two_nearest.h).
+        const TwoNearest t = twoNearestSse2(L, A, B, n, pL, pa, pb, dist);
+        bestK[0] = t.first, bestK[1] = t.second;
+        bestD[0] = t.firstDistance, bestD[1] = t.secondDistance;
     } else {
         dist.resize(n);
         float* d = dist.data();
