@@ -42,6 +42,11 @@ double meanDeltaE(const Image& a, const Image& b) {
     return s / double(a.pixelCount());
 }
 
+double lightnessAt(const Image& img, int64_t i) {
+    const float* p = img.data() + 3 * i;
+    return linearRgbToLab({p[0], p[1], p[2]}).L;
+}
+
 TEST(Compression, ManyBitsReproduceTheImageAndLightnessIsKeptExactly) {
     Fixture f;
     ChromaBits bits;
@@ -254,6 +259,14 @@ TEST(Compression, HardInputsStayFiniteAndBadInputIsRefused) {
         bits.lightness = lightness, bits.residual[0] = 4, bits.residual[1] = 2;
         const Image back = decodeChroma(encodeChroma(img, coords, bits, {}, 1), coords, 1);
         for (float v : back.values()) EXPECT_TRUE(std::isfinite(v));
+        // Lightness kept exactly (0 bits), or within half a 6-bit step of the image's range of
+        // L (0 to the HDR white's 276), on the finite pixels: black, white, HDR white, out of
+        // gamut, the class colour, near black.
+        const double halfStep = 0.5 * lightnessAt(img, 4) / 63;
+        for (int64_t i : {0, 1, 4, 5, 6, 7})
+            EXPECT_NEAR(lightnessAt(back, i), lightnessAt(img, i),
+                        lightness == 0 ? 1e-3 : halfStep + 1e-3)
+                << "pixel " << i << " at " << lightness << " bits";
     }
     // A grey image: every pixel sits at the neutral point, far from the class; still exact
     // lightness and finite.

@@ -92,7 +92,20 @@ TEST(HardCases, ColoursOnAPlaneAndMoreDimensionsThanColours) {
     for (int i = 0; i < 8; ++i)
         for (int j = 0; j < 8; ++j)
             plane.push_back({50, -40 + 10.0 * i, -40 + 10.0 * j});  // L constant
-    forAll(fromColours(plane), [](const Manifold&, const std::string&) {});
+    // A patch covers the plane (measured: PCA 0.001, SOM 0.39, MDS 1.74 mean); a curve cannot,
+    // the SOM's snaking one best (3.3, against 11 to 14 for the MDS and PCA lines).
+    const CompactColors colours = fromColours(plane);
+    forAll(colours, [&](const Manifold& m, const std::string& what) {
+        const ManifoldQuality q = measureQuality(m, colours);
+        const bool som = m.info().method == ReductionMethod::Som;
+        if (m.dim() == 2) {
+            EXPECT_LT(q.coverageMean, 2.5) << what;
+            EXPECT_LT(q.coverageP95, 7.0) << what;
+        } else {
+            EXPECT_GT(q.coverageMean, 2.5) << what << ": a curve covering a plane?";
+            EXPECT_LT(q.coverageMean, som ? 5.0 : 20.0) << what;
+        }
+    });
 }
 
 TEST(HardCases, ADisconnectedLatticeIsBridgedSoMdsCoversEveryColour) {
@@ -122,14 +135,21 @@ TEST(HardCases, ADisconnectedLatticeIsBridgedSoMdsCoversEveryColour) {
     EXPECT_LT(q.coverageP95, 6.0);
 }
 
-TEST(HardCases, AnExtremelySkewedDensityIsClampedAndStaysFinite) {
+TEST(HardCases, AnExtremelySkewedDensityIsClampedAndTheLineStillCovered) {
     std::vector<Rgb> c;
     std::vector<double> w;
     for (int i = 0; i < 20; ++i)
         c.push_back({30 + 2.5 * i, 10, -10}), w.push_back(i == 3 ? 1e12 : 1e-6);
     const CompactColors cc = fromColours(c, w);
     for (double d : cc.density) EXPECT_TRUE(d >= 0.1 && d <= 2.0);
-    forAll(cc, [](const Manifold&, const std::string&) {});
+    // The colours lie on a line, which every method still reaches despite the weights (MDS's
+    // reconstruction ends a few units off at the far end: p95 5.9 measured).
+    forAll(cc, [&](const Manifold& m, const std::string& what) {
+        const ManifoldQuality q = measureQuality(m, cc);
+        const bool mds = m.info().method == ReductionMethod::Mds;
+        EXPECT_LT(q.coverageMean, 1.0) << what;
+        EXPECT_LT(q.coverageP95, mds ? 8.0 : 0.1) << what;
+    });
 }
 
 TEST(HardCases, NonFiniteQueriesAndPixelsNeverProduceNaN) {

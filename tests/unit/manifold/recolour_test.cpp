@@ -157,6 +157,12 @@ TEST(Recolour, HardInputsStayFinite) {
     for (double target : {0.0, 1.0, 0.5}) {
         const Image out = recolour(l, coords, regionMoves(l, weight, target), 1);
         for (float x : out.values()) EXPECT_TRUE(std::isfinite(x));
+        // The finite pixels keep their lightness (black, grey, HDR white, a saturated purple);
+        // the NaN and infinite ones come out black, as analyseChroma documents.
+        for (int64_t i : {2, 3, 4, 5})
+            EXPECT_NEAR(labAt(out, i).L, labAt(img, i).L, 1e-3)
+                << "pixel " << i << " to " << target;
+        for (int64_t i : {0, 1}) EXPECT_NEAR(labAt(out, i).L, 0.0, 1e-3) << "pixel " << i;
     }
     EXPECT_THROW(regionMoves(l, weight, std::numeric_limits<double>::quiet_NaN()), InputError);
     EXPECT_THROW(
