@@ -42,7 +42,7 @@ appear_core_component(manifold
 
 appear_core_component(subspace
   SOURCES src/subspace/flow.cpp src/subspace/alignment_graph.cpp src/subspace/patch_match.cpp
-          src/subspace/flow_regularize.cpp src/subspace/pairwise_alignment.cpp src/subspace/canvas.cpp src/subspace/collection_alignment.cpp src/subspace/subspace.cpp src/subspace/subspace_render.cpp src/subspace/edit.cpp src/subspace/colour_transfer.cpp src/subspace/transfer.cpp src/subspace/suggest.cpp src/subspace/baselines.cpp src/subspace/query_alignment.cpp src/subspace/image_edit.cpp src/subspace/instance.cpp
+          src/subspace/flow_regularize.cpp src/subspace/pairwise_alignment.cpp src/subspace/canvas.cpp src/subspace/collection_alignment.cpp src/subspace/subspace.cpp src/subspace/subspace_render.cpp src/subspace/edit.cpp src/subspace/colour_transfer.cpp src/subspace/transfer.cpp src/subspace/suggest.cpp src/subspace/baselines.cpp src/subspace/class_subspace.cpp src/subspace/query_alignment.cpp src/subspace/image_edit.cpp src/subspace/instance.cpp
   DEPENDS appear::color appear::image appear::util Eigen3::Eigen)
 # The patch-matching kernels: vectorised square roots need no errno (inputs are sums of squares).
 # The vectorised kernels: without errno and trapping semantics GCC turns sqrt into one instruction

@@ -114,4 +114,15 @@ Image propagateStrokes(ConstImageView query, ConstImageView strokes,
     return out;
 }
 
+Image commonApproachEdit(ConstImageView instance, const Image& strokes,
+                         const std::vector<PointMove>& moves, int nthreads) {
+    Image out = asRgba(instance);
+    if (!strokes.empty())
+        out = propagateStrokes(out.view(), strokes.view(), StrokePropagationParams{}, nthreads);
+    if (!moves.empty())
+        out = warpRgbaByFlow(out.view(), rigidMlsFlow(out.width(), out.height(), moves, nthreads),
+                             nthreads);
+    return out;
+}
+
 }  // namespace appear

@@ -52,3 +52,21 @@ TEST(PropagateStrokes, NoStrokeKeepsTheQueryAndAStrokeColoursItsRegion) {
     EXPECT_LT(std::abs(red.at(40, 12, 0) - red.at(40, 12, 1)), 0.05f);  // across the edge, grey
     for (float v : red.values()) EXPECT_TRUE(std::isfinite(v));
 }
+
+// The common approach is its two steps in order: nothing asked gives the instance back; the
+// strokes alone are propagateStrokes; a move alone is the rigid MLS warp.
+TEST(CommonApproachEdit, IsTheStrokeSpreadThenTheMlsWarp) {
+    const int w = 32, h = 16;
+    Image q(w, h, 4), strokes(w, h, 4, 0.0f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            q.at(x, y, 0) = 0.1f + 0.02f * float(x), q.at(x, y, 1) = 0.4f, q.at(x, y, 2) = 0.3f,
+                       q.at(x, y, 3) = 1;
+    EXPECT_EQ(commonApproachEdit(q.view(), Image(), {}).values(), q.values());
+    for (int x = 2; x < 8; ++x) strokes.at(x, 8, 0) = 0.9f, strokes.at(x, 8, 3) = 1;
+    EXPECT_EQ(commonApproachEdit(q.view(), strokes, {}, 2).values(),
+              propagateStrokes(q.view(), strokes.view(), {}, 2).values());
+    const std::vector<PointMove> moves = {{16, 8, 20, 8}};
+    EXPECT_EQ(commonApproachEdit(q.view(), Image(), moves, 2).values(),
+              warpRgbaByFlow(q.view(), rigidMlsFlow(w, h, moves, 2), 2).values());
+}

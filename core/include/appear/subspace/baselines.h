@@ -33,4 +33,10 @@ struct StrokePropagationParams {
 Image propagateStrokes(ConstImageView query, ConstImageView strokes,
                        const StrokePropagationParams& params = {}, int nthreads = 0);
 
+// The common approach to an edit, for comparison with the subspace's (`subspace edit
+// --baseline`): the strokes (RGBA of the instance's size; empty: none) spread by
+// propagateStrokes, then the moves applied as a rigid MLS deformation. RGBA.
+Image commonApproachEdit(ConstImageView instance, const Image& strokes,
+                         const std::vector<PointMove>& moves, int nthreads = 0);
+
 }  // namespace appear

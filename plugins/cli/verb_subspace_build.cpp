@@ -1,0 +1,189 @@
+// appear subspace build: align a class's images automatically and learn its subspace of
+// colour and shape (thesis ch. 6).
+
+#include <filesystem>
+#include <memory>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <appear/files/output_guard.h>
+#include <appear/files/subspace_file.h>
+#include <appear/oiio/image_io.h>
+#include <appear/subspace/canvas.h>
+#include <appear/subspace/class_subspace.h>
+#include <appear/util/error.h>
+#include <appear/util/timer.h>
+
+#include "alignment_sheet.h"
+#include "all_or_nothing.h"
+#include "input_list.h"
+#include "progress_bar.h"
+#include "subspace_verbs.h"
+
+namespace appear::cli {
+namespace {
+
+struct BuildOptions {
+    std::vector<std::string> inputs;
+    std::string out, sheet;
+    int size = 256, threads = 0;
+    SubspaceParams subspace;
+    CollectionParams alignment;
+    bool json = false, withoutImages = false;
+};
+
+// The class's images, checked: at least 2, and no output among them.
+std::vector<std::string> classInputs(const BuildOptions& o) {
+    if (std::filesystem::path(o.out).extension() != ".subspace")
+        throw InputError(o.out + ": the output must end in .subspace");
+    if (!o.sheet.empty() && !oiio::canWriteFormat(o.sheet))
+        throw InputError(o.sheet + ": no image writer for this extension");
+    const std::vector<std::string> inputs = expandInputs(o.inputs);
+    if (inputs.size() < 2)
+        throw InputError("subspace build: a subspace needs at least 2 images of the class, got " +
+                         std::to_string(inputs.size()));
+    files::requireNotAnInput(o.out, inputs, false);
+    if (!o.sheet.empty()) files::requireNotAnInput(o.sheet, inputs, false);
+    o.subspace.validate(), o.alignment.validate();
+    return inputs;
+}
+
+std::vector<Image> readCanvases(const std::vector<std::string>& inputs, const CanvasParams& canvas,
+                                const BuildOptions& o) {
+    std::vector<Image> canvases;
+    for (const std::string& path : inputs) {
+        canvases.push_back(toCanvas(oiio::readImage(path).image.view(), canvas, o.threads));
+        if (!o.json)
+            fmt::print(stderr, "read {} ({} of {})\n", path, canvases.size(), inputs.size());
+    }
+    return canvases;
+}
+
+// The .subspace file (and the sheet), all or nothing.
+void writeBuild(const BuildOptions& o, const std::vector<std::string>& inputs,
+                const std::vector<Image>& canvases, const ClassSubspace& c) {
+    files::SubspaceFile file;
+    file.subspace = c.subspace;
+    file.record.images = inputs, file.record.kept = c.alignment.kept,
+    file.record.ssim = c.alignment.ssim;
+    file.record.reference = c.alignment.graph.reference,
+    file.record.alignment = o.alignment.toString();
+    if (!o.withoutImages) file.training = TrainingSet{canvases, c.alignment};
+    AllOrNothing written;
+    if (!o.sheet.empty())
+        written.write(o.sheet, [&](const std::string& p) {
+            oiio::writeImage(p, alignmentSheet(canvases, c.alignment, 1, o.threads).view());
+        });
+    written.write(o.out, [&](const std::string& p) { files::writeSubspaceFile(p, file); });
+    written.commit();
+}
+
+nlohmann::json variance(const VarianceExplained& v) {
+    return {{"total", v.total}, {"colour", v.colour}, {"deformation", v.deformation}};
+}
+
+void reportBuild(const BuildOptions& o, const std::vector<std::string>& inputs,
+                 const ClassSubspace& c, double seconds) {
+    const CollectionAlignment& al = c.alignment;
+    const VarianceExplained v10 = varianceExplained(c.subspace, 10),
+                            v20 = varianceExplained(c.subspace, 20),
+                            v30 = varianceExplained(c.subspace, 30);
+    size_t kept = 0;
+    for (bool k : al.kept) kept += k;
+    if (o.json) {
+        nlohmann::json images = nlohmann::json::array();
+        for (size_t i = 0; i < inputs.size(); ++i)
+            images.push_back({{"path", inputs[i]},
+                              {"ssim", al.ssim[i]},
+                              {"kept", bool(al.kept[i])},
+                              {"reference", int(i) == al.graph.reference}});
+        fmt::print("{}\n", nlohmann::json({{"output", o.out},
+                                           {"images", images},
+                                           {"kept", kept},
+                                           {"basis_vectors", c.subspace.size()},
+                                           {"variance_explained",
+                                            {{"m10", variance(v10)},
+                                             {"m20", variance(v20)},
+                                             {"m30", variance(v30)}}},
+                                           {"seconds", seconds}})
+                               .dump(2));
+        return;
+    }
+    for (size_t i = 0; i < inputs.size(); ++i)
+        if (!al.kept[i])
+            fmt::print("left out (SSIM {:.2f} < {:.2f}): {}\n", al.ssim[i], o.alignment.minSsim,
+                       inputs[i]);
+    fmt::print("{}: {} of {} images, reference {}, {} basis vectors, {:.1f} s\n", o.out, kept,
+               inputs.size(), inputs[size_t(al.graph.reference)], c.subspace.size(), seconds);
+    fmt::print(
+        "variance explained (colour / deformation): m=10 {:.0f}% / {:.0f}%, m=20 {:.0f}% / "
+        "{:.0f}%, m=30 {:.0f}% / {:.0f}%\n",
+        100 * v10.colour, 100 * v10.deformation, 100 * v20.colour, 100 * v20.deformation,
+        100 * v30.colour, 100 * v30.deformation);
+}
+
+int runBuild(const BuildOptions& o) {
+    const std::vector<std::string> inputs = classInputs(o);
+    CanvasParams canvas;
+    canvas.size = o.size;
+    const std::vector<Image> canvases = readCanvases(inputs, canvas, o);
+    Timer timer;
+    const ClassSubspace c =
+        buildClassSubspace(canvases, canvas, o.alignment, o.subspace, o.threads,
+                           o.json ? ProgressCallback{} : terminalProgress());
+    const double seconds = timer.seconds();
+    writeBuild(o, inputs, canvases, c);
+    reportBuild(o, inputs, c, seconds);
+    return 0;
+}
+
+}  // namespace
+
+void addSubspaceBuild(CLI::App* verb, ExitCode& exit) {
+    auto o = std::make_shared<BuildOptions>();
+    auto* cmd = verb->add_subcommand(
+        "build",
+        "Align a class's images automatically and learn its subspace of colour and shape");
+    cmd->add_option("inputs", o->inputs,
+                    "Images of one class (files, folders, @lists), centred on a plain or "
+                    "transparent background")
+        ->required();
+    cmd->add_option("-o,--output", o->out, "Subspace to write (.subspace)")->required();
+    cmd->add_option("--sheet", o->sheet,
+                    "Also write the alignments as a contact sheet (input, reference in its "
+                    "shape, input in the reference's shape over an SSIM strip)");
+    cmd->add_option("--size", o->size, "Working canvas, pixels per side")
+        ->capture_default_str()
+        ->check(CLI::Range(32, 1024));
+    cmd->add_option("--resolution", o->subspace.resolution, "Subspace resolution per side")
+        ->capture_default_str();
+    cmd->add_option("--colour-weight", o->subspace.colourWeight,
+                    "α: 1 colour only, 0 shape only")
+        ->capture_default_str();
+    cmd->add_option("--basis", o->subspace.basisVectors, "Basis vectors kept (m)")
+        ->capture_default_str();
+    cmd->add_option("--min-ssim", o->alignment.minSsim,
+                    "Leave out images whose alignment SSIM is below this")
+        ->capture_default_str();
+    cmd->add_option("--levels", o->alignment.pair.levels,
+                    "Coarse-to-fine levels of the pairwise search (1: exhaustive)")
+        ->capture_default_str();
+    cmd->add_option("--search-radius", o->alignment.pair.searchRadius,
+                    "Search window half-size, fraction of the canvas")
+        ->capture_default_str();
+    cmd->add_option("--threads", o->threads, "Threads (0: all cores)")->capture_default_str();
+    cmd->add_flag(
+        "--without-images", o->withoutImages,
+        "Keep only the subspace, not the class's canvases and flows (a smaller file; new "
+        "images "
+        "are then aligned directly to the reference, and inspect cannot draw the alignment)");
+    cmd->add_flag("--json", o->json, "Report as JSON on stdout");
+    cmd->footer(
+        "Examples:\n"
+        "  appear subspace build fish/ -o fish.subspace --sheet fish-alignment.png\n"
+        "  appear subspace build @pears.txt -o pears-colour.subspace --colour-weight 1 --json");
+    cmd->callback([o, &exit] { exit.value = runBuild(*o); });
+}
+
+}  // namespace appear::cli
