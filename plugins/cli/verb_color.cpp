@@ -1,6 +1,7 @@
 // appear color: convert colour values between spaces, and colour differences.
 
 #include <map>
+#include <memory>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -97,15 +98,8 @@ void requireFinite(const std::vector<double>& v) {
         if (!std::isfinite(x)) throw CLI::ValidationError("colour values must be finite numbers");
 }
 
-}  // namespace
-
-void addColorVerb(CLI::App& app, ExitCode& exit) {
-    auto* cmd =
-        app.add_subcommand("color", "Convert colour values between spaces; colour differences");
-    cmd->require_subcommand(1);
-    auto o = std::make_shared<ColorOptions>();
+void addConvert(CLI::App* cmd, const std::shared_ptr<ColorOptions>& o, ExitCode& exit) {
     auto spaceCheck = CLI::IsMember(kSpaces);
-
     auto* convert = cmd->add_subcommand("convert", "Convert one colour between spaces");
     convert->add_option("--from", o->from, std::string("Input space: ") + kSpaceHelp)
         ->check(spaceCheck)
@@ -130,7 +124,10 @@ void addColorVerb(CLI::App& app, ExitCode& exit) {
             fmt::print("{:.6f} {:.6f} {:.6f}\n", out[0], out[1], out[2]);
         exit.value = 0;
     });
+}
 
+void addDeltaE(CLI::App* cmd, const std::shared_ptr<ColorOptions>& o, ExitCode& exit) {
+    auto spaceCheck = CLI::IsMember(kSpaces);
     auto* de = cmd->add_subcommand("delta-e", "Colour difference between two colours");
     de->add_option("--space", o->space,
                    std::string("Space of both colours (default lab): ") + kSpaceHelp)
@@ -166,6 +163,17 @@ void addColorVerb(CLI::App& app, ExitCode& exit) {
             fmt::print("{:.4f}\n", d);
         exit.value = 0;
     });
+}
+
+}  // namespace
+
+void addColorVerb(CLI::App& app, ExitCode& exit) {
+    auto* cmd =
+        app.add_subcommand("color", "Convert colour values between spaces; colour differences");
+    cmd->require_subcommand(1);
+    auto o = std::make_shared<ColorOptions>();  // the two subcommands share the parsed values
+    addConvert(cmd, o, exit);
+    addDeltaE(cmd, o, exit);
 }
 
 }  // namespace appear::cli

@@ -29,33 +29,38 @@ struct FamilyOptions {
     bool json = false;
 };
 
-int runFamily(const FamilyOptions& o) {
-    const std::filesystem::path index(o.out);
-    if (index.extension() != ".json")
-        throw InputError(o.out + ": the family index must end in .json");
-    if (!o.picture.empty() && !oiio::canWriteFormat(o.picture))
-        throw InputError(o.picture + ": no image writer for this extension");
-    files::requireOutputFolder(o.out);
+// "T:INPUT[,INPUT...]" as the member's parameter and its inputs.
+std::pair<double, std::vector<std::string>> parseMember(const std::string& spec) {
+    const size_t colon = spec.find(':');
+    char* end = nullptr;
+    const double t =
+        colon == std::string::npos ? NAN : std::strtod(spec.substr(0, colon).c_str(), &end);
+    if (colon == std::string::npos || !std::isfinite(t) || *end != '\0')
+        throw InputError("--member '" + spec +
+                         "': expected T:INPUT[,INPUT...], e.g. 0.25:sunrise.exr");
+    std::vector<std::string> inputs;
+    const std::string rest = spec.substr(colon + 1);
+    for (size_t p = 0; p <= rest.size();) {
+        const size_t q = std::min(rest.find(',', p), rest.size());
+        if (q > p) inputs.push_back(rest.substr(p, q - p));
+        p = q + 1;
+    }
+    return {t, inputs};
+}
+
+struct Members {
     std::vector<files::FamilyMemberEntry> entries;
     std::vector<double> ts;
-    std::vector<Manifold> ms;
+    std::vector<Manifold> manifolds;
+};
+
+// Every member's manifold, built before anything is written.
+Members buildMembers(const FamilyOptions& o, const std::filesystem::path& index) {
+    Members out;
     for (size_t i = 0; i < o.members.size(); ++i) {
-        const std::string& spec = o.members[i];
-        const size_t colon = spec.find(':');
-        char* end = nullptr;
-        const double t =
-            colon == std::string::npos ? NAN : std::strtod(spec.substr(0, colon).c_str(), &end);
-        if (colon == std::string::npos || !std::isfinite(t) || *end != '\0')
-            throw InputError("--member '" + spec +
-                             "': expected T:INPUT[,INPUT...], e.g. 0.25:sunrise.exr");
+        const auto [t, inputs] = parseMember(o.members[i]);
         AcquireOptions a = o.acquire;
-        a.inputs.clear();
-        std::string rest = spec.substr(colon + 1);
-        for (size_t p = 0; p <= rest.size();) {
-            const size_t q = std::min(rest.find(',', p), rest.size());
-            if (q > p) a.inputs.push_back(rest.substr(p, q - p));
-            p = q + 1;
-        }
+        a.inputs = inputs;
         files::requireNotAnInput(o.out, expandInputs(a.inputs), false);
         const AcquireResult r = acquire(a, false);
         Manifold m = reduceHistogram(r.file, o.reduce, a.seed, a.threads, false);
@@ -65,32 +70,42 @@ int runFamily(const FamilyOptions& o) {
         e.file = index.stem().string() + "-" + std::to_string(i) + ".cmf";
         e.inputs = r.file.inputs;
         if (!o.json) fmt::print("member t = {}: {} inputs -> {}\n", t, r.file.images, e.file);
-        entries.push_back(e);
-        ts.push_back(t);
-        ms.push_back(std::move(m));
+        out.entries.push_back(e);
+        out.ts.push_back(t);
+        out.manifolds.push_back(std::move(m));
     }
-    const ManifoldFamily family(ts, ms);  // validates before anything is written
-    // Everything is built before the first file is written, and a failed write removes what this
-    // run wrote: a family is complete or absent.
+    return out;
+}
+
+int runFamily(const FamilyOptions& o) {
+    const std::filesystem::path index(o.out);
+    if (index.extension() != ".json")
+        throw InputError(o.out + ": the family index must end in .json");
+    if (!o.picture.empty() && !oiio::canWriteFormat(o.picture))
+        throw InputError(o.picture + ": no image writer for this extension");
+    files::requireOutputFolder(o.out);
+    const Members m = buildMembers(o, index);
+    const ManifoldFamily family(m.ts, m.manifolds);  // validates before anything is written
+    // A failed write removes what this run wrote: a family is complete or absent.
     AllOrNothing written;
-    for (size_t i = 0; i < entries.size(); ++i)
-        written.write((index.parent_path() / entries[i].file).string(),
-                      [&](const std::string& p) { files::writeCmf(p, ms[i]); });
+    for (size_t i = 0; i < m.entries.size(); ++i)
+        written.write((index.parent_path() / m.entries[i].file).string(),
+                      [&](const std::string& p) { files::writeCmf(p, m.manifolds[i]); });
     if (!o.picture.empty())
         written.write(o.picture, [&](const std::string& p) {
             oiio::writeImage(p, renderFamily(family, 256, 128));
         });
     written.write(o.out, [&](const std::string& p) {
-        files::writeFileAtomic(p, files::encodeFamily(o.reduce.className, entries));
+        files::writeFileAtomic(p, files::encodeFamily(o.reduce.className, m.entries));
     });
     written.commit();
     if (o.json) {
         nlohmann::json members = nlohmann::json::array();
-        for (const auto& e : entries)
+        for (const auto& e : m.entries)
             members.push_back({{"t", e.t}, {"file", e.file}, {"inputs", e.inputs.size()}});
         fmt::print("{}\n", nlohmann::json({{"output", o.out}, {"members", members}}).dump(2));
     } else {
-        fmt::print("{}: family of {} members\n", o.out, entries.size());
+        fmt::print("{}: family of {} members\n", o.out, m.entries.size());
     }
     return 0;
 }

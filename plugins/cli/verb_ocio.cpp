@@ -173,76 +173,76 @@ int runApply(const ApplyVerbOptions& o) {
     });
 }
 
+// The options bake and config share: the manifolds, the look, the table and the folder.
+void addBakeOptions(CLI::App* cmd, BakeVerbOptions& opts) {
+    BakeVerbOptions* o = &opts;
+    cmd->add_option("manifolds", o->manifolds, ".cmf files")->required()->check(CLI::ExistingFile);
+    addLookOptions(cmd, o->look);
+    cmd->add_option("--size", o->size, "3D LUT nodes per axis (3..129)")->capture_default_str();
+    cmd->add_option("--interp", o->interp, "tetrahedral | trilinear")
+        ->check(CLI::IsMember({"tetrahedral", "trilinear"}))
+        ->capture_default_str();
+    cmd->add_option("--stops", o->stops,
+                    "HDR headroom of the shaper: stops above 1.0 (0 = display range only)")
+        ->capture_default_str();
+    cmd->add_option("--shaper-size", o->shaperSize, "1D shaper entries")->capture_default_str();
+    cmd->add_option("--format", o->formats, "clf and/or cube")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"clf", "cube"}))
+        ->capture_default_str();
+    cmd->add_option("--out-dir", o->outDir, "Folder for the LUTs and config.ocio (must exist)")
+        ->required();
+    // The verb writes a folder: -o (a file everywhere else) is refused with the spelling.
+    cmd->add_option("-o,--out", o->refusedOut, "Refused: use --out-dir DIR")
+        ->check(CLI::Validator(
+            [](std::string&) {
+                return std::string(
+                    "ocio bake and ocio config write a folder of LUTs and a "
+                    "config.ocio: give it with --out-dir DIR");
+            },
+            "", "folder"));
+    cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--json", o->json, "Print a JSON report");
+}
+
 }  // namespace
 
-void addOcioVerb(CLI::App& app, ExitCode& exit) {
-    auto* ocioCmd =
-        app.add_subcommand("ocio", "Manifold looks for OpenColorIO pipelines: bake, config, apply");
-    ocioCmd->require_subcommand(1);
-
-    auto bake = std::make_shared<BakeVerbOptions>();
-    for (bool withBase : {false, true}) {
-        auto* cmd = withBase
-                        ? ocioCmd->add_subcommand(
-                              "config", "Add manifold looks to a copy of an existing config")
-                        : ocioCmd->add_subcommand(
-                              "bake", "Bake manifold looks into CLF/.cube files and a config.ocio");
-        auto o = withBase ? std::make_shared<BakeVerbOptions>() : bake;
-        cmd->add_option("manifolds", o->manifolds, ".cmf files")
+// ocio bake (withBase false) or ocio config (true).
+void addBakeVerb(CLI::App* ocioCmd, bool withBase, ExitCode& exit) {
+    auto* cmd = withBase
+                    ? ocioCmd->add_subcommand("config",
+                                              "Add manifold looks to a copy of an existing config")
+                    : ocioCmd->add_subcommand(
+                          "bake", "Bake manifold looks into CLF/.cube files and a config.ocio");
+    auto o = std::make_shared<BakeVerbOptions>();
+    addBakeOptions(cmd, *o);
+    if (withBase) {
+        cmd->add_option("--base", o->base, "The config to extend (left untouched)")
             ->required()
             ->check(CLI::ExistingFile);
-        addLookOptions(cmd, o->look);
-        cmd->add_option("--size", o->size, "3D LUT nodes per axis (3..129)")->capture_default_str();
-        cmd->add_option("--interp", o->interp, "tetrahedral | trilinear")
-            ->check(CLI::IsMember({"tetrahedral", "trilinear"}))
-            ->capture_default_str();
-        cmd->add_option("--stops", o->stops,
-                        "HDR headroom of the shaper: stops above 1.0 (0 = display range only)")
-            ->capture_default_str();
-        cmd->add_option("--shaper-size", o->shaperSize, "1D shaper entries")->capture_default_str();
-        cmd->add_option("--format", o->formats, "clf and/or cube")
-            ->delimiter(',')
-            ->check(CLI::IsMember({"clf", "cube"}))
-            ->capture_default_str();
-        cmd->add_option("--out-dir", o->outDir, "Folder for the LUTs and config.ocio (must exist)")
-            ->required();
-        // The verb writes a folder: -o (a file everywhere else) is refused with the spelling.
-        cmd->add_option("-o,--out", o->refusedOut, "Refused: use --out-dir DIR")
-            ->check(CLI::Validator(
-                [](std::string&) {
-                    return std::string(
-                        "ocio bake and ocio config write a folder of LUTs and a "
-                        "config.ocio: give it with --out-dir DIR");
-                },
-                "", "folder"));
-        cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")
-            ->check(CLI::NonNegativeNumber);
-        cmd->add_flag("--json", o->json, "Print a JSON report");
-        if (withBase) {
-            cmd->add_option("--base", o->base, "The config to extend (left untouched)")
-                ->required()
-                ->check(CLI::ExistingFile);
-            cmd->add_option(
-                "--linear-space", o->linearSpace,
-                "The base's scene-linear Rec.709 colour space (default: its scene_linear role)");
-            cmd->footer(
-                "Examples:\n  appear ocio config banana.cmf --base studio/config.ocio --out-dir "
-                "out/\n"
-                "  appear ocio config sky.cmf --style shift --shift 0.2 --base studio.ocio "
-                "--linear-space 'lin_rec709' -o out/");
-        } else {
-            cmd->footer(
-                "Examples:\n  appear ocio bake banana.cmf --style project --strength 0.7 --out-dir "
-                "looks/\n"
-                "  appear ocio bake banana.cmf --style shift --shift 0.2 --radius 15 --size 33 "
-                "--out-dir "
-                "looks/\n"
-                "  ociocheck --iconfig looks/config.ocio\n"
-                "  ocioconvert in.exr 'Linear Rec.709' out.exr banana_project");
-        }
-        cmd->callback([o, withBase, &exit] { exit.value = runBake(*o, withBase); });
+        cmd->add_option(
+            "--linear-space", o->linearSpace,
+            "The base's scene-linear Rec.709 colour space (default: its scene_linear role)");
+        cmd->footer(
+            "Examples:\n  appear ocio config banana.cmf --base studio/config.ocio --out-dir "
+            "out/\n"
+            "  appear ocio config sky.cmf --style shift --shift 0.2 --base studio.ocio "
+            "--linear-space 'lin_rec709' --out-dir out/");
+    } else {
+        cmd->footer(
+            "Examples:\n  appear ocio bake banana.cmf --style project --strength 0.7 --out-dir "
+            "looks/\n"
+            "  appear ocio bake banana.cmf --style shift --shift 0.2 --radius 15 --size 33 "
+            "--out-dir "
+            "looks/\n"
+            "  ociocheck --iconfig looks/config.ocio\n"
+            "  ocioconvert in.exr 'Linear Rec.709' out.exr banana_project");
     }
+    cmd->callback([o, withBase, &exit] { exit.value = runBake(*o, withBase); });
+}
 
+void addApplyVerb(CLI::App* ocioCmd, ExitCode& exit) {
     auto a = std::make_shared<ApplyVerbOptions>();
     auto* apply = ocioCmd->add_subcommand(
         "apply", "Apply a manifold look directly (exact ManifoldTransform) to images");
@@ -272,6 +272,15 @@ void addOcioVerb(CLI::App& app, ExitCode& exit) {
         "plate.graded.exr\n"
         "Continues past a bad image and exits 1 if any failed.");
     apply->callback([a, &exit] { exit.value = runApply(*a); });
+}
+
+void addOcioVerb(CLI::App& app, ExitCode& exit) {
+    auto* ocioCmd =
+        app.add_subcommand("ocio", "Manifold looks for OpenColorIO pipelines: bake, config, apply");
+    ocioCmd->require_subcommand(1);
+    addBakeVerb(ocioCmd, false, exit);
+    addBakeVerb(ocioCmd, true, exit);
+    addApplyVerb(ocioCmd, exit);
 }
 
 }  // namespace appear::cli

@@ -98,16 +98,16 @@ void reportBuild(const BuildOptions& o, const std::vector<std::string>& inputs,
                               {"ssim", al.ssim[i]},
                               {"kept", bool(al.kept[i])},
                               {"reference", int(i) == al.graph.reference}});
-        fmt::print("{}\n", nlohmann::json({{"output", o.out},
-                                           {"images", images},
-                                           {"kept", kept},
-                                           {"basis_vectors", c.subspace.size()},
-                                           {"variance_explained",
-                                            {{"m10", variance(v10)},
-                                             {"m20", variance(v20)},
-                                             {"m30", variance(v30)}}},
-                                           {"seconds", seconds}})
-                               .dump(2));
+        fmt::print("{}\n",
+                   nlohmann::json(
+                       {{"output", o.out},
+                        {"images", images},
+                        {"kept", kept},
+                        {"basis_vectors", c.subspace.size()},
+                        {"variance_explained",
+                         {{"m10", variance(v10)}, {"m20", variance(v20)}, {"m30", variance(v30)}}},
+                        {"seconds", seconds}})
+                       .dump(2));
         return;
     }
     for (size_t i = 0; i < inputs.size(); ++i)
@@ -129,9 +129,8 @@ int runBuild(const BuildOptions& o) {
     canvas.size = o.size;
     const std::vector<Image> canvases = readCanvases(inputs, canvas, o);
     Timer timer;
-    const ClassSubspace c =
-        buildClassSubspace(canvases, canvas, o.alignment, o.subspace, o.threads,
-                           o.json ? ProgressCallback{} : terminalProgress());
+    const ClassSubspace c = buildClassSubspace(canvases, canvas, o.alignment, o.subspace, o.threads,
+                                               o.json ? ProgressCallback{} : terminalProgress());
     const double seconds = timer.seconds();
     writeBuild(o, inputs, canvases, c);
     reportBuild(o, inputs, c, seconds);
@@ -143,8 +142,7 @@ int runBuild(const BuildOptions& o) {
 void addSubspaceBuild(CLI::App* verb, ExitCode& exit) {
     auto o = std::make_shared<BuildOptions>();
     auto* cmd = verb->add_subcommand(
-        "build",
-        "Align a class's images automatically and learn its subspace of colour and shape");
+        "build", "Align a class's images automatically and learn its subspace of colour and shape");
     cmd->add_option("inputs", o->inputs,
                     "Images of one class (files, folders, @lists), centred on a plain or "
                     "transparent background")
@@ -158,8 +156,7 @@ void addSubspaceBuild(CLI::App* verb, ExitCode& exit) {
         ->check(CLI::Range(32, 1024));
     cmd->add_option("--resolution", o->subspace.resolution, "Subspace resolution per side")
         ->capture_default_str();
-    cmd->add_option("--colour-weight", o->subspace.colourWeight,
-                    "α: 1 colour only, 0 shape only")
+    cmd->add_option("--colour-weight", o->subspace.colourWeight, "α: 1 colour only, 0 shape only")
         ->capture_default_str();
     cmd->add_option("--basis", o->subspace.basisVectors, "Basis vectors kept (m)")
         ->capture_default_str();

@@ -146,8 +146,8 @@ int runEdit(const EditOptions& o) {
             const Placement pl = placementFor(o.placement, e.mask, w, h);
             const InstanceCut cut =
                 cutOut(img.image.view(), pl.mask, requestFor(o, e, w, h), pl.margin);
-            const ImageEditResult r = editImage(s, &e.file.training, cut.instance.view(),
-                                                cut.edit, e.alignment, threads);
+            const ImageEditResult r =
+                editImage(s, &e.file.training, cut.instance.view(), cut.edit, e.alignment, threads);
             auto placed = [&](const Image& edited) {
                 return placeEdited(img.image.view(), pl.mask, cut, edited, pl.mode, pl.dx, pl.dy,
                                    threads);

@@ -55,8 +55,8 @@ std::vector<std::string> writePictures(const InspectOptions& o, const files::Sub
     }
     if (!f.training.empty()) {
         const std::string graph = (std::filesystem::path(o.outDir) / "graph.png").string();
-        oiio::writeImage(
-            graph, alignmentGraphPicture(f.training.canvases, f.training.alignment).view());
+        oiio::writeImage(graph,
+                         alignmentGraphPicture(f.training.canvases, f.training.alignment).view());
         written.push_back(graph);
         const std::string sheet = (std::filesystem::path(o.outDir) / "alignment.png").string();
         oiio::writeImage(sheet,
@@ -87,29 +87,27 @@ void printJson(const InspectOptions& o, const files::SubspaceFile& f, const std:
                const std::vector<std::string>& written) {
     const Subspace& s = f.subspace;
     const nlohmann::json tree = alignmentTree(f);
-        nlohmann::json table = nlohmann::json::array();
-        for (int m : ms) {
-            const VarianceExplained v = varianceExplained(s, m);
-            table.push_back({{"m", m},
-                             {"total", v.total},
-                             {"colour", v.colour},
-                             {"deformation", v.deformation}});
-        }
-        fmt::print("{}\n", nlohmann::json({{"file", o.file},
-                                           {"resolution", s.resolution},
-                                           {"colour_weight", s.colourWeight},
-                                           {"basis_vectors", s.size()},
-                                           {"eigenvalues", s.eigenvalues},
-                                           {"variance_explained", table},
-                                           {"images", f.record.images},
-                                           {"kept", f.record.kept},
-                                           {"ssim", f.record.ssim},
-                                           {"reference", f.record.reference},
-                                           {"alignment", f.record.alignment},
-                                           {"training_set", !f.training.empty()},
-                                           {"alignment_tree", tree},
-                                           {"written", written}})
-                               .dump(2));
+    nlohmann::json table = nlohmann::json::array();
+    for (int m : ms) {
+        const VarianceExplained v = varianceExplained(s, m);
+        table.push_back(
+            {{"m", m}, {"total", v.total}, {"colour", v.colour}, {"deformation", v.deformation}});
+    }
+    fmt::print("{}\n", nlohmann::json({{"file", o.file},
+                                       {"resolution", s.resolution},
+                                       {"colour_weight", s.colourWeight},
+                                       {"basis_vectors", s.size()},
+                                       {"eigenvalues", s.eigenvalues},
+                                       {"variance_explained", table},
+                                       {"images", f.record.images},
+                                       {"kept", f.record.kept},
+                                       {"ssim", f.record.ssim},
+                                       {"reference", f.record.reference},
+                                       {"alignment", f.record.alignment},
+                                       {"training_set", !f.training.empty()},
+                                       {"alignment_tree", tree},
+                                       {"written", written}})
+                           .dump(2));
 }
 
 void printText(const InspectOptions& o, const files::SubspaceFile& f, const std::vector<int>& ms,

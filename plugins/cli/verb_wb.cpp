@@ -219,6 +219,57 @@ int runEvaluate(const EvalOptions& o) {
     return o.photos.empty() ? runSpectralEvaluation(o) : runPhotoEvaluation(o);
 }
 
+// wb evaluate: the evaluation on spectral ground truth or on class photographs.
+void addWbEvaluate(CLI::App* cmd, ExitCode& exit) {
+    auto e = std::make_shared<EvalOptions>();
+    auto* ev = cmd->add_subcommand(
+        "evaluate",
+        "Angular error of every method on spectral ground truth (psychtoolbox data) or on class "
+        "photographs with known casts");
+    ev->add_option("--spectra", e->spectra,
+                   "Folder of the psychtoolbox .mat files (sur_vrhel, spd_houser, T_DCS200...)")
+        ->required()
+        ->check(CLI::ExistingDirectory);
+    ev->add_option("--label", e->label,
+                   "Class: sur_vrhel spectra whose label contains this (case-insensitive)")
+        ->capture_default_str();
+    ev->add_option("--background", e->background, "Background reflectances")->capture_default_str();
+    ev->add_option("--illuminants", e->illuminants, "Measured illuminants")->capture_default_str();
+    ev->add_option("--camera", e->camera, "Camera sensitivities")->capture_default_str();
+    ev->add_option("--canonical", e->canonical, "Illuminant the class manifold is learnt under")
+        ->capture_default_str();
+    ev->add_option("--scenes", e->scenes, "Test scenes")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    ev->add_option("--dim", e->dim, "Manifold dimension")
+        ->check(CLI::Range(1, 2))
+        ->capture_default_str();
+    ev->add_option("--seed", e->seed, "Seed of the split, illuminants and scenes")
+        ->capture_default_str();
+    ev->add_option("--prior-weight", e->priorWeight,
+                   "Weight of the blackbody-locus prior (the camera's locus) in the extra row "
+                   "'on-manifold + prior'; 0: no such row")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    ev->add_option("--photos", e->photos,
+                   "Evaluate on class photographs with alpha instead (a folder or @list): the "
+                   "even-numbered train the class manifold, the odd-numbered are cast by the "
+                   "--illuminants as the --camera sees them and balanced again");
+    ev->add_option("--casts", e->castsPerPhoto, "--photos: casts per tested photograph")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    ev->add_option("--csv", e->csv, "Write the table as CSV");
+    ev->add_option("--threads", e->threads, "Threads (0 = all cores)")
+        ->check(CLI::NonNegativeNumber);
+    ev->add_flag("--json", e->json, "Print a JSON report");
+    ev->footer(
+        "Examples:\n  appear wb evaluate --spectra SPECTRA --label skin --scenes 200 --json\n"
+        "  appear wb evaluate --spectra SPECTRA --photos fruit/ --casts 4 --csv fruit-wb.csv\n"
+        "SPECTRA: psychtoolbox's PsychColorimetricMatFiles folder (scripts/fetch-samples puts it "
+        "under ~/.cache/appear/samples).");
+    ev->callback([e, &exit] { exit.value = runEvaluate(*e); });
+}
+
 }  // namespace
 
 void addWbVerb(CLI::App& app, ExitCode& exit) {
@@ -273,54 +324,7 @@ void addWbVerb(CLI::App& app, ExitCode& exit) {
     cmd->callback([o, cmd, &exit] {
         if (cmd->get_subcommands().empty()) exit.value = runWb(*o);
     });
-
-    auto e = std::make_shared<EvalOptions>();
-    auto* ev = cmd->add_subcommand(
-        "evaluate",
-        "Angular error of every method on spectral ground truth (psychtoolbox data) or on class "
-        "photographs with known casts");
-    ev->add_option("--spectra", e->spectra,
-                   "Folder of the psychtoolbox .mat files (sur_vrhel, spd_houser, T_DCS200...)")
-        ->required()
-        ->check(CLI::ExistingDirectory);
-    ev->add_option("--label", e->label,
-                   "Class: sur_vrhel spectra whose label contains this (case-insensitive)")
-        ->capture_default_str();
-    ev->add_option("--background", e->background, "Background reflectances")->capture_default_str();
-    ev->add_option("--illuminants", e->illuminants, "Measured illuminants")->capture_default_str();
-    ev->add_option("--camera", e->camera, "Camera sensitivities")->capture_default_str();
-    ev->add_option("--canonical", e->canonical, "Illuminant the class manifold is learnt under")
-        ->capture_default_str();
-    ev->add_option("--scenes", e->scenes, "Test scenes")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    ev->add_option("--dim", e->dim, "Manifold dimension")
-        ->check(CLI::Range(1, 2))
-        ->capture_default_str();
-    ev->add_option("--seed", e->seed, "Seed of the split, illuminants and scenes")
-        ->capture_default_str();
-    ev->add_option("--prior-weight", e->priorWeight,
-                   "Weight of the blackbody-locus prior (the camera's locus) in the extra row "
-                   "'on-manifold + prior'; 0: no such row")
-        ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
-    ev->add_option("--photos", e->photos,
-                   "Evaluate on class photographs with alpha instead (a folder or @list): the "
-                   "even-numbered train the class manifold, the odd-numbered are cast by the "
-                   "--illuminants as the --camera sees them and balanced again");
-    ev->add_option("--casts", e->castsPerPhoto, "--photos: casts per tested photograph")
-        ->check(CLI::Range(1, 1000))
-        ->capture_default_str();
-    ev->add_option("--csv", e->csv, "Write the table as CSV");
-    ev->add_option("--threads", e->threads, "Threads (0 = all cores)")
-        ->check(CLI::NonNegativeNumber);
-    ev->add_flag("--json", e->json, "Print a JSON report");
-    ev->footer(
-        "Examples:\n  appear wb evaluate --spectra SPECTRA --label skin --scenes 200 --json\n"
-        "  appear wb evaluate --spectra SPECTRA --photos fruit/ --casts 4 --csv fruit-wb.csv\n"
-        "SPECTRA: psychtoolbox's PsychColorimetricMatFiles folder (scripts/fetch-samples puts it "
-        "under ~/.cache/appear/samples).");
-    ev->callback([e, &exit] { exit.value = runEvaluate(*e); });
+    addWbEvaluate(cmd, exit);
 }
 
 }  // namespace appear::cli
