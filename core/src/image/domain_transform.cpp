@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -41,8 +42,8 @@ void filterLine(float* line, std::ptrdiff_t stride, int n, int c, const float* d
 Image domainTransformFilter(ConstImageView src, ConstImageView guide,
                             const DomainTransformParams& p, int nthreads) {
     p.validate();
-    if (src.width != guide.width || src.height != guide.height)
-        throw InputError("domain transform: the image and its guide differ in size");
+    APPEAR_CHECK_EQ(src.width, guide.width);
+    APPEAR_CHECK_EQ(src.height, guide.height);
     const int w = src.width, h = src.height, c = src.channels;
     Image out = Image::copyOf(src);
     // The transformed domain's step lengths: 1 + σ_s/σ_r Σ|∂guide| between neighbours.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -70,8 +71,7 @@ void blendUp(Level& fine, const Image& coarse, int nthreads) {
 
 Image fillHoles(ConstImageView image, std::span<const float> known, int nthreads) {
     if (image.empty()) return Image();
-    if (known.size() != size_t(image.pixelCount()))
-        throw InputError("fillHoles: one known weight per pixel is needed");
+    APPEAR_CHECK_EQ(known.size(), size_t(image.pixelCount()));
     std::vector<Level> pyramid(1);
     pyramid[0].colour = Image::copyOf(image);
     pyramid[0].weight.resize(known.size());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -27,8 +28,7 @@ std::vector<float> gaussianKernel(double sigma, double truncate) {
 
 void gaussianBlur(ConstImageView src, ImageView dst, double sigma, int nthreads) {
     requireSameSize(src, dst, "Gaussian blur");
-    if (src.channels != dst.channels)
-        throw InputError("Gaussian blur: source and destination channel counts differ");
+    APPEAR_CHECK_EQ(src.channels, dst.channels);
     const std::vector<float> k = gaussianKernel(sigma);
     const int r = int(k.size() / 2);
     const int w = src.width, h = src.height, ch = src.channels;

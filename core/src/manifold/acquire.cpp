@@ -175,8 +175,7 @@ ImageSamples addImageSamples(Histogram3& hist, ConstImageView img, const std::ve
 
 ImageSamples addColourSamples(Histogram3& hist, const std::vector<Rgb>& linear,
                               const std::vector<double>& weights, int64_t share) {
-    if (linear.size() != weights.size())
-        throw InputError("acquisition: colours and weights differ in number");
+    APPEAR_CHECK_EQ(linear.size(), weights.size());  // the readers give one weight per colour
     if (share < 1) throw InputError("acquisition: samples per input must be >= 1");
     ImageSamples r;
     r.pixels = int64_t(linear.size());

@@ -6,6 +6,7 @@
 
 #include <appear/color/convert_image.h>
 #include <appear/image/components.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 #include <appear/util/rng.h>
@@ -58,8 +59,7 @@ Image recolour(const ChromaLayers& l, const ChromaCoordinates& coords, const Mov
                int nthreads) {
     const size_t n = pixelsOf(l);
     checkSize(moves.from.size(), n, "the moves");
-    if (moves.from.size() != moves.to.size())
-        throw InputError("recolour: the moves' from and to differ in size");
+    APPEAR_CHECK_EQ(moves.from.size(), moves.to.size());
     Image lab(l.width, l.height, 3);
     parallelForRange(
         0, int64_t(n),

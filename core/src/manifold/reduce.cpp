@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <appear/color/lab.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 #include "reduce_internal.h"
@@ -98,9 +99,9 @@ Manifold reduce(const CompactColors& colours, const ReductionParams& params, int
                 const ProgressCallback& progress) {
     params.validate();
     if (colours.points.empty()) throw InputError("reduction: no colours to reduce");
-    if (colours.points.size() != colours.density.size() ||
-        colours.points.size() != colours.cells.size())
-        throw InputError("reduction: colours, cells and densities differ in number");
+    // compactColors fills the three in step.
+    APPEAR_CHECK_EQ(colours.points.size(), colours.density.size());
+    APPEAR_CHECK_EQ(colours.points.size(), colours.cells.size());
     switch (params.method) {
         case ReductionMethod::Pca:
             return detail::reducePca(colours, params);

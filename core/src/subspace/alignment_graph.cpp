@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -49,8 +50,8 @@ void minFilterAxis(const std::vector<float>& in, std::vector<float>& out, int w,
 double minPooledDistance(ConstImageView a, ConstImageView b, int s, int nthreads) {
     if (a.channels < 3 || b.channels < 3)
         throw InputError("image distance: both images need three CIELAB channels");
-    if (a.width != b.width || a.height != b.height)
-        throw InputError("image distance: the images differ in size");
+    APPEAR_CHECK_EQ(a.width, b.width);  // canvases of one size
+    APPEAR_CHECK_EQ(a.height, b.height);
     if (a.empty()) throw InputError("image distance: the images are empty");
     if (s < 0)
         throw InputError("image distance: the pooling size must be >= 0, got " + std::to_string(s));

@@ -8,6 +8,7 @@
 
 #include <appear/image/gaussian_blur.h>
 #include <appear/image/sample.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -59,8 +60,8 @@ Image rigidColourTransfer(ConstImageView src, ConstImageView guide, const RigidC
     if (src.channels < 4) throw InputError("colour transfer: the source needs an alpha channel");
     if (guide.channels < 3)
         throw InputError("colour transfer: the guidance needs three colour channels");
-    if (src.width != guide.width || src.height != guide.height)
-        throw InputError("colour transfer: the source and the guidance differ in size");
+    APPEAR_CHECK_EQ(src.width, guide.width);  // the guidance is rendered at the source's size
+    APPEAR_CHECK_EQ(src.height, guide.height);
     const int w = src.width, h = src.height, st = params.step;
     const int sw = (w + st - 1) / st, sh = (h + st - 1) / st;
     // Block sums of the 16 products.

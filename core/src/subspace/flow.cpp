@@ -6,6 +6,7 @@
 
 #include <appear/image/resize.h>
 #include <appear/image/sample.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -95,8 +96,8 @@ Flow resizeFlow(const Flow& flow, int width, int height, int nthreads) {
 }
 
 double meanEndPointError(const Flow& a, const Flow& b, std::span<const uint8_t> mask) {
-    if (a.width() != b.width() || a.height() != b.height())
-        throw InputError("end-point error: the flows differ in size");
+    APPEAR_CHECK_EQ(a.width(), b.width());  // two flows of one image
+    APPEAR_CHECK_EQ(a.height(), b.height());
     const int64_t n = a.field.pixelCount();
     if (!mask.empty() && int64_t(mask.size()) != n)
         throw InputError("end-point error: the mask does not match the flows");

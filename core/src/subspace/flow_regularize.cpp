@@ -2,6 +2,7 @@
 // (thesis §6.2.1, after the initial patch match).
 
 #include <appear/subspace/pairwise_alignment.h>
+#include <appear/util/check.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,9 +17,9 @@ namespace appear {
 Image flowConfidence(const PatchMatch& ba, const Flow& ab, const PairwiseParams& params) {
     params.validate();
     const int w = ba.flow.width(), h = ba.flow.height();
-    if (ab.width() != w || ab.height() != h || ba.curvature.width() != w ||
-        ba.curvature.height() != h)
-        throw InputError("confidence: the two directions' fields differ in size");
+    // The two directions of one pairwise alignment: fields of one canvas.
+    APPEAR_CHECK(ab.width() == w && ab.height() == h && ba.curvature.width() == w &&
+                 ba.curvature.height() == h);
     const double rNorm = std::max(params.searchRadius * std::max(w, h) * std::sqrt(2.0), 1e-9);
     // κ normalised by its 90th percentile: the curvature's scale depends on the images' contrast.
     std::vector<float> k(ba.curvature.values());

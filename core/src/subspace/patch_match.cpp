@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <appear/image/resize.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -174,8 +175,8 @@ PatchMatch matchPatches(ConstImageView labB, ConstImageView labA, const Pairwise
                         int nthreads) {
     params.validate();
     checkLab(labB, "b"), checkLab(labA, "a");
-    if (labA.width != labB.width || labA.height != labB.height)
-        throw InputError("alignment: the two images differ in size");
+    APPEAR_CHECK_EQ(labA.width, labB.width);  // canvases of one size
+    APPEAR_CHECK_EQ(labA.height, labB.height);
     const int fullW = labB.width, fullH = labB.height;
     const double fullRadius = params.searchRadius * std::max(fullW, fullH);
     const double rNorm = std::max(fullRadius * std::sqrt(2.0), 1e-9);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -14,15 +15,14 @@ double mean(const std::vector<double>& v) {
 }
 
 double weightedMean(const std::vector<double>& v, const std::vector<double>& w) {
-    if (v.size() != w.size()) throw InputError("weightedMean: values and weights differ in number");
+    APPEAR_CHECK_EQ(v.size(), w.size());  // one weight per value: the caller pairs them
     double sw = 0, s = 0;
     for (size_t i = 0; i < v.size(); ++i) sw += w[i], s += w[i] * v[i];
     return sw > 0 ? s / sw : mean(v);
 }
 
 double weightedQuantile(std::vector<double> v, std::vector<double> w, double q) {
-    if (v.size() != w.size())
-        throw InputError("weightedQuantile: values and weights differ in number");
+    APPEAR_CHECK_EQ(v.size(), w.size());
     if (v.empty()) return 0;
     std::vector<size_t> order(v.size());
     std::iota(order.begin(), order.end(), size_t(0));
@@ -39,7 +39,7 @@ double weightedQuantile(std::vector<double> v, std::vector<double> w, double q) 
 }
 
 double pearson(const std::vector<double>& x, const std::vector<double>& y) {
-    if (x.size() != y.size()) throw InputError("pearson: sample sizes differ");
+    APPEAR_CHECK_EQ(x.size(), y.size());
     const double mx = mean(x), my = mean(y);
     double sxy = 0, sxx = 0, syy = 0;
     for (size_t i = 0; i < x.size(); ++i) {

@@ -109,7 +109,8 @@ TEST(FillHoles, NothingKnownNaNWeightsAndOddSizesStayFinite) {
     const Image out = fillHoles(img.view(), weird);
     EXPECT_EQ(countNonFinite(out.view()), 0);
     EXPECT_NEAR(out.at(3, 0, 0), 0.25f, 1e-5);  // NaN weight: filled from the 0.25 around
-    EXPECT_THROW(fillHoles(img.view(), std::vector<float>(3, 1.0f)), InputError);
+    // A weight count that is not the pixel count is the caller's bug: a check, not bad input.
+    EXPECT_THROW(fillHoles(img.view(), std::vector<float>(3, 1.0f)), InvariantError);
 }
 
 }  // namespace

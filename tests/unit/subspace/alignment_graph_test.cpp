@@ -21,7 +21,8 @@ TEST(MinPooledDistance, ZeroForIdenticalAndSmallShifts) {
     const double d0 = minPooledDistance(a.view(), b.view(), 0);
     EXPECT_GT(d0, 0.5);  // ΔE
     EXPECT_NEAR(d0, minPooledDistance(b.view(), a.view(), 0), 1e-9);
-    EXPECT_THROW(minPooledDistance(a.view(), test::texturedLab(40, 48, 3).view(), 1), InputError);
+    EXPECT_THROW(minPooledDistance(a.view(), test::texturedLab(40, 48, 3).view(), 1),
+                 InvariantError);  // canvases have one size: a caller's bug
 }
 
 TEST(MinPooledDistance, GrowsWithAppearanceDifference) {

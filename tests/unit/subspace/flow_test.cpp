@@ -47,7 +47,7 @@ TEST(Flow, EndPointErrorOverMask) {
     EXPECT_DOUBLE_EQ(meanEndPointError(a, b), 5.0);
     std::vector<uint8_t> none(16, 0);
     EXPECT_DOUBLE_EQ(meanEndPointError(a, b, none), 0.0);
-    EXPECT_THROW(meanEndPointError(a, Flow(3, 4)), InputError);
+    EXPECT_THROW(meanEndPointError(a, Flow(3, 4)), InvariantError);
     EXPECT_THROW(warpByFlow(test::texturedLab(5, 5, 2).view(), a), InputError);
 }
 

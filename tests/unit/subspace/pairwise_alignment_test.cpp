@@ -66,7 +66,7 @@ TEST(MatchPatches, RefusesBadInput) {
     nan.at(3, 3, 1) = NAN;
     EXPECT_THROW(matchPatches(a.view(), nan.view(), PairwiseParams{}), InputError);
     EXPECT_THROW(matchPatches(a.view(), test::texturedLab(16, 12, 1).view(), PairwiseParams{}),
-                 InputError);
+                 InvariantError);
     PairwiseParams bad;
     bad.levels = 0;
     EXPECT_THROW(matchPatches(a.view(), a.view(), bad), InputError);
