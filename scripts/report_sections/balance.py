@@ -31,17 +31,13 @@ def angle_deg(a, b):
 
 
 def spectral(ctx, spectra):
-    html = ("<h3>White balance on spectral ground truth</h3>\n<p>Camera RGB = Σ reflectance × "
-            "illuminant × sensitivity, from psychtoolbox's measured spectra: Vrhel's reflectances "
-            "of the class (half train the class manifold under D65, half make the test scenes), "
-            "Nickerson's Munsell chips as backgrounds, Houser's 401 measured illuminants, the "
-            "Kodak DCS200's sensitivities (<code>appear wb evaluate</code>). Angular error of the "
-            "estimated illuminant, in degrees.</p>\n")
     scenes = 20 if ctx.quick else 40
+    html, illuminants = "", 0
     for label in ("skin",) if ctx.quick else ("skin", "leaf"):
         ctx.progress(f"spectral ground truth: {label}")
         e = ctx.appear("wb", "evaluate", "--spectra", spectra, "--label", label, "--scenes",
                        scenes, "--csv", ctx.path(f"spectral-{label}.csv"))
+        illuminants = e["illuminants"]
         ctx.numbers.setdefault("spectral", {})[label] = e["methods"]
         om, gw = median_of(e["methods"], "on-manifold"), median_of(e["methods"],
                                                                      "grey-world (mask)")
@@ -49,7 +45,12 @@ def spectral(ctx, spectra):
                  f"{e['scenes']} scenes)</h4>\n" + stats_table(e["methods"]) +
                  f"<p>On the class pixels, the on-manifold median is {om / max(gw, 1e-9):.2f}× "
                  f"grey world's ({om:.2f}° against {gw:.2f}°).</p>\n")
-    return html
+    return ("<h3>White balance on spectral ground truth</h3>\n<p>Camera RGB = Σ reflectance × "
+            "illuminant × sensitivity, from psychtoolbox's measured spectra: Vrhel's reflectances "
+            "of the class (half train the class manifold under D65, half make the test scenes), "
+            f"Nickerson's Munsell chips as backgrounds, Houser's {illuminants} measured "
+            "illuminants, the Kodak DCS200's sensitivities (<code>appear wb evaluate</code>). "
+            "Angular error of the estimated illuminant, in degrees.</p>\n" + html)
 
 
 def photographs(ctx, spectra, fruit):
