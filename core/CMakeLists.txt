@@ -30,7 +30,7 @@ appear_core_component(color
   SOURCES src/color/srgb.cpp src/color/xyz.cpp src/color/lab.cpp src/color/delta_e.cpp src/color/delta_e_fast.cpp src/color/delta_e_batch.cpp
           src/color/adaptation.cpp src/color/angular_error.cpp src/color/lut3d.cpp src/color/shaper.cpp
           src/color/convert_image.cpp src/color/delta_e_image.cpp
-          src/color/spectral.cpp
+          src/color/spectral.cpp src/color/spectra_matching.cpp
   DEPENDS appear::image appear::util Eigen3::Eigen)
 
 appear_core_component(manifold
@@ -51,6 +51,9 @@ set_source_files_properties(src/color/delta_e_batch.cpp src/manifold/soft_neares
   PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
 set_source_files_properties(src/subspace/patch_match.cpp src/subspace/alignment_graph.cpp
   PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+# GCC 12 false positive inside libstdc++'s std::regex under -O2 -fsanitize (see the file).
+set_source_files_properties(src/color/spectra_matching.cpp
+  PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 appear_core_component(balance
   SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/illuminant_prior.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp src/balance/evaluation.cpp src/balance/class_photo_evaluation.cpp src/balance/white_balance.cpp

@@ -1,6 +1,6 @@
 # The appear command: thin verbs over core and the host packages, one file per verb.
 add_executable(appear
-  main.cpp progress_bar.cpp text_output.cpp
+  main.cpp progress_bar.cpp text_output.cpp option_spelling.cpp
   verb_version.cpp verb_color.cpp verb_diff.cpp
   input_list.cpp batch.cpp class_mask.cpp alignment_sheet.cpp manifold_acquire.cpp manifold_reduce.cpp verb_manifold.cpp verb_manifold_view.cpp
   verb_manifold_family.cpp verb_compress.cpp verb_recolour.cpp contact_sheet.cpp graph_picture.cpp verb_subspace.cpp verb_subspace_build.cpp verb_subspace_inspect.cpp

@@ -18,6 +18,7 @@
 
 #include "manifold_acquire.h"
 #include "manifold_verbs.h"
+#include "option_spelling.h"
 #include "progress_bar.h"
 #include "verbs.h"
 
@@ -166,7 +167,8 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
             "Sample images into a histogram file (.cmh), e.g. one shard of a collection");
         cmd->add_option("inputs", o->acquire.inputs, "Images, folders or list files (@list.txt)")
             ->required();
-        cmd->add_option("-o,--output", o->out, "Histogram file to write (.cmh)")->required();
+        cmd->add_option("-o,--out", o->out, "Histogram file to write (.cmh)")->required();
+        refuseOption(cmd, "--output", "use -o/--out (one spelling in every verb)");
         addAcquireOptions(cmd, o->acquire);
         cmd->add_flag("--json", o->json, "Report per image as JSON on stdout");
         cmd->footer(
@@ -179,7 +181,8 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
         auto* cmd =
             verb->add_subcommand("merge", "Add histogram shards made with the same settings");
         cmd->add_option("shards", o->shards, "Histogram files (.cmh)")->required();
-        cmd->add_option("-o,--output", o->out, "Merged histogram (.cmh)")->required();
+        cmd->add_option("-o,--out", o->out, "Merged histogram (.cmh)")->required();
+        refuseOption(cmd, "--output", "use -o/--out (one spelling in every verb)");
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
         cmd->footer("Example:\n  appear manifold merge shard*.cmh -o all.cmh");
         cmd->callback([o, &exit] { exit.value = runMerge(*o); });
@@ -192,7 +195,8 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
                         "Images, folders, list files, or .cmh histograms")
             ->required();
         addReduceOptions(cmd, o->reduce);
-        cmd->add_option("-o,--output", o->out, "Manifold file to write (.cmf)")->required();
+        cmd->add_option("-o,--out", o->out, "Manifold file to write (.cmf)")->required();
+        refuseOption(cmd, "--output", "use -o/--out (one spelling in every verb)");
         addAcquireOptions(cmd, o->acquire);
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
         cmd->footer(

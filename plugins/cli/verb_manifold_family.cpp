@@ -16,6 +16,7 @@
 #include "all_or_nothing.h"
 #include "manifold_acquire.h"
 #include "manifold_verbs.h"
+#include "option_spelling.h"
 
 namespace appear::cli {
 
@@ -135,9 +136,9 @@ void addManifoldFamilyVerbs(CLI::App& verb, ExitCode& exit) {
             "Build a family of manifolds, one per parameter value (time of day, season...)");
         cmd->add_option("--member", o->members, "T:INPUT[,INPUT...] (repeat per member)")
             ->required();
-        cmd->add_option("-o,--output", o->out,
-                        "Family index (.json); members are written beside it")
+        cmd->add_option("-o,--out", o->out, "Family index (.json); members are written beside it")
             ->required();
+        refuseOption(cmd, "--output", "use -o/--out (one spelling in every verb)");
         cmd->add_option("--picture", o->picture,
                         "Write the family as a picture (parameter across, manifold down)");
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
@@ -157,7 +158,8 @@ void addManifoldFamilyVerbs(CLI::App& verb, ExitCode& exit) {
                                         "Interpolate a family's manifold at a parameter value");
         cmd->add_option("family", o->family, "Family index (.json)")->required();
         cmd->add_option("--at", o->t, "Parameter value")->required();
-        cmd->add_option("-o,--output", o->out, "Manifold to write (.cmf)")->required();
+        cmd->add_option("-o,--out", o->out, "Manifold to write (.cmf)")->required();
+        refuseOption(cmd, "--output", "use -o/--out (one spelling in every verb)");
         cmd->footer("Example:\n  appear manifold family-at sky.json --at 0.6 -o sky-afternoon.cmf");
         cmd->callback([o, &exit] { exit.value = runAt(*o); });
     }

@@ -21,6 +21,7 @@
 #include <appear/util/error.h>
 
 #include "manifold_verbs.h"
+#include "option_spelling.h"
 
 namespace appear::cli {
 
@@ -277,8 +278,9 @@ void addManifoldViewVerbs(CLI::App& verb, ExitCode& exit) {
         cmd->add_option("-n,--count", o->n, "Colours (per side for a 2D manifold)")
             ->check(CLI::Range(1, 256))
             ->capture_default_str();
-        cmd->add_option("-o,--output", o->out, "GIMP palette (.gpl) or swatch image (.png, ...)")
+        cmd->add_option("-o,--out", o->out, "GIMP palette (.gpl) or swatch image (.png, ...)")
             ->required();
+        refuseOption(cmd, "--output", "use -o/--out (one spelling in every verb)");
         cmd->add_flag("--json", o->json, "List the colours as JSON on stdout");
         cmd->footer(
             "Examples:\n  appear manifold palette banana.cmf -n 8 -o banana.gpl\n"

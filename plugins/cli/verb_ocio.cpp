@@ -22,6 +22,7 @@
 
 #include "all_or_nothing.h"
 #include "batch.h"
+#include "option_spelling.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -88,7 +89,7 @@ struct BakeVerbOptions {
     std::vector<std::string> manifolds;
     LookOptions look;
     int size = 65, shaperSize = 4096, stops = 4, threads = 0;
-    std::string interp = "tetrahedral", outDir, base, linearSpace, refusedOut;
+    std::string interp = "tetrahedral", outDir, base, linearSpace;
     std::vector<std::string> formats = {"clf", "cube"};
     bool json = false;
 };
@@ -193,14 +194,9 @@ void addBakeOptions(CLI::App* cmd, BakeVerbOptions& opts) {
     cmd->add_option("--out-dir", o->outDir, "Folder for the LUTs and config.ocio (must exist)")
         ->required();
     // The verb writes a folder: -o (a file everywhere else) is refused with the spelling.
-    cmd->add_option("-o,--out", o->refusedOut, "Refused: use --out-dir DIR")
-        ->check(CLI::Validator(
-            [](std::string&) {
-                return std::string(
-                    "ocio bake and ocio config write a folder of LUTs and a "
-                    "config.ocio: give it with --out-dir DIR");
-            },
-            "", "folder"));
+    refuseOption(cmd, "-o,--out",
+                 "ocio bake and ocio config write a folder of LUTs and a config.ocio: give it "
+                 "with --out-dir DIR");
     cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--json", o->json, "Print a JSON report");

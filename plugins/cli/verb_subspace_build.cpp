@@ -18,6 +18,7 @@
 #include "alignment_sheet.h"
 #include "all_or_nothing.h"
 #include "input_list.h"
+#include "option_spelling.h"
 #include "progress_bar.h"
 #include "subspace_verbs.h"
 
@@ -147,7 +148,8 @@ void addSubspaceBuild(CLI::App* verb, ExitCode& exit) {
                     "Images of one class (files, folders, @lists), centred on a plain or "
                     "transparent background")
         ->required();
-    cmd->add_option("-o,--output", o->out, "Subspace to write (.subspace)")->required();
+    cmd->add_option("-o,--out", o->out, "Subspace to write (.subspace)")->required();
+    refuseOption(cmd, "--output", "use -o/--out (one spelling in every verb)");
     cmd->add_option("--sheet", o->sheet,
                     "Also write the alignments as a contact sheet (input, reference in its "
                     "shape, input in the reference's shape over an SSIM strip)");

@@ -5,8 +5,9 @@ stylization. Everything through `appear wb`, `wb evaluate`, `compress`, `suggest
 
 import math
 import os
+import shutil
 
-from .page import bar_chart, csv_table, esc, figure, table, thumbs
+from .page import bar_chart, esc, figure, table, thumbs
 
 HIGHLIGHT = ("on-manifold", "on-manifold + prior", "grey-world (mask)")
 
@@ -114,15 +115,24 @@ def compression(ctx, cmf, train_list, fruit):
         records[name] = r["mean_de00"]
         shown.append(figure(ctx.rel(png), f"{caption}: ΔE00 {r['mean_de00']:.2f}"))
     ctx.numbers["compression_example"] = records
-    rd = csv_table(os.path.join(ctx.bench_dir, "compression_rd.csv"))
+    plot = os.path.join(ctx.bench_dir, "compression_rd.png")
+    if os.path.exists(plot):
+        shutil.copyfile(plot, ctx.path("compression_rd.png"))
+        for name in ("compression_rd.csv", "compression_rd_best.csv"):
+            if os.path.exists(os.path.join(ctx.bench_dir, name)):
+                shutil.copyfile(os.path.join(ctx.bench_dir, name), ctx.path(name))
+        rd = ("<p>Rate-distortion against uniform CIELAB and sRGB (<code>appear_sweep_compression"
+              "</code>; the <a href=\"" + esc(ctx.rel(ctx.path("compression_rd_best.csv"))) +
+              "\">best allocation per rate</a> and <a href=\"" +
+              esc(ctx.rel(ctx.path("compression_rd.csv"))) + "\">every one</a>):</p>\n" +
+              figure(ctx.rel(ctx.path("compression_rd.png")), "", "wide"))
+    else:
+        rd = "<p>The rate-distortion curves appear here after <code>scripts/bench</code>.</p>\n"
     return ("<h3>Compression in manifold coordinates</h3>\n<p>Lightness kept; chroma as the "
             "manifold position t and a residual across the curve, each quantised to a few bits "
             "(<code>appear compress</code>). mandarine.png (not among the photographs the "
             "manifold and the codebooks were trained on) at 4 chroma bits per pixel:</p>\n" +
-            thumbs(shown) + ("<p>Rate-distortion against uniform CIELAB and sRGB "
-                             "(<code>appear_sweep_compression</code>):</p>\n" + rd if rd else
-                             "<p>The rate-distortion curves appear here after "
-                             "<code>scripts/bench</code>.</p>\n"))
+            thumbs(shown) + rd)
 
 
 def recolouring(ctx, cmf, fruit):

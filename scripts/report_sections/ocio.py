@@ -18,8 +18,16 @@ def sweep_table(ctx):
     if not t:
         return ("<p>The LUT size table appears here after <code>scripts/bench</code> (scripts/"
                 "demo runs it).</p>\n")
-    return ("<p>What accuracy costs in time and space (<code>appear_sweep_ocio</code>, error "
+    html = ("<p>What accuracy costs in time and space (<code>appear_sweep_ocio</code>, error "
             "against the exact transform):</p>\n" + t)
+    apply = csv_table(os.path.join(ctx.bench_dir, "ocio_apply.csv"))
+    if apply:
+        html += ("<p><code>appear ocio apply --quality table</code> against the stock "
+                 "<code>ocioconvert</code> applying the same look baked by appear, whole processes "
+                 "on one 12 MPixel half-float EXR, milliseconds (first runs after dropping the page "
+                 "cache, and the median of repeat runs; <code>tests/bench/ocio_apply_bench.sh"
+                 "</code>):</p>\n" + apply)
+    return html
 
 
 def one_photo(ctx, src, cmf, looks, look_name):

@@ -4,10 +4,11 @@ import os
 import re
 import shutil
 
-from .context import SectionSkipped
+from .context import CommandFailed, SectionSkipped
 from .page import esc, figure, table, thumbs
 
 IMAGE_KINDS = ("photo", "photo-rgba", "hdr-environment")
+IMAGE_EXTENSIONS = (".png", ".jpg", ".jpeg", ".exr", ".hdr", ".tif", ".tiff")  # not licence texts
 
 
 def thumbnail(ctx, f):
@@ -48,8 +49,14 @@ def run(ctx):
         if first["kind"] not in IMAGE_KINDS:
             continue
         ctx.progress(f"thumbnails of {pkg}")
-        shown = [figure(ctx.rel(thumbnail(ctx, f)), esc(os.path.basename(f["relative"])), "")
-                 for f in files[:per_thumbs]]
+        images = [f for f in files if f["relative"].lower().endswith(IMAGE_EXTENSIONS)]
+        shown = []
+        for f in images[:per_thumbs]:
+            name = esc(os.path.basename(f["relative"]))
+            try:
+                shown.append(figure(ctx.rel(thumbnail(ctx, f)), name, ""))
+            except CommandFailed as e:  # one unreadable sample is shown as such, not fatal
+                shown.append(f"<figure class=fail>{name}: {esc(e)}</figure>")
         galleries += f"<h3>{esc(pkg)}</h3>\n" + thumbs(shown)
     ctx.numbers = {"fetched": True, "root": ctx.samples.root, "packages": packages}
     return (f"<p>Real data from Debian packages, fetched by <code>scripts/fetch-samples</code> "

@@ -10,6 +10,12 @@ for verb in version color diff manifold compress decompress suggest stylize subs
 done
 pass "help for every verb, with examples"
 
+# One spelling per option: --output (the manifold verbs' former spelling) is refused with -o/--out.
+run 2 "$APPEAR" manifold build "$T/x.png" --class x --output "$T/x.cmf"
+stderr_has "use -o/--out"
+[[ ! -e "$T/x.cmf" ]] || fail "--output wrote $T/x.cmf"
+pass "--output is refused with the spelling every verb uses"
+
 # The report left the shipped command: the old verb says where it went.
 run 2 "$APPEAR" demo --out "$T/r"
 stderr_has "scripts/report"

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <regex>
 
 #include <appear/color/adaptation.h>
 #include <appear/color/xyz.h>
@@ -77,23 +76,6 @@ SpectralSet spectraLabelled(const SpectralSet& all, const std::string& needle) {
     out.start = all.start, out.step = all.step, out.count = all.count;
     for (size_t i = 0; i < all.spectra.size(); ++i)
         if (i < all.labels.size() && lower(all.labels[i]).find(n) != std::string::npos)
-            out.spectra.push_back(all.spectra[i]), out.labels.push_back(all.labels[i]);
-    return out;
-}
-
-SpectralSet spectraMatching(const SpectralSet& all, const std::string& pattern) {
-    if (pattern.empty()) return all;
-    std::regex want;
-    try {
-        want = std::regex(pattern, std::regex::icase | std::regex::ECMAScript);
-    } catch (const std::regex_error& e) {
-        throw InputError("label pattern '" + pattern + "': not a regular expression (" + e.what() +
-                         ")");
-    }
-    SpectralSet out;
-    out.start = all.start, out.step = all.step, out.count = all.count;
-    for (size_t i = 0; i < all.spectra.size(); ++i)
-        if (i < all.labels.size() && std::regex_search(all.labels[i], want))
             out.spectra.push_back(all.spectra[i]), out.labels.push_back(all.labels[i]);
     return out;
 }
