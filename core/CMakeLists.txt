@@ -35,7 +35,7 @@ appear_core_component(color
 
 appear_core_component(manifold
   SOURCES src/manifold/histogram.cpp src/manifold/manifold.cpp src/manifold/projection.cpp src/manifold/soft_nearest_sums.cpp
-          src/manifold/reduce.cpp src/manifold/reduce_pca.cpp src/manifold/reduce_mds.cpp src/manifold/reduce_som.cpp src/manifold/two_nearest.cpp
+          src/manifold/reduce.cpp src/manifold/reduce_pca.cpp src/manifold/reduce_mds.cpp src/manifold/reduce_som.cpp
           src/manifold/top_eigen.cpp src/manifold/quality.cpp src/manifold/acquire.cpp src/manifold/acquisition.cpp src/manifold/palette.cpp src/manifold/family.cpp src/manifold/cube_view.cpp
           src/manifold/chart.cpp src/manifold/look.cpp src/manifold/look_table.cpp src/manifold/compression.cpp src/manifold/compression_baselines.cpp src/manifold/codebook.cpp src/manifold/chroma_coords.cpp src/manifold/recolour.cpp
   DEPENDS appear::color appear::image appear::util Eigen3::Eigen)
