@@ -1,5 +1,7 @@
 #include "input_list.h"
 
+#include <appear/files/file_name.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -13,9 +15,7 @@ namespace fs = std::filesystem;
 namespace {
 
 bool isImageName(const fs::path& p, const std::vector<std::string>& extensions) {
-    std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
+    const std::string e = files::lowerExtension(p.string());
     if (!extensions.empty())
         return std::find(extensions.begin(), extensions.end(), e) != extensions.end();
     for (const char* x : {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".hdr", ".bmp", ".tga",

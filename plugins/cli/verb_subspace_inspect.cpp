@@ -32,12 +32,15 @@ std::vector<std::string> writePictures(const InspectOptions& o, const files::Sub
     const Subspace& s = f.subspace;
     std::vector<std::string> written;
     if (o.outDir.empty()) return written;
+    auto inFolder = [&](const char* name) {
+        return (std::filesystem::path(o.outDir) / name).string();
+    };
     makeOutputFolder(o.outDir);
-    const std::string mean = (std::filesystem::path(o.outDir) / "mean.png").string();
+    const std::string mean = inFolder("mean.png");
     oiio::writeImage(mean, renderVector(s, s.mean).view());
     written.push_back(mean);
     // The reference canvas: where --correspond's reference points are read.
-    const std::string reference = (std::filesystem::path(o.outDir) / "reference.png").string();
+    const std::string reference = inFolder("reference.png");
     oiio::writeImage(reference, s.reference.view());
     written.push_back(reference);
     // One row per direction: -2σ, the mean, +2σ.
@@ -49,16 +52,16 @@ std::vector<std::string> writePictures(const InspectOptions& o, const files::Sub
     if (rows > 0) {
         std::vector<SheetTile> tiles;
         for (const Image& p : pictures) tiles.push_back({p.view(), std::nullopt});
-        const std::string basis = (std::filesystem::path(o.outDir) / "basis.png").string();
+        const std::string basis = inFolder("basis.png");
         oiio::writeImage(basis, contactSheet(tiles, 3).view());
         written.push_back(basis);
     }
     if (!f.training.empty()) {
-        const std::string graph = (std::filesystem::path(o.outDir) / "graph.png").string();
+        const std::string graph = inFolder("graph.png");
         oiio::writeImage(graph,
                          alignmentGraphPicture(f.training.canvases, f.training.alignment).view());
         written.push_back(graph);
-        const std::string sheet = (std::filesystem::path(o.outDir) / "alignment.png").string();
+        const std::string sheet = inFolder("alignment.png");
         oiio::writeImage(sheet,
                          alignmentSheet(f.training.canvases, f.training.alignment, 1).view());
         written.push_back(sheet);

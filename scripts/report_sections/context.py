@@ -97,6 +97,12 @@ class Context:
         os.makedirs(os.path.dirname(p), exist_ok=True)
         return p
 
+    def folder(self, *parts):
+        """A sub-folder of the section's folder, created."""
+        p = os.path.join(self.dir, *parts)
+        os.makedirs(p, exist_ok=True)
+        return p
+
     def rel(self, path):
         """A path of the section's folder as the report's index.html links it."""
         return os.path.relpath(path, self.report_dir)

@@ -70,7 +70,7 @@ def run(ctx):
         records.append({"photo": name, "mean": d["mean"], "max": d["max"]})
         rows.append([esc(name)] + [f'<img src="{esc(ctx.rel(p))}" width=160>' for p in shown] +
                     [f"{d['mean']:.3f} / {d['max']:.2f}"])
-    shutil.rmtree(os.path.dirname(ctx.path("work", "x")))  # float intermediates
+    shutil.rmtree(ctx.folder("work"))  # float intermediates
     if not rows:
         raise SectionSkipped("none of the fruit photographs is fetched")
     ctx.numbers = {"looks": bake["looks"], "photos": records}

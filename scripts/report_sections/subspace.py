@@ -36,7 +36,7 @@ def build(ctx, fish):
     model = ctx.path("fish.subspace")
     b = ctx.appear("subspace", "build", "@" + members, "-o", model,
                    "--sheet", ctx.path("alignment.png"))
-    info = ctx.appear("subspace", "inspect", model, "--out-dir", ctx.path("inspect", "x")[:-2])
+    info = ctx.appear("subspace", "inspect", model, "--out-dir", ctx.folder("inspect"))
     return query, model, b, info
 
 

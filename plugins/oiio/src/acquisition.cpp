@@ -8,6 +8,7 @@
 #include <appear/color/spectral.h>
 #include <appear/color/srgb.h>
 #include <appear/files/colour_csv.h>
+#include <appear/files/file_name.h>
 #include <appear/files/spectra_mat.h>
 #include <appear/image/mask.h>
 #include <appear/oiio/image_io.h>
@@ -18,13 +19,6 @@ namespace appear::oiio {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool hasExtension(const std::string& path, const char* ext) {
-    std::string e = fs::path(path).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return e == ext;
-}
 
 AcquisitionInput colourList(const std::string& path) {
     const files::ColourList list = files::readColourCsv(path);
@@ -79,9 +73,9 @@ AcquisitionInput spectra(const std::string& path, const SpectraLighting& lightin
 
 AcquisitionInput readAcquisitionInput(const std::string& path, const SpectraLighting& lighting) {
     AcquisitionInput in;
-    if (hasExtension(path, ".csv")) {
+    if (files::lowerExtension(path) == ".csv") {
         in = colourList(path);
-    } else if (hasExtension(path, ".mat")) {
+    } else if (files::lowerExtension(path) == ".mat") {
         in = spectra(path, lighting);
     } else {
         LoadedImage img = readImage(path);
