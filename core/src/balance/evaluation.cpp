@@ -8,6 +8,7 @@
 #include <appear/balance/illuminant_prior.h>
 #include <appear/color/angular_error.h>
 #include <appear/color/lab.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 #include <appear/util/rng.h>
@@ -108,8 +109,8 @@ Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
                                  const std::vector<std::vector<uint8_t>>& masks,
                                  const Manifold& manifold, const std::vector<Rgb>& casts,
                                  const PhotoEvaluationParams& p, int nthreads) {
-    if (photos.empty() || masks.size() != photos.size())
-        throw InputError("photograph evaluation: need photographs, one mask each");
+    if (photos.empty()) throw InputError("photograph evaluation: no photographs");
+    APPEAR_CHECK_EQ(masks.size(), photos.size());  // one mask per photograph
     if (casts.empty()) throw InputError("photograph evaluation: need at least one cast");
     if (p.castsPerPhoto < 1)
         throw InputError("photograph evaluation: need at least one cast per photograph");

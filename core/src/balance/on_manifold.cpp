@@ -8,6 +8,7 @@
 #include <appear/color/angular_error.h>
 #include <appear/color/lab.h>
 #include <appear/manifold/projection.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 #include <appear/util/rng.h>
@@ -175,8 +176,7 @@ OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<Clas
     const OnManifoldParams& p = classes.front().manifold->params();
     std::vector<Sampled> sampled;
     for (size_t c = 0; c < classes.size(); ++c) {
-        if (!classes[c].manifold)
-            throw InputError("on-manifold white balance: a class has no manifold");
+        APPEAR_CHECK(classes[c].manifold != nullptr);
         if (!classes[c].mask.empty() &&
             classes[c].mask.size() != size_t(img.width) * size_t(img.height))
             throw InputError(

@@ -6,6 +6,7 @@
 #include <appear/color/lab.h>
 #include <appear/color/srgb.h>
 #include <appear/color/xyz.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -116,8 +117,8 @@ inline void linearToLabKernel(const LabConstants& k, const float rgb[3], float o
 
 void srgb8ToLinearImage(const uint8_t* src, int srcChannels, int alphaChannel, ImageView dst,
                         int nthreads) {
-    if (srcChannels < 1 || srcChannels > 4 || dst.channels < 3)
-        throw InputError("srgb8ToLinearImage: bad channel counts");
+    APPEAR_CHECK(srcChannels >= 1 && srcChannels <= 4);  // 8-bit grey, grey+alpha, RGB, RGBA
+    APPEAR_CHECK_GE(dst.channels, 3);
     static const std::array<float, 256> table = [] {
         std::array<float, 256> t{};
         for (int i = 0; i < 256; ++i) t[size_t(i)] = float(srgbDecode(double(i) / 255.0));

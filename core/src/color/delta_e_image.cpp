@@ -6,6 +6,7 @@
 
 #include <appear/color/convert_image.h>
 #include <appear/color/delta_e.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -33,9 +34,7 @@ Image deltaE2000Map(ConstImageView a, ConstImageView b, int nthreads) {
 }
 
 DeltaEStats summarizeDeltaE(ConstImageView map, std::span<const uint8_t> mask) {
-    if (!mask.empty() && mask.size() != size_t(map.pixelCount()))
-        throw InputError("summarizeDeltaE: the mask has " + std::to_string(mask.size()) +
-                         " entries for " + std::to_string(map.pixelCount()) + " pixels");
+    if (!mask.empty()) APPEAR_CHECK_EQ(mask.size(), size_t(map.pixelCount()));
     std::vector<float> v;
     v.reserve(size_t(map.pixelCount()));
     for (int y = 0; y < map.height; ++y)

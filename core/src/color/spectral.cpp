@@ -6,6 +6,7 @@
 
 #include <appear/color/adaptation.h>
 #include <appear/color/xyz.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -30,8 +31,8 @@ double lastNm(const SpectralSet& s) {
 
 Rgb renderReflectance(const SpectralSet& r, size_t index, const SpectralSet& e, size_t ei,
                       const SpectralSet& sens) {
-    if (index >= r.spectra.size()) throw InputError("spectral: reflectance index out of range");
-    if (ei >= e.spectra.size()) throw InputError("spectral: illuminant index out of range");
+    APPEAR_CHECK_LT(index, r.spectra.size());
+    APPEAR_CHECK_LT(ei, e.spectra.size());
     if (sens.spectra.size() != 3) throw InputError("spectral: need three sensitivity curves");
     const double lo = std::ceil(std::max({r.start, e.start, sens.start}));
     const double hi = std::floor(std::min({lastNm(r), lastNm(e), lastNm(sens)}));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 #include "bilateral_internal.h"
@@ -37,10 +38,8 @@ void bilateralFilter(ConstImageView src, ConstImageView guide, ImageView dst,
     requireChannels(guide, 1, "bilateral filter (guide)");
     requireSameSize(src, guide, "bilateral filter (source vs guide)");
     requireSameSize(src, dst, "bilateral filter (source vs destination)");
-    if (dst.channels != src.channels)
-        throw InputError("bilateral filter: destination must have the source's channel count");
-    if (dst.data == src.data)
-        throw InputError("bilateral filter: the destination must not alias the source");
+    APPEAR_CHECK_EQ(dst.channels, src.channels);  // the caller sizes the destination
+    APPEAR_CHECK(dst.data != src.data);           // no in-place filtering
     if (params.method == BilateralMethod::Exact)
         detail::bilateralExact(src, guide, dst, params, nthreads);
     else

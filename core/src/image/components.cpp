@@ -2,15 +2,16 @@
 
 #include <string>
 
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 namespace appear {
 
 ComponentLabeler::ComponentLabeler(int width, int height, Connectivity connectivity)
     : m_width(width), m_height(height), m_connectivity(connectivity) {
-    if (width < 0 || height < 0 || int64_t(width) * height > INT32_MAX)
-        throw InputError("connected components: bad grid size " + std::to_string(width) + "x" +
-                         std::to_string(height));
+    APPEAR_CHECK_GE(width, 0);
+    APPEAR_CHECK_GE(height, 0);
+    APPEAR_CHECK_LE(int64_t(width) * height, int64_t(INT32_MAX));  // labels are int32
     m_parent.resize(size_t(width) * size_t(height));
     for (size_t i = 0; i < m_parent.size(); ++i) m_parent[i] = int32_t(i);
 }

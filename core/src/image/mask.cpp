@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -41,9 +42,7 @@ std::vector<uint8_t> channelBytes(ConstImageView image, int channel) {
 
 Image withAlphaBytes(ConstImageView rgb, const std::vector<uint8_t>& alpha) {
     requireChannel(rgb, 2, "alpha");
-    if (alpha.size() != size_t(rgb.pixelCount()))
-        throw InputError("alpha: " + std::to_string(alpha.size()) + " values for " +
-                         std::to_string(rgb.pixelCount()) + " pixels");
+    APPEAR_CHECK_EQ(alpha.size(), size_t(rgb.pixelCount()));  // one alpha value per pixel
     Image out(rgb.width, rgb.height, 4);
     for (int y = 0; y < rgb.height; ++y)
         for (int x = 0; x < rgb.width; ++x) {
@@ -77,9 +76,7 @@ Mask intersectMasks(const Mask& a, const Mask& b) {
 Image maskImage(const Mask& mask, int width, int height) {
     Image out(width, height, 1, 1.0f);
     if (mask.empty()) return out;
-    if (mask.size() != size_t(out.pixelCount()))
-        throw InputError("mask image: " + std::to_string(mask.size()) + " mask bytes for " +
-                         std::to_string(width) + "x" + std::to_string(height) + " pixels");
+    APPEAR_CHECK_EQ(mask.size(), size_t(out.pixelCount()));  // one mask byte per pixel
     for (size_t i = 0; i < mask.size(); ++i) out.values()[i] = mask[i] ? 1.0f : 0.0f;
     return out;
 }

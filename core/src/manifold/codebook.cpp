@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -53,8 +54,7 @@ ScalarCodebook ScalarCodebook::fit(std::span<const float> values, std::span<cons
                                    int bits, const CodebookPrior& prior) {
     if (bits < 1 || bits > 16)
         throw InputError("codebook: bits must be in [1, 16], got " + std::to_string(bits));
-    if (!weights.empty() && weights.size() != values.size())
-        throw InputError("codebook: one weight per value is needed");
+    if (!weights.empty()) APPEAR_CHECK_EQ(weights.size(), values.size());  // one per value
     const size_t levels = size_t(1) << bits;
     // Usable samples, sorted by value, with prefix sums of weight and weight x value in double
     // (hundreds of thousands of terms).
@@ -120,8 +120,8 @@ ScalarCodebook ScalarCodebook::fit(std::span<const float> values, std::span<cons
 std::vector<ScalarCodebook> fitGiven(std::span<const uint16_t> firstCodes, int firstLevels,
                                      std::span<const float> values, std::span<const float> weights,
                                      int bits, const CodebookPrior& prior, CellPrior cellRange) {
-    if (firstCodes.size() != values.size() || (!weights.empty() && weights.size() != values.size()))
-        throw InputError("codebook: one first code and weight per value is needed");
+    APPEAR_CHECK_EQ(firstCodes.size(), values.size());  // one first code per value
+    if (!weights.empty()) APPEAR_CHECK_EQ(weights.size(), values.size());
     const ScalarCodebook pooled = ScalarCodebook::fit(values, weights, bits, prior);
     CodebookPrior cellPrior = prior;
     if (cellRange == CellPrior::PooledRange &&

@@ -16,6 +16,7 @@
 #include <appear/image/image.h>
 #include <appear/manifold/chroma_coords.h>
 #include <appear/manifold/codebook.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -173,8 +174,8 @@ inline size_t strideFor(size_t count, size_t maxSamples) {
 
 inline void checkTraining(const std::vector<ConstImageView>& images,
                           const std::vector<std::span<const uint8_t>>& masks) {
-    if (images.empty() || masks.size() != images.size())
-        throw InputError("compression: fitting needs images, one mask each");
+    if (images.empty()) throw InputError("compression: fitting needs at least one image");
+    APPEAR_CHECK_EQ(masks.size(), images.size());  // one mask per image
 }
 
 // The residual of relative chroma (qa, qb) against the manifold at the decoded position tq, in

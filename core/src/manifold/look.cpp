@@ -6,6 +6,7 @@
 
 #include <appear/color/delta_e.h>
 #include <appear/color/lab.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -145,8 +146,7 @@ Rgb ManifoldLook::apply(const Rgb& input) const {
 }
 
 void ManifoldLook::apply(float* data, size_t pixels, int channels, int nthreads) const {
-    if (channels != 3 && channels != 4)
-        throw InputError("look: packed buffers must have 3 or 4 channels");
+    APPEAR_CHECK(channels == 3 || channels == 4);  // packed RGB or RGBA, as OCIO hands them
     parallelForRange(
         0, int64_t(pixels),
         [&](int64_t b, int64_t e) {

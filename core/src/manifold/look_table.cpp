@@ -7,6 +7,7 @@
 #include <mutex>
 #include <string>
 
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -105,8 +106,7 @@ void PackedLookTable::evaluateCells(const std::vector<uint8_t>& cells, int nthre
 }
 
 void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthreads) const {
-    if (channels != 3 && channels != 4)
-        throw InputError("look table: packed buffers must have 3 or 4 channels");
+    APPEAR_CHECK(channels == 3 || channels == 4);  // packed RGB or RGBA, as OCIO hands them
     auto at = [&](int64_t i) { return data + size_t(i) * size_t(channels); };
     if (!m_onDemand) {
         parallelForRange(

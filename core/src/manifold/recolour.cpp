@@ -197,17 +197,13 @@ Segments segmentByPosition(const ChromaLayers& l, std::span<const uint8_t> mask,
 Moves stylizeMoves(const ChromaLayers& l, std::span<const int32_t> labels, int32_t count,
                    uint64_t seed) {
     const size_t n = pixelsOf(l);
-    if (labels.size() != n)
-        throw InputError("recolour: the labels have " + std::to_string(labels.size()) +
-                         " entries for " + std::to_string(n) + " pixels");
-    if (count < 0) throw InputError("recolour: negative segment count");
+    APPEAR_CHECK_EQ(labels.size(), n);  // one label per pixel
+    APPEAR_CHECK_GE(count, 0);
     // Each segment's median position, then a new one drawn per segment in label order.
     std::vector<std::vector<float>> positions(static_cast<size_t>(count));
     for (size_t i = 0; i < n; ++i)
         if (labels[i] >= 0) {
-            if (labels[i] >= count)
-                throw InputError("recolour: label " + std::to_string(labels[i]) +
-                                 " >= the segment count");
+            APPEAR_CHECK_LT(labels[i], count);
             positions[size_t(labels[i])].push_back(l.t1[i]);
         }
     Rng rng(seed);

@@ -110,7 +110,8 @@ Manifold reduce(const CompactColors& colours, const ReductionParams& params, int
         case ReductionMethod::Som:
             return detail::reduceSom(colours, params, nthreads, progress);
     }
-    throw InputError("reduction: unknown method");
+    APPEAR_CHECK(!"a ReductionMethod without a case");
+    return {};
 }
 
 namespace detail {

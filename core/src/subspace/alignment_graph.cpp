@@ -48,13 +48,12 @@ void minFilterAxis(const std::vector<float>& in, std::vector<float>& out, int w,
 }  // namespace
 
 double minPooledDistance(ConstImageView a, ConstImageView b, int s, int nthreads) {
-    if (a.channels < 3 || b.channels < 3)
-        throw InputError("image distance: both images need three CIELAB channels");
+    APPEAR_CHECK_GE(a.channels, 3);  // CIELAB canvases
+    APPEAR_CHECK_GE(b.channels, 3);
     APPEAR_CHECK_EQ(a.width, b.width);  // canvases of one size
     APPEAR_CHECK_EQ(a.height, b.height);
-    if (a.empty()) throw InputError("image distance: the images are empty");
-    if (s < 0)
-        throw InputError("image distance: the pooling size must be >= 0, got " + std::to_string(s));
+    APPEAR_CHECK(!a.empty());
+    APPEAR_CHECK_GE(s, 0);  // derived from a validated pooling fraction
     const int w = a.width, h = a.height;
     const size_t n = size_t(w) * size_t(h);
     const int side = 4 * s + 1;
@@ -81,8 +80,8 @@ double minPooledDistance(ConstImageView a, ConstImageView b, int s, int nthreads
 }
 
 std::vector<int> AlignmentGraph::pathToReference(int image) const {
-    if (image < 0 || image >= size())
-        throw InputError("alignment graph: no image " + std::to_string(image));
+    APPEAR_CHECK_GE(image, 0);
+    APPEAR_CHECK_LT(image, size());
     std::vector<int> path{image};
     while (parent[size_t(path.back())] >= 0) path.push_back(parent[size_t(path.back())]);
     return path;
@@ -91,12 +90,11 @@ std::vector<int> AlignmentGraph::pathToReference(int image) const {
 AlignmentGraph buildAlignmentGraph(const std::vector<std::vector<double>>& distance,
                                    double epsilon) {
     const size_t n = distance.size();
-    if (n == 0) throw InputError("alignment graph: no images");
+    APPEAR_CHECK_GT(n, size_t(0));
     if (!(std::isfinite(epsilon) && epsilon >= 0))
         throw InputError("alignment graph: epsilon must be finite and >= 0");
     for (size_t i = 0; i < n; ++i) {
-        if (distance[i].size() != n)
-            throw InputError("alignment graph: the distance matrix is not square");
+        APPEAR_CHECK_EQ(distance[i].size(), n);  // a square distance matrix
         for (size_t j = 0; j < n; ++j) {
             const double d = distance[i][j];
             if (!(std::isfinite(d) && d >= 0))

@@ -57,9 +57,8 @@ constexpr int kFields = 15;  // R (9, row-major), p̄ (3), q̄ (3)
 Image rigidColourTransfer(ConstImageView src, ConstImageView guide, const RigidColourParams& params,
                           int nthreads) {
     params.validate();
-    if (src.channels < 4) throw InputError("colour transfer: the source needs an alpha channel");
-    if (guide.channels < 3)
-        throw InputError("colour transfer: the guidance needs three colour channels");
+    APPEAR_CHECK_GE(src.channels, 4);  // an RGBA canvas
+    APPEAR_CHECK_GE(guide.channels, 3);
     APPEAR_CHECK_EQ(src.width, guide.width);  // the guidance is rendered at the source's size
     APPEAR_CHECK_EQ(src.height, guide.height);
     const int w = src.width, h = src.height, st = params.step;

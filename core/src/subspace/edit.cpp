@@ -8,6 +8,7 @@
 
 #include <appear/image/sample.h>
 #include <appear/subspace/canvas.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -45,10 +46,11 @@ void normalise(std::vector<float>& w, size_t begin, size_t end) {
 PreparedQuery prepareQuery(const Subspace& s, const Image& query, const Flow& toQuery,
                            int nthreads) {
     const int N = s.canvasSize;
-    if (query.width() != N || query.height() != N || query.channels() != 4)
-        throw InputError("edit: the query must be an RGBA canvas of the subspace's size");
-    if (toQuery.width() != N || toQuery.height() != N)
-        throw InputError("edit: the query's alignment does not match the canvas");
+    APPEAR_CHECK_EQ(query.width(), N);  // an RGBA canvas of the subspace's size
+    APPEAR_CHECK_EQ(query.height(), N);
+    APPEAR_CHECK_EQ(query.channels(), 4);
+    APPEAR_CHECK_EQ(toQuery.width(), N);  // the query's alignment lies on the canvas
+    APPEAR_CHECK_EQ(toQuery.height(), N);
     PreparedQuery q;
     q.vector = imageVector(query, toQuery, s.resolution, &q.alpha, nthreads);
     q.toQuery = toQuery;
@@ -68,11 +70,13 @@ EditTarget editTarget(const Subspace& s, const PreparedQuery& query, const Image
                       const std::vector<PointMove>& moves, const EditParams& params, int nthreads) {
     params.validate();
     const int N = s.canvasSize, r = s.resolution, n = s.pixels();
-    if (query.vector.size() != size_t(s.dimension()) || query.alpha.size() != size_t(n))
-        throw InputError("edit: the query was prepared for another subspace");
-    if (!strokes.empty() &&
-        (strokes.width() != N || strokes.height() != N || strokes.channels() != 4))
-        throw InputError("edit: the strokes must be an RGBA image of the canvas's size");
+    APPEAR_CHECK_EQ(query.vector.size(), size_t(s.dimension()));  // prepared for this subspace
+    APPEAR_CHECK_EQ(query.alpha.size(), size_t(n));
+    if (!strokes.empty()) {  // strokes are warped onto the canvas before they get here
+        APPEAR_CHECK_EQ(strokes.width(), N);
+        APPEAR_CHECK_EQ(strokes.height(), N);
+        APPEAR_CHECK_EQ(strokes.channels(), 4);
+    }
     for (const PointMove& m : moves)
         for (double v : {m.fromX, m.fromY, m.toX, m.toY})
             if (!std::isfinite(v)) throw InputError("edit: a move has a non-finite coordinate");
@@ -154,8 +158,8 @@ std::vector<PointMove> movesOnCanvas(const std::vector<PointMove>& moves, int wi
 std::vector<float> solveEdit(const Subspace& s, const EditTarget& t, const EditParams& params) {
     params.validate();
     const size_t d = size_t(s.dimension());
-    if (t.vector.size() != d || t.weight.size() != d)
-        throw InputError("edit: the target does not match the subspace");
+    APPEAR_CHECK_EQ(t.vector.size(), d);  // a target built for this subspace
+    APPEAR_CHECK_EQ(t.weight.size(), d);
     const int m = s.size();
     std::vector<float> x(size_t(m), 0.0f);
     if (m == 0) return x;

@@ -13,10 +13,8 @@
 namespace appear {
 
 Image warpByFlow(ConstImageView src, const Flow& flow, int nthreads) {
-    if (src.width != flow.width() || src.height != flow.height())
-        throw InputError("warp: the image is " + std::to_string(src.width) + "x" +
-                         std::to_string(src.height) + " but the flow is " +
-                         std::to_string(flow.width()) + "x" + std::to_string(flow.height()));
+    APPEAR_CHECK_EQ(src.width, flow.width());  // a flow on the image's grid
+    APPEAR_CHECK_EQ(src.height, flow.height());
     Image out(flow.width(), flow.height(), src.channels);
     parallelFor(
         0, flow.height(),
@@ -46,7 +44,7 @@ Image warpRgbaByFlow(ConstImageView rgba, const Flow& flow, int nthreads) {
 }
 
 Flow composeFlows(const Flow& first, const Flow& second, int nthreads) {
-    if (first.empty() || second.empty()) throw InputError("flow composition: a flow is empty");
+    APPEAR_CHECK(!first.empty() && !second.empty());
     Flow out(first.width(), first.height());
     const ConstImageView s = second.field.view();
     parallelFor(
@@ -64,7 +62,7 @@ Flow composeFlows(const Flow& first, const Flow& second, int nthreads) {
 }
 
 Flow invertFlow(const Flow& flow, int iterations, int nthreads) {
-    if (flow.empty()) throw InputError("flow inversion: the flow is empty");
+    APPEAR_CHECK(!flow.empty());
     Flow out(flow.width(), flow.height());
     const ConstImageView f = flow.field.view();
     parallelFor(
@@ -86,7 +84,7 @@ Flow invertFlow(const Flow& flow, int iterations, int nthreads) {
 }
 
 Flow resizeFlow(const Flow& flow, int width, int height, int nthreads) {
-    if (flow.empty()) throw InputError("flow resize: the flow is empty");
+    APPEAR_CHECK(!flow.empty());
     Flow out;
     out.field = resize(flow.field.view(), width, height, nthreads);
     const float sx = float(width) / float(flow.width()), sy = float(height) / float(flow.height());
@@ -99,8 +97,7 @@ double meanEndPointError(const Flow& a, const Flow& b, std::span<const uint8_t> 
     APPEAR_CHECK_EQ(a.width(), b.width());  // two flows of one image
     APPEAR_CHECK_EQ(a.height(), b.height());
     const int64_t n = a.field.pixelCount();
-    if (!mask.empty() && int64_t(mask.size()) != n)
-        throw InputError("end-point error: the mask does not match the flows");
+    if (!mask.empty()) APPEAR_CHECK_EQ(int64_t(mask.size()), n);  // one mask value per pixel
     double sum = 0;
     int64_t count = 0;
     for (int64_t i = 0; i < n; ++i) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <appear/image/fill_holes.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -16,8 +17,7 @@ float coverageAt(std::span<const float> coverage, size_t i) {
 }
 
 void requireCoverage(std::span<const float> coverage, ConstImageView photo) {
-    if (coverage.size() != size_t(photo.pixelCount()))
-        throw InputError("instance: the mask must have one value per pixel of the photograph");
+    APPEAR_CHECK_EQ(coverage.size(), size_t(photo.pixelCount()));  // one value per pixel
 }
 
 // The bounding box of the pixels covered above 1/255; empty when none is.
@@ -80,8 +80,7 @@ void fillInstance(Image& photo, std::span<const float> coverage, int nthreads) {
 }  // namespace
 
 PixelBox instanceBox(std::span<const float> coverage, int width, int height, double margin) {
-    if (coverage.size() != size_t(width) * size_t(std::max(height, 0)))
-        throw InputError("instance: the mask must have one value per pixel");
+    APPEAR_CHECK_EQ(coverage.size(), size_t(width) * size_t(std::max(height, 0)));
     if (!(std::isfinite(margin) && margin >= 0))
         throw InputError("instance: the margin must be finite and >= 0");
     const PixelBox c = coveredBox(coverage, width, height);

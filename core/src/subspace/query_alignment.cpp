@@ -5,6 +5,7 @@
 
 #include <appear/subspace/baselines.h>
 #include <appear/subspace/canvas.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -32,9 +33,9 @@ void TrainingSet::validate(const Subspace& s) const {
 QueryAlignment alignQuery(const Subspace& s, const TrainingSet* training, const Image& query,
                           const CollectionParams& params, int nthreads) {
     params.validate();
-    if (query.width() != s.canvasSize || query.height() != s.canvasSize || query.channels() != 4)
-        throw InputError(
-            "query alignment: the query must be an RGBA canvas of the subspace's size");
+    APPEAR_CHECK_EQ(query.width(), s.canvasSize);  // the query is put on the canvas first
+    APPEAR_CHECK_EQ(query.height(), s.canvasSize);
+    APPEAR_CHECK_EQ(query.channels(), 4);
     const CanvasParams cp = s.canvasParams();
     const Image q = canvasLab(query.view(), cp, nthreads);
     QueryAlignment out;

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <appear/image/resize.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -56,7 +57,7 @@ double blockWeight(const Subspace& s, size_t i) {
 
 std::vector<float> imageVector(const Image& canvas, const Flow& backward, int resolution,
                                std::vector<float>* alpha, int nthreads) {
-    if (canvas.channels() < 4) throw InputError("subspace: a canvas needs an alpha channel");
+    APPEAR_CHECK_GE(canvas.channels(), 4);  // canvases are RGBA by construction
     const Image aligned = warpByFlow(canvas.view(), backward, nthreads);
     // Premultiplied before the area average, so that transparent colours do not bleed in.
     Image pre(aligned.width(), aligned.height(), 4);
@@ -88,13 +89,15 @@ std::vector<float> imageVector(const Image& canvas, const Flow& backward, int re
 Subspace buildSubspace(const std::vector<Image>& canvases, const CollectionAlignment& al,
                        const SubspaceParams& params, const float background[3], int nthreads) {
     params.validate();
-    if (canvases.empty() || canvases.size() != al.backward.size() ||
-        al.kept.size() != canvases.size())
-        throw InputError("subspace: one canvas per aligned image is needed");
+    APPEAR_CHECK(!canvases.empty());
+    APPEAR_CHECK_EQ(canvases.size(), al.backward.size());  // one canvas per aligned image
+    APPEAR_CHECK_EQ(canvases.size(), al.kept.size());
     const int side = canvases[0].width();
-    for (const Image& c : canvases)
-        if (c.width() != side || c.height() != side || c.channels() < 4)
-            throw InputError("subspace: the canvases must be square RGBA of one size");
+    for (const Image& c : canvases) {  // square RGBA canvases of one size
+        APPEAR_CHECK_EQ(c.width(), side);
+        APPEAR_CHECK_EQ(c.height(), side);
+        APPEAR_CHECK_GE(c.channels(), 4);
+    }
     Subspace s;
     s.resolution = params.resolution, s.colourWeight = params.colourWeight, s.canvasSize = side;
     std::copy(background, background + 3, s.background);

@@ -5,6 +5,7 @@
 #include <appear/image/resize.h>
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/subspace_render.h>
+#include <appear/util/check.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -13,10 +14,11 @@ Image transferEdit(const Subspace& s, const Image& query, const Flow& toQuery,
                    const std::vector<float>& guidance, const TransferParams& params, int nthreads) {
     params.colour.validate();
     const int F = query.width();
-    if (query.height() != F || query.channels() != 4 || F < 8)
-        throw InputError("transfer: the query must be a square RGBA canvas");
-    if (toQuery.width() != s.canvasSize || toQuery.height() != s.canvasSize)
-        throw InputError("transfer: the alignment does not match the subspace's canvas");
+    APPEAR_CHECK_EQ(query.height(), F);  // a square RGBA canvas
+    APPEAR_CHECK_EQ(query.channels(), 4);
+    APPEAR_CHECK_GE(F, 8);
+    APPEAR_CHECK_EQ(toQuery.width(), s.canvasSize);  // the alignment lies on the canvas
+    APPEAR_CHECK_EQ(toQuery.height(), s.canvasSize);
     // The flows are smooth (the deformation is a bicubic upsampling of resolution² samples), so
     // they are inverted and composed on the subspace's canvas grid and upsampled to F once: the
     // inversion is 30 bilinear passes, (F / canvasSize)² times cheaper there.

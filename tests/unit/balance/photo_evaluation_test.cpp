@@ -54,7 +54,7 @@ TEST(PhotoEvaluation, OnClassPhotographsTheManifoldBeatsGreyWorldAndEveryMethodI
     const Evaluation again =
         evaluateOnPhotographs({photos[0], photos[1], photos[2]}, masks, m, casts, p, 1);
     EXPECT_EQ(again.methods[0].errors, ev.methods[0].errors);
-    EXPECT_THROW(evaluateOnPhotographs({photos[0]}, masks, m, casts, p), InputError);
+    EXPECT_THROW(evaluateOnPhotographs({photos[0]}, masks, m, casts, p), InvariantError);
     EXPECT_THROW(evaluateOnPhotographs({photos[0]}, {masks[0]}, m, {{0, 1, 1}}, p), InputError);
 }
 

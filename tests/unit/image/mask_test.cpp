@@ -33,7 +33,7 @@ TEST(Mask, IntersectionAndTheEmptyMaskThatSelectsAll) {
     const Image m = maskImage(a, 2, 2);
     EXPECT_EQ(m.values(), (std::vector<float>{1, 1, 0, 0}));
     EXPECT_EQ(maskImage({}, 2, 1).values(), (std::vector<float>{1, 1}));
-    EXPECT_THROW(maskImage(a, 3, 3), InputError);
+    EXPECT_THROW(maskImage(a, 3, 3), InvariantError);
 }
 
 TEST(Mask, ChannelBytesRoundClampAndComeBackAsAlpha) {
@@ -47,7 +47,7 @@ TEST(Mask, ChannelBytesRoundClampAndComeBackAsAlpha) {
     EXPECT_EQ(back.at(1, 0, 3), 128.0f / 255.0f);
     EXPECT_EQ(back.at(3, 0, 0), 3.0f);
     EXPECT_THROW(channelBytes(Image(2, 2, 3), 3), InputError);
-    EXPECT_THROW(withAlphaBytes(img, {1, 2}), InputError);
+    EXPECT_THROW(withAlphaBytes(img, {1, 2}), InvariantError);
 }
 
 }  // namespace

@@ -102,7 +102,7 @@ TEST(ScalarCodebook, HardInputsCodeToLevelsAndBadLevelsAreRefused) {
                  InputError);
     EXPECT_THROW(ScalarCodebook::fit(v, {}, 0), InputError);
     EXPECT_THROW(ScalarCodebook::fit(v, {}, 17), InputError);
-    EXPECT_THROW(ScalarCodebook::fit(v, std::vector<float>{1.0f}, 2), InputError);
+    EXPECT_THROW(ScalarCodebook::fit(v, std::vector<float>{1.0f}, 2), InvariantError);
 }
 
 TEST(ScalarCodebook, TheGridLookupGivesTheNearestLevelEverywhere) {
@@ -137,7 +137,7 @@ TEST(ConditionalCodebooks, ADenseCellGetsItsOwnLevelsAndASparseOneThePooled) {
     ASSERT_EQ(given.size(), 2u);
     EXPECT_LT(given[0].levels().back(), 0.5);
     EXPECT_EQ(given[1].levels(), ScalarCodebook::fit(v, {}, 2, noPrior()).levels());
-    EXPECT_THROW(fitGiven(std::vector<uint16_t>(3, 0), 1, v, {}, 2), InputError);
+    EXPECT_THROW(fitGiven(std::vector<uint16_t>(3, 0), 1, v, {}, 2), InvariantError);
 }
 
 }  // namespace

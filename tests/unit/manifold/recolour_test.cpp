@@ -111,7 +111,7 @@ TEST(Recolour, StylizationSegmentsByPositionAndIsSeeded) {
     EXPECT_EQ(d.to[0], d.to[1]);
     EXPECT_EQ(d.from[0], d.from[1]);
     labels[6] = s.count;  // out of range
-    EXPECT_THROW(stylizeMoves(l, labels, s.count, 7), InputError);
+    EXPECT_THROW(stylizeMoves(l, labels, s.count, 7), InvariantError);
 }
 
 // The one-call pipelines the hosts use give what the steps give, and a suggestion at the

@@ -60,9 +60,9 @@ TEST(AlignmentGraph, OneImageAndBadMatrices) {
     const AlignmentGraph g = buildAlignmentGraph({{0}});
     EXPECT_EQ(g.reference, 0);
     EXPECT_EQ(g.pathToReference(0), std::vector<int>{0});
-    EXPECT_THROW(buildAlignmentGraph({}), InputError);
+    EXPECT_THROW(buildAlignmentGraph({}), InvariantError);
     EXPECT_THROW(buildAlignmentGraph({{0, 1}, {2, 0}}), InputError);
     EXPECT_THROW(buildAlignmentGraph({{0, -1}, {-1, 0}}), InputError);
-    EXPECT_THROW(buildAlignmentGraph({{0, 1}}), InputError);
+    EXPECT_THROW(buildAlignmentGraph({{0, 1}}), InvariantError);
     EXPECT_THROW(buildAlignmentGraph({{0, NAN}, {NAN, 0}}), InputError);
 }

@@ -100,7 +100,7 @@ TEST(RigidColourTransfer, TransparentAreasKeepTheirColourAndBadInputIsRefused) {
     const Image guide(32, 32, 3, 0.5f);
     const Image out = rigidColourTransfer(src.view(), guide.view(), RigidColourParams{}, 2);
     EXPECT_LT(meanAbsDiff(out, src, 0), 1e-6);
-    EXPECT_THROW(rigidColourTransfer(guide.view(), guide.view()), InputError);
+    EXPECT_THROW(rigidColourTransfer(guide.view(), guide.view()), InvariantError);
     EXPECT_THROW(rigidColourTransfer(src.view(), Image(16, 32, 3).view()), InvariantError);
     RigidColourParams bad;
     bad.delta = 0;

@@ -48,7 +48,7 @@ TEST(Flow, EndPointErrorOverMask) {
     std::vector<uint8_t> none(16, 0);
     EXPECT_DOUBLE_EQ(meanEndPointError(a, b, none), 0.0);
     EXPECT_THROW(meanEndPointError(a, Flow(3, 4)), InvariantError);
-    EXPECT_THROW(warpByFlow(test::texturedLab(5, 5, 2).view(), a), InputError);
+    EXPECT_THROW(warpByFlow(test::texturedLab(5, 5, 2).view(), a), InvariantError);
 }
 
 TEST(Flow, InverseUndoesASmoothFlowAndStaysFiniteOnFolds) {

@@ -39,7 +39,7 @@ TEST(Instance, TheBoxHoldsTheMaskWithAMarginClippedToThePhoto) {
     std::vector<float> none(40 * 30, 0.0f);
     none[7] = NAN, none[8] = 0.001f;  // NaN and coverage below 1/255 mark nothing
     EXPECT_THROW(instanceBox(none, 40, 30), InputError);
-    EXPECT_THROW(instanceBox(s.mask, 40, 29), InputError);
+    EXPECT_THROW(instanceBox(s.mask, 40, 29), InvariantError);
 }
 
 TEST(Instance, TheCutTakesTheMaskTimesThePhotosAlphaAndTheEditFollows) {

@@ -128,7 +128,8 @@ TEST(QueryAlignment, InconsistentTrainingSetsAndQueriesAreRefused) {
     bad = TrainingSet{c.canvases, c.alignment};
     bad.alignment.forward[1] = Flow(8, 8);
     EXPECT_THROW(alignQuery(c.subspace, &bad, c.rgba(0), smallParams(), 2), InputError);
-    EXPECT_THROW(alignQuery(c.subspace, nullptr, Image(32, 32, 4), smallParams(), 2), InputError);
+    EXPECT_THROW(alignQuery(c.subspace, nullptr, Image(32, 32, 4), smallParams(), 2),
+                 InvariantError);
 }
 
 TEST(QueryAlignment, PointPairsGiveAnExactRigidAlignment) {

@@ -145,5 +145,5 @@ TEST(Subspace, RefusesBadInput) {
     EXPECT_THROW(buildSubspace({disc(32, 1, 0, 0)}, none, SubspaceParams{}, kWhite), InputError);
     EXPECT_THROW(buildSubspace({disc(32, 1, 0, 0), disc(16, 1, 0, 0)}, alignmentOf(2, 32),
                                SubspaceParams{}, kWhite),
-                 InputError);
+                 InvariantError);  // canvases of two sizes: a caller's bug
 }
