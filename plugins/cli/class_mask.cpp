@@ -4,7 +4,6 @@
 #include <utility>
 
 #include <appear/image/mask.h>
-#include <appear/manifold/acquire.h>
 #include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
 
@@ -46,22 +45,12 @@ Image maskFile(const std::string& masks, const std::string& image, ConstImageVie
 
 }  // namespace
 
-std::vector<uint8_t> readClassMask(const std::string& masks, const std::string& image,
-                                   ConstImageView img) {
+OIIO::ImageBuf readMask(const std::string& masks, const std::string& image, ConstImageView img) {
     requireKnownSpelling(masks, image, img);
-    if (masks == "none") return {};
+    if (masks == "none" || ((masks == "auto" || masks == "alpha") && img.channels < 4)) return {};
     if (masks == "auto" || masks == "alpha")
-        return img.channels < 4 ? std::vector<uint8_t>{} : alphaMask(img);
-    return maskFromChannel(maskFile(masks, image, img), 0);
-}
-
-std::vector<float> readRegionWeights(const std::string& masks, const std::string& image,
-                                     ConstImageView img) {
-    requireKnownSpelling(masks, image, img);
-    if (masks == "none") return {};
-    if (masks == "auto" || masks == "alpha")
-        return img.channels < 4 ? std::vector<float>{} : channelValues(img, 3);
-    return channelValues(maskFile(masks, image, img), 0);
+        return oiio::toImageBuf(channelView(img, 3), image + " (alpha)");
+    return oiio::toImageBuf(channelView(maskFile(masks, image, img), 0), masks);
 }
 
 }  // namespace appear::cli

@@ -11,6 +11,7 @@
 #include <appear/files/cmf_format.h>
 #include <appear/manifold/recolour.h>
 #include <appear/oiio/image_io.h>
+#include <appear/oiio/manifold_filters.h>
 #include <appear/util/error.h>
 
 #include "batch.h"
@@ -37,6 +38,13 @@ struct SuggestOptions {
     bool each = false;
 };
 
+// Tiles of the sheet: the original first, then the filter's results (their pixels copied out).
+std::vector<Image> sheetImages(const Image& original, const std::vector<OIIO::ImageBuf>& results) {
+    std::vector<Image> images = {original};
+    for (const OIIO::ImageBuf& r : results) images.push_back(oiio::toImage(r));
+    return images;
+}
+
 int runSuggest(const SuggestOptions& o) {
     const Manifold m = files::readCmf(o.manifold);
     const ChromaCoordinates coords(m);
@@ -44,13 +52,18 @@ int runSuggest(const SuggestOptions& o) {
     const int threads = o.batch.threadsPerJob();
     return runBatch("suggest", o.batch, ".png", [&](const std::string& in, const std::string& out) {
         const oiio::LoadedImage img = oiio::readImage(in);
-        const std::vector<float> weight = readRegionWeights(o.masks, in, img.image);
-        const Suggestions sg = suggestRecolourings(img.image, coords, weight, targets, threads);
-        std::vector<Image> recoloured;
-        for (const Image& rgb : sg.images) recoloured.push_back(withColourOf(img.image, rgb));
-        std::vector<SheetTile> tiles = {{img.image, std::nullopt}};
+        const OIIO::ImageBuf mask = readMask(o.masks, in, img.image);
+        std::vector<OIIO::ImageBuf> recoloured;
+        std::string error;
+        Suggestions region;
+        if (!oiio::recolourSuggestions(recoloured, error, oiio::toImageBuf(img.image, in), coords,
+                                       targets, mask.initialized() ? &mask : nullptr, &region, {},
+                                       threads))
+            throw InputError(error);
+        const std::vector<Image> images = sheetImages(img.image, recoloured);
+        std::vector<SheetTile> tiles = {{images[0], std::nullopt}};
         for (size_t k = 0; k < targets.size(); ++k)
-            tiles.push_back({recoloured[k], m.evaluateLinear(targets[k])});
+            tiles.push_back({images[k + 1], m.evaluateLinear(targets[k])});
         oiio::writeImage(
             out, contactSheet(tiles,
                               o.columns > 0 ? o.columns : int(std::min<size_t>(tiles.size(), 5))));
@@ -60,13 +73,11 @@ int runSuggest(const SuggestOptions& o) {
                 oiio::writeImage(numbered(out, int(k)), recoloured[k]);
                 r.row["each"].push_back(numbered(out, int(k)));
             }
-        size_t region = 0;
-        for (float w : weight) region += w >= 0.5f ? 1 : 0;
-        r.row["region_pixels"] = weight.empty() ? size_t(img.image.pixelCount()) : region;
-        r.row["region_position"] = sg.regionPosition;
+        r.row["region_pixels"] = region.regionPixels;
+        r.row["region_position"] = region.regionPosition;
         r.row["targets"] = targets;
         r.summary = fmt::format("{} recolourings of a region at t = {:.2f}", targets.size(),
-                                sg.regionPosition);
+                                region.regionPosition);
         return r;
     });
 }
@@ -82,35 +93,36 @@ int runStylize(const StylizeOptions& o) {
     const Manifold m = files::readCmf(o.manifold);
     const ChromaCoordinates coords(m);
     const int threads = o.batch.threadsPerJob();
-    return runBatch("stylize", o.batch, o.variants > 1 ? ".png" : "",
-                    [&](const std::string& in, const std::string& out) {
-                        const oiio::LoadedImage img = oiio::readImage(in);
-                        StylizeParams p;
-                        p.mask = readClassMask("auto", in, img.image);  // transparent pixels stay
-                        p.bins = o.segments;
-                        if (!o.labels.empty())
-                            p.labelValues = readRegionWeights(o.labels, in, img.image);
-                        p.seeds.clear();
-                        for (int k = 0; k < o.variants; ++k)
-                            p.seeds.push_back(o.seed + uint64_t(k));
-                        const Stylized st = stylizeImage(img.image, coords, p, threads);
-                        std::vector<Image> variants;
-                        for (const Image& rgb : st.images)
-                            variants.push_back(withColourOf(img.image, rgb));
-                        if (o.variants == 1)
-                            oiio::writeImage(out, variants[0]);
-                        else {
-                            std::vector<SheetTile> tiles = {{img.image, std::nullopt}};
-                            for (const Image& v : variants) tiles.push_back({v, std::nullopt});
-                            oiio::writeImage(out, contactSheet(tiles, int(tiles.size())));
-                        }
-                        BatchResult r;
-                        r.row["segments"] = st.segments;
-                        r.row["seeds"] = p.seeds;
-                        r.summary = fmt::format("{} segments, {} variant{}", st.segments,
-                                                o.variants, o.variants == 1 ? "" : "s");
-                        return r;
-                    });
+    std::vector<uint64_t> seeds;
+    for (int k = 0; k < o.variants; ++k) seeds.push_back(o.seed + uint64_t(k));
+    return runBatch(
+        "stylize", o.batch, o.variants > 1 ? ".png" : "",
+        [&](const std::string& in, const std::string& out) {
+            const oiio::LoadedImage img = oiio::readImage(in);
+            const OIIO::ImageBuf labels =
+                o.labels.empty() ? OIIO::ImageBuf() : readMask(o.labels, in, img.image);
+            std::vector<OIIO::ImageBuf> variants;
+            std::string error;
+            int32_t segments = 0;
+            if (!oiio::stylizeVariants(variants, error, oiio::toImageBuf(img.image, in), coords,
+                                       seeds, labels.initialized() ? &labels : nullptr, o.segments,
+                                       &segments, {}, threads))
+                throw InputError(error);
+            if (o.variants == 1)
+                oiio::writeImage(out, variants[0]);
+            else {
+                const std::vector<Image> images = sheetImages(img.image, variants);
+                std::vector<SheetTile> tiles;
+                for (const Image& v : images) tiles.push_back({v, std::nullopt});
+                oiio::writeImage(out, contactSheet(tiles, int(tiles.size())));
+            }
+            BatchResult r;
+            r.row["segments"] = segments;
+            r.row["seeds"] = seeds;
+            r.summary = fmt::format("{} segments, {} variant{}", segments, o.variants,
+                                    o.variants == 1 ? "" : "s");
+            return r;
+        });
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <appear/manifold/acquire.h>
 #include <appear/ocio/Bake.h>
 #include <appear/oiio/image_io.h>
+#include <appear/oiio/white_balance.h>
 #include <appear/util/error.h>
 #include <appear/util/timer.h>
 
@@ -50,6 +51,22 @@ struct WbOptions {
     bool clf = false;
 };
 
+// Each class's table with its mask over this image (null: every pixel); `masks` keeps the
+// buffers the pairs point to.
+oiio::ManifoldClasses classMasks(const std::vector<ClassSpec>& specs,
+                                 const std::vector<std::unique_ptr<OnManifoldClass>>& tables,
+                                 const std::string& in, ConstImageView image,
+                                 std::vector<OIIO::ImageBuf>& masks) {
+    masks.clear();
+    masks.reserve(specs.size());  // the pairs point into it
+    oiio::ManifoldClasses classes;
+    for (size_t c = 0; c < specs.size(); ++c) {
+        masks.push_back(readMask(specs[c].masks, in, image));
+        classes.emplace_back(tables[c].get(), masks.back().initialized() ? &masks.back() : nullptr);
+    }
+    return classes;
+}
+
 int runWb(const WbOptions& o) {
     WhiteBalanceParams params;
     params.onManifold = o.method == "on-manifold";
@@ -66,16 +83,20 @@ int runWb(const WbOptions& o) {
                                                            OnManifoldParams{}, o.batch.threads));
     }
     return runBatch("wb", o.batch, "", [&](const std::string& in, const std::string& out) {
-        oiio::LoadedImage img = oiio::readImage(in);
+        const oiio::LoadedImage img = oiio::readImage(in);
         Timer timer;
-        std::vector<ClassPixels> classes;
-        if (params.onManifold)
-            for (size_t c = 0; c < specs.size(); ++c)
-                classes.push_back({tables[c].get(), readClassMask(specs[c].masks, in, img.image)});
-        const WhiteBalanceResult wb = whiteBalance(img.image, classes, params, threads);
+        std::vector<OIIO::ImageBuf> masks;
+        const oiio::ManifoldClasses classes = params.onManifold
+                                                  ? classMasks(specs, tables, in, img.image, masks)
+                                                  : oiio::ManifoldClasses{};
+        OIIO::ImageBuf balanced;
+        WhiteBalanceResult wb;
+        if (!oiio::whiteBalance(balanced, oiio::toImageBuf(img.image, in), classes, params, &wb, {},
+                                threads))
+            throw InputError(balanced.geterror());
         oiio::WriteOptions wo;
         wo.dataType = o.dataType;
-        oiio::writeImage(out, img.image, wo);
+        oiio::writeImage(out, balanced, wo);
         BatchResult r;
         const Rgb& n = wb.illuminant;
         r.row = {{"method", wb.method}, {"illuminant", {n.r, n.g, n.b}}};

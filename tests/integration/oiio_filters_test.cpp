@@ -68,6 +68,54 @@ TEST(OiioManifoldFilters, RoundTripRecolourAndStylizeKeepAlphaLightnessAndTheRoi
     EXPECT_EQ(OIIO::ImageBufAlgo::compare(s1, s2, 0.0f, 0.0f).nfail, 0u);
 }
 
+TEST(OiioManifoldFilters, ManyOutputsMatchOneAtATimeAndStylizeLeavesTransparentPixels) {
+    // The verbs' multi-output forms give what the single-output filters give, and stylization, as
+    // `appear stylize`, leaves what src's alpha marks transparent as it was.
+    const ChromaCoordinates coords(classManifold());
+    OIIO::ImageBuf src = classImage();
+    for (int y = 0; y < 24; ++y)  // the left quarter transparent
+        for (int x = 0; x < 8; ++x) {
+            float p[4];
+            src.getpixel(x, y, p);
+            p[3] = 0.0f;
+            src.setpixel(x, y, p);
+        }
+    std::vector<OIIO::ImageBuf> many;
+    std::string error;
+    Suggestions region;
+    ASSERT_TRUE(recolourSuggestions(many, error, src, coords, {0.1, 0.95}, nullptr, &region))
+        << error;
+    ASSERT_EQ(many.size(), 2u);
+    EXPECT_EQ(region.regionPixels, 32 * 24);
+    EXPECT_TRUE(region.images.empty());
+    EXPECT_EQ(
+        OIIO::ImageBufAlgo::compare(many[1], recolourRegion(src, coords, 0.95), 0.0f, 0.0f).nfail,
+        0u);
+    int32_t segments = 0;
+    ASSERT_TRUE(stylizeVariants(many, error, src, coords, {3, 4}, nullptr, 2, &segments)) << error;
+    ASSERT_EQ(many.size(), 2u);
+    EXPECT_GE(segments, 1);
+    EXPECT_EQ(
+        OIIO::ImageBufAlgo::compare(many[0], stylize(src, coords, 3, nullptr, 2), 0.0f, 0.0f).nfail,
+        0u);
+    bool opaqueChanged = false;
+    for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 32; ++x) {
+            float a[4], b[4];
+            many[0].getpixel(x, y, a), src.getpixel(x, y, b);
+            if (x < 8)
+                for (int c = 0; c < 4; ++c)  // untouched up to the colour round trip's rounding
+                    ASSERT_NEAR(a[c], b[c], 1e-5f) << x << "," << y;
+            else
+                opaqueChanged |= std::abs(a[0] - b[0]) + std::abs(a[2] - b[2]) > 1e-3f;
+        }
+    EXPECT_TRUE(opaqueChanged);  // the opaque segments did move
+    EXPECT_FALSE(stylizeVariants(
+        many, error, OIIO::ImageBuf(OIIO::ImageSpec(4, 4, 1, OIIO::TypeDesc::FLOAT)), coords, {1}));
+    EXPECT_TRUE(many.empty());
+    EXPECT_NE(error.find("RGB is needed"), std::string::npos) << error;
+}
+
 TEST(OiioManifoldFilters, TheRoundTripWithAClassCodersCodebooksMatchesTheCoreCoder) {
     // The filter with trained codebooks gives what encodeChromaTrained + decodeChroma give, keeps
     // alpha, and refuses codebooks fitted for other bits with the error on dst.

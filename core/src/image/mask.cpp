@@ -26,6 +26,13 @@ std::vector<float> channelValues(ConstImageView image, int channel) {
     return out;
 }
 
+ConstImageView channelView(ConstImageView image, int channel) {
+    requireChannel(image, channel, "channel view");
+    ConstImageView v = image;
+    v.data = image.data + channel, v.channels = 1;  // the strides still step whole pixels
+    return v;
+}
+
 std::vector<uint8_t> channelBytes(ConstImageView image, int channel) {
     requireChannel(image, channel, "channel bytes");
     std::vector<uint8_t> out(size_t(image.pixelCount()));

@@ -227,6 +227,9 @@ Suggestions suggestRecolourings(ConstImageView linear, const ChromaCoordinates& 
     const ChromaLayers layers = analyseChroma(linear, coords, nthreads);
     Suggestions s;
     s.regionPosition = medianPosition(layers, weight);
+    s.regionPixels = weight.empty() ? int64_t(linear.pixelCount())
+                                    : std::count_if(weight.begin(), weight.end(),
+                                                    [](float w) { return w >= 0.5f; });
     for (double t : targets)
         s.images.push_back(recolour(layers, coords, regionMoves(layers, weight, t), nthreads));
     return s;

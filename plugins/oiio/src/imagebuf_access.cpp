@@ -92,6 +92,20 @@ bool readMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI r
     return true;
 }
 
+bool readAlphaMask(const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<uint8_t>& out,
+                   const char* what) {
+    std::vector<float> a(size_t(roi.width()) * size_t(roi.height()));
+    OIIO::ROI alpha = roi;
+    alpha.chbegin = 3, alpha.chend = 4;
+    if (!src.get_pixels(alpha, OIIO::TypeDesc::FLOAT, a.data())) {
+        src.errorfmt("{}: cannot read the alpha of {}", what, src.name());
+        return false;
+    }
+    out.resize(a.size());
+    for (size_t i = 0; i < a.size(); ++i) out[i] = a[i] >= 0.5f ? 1 : 0;  // NaN is transparent
+    return true;
+}
+
 bool writeRgb(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, OIIO::ROI roi, const Image& rgb,
               const char* what) {
     // As ImageBufAlgo does: an uninitialised dst becomes the ROI; an existing one is written only

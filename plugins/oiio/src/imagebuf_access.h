@@ -29,6 +29,11 @@ bool readChannel0(const OIIO::ImageBuf* buf, const OIIO::ImageBuf& src, OIIO::RO
 bool readMask(const OIIO::ImageBuf* mask, const OIIO::ImageBuf& src, OIIO::ROI roi,
               std::vector<uint8_t>& out, const char* what);
 
+// src's 4th channel over the ROI as a mask (>= 0.5 is opaque, as every --mask alpha), for filters
+// that leave transparent pixels as they are.
+bool readAlphaMask(const OIIO::ImageBuf& src, OIIO::ROI roi, std::vector<uint8_t>& out,
+                   const char* what);
+
 // The ROI's pixels as RGB, or RGBA when src has a 4th channel (further channels are left out).
 bool readPixels(const OIIO::ImageBuf& src, OIIO::ROI roi, Image& out, const char* what);
 

@@ -37,22 +37,97 @@ OIIO::ImageBuf chromaRoundTrip(const OIIO::ImageBuf& src, const ChromaCoordinate
     return dst;
 }
 
-bool recolourRegion(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
-                    double target, const OIIO::ImageBuf* weight, OIIO::ROI roi, int nthreads) {
+namespace {
+
+// The colour filters' common frame: the ROI's colour (and one channel of `aux`, e.g. weights or
+// labels) read from src, `run` makes one RGB image per output, and output k (out(k)) becomes src
+// with its colour replaced, written as ImageBufAlgo writes (only inside the ROI of an existing
+// buffer).
+template <class Out, class Run>
+bool colourOutputs(const Out& out, std::string& error, const OIIO::ImageBuf& src,
+                   const OIIO::ImageBuf* aux, OIIO::ROI roi, const char* what, const Run& run) {
     roi = resolve(src, roi);
     Image rgb;
-    std::vector<float> w;
-    if (!detail::readRgb(src, roi, rgb, "recolour") ||
-        !detail::readChannel0(weight, src, roi, w, "recolour: the weight")) {
-        dst.errorfmt("{}", src.geterror());
-        return false;
-    }
-    Image out;
-    if (!guarded(dst, "recolour", [&] {
-            out = std::move(suggestRecolourings(rgb, coords, w, {target}, nthreads).images[0]);
-        }))
-        return false;
-    return detail::writeRgb(dst, src, roi, out, "recolour");
+    std::vector<float> channel;
+    if (!detail::readRgb(src, roi, rgb, what) ||
+        !detail::readChannel0(aux, src, roi, channel, what))
+        return error = src.geterror(), false;
+    std::vector<uint8_t> opaque;  // src's alpha as a mask: transparent pixels are not content
+    if (src.nchannels() >= 4 && !detail::readAlphaMask(src, roi, opaque, what))
+        return error = src.geterror(), false;
+    std::vector<Image> images;
+    if (!guarded(error, what, [&] { images = run(rgb, channel, opaque); })) return false;
+    for (size_t k = 0; k < images.size(); ++k)
+        if (!detail::writeRgb(out(k), src, roi, images[k], what))
+            return error = out(k).geterror(), false;
+    return true;
+}
+
+// The multi-output form: one buffer per output, none on failure.
+template <class Run>
+bool manyOutputs(std::vector<OIIO::ImageBuf>& dst, size_t count, std::string& error,
+                 const OIIO::ImageBuf& src, const OIIO::ImageBuf* aux, OIIO::ROI roi,
+                 const char* what, const Run& run) {
+    dst.assign(count, OIIO::ImageBuf());
+    const bool ok = colourOutputs([&](size_t k) -> OIIO::ImageBuf& { return dst[k]; }, error, src,
+                                  aux, roi, what, run);
+    if (!ok) dst.clear();
+    return ok;
+}
+
+// The single-output form: into dst, the error on dst as ImageBufAlgo reports it.
+template <class Run>
+bool oneOutput(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const OIIO::ImageBuf* aux,
+               OIIO::ROI roi, const char* what, const Run& run) {
+    std::string error;
+    if (colourOutputs([&](size_t) -> OIIO::ImageBuf& { return dst; }, error, src, aux, roi, what,
+                      run))
+        return true;
+    if (!dst.has_error()) dst.errorfmt("{}", error);
+    return false;
+}
+
+// The recolourings of a region to `targets`; `region` (optional) gets its position and size.
+auto suggestionsRun(const ChromaCoordinates& coords, const std::vector<double>& targets,
+                    Suggestions* region, int nthreads) {
+    return [&coords, &targets, region, nthreads](const Image& rgb, const std::vector<float>& w,
+                                                 const std::vector<uint8_t>&) {
+        Suggestions sg = suggestRecolourings(rgb, coords, w, targets, nthreads);
+        std::vector<Image> images = std::move(sg.images);
+        if (region) *region = std::move(sg), region->images.clear();
+        return images;
+    };
+}
+
+// The stylizations for `seeds`; `segments` (optional) gets the segment count.
+auto stylizeRun(const ChromaCoordinates& coords, const std::vector<uint64_t>& seeds, int bins,
+                int32_t* segments, int nthreads) {
+    return [&coords, &seeds, bins, segments, nthreads](const Image& rgb,
+                                                       const std::vector<float>& labels,
+                                                       const std::vector<uint8_t>& opaque) {
+        StylizeParams p;
+        p.labelValues = labels, p.mask = opaque, p.bins = bins, p.seeds = seeds;
+        Stylized st = stylizeImage(rgb, coords, p, nthreads);
+        if (segments) *segments = st.segments;
+        return std::move(st.images);
+    };
+}
+
+}  // namespace
+
+bool recolourSuggestions(std::vector<OIIO::ImageBuf>& dst, std::string& error,
+                         const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+                         const std::vector<double>& targets, const OIIO::ImageBuf* weight,
+                         Suggestions* region, OIIO::ROI roi, int nthreads) {
+    return manyOutputs(dst, targets.size(), error, src, weight, roi, "recolour",
+                       suggestionsRun(coords, targets, region, nthreads));
+}
+
+bool recolourRegion(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+                    double target, const OIIO::ImageBuf* weight, OIIO::ROI roi, int nthreads) {
+    const std::vector<double> targets{target};
+    return oneOutput(dst, src, weight, roi, "recolour",
+                     suggestionsRun(coords, targets, nullptr, nthreads));
 }
 
 OIIO::ImageBuf recolourRegion(const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
@@ -63,26 +138,19 @@ OIIO::ImageBuf recolourRegion(const OIIO::ImageBuf& src, const ChromaCoordinates
     return dst;
 }
 
+bool stylizeVariants(std::vector<OIIO::ImageBuf>& dst, std::string& error,
+                     const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+                     const std::vector<uint64_t>& seeds, const OIIO::ImageBuf* labels, int bins,
+                     int32_t* segments, OIIO::ROI roi, int nthreads) {
+    return manyOutputs(dst, seeds.size(), error, src, labels, roi, "stylize",
+                       stylizeRun(coords, seeds, bins, segments, nthreads));
+}
+
 bool stylize(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
              uint64_t seed, const OIIO::ImageBuf* labels, int bins, OIIO::ROI roi, int nthreads) {
-    roi = resolve(src, roi);
-    Image rgb;
-    std::vector<float> lv;
-    if (!detail::readRgb(src, roi, rgb, "stylize") ||
-        !detail::readChannel0(labels, src, roi, lv, "stylize: the labels")) {
-        dst.errorfmt("{}", src.geterror());
-        return false;
-    }
-    Image out;
-    if (!guarded(dst, "stylize", [&] {
-            StylizeParams p;
-            p.labelValues = lv;
-            p.bins = bins;
-            p.seeds = {seed};
-            out = std::move(stylizeImage(rgb, coords, p, nthreads).images[0]);
-        }))
-        return false;
-    return detail::writeRgb(dst, src, roi, out, "stylize");
+    const std::vector<uint64_t> seeds{seed};
+    return oneOutput(dst, src, labels, roi, "stylize",
+                     stylizeRun(coords, seeds, bins, nullptr, nthreads));
 }
 
 OIIO::ImageBuf stylize(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, uint64_t seed,

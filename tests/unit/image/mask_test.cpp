@@ -51,4 +51,17 @@ TEST(Mask, ChannelBytesRoundClampAndComeBackAsAlpha) {
 }
 
 }  // namespace
+TEST(Mask, AChannelViewSeesOneChannelInPlaceAndRefusesAMissingOne) {
+    Image rgba(3, 2, 4);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 3; ++x) rgba.at(x, y, 3) = float(10 * y + x);
+    const ConstImageView alpha = channelView(rgba, 3);
+    EXPECT_EQ(alpha.channels, 1);
+    EXPECT_EQ(alpha.width, 3);
+    EXPECT_EQ(alpha.at(2, 1, 0), 12.0f);
+    EXPECT_EQ(alpha.pixel(1, 0), rgba.view().pixel(1, 0) + 3);  // no copy
+    EXPECT_EQ(channelValues(alpha, 0), channelValues(rgba, 3));
+    EXPECT_THROW(channelView(rgba, 4), InputError);
+}
+
 }  // namespace appear

@@ -17,12 +17,17 @@ using Mask = std::vector<uint8_t>;
 // InputError for a channel the image does not have.
 std::vector<float> channelValues(ConstImageView image, int channel);
 
+// Channel `channel` as a one-channel view of the same pixels (no copy): a mask or weight map
+// seen where it is stored, e.g. the alpha of an RGBA image. Throws InputError for a channel the
+// image does not have.
+ConstImageView channelView(ConstImageView image, int channel);
+
 // Channel `channel` of every pixel as 8 bits: clamped to [0, 1] and rounded, NaN as 0 (an alpha
 // channel kept at a format's 8 bits). Throws InputError for a channel the image does not have.
 std::vector<uint8_t> channelBytes(ConstImageView image, int channel);
 
 // The first three channels of `rgb` with `alpha` (8 bits per pixel, row-major) as a fourth.
-// Throws InputError when the sizes disagree.
+// One alpha byte per pixel (a broken contract otherwise).
 Image withAlphaBytes(ConstImageView rgb, const std::vector<uint8_t>& alpha);
 
 // The pixels whose channel `channel` is >= threshold (NaN is never selected).

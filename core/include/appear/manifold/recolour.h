@@ -81,6 +81,7 @@ Moves stylizeMoves(const ChromaLayers& layers, std::span<const int32_t> labels, 
 struct Suggestions {
     std::vector<Image> images;  // one per target
     double regionPosition = 0;  // where the region sat: medianPosition
+    int64_t regionPixels = 0;   // pixels of weight >= 0.5 (all of them without weights)
 };
 Suggestions suggestRecolourings(ConstImageView linear, const ChromaCoordinates& coords,
                                 std::span<const float> weight, const std::vector<double>& targets,

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <string>
 
+#include <OpenImageIO/imagebuf.h>
+
 #include <appear/image/image.h>
 
 namespace appear::oiio {
@@ -52,6 +54,18 @@ struct WriteOptions {
 // file in the same folder that is renamed over `path` only once complete, so a failure (bad folder,
 // full disk) leaves no partial file. Throws InputError naming the file; refuses non-finite pixels.
 void writeImage(const std::string& path, ConstImageView image, const WriteOptions& options = {});
+
+// The bridge between files read by the policies above and the filters (white_balance.h,
+// manifold_filters.h, subspace_filters.h), which take ImageBufs as ImageBufAlgo does: a verb reads
+// with readImage, hands toImageBuf(...) to a filter and writes the filter's dst with writeImage.
+// toImageBuf copies a core image into a float ImageBuf of its size and channels (4: alpha is
+// channel 3), named `name` for the filters' messages.
+OIIO::ImageBuf toImageBuf(ConstImageView image, const std::string& name = "");
+// A filter's result (1 to 4 channels) as a core image (a copy), e.g. to lay it out in a sheet.
+Image toImage(const OIIO::ImageBuf& image);
+// writeImage of a filter's result (1 to 4 channels, linear float); refuses other channel counts.
+void writeImage(const std::string& path, const OIIO::ImageBuf& image,
+                const WriteOptions& options = {});
 
 // Whether OpenImageIO has a writer for this file name's extension.
 bool canWriteFormat(const std::string& path);

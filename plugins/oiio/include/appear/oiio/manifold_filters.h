@@ -8,6 +8,8 @@
 // it. The science is core/manifold (compression.h, recolour.h).
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include <OpenImageIO/imagebuf.h>
 
@@ -35,13 +37,32 @@ OIIO::ImageBuf recolourRegion(const OIIO::ImageBuf& src, const ChromaCoordinates
                               double target, const OIIO::ImageBuf* weight = nullptr,
                               OIIO::ROI roi = {}, int nthreads = 0);
 
+// Recolouring suggestions, as `appear suggest` makes them: the region recoloured to each of
+// `targets` (one dst per target, each like recolourRegion's), analysed once. `region` (optional)
+// gets where the region sat on the manifold and its size (its images are left empty). On
+// failure dst is empty and the message is in `error`.
+bool recolourSuggestions(std::vector<OIIO::ImageBuf>& dst, std::string& error,
+                         const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+                         const std::vector<double>& targets, const OIIO::ImageBuf* weight = nullptr,
+                         Suggestions* region = nullptr, OIIO::ROI roi = {}, int nthreads = 0);
+
 // Stylization: every segment to a new seeded manifold position. Segments are the distinct values
-// of `labels`' first channel (0 = keep; null = automatic, `bins` position bins within `mask`).
+// of `labels`' first channel (0 = keep; null = automatic, `bins` position bins); pixels that
+// src's alpha (a 4th channel) marks transparent are left as they are.
 bool stylize(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
              uint64_t seed, const OIIO::ImageBuf* labels = nullptr, int bins = 1,
              OIIO::ROI roi = {}, int nthreads = 0);
 OIIO::ImageBuf stylize(const OIIO::ImageBuf& src, const ChromaCoordinates& coords, uint64_t seed,
                        const OIIO::ImageBuf* labels = nullptr, int bins = 1, OIIO::ROI roi = {},
                        int nthreads = 0);
+
+// Stylization variants, as `appear stylize` makes them: one dst per seed, the segmentation done
+// once; `segments` (optional) gets the number of segments. On failure dst is empty and the
+// message is in `error`.
+bool stylizeVariants(std::vector<OIIO::ImageBuf>& dst, std::string& error,
+                     const OIIO::ImageBuf& src, const ChromaCoordinates& coords,
+                     const std::vector<uint64_t>& seeds, const OIIO::ImageBuf* labels = nullptr,
+                     int bins = 1, int32_t* segments = nullptr, OIIO::ROI roi = {},
+                     int nthreads = 0);
 
 }  // namespace appear::oiio
