@@ -23,7 +23,7 @@ appear_core_component(image
   SOURCES src/image/image.cpp src/image/sample.cpp src/image/resize.cpp
           src/image/gaussian_blur.cpp src/image/bilateral_exact.cpp src/image/bilateral_lattice.cpp src/image/permutohedral.cpp
           src/image/bilateral.cpp src/image/colormap.cpp src/image/components.cpp src/image/metrics.cpp
-          src/image/tonemap.cpp src/image/domain_transform.cpp src/image/draw.cpp src/image/fill_holes.cpp src/image/mask.cpp src/image/compose.cpp
+          src/image/tonemap.cpp src/image/domain_transform.cpp src/image/draw.cpp src/image/fill_holes.cpp src/image/mask.cpp src/image/compose.cpp src/image/contact_sheet.cpp
   DEPENDS appear::util)
 
 appear_core_component(color
@@ -42,7 +42,7 @@ appear_core_component(manifold
 
 appear_core_component(subspace
   SOURCES src/subspace/flow.cpp src/subspace/alignment_graph.cpp src/subspace/patch_match.cpp
-          src/subspace/flow_regularize.cpp src/subspace/pairwise_alignment.cpp src/subspace/canvas.cpp src/subspace/collection_alignment.cpp src/subspace/subspace.cpp src/subspace/subspace_render.cpp src/subspace/edit.cpp src/subspace/colour_transfer.cpp src/subspace/transfer.cpp src/subspace/suggest.cpp src/subspace/baselines.cpp src/subspace/class_subspace.cpp src/subspace/query_alignment.cpp src/subspace/image_edit.cpp src/subspace/instance.cpp
+          src/subspace/flow_regularize.cpp src/subspace/pairwise_alignment.cpp src/subspace/canvas.cpp src/subspace/collection_alignment.cpp src/subspace/subspace.cpp src/subspace/subspace_render.cpp src/subspace/alignment_pictures.cpp src/subspace/edit.cpp src/subspace/colour_transfer.cpp src/subspace/transfer.cpp src/subspace/suggest.cpp src/subspace/baselines.cpp src/subspace/class_subspace.cpp src/subspace/query_alignment.cpp src/subspace/image_edit.cpp src/subspace/instance.cpp
   DEPENDS appear::color appear::image appear::util Eigen3::Eigen)
 # The patch-matching kernels: vectorised square roots need no errno (inputs are sums of squares).
 # The vectorised kernels: without errno and trapping semantics GCC turns sqrt into one instruction

@@ -41,22 +41,16 @@ PointMove parsePointPair(const std::string& text, const std::string& option,
     return m;
 }
 
-std::vector<PointMove> parseCorrespondences(const PlacementOptions& o) {
-    std::vector<PointMove> pairs;
-    for (const std::string& c : o.correspond)
-        pairs.push_back(parsePointPair(c, "--correspond", "QX,QY:RX,RY, e.g. 40,52:61,128"));
-    return pairs;
-}
-
-Image readMask(const std::string& path) {
-    if (path.empty()) return Image();
+OIIO::ImageBuf readInstanceMask(const std::string& path) {
+    if (path.empty()) return {};
     oiio::ReadOptions linear;
     linear.encoding = oiio::ColorEncoding::Linear;
-    return oiio::readImage(path, linear).image;
+    return oiio::toImageBuf(channelView(oiio::readImage(path, linear).image, 0), path);
 }
 
-Placement placementFor(const PlacementOptions& o, const Image& mask, int width, int height) {
-    Placement p;
+oiio::InstancePlacement placementFor(const PlacementOptions& o, const OIIO::ImageBuf& mask,
+                                     int width, int height) {
+    oiio::InstancePlacement p;
     p.margin = o.margin;
     if (!o.clone.empty()) {
         char tail = 0;
@@ -64,12 +58,15 @@ Placement placementFor(const PlacementOptions& o, const Image& mask, int width, 
             throw InputError("--clone '" + o.clone + "': expected DX,DY in pixels, e.g. 180,0");
         p.mode = PasteMode::Clone;
     }
-    if (!mask.empty()) {
-        if (mask.width() != width || mask.height() != height)
-            throw InputError(o.mask + ": the mask is " + std::to_string(mask.width()) + "x" +
-                             std::to_string(mask.height()) + " but the image is " +
+    for (const std::string& c : o.correspond)
+        p.correspondences.push_back(
+            parsePointPair(c, "--correspond", "QX,QY:RX,RY, e.g. 40,52:61,128"));
+    if (mask.initialized()) {
+        if (mask.spec().width != width || mask.spec().height != height)
+            throw InputError(o.mask + ": the mask is " + std::to_string(mask.spec().width) + "x" +
+                             std::to_string(mask.spec().height) + " but the image is " +
                              std::to_string(width) + "x" + std::to_string(height));
-        p.mask = channelValues(mask, 0);
+        p.mask = &mask;
     }
     return p;
 }

@@ -9,9 +9,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <OpenImageIO/imagebuf.h>
+
 #include <appear/files/subspace_file.h>
-#include <appear/image/image.h>
-#include <appear/subspace/instance.h>
+#include <appear/oiio/subspace_filters.h>
 
 namespace appear::cli {
 
@@ -21,26 +22,21 @@ struct PlacementOptions {
     std::vector<std::string> correspond;  // "QX,QY:RX,RY"
 };
 
-struct Placement {
-    std::vector<float> mask;  // empty: the image is the instance
-    PasteMode mode = PasteMode::InPlace;
-    int dx = 0, dy = 0;
-    double margin = 0.1;
-};
-
 void addPlacementOptions(CLI::App* cmd, PlacementOptions& o);
 
 // "AX,AY:BX,BY" as a PointMove (from A to B); `option` names the flag in the message.
 PointMove parsePointPair(const std::string& text, const std::string& option,
                          const std::string& example);
-std::vector<PointMove> parseCorrespondences(const PlacementOptions& o);
 
-// The mask is read as stored values (not sRGB-decoded): 0 outside, 1 on the instance; an empty
-// path gives an empty image.
-Image readMask(const std::string& path);
+// The instance mask's first channel, read as stored values (not sRGB-decoded): 0 outside, 1 on
+// the instance; an empty path gives an uninitialised buffer (the image is the instance).
+OIIO::ImageBuf readInstanceMask(const std::string& path);
 
-// The placement for an image of this size; throws InputError naming a mask of another size.
-Placement placementFor(const PlacementOptions& o, const Image& mask, int width, int height);
+// The filters' placement for an image of this size (the mask, the clone's offset, the margin and
+// the manual correspondences); `mask` must outlive it. Throws InputError naming a mask of
+// another size or a malformed --clone / --correspond.
+oiio::InstancePlacement placementFor(const PlacementOptions& o, const OIIO::ImageBuf& mask,
+                                     int width, int height);
 
 // NAME.png -> NAME-what.png, next to the output.
 std::string sidecar(const std::string& out, const std::string& what);

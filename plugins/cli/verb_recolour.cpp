@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include <appear/files/cmf_format.h>
+#include <appear/image/contact_sheet.h>
 #include <appear/manifold/recolour.h>
 #include <appear/oiio/image_io.h>
 #include <appear/oiio/manifold_filters.h>
@@ -16,7 +17,6 @@
 
 #include "batch.h"
 #include "class_mask.h"
-#include "contact_sheet.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -62,8 +62,10 @@ int runSuggest(const SuggestOptions& o) {
             throw InputError(error);
         const std::vector<Image> images = sheetImages(img.image, recoloured);
         std::vector<SheetTile> tiles = {{images[0], std::nullopt}};
-        for (size_t k = 0; k < targets.size(); ++k)
-            tiles.push_back({images[k + 1], m.evaluateLinear(targets[k])});
+        for (size_t k = 0; k < targets.size(); ++k) {
+            const Rgb aim = m.evaluateLinear(targets[k]);  // the strip: the colour aimed at
+            tiles.push_back({images[k + 1], std::array{float(aim.r), float(aim.g), float(aim.b)}});
+        }
         oiio::writeImage(
             out, contactSheet(tiles,
                               o.columns > 0 ? o.columns : int(std::min<size_t>(tiles.size(), 5))));

@@ -10,12 +10,12 @@
 #include <appear/files/output_guard.h>
 #include <appear/files/subspace_file.h>
 #include <appear/oiio/image_io.h>
+#include <appear/subspace/alignment_pictures.h>
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/class_subspace.h>
 #include <appear/util/error.h>
 #include <appear/util/timer.h>
 
-#include "alignment_sheet.h"
 #include "all_or_nothing.h"
 #include "input_list.h"
 #include "option_spelling.h"

@@ -12,6 +12,7 @@
 #include <appear/files/subspace_file.h>
 #include <appear/image/draw.h>
 #include <appear/oiio/image_io.h>
+#include <appear/oiio/subspace_filters.h>
 #include <appear/subspace/baselines.h>
 #include <appear/subspace/image_edit.h>
 #include <appear/subspace/subspace_render.h>
@@ -75,11 +76,10 @@ StrokeInput readStrokes(const std::string& path) {
 
 // What every image of the batch shares: the parsed edit, the class, the strokes and the mask.
 struct EditSetup {
-    std::vector<PointMove> moves, correspondences;
+    std::vector<PointMove> moves;
     files::SubspaceFile file;
-    CollectionParams alignment;
     StrokeInput strokes;
-    Image mask;
+    OIIO::ImageBuf mask;
     std::vector<std::string> inputs;  // nothing written may be one of these
 };
 
@@ -90,12 +90,10 @@ EditSetup prepareEdit(const EditOptions& o) {
         throw InputError(o.batch.out + ": no image writer for this extension");
     EditSetup e;
     for (const std::string& m : o.moves) e.moves.push_back(parseMove(m));
-    e.correspondences = parseCorrespondences(o.placement);
     o.edit.validate();
     e.file = files::readSubspaceFile(o.subspace);
-    e.alignment = CollectionParams::fromString(e.file.record.alignment);
     e.strokes = readStrokes(o.strokes);
-    e.mask = readMask(o.placement.mask);
+    e.mask = readInstanceMask(o.placement.mask);
     e.inputs = expandInputs(o.batch.inputs);
     e.inputs.push_back(o.subspace);
     if (!o.strokes.empty()) e.inputs.push_back(o.strokes);
@@ -103,16 +101,19 @@ EditSetup prepareEdit(const EditOptions& o) {
     return e;
 }
 
-ImageEdit requestFor(const EditOptions& o, const EditSetup& e, int width, int height) {
-    ImageEdit request;
-    request.strokes = e.strokes.at(width, height), request.moves = e.moves;
-    request.correspondences = e.correspondences, request.edit = o.edit;
+// The filters' request; `strokes` (this image's, uninitialised for none) must outlive it.
+oiio::SubspaceEditRequest requestFor(const EditOptions& o, const EditSetup& e,
+                                     const OIIO::ImageBuf& strokes) {
+    oiio::SubspaceEditRequest request;
+    request.strokes = strokes.initialized() ? &strokes : nullptr;
+    request.moves = e.moves, request.edit = o.edit;
     request.transfer.applyShape = !o.colourOnly, request.transfer.applyColour = !o.shapeOnly;
     return request;
 }
 
-BatchResult editReport(const EditOptions& o, const EditSetup& e, const ImageEditResult& r,
-                       const Placement& pl, const InstanceCut& cut) {
+BatchResult editReport(const EditOptions& o, const EditSetup& e,
+                       const oiio::SubspaceEditReport& report) {
+    const ImageEditResult& r = report.edit;
     BatchResult b;
     b.row["coordinates"] = r.coordinates;
     b.row["moves"] = e.moves.size();
@@ -120,11 +121,11 @@ BatchResult editReport(const EditOptions& o, const EditSetup& e, const ImageEdit
     b.row["alignment_path"] = pathNames(e.file, r.alignment.path);
     b.row["seconds"] = {
         {"align", r.alignSeconds}, {"solve", r.solveSeconds}, {"transfer", r.transferSeconds}};
-    if (!pl.mask.empty())
-        b.row["instance"] = {{"x", cut.box.x},
-                             {"y", cut.box.y},
-                             {"width", cut.box.width},
-                             {"height", cut.box.height}};
+    if (e.mask.initialized())
+        b.row["instance"] = {{"x", report.instance.x},
+                             {"y", report.instance.y},
+                             {"width", report.instance.width},
+                             {"height", report.instance.height}};
     b.summary = fmt::format(
         "{} basis vectors, aligned through {} image{}; align {:.2f} s, solve {:.1f} ms, "
         "transfer {:.2f} s",
@@ -135,7 +136,6 @@ BatchResult editReport(const EditOptions& o, const EditSetup& e, const ImageEdit
 
 int runEdit(const EditOptions& o) {
     const EditSetup e = prepareEdit(o);
-    const Subspace& s = e.file.subspace;
     const int threads = o.batch.threadsPerJob();
     return runBatch(
         "subspace edit", o.batch, "", [&](const std::string& in, const std::string& out) {
@@ -143,30 +143,30 @@ int runEdit(const EditOptions& o) {
                 files::requireNotAnInput(p, e.inputs, false);
             const oiio::LoadedImage img = oiio::readImage(in);
             const int w = img.image.width(), h = img.image.height();
-            const Placement pl = placementFor(o.placement, e.mask, w, h);
-            const InstanceCut cut =
-                cutOut(img.image.view(), pl.mask, requestFor(o, e, w, h), pl.margin);
-            const ImageEditResult r =
-                editImage(s, &e.file.training, cut.instance.view(), cut.edit, e.alignment, threads);
-            auto placed = [&](const Image& edited) {
-                return placeEdited(img.image.view(), pl.mask, cut, edited, pl.mode, pl.dx, pl.dy,
-                                   threads);
-            };
+            const OIIO::ImageBuf src = oiio::toImageBuf(img.image, in);
+            const Image strokeImage = e.strokes.at(w, h);
+            const OIIO::ImageBuf strokes =
+                strokeImage.empty() ? OIIO::ImageBuf() : oiio::toImageBuf(strokeImage, o.strokes);
+            const oiio::SubspaceEditRequest request = requestFor(o, e, strokes);
+            const oiio::InstancePlacement place = placementFor(o.placement, e.mask, w, h);
+            OIIO::ImageBuf edited, common;
+            oiio::SubspaceEditReport report;
+            if (!oiio::subspaceEdit(edited, src, e.file, request, place, &report, {}, threads))
+                throw InputError(edited.geterror());
+            if (o.baseline && !oiio::baselineEdit(common, src, request, place, {}, threads))
+                throw InputError(common.geterror());
             AllOrNothing written;
-            if (o.baseline) {
-                const Image common = placed(commonApproachEdit(
-                    cut.instance.view(), cut.edit.strokes, cut.edit.moves, threads));
+            if (o.baseline)
                 written.write(sidecar(out, "baseline"),
-                              [&](const std::string& p) { oiio::writeImage(p, common.view()); });
-            }
+                              [&](const std::string& p) { oiio::writeImage(p, common); });
             if (o.guidance)
                 written.write(sidecar(out, "guidance"), [&](const std::string& p) {
-                    oiio::writeImage(p, renderVector(s, r.guidance, threads).view());
+                    oiio::writeImage(
+                        p, renderVector(e.file.subspace, report.edit.guidance, threads).view());
                 });
-            const Image result = placed(r.edited);
-            written.write(out, [&](const std::string& p) { oiio::writeImage(p, result.view()); });
+            written.write(out, [&](const std::string& p) { oiio::writeImage(p, edited); });
             written.commit();
-            return editReport(o, e, r, pl, cut);
+            return editReport(o, e, report);
         });
 }
 

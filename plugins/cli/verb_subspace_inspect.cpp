@@ -9,12 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include <appear/files/subspace_file.h>
+#include <appear/image/contact_sheet.h>
 #include <appear/oiio/image_io.h>
+#include <appear/subspace/alignment_pictures.h>
 #include <appear/subspace/subspace_render.h>
 
-#include "alignment_sheet.h"
-#include "contact_sheet.h"
-#include "graph_picture.h"
 #include "subspace_verbs.h"
 #include "text_output.h"
 

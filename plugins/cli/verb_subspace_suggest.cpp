@@ -8,13 +8,14 @@
 #include <nlohmann/json.hpp>
 
 #include <appear/files/subspace_file.h>
+#include <appear/image/contact_sheet.h>
 #include <appear/oiio/image_io.h>
+#include <appear/oiio/subspace_filters.h>
 #include <appear/subspace/image_edit.h>
 #include <appear/subspace/suggest.h>
 #include <appear/util/error.h>
 
 #include "batch.h"
-#include "contact_sheet.h"
 #include "subspace_placement.h"
 #include "subspace_verbs.h"
 
@@ -43,25 +44,22 @@ int runSuggest(const SuggestOptions& o) {
     const TransferParams tp = transferFor(o.what);
     o.params.validate();
     const files::SubspaceFile file = files::readSubspaceFile(o.subspace);
-    const CollectionParams alignment = CollectionParams::fromString(file.record.alignment);
-    const Image mask = readMask(o.placement.mask);
-    ImageEdit byHand;
-    byHand.correspondences = parseCorrespondences(o.placement);
+    const OIIO::ImageBuf mask = readInstanceMask(o.placement.mask);
     const int threads = o.batch.threadsPerJob();
     return runBatch(
         "subspace suggest", o.batch, ".png", [&](const std::string& in, const std::string& out) {
             const oiio::LoadedImage img = oiio::readImage(in);
-            const Placement pl =
+            const oiio::InstancePlacement place =
                 placementFor(o.placement, mask, img.image.width(), img.image.height());
-            const InstanceCut cut = cutOut(img.image.view(), pl.mask, byHand, pl.margin);
-            const ImageSuggestions sg =
-                suggestForImage(file.subspace, &file.training, cut.instance.view(), o.params, tp,
-                                alignment, threads, cut.edit.correspondences);
-            std::vector<Image> pictures;
-            for (const Image& p : sg.pictures)
-                pictures.push_back(
-                    placeEdited(img.image.view(), pl.mask, cut, p, pl.mode, pl.dx, pl.dy, threads));
-            std::vector<SheetTile> tiles = {{img.image.view(), std::nullopt}};
+            std::vector<OIIO::ImageBuf> ideas;
+            std::string error;
+            ImageSuggestions sg;
+            if (!oiio::subspaceSuggestions(ideas, error, oiio::toImageBuf(img.image, in), file,
+                                           o.params, tp, place, &sg, {}, threads))
+                throw InputError(error);
+            std::vector<Image> pictures = {img.image};
+            for (const OIIO::ImageBuf& p : ideas) pictures.push_back(oiio::toImage(p));
+            std::vector<SheetTile> tiles;
             for (const Image& p : pictures) tiles.push_back({p.view(), std::nullopt});
             oiio::writeImage(out,
                              contactSheet(tiles, int(std::min<size_t>(tiles.size(), 5))).view());

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
     std::vector<OIIO::ImageBuf> ideas;
     std::string error;
     if (!oiio::subspaceSuggestions(ideas, error, src, ellipses, SuggestionParams{},
-                                   TransferParams{}, {}, {}, 2) ||
+                                   TransferParams{}, {}, nullptr, {}, 2) ||
         ideas.empty()) {
         std::fprintf(stderr, "golden: subspace suggestions: %s\n", error.c_str());
         return 1;

@@ -71,13 +71,15 @@ TEST(OiioSubspaceFilters, AMaskedInstanceIsPastedBackAndTheRestIsUntouched) {
     const Photo p;
     InstancePlacement place;
     place.mask = &p.mask;
-    ImageEditResult report;
+    SubspaceEditReport report;
     OIIO::ImageBuf out;
     ASSERT_TRUE(subspaceEdit(out, p.photo, theClass(), redStroke(160, 100, 70, 46), place, &report))
         << out.geterror();
     EXPECT_EQ(out.nchannels(), 3);
     EXPECT_EQ(out.spec().width, 160);
-    EXPECT_FALSE(report.alignment.path.empty());
+    EXPECT_FALSE(report.edit.alignment.path.empty());
+    EXPECT_FALSE(report.instance.empty());  // the box the instance was cut from, inside the photo
+    EXPECT_LE(report.instance.x + report.instance.width, 160);
     float a[3], b[3];
     for (auto [x, y] : {std::pair{2, 2}, std::pair{150, 90}, std::pair{140, 10}}) {
         out.getpixel(x, y, a), p.photo.getpixel(x, y, b);
@@ -91,6 +93,25 @@ TEST(OiioSubspaceFilters, AMaskedInstanceIsPastedBackAndTheRestIsUntouched) {
     for (int k = 0; k < 3; ++k) EXPECT_EQ(a[k], b[k]);
     two.getpixel(152, 52, a);
     EXPECT_GT(std::abs(a[0] - 0.3f) + std::abs(a[1] - 0.3f), 0.05f);
+}
+
+TEST(OiioSubspaceFilters, TheBaselineEditsTheSameInstanceAndLeavesTheRest) {
+    // The common approach on the masked instance: the red stroke reddens it, the rest of the
+    // photograph stays as it was, and the result has the photograph's size and channels.
+    const Photo p;
+    InstancePlacement place;
+    place.mask = &p.mask;
+    OIIO::ImageBuf out;
+    ASSERT_TRUE(baselineEdit(out, p.photo, redStroke(160, 100, 70, 46), place)) << out.geterror();
+    EXPECT_EQ(out.nchannels(), 3);
+    EXPECT_EQ(out.spec().width, 160);
+    float a[3], b[3];
+    for (auto [x, y] : {std::pair{2, 2}, std::pair{150, 90}, std::pair{140, 10}}) {
+        out.getpixel(x, y, a), p.photo.getpixel(x, y, b);
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(a[k], b[k]) << x << "," << y;
+    }
+    out.getpixel(80, 51, a), p.photo.getpixel(80, 51, b);
+    EXPECT_GT(a[0] - a[1], b[0] - b[1] + 0.05f);  // redder under the stroke
 }
 
 TEST(OiioSubspaceFilters, TheRoiIsTheRegionWorkedOn) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <appear/subspace/alignment_pictures.h>
 #include <appear/subspace/subspace.h>
 #include <appear/util/error.h>
 
@@ -146,4 +147,20 @@ TEST(Subspace, RefusesBadInput) {
     EXPECT_THROW(buildSubspace({disc(32, 1, 0, 0), disc(16, 1, 0, 0)}, alignmentOf(2, 32),
                                SubspaceParams{}, kWhite),
                  InvariantError);  // canvases of two sizes: a caller's bug
+}
+
+TEST(AlignmentPictures, TheSheetHasATripleAnImageAndTheGraphAThumbnailPerImage) {
+    std::vector<Image> canvases;
+    for (int k = 0; k < 3; ++k) canvases.push_back(disc(32, 0.2f * float(k + 1), 0.5f, 0.4f));
+    CollectionAlignment al = alignmentOf(3, 32);
+    al.ssim = {1.0, 0.4, 0.9};
+    const Image sheet = alignmentSheet(canvases, al, 1, 2);
+    EXPECT_EQ(sheet.channels(), 4);
+    EXPECT_GT(sheet.width(), 3 * 32);
+    EXPECT_GT(sheet.height(), 3 * 32);
+    const Image graph = alignmentGraphPicture(canvases, al, 24, 2);
+    EXPECT_GT(graph.width(), 24);
+    EXPECT_EQ(countNonFinite(graph.view()), 0);
+    EXPECT_TRUE(alignmentGraphPicture({}, CollectionAlignment{}).empty());
+    EXPECT_THROW(alignmentSheet({canvases[0]}, al), InvariantError);
 }

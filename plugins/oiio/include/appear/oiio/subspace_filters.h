@@ -17,6 +17,7 @@
 #include <appear/files/subspace_file.h>
 #include <appear/subspace/image_edit.h>
 #include <appear/subspace/instance.h>
+#include <appear/subspace/suggest.h>
 
 namespace appear::oiio {
 
@@ -24,8 +25,6 @@ struct SubspaceEditRequest {
     const OIIO::ImageBuf* strokes =
         nullptr;                   // RGBA of src's size, opaque where painted (null: none)
     std::vector<PointMove> moves;  // in src's pixel coordinates
-    std::vector<PointMove> correspondences;  // manual alignment: src's point -> the reference
-                                             // canvas's (none: automatic)
     EditParams edit;
     TransferParams transfer;
 };
@@ -36,24 +35,41 @@ struct InstancePlacement {
     PasteMode mode = PasteMode::InPlace;
     int dx = 0, dy = 0;   // a clone's displacement, pixels
     double margin = 0.1;  // room around the instance for shape edits, of its size
+    // Manual alignment: src's point -> the reference canvas's (none: automatic).
+    std::vector<PointMove> correspondences;
 };
 
-// `report` (optional) receives the alignment path, the coordinates and the timings.
+// What an edit reports beside its image.
+struct SubspaceEditReport {
+    ImageEditResult edit;  // the alignment path, coordinates, guidance and timings
+    PixelBox instance;     // where the instance was cut from, in the ROI's pixels
+};
+
+// `report` (optional) receives the alignment path, the coordinates, the timings, the plausible
+// instance the subspace found (its guidance) and where the instance was.
 bool subspaceEdit(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src,
                   const files::SubspaceFile& subspace, const SubspaceEditRequest& request,
-                  const InstancePlacement& placement = {}, ImageEditResult* report = nullptr,
+                  const InstancePlacement& placement = {}, SubspaceEditReport* report = nullptr,
                   OIIO::ROI roi = {}, int nthreads = 0);
 OIIO::ImageBuf subspaceEdit(const OIIO::ImageBuf& src, const files::SubspaceFile& subspace,
                             const SubspaceEditRequest& request,
                             const InstancePlacement& placement = {}, OIIO::ROI roi = {},
                             int nthreads = 0);
 
-// One image per suggestion, each like subspaceEdit's dst. On failure `dst` is empty and the
-// message is in `error`.
+// The common approach the thesis compares with, on the same instance and placed the same way:
+// the strokes spread edge-aware by the domain transform, the moves as a rigid MLS deformation
+// (no subspace; request.edit and .transfer are not used).
+bool baselineEdit(OIIO::ImageBuf& dst, const OIIO::ImageBuf& src,
+                  const SubspaceEditRequest& request, const InstancePlacement& placement = {},
+                  OIIO::ROI roi = {}, int nthreads = 0);
+
+// One image per suggestion, each like subspaceEdit's dst. `report` (optional) receives the
+// directions, steps and alignment path (its pictures are left empty). On failure `dst` is empty
+// and the message is in `error`.
 bool subspaceSuggestions(std::vector<OIIO::ImageBuf>& dst, std::string& error,
                          const OIIO::ImageBuf& src, const files::SubspaceFile& subspace,
                          const SuggestionParams& params, const TransferParams& transfer,
-                         const InstancePlacement& placement = {}, OIIO::ROI roi = {},
-                         int nthreads = 0);
+                         const InstancePlacement& placement = {},
+                         ImageSuggestions* report = nullptr, OIIO::ROI roi = {}, int nthreads = 0);
 
 }  // namespace appear::oiio

@@ -1,11 +1,11 @@
-#include "contact_sheet.h"
+#include <appear/image/contact_sheet.h>
 
 #include <algorithm>
 
 #include <appear/image/compose.h>
 #include <appear/util/error.h>
 
-namespace appear::cli {
+namespace appear {
 
 Image contactSheet(const std::vector<SheetTile>& tiles, int columns, int gap, int swatchHeight) {
     if (tiles.empty()) throw InputError("contact sheet: no tiles");
@@ -24,10 +24,10 @@ Image contactSheet(const std::vector<SheetTile>& tiles, int columns, int gap, in
                   y0 = gap + int(k / size_t(columns)) * (cellH + gap);
         pasteRgba(sheet, t.image, x0, y0);
         if (!t.swatch) continue;
-        const float swatch[4] = {float(t.swatch->r), float(t.swatch->g), float(t.swatch->b), 1.0f};
+        const float swatch[4] = {(*t.swatch)[0], (*t.swatch)[1], (*t.swatch)[2], 1.0f};
         fillRect(sheet, x0, y0 + ch + gap / 2, t.image.width, swatchHeight, swatch);
     }
     return sheet;
 }
 
-}  // namespace appear::cli
+}  // namespace appear

@@ -1,14 +1,48 @@
-#include "graph_picture.h"
+#include <appear/subspace/alignment_pictures.h>
 
 #include <algorithm>
 #include <map>
 
 #include <appear/image/colormap.h>
 #include <appear/image/compose.h>
+#include <appear/image/contact_sheet.h>
 #include <appear/image/draw.h>
 #include <appear/image/resize.h>
+#include <appear/util/check.h>
 
-namespace appear::cli {
+namespace appear {
+
+namespace {
+
+// Each image's SSIM colour: 1 - SSIM through the report's false-colour map (dark: close to the
+// reference), one RGB per image.
+Image ssimColours(const CollectionAlignment& al) {
+    Image badness(int(al.ssim.size()), 1, 1);
+    for (size_t i = 0; i < al.ssim.size(); ++i) badness.at(int(i), 0, 0) = float(1.0 - al.ssim[i]);
+    return falseColor(badness.view(), 0.0, 1.0, 1);
+}
+
+}  // namespace
+
+Image alignmentSheet(const std::vector<Image>& canvases, const CollectionAlignment& al, int groups,
+                     int threads) {
+    APPEAR_CHECK_EQ(canvases.size(), al.ssim.size());  // one canvas per aligned image
+    std::vector<Image> warped;
+    for (size_t i = 0; i < canvases.size(); ++i) {
+        warped.push_back(
+            warpByFlow(canvases[size_t(al.graph.reference)].view(), al.forward[i], threads));
+        warped.push_back(warpByFlow(canvases[i].view(), al.backward[i], threads));
+    }
+    const Image colours = ssimColours(al);
+    std::vector<SheetTile> tiles;
+    for (size_t i = 0; i < canvases.size(); ++i) {
+        const float* c = colours.pixel(int(i), 0);
+        tiles.push_back({canvases[i].view(), std::nullopt});
+        tiles.push_back({warped[2 * i].view(), std::nullopt});
+        tiles.push_back({warped[2 * i + 1].view(), std::array<float, 3>{c[0], c[1], c[2]}});
+    }
+    return contactSheet(tiles, 3 * groups);
+}
 
 Image alignmentGraphPicture(const std::vector<Image>& canvases, const CollectionAlignment& al,
                             int thumb, int threads) {
@@ -70,9 +104,7 @@ Image alignmentGraphPicture(const std::vector<Image>& canvases, const Collection
             maxEdge > 0 ? 1.0 - g.edge[size_t(i)][size_t(g.parent[size_t(i)])] / maxEdge : 1.0;
         drawPolyline(out.view(), ends, 2.0 + 6.0 * closeness, line);
     }
-    Image badness(n, 1, 1);
-    for (int i = 0; i < n; ++i) badness.at(i, 0, 0) = float(1.0 - al.ssim[size_t(i)]);
-    const Image colours = falseColor(badness.view(), 0.0, 1.0, 1);
+    const Image colours = ssimColours(al);
     for (int i = 0; i < n; ++i) {
         const Image t = resize(asRgba(canvases[size_t(i)].view()).view(), thumb, thumb, threads);
         const int cx = int(corner[size_t(i)].x), cy = int(corner[size_t(i)].y);
@@ -86,4 +118,4 @@ Image alignmentGraphPicture(const std::vector<Image>& canvases, const Collection
     return out;
 }
 
-}  // namespace appear::cli
+}  // namespace appear

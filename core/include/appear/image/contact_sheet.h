@@ -4,17 +4,17 @@
 // colour swatch strip under it (the colour a recolouring aimed at). Layout only: pixels are
 // copied, never computed.
 
+#include <array>
 #include <optional>
 #include <vector>
 
-#include <appear/color/types.h>
 #include <appear/image/image.h>
 
-namespace appear::cli {
+namespace appear {
 
 struct SheetTile {
-    ConstImageView image;       // 3 (opaque) or 4 channels, linear
-    std::optional<Rgb> swatch;  // linear colour of the strip under the tile
+    ConstImageView image;                        // 3 (opaque) or 4 channels, linear
+    std::optional<std::array<float, 3>> swatch;  // linear RGB of the strip under the tile
 };
 
 // Cells are as large as the largest tile; `columns` per row (>= 1), `gap` pixels between cells.
@@ -22,4 +22,4 @@ struct SheetTile {
 Image contactSheet(const std::vector<SheetTile>& tiles, int columns, int gap = 6,
                    int swatchHeight = 10);
 
-}  // namespace appear::cli
+}  // namespace appear
