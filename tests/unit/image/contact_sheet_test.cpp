@@ -23,7 +23,7 @@ TEST(ContactSheet, TilesSitInAGridWithTheirSwatchesOnATransparentBackground) {
     EXPECT_EQ(sheet.at(2, 2, 3), 1.0f);
     EXPECT_EQ(sheet.at(2, 2 + 3 + 1, 0), 1.0f);  // its swatch, under it after half a gap
     EXPECT_EQ(sheet.at(2, 2 + 3 + 1, 1), 0.0f);
-    EXPECT_EQ(sheet.at(8, 2, 3), 1.0f);  // the second tile at the second column
+    EXPECT_EQ(sheet.at(8, 2, 3), 1.0f);          // the second tile at the second column
     EXPECT_EQ(sheet.at(8, 2 + 3 + 1, 3), 0.0f);  // no swatch under it
     EXPECT_EQ(sheet.at(2, 2 + 5 + 2, 0), 0.5f);  // the third tile on the second row
     EXPECT_THROW(contactSheet({}, 1), InputError);
