@@ -40,17 +40,36 @@ ConstImageView ConstImageView::region(int x, int y, int w, int h) const {
     return v;
 }
 
-Image::Image(int width, int height, int channels, float fill)
-    : m_width(width), m_height(height), m_channels(channels) {
+namespace {
+
+void requireShape(int width, int height, int channels) {
     if (width < 0 || height < 0)
         throw InputError("image size must not be negative, got " + std::to_string(width) + "x" +
                          std::to_string(height));
     if (channels < 1 || channels > 64)
         throw InputError("image channel count must be in [1, 64], got " + std::to_string(channels));
+}
+
+}  // namespace
+
+Image::Image(int width, int height, int channels, float fill)
+    : m_width(width), m_height(height), m_channels(channels) {
+    requireShape(width, height, channels);
     const size_t n = size_t(width) * size_t(height) * size_t(channels);
     m_data.reserve(n);
     adviseHugePages(m_data.data(), n * sizeof(float));
     m_data.assign(n, fill);
+}
+
+Image Image::uninitialised(int width, int height, int channels) {
+    requireShape(width, height, channels);
+    Image img;
+    img.m_width = width, img.m_height = height, img.m_channels = channels;
+    const size_t n = size_t(width) * size_t(height) * size_t(channels);
+    img.m_data.reserve(n);
+    adviseHugePages(img.m_data.data(), n * sizeof(float));
+    img.m_data.resize(n);  // default-initialised: nothing written
+    return img;
 }
 
 Image Image::copyOf(ConstImageView v) {

@@ -22,7 +22,7 @@ Image flowConfidence(const PatchMatch& ba, const Flow& ab, const PairwiseParams&
                  ba.curvature.height() == h);
     const double rNorm = std::max(params.searchRadius * std::max(w, h) * std::sqrt(2.0), 1e-9);
     // κ normalised by its 90th percentile: the curvature's scale depends on the images' contrast.
-    std::vector<float> k(ba.curvature.values());
+    std::vector<float> k(ba.curvature.values().begin(), ba.curvature.values().end());
     double k90 = 0;
     if (!k.empty()) {
         const size_t at = std::min(k.size() - 1, size_t(0.9 * double(k.size())));

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <span>
 
 #include <nlohmann/json.hpp>
 
@@ -27,7 +28,7 @@ constexpr size_t kMaxHeader = size_t(16) << 20;
 constexpr size_t kMaxFile = size_t(2) << 30;
 constexpr int kMaxResolution = 256, kMaxBasis = 1000, kMaxCanvas = 4096, kMaxImages = 100000;
 
-void putFloats(std::string& s, const std::vector<float>& v) {
+void putFloats(std::string& s, std::span<const float> v) {
     const size_t at = s.size();
     s.resize(at + 4 * v.size());
     for (size_t i = 0; i < v.size(); ++i) {
@@ -221,12 +222,14 @@ SubspaceFile decodeSubspaceFile(std::string_view bytes, const std::string& what)
     for (size_t k = 0; k < kept; ++k)
         s.coordinates.push_back(takeFloats(raw, pos, size_t(m), r, "coordinates"));
     s.reference = Image(s.canvasSize, s.canvasSize, 4);
-    s.reference.values() = takeFloats(raw, pos, canvasValues, r, "reference canvas");
+    const std::vector<float> reference = takeFloats(raw, pos, canvasValues, r, "reference canvas");
+    s.reference.values().assign(reference.begin(), reference.end());
     TrainingSet& t = f.training;
     std::vector<Flow> small;
     for (size_t i = 0; i < 2 * trainingImages; ++i) {
         small.emplace_back(flowSize, flowSize);
-        small.back().field.values() = takeFloats(raw, pos, flowValues, r, "training flows");
+        const std::vector<float> flow = takeFloats(raw, pos, flowValues, r, "training flows");
+        small.back().field.values().assign(flow.begin(), flow.end());
     }
     for (size_t i = 0; i < trainingImages; ++i) {
         Image c(s.canvasSize, s.canvasSize, 4);

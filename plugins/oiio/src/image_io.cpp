@@ -84,7 +84,8 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
         const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
         srgb = !isFloatType(spec.format) && cs != "Linear" && cs != "linear";
     }
-    Image img(w, h, out.hasAlpha ? 4 : 3);
+    // Every value is written below (or the read fails and the image is dropped).
+    Image img = Image::uninitialised(w, h, out.hasAlpha ? 4 : 3);
     // Some readers (JPEG) fill a truncated file with grey and only record an error message, so
     // has_error() is checked as well as the return value.
     auto readInto = [&](TypeDesc type, void* buffer) {
@@ -95,14 +96,16 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
     };
     if (srgb && spec.format == TypeDesc::UINT8) {
         // 8-bit sRGB (most photographs): bytes straight to linear through a table, no float copy.
-        std::vector<uint8_t> bytes(size_t(w) * size_t(h) * size_t(nc));
+        std::vector<uint8_t, DefaultInitAllocator<uint8_t>> bytes(size_t(w) * size_t(h) *
+                                                                  size_t(nc));
         readInto(TypeDesc::UINT8, bytes.data());
         srgb8ToLinearImage(bytes.data(), nc, alpha, img);
     } else {
         // RGB and RGBA with alpha last are read straight into the image; other layouts go
         // through a scratch buffer and are rearranged.
         const bool direct = (nc == 3 && !out.hasAlpha) || (nc == 4 && alpha == 3);
-        std::vector<float> raw(direct ? 0 : size_t(w) * size_t(h) * size_t(nc));
+        std::vector<float, DefaultInitAllocator<float>> raw(
+            direct ? 0 : size_t(w) * size_t(h) * size_t(nc));
         readInto(TypeDesc::FLOAT, direct ? img.data() : raw.data());
         if (!direct)
             for (int y = 0; y < h; ++y)

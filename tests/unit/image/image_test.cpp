@@ -48,5 +48,20 @@ TEST(Image, CountsNonFiniteValues) {
     EXPECT_EQ(countNonFinite(img), 2);
 }
 
+TEST(Image, AnUninitialisedImageHasItsShapeAndTheConstructorsChecks) {
+    // For decoders that write every value: the shape is as asked, writes land where a filled
+    // image's would, and the shape checks are the constructor's.
+    Image img = Image::uninitialised(3, 2, 4);
+    EXPECT_EQ(img.pixelCount(), 6);
+    EXPECT_EQ(img.channels(), 4);
+    ASSERT_EQ(img.values().size(), 24u);
+    for (float& v : img.values()) v = 0.25f;
+    img.at(2, 1, 3) = 1.0f;
+    EXPECT_EQ(img.values()[23], 1.0f);
+    EXPECT_THROW(Image::uninitialised(-1, 2, 3), InputError);
+    EXPECT_THROW(Image::uninitialised(2, 2, 0), InputError);
+    EXPECT_TRUE(Image::uninitialised(0, 0, 3).empty());
+}
+
 }  // namespace
 }  // namespace appear

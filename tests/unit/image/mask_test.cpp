@@ -31,8 +31,8 @@ TEST(Mask, IntersectionAndTheEmptyMaskThatSelectsAll) {
     EXPECT_EQ(intersectMasks(a, {}), a);
     EXPECT_THROW(intersectMasks(a, Mask{1, 0}), InputError);
     const Image m = maskImage(a, 2, 2);
-    EXPECT_EQ(m.values(), (std::vector<float>{1, 1, 0, 0}));
-    EXPECT_EQ(maskImage({}, 2, 1).values(), (std::vector<float>{1, 1}));
+    EXPECT_EQ(m.values(), (Image::Values{1, 1, 0, 0}));
+    EXPECT_EQ(maskImage({}, 2, 1).values(), (Image::Values{1, 1}));
     EXPECT_THROW(maskImage(a, 3, 3), InvariantError);
 }
 

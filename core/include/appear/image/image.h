@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <appear/util/memory.h>
+
 namespace appear {
 
 // Non-owning view of interleaved float pixels: `channels` values per pixel (RGB, RGBA, a single
@@ -60,6 +62,9 @@ class Image {
     Image(int width, int height, int channels, float fill = 0.0f);
     // A packed copy of any view.
     static Image copyOf(ConstImageView view);
+    // A w x h image of c channels whose values are not set: for a reader about to write every
+    // one of them (a decoder), which would otherwise pay for a zeroing pass first.
+    static Image uninitialised(int width, int height, int channels);
 
     int width() const { return m_width; }
     int height() const { return m_height; }
@@ -69,8 +74,9 @@ class Image {
 
     float* data() { return m_data.data(); }
     const float* data() const { return m_data.data(); }
-    std::vector<float>& values() { return m_data; }
-    const std::vector<float>& values() const { return m_data; }
+    using Values = std::vector<float, DefaultInitAllocator<float>>;
+    Values& values() { return m_data; }
+    const Values& values() const { return m_data; }
 
     float* pixel(int x, int y) {
         return m_data.data() + (std::ptrdiff_t(y) * m_width + x) * m_channels;
@@ -91,7 +97,7 @@ class Image {
     int m_width = 0;
     int m_height = 0;
     int m_channels = 0;
-    std::vector<float> m_data;
+    Values m_data;
 };
 
 // Throws InputError (naming `what`) unless the two views have the same width and height.

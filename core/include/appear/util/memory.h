@@ -1,6 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
+#include <new>
+#include <utility>
 
 namespace appear {
 
@@ -10,5 +13,28 @@ namespace appear {
 // RGB float image is 35,000 of them); huge pages cut that 512-fold. Only a hint: nothing changes
 // where the kernel refuses it or the platform has no such call.
 void adviseHugePages(void* data, size_t bytes);
+
+// std::allocator, except that growing a container without a value (resize(n)) leaves the new
+// elements default-initialised: for floats, unwritten. A reader that fills a whole image
+// (decoding a file) would otherwise write every value twice, the first time only to zero it;
+// on a 12 Mpixel RGB float image that first pass is 144 MB of writes.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = DefaultInitAllocator<U>;
+    };
+    DefaultInitAllocator() = default;
+    template <class U>
+    DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}  // NOLINT: as std::allocator
+    template <class U>
+    void construct(U* p) noexcept(noexcept(U())) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
 
 }  // namespace appear
