@@ -17,6 +17,8 @@
 #include <appear/util/error.h>
 #include <appear/util/memory.h>
 
+#include "checked_file_proxy.h"
+
 namespace appear::oiio {
 
 namespace fs = std::filesystem;
@@ -199,8 +201,19 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
     const ConstImageView source = direct ? image : pixels.view();
     const auto xstride = OIIO::stride_t(source.pixelStride * OIIO::stride_t(sizeof(float)));
     const auto ystride = OIIO::stride_t(source.rowStride * OIIO::stride_t(sizeof(float)));
+    // In strips of rows: OIIO converts what one call hands it to the file's type in a buffer of
+    // that size, so one write_image call of a 12 Mpixel float image would first zero and fill a
+    // 72 MB half copy. 256 rows is a multiple of every EXR compression's block height, so the
+    // encoder's threads still get whole blocks.
+    constexpr int kStripRows = 256;
     auto writePixels = [&] {
-        return out->write_image(TypeDesc::FLOAT, source.data, xstride, ystride);
+        for (int y = 0; y < source.height; y += kStripRows) {
+            const int end = std::min(source.height, y + kStripRows);
+            if (!out->write_scanlines(y, end, 0, TypeDesc::FLOAT, source.pixel(0, y), xstride,
+                                      ystride))
+                return false;
+        }
+        return true;
     };
 
     ImageSpec spec(image.width, image.height, nc, type);
@@ -209,24 +222,23 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
     spec.attribute("oiio:ColorSpace", srgb ? "sRGB" : "Linear");
     spec.attribute("Software", "appear");
 
-    // Formats whose in-memory writer was verified here; TIFF's claims support but writes files
-    // without required tags through a proxy (OIIO 2.4), so it takes the file path below.
-    const bool memoryEncoder =
+    // Formats whose writer through a proxy was verified here; TIFF's claims support but writes
+    // files without required tags through a proxy (OIIO 2.4), so it takes the file path below.
+    const bool checkedEncoder =
         out->supports("ioproxy") && (formatName == "png" || formatName == "jpeg" ||
                                      formatName == "openexr" || formatName == "hdr");
-    if (memoryEncoder) {
-        // Encode in memory, then write the bytes ourselves: OIIO's writers do not all report
-        // a full disk (PNG silently truncates), our writer checks every write and fsync.
-        // Room for the uncompressed pixels up front, so the buffer is not regrown and copied
-        // while the encoder writes (reserved pages cost nothing until written).
-        std::vector<unsigned char> encoded;
-        encoded.reserve(size_t(image.pixelCount()) * size_t(nc) * type.size() + (size_t(1) << 16));
-        adviseHugePages(encoded.data(), encoded.capacity());
-        OIIO::Filesystem::IOVecOutput memory(encoded);
-        if (!out->set_ioproxy(&memory) || !out->open(path, spec) || !writePixels() || !out->close())
-            throw InputError(path + ": cannot encode: " + oiioError(out->geterror()));
-        files::writeFileAtomic(
-            path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()));
+    if (checkedEncoder) {
+        // The encoder writes through our proxy into a temporary sibling, every write checked
+        // (OIIO's writers do not all report a full disk: PNG silently truncates), then fsync
+        // and rename.
+        detail::CheckedFileProxy file(path);
+        if (!out->set_ioproxy(&file) || !out->open(path, spec) || !writePixels() || !out->close()) {
+            const std::string e = oiioError(out->geterror());
+            out.reset();  // before the proxy it writes to goes (its destructor would close)
+            if (file.failed()) file.commit();  // throws the write's own reason (a full disk)
+            throw InputError(path + ": cannot encode: " + e);
+        }
+        file.commit();
         return;
     }
     // Formats that only write to files: a temporary sibling, read back in full before the
