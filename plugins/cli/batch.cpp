@@ -4,14 +4,18 @@
 #include <filesystem>
 #include <mutex>
 #include <new>
+#include <set>
 
 #include <fmt/core.h>
 
+#include <appear/files/output_folder.h>
 #include <appear/files/output_guard.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
+#include "batch_outputs.h"
 #include "input_list.h"
+#include "usage_error.h"
 
 namespace appear::cli {
 
@@ -33,6 +37,9 @@ void addBatchOptions(CLI::App* cmd, BatchOptions& o, bool inputsRequired) {
     cmd->add_option("-o,--out", o.out, "Output file (one input)");
     cmd->add_option("--out-dir", o.outDir, "Output folder (same names)");
     cmd->add_option("--suffix", o.suffix, "Added to output names in --out-dir");
+    cmd->add_flag("--keep-folders", o.keepFolders,
+                  "Under --out-dir, keep each input's folder (below the inputs' common folder), "
+                  "so same-named inputs from different folders stay apart");
     cmd->add_option("--shard", o.shard,
                     "Process only shard i/N of the inputs (array jobs: 0/4 .. 3/4)");
     cmd->add_option("--jobs", o.jobs, "Images processed at once")
@@ -46,20 +53,26 @@ void addBatchOptions(CLI::App* cmd, BatchOptions& o, bool inputsRequired) {
 int runBatch(const std::string& verb, const BatchOptions& o, const std::string& extension,
              const std::function<BatchResult(const std::string&, const std::string&)>& process,
              const nlohmann::json& extra) {
-    if (o.inputs.empty()) throw InputError("no input images given");
+    if (o.inputs.empty()) throw UsageError("no input images given");
     if (o.out.empty() == o.outDir.empty())
-        throw InputError("give either -o FILE (one input) or --out-dir DIR");
+        throw UsageError("give either -o FILE (one input) or --out-dir DIR");
     const std::vector<std::string> all = expandInputs(o.inputs, o.inputExtensions);
-    std::vector<std::string> inputs;
-    if (o.shard.empty())
-        inputs = all;
-    else
-        for (size_t i : shardIndices(all.size(), parseShard(o.shard))) inputs.push_back(all[i]);
-    if (!o.out.empty() && inputs.size() != 1)
-        throw InputError("-o takes one input; use --out-dir for several");
-    std::error_code ec;
-    if (!o.outDir.empty() && !fs::is_directory(o.outDir, ec))
-        throw InputError(o.outDir + ": the output folder does not exist");
+    if (!o.out.empty() && all.size() != 1)
+        throw UsageError("-o takes one input (" + std::to_string(all.size()) +
+                         " given); use --out-dir for several");
+    // Every input's output, for the whole list: collisions are refused across shards too.
+    const std::vector<std::string> names =
+        outputPaths(all, {o.out, o.outDir, o.suffix, extension, o.keepFolders});
+    std::vector<size_t> mine(all.size());
+    for (size_t i = 0; i < all.size(); ++i) mine[i] = i;
+    if (!o.shard.empty()) mine = shardIndices(all.size(), parseShard(o.shard));
+    // The folders are made and proven writable before the first image is read.
+    std::set<std::string> folders;
+    for (size_t i : mine) folders.insert(fs::path(names[i]).parent_path().string());
+    for (const std::string& f : folders)
+        files::prepareOutputFolder(f, o.out.empty() ? "--out-dir " + o.outDir : "-o " + o.out);
+    std::vector<std::string> inputs, outputs;
+    for (size_t i : mine) inputs.push_back(all[i]), outputs.push_back(names[i]);
     std::mutex mutex;
     std::vector<std::string> failures;
     nlohmann::json report = nlohmann::json::array();
@@ -68,12 +81,8 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
         0, int64_t(inputs.size()),
         [&](int64_t k) {
             const std::string& in = inputs[size_t(k)];
+            const std::string& out = outputs[size_t(k)];
             try {
-                const std::string ext =
-                    extension.empty() ? fs::path(in).extension().string() : extension;
-                const std::string out =
-                    !o.out.empty() ? o.out
-                                   : o.outDir + "/" + fs::path(in).stem().string() + o.suffix + ext;
                 files::requireNotAnInput(out, all, false);
                 BatchResult r = process(in, out);
                 r.row["input"] = in, r.row["output"] = out;

@@ -19,7 +19,7 @@ struct BatchOptions {
     std::vector<std::string> inputs;
     std::string out, outDir, suffix, shard;
     int jobs = 1, threads = 0;
-    bool json = false;
+    bool json = false, keepFolders = false;
     std::vector<std::string> inputExtensions;  // what a folder gives (empty: images)
     // Threads for each image's own work: --threads shared among the --jobs (0 = all cores).
     int threadsPerJob() const;
@@ -41,10 +41,14 @@ struct BatchResult {
 std::string namingTheInput(const std::string& input, const std::string& message);
 
 // Runs `process(input, output)` for every input of this shard, `jobs` at once. The output is -o,
-// or --out-dir/STEM SUFFIX EXT with EXT `extension` (empty: the input's own). Prints
+// or --out-dir/[FOLDER/]STEM SUFFIX EXT with EXT `extension` (empty: the input's own) and FOLDER
+// the input's own below the inputs' common folder with --keep-folders (batch_outputs.h). Inputs
+// that would write one file are refused (UsageError) before any work, and the output folders
+// (parents too) are made and proven writable first. Prints
 // "<verb>: [k/N] in -> out (summary)" per image to stderr and a summary line, plus with --json a
 // report {"images": [...], "failed": [...]} on stdout (`extra` merged into it). Returns the exit
-// code. Throws InputError for a usage problem found before any image is touched.
+// code. Throws UsageError for a usage problem and InputError for an unwritable output, both
+// found before any image is touched.
 int runBatch(
     const std::string& verb, const BatchOptions& o, const std::string& extension,
     const std::function<BatchResult(const std::string& input, const std::string& output)>& process,

@@ -8,6 +8,8 @@
 
 #include <appear/util/error.h>
 
+#include "usage_error.h"
+
 namespace appear::cli {
 
 namespace fs = std::filesystem;
@@ -87,10 +89,10 @@ Shard parseShard(const std::string& text) {
         s.count = std::stoi(n, &used);
         if (used != n.size()) throw std::invalid_argument("count");
     } catch (const std::exception&) {
-        throw InputError("--shard '" + text + "': expected i/N, e.g. 0/8");
+        throw UsageError("--shard '" + text + "': expected i/N, e.g. 0/8");
     }
     if (s.count < 1 || s.index < 0 || s.index >= s.count)
-        throw InputError("--shard '" + text + "': need 0 <= i < N");
+        throw UsageError("--shard '" + text + "': need 0 <= i < N");
     return s;
 }
 

@@ -9,6 +9,7 @@
 #include <appear/util/build_info.h>
 #include <appear/util/error.h>
 
+#include "usage_error.h"
 #include "verbs.h"
 
 int main(int argc, char** argv) {
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
         return code == 0 ? 0 : 2;
+    } catch (const appear::cli::UsageError& e) {
+        fmt::print(stderr, "appear: {}\n", e.what());
+        return 2;
     } catch (const appear::InputError& e) {
         fmt::print(stderr, "appear: {}\n", e.what());
         return 1;

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <appear/files/output_folder.h>
 #include <appear/oiio/acquisition.h>
 
 #include "progress_bar.h"
@@ -91,6 +92,11 @@ nlohmann::json reportRow(const std::string& path, const InputAcquired& in) {
 }
 
 }  // namespace
+
+void prepareAcquireOutputs(const std::string& out, const AcquireOptions& o) {
+    files::prepareOutputFile(out, "-o");
+    if (!o.maskDir.empty()) files::prepareOutputFolder(o.maskDir, "--masks-out " + o.maskDir);
+}
 
 AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
     const std::vector<std::string> all = expandInputs(o.inputs);

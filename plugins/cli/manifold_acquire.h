@@ -43,5 +43,7 @@ struct AcquireResult {
 
 void addAcquireOptions(CLI::App* cmd, AcquireOptions& o);
 AcquireResult acquire(const AcquireOptions& o, bool showProgress);
+// The output file's folder and --masks-out, made and proven writable before the images are read.
+void prepareAcquireOutputs(const std::string& out, const AcquireOptions& o);
 
 }  // namespace appear::cli

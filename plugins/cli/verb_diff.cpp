@@ -8,6 +8,7 @@
 
 #include <appear/color/convert_image.h>
 #include <appear/color/delta_e_image.h>
+#include <appear/files/output_folder.h>
 #include <appear/files/output_guard.h>
 #include <appear/image/colormap.h>
 #include <appear/image/metrics.h>
@@ -44,6 +45,7 @@ int runDiff(const DiffOptions& o) {
     requireSameSize(a.image, b.image, (o.a + " vs " + o.b).c_str());
     if (!o.out.empty()) {
         files::requireNotAnInput(o.out, {o.a, o.b}, false);
+        files::prepareOutputFile(o.out, "-o");
         if (!oiio::canWriteFormat(o.out))
             throw InputError(o.out + ": no image writer for this file extension");
     }

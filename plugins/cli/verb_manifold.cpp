@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <appear/files/cmf_format.h>
+#include <appear/files/output_folder.h>
 #include <appear/files/output_guard.h>
 #include <appear/manifold/reduce.h>
 #include <appear/util/error.h>
@@ -59,6 +60,7 @@ struct HistogramOptions {
 int runHistogram(const HistogramOptions& o) {
     requireExtension(o.out, ".cmh", "the histogram output");
     files::requireNotAnInput(o.out, expandInputs(o.acquire.inputs), false);
+    prepareAcquireOutputs(o.out, o.acquire);
     const AcquireResult r = acquire(o.acquire, !o.json);
     files::writeHistogram(o.out, r.file);
     if (o.json) {
@@ -85,6 +87,7 @@ struct MergeOptions {
 int runMerge(const MergeOptions& o) {
     requireExtension(o.out, ".cmh", "the merged output");
     files::requireNotAnInput(o.out, o.shards, false);
+    files::prepareOutputFile(o.out, "-o");
     const files::HistogramFile total = mergeHistograms(o.shards);
     files::writeHistogram(o.out, total);
     if (o.json)
@@ -108,6 +111,7 @@ struct BuildOptions {
 
 int runBuild(const BuildOptions& o) {
     requireExtension(o.out, ".cmf", "the manifold output");
+    prepareAcquireOutputs(o.out, o.acquire);
     const auto t0 = std::chrono::steady_clock::now();
     files::HistogramFile hist;
     const bool fromHistograms =

@@ -8,6 +8,7 @@
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
 #include <appear/files/family_file.h>
+#include <appear/files/output_folder.h>
 #include <appear/files/output_guard.h>
 #include <appear/manifold/family.h>
 #include <appear/oiio/image_io.h>
@@ -84,7 +85,8 @@ int runFamily(const FamilyOptions& o) {
         throw InputError(o.out + ": the family index must end in .json");
     if (!o.picture.empty() && !oiio::canWriteFormat(o.picture))
         throw InputError(o.picture + ": no image writer for this extension");
-    files::requireOutputFolder(o.out);
+    files::prepareOutputFile(o.out, "-o");
+    if (!o.picture.empty()) files::prepareOutputFile(o.picture, "--picture");
     const Members m = buildMembers(o, index);
     const ManifoldFamily family(m.ts, m.manifolds);  // validates before anything is written
     // A failed write removes what this run wrote: a family is complete or absent.
@@ -120,6 +122,7 @@ int runAt(const AtOptions& o) {
     if (std::filesystem::path(o.out).extension() != ".cmf")
         throw InputError(o.out + ": the output must end in .cmf");
     files::requireNotAnInput(o.out, {o.family}, false);
+    files::prepareOutputFile(o.out, "-o");
     const ManifoldFamily family = files::readFamily(o.family);
     files::writeCmf(o.out, family.at(o.t));
     fmt::print("{}: the family at t = {}\n", o.out, o.t);

@@ -11,6 +11,7 @@
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
 #include <appear/files/histogram_file.h>
+#include <appear/files/output_folder.h>
 #include <appear/files/output_guard.h>
 #include <appear/image/compose.h>
 #include <appear/manifold/cube_view.h>
@@ -127,6 +128,7 @@ nlohmann::json inspectOne(const InspectOptions& o) {
         files::requireNotAnInput(pic, {o.path, o.histogram}, false);
         if (!oiio::canWriteFormat(pic))
             throw InputError(pic + ": no image writer for this file extension");
+        files::prepareOutputFile(pic, pic == o.strip ? "--strip" : "--cube");
     }
     CompactColors colours;
     nlohmann::json j = {{"file", o.path},
@@ -194,6 +196,7 @@ int runPalette(const PaletteOptions& o) {
     if (ext != ".gpl" && !oiio::canWriteFormat(o.out))
         throw InputError(o.out + ": write a GIMP palette (.gpl) or an image (.png, .tif, ...)");
     files::requireNotAnInput(o.out, {o.path}, false);
+    files::prepareOutputFile(o.out, "-o");
     const std::vector<PaletteEntry> pal = equalArcLengthPalette(m, o.n);
     const int cols = o.n, rows = int(pal.size()) / o.n;
     if (ext == ".gpl") {

@@ -10,6 +10,7 @@
 
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
+#include <appear/files/output_folder.h>
 #include <appear/files/output_guard.h>
 #include <appear/ocio/Bake.h>
 #include <appear/ocio/BakeLooks.h>
@@ -23,6 +24,7 @@
 #include "all_or_nothing.h"
 #include "batch.h"
 #include "option_spelling.h"
+#include "usage_error.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -96,10 +98,8 @@ struct BakeVerbOptions {
 
 int runBake(const BakeVerbOptions& o, bool withBase) {
     if (o.outDir.empty())
-        throw InputError("--out-dir: give the folder to write the LUTs and config.ocio into");
-    std::error_code ec;
-    if (!fs::is_directory(o.outDir, ec))
-        throw InputError(o.outDir + ": the output folder does not exist");
+        throw UsageError("--out-dir: give the folder to write the LUTs and config.ocio into");
+    files::prepareOutputFolder(o.outDir, "--out-dir " + o.outDir);
     ocio::LookSetOptions ls;
     ls.bake.size = o.size;
     ls.bake.shaperSize = o.shaperSize;
@@ -191,7 +191,7 @@ void addBakeOptions(CLI::App* cmd, BakeVerbOptions& opts) {
         ->delimiter(',')
         ->check(CLI::IsMember({"clf", "cube"}))
         ->capture_default_str();
-    cmd->add_option("--out-dir", o->outDir, "Folder for the LUTs and config.ocio (must exist)")
+    cmd->add_option("--out-dir", o->outDir, "Folder for the LUTs and config.ocio (made if missing)")
         ->required();
     // The verb writes a folder: -o (a file everywhere else) is refused with the spelling.
     refuseOption(cmd, "-o,--out",

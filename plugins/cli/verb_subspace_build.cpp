@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include <appear/files/output_folder.h>
 #include <appear/files/output_guard.h>
 #include <appear/files/subspace_file.h>
 #include <appear/oiio/image_io.h>
@@ -126,6 +127,9 @@ void reportBuild(const BuildOptions& o, const std::vector<std::string>& inputs,
 
 int runBuild(const BuildOptions& o) {
     const std::vector<std::string> inputs = classInputs(o);
+    // Before the alignment (tens of seconds): the outputs can be written.
+    files::prepareOutputFile(o.out, "-o");
+    if (!o.sheet.empty()) files::prepareOutputFile(o.sheet, "--sheet");
     CanvasParams canvas;
     canvas.size = o.size;
     const std::vector<Image> canvases = readCanvases(inputs, canvas, o);

@@ -8,6 +8,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include <appear/files/output_folder.h>
 #include <appear/files/subspace_file.h>
 #include <appear/image/contact_sheet.h>
 #include <appear/oiio/image_io.h>
@@ -15,7 +16,6 @@
 #include <appear/subspace/subspace_render.h>
 
 #include "subspace_verbs.h"
-#include "text_output.h"
 
 namespace appear::cli {
 namespace {
@@ -34,7 +34,7 @@ std::vector<std::string> writePictures(const InspectOptions& o, const files::Sub
     auto inFolder = [&](const char* name) {
         return (std::filesystem::path(o.outDir) / name).string();
     };
-    makeOutputFolder(o.outDir);
+    files::prepareOutputFolder(o.outDir, "--out-dir " + o.outDir);
     const std::string mean = inFolder("mean.png");
     oiio::writeImage(mean, renderVector(s, s.mean).view());
     written.push_back(mean);

@@ -13,6 +13,7 @@
 #include <appear/balance/white_balance.h>
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
+#include <appear/files/output_folder.h>
 #include <appear/files/spectra_mat.h>
 #include <appear/manifold/acquire.h>
 #include <appear/ocio/Bake.h>
@@ -237,6 +238,7 @@ int runPhotoEvaluation(const EvalOptions& o) {
 }
 
 int runEvaluate(const EvalOptions& o) {
+    if (!o.csv.empty()) files::prepareOutputFile(o.csv, "--csv");
     return o.photos.empty() ? runSpectralEvaluation(o) : runPhotoEvaluation(o);
 }
 

@@ -26,7 +26,8 @@ for case in "truncated:truncated" "magic:not an .apc file" "future:format versio
 done
 run 1 "$APPEAR" decompress "$T/missing.apc" -o "$T/dest/x.png"; stderr_has "$T/missing.apc"
 run 1 "$APPEAR" decompress "$T/good.apc" -o "$T/dest/x.png" --ext .nosuchformat; stderr_has "nosuchformat"
-run 1 "$APPEAR" decompress "$T/good.apc" -o "$T/nowhere/x.png"; stderr_has "$T/nowhere"
+: >"$T/plainfile"  # a folder that cannot be made: its parent is a regular file
+run 1 "$APPEAR" decompress "$T/good.apc" -o "$T/plainfile/x.png"; stderr_has "plainfile exists and is not a folder"
 empty_out
 pass "decompress names every damaged .apc and writes nothing"
 
@@ -41,9 +42,9 @@ run 1 "$APPEAR" compress "$lemon" --class "$T/notcmf.cmf" -o "$T/dest/a.apc"; st
 run 2 "$APPEAR" compress "$lemon" -o "$T/dest/a.apc"
 echo "junk" >"$T/junk.png"
 run 1 "$APPEAR" compress "$T/junk.png" --class "$T/lemon.cmf" -o "$T/dest/a.apc"; stderr_has "$T/junk.png"
-run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --out-dir "$T/nowhere"; stderr_has "$T/nowhere"
-run 1 "$APPEAR" compress "$lemon" "$lemon" --class "$T/lemon.cmf" -o "$T/dest/a.apc"; stderr_has "-o takes one input"
-run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --out-dir "$T/dest" --shard 2/2; stderr_has "--shard"
+run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --out-dir "$T/plainfile/d"; stderr_has "cannot create the folder"
+run 2 "$APPEAR" compress "$lemon" "$lemon" --class "$T/lemon.cmf" -o "$T/dest/a.apc"; stderr_has "-o takes one input"
+run 2 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --out-dir "$T/dest" --shard 2/2; stderr_has "--shard"
 # --train: a missing path, a bad training image, a folder without images.
 run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --train "$T/no-such-dir" -o "$T/dest/a.apc"; stderr_has "$T/no-such-dir"
 run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --train "$lemon" "$T/junk.png" -o "$T/dest/a.apc"; stderr_has "$T/junk.png"

@@ -29,12 +29,15 @@ run 1 "$APPEAR" ocio bake "$T/good.cmf" --style shift --shift 3 --out-dir "$out"
 run 1 "$APPEAR" ocio bake "$T/good.cmf" --radius -1 --out-dir "$out"; stderr_has "radius"; check_clean
 run 1 "$APPEAR" ocio apply "$T/good.cmf" "$T/lemon.png" --strength 2 --out-dir "$out"; stderr_has "strength"; check_clean
 
-# Outputs: a missing or unwritable folder.
+# Outputs: a folder that cannot be made or written; a missing one is made, parents too.
 # The verb writes a folder: -o, a file in every other verb, is refused with the spelling.
 run 2 "$APPEAR" ocio bake "$T/good.cmf" -o "$out"; stderr_has "--out-dir DIR"; check_clean
 run 2 "$APPEAR" ocio config "$T/good.cmf" --base "$T/good.cmf" -o "$out"; stderr_has "--out-dir DIR"
-run 1 "$APPEAR" ocio bake "$T/good.cmf" --out-dir "$T/missing"; stderr_has "$T/missing: the output folder does not exist"
-[[ ! -e "$T/missing" ]] || fail "a missing output folder was created"
+: >"$T/plainfile"
+run 1 "$APPEAR" ocio bake "$T/good.cmf" --out-dir "$T/plainfile/looks"
+stderr_has "--out-dir $T/plainfile/looks: cannot create the folder"
+run 0 "$APPEAR" ocio bake "$T/good.cmf" --out-dir "$T/made/looks"
+[[ -f "$T/made/looks/config.ocio" ]] || fail "a missing output folder was not made"
 if [[ $(id -u) != 0 ]]; then
   mkdir "$T/ro" && chmod 555 "$T/ro"
   run 1 "$APPEAR" ocio bake "$T/good.cmf" --out-dir "$T/ro"; stderr_has "$T/ro"

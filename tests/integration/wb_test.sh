@@ -64,7 +64,8 @@ run 1 "$APPEAR" wb "$T/cast.exr" --out-dir "$T/bad"; stderr_has "needs at least 
 run 1 "$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf=all" --out-dir "$T/bad"; stderr_has "say 'none'"
 oiiotool "$T/cast.exr" --ch R,G,B -o "$T/rgb.exr"
 run 1 "$APPEAR" wb "$T/rgb.exr" --class "$T/lemon.cmf=alpha" --out-dir "$T/bad"; stderr_has "has no alpha"
-run 1 "$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf" --out-dir "$T/nowhere"; stderr_has "$T/nowhere"
+: >"$T/plainfile"  # a folder that cannot be made: its parent is a regular file
+run 1 "$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf" --out-dir "$T/plainfile/d"; stderr_has "cannot create the folder"
 run 2 "$APPEAR" wb "$T/cast.exr" --method purple --out-dir "$T/bad"
 [[ -z "$(ls -A "$T/bad")" ]] || fail "partial output: $(ls -A "$T/bad")"
 echo "junk" >"$T/broken.exr"
