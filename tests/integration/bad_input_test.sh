@@ -72,8 +72,10 @@ run 1 "$APPEAR" diff "$T/nan.exr" "$T/ok.exr" -o "$out/m.exr"
 stderr_has "$T/nan.exr: 64 pixel values are NaN or infinite"; check_clean
 pass "NaN/Inf pixels"
 
-run 1 "$APPEAR" diff "$T/a.jpg" "$T/a.jpg" -o "$T/no/such/folder/m.exr"
-stderr_has "$T/no/such/folder/m.exr"; stderr_has "does not exist"; check_clean
+# A folder that cannot be made (under a regular file; a missing one is made, parents too).
+: >"$T/plainfile"
+run 1 "$APPEAR" diff "$T/a.jpg" "$T/a.jpg" -o "$T/plainfile/such/m.exr"
+stderr_has "-o $T/plainfile/such/m.exr: cannot create the folder"; check_clean
 run 1 "$APPEAR" diff "$T/a.jpg" "$T/a.jpg" -o "$out/m.unknownext"
 stderr_has "$out/m.unknownext"; check_clean
 run 1 "$APPEAR" diff "$T/a.jpg" "$apple" -o "$T/a.jpg"

@@ -47,7 +47,9 @@ run 1 "$APPEAR" manifold build "$T/clear.png" --class x -o "$out/m.cmf"; stderr_
 # Outputs.
 run 1 "$APPEAR" manifold build "$T/lemon.png" --class x -o "$out/m.png"; stderr_has "must end in .cmf"; check_clean
 run 1 "$APPEAR" manifold histogram "$T/lemon.png" -o "$T/lemon.png"; stderr_has "must end in .cmh"
-run 1 "$APPEAR" manifold build "$T/good.cmh" --class x -o "$T/nofolder/m.cmf"; stderr_has "$T/nofolder"; check_clean
+: >"$T/plainfile"  # a folder that cannot be made: under a regular file
+run 1 "$APPEAR" manifold build "$T/good.cmh" --class x -o "$T/plainfile/d/m.cmf"
+stderr_has "-o $T/plainfile/d/m.cmf: cannot create the folder"; check_clean
 run 2 "$APPEAR" manifold histogram "$T/lemon.png" --shard 3/3 -o "$out/m.cmh"; stderr_has "0 <= i < N"; check_clean
 run 2 "$APPEAR" manifold histogram "$T/lemon.png" --shard x -o "$out/m.cmh"; stderr_has "expected i/N"; check_clean
 run 1 "$APPEAR" manifold palette "$T/good.cmf" -o "$out/p.xyz"; stderr_has "GIMP palette"; check_clean
