@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <utility>
+#include <vector>
 
 #include <appear/image/mask.h>
 #include <appear/oiio/image_io.h>
@@ -26,8 +27,12 @@ void requireKnownSpelling(const std::string& masks, const std::string& image, Co
 // The mask file named like the image in the folder `masks`; its first channel is the mask.
 Image maskFile(const std::string& masks, const std::string& image, ConstImageView img) {
     const fs::path stem = fs::path(image).stem();
-    for (const char* ext : {".png", ".tif", ".tiff", ".exr", ".jpg"}) {
-        const fs::path p = fs::path(masks) / (stem.string() + ext);
+    // STEM.EXT, or STEM.mask.png as `manifold build --masks-out` writes them.
+    std::vector<fs::path> names;
+    for (const char* ext : {".png", ".tif", ".tiff", ".exr", ".jpg"})
+        names.push_back(fs::path(masks) / (stem.string() + ext));
+    names.push_back(fs::path(masks) / (stem.string() + ".mask.png"));
+    for (const fs::path& p : names) {
         std::error_code ec;
         if (!fs::exists(p, ec)) continue;
         oiio::ReadOptions ro;
@@ -39,8 +44,8 @@ Image maskFile(const std::string& masks, const std::string& image, ConstImageVie
                              std::to_string(img.width) + "x" + std::to_string(img.height));
         return std::move(m.image);
     }
-    throw InputError(image + ": no mask named " + stem.string() + ".png (or .tif, .exr, .jpg) in " +
-                     masks);
+    throw InputError(image + ": no mask named " + stem.string() + ".png (or .tif, .exr, .jpg, " +
+                     ".mask.png) in " + masks);
 }
 
 }  // namespace

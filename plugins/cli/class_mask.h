@@ -4,7 +4,8 @@
 // command line, in the one vocabulary of every verb's --mask: "auto" (the alpha channel if the
 // image has one, else every pixel), "alpha" (the alpha channel; an image without one is an
 // error), "none" (no mask: every pixel), or a folder of masks named like the images (STEM.png,
-// .tif, .tiff, .exr or .jpg; >= 0.5 is in). The former "all" is refused with a hint.
+// .tif, .tiff, .exr or .jpg, or STEM.mask.png as `manifold build --masks-out` writes them;
+// >= 0.5 is in). The former "all" is refused with a hint.
 
 #include <string>
 

@@ -21,6 +21,17 @@ out=$(ociochecklut "$T/result/cast.wb.clf" "$r" "$g" "$b" | tail -1)
   fail "the CLF does not undo the estimated illuminant: $out"
 pass "wb corrects a cast photograph and writes a CLF stock OCIO applies"
 
+# The tool's own outputs fit its inputs: the masks `manifold build --masks-out` writes
+# (NAME.mask.png) are what `wb --class M.cmf=DIR` finds for NAME.
+mkdir "$T/cut"
+cp "$T/cast.exr" "$T/cut/lemon.exr"
+"$APPEAR" manifold build "$lemon" --class lemon --keep 1 -o "$T/lemon2.cmf" --masks-out "$T/ownmasks" \
+  >/dev/null 2>&1 || fail "manifold build --masks-out failed"
+[[ -f "$T/ownmasks/lemon.mask.png" ]] || fail "--masks-out wrote: $(ls "$T/ownmasks")"
+run 0 "$APPEAR" wb "$T/cut/lemon.exr" --class "$T/lemon.cmf=$T/ownmasks" --out-dir "$T/masked" --json
+[[ $(json_get "$T/out" "['images'][0]['method']") == on-manifold ]] || fail "masks: $(cat "$T/out")"
+pass "wb takes the masks manifold build --masks-out writes"
+
 # No prior by default (the thesis's search), reported; --prior locus adds the light locus. The
 # warm cast (1.3, 1, 0.6) lies near the locus: both find it within a few degrees.
 [[ $(json_get "$T/wb.json" "['images'][0]['prior']") == none ]] || fail "prior: $(cat "$T/wb.json")"

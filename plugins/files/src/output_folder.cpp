@@ -22,8 +22,8 @@ void prepareOutputFolder(const std::string& folder, const std::string& what) {
         throw InputError(what + ": " + dir.string() + " exists and is not a folder");
     fs::create_directories(dir, ec);
     if (ec)
-        throw InputError(what + ": cannot create the folder " + dir.string() + " (" +
-                         ec.message() + ")");
+        throw InputError(what + ": cannot create the folder " + dir.string() + " (" + ec.message() +
+                         ")");
     // Root ignores permission bits, and a read-only mount only shows on a write: try one.
     const std::string probe = temporarySibling((dir / "probe").string());
     const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);

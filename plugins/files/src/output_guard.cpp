@@ -16,8 +16,8 @@ void requireNotAnInput(const std::string& output, const std::vector<std::string>
     for (const std::string& in : inputs) {
         if (fs::equivalent(output, in, ec))
             throw InputError(output +
-                             ": refusing to overwrite an input file (pass --in-place "
-                             "to replace it)");
+                             ": refusing to overwrite an input file (write elsewhere: another "
+                             "-o or --out-dir, or a --suffix)");
     }
 }
 
