@@ -27,13 +27,24 @@ Image toImage(const OIIO::ImageBuf& image) {
     if (!image.initialized() || c < 1 || c > 4)
         throw InputError(name + ": " + std::to_string(c) + " channels (1 to 4 are taken)");
     const OIIO::ROI roi = image.roi();
-    Image pixels(roi.width(), roi.height(), c);
+    // get_pixels writes every value: no zeroing pass first.
+    Image pixels = Image::uninitialised(roi.width(), roi.height(), c);
     if (!image.get_pixels(roi, OIIO::TypeDesc::FLOAT, pixels.data()))
         throw InputError(name + ": cannot read the pixels: " + image.geterror());
     return pixels;
 }
 
 void writeImage(const std::string& path, const OIIO::ImageBuf& image, const WriteOptions& options) {
+    // The filters' results are float buffers in memory: written through a view of their pixels,
+    // not a copy (a 12 Mpixel RGBA result is 190 MB).
+    const OIIO::ImageSpec& spec = image.spec();
+    if (!image.has_error() && image.initialized() && spec.format == OIIO::TypeDesc::FLOAT &&
+        image.localpixels() && spec.nchannels >= 1 && spec.nchannels <= 4) {
+        const auto* data = static_cast<const float*>(image.localpixels());
+        writeImage(path, ConstImageView::packed(data, spec.width, spec.height, spec.nchannels),
+                   options);
+        return;
+    }
     writeImage(path, toImage(image).view(), options);
 }
 
