@@ -2,6 +2,8 @@
 set -euo pipefail
 : "${APPEAR:?APPEAR must point at the built appear binary}"
 T=$(mktemp -d)
+# The look-node cache of ocio apply --quality table stays inside the test.
+export APPEAR_CACHE_DIR="$T/cache"
 trap 'chmod -R u+w "$T" 2>/dev/null || true; umount "$T/full" 2>/dev/null || true; rm -rf "$T" || true' EXIT
 
 fail() { echo "FAIL: $*" >&2; exit 1; }

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <mutex>
 #include <string>
 
@@ -65,6 +66,73 @@ size_t PackedLookTable::nodesEvaluated() const {
     if (!m_onDemand) return n * n * n;
     std::lock_guard lock(m_onDemand->fill);
     return m_onDemand->count;
+}
+
+LookTableNodes PackedLookTable::evaluatedNodes() const {
+    LookTableNodes nodes;
+    nodes.size = m_table.table.size();
+    if (!m_onDemand) return nodes;
+    std::lock_guard lock(m_onDemand->fill);
+    const std::vector<float>& entries = m_table.table.table();
+    for (size_t i = 0; i < m_onDemand->evaluated.size(); ++i) {
+        if (!m_onDemand->evaluated[i]) continue;
+        nodes.index.push_back(uint32_t(i));
+        nodes.value.insert(nodes.value.end(), entries.begin() + ptrdiff_t(3 * i),
+                           entries.begin() + ptrdiff_t(3 * i + 3));
+    }
+    return nodes;
+}
+
+bool PackedLookTable::adoptNodes(const LookTableNodes& nodes, int spotChecks) const {
+    APPEAR_CHECK(m_onDemand != nullptr);  // only an on-demand table takes nodes
+    const Lut3D& lut = m_table.table;
+    const int n = lut.size();
+    const size_t count = nodes.index.size(), all = m_onDemand->evaluated.size();
+    if (nodes.size != n || nodes.value.size() != 3 * count || count > all) return false;
+    for (size_t k = 0; k < count; ++k)
+        if (nodes.index[k] >= all || (k > 0 && nodes.index[k] <= nodes.index[k - 1])) return false;
+    if (!std::all_of(nodes.value.begin(), nodes.value.end(),
+                     [](float v) { return std::isfinite(v); }))
+        return false;
+    const size_t dg = size_t(n), db = size_t(n) * size_t(n);
+    auto nodeAt = [&](size_t i, int& r, int& g, int& b) {
+        r = int(i % dg), g = int((i / dg) % dg), b = int(i / db);
+    };
+    // Spot checks spread evenly over the set: each is evaluated as an apply would and must
+    // match bit for bit.
+    const size_t checks = std::min(count, size_t(std::max(spotChecks, 0)));
+    for (size_t c = 0; c < checks; ++c) {
+        const size_t k = (c * count) / checks;
+        int r, g, b;
+        nodeAt(nodes.index[k], r, g, b);
+        const Rgb v = lookTableNode(*m_onDemand->look, m_table, lut.nodeInput(r, g, b));
+        const float expect[3] = {float(v.r), float(v.g), float(v.b)};
+        for (int ch = 0; ch < 3; ++ch)
+            if (std::memcmp(&expect[ch], &nodes.value[3 * k + size_t(ch)], sizeof(float)) != 0)
+                return false;
+    }
+    std::lock_guard lock(m_onDemand->fill);
+    std::vector<uint8_t>& done = m_onDemand->evaluated;
+    for (size_t k = 0; k < count; ++k) {
+        int r, g, b;
+        nodeAt(nodes.index[k], r, g, b);
+        const float* v = &nodes.value[3 * k];
+        if (!done[nodes.index[k]]) ++m_onDemand->count;
+        done[nodes.index[k]] = 1;
+        m_table.table.setEntry(r, g, b, Rgb{v[0], v[1], v[2]});
+    }
+    // A cell is ready when its 8 corners are (cells are indexed by their lowest corner).
+    for (size_t c = 0; c < all; ++c) {
+        int r, g, b;
+        nodeAt(c, r, g, b);
+        if (r == n - 1 || g == n - 1 || b == n - 1) continue;
+        bool corners = true;
+        for (size_t corner : {size_t(0), size_t(1), dg, dg + 1, db, db + 1, db + dg, db + dg + 1})
+            corners = corners && done[c + corner];
+        if (corners)
+            std::atomic_ref<uint8_t>(m_onDemand->ready[c]).store(1, std::memory_order_release);
+    }
+    return true;
 }
 
 void PackedLookTable::shape(const float* p, float in[3]) const {

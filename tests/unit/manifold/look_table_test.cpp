@@ -76,5 +76,58 @@ TEST(LookTableOnDemand, ConcurrentApplicationsAgreeWithTheWholeTable) {
     }
 }
 
+// A later process takes the nodes an earlier one evaluated: it evaluates none of them again and
+// gives the same floats, and a set from another look, size or damaged is refused whole.
+TEST(LookTableOnDemand, AdoptsNodesOfAnEarlierRunAndRefusesForeignOnes) {
+    LookParams p;
+    p.strength = 0.7;
+    const ManifoldLook look(curve(), p);
+    const int size = 17;
+    const PackedLookTable first = PackedLookTable::onDemand(look, HdrShaper{}, size);
+    std::vector<float> a = clustered(20000, 5);
+    first.apply(a.data(), a.size() / 3, 3, 2);
+    const LookTableNodes kept = first.evaluatedNodes();
+    ASSERT_EQ(kept.index.size(), first.nodesEvaluated());
+    ASSERT_EQ(kept.value.size(), 3 * kept.index.size());
+
+    const PackedLookTable later = PackedLookTable::onDemand(look, HdrShaper{}, size);
+    ASSERT_TRUE(later.adoptNodes(kept));
+    EXPECT_EQ(later.nodesEvaluated(), kept.index.size());
+    std::vector<float> b = clustered(20000, 5);
+    later.apply(b.data(), b.size() / 3, 3, 2);
+    EXPECT_EQ(b, a);
+    EXPECT_EQ(later.nodesEvaluated(), kept.index.size());  // nothing evaluated again
+    // New colours still evaluate what they need, the same as a fresh table.
+    std::vector<float> c = clustered(3000, 99);
+    for (float& v : c) v = std::isfinite(v) ? 0.5f * v + 0.2f : v;
+    std::vector<float> d = c;
+    later.apply(c.data(), c.size() / 3, 3, 2);
+    const PackedLookTable whole(tabulateLook(look, HdrShaper{}, size, 2));
+    whole.apply(d.data(), d.size() / 3, 3, 2);
+    EXPECT_EQ(c, d);
+
+    LookParams other = p;
+    other.strength = 0.7000001;
+    const ManifoldLook otherLook(curve(), other);
+    EXPECT_FALSE(PackedLookTable::onDemand(otherLook, HdrShaper{}, size).adoptNodes(kept, 64));
+    EXPECT_FALSE(PackedLookTable::onDemand(look, HdrShaper{}, size + 2).adoptNodes(kept));
+    LookTableNodes damaged = kept;
+    damaged.value[1] = NAN;
+    EXPECT_FALSE(PackedLookTable::onDemand(look, HdrShaper{}, size).adoptNodes(damaged));
+    damaged = kept;
+    std::swap(damaged.index[0], damaged.index[1]);  // not ascending
+    EXPECT_FALSE(PackedLookTable::onDemand(look, HdrShaper{}, size).adoptNodes(damaged));
+    damaged = kept;
+    damaged.index.back() = uint32_t(size * size * size);  // out of range
+    EXPECT_FALSE(PackedLookTable::onDemand(look, HdrShaper{}, size).adoptNodes(damaged));
+    damaged = kept;
+    damaged.value[3 * (kept.index.size() / 2)] += 0.25f;  // a changed value under a spot check
+    EXPECT_FALSE(PackedLookTable::onDemand(look, HdrShaper{}, size)
+                     .adoptNodes(damaged, int(kept.index.size())));
+    const PackedLookTable refused = PackedLookTable::onDemand(look, HdrShaper{}, size);
+    EXPECT_FALSE(refused.adoptNodes(damaged, int(kept.index.size())));
+    EXPECT_EQ(refused.nodesEvaluated(), 0u);  // a refused set leaves the table as it was
+}
+
 }  // namespace
 }  // namespace appear

@@ -29,6 +29,15 @@ struct LookTable {
     Rgb apply(const Rgb& c, LutInterpolation interpolation) const;
 };
 
+// Nodes of a table evaluated so far, carried from one process to the next (a cache file): the
+// table's size per axis, node indices (r + size * (g + size * b)) ascending and their entries,
+// three floats per node, exactly as the table holds them.
+struct LookTableNodes {
+    int size = 0;
+    std::vector<uint32_t> index;
+    std::vector<float> value;
+};
+
 // A LookTable prepared for bulk float work, as a host applying the baked pieces does: the shaper
 // and its inverse as 1D tables with linear interpolation (`shaperEntries`, like the baked
 // Lut1D), the 3D table in float. Applies in place to packed RGB / RGBA floats, in parallel;
@@ -54,6 +63,14 @@ class PackedLookTable {
     const LookTable& table() const { return m_table; }
     // Nodes evaluated so far (size^3 for a table built whole).
     size_t nodesEvaluated() const;
+    // On demand: the nodes evaluated so far (none for a table built whole).
+    LookTableNodes evaluatedNodes() const;
+    // On demand: takes nodes evaluated earlier for the same look and size (a cache), so applies
+    // do not evaluate them again. Nothing is trusted: the set is refused whole (false, the table
+    // unchanged) when its size differs, an index is out of range or repeated, a value is not
+    // finite, or any of `spotChecks` nodes spread over the set, evaluated again, differs in a
+    // bit (a cache from another build or look). Thread-safe, like the evaluation on demand.
+    bool adoptNodes(const LookTableNodes& nodes, int spotChecks = 16) const;
 
   private:
     struct PixelRun {

@@ -118,6 +118,15 @@ class ManifoldProcessor {
     const ManifoldLook& look() const noexcept { return m_look; }
     // TABLE quality: the table's nodes evaluated so far (0 for EXACT).
     size_t tableNodesEvaluated() const { return m_table ? m_table->nodesEvaluated() : 0; }
+    // TABLE quality: the nodes evaluated so far, to keep for a later process (empty for EXACT),
+    // and nodes kept earlier under this processor's cache id, checked before they are used
+    // (PackedLookTable::adoptNodes; false if refused or EXACT).
+    LookTableNodes tableNodes() const {
+        return m_table ? m_table->evaluatedNodes() : LookTableNodes{};
+    }
+    bool adoptTableNodes(const LookTableNodes& nodes) const {
+        return m_table && m_table->adoptNodes(nodes);
+    }
 
   private:
     ManifoldLook m_look;
