@@ -28,7 +28,7 @@ appear_core_component(image
 
 appear_core_component(color
   SOURCES src/color/srgb.cpp src/color/xyz.cpp src/color/lab.cpp src/color/delta_e.cpp src/color/delta_e_fast.cpp src/color/delta_e_batch.cpp
-          src/color/adaptation.cpp src/color/angular_error.cpp src/color/lut3d.cpp src/color/shaper.cpp
+          src/color/adaptation.cpp src/color/angular_error.cpp src/color/image_comparison.cpp src/color/lut3d.cpp src/color/shaper.cpp
           src/color/convert_image.cpp src/color/delta_e_image.cpp
           src/color/spectral.cpp src/color/spectra_matching.cpp
   DEPENDS appear::image appear::util Eigen3::Eigen)

@@ -14,6 +14,7 @@
 #include <appear/util/parallel.h>
 
 #include "batch_outputs.h"
+#include "counted.h"
 #include "input_list.h"
 #include "usage_error.h"
 
@@ -109,9 +110,8 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
         j["images"] = report, j["failed"] = failures;
         fmt::print("{}\n", j.dump(2));
     }
-    fmt::print(o.json ? stderr : stdout, "{}: {} of {} image{} done, {} failed\n", verb,
-               inputs.size() - failures.size(), inputs.size(), inputs.size() == 1 ? "" : "s",
-               failures.size());
+    fmt::print(o.json ? stderr : stdout, "{}: {} of {} done, {} failed\n", verb,
+               inputs.size() - failures.size(), counted(inputs.size(), "image"), failures.size());
     return failures.empty() ? 0 : 1;
 }
 

@@ -18,6 +18,7 @@
 #include <appear/util/timer.h>
 
 #include "batch.h"
+#include "counted.h"
 #include "input_list.h"
 #include "verbs.h"
 
@@ -60,8 +61,8 @@ ConditionalCodebooks trainCodebooks(const std::vector<std::string>& train,
     std::vector<std::span<const uint8_t>> spans(masks.begin(), masks.end());
     Timer t;
     ConditionalCodebooks cb = fitChromaCodebooks(views, spans, coords, bits);
-    fmt::print(stderr, "compress: codebooks trained on {} photograph{} in {:.1f} s\n", files.size(),
-               files.size() == 1 ? "" : "s", t.seconds());
+    fmt::print(stderr, "compress: codebooks trained on {} in {:.1f} s\n",
+               counted(files.size(), "photograph"), t.seconds());
     return cb;
 }
 
@@ -97,6 +98,7 @@ int runCompress(const CompressOptions& o) {
                           : encodeChromaTrained(img.image, coords, bits, codebooks, threads);
             f.manifold = m;
             if (img.hasAlpha) f.alpha = channelBytes(img.image, 3);
+            f.sourceType = img.storedType;
             const double seconds = timer.seconds();
             files::writeChromaFile(out, f);
             // What the decoder will see, against the input (over the opaque pixels): the price of
@@ -136,6 +138,7 @@ int runDecompress(const DecompressOptions& o) {
         const Image img = f.alpha.empty() ? rgb : withAlphaBytes(rgb, f.alpha);
         oiio::WriteOptions wo;
         wo.dataType = o.dataType;
+        wo.keepType = f.sourceType;  // as the source was stored, unless --type says
         oiio::writeImage(out, img, wo);
         BatchResult r;
         r.row = {{"width", img.width()},
@@ -194,8 +197,10 @@ void addCompressVerbs(CLI::App& app, ExitCode& exit) {
     addBatchOptions(d, od->batch);
     d->add_option("--ext", od->ext, "Output format in --out-dir, by extension")
         ->capture_default_str();
-    d->add_option("--type", od->dataType,
-                  "Output storage: uint8, uint16, half, float (default: by format)")
+    d->add_option(
+         "--type", od->dataType,
+         "Output storage: uint8, uint16, half, float (default: the input's where the format "
+         "stores it, as oiiotool keeps it; docs/filters.md)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
     d->footer(
         "Examples:\n  appear decompress banana.apc -o banana.png\n  appear decompress small/ "

@@ -2,19 +2,21 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
-#include <fmt/core.h>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
-#include <appear/color/convert_image.h>
-#include <appear/color/delta_e_image.h>
+#include <appear/color/image_comparison.h>
 #include <appear/files/output_folder.h>
 #include <appear/files/output_guard.h>
 #include <appear/image/colormap.h>
-#include <appear/image/metrics.h>
 #include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
 
+#include "usage_error.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -22,7 +24,8 @@ namespace appear::cli {
 namespace {
 
 struct DiffOptions {
-    std::string a, b, out, encoding = "auto";
+    std::string a, b, out, encoding = "auto", alpha = "covered";
+    std::vector<double> background = {0, 0, 0};
     double scale = 10.0;
     bool json = false;
     int threads = 0;
@@ -37,6 +40,28 @@ bool isFloatFormat(const std::string& path) {
     return ext == ".exr" || ext == ".hdr" || ext == ".pfm";
 }
 
+AlphaPolicy alphaPolicy(const std::string& name) {
+    if (name == "composite") return AlphaPolicy::Composite;
+    if (name == "ignore") return AlphaPolicy::Ignore;
+    return AlphaPolicy::Covered;
+}
+
+// What was compared, in words, for the report.
+std::string comparedWhat(const ImageComparison& c, const std::vector<double>& bg) {
+    const std::string over =
+        fmt::format("composited over linear ({}, {}, {})", bg[0], bg[1], bg[2]);
+    switch (c.alpha) {
+        case AlphaPolicy::Covered:
+            return fmt::format("{} of {} pixels (alpha > 0 in either image), {}", c.comparedPixels,
+                               c.pixels, over);
+        case AlphaPolicy::Composite:
+            return fmt::format("all {} pixels, {}", c.pixels, over);
+        case AlphaPolicy::Ignore:
+            break;
+    }
+    return fmt::format("all {} pixels, colour channels as stored", c.pixels);
+}
+
 int runDiff(const DiffOptions& o) {
     oiio::ReadOptions ro;
     ro.encoding = oiio::parseColorEncoding(o.encoding, "--encoding");
@@ -49,43 +74,50 @@ int runDiff(const DiffOptions& o) {
         if (!oiio::canWriteFormat(o.out))
             throw InputError(o.out + ": no image writer for this file extension");
     }
-
-    const Image map = deltaE2000Map(a.image, b.image, o.threads);
-    const DeltaEStats stats = summarizeDeltaE(map);
-    // PSNR and SSIM on display-encoded values, as they are conventionally reported.
-    Image ea(a.image.width(), a.image.height(), 3), eb(b.image.width(), b.image.height(), 3);
-    srgbEncodeImage(a.image, ea, o.threads);
-    srgbEncodeImage(b.image, eb, o.threads);
-    const double psnrDb = psnr(ea, eb);
-    const double ssimValue = ssim(ea, eb, 1.0, o.threads);
+    for (double v : o.background)
+        if (!std::isfinite(v))
+            throw UsageError("--background: the colour must be three finite numbers, got " +
+                             fmt::format("{}", fmt::join(o.background, ",")));
+    ComparisonParams params;
+    params.alpha = alphaPolicy(o.alpha);
+    params.background = {o.background[0], o.background[1], o.background[2]};
+    params.nthreads = o.threads;
+    const ImageComparison c = compareImages(a.image, b.image, params);
 
     if (!o.out.empty()) {
         if (isFloatFormat(o.out)) {
-            oiio::writeImage(o.out, map, {oiio::ColorEncoding::Linear, "float"});
+            oiio::writeImage(o.out, c.deltaE, {oiio::ColorEncoding::Linear, "float", ""});
         } else {
-            oiio::writeImage(o.out, falseColor(map, 0.0, o.scale, o.threads));
+            oiio::writeImage(o.out, falseColor(c.deltaE, 0.0, o.scale, o.threads));
         }
     }
 
+    const std::string compared = comparedWhat(c, o.background);
     if (o.json) {
         nlohmann::json j = {
             {"a", o.a},
             {"b", o.b},
             {"width", a.image.width()},
             {"height", a.image.height()},
-            {"delta_e00", {{"mean", stats.mean}, {"p95", stats.p95}, {"max", stats.max}}},
-            {"psnr_db", finiteOrNull(psnrDb)},
-            {"identical", psnrDb == INFINITY},
-            {"ssim", ssimValue}};
+            {"alpha", toString(c.alpha)},
+            {"compared_pixels", c.comparedPixels},
+            {"pixels", c.pixels},
+            {"compared", compared},
+            {"delta_e00", {{"mean", c.stats.mean}, {"p95", c.stats.p95}, {"max", c.stats.max}}},
+            {"psnr_db", finiteOrNull(c.psnrDb)},
+            {"identical", c.psnrDb == INFINITY},
+            {"ssim", c.ssim}};
+        if (c.alpha != AlphaPolicy::Ignore) j["background"] = o.background;
         if (!o.out.empty()) j["map"] = o.out;
         fmt::print("{}\n", j.dump(2));
     } else {
         fmt::print("{} vs {} ({}x{})\n", o.a, o.b, a.image.width(), a.image.height());
-        fmt::print("  CIEDE2000  mean {:.4f}  p95 {:.4f}  max {:.4f}\n", stats.mean, stats.p95,
-                   stats.max);
-        fmt::print("  PSNR       {}\n",
-                   std::isfinite(psnrDb) ? fmt::format("{:.2f} dB", psnrDb) : "inf (identical)");
-        fmt::print("  SSIM       {:.5f}\n", ssimValue);
+        fmt::print("  compared   {}\n", compared);
+        fmt::print("  CIEDE2000  mean {:.4f}  p95 {:.4f}  max {:.4f}\n", c.stats.mean, c.stats.p95,
+                   c.stats.max);
+        fmt::print("  PSNR       {}\n", std::isfinite(c.psnrDb) ? fmt::format("{:.2f} dB", c.psnrDb)
+                                                                : "inf (identical)");
+        fmt::print("  SSIM       {:.5f}\n", c.ssim);
         if (!o.out.empty()) fmt::print("  map        {}\n", o.out);
     }
     return 0;
@@ -111,13 +143,24 @@ void addDiffVerb(CLI::App& app, ExitCode& exit) {
            "How both files store colour: auto (8/16-bit = sRGB, float = linear), linear, srgb")
         ->check(CLI::IsMember({"auto", "linear", "srgb"}))
         ->capture_default_str();
+    cmd->add_option("--alpha", o->alpha,
+                    "With alpha in either image: covered (only pixels where either has alpha > 0), "
+                    "composite (every pixel), both over --background; ignore (stored colours, "
+                    "alpha unread)")
+        ->check(CLI::IsMember({"covered", "composite", "ignore"}))
+        ->capture_default_str();
+    cmd->add_option("--background", o->background,
+                    "Linear R,G,B the images are composited over (default 0,0,0)")
+        ->delimiter(',')
+        ->expected(3);
     cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--json", o->json, "Print a JSON report");
     cmd->footer(
         "Examples:\n  appear diff before.png after.png\n"
         "  appear diff ref.exr test.exr -o delta.exr --json\n"
-        "  appear diff a.png b.png -o delta.png --scale 5");
+        "  appear diff a.png b.png -o delta.png --scale 5\n"
+        "  appear diff cutout-a.png cutout-b.png --alpha composite --background 0.18,0.18,0.18");
     cmd->callback([o, &exit] { exit.value = runDiff(*o); });
 }
 

@@ -17,6 +17,7 @@
 #include <appear/manifold/reduce.h>
 #include <appear/util/error.h>
 
+#include "counted.h"
 #include "manifold_acquire.h"
 #include "manifold_verbs.h"
 #include "option_spelling.h"
@@ -141,10 +142,10 @@ int runBuild(const BuildOptions& o) {
                                            {"seconds", seconds}})
                                .dump(2));
     } else {
-        fmt::print(
-            "{}: {} {}D manifold of '{}' from {} inputs ({} colours kept), {} bytes, {:.2f} s\n",
-            o.out, o.reduce.method, o.reduce.dim, o.reduce.className, hist.images, kept, bytes,
-            seconds);
+        fmt::print("{}: {} {}D manifold of '{}' from {} ({} kept), {} bytes, {:.2f} s\n", o.out,
+                   o.reduce.method, o.reduce.dim, o.reduce.className,
+                   counted(size_t(hist.images), "input"), counted(size_t(kept), "colour"), bytes,
+                   seconds);
     }
     return 0;
 }

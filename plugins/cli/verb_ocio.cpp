@@ -10,6 +10,7 @@
 
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
+#include <appear/files/look_node_cache.h>
 #include <appear/files/output_folder.h>
 #include <appear/files/output_guard.h>
 #include <appear/ocio/Bake.h>
@@ -23,6 +24,7 @@
 
 #include "all_or_nothing.h"
 #include "batch.h"
+#include "counted.h"
 #include "option_spelling.h"
 #include "usage_error.h"
 #include "verbs.h"
@@ -121,7 +123,7 @@ int runBake(const BakeVerbOptions& o, bool withBase) {
         ocioCall(withBase ? o.base : "bake", [&] { return ocio::BakeLookSet(transforms, ls); });
     AllOrNothing out;
     for (const ocio::BakedFile& f : baked.files)
-        out.write(o.outDir + "/" + f.name,
+        out.write((std::filesystem::path(o.outDir) / f.name).string(),
                   [&](const std::string& p) { files::writeFileAtomic(p, f.bytes); });
     out.commit();
     nlohmann::json report = nlohmann::json::array();
@@ -133,13 +135,12 @@ int runBake(const BakeVerbOptions& o, bool withBase) {
                           {"seconds", l.seconds}});
         fmt::print(stderr, "bake: {} -> {} ({}^3, {:.1f} s)\n", l.src, l.name, o.size, l.seconds);
     }
-    const std::string cfgPath = o.outDir + "/config.ocio";
+    const std::string cfgPath = (std::filesystem::path(o.outDir) / "config.ocio").string();
     if (o.json) {
         fmt::print("{}\n", nlohmann::json{{"config", cfgPath}, {"looks", report}}.dump(2));
     } else {
-        const size_t luts = baked.files.size() - 1;
-        fmt::print("wrote {} ({} look{}) and {} LUT file{} in {}\n", cfgPath, baked.looks.size(),
-                   baked.looks.size() == 1 ? "" : "s", luts, luts == 1 ? "" : "s", o.outDir);
+        fmt::print("wrote {} ({}) and {} in {}\n", cfgPath, counted(baked.looks.size(), "look"),
+                   counted(baked.files.size() - 1, "LUT file"), o.outDir);
     }
     return 0;
 }
@@ -150,6 +151,7 @@ struct ApplyVerbOptions {
     LookOptions look;
     std::string dataType, quality = "exact";
     int tableSize = 65;
+    bool noCache = false;
 };
 
 int runApply(const ApplyVerbOptions& o) {
@@ -159,19 +161,25 @@ int runApply(const ApplyVerbOptions& o) {
             o.quality == "table" ? ocio::MANIFOLD_PROCESSOR_TABLE : ocio::MANIFOLD_PROCESSOR_EXACT,
             o.tableSize);
     });
+    // A table's nodes evaluated by earlier runs are kept between processes, checked on reading.
+    const files::LookNodeCache cache(o.quality == "table" && !o.noCache);
+    if (auto kept = cache.read(processor->getCacheID())) processor->adoptTableNodes(*kept);
+    const size_t keptNodes = processor->tableNodesEvaluated();
     const int threadsPerJob = o.batch.threadsPerJob();
-    return runBatch("apply", o.batch, "", [&](const std::string& in, const std::string& out) {
-        oiio::ReadOptions ro;
-        ro.allowNonFinite = true;  // the transform's finite-input policy handles them
-        oiio::LoadedImage img = oiio::readImage(in, ro);
-        OCIO::PackedImageDesc desc(img.image.data(), img.image.width(), img.image.height(),
-                                   img.image.channels());
-        ocioCall(in, [&] { processor->apply(desc, threadsPerJob); });
-        oiio::WriteOptions wo;
-        wo.dataType = o.dataType;
-        oiio::writeImage(out, img.image, wo);
-        return BatchResult{};
-    });
+    const int rc =
+        runBatch("apply", o.batch, "", [&](const std::string& in, const std::string& out) {
+            oiio::ReadOptions ro;
+            ro.allowNonFinite = true;  // the transform's finite-input policy handles them
+            oiio::LoadedImage img = oiio::readImage(in, ro);
+            OCIO::PackedImageDesc desc(img.image.data(), img.image.width(), img.image.height(),
+                                       img.image.channels());
+            ocioCall(in, [&] { processor->apply(desc, threadsPerJob); });
+            oiio::writeImage(out, img.image, oiio::writeLike(img, o.dataType));
+            return BatchResult{};
+        });
+    if (processor->tableNodesEvaluated() > keptNodes)
+        cache.write(processor->getCacheID(), processor->tableNodes());
+    return rc;
 }
 
 // The options bake and config share: the manifolds, the look, the table and the folder.
@@ -246,8 +254,10 @@ void addApplyVerb(CLI::App* ocioCmd, ExitCode& exit) {
     addBatchOptions(apply, a->batch);
     addLookOptions(apply, a->look);
     apply
-        ->add_option("--type", a->dataType,
-                     "Output storage: uint8, uint16, half, float (default: by format)")
+        ->add_option(
+            "--type", a->dataType,
+            "Output storage: uint8, uint16, half, float (default: the input's where the format "
+            "stores it, as oiiotool keeps it; docs/filters.md)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
     apply
         ->add_option("--quality", a->quality,
@@ -260,6 +270,10 @@ void addApplyVerb(CLI::App* ocioCmd, ExitCode& exit) {
         ->add_option("--table-size", a->tableSize,
                      "Table nodes per axis for --quality table (3..129)")
         ->capture_default_str();
+    apply->add_flag("--no-cache", a->noCache,
+                    "--quality table: neither read nor keep evaluated table nodes in the cache "
+                    "($APPEAR_CACHE_DIR, else $XDG_CACHE_HOME/appear/look-nodes, else "
+                    "~/.cache/appear/look-nodes; safe to delete)");
     apply->footer(
         "Examples:\n  appear ocio apply banana.cmf photo.exr --strength 0.7 -o graded.exr\n"
         "  appear ocio apply banana.cmf shots/ --style shift --shift 0.2 --out-dir graded/ --jobs "

@@ -17,6 +17,7 @@
 
 #include "batch.h"
 #include "class_mask.h"
+#include "counted.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -72,7 +73,7 @@ int runSuggest(const SuggestOptions& o) {
         BatchResult r;
         if (o.each)
             for (size_t k = 0; k < recoloured.size(); ++k) {
-                oiio::writeImage(numbered(out, int(k)), recoloured[k]);
+                oiio::writeImage(numbered(out, int(k)), recoloured[k], oiio::writeLike(img));
                 r.row["each"].push_back(numbered(out, int(k)));
             }
         r.row["region_pixels"] = region.regionPixels;
@@ -111,7 +112,7 @@ int runStylize(const StylizeOptions& o) {
                                        &segments, {}, threads))
                 throw InputError(error);
             if (o.variants == 1)
-                oiio::writeImage(out, variants[0]);
+                oiio::writeImage(out, variants[0], oiio::writeLike(img));
             else {
                 const std::vector<Image> images = sheetImages(img.image, variants);
                 std::vector<SheetTile> tiles;
@@ -121,8 +122,8 @@ int runStylize(const StylizeOptions& o) {
             BatchResult r;
             r.row["segments"] = segments;
             r.row["seeds"] = seeds;
-            r.summary = fmt::format("{} segments, {} variant{}", segments, o.variants,
-                                    o.variants == 1 ? "" : "s");
+            r.summary = fmt::format("{}, {}", counted(size_t(segments), "segment"),
+                                    counted(size_t(o.variants), "variant"));
             return r;
         });
 }

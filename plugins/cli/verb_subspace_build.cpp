@@ -18,6 +18,7 @@
 #include <appear/util/timer.h>
 
 #include "all_or_nothing.h"
+#include "counted.h"
 #include "input_list.h"
 #include "option_spelling.h"
 #include "progress_bar.h"
@@ -88,9 +89,21 @@ nlohmann::json variance(const VarianceExplained& v) {
 void reportBuild(const BuildOptions& o, const std::vector<std::string>& inputs,
                  const ClassSubspace& c, double seconds) {
     const CollectionAlignment& al = c.alignment;
-    const VarianceExplained v10 = varianceExplained(c.subspace, 10),
-                            v20 = varianceExplained(c.subspace, 20),
-                            v30 = varianceExplained(c.subspace, 30);
+    // Ranks 10, 20 and 30 where the subspace has more vectors, then all of them: a subspace of
+    // 6 vectors reports m=6, not m=20 and m=30 that it does not have.
+    const int size = int(c.subspace.size());
+    std::vector<int> ranks;
+    for (int m : {10, 20, 30})
+        if (m < size) ranks.push_back(m);
+    ranks.push_back(size);
+    nlohmann::json explained = nlohmann::json::object();
+    std::string line;
+    for (int m : ranks) {
+        const VarianceExplained v = varianceExplained(c.subspace, m);
+        explained["m" + std::to_string(m)] = variance(v);
+        line += fmt::format("{}m={}{} {:.0f}% / {:.0f}%", line.empty() ? "" : ", ", m,
+                            m == size ? " (all)" : "", 100 * v.colour, 100 * v.deformation);
+    }
     size_t kept = 0;
     for (bool k : al.kept) kept += k;
     if (o.json) {
@@ -100,29 +113,23 @@ void reportBuild(const BuildOptions& o, const std::vector<std::string>& inputs,
                               {"ssim", al.ssim[i]},
                               {"kept", bool(al.kept[i])},
                               {"reference", int(i) == al.graph.reference}});
-        fmt::print("{}\n",
-                   nlohmann::json(
-                       {{"output", o.out},
-                        {"images", images},
-                        {"kept", kept},
-                        {"basis_vectors", c.subspace.size()},
-                        {"variance_explained",
-                         {{"m10", variance(v10)}, {"m20", variance(v20)}, {"m30", variance(v30)}}},
-                        {"seconds", seconds}})
-                       .dump(2));
+        fmt::print("{}\n", nlohmann::json({{"output", o.out},
+                                           {"images", images},
+                                           {"kept", kept},
+                                           {"basis_vectors", c.subspace.size()},
+                                           {"variance_explained", explained},
+                                           {"seconds", seconds}})
+                               .dump(2));
         return;
     }
     for (size_t i = 0; i < inputs.size(); ++i)
         if (!al.kept[i])
             fmt::print("left out (SSIM {:.2f} < {:.2f}): {}\n", al.ssim[i], o.alignment.minSsim,
                        inputs[i]);
-    fmt::print("{}: {} of {} images, reference {}, {} basis vectors, {:.1f} s\n", o.out, kept,
-               inputs.size(), inputs[size_t(al.graph.reference)], c.subspace.size(), seconds);
-    fmt::print(
-        "variance explained (colour / deformation): m=10 {:.0f}% / {:.0f}%, m=20 {:.0f}% / "
-        "{:.0f}%, m=30 {:.0f}% / {:.0f}%\n",
-        100 * v10.colour, 100 * v10.deformation, 100 * v20.colour, 100 * v20.deformation,
-        100 * v30.colour, 100 * v30.deformation);
+    fmt::print("{}: {} of {}, reference {}, {}, {:.1f} s\n", o.out, kept,
+               counted(inputs.size(), "image"), inputs[size_t(al.graph.reference)],
+               counted(c.subspace.size(), "basis vector"), seconds);
+    fmt::print("variance explained (colour / deformation): {}\n", line);
 }
 
 int runBuild(const BuildOptions& o) {

@@ -157,14 +157,17 @@ int runEdit(const EditOptions& o) {
                 throw InputError(common.geterror());
             AllOrNothing written;
             if (o.baseline)
-                written.write(sidecar(out, "baseline"),
-                              [&](const std::string& p) { oiio::writeImage(p, common); });
+                written.write(sidecar(out, "baseline"), [&](const std::string& p) {
+                    oiio::writeImage(p, common, oiio::writeLike(img));
+                });
             if (o.guidance)
                 written.write(sidecar(out, "guidance"), [&](const std::string& p) {
                     oiio::writeImage(
                         p, renderVector(e.file.subspace, report.edit.guidance, threads).view());
                 });
-            written.write(out, [&](const std::string& p) { oiio::writeImage(p, edited); });
+            written.write(out, [&](const std::string& p) {
+                oiio::writeImage(p, edited, oiio::writeLike(img));
+            });
             written.commit();
             return editReport(o, e, report);
         });

@@ -95,9 +95,7 @@ int runWb(const WbOptions& o) {
         if (!oiio::whiteBalance(balanced, oiio::toImageBuf(img.image, in), classes, params, &wb, {},
                                 threads))
             throw InputError(balanced.geterror());
-        oiio::WriteOptions wo;
-        wo.dataType = o.dataType;
-        oiio::writeImage(out, balanced, wo);
+        oiio::writeImage(out, balanced, oiio::writeLike(img, o.dataType));
         BatchResult r;
         const Rgb& n = wb.illuminant;
         r.row = {{"method", wb.method}, {"illuminant", {n.r, n.g, n.b}}};
@@ -329,8 +327,10 @@ void addWbVerb(CLI::App& app, ExitCode& exit) {
                     "Weight of the prior (cost per squared log-chromaticity unit)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
-    cmd->add_option("--type", o->dataType,
-                    "Output storage: uint8, uint16, half, float (default: by format)")
+    cmd->add_option(
+           "--type", o->dataType,
+           "Output storage: uint8, uint16, half, float (default: the input's where the format "
+           "stores it, as oiiotool keeps it; docs/filters.md)")
         ->check(CLI::IsMember({"uint8", "uint16", "half", "float"}));
     cmd->add_flag("--clf", o->clf,
                   "Also write the correction as OUT.wb.clf (a CLF matrix for OpenColorIO)");

@@ -31,3 +31,39 @@ pass "false-colour and HDR maps open in iinfo"
 run 1 "$APPEAR" diff "$fruits" "$baboon"
 stderr_has "sizes differ"
 pass "different sizes are bad input"
+
+
+# Two cut-outs identical when composited, with different colours under the fully transparent
+# pixels (issue 15, point 9): by default only covered pixels are compared, and the report says
+# so; --alpha ignore compares the stored colours (the old behaviour) and sees the difference.
+# EXR keeps the colour stored under alpha 0 as it is (PNG writers may clear it).
+oiiotool --pattern checker:width=8:height=8:color1=0:color2=1 64x48 1 -d float -o "$T/a1.exr"
+oiiotool "$T/a1.exr" --ch 0,0,0 -o "$T/a3.exr"
+oiiotool "$fruits" --resize 64x48 --colorconvert sRGB linear -d float -o "$T/c.exr"
+oiiotool "$T/c.exr" --mulc 0.2,0.5,1 -o "$T/d.exr"
+oiiotool "$T/c.exr" "$T/a1.exr" --chappend --chnames R,G,B,A -o "$T/cut-a.exr"
+oiiotool "$T/c.exr" "$T/a3.exr" --mul "$T/d.exr" "$T/a3.exr" --invert --mul --add \
+  "$T/a1.exr" --chappend --chnames R,G,B,A -o "$T/cut-b.exr"
+run 0 "$APPEAR" diff "$T/cut-a.exr" "$T/cut-b.exr" --json
+[[ $(json_get "$T/out" "['identical']") == True ]] || fail "covered pixels differ: $(cat "$T/out")"
+[[ $(json_get "$T/out" "['alpha']") == covered ]] || fail "policy not reported"
+[[ $(json_get "$T/out" "['compared_pixels']") == 1536 ]] || fail "half the pixels are covered"
+[[ $(json_get "$T/out" "['pixels']") == 3072 ]] || fail "pixel count"
+run 0 "$APPEAR" diff "$T/cut-a.exr" "$T/cut-b.exr"
+stdout_has "compared   1536 of 3072 pixels (alpha > 0 in either image), composited over linear (0, 0, 0)"
+run 0 "$APPEAR" diff "$T/cut-a.exr" "$T/cut-b.exr" --alpha composite --json
+[[ $(json_get "$T/out" "['identical']") == True ]] || fail "composited over black they agree"
+run 0 "$APPEAR" diff "$T/cut-a.exr" "$T/cut-b.exr" --alpha ignore --json
+mean=$(json_get "$T/out" "['delta_e00']['mean']")
+/usr/bin/python3 -c "assert $mean > 5" || fail "--alpha ignore should see the colours under alpha 0: $mean"
+pass "cut-outs are compared where they are covered, and the report says so"
+
+# A pixel covered in one image only is a difference: over black, a half-covered checker against
+# a fully opaque copy differs where the checker is transparent.
+oiiotool "$T/c.exr" --ch R,G,B,A=1.0 -o "$T/opaque.exr"
+run 0 "$APPEAR" diff "$T/cut-a.exr" "$T/opaque.exr" --json
+[[ $(json_get "$T/out" "['compared_pixels']") == 3072 ]] || fail "covered in either counts"
+[[ $(json_get "$T/out" "['identical']") == False ]] || fail "coverage differences must show"
+run 2 "$APPEAR" diff "$T/cut-a.exr" "$T/cut-b.exr" --background nan,0,0
+stderr_has "--background"
+pass "coverage differences count, and the background must be finite"

@@ -90,7 +90,7 @@ TEST_F(OiioIo, ColourInterpretationDefaultsAndOverrides) {
 TEST_F(OiioIo, FloatOutputMatchesOiiotoolStatistics) {
     NEED_SAMPLE(apple, "apple.jpg");
     const LoadedImage img = readImage(apple);
-    writeImage(path("apple.tif"), img.image, {ColorEncoding::Linear, "float"});
+    writeImage(path("apple.tif"), img.image, {ColorEncoding::Linear, "float", ""});
     // oiiotool's own sRGB -> linear conversion of the JPEG must agree with ours.
     ASSERT_EQ(sh("oiiotool '" + apple + "' --colorconvert sRGB linear -d float -o '" +
                  path("ref.tif") + "'"),

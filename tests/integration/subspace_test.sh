@@ -15,9 +15,12 @@ kept=$(json_get "$T/b.json" "['kept']")
 m=$(json_get "$T/b.json" "['basis_vectors']")
 (( kept >= 2 && kept <= count )) || fail "kept $kept of $count"
 (( m == kept - 1 )) || fail "$kept images should give $((kept - 1)) basis vectors, got $m"
-# With every direction of a small class kept, the subspace explains all of its variance.
-/usr/bin/python3 -c "import sys; sys.exit(0 if abs($(json_get "$T/b.json" "['variance_explained']['m30']['total']") - 1) < 1e-6 else 1)" \
+# With every direction of a small class kept, the subspace explains all of its variance, reported
+# at the rank it has (m=$m), not at ranks beyond it.
+/usr/bin/python3 -c "import sys; sys.exit(0 if abs($(json_get "$T/b.json" "['variance_explained']['m$m']['total']") - 1) < 1e-6 else 1)" \
   || fail "variance: $(cat "$T/b.json")"
+(( m >= 30 )) || [[ $(json_get "$T/b.json" ".get('variance_explained').get('m30') is None") == True ]] \
+  || fail "variance reported at m=30 for $m vectors: $(cat "$T/b.json")"
 iinfo "$T/sheet.png" | grep -q "4 channel" || fail "sheet: $(iinfo "$T/sheet.png")"
 pass "build: $kept of $count fish aligned into $m basis vectors, sheet written"
 

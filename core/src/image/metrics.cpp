@@ -20,29 +20,46 @@ int colourChannels(ConstImageView a, ConstImageView b, const char* what) {
     return ca;
 }
 
+bool selected(std::span<const uint8_t> mask, int width, int x, int y) {
+    return mask.empty() || mask[size_t(y) * size_t(width) + size_t(x)] != 0;
+}
+
+void requireMask(std::span<const uint8_t> mask, ConstImageView a, const char* what) {
+    if (!mask.empty() && mask.size() != size_t(a.pixelCount()))
+        throw InputError(std::string(what) + ": the mask has " + std::to_string(mask.size()) +
+                         " values for " + std::to_string(a.pixelCount()) + " pixels");
+}
+
 }  // namespace
 
-double meanSquaredError(ConstImageView a, ConstImageView b) {
+double meanSquaredError(ConstImageView a, ConstImageView b, std::span<const uint8_t> mask) {
     const int ch = colourChannels(a, b, "mean squared error");
+    requireMask(mask, a, "mean squared error");
     double sum = 0;
+    size_t n = 0;
     for (int y = 0; y < a.height; ++y)
-        for (int x = 0; x < a.width; ++x)
+        for (int x = 0; x < a.width; ++x) {
+            if (!selected(mask, a.width, x, y)) continue;
+            ++n;
             for (int c = 0; c < ch; ++c) {
                 const double d = double(a.at(x, y, c)) - double(b.at(x, y, c));
                 sum += d * d;
             }
-    return sum / (double(a.pixelCount()) * ch);
+        }
+    return n == 0 ? 0.0 : sum / (double(n) * ch);
 }
 
-double psnr(ConstImageView a, ConstImageView b, double peak) {
+double psnr(ConstImageView a, ConstImageView b, double peak, std::span<const uint8_t> mask) {
     if (!(peak > 0)) throw InputError("PSNR: peak must be > 0");
-    const double mse = meanSquaredError(a, b);
+    const double mse = meanSquaredError(a, b, mask);
     if (mse == 0) return std::numeric_limits<double>::infinity();
     return 10.0 * std::log10(peak * peak / mse);
 }
 
-double ssim(ConstImageView a, ConstImageView b, double peak, int nthreads) {
+double ssim(ConstImageView a, ConstImageView b, double peak, int nthreads,
+            std::span<const uint8_t> mask) {
     const int ch = colourChannels(a, b, "SSIM");
+    requireMask(mask, a, "SSIM");
     if (!(peak > 0)) throw InputError("SSIM: peak must be > 0");
     const double c1 = (0.01 * peak) * (0.01 * peak), c2 = (0.03 * peak) * (0.03 * peak);
     const int w = a.width, h = a.height;
@@ -62,8 +79,11 @@ double ssim(ConstImageView a, ConstImageView b, double peak, int nthreads) {
     constexpr double kSigma = 1.5;
     gaussianBlur(moments, moments, kSigma, nthreads);
     double sum = 0;
+    size_t n = 0;
     for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
+        for (int x = 0; x < w; ++x) {
+            if (!selected(mask, w, x, y)) continue;
+            ++n;
             for (int c = 0; c < ch; ++c) {
                 const float* m = moments.pixel(x, y) + 5 * c;
                 const double mx = m[0], my = m[1];
@@ -74,7 +94,8 @@ double ssim(ConstImageView a, ConstImageView b, double peak, int nthreads) {
                 sum += ((2 * mx * my + c1) * (2 * cov + c2)) /
                        ((mx * mx + my * my + c1) * (vx + vy + c2));
             }
-    return sum / (double(w) * h * ch);
+        }
+    return n == 0 ? 1.0 : sum / (double(n) * ch);
 }
 
 }  // namespace appear

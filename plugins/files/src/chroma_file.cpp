@@ -23,6 +23,17 @@ using detail::Reader;
 constexpr char kMagic[8] = {'\x89', 'A', 'P', 'C', '\r', '\n', '\x1a', '\n'};
 constexpr uint16_t kFlagAlpha = 1;
 constexpr uint16_t kFlagCodebooks = 2;  // version 2: trained codebooks in the payload
+// Version 3: bits 2-3 hold the source's storage (kSourceTypes' index).
+constexpr int kSourceTypeShift = 2;
+constexpr uint16_t kSourceTypeMask = 3 << kSourceTypeShift;
+constexpr const char* kSourceTypes[4] = {"uint8", "uint16", "half", "float"};
+
+uint16_t sourceTypeCode(const std::string& t) {
+    if (t == "uint16" || t == "int16" || t == "uint32" || t == "int32") return 1;
+    if (t == "half") return 2;
+    if (t == "float" || t == "double") return 3;
+    return 0;
+}
 constexpr size_t kMaxCodebookLevels = size_t(1) << 22;  // 32 MB of levels
 constexpr uint32_t kMaxSide = 65536;
 constexpr uint64_t kMaxPixels = uint64_t(1) << 28;  // 268 MPixel
@@ -128,7 +139,8 @@ std::string encodeChromaFile(const ChromaFile& f) {
 
     const std::string cmf = encodeCmf(f.manifold);
     const uint16_t flags =
-        uint16_t((f.alpha.empty() ? 0 : kFlagAlpha) | (trained ? kFlagCodebooks : 0));
+        uint16_t((f.alpha.empty() ? 0 : kFlagAlpha) | (trained ? kFlagCodebooks : 0) |
+                 (sourceTypeCode(f.sourceType) << kSourceTypeShift));
     std::string out =
         detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kApcVersion), flags);
     putU32(out, uint32_t(c.width)), putU32(out, uint32_t(c.height));
@@ -147,10 +159,13 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     Reader r(bytes, what);
     const auto [version, flags] =
         r.openingOf(std::string_view(kMagic, sizeof kMagic), "an .apc file", 1, kApcVersion);
-    if (flags & ~(version >= 2 ? kFlagAlpha | kFlagCodebooks : kFlagAlpha))
-        r.fail("unknown flags set");
+    const uint16_t known = version >= 3   ? kFlagAlpha | kFlagCodebooks | kSourceTypeMask
+                           : version == 2 ? kFlagAlpha | kFlagCodebooks
+                                          : kFlagAlpha;
+    if (flags & ~known) r.fail("unknown flags set");
     const bool trained = flags & kFlagCodebooks;
     ChromaFile f;
+    if (version >= 3) f.sourceType = kSourceTypes[(flags & kSourceTypeMask) >> kSourceTypeShift];
     ChromaCodes& c = f.codes;
     const uint32_t w = r.u32("width"), h = r.u32("height");
     if (w == 0 || h == 0 || w > kMaxSide || h > kMaxSide || uint64_t(w) * h > kMaxPixels)

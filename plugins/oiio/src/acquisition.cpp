@@ -100,7 +100,7 @@ Acquisition acquireFiles(const std::vector<std::string>& files, const std::vecto
         save = [&](size_t i, const std::vector<uint8_t>& mask, int w, int h) {
             const std::string name = fs::path(files[i]).stem().string() + ".mask.png";
             writeImage((fs::path(masksDir) / name).string(), maskImage(mask, w, h),
-                       {ColorEncoding::Linear, "uint8"});
+                       {ColorEncoding::Linear, "uint8", ""});
         };
     return acquireCollection(files.size(), indices, read, params, nthreads, progress, save);
 }

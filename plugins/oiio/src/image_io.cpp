@@ -128,6 +128,13 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
     return out;
 }
 
+WriteOptions writeLike(const LoadedImage& input, const std::string& dataType) {
+    WriteOptions o;
+    o.dataType = dataType;
+    o.keepType = input.storedType;
+    return o;
+}
+
 bool canWriteFormat(const std::string& path) {
     auto out = ImageOutput::create(path);
     OIIO::geterror();  // clear the message of a failed lookup
@@ -136,19 +143,69 @@ bool canWriteFormat(const std::string& path) {
 
 namespace {
 
-TypeDesc chooseDataType(const std::string& formatName, const std::string& requested,
-                        const std::string& path) {
+TypeDesc requestedType(const std::string& requested, const std::string& path) {
     if (requested == "uint8") return TypeDesc::UINT8;
     if (requested == "uint16") return TypeDesc::UINT16;
     if (requested == "half") return TypeDesc::HALF;
     if (requested == "float") return TypeDesc::FLOAT;
-    if (!requested.empty())
-        throw InputError(path + ": unknown data type '" + requested +
-                         "' (expected uint8, uint16, half or float)");
+    throw InputError(path + ": unknown data type '" + requested +
+                     "' (expected uint8, uint16, half or float)");
+}
+
+// The storage types each writer keeps as they are (others it converts).
+bool formatStores(const std::string& formatName, TypeDesc t) {
+    const auto b = TypeDesc::BASETYPE(t.basetype);
+    if (formatName == "openexr") return b == TypeDesc::HALF || b == TypeDesc::FLOAT;
+    if (formatName == "hdr" || formatName == "pfm") return b == TypeDesc::FLOAT;
+    if (formatName == "tiff")
+        return b == TypeDesc::UINT8 || b == TypeDesc::UINT16 || b == TypeDesc::HALF ||
+               b == TypeDesc::FLOAT;
+    if (formatName == "png" || formatName == "pnm")
+        return b == TypeDesc::UINT8 || b == TypeDesc::UINT16;
+    return b == TypeDesc::UINT8;
+}
+
+TypeDesc formatDefaultType(const std::string& formatName) {
     if (formatName == "openexr") return TypeDesc::HALF;
     if (formatName == "hdr" || formatName == "pfm") return TypeDesc::FLOAT;
     if (formatName == "tiff") return TypeDesc::UINT16;
     return TypeDesc::UINT8;
+}
+
+// The input's storage as one of the four written types (int16, uint32 -> uint16; double ->
+// float); UNKNOWN for none.
+TypeDesc keptType(const std::string& stored) {
+    if (stored.empty()) return TypeDesc::UNKNOWN;
+    const TypeDesc t(stored);
+    switch (t.basetype) {
+        case TypeDesc::UINT8:
+        case TypeDesc::INT8:
+            return TypeDesc::UINT8;
+        case TypeDesc::UINT16:
+        case TypeDesc::INT16:
+        case TypeDesc::UINT32:
+        case TypeDesc::INT32:
+            return TypeDesc::UINT16;
+        case TypeDesc::HALF:
+            return TypeDesc::HALF;
+        case TypeDesc::FLOAT:
+        case TypeDesc::DOUBLE:
+            return TypeDesc::FLOAT;
+        default:
+            return TypeDesc::UNKNOWN;
+    }
+}
+
+TypeDesc chooseDataType(const std::string& formatName, const WriteOptions& options,
+                        const std::string& path) {
+    if (!options.dataType.empty()) return requestedType(options.dataType, path);
+    const TypeDesc keep = keptType(options.keepType);
+    if (keep == TypeDesc::UNKNOWN) return formatDefaultType(formatName);
+    if (formatStores(formatName, keep)) return keep;
+    // Deeper than 8 bits into a format of 8 or 16: 16, not the format's usual 8.
+    if (keep != TypeDesc::UINT8 && formatStores(formatName, TypeDesc::UINT16))
+        return TypeDesc::UINT16;
+    return formatDefaultType(formatName);
 }
 
 }  // namespace
@@ -166,7 +223,7 @@ void writeImage(const std::string& path, ConstImageView image, const WriteOption
     if (!out)
         throw InputError(path + ": no image writer for this file extension: " + oiioError(""));
     const std::string formatName = out->format_name();
-    const TypeDesc type = chooseDataType(formatName, options.dataType, path);
+    const TypeDesc type = chooseDataType(formatName, options, path);
     // Radiance HDR stores RGB only: grey is written as three equal channels there.
     const int colour = image.channels >= 3 || formatName == "hdr" ? 3 : 1;
     const bool keepAlpha = (image.channels == 4 || image.channels == 2) && out->supports("alpha");

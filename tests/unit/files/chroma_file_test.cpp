@@ -75,6 +75,25 @@ bool refusedFor(const std::string& bytes, const std::string& reason) {
     return false;
 }
 
+// The source's storage rides along, so decompress writes a 16-bit PNG back as 16-bit; a version 2
+// file (before the field) reads as unknown, and the field's bits are refused there.
+TEST(ChromaFile, TheSourcesStorageRoundTrips) {
+    files::ChromaFile f;
+    f.manifold = curve();
+    f.codes = encodeChroma(photo(9, 7), ChromaCoordinates(f.manifold), ChromaBits{}, {}, 1);
+    const std::pair<const char*, const char*> cases[] = {
+        {"uint8", "uint8"}, {"uint16", "uint16"}, {"int16", "uint16"}, {"half", "half"},
+        {"float", "float"}, {"double", "float"},  {"", "uint8"}};
+    for (const auto& [given, kept] : cases) {
+        f.sourceType = given;
+        EXPECT_EQ(files::decodeChromaFile(files::encodeChromaFile(f)).sourceType, kept) << given;
+    }
+    f.sourceType = "uint8";
+    EXPECT_EQ(files::decodeChromaFile(withVersion(files::encodeChromaFile(f), 2)).sourceType, "");
+    f.sourceType = "half";
+    EXPECT_TRUE(refusedFor(withVersion(files::encodeChromaFile(f), 2), "unknown flags"));
+}
+
 TEST(ChromaFile, TrainedCodebooksRoundTripAndDecodeTheSameImage) {
     files::ChromaFile f;
     f.manifold = curve();
@@ -131,8 +150,8 @@ TEST(ChromaFile, DamageIsRefusedWithTheReason) {
     EXPECT_TRUE(refused(good.substr(0, good.size() - 9), "truncated"));
     EXPECT_TRUE(refused("PNG" + good, "bad signature"));
     std::string future = good;
-    future[8] = 3;
-    EXPECT_TRUE(refused(future, "format version 3"));
+    future[8] = 4;
+    EXPECT_TRUE(refused(future, "format version 4"));
     std::string flipped = good;
     flipped[good.size() - 20] ^= 0x55;
     EXPECT_TRUE(refused(flipped, "checksum mismatch"));

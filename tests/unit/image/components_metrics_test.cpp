@@ -1,4 +1,5 @@
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -85,6 +86,28 @@ TEST(Metrics, SsimIsOneForIdenticalAndDropsWithNoise) {
     EXPECT_LT(small, 1.0);
     EXPECT_GT(small, large);
     EXPECT_GT(large, 0.0);
+}
+
+// A mask restricts each metric to its pixels: noise only outside the mask is not seen.
+TEST(Metrics, AMaskRestrictsEveryMetricToItsPixels) {
+    const Image a = noisy(64, 64, 0.0, 1);
+    Image b = a;
+    std::vector<uint8_t> mask(64 * 64, 0);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            if (x < 32)
+                mask[size_t(y) * 64 + size_t(x)] = 1;
+            else
+                b.at(x, y, 0) += 0.3f;
+        }
+    EXPECT_EQ(meanSquaredError(a, b, mask), 0.0);
+    EXPECT_GT(meanSquaredError(a, b), 0.0);
+    EXPECT_TRUE(std::isinf(psnr(a, b, 1.0, mask)));
+    // SSIM's windows reach across the mask's edge, so the masked mean is below 1 but far above
+    // the unmasked one.
+    EXPECT_GT(ssim(a, b, 1.0, 1, mask), ssim(a, b, 1.0, 1));
+    EXPECT_EQ(meanSquaredError(a, b, std::vector<uint8_t>(64 * 64, 0)), 0.0);  // none selected
+    EXPECT_THROW(psnr(a, b, 1.0, std::vector<uint8_t>(5, 1)), InputError);
 }
 
 TEST(Metrics, RejectMismatchedImages) {

@@ -10,17 +10,21 @@
 
 namespace appear::files {
 
-// The .apc compressed-chroma format, version 2 (specified in docs/apc.md): the codes of
+// The .apc compressed-chroma format, version 3 (specified in docs/apc.md): the codes of
 // encodeChroma or encodeChromaTrained, the manifold that decodes them (embedded, as .cmf bytes,
-// so a file decodes on its own), the trained codebooks if any, and an optional 8-bit alpha. The
-// codes are bit-packed at their nominal widths and the payload deflated; a CRC-32 covers the
-// file. Version 1 files (no codebooks) are still read.
-constexpr int kApcVersion = 2;
+// so a file decodes on its own), the trained codebooks if any, an optional 8-bit alpha and the
+// source image's storage. The codes are bit-packed at their nominal widths and the payload
+// deflated; a CRC-32 covers the file. Versions 1 (no codebooks) and 2 (no storage) are still read.
+constexpr int kApcVersion = 3;
 
 struct ChromaFile {
     ChromaCodes codes;
     Manifold manifold;
     std::vector<uint8_t> alpha;  // empty, or one byte per pixel (0..255)
+    // The source's per-channel storage, so decoding writes the image as it came: "uint8",
+    // "uint16", "half" or "float" (written from any OIIO type name: int16 and uint32 as uint16,
+    // double as float, others as uint8); "" when unknown (a version 1 or 2 file).
+    std::string sourceType;
 };
 
 std::string encodeChromaFile(const ChromaFile& file);

@@ -45,9 +45,18 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options = {});
 
 struct WriteOptions {
     ColorEncoding encoding = ColorEncoding::Auto;  // Auto: sRGB for integer storage
-    // "" picks by format: half for EXR, float for HDR/PFM, uint16 for TIFF, uint8 otherwise.
+    // uint8, uint16, half or float (a --type option); "" keeps `keepType` where the format
+    // stores it, else picks by format: half for EXR, float for HDR/PFM, uint16 for TIFF, uint8
+    // otherwise.
     std::string dataType;
+    // The input's storage (LoadedImage::storedType), kept as oiiotool keeps it: the same type
+    // where the format stores it, uint16 for a deeper type into PNG (which stores 8 or 16 bits),
+    // else the format's pick ("": the format's pick).
+    std::string keepType;
 };
+
+// The options that write an image as `input` was stored, unless `dataType` (a --type) says.
+WriteOptions writeLike(const LoadedImage& input, const std::string& dataType = "");
 
 // Writes a linear image of 1 (grey), 2 (grey + alpha), 3 (RGB) or 4 (RGBA, straight alpha) channels
 // to any format OpenImageIO writes, chosen by the extension. Atomic: the pixels go to a temporary
