@@ -17,6 +17,7 @@
 #include "counted.h"
 #include "input_list.h"
 #include "usage_error.h"
+#include "validators.h"
 
 namespace appear::cli {
 
@@ -44,10 +45,9 @@ void addBatchOptions(CLI::App* cmd, BatchOptions& o, bool inputsRequired) {
     cmd->add_option("--shard", o.shard,
                     "Process only shard i/N of the inputs (array jobs: 0/4 .. 3/4)");
     cmd->add_option("--jobs", o.jobs, "Images processed at once")
-        ->check(CLI::PositiveNumber)
+        ->check(positive())
         ->capture_default_str();
-    cmd->add_option("--threads", o.threads, "Threads (0 = all cores)")
-        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--threads", o.threads, "Threads (0 = all cores)")->check(nonNegative());
     cmd->add_flag("--json", o.json, "Print a JSON report on stdout");
 }
 

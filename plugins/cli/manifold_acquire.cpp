@@ -2,10 +2,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <fmt/format.h>
+
 #include <appear/files/output_folder.h>
 #include <appear/oiio/acquisition.h>
 
+#include "counted.h"
 #include "progress_bar.h"
+#include "validators.h"
 
 namespace appear::cli {
 
@@ -14,10 +18,10 @@ void addAcquireOptions(CLI::App* cmd, AcquireOptions& o) {
         ->check(CLI::IsMember({"lab", "srgb", "linear"}))
         ->capture_default_str();
     cmd->add_option("--bins", o.bins, "Lattice bins per axis (8..64)")
-        ->check(CLI::Range(8, 64))
+        ->check(inRange(8, 64))
         ->capture_default_str();
     cmd->add_option("--samples", o.samples, "Colour samples k over the whole collection")
-        ->check(CLI::Range(int64_t(1), int64_t(1) << 40))
+        ->check(inRange(1, 1099511627776.0))  // 2^40
         ->capture_default_str();
     cmd->add_option("--seed", o.seed, "Seed of the sampling")->capture_default_str();
     cmd->add_option(
@@ -31,11 +35,11 @@ void addAcquireOptions(CLI::App* cmd, AcquireOptions& o) {
     cmd->add_option("--masks-out", o.maskDir, "Write each image's mask here as NAME.mask.png");
     cmd->add_option("--bg-threshold", o.background.threshold,
                     "Background removal: CIEDE2000 linking neighbours")
-        ->check(CLI::PositiveNumber)
+        ->check(positive())
         ->capture_default_str();
     cmd->add_option("--bg-size", o.background.workingSize,
                     "Background removal: working size (long side, px)")
-        ->check(CLI::Range(16, 8192))
+        ->check(inRange(16, 8192))
         ->capture_default_str();
     cmd->add_option("--label", o.label,
                     "Spectra (.mat inputs): keep those whose label matches this regular expression "
@@ -57,8 +61,7 @@ void addAcquireOptions(CLI::App* cmd, AcquireOptions& o) {
         ->check(CLI::IsMember({"auto", "none"}))
         ->capture_default_str();
     cmd->add_option("--shard", o.shard, "Take only shard i of N of the inputs (i/N, 0-based)");
-    cmd->add_option("--threads", o.threads, "Threads (0 = all cores)")
-        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--threads", o.threads, "Threads (0 = all cores)")->check(nonNegative());
 }
 
 namespace {
@@ -115,6 +118,34 @@ AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
         result.perImage.push_back(reportRow(all[mine[j]], a.inputs[j]));
     }
     return result;
+}
+
+std::string whyNoSamples(const AcquireResult& r) {
+    if (r.file.histogram.totalWeight() > 0) return "";
+    std::string named;
+    size_t empty = 0;
+    bool background = false, transparent = false;
+    for (const nlohmann::json& row : r.perImage) {
+        const bool image = !row.contains("kind");
+        if ((image ? row["kept"] : row["colours"]).get<int64_t>() > 0) continue;
+        const std::string mask = image ? row["mask"].get<std::string>() : "";
+        if (++empty <= 3)
+            named +=
+                fmt::format("{}{}", named.empty() ? "" : ", ", row["path"].get<std::string>()) +
+                (image ? fmt::format(" (mask {} kept 0 of {})", mask,
+                                     counted(row["pixels"].get<size_t>(), "pixel"))
+                       : " (no colours)");
+        background = background || mask == "background";
+        transparent = transparent || mask == "alpha";
+    }
+    if (empty > 3) named += fmt::format(" and {} more", empty - 3);
+    std::string hint;
+    if (transparent) hint += "; an image whose alpha is 0 everywhere is empty";
+    if (background)
+        hint +=
+            "; the background mask removed every pixel: for a small or background-free "
+            "image, try --mask none";
+    return "no colours to learn from: " + (named.empty() ? "every input is empty" : named) + hint;
 }
 
 }  // namespace appear::cli

@@ -43,6 +43,9 @@ struct AcquireResult {
 
 void addAcquireOptions(CLI::App* cmd, AcquireOptions& o);
 AcquireResult acquire(const AcquireOptions& o, bool showProgress);
+// Why an acquisition holds no samples, naming the inputs that gave none and what to try (a tiny
+// or flat image whose every pixel the background mask removed: --mask none); "" if it has some.
+std::string whyNoSamples(const AcquireResult& r);
 // The output file's folder and --masks-out, made and proven writable before the images are read.
 void prepareAcquireOutputs(const std::string& out, const AcquireOptions& o);
 

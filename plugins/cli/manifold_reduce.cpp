@@ -6,6 +6,7 @@
 
 #include "manifold_verbs.h"
 #include "progress_bar.h"
+#include "validators.h"
 
 namespace appear::cli {
 
@@ -19,14 +20,14 @@ void addReduceOptions(CLI::App* cmd, ReduceOptions& o) {
         ->check(CLI::IsMember({"som", "mds", "pca"}))
         ->capture_default_str();
     cmd->add_option("--keep", o.keep, "Fraction alpha of the densest bins kept")
-        ->check(CLI::Range(0.001, 1.0))
+        ->check(inRange(0.001, 1.0))
         ->capture_default_str();
     cmd->add_option("--smoothness", o.smoothness, "MDS s_m (default 7.5 for 1D, 3.5 for 2D)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     cmd->add_option("--min-radius", o.minRadius, "SOM r0 in nodes (default 15 for 1D, 10 for 2D)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     cmd->add_option("--steps", o.steps, "SOM training steps t (default 4000 for 1D, 2000 for 2D)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive());
     cmd->add_option("--som-init", o.somInit, "SOM start")
         ->check(CLI::IsMember({"mds", "pca", "random"}))
         ->capture_default_str();

@@ -1,4 +1,6 @@
 #include "subspace_placement.h"
+#include "usage_error.h"
+#include "validators.h"
 
 #include <cmath>
 #include <cstdio>
@@ -20,7 +22,7 @@ void addPlacementOptions(CLI::App* cmd, PlacementOptions& o) {
     cmd->add_option("--margin", o.margin,
                     "Room around a masked instance for shape edits, of its size")
         ->capture_default_str()
-        ->check(CLI::Range(0.0, 2.0));
+        ->check(inRange(0.0, 2.0));
     cmd->add_option("--correspond", o.correspond,
                     "QX,QY:RX,RY: align by hand instead of automatically: the image's point (QX, "
                     "QY), in its pixels, "
@@ -55,7 +57,7 @@ oiio::InstancePlacement placementFor(const PlacementOptions& o, const OIIO::Imag
     if (!o.clone.empty()) {
         char tail = 0;
         if (std::sscanf(o.clone.c_str(), "%d,%d%c", &p.dx, &p.dy, &tail) != 2)
-            throw InputError("--clone '" + o.clone + "': expected DX,DY in pixels, e.g. 180,0");
+            throw UsageError("--clone '" + o.clone + "': expected DX,DY in pixels, e.g. 180,0");
         p.mode = PasteMode::Clone;
     }
     for (const std::string& c : o.correspond)

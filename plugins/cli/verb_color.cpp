@@ -171,6 +171,10 @@ void addColorVerb(CLI::App& app, ExitCode& exit) {
     auto* cmd =
         app.add_subcommand("color", "Convert colour values between spaces; colour differences");
     cmd->require_subcommand(1);
+    cmd->footer(
+        "Examples:\n  appear color convert --from srgb255 --to lab 255 0 0\n"
+        "  appear color delta-e --lab 50 2.6772 -79.7751 50 0 -82.7485\n"
+        "Run `appear color VERB --help` for a verb's options.");
     auto o = std::make_shared<ColorOptions>();  // the two subcommands share the parsed values
     addConvert(cmd, o, exit);
     addDeltaE(cmd, o, exit);

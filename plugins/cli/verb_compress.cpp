@@ -20,6 +20,7 @@
 #include "batch.h"
 #include "counted.h"
 #include "input_list.h"
+#include "usage_error.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -37,7 +38,7 @@ struct CompressOptions {
 
 ChromaBits bitsOf(const CompressOptions& o) {
     if (o.residualBits.size() > 2)
-        throw InputError("--residual-bits takes one or two widths (across[,along] or a[,b])");
+        throw UsageError("--residual-bits takes one or two widths (across[,along] or a[,b])");
     ChromaBits b;
     b.lightness = o.lightnessBits, b.t[0] = o.tBits, b.t[1] = o.t2Bits;
     b.residual[0] = o.residualBits.empty() ? 0 : o.residualBits[0];
@@ -129,7 +130,7 @@ int runDecompress(const DecompressOptions& o) {
     std::string ext = o.ext;
     if (ext.empty() || ext[0] != '.') ext = "." + ext;
     if (!oiio::canWriteFormat("x" + ext))
-        throw InputError("--ext " + o.ext + ": OpenImageIO has no writer for that format");
+        throw UsageError("--ext " + o.ext + ": OpenImageIO has no writer for that format");
     const int threads = o.batch.threadsPerJob();
     return runBatch("decompress", o.batch, ext, [&](const std::string& in, const std::string& out) {
         const files::ChromaFile f = files::readChromaFile(in);
@@ -157,8 +158,7 @@ void addCompressVerbs(CLI::App& app, ExitCode& exit) {
     addBatchOptions(c, o->batch);
     c->add_option("--class", o->manifold,
                   "The class manifold (.cmf) whose coordinates code the chroma")
-        ->required()
-        ->check(CLI::ExistingFile);
+        ->required();
     c->add_option("--t-bits", o->tBits, "Bits of the position along the manifold (t1), 1..16")
         ->capture_default_str();
     c->add_option("--t2-bits", o->t2Bits, "Bits of t2 (a 2D manifold only), 0..16")

@@ -17,6 +17,7 @@
 #include <appear/util/error.h>
 
 #include "usage_error.h"
+#include "validators.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -136,7 +137,7 @@ void addDiffVerb(CLI::App& app, ExitCode& exit) {
                     "a false-colour picture otherwise (.png...)");
     cmd->add_option("--scale", o->scale,
                     "Delta E shown as the brightest colour in a false-colour map")
-        ->check(CLI::PositiveNumber)
+        ->check(positive())
         ->capture_default_str();
     cmd->add_option(
            "--encoding", o->encoding,
@@ -153,8 +154,7 @@ void addDiffVerb(CLI::App& app, ExitCode& exit) {
                     "Linear R,G,B the images are composited over (default 0,0,0)")
         ->delimiter(',')
         ->expected(3);
-    cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")
-        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->check(nonNegative());
     cmd->add_flag("--json", o->json, "Print a JSON report");
     cmd->footer(
         "Examples:\n  appear diff before.png after.png\n"

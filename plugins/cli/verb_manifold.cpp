@@ -63,6 +63,9 @@ int runHistogram(const HistogramOptions& o) {
     files::requireNotAnInput(o.out, expandInputs(o.acquire.inputs), false);
     prepareAcquireOutputs(o.out, o.acquire);
     const AcquireResult r = acquire(o.acquire, !o.json);
+    // A shard may hold nothing (merged with others it still counts), so this is a warning here.
+    if (const std::string why = whyNoSamples(r); !why.empty())
+        fmt::print(stderr, "manifold histogram: warning: {}\n", why);
     files::writeHistogram(o.out, r.file);
     if (o.json) {
         fmt::print("{}\n",
@@ -73,7 +76,7 @@ int runHistogram(const HistogramOptions& o) {
                                    {"per_image", r.perImage}})
                        .dump(2));
     } else {
-        fmt::print("{}: {} inputs, {:.0f} samples\n", o.out, r.file.images,
+        fmt::print("{}: {}, {:.0f} samples\n", o.out, counted(size_t(r.file.images), "input"),
                    r.file.histogram.totalWeight());
     }
     return 0;
@@ -115,6 +118,7 @@ int runBuild(const BuildOptions& o) {
     prepareAcquireOutputs(o.out, o.acquire);
     const auto t0 = std::chrono::steady_clock::now();
     files::HistogramFile hist;
+    nlohmann::json perImage = nlohmann::json::array();  // none for merged histograms
     const bool fromHistograms =
         std::all_of(o.acquire.inputs.begin(), o.acquire.inputs.end(), isHistogramFile);
     if (fromHistograms) {
@@ -122,7 +126,10 @@ int runBuild(const BuildOptions& o) {
         hist = mergeHistograms(o.acquire.inputs);
     } else {
         files::requireNotAnInput(o.out, expandInputs(o.acquire.inputs), false);
-        hist = acquire(o.acquire, !o.json).file;
+        AcquireResult r = acquire(o.acquire, !o.json);
+        if (const std::string why = whyNoSamples(r); !why.empty()) throw InputError(why);
+        hist = std::move(r.file);
+        perImage = std::move(r.perImage);
     }
     size_t kept = 0;
     const Manifold m =
@@ -139,7 +146,8 @@ int runBuild(const BuildOptions& o) {
                                            {"inputs", hist.images},
                                            {"kept_colours", kept},
                                            {"bytes", bytes},
-                                           {"seconds", seconds}})
+                                           {"seconds", seconds},
+                                           {"per_image", perImage}})
                                .dump(2));
     } else {
         fmt::print("{}: {} {}D manifold of '{}' from {} ({} kept), {} bytes, {:.2f} s\n", o.out,

@@ -18,6 +18,7 @@
 #include "manifold_acquire.h"
 #include "manifold_verbs.h"
 #include "option_spelling.h"
+#include "usage_error.h"
 
 namespace appear::cli {
 
@@ -38,7 +39,7 @@ std::pair<double, std::vector<std::string>> parseMember(const std::string& spec)
     const double t =
         colon == std::string::npos ? NAN : std::strtod(spec.substr(0, colon).c_str(), &end);
     if (colon == std::string::npos || !std::isfinite(t) || *end != '\0')
-        throw InputError("--member '" + spec +
+        throw UsageError("--member '" + spec +
                          "': expected T:INPUT[,INPUT...], e.g. 0.25:sunrise.exr");
     std::vector<std::string> inputs;
     const std::string rest = spec.substr(colon + 1);
@@ -124,6 +125,11 @@ int runAt(const AtOptions& o) {
     files::requireNotAnInput(o.out, {o.family}, false);
     files::prepareOutputFile(o.out, "-o");
     const ManifoldFamily family = files::readFamily(o.family);
+    // Beyond its members a family has nothing to interpolate: refused, not clamped silently.
+    const double lo = family.params().front(), hi = family.params().back();
+    if (!(o.t >= lo && o.t <= hi))
+        throw UsageError(fmt::format("--at {}: outside the family's members, t from {} to {} ({})",
+                                     o.t, lo, hi, o.family));
     files::writeCmf(o.out, family.at(o.t));
     fmt::print("{}: the family at t = {}\n", o.out, o.t);
     return 0;
@@ -160,7 +166,9 @@ void addManifoldFamilyVerbs(CLI::App& verb, ExitCode& exit) {
         auto* cmd = verb.add_subcommand("family-at",
                                         "Interpolate a family's manifold at a parameter value");
         cmd->add_option("family", o->family, "Family index (.json)")->required();
-        cmd->add_option("--at", o->t, "Parameter value")->required();
+        cmd->add_option("--at", o->t,
+                        "Parameter value, within the members' range (the first to the last t)")
+            ->required();
         cmd->add_option("-o,--out", o->out, "Manifold to write (.cmf)")->required();
         refuseOption(cmd, "--output", "use -o/--out (one spelling in every verb)");
         cmd->footer("Example:\n  appear manifold family-at sky.json --at 0.6 -o sky-afternoon.cmf");

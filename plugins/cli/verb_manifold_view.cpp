@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -23,10 +25,28 @@
 
 #include "manifold_verbs.h"
 #include "option_spelling.h"
+#include "usage_error.h"
+#include "validators.h"
 
 namespace appear::cli {
 
 namespace {
+
+// A manifold parameter (stored as text in the .cmf) as JSON: a number where the whole text is
+// one, so scripts read `nodes` as 64, not "64".
+nlohmann::json parameterValue(const std::string& text) {
+    if (text.empty()) return text;
+    size_t used = 0;
+    try {
+        const double v = std::stod(text, &used);
+        if (used == text.size() && std::isfinite(v)) {
+            if (v == std::floor(v) && std::fabs(v) < 9.0e15) return int64_t(v);
+            return v;
+        }
+    } catch (const std::exception&) {
+    }
+    return text;
+}
 
 // 8-bit sRGB for palettes: out-of-gamut manifold colours are clamped to [0, 255] (a palette
 // file holds displayable colours only).
@@ -50,7 +70,7 @@ nlohmann::json inspectOne(const InspectOptions& o);
 // Several manifolds: one row each, side by side (e.g. PCA, MDS and SOM of one class).
 int runInspectMany(const InspectOptions& o) {
     if (!o.strip.empty() || !o.cube.empty())
-        throw InputError("--strip and --cube take one manifold at a time");
+        throw UsageError("--strip and --cube take one manifold at a time");
     nlohmann::json rows = nlohmann::json::array();
     for (const std::string& path : o.paths) {
         InspectOptions one = o;
@@ -98,7 +118,7 @@ int runInspect(const InspectOptions& o) {
                j["bytes"].get<size_t>());
     if (j.contains("parameters"))
         for (const auto& [k, v] : j["parameters"].items())
-            fmt::print("  {} = {}\n", k, v.get<std::string>());
+            fmt::print("  {} = {}\n", k, v.is_string() ? v.get<std::string>() : v.dump());
     for (const auto& p : j["provenance"]) fmt::print("  from: {}\n", p.get<std::string>());
     if (j.contains("quality")) {
         const auto& q = j["quality"];
@@ -139,7 +159,7 @@ nlohmann::json inspectOne(const InspectOptions& o) {
                         {"dim", m.dim()},
                         {"grid", {m.width(), m.height()}},
                         {"provenance", m.info().provenance}};
-    for (const auto& [k, v] : m.info().parameters) j["parameters"][k] = v;
+    for (const auto& [k, v] : m.info().parameters) j["parameters"][k] = parameterValue(v);
     if (!o.histogram.empty()) {
         const files::HistogramFile h = files::readHistogram(o.histogram);
         if (h.histogram.space() != m.space())
@@ -252,18 +272,17 @@ void addManifoldViewVerbs(CLI::App& verb, ExitCode& exit) {
             ->required();
         cmd->add_option("--lut", o->lut,
                         "Also report the error of an N^3 table of the projection (e.g. 33)")
-            ->check(CLI::Range(2, 129));
+            ->check(inRange(2, 129));
         cmd->add_option("--histogram", o->histogram,
                         "Histogram (.cmh) whose kept colours the quality is measured on");
         cmd->add_option("--keep", o->keep, "Fraction of the densest bins kept for the quality")
-            ->check(CLI::Range(0.001, 1.0))
+            ->check(inRange(0.001, 1.0))
             ->capture_default_str();
         cmd->add_option("--strip", o->strip, "Write the manifold as a picture (strip or patch)");
         cmd->add_option(
             "--cube", o->cube,
             "Write the manifold (and the histogram's kept colours) in the RGB cube as a picture");
-        cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")
-            ->check(CLI::NonNegativeNumber);
+        cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->check(nonNegative());
         cmd->add_flag("--json", o->json, "Report as JSON on stdout");
         cmd->footer(
             "Examples:\n  appear manifold inspect banana.cmf --lut 33\n"
@@ -279,7 +298,7 @@ void addManifoldViewVerbs(CLI::App& verb, ExitCode& exit) {
             "palette", "Colours equally spaced in perceptual arc length (2D: an n x n grid)");
         cmd->add_option("manifold", o->path, "Manifold file (.cmf)")->required();
         cmd->add_option("-n,--count", o->n, "Colours (per side for a 2D manifold)")
-            ->check(CLI::Range(1, 256))
+            ->check(inRange(1, 256))
             ->capture_default_str();
         cmd->add_option("-o,--out", o->out, "GIMP palette (.gpl) or swatch image (.png, ...)")
             ->required();

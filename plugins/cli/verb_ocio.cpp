@@ -27,6 +27,7 @@
 #include "counted.h"
 #include "option_spelling.h"
 #include "usage_error.h"
+#include "validators.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -101,7 +102,6 @@ struct BakeVerbOptions {
 int runBake(const BakeVerbOptions& o, bool withBase) {
     if (o.outDir.empty())
         throw UsageError("--out-dir: give the folder to write the LUTs and config.ocio into");
-    files::prepareOutputFolder(o.outDir, "--out-dir " + o.outDir);
     ocio::LookSetOptions ls;
     ls.bake.size = o.size;
     ls.bake.shaperSize = o.shaperSize;
@@ -115,10 +115,13 @@ int runBake(const BakeVerbOptions& o, bool withBase) {
         ls.base = ocioCall(o.base, [&] { return OCIO::Config::CreateFromFile(o.base.c_str()); });
         ocioCall(o.base, [&] { ls.base->validate(); });
         ls.basePath = o.base, ls.linearSpace = o.linearSpace;
-        files::requireNotAnInput(o.outDir + "/config.ocio", {o.base}, false);
+        files::requireNotAnInput((std::filesystem::path(o.outDir) / "config.ocio").string(),
+                                 {o.base}, false);
     }
     std::vector<ocio::ConstManifoldTransformRcPtr> transforms;
     for (const std::string& path : o.manifolds) transforms.push_back(makeTransform(path, o.look));
+    // The inputs read, before the bake (seconds at 65^3): the folder is made and proven writable.
+    files::prepareOutputFolder(o.outDir, "--out-dir " + o.outDir);
     const ocio::BakedLookSet baked =
         ocioCall(withBase ? o.base : "bake", [&] { return ocio::BakeLookSet(transforms, ls); });
     AllOrNothing out;
@@ -185,7 +188,7 @@ int runApply(const ApplyVerbOptions& o) {
 // The options bake and config share: the manifolds, the look, the table and the folder.
 void addBakeOptions(CLI::App* cmd, BakeVerbOptions& opts) {
     BakeVerbOptions* o = &opts;
-    cmd->add_option("manifolds", o->manifolds, ".cmf files")->required()->check(CLI::ExistingFile);
+    cmd->add_option("manifolds", o->manifolds, ".cmf files")->required();
     addLookOptions(cmd, o->look);
     cmd->add_option("--size", o->size, "3D LUT nodes per axis (3..129)")->capture_default_str();
     cmd->add_option("--interp", o->interp, "tetrahedral | trilinear")
@@ -205,8 +208,7 @@ void addBakeOptions(CLI::App* cmd, BakeVerbOptions& opts) {
     refuseOption(cmd, "-o,--out",
                  "ocio bake and ocio config write a folder of LUTs and a config.ocio: give it "
                  "with --out-dir DIR");
-    cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")
-        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--threads", o->threads, "Threads (0 = all cores)")->check(nonNegative());
     cmd->add_flag("--json", o->json, "Print a JSON report");
 }
 
@@ -222,9 +224,7 @@ void addBakeVerb(CLI::App* ocioCmd, bool withBase, ExitCode& exit) {
     auto o = std::make_shared<BakeVerbOptions>();
     addBakeOptions(cmd, *o);
     if (withBase) {
-        cmd->add_option("--base", o->base, "The config to extend (left untouched)")
-            ->required()
-            ->check(CLI::ExistingFile);
+        cmd->add_option("--base", o->base, "The config to extend (left untouched)")->required();
         cmd->add_option(
             "--linear-space", o->linearSpace,
             "The base's scene-linear Rec.709 colour space (default: its scene_linear role)");
@@ -250,7 +250,7 @@ void addApplyVerb(CLI::App* ocioCmd, ExitCode& exit) {
     auto a = std::make_shared<ApplyVerbOptions>();
     auto* apply = ocioCmd->add_subcommand(
         "apply", "Apply a manifold look directly (exact ManifoldTransform) to images");
-    apply->add_option("manifold", a->manifold, ".cmf file")->required()->check(CLI::ExistingFile);
+    apply->add_option("manifold", a->manifold, ".cmf file")->required();
     addBatchOptions(apply, a->batch);
     addLookOptions(apply, a->look);
     apply
@@ -288,6 +288,12 @@ void addOcioVerb(CLI::App& app, ExitCode& exit) {
     auto* ocioCmd =
         app.add_subcommand("ocio", "Manifold looks for OpenColorIO pipelines: bake, config, apply");
     ocioCmd->require_subcommand(1);
+    ocioCmd->footer(
+        "Examples:\n  appear ocio bake fruit.cmf --strength 0.7 --out-dir looks/\n"
+        "  OCIO=looks/config.ocio ocioconvert photo.exr 'Linear Rec.709' graded.exr fruit_project\n"
+        "  appear ocio config fruit.cmf --base studio/config.ocio --out-dir studio-looks/\n"
+        "  appear ocio apply fruit.cmf photo.exr --strength 0.7 -o graded.exr\n"
+        "Run `appear ocio VERB --help` for a verb's options.");
     addBakeVerb(ocioCmd, false, exit);
     addBakeVerb(ocioCmd, true, exit);
     addApplyVerb(ocioCmd, exit);

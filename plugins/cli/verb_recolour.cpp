@@ -18,6 +18,7 @@
 #include "batch.h"
 #include "class_mask.h"
 #include "counted.h"
+#include "validators.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -136,19 +137,17 @@ void addRecolourVerbs(CLI::App& app, ExitCode& exit) {
                                  "positions, as a contact sheet");
     auto o = std::make_shared<SuggestOptions>();
     addBatchOptions(s, o->batch);
-    s->add_option("--class", o->manifold, "The class manifold (.cmf)")
-        ->required()
-        ->check(CLI::ExistingFile);
+    s->add_option("--class", o->manifold, "The class manifold (.cmf)")->required();
     s->add_option(
          "--mask", o->masks,
          "The region: auto (alpha if the image has one, else every pixel), alpha, none (every "
          "pixel), or a folder of masks named like the images")
         ->capture_default_str();
     s->add_option("-n,--count", o->count, "Recolourings per image (1..1024)")
-        ->check(CLI::Range(1, 1024))
+        ->check(inRange(1, 1024))
         ->capture_default_str();
     s->add_option("--columns", o->columns, "Tiles per row of the sheet (0: up to 5)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegative());
     s->add_flag("--each", o->each, "Also write each recolouring as OUT.K.png");
     s->footer(
         "Examples:\n  appear suggest apple.png --class apples.cmf -n 8 -o apple-gallery.png\n"
@@ -165,21 +164,19 @@ void addRecolourVerbs(CLI::App& app, ExitCode& exit) {
         "Stylization: a new seeded manifold position for every segment (hue permutation)");
     auto so = std::make_shared<StylizeOptions>();
     addBatchOptions(y, so->batch);
-    y->add_option("--class", so->manifold, "The class manifold (.cmf)")
-        ->required()
-        ->check(CLI::ExistingFile);
+    y->add_option("--class", so->manifold, "The class manifold (.cmf)")->required();
     y->add_option(
         "--labels", so->labels,
         "A folder of label images named like the images (one value per segment, 0 = keep)");
     y->add_option("--segments", so->segments,
                   "Without --labels: position bins of the automatic segmentation (1..64; 1: each "
                   "connected opaque object is a segment)")
-        ->check(CLI::Range(1, 64))
+        ->check(inRange(1, 64))
         ->capture_default_str();
     y->add_option("--seed", so->seed, "Seed of the new positions")->capture_default_str();
     y->add_option("--variants", so->variants,
                   "Stylizations per image (seeds SEED, SEED+1...); > 1 writes a contact sheet")
-        ->check(CLI::Range(1, 64))
+        ->check(inRange(1, 64))
         ->capture_default_str();
     y->footer(
         "Examples:\n  appear stylize fruit-bowl.png --class apples.cmf --seed 3 -o styled.png\n"

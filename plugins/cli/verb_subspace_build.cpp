@@ -23,6 +23,7 @@
 #include "option_spelling.h"
 #include "progress_bar.h"
 #include "subspace_verbs.h"
+#include "validators.h"
 
 namespace appear::cli {
 namespace {
@@ -166,7 +167,7 @@ void addSubspaceBuild(CLI::App* verb, ExitCode& exit) {
                     "shape, input in the reference's shape over an SSIM strip)");
     cmd->add_option("--size", o->size, "Working canvas, pixels per side")
         ->capture_default_str()
-        ->check(CLI::Range(32, 1024));
+        ->check(inRange(32, 1024));
     cmd->add_option("--resolution", o->subspace.resolution, "Subspace resolution per side")
         ->capture_default_str();
     cmd->add_option("--colour-weight", o->subspace.colourWeight, "α: 1 colour only, 0 shape only")

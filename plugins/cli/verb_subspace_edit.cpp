@@ -23,6 +23,7 @@
 #include "input_list.h"
 #include "subspace_placement.h"
 #include "subspace_verbs.h"
+#include "usage_error.h"
 
 namespace appear::cli {
 namespace {
@@ -85,7 +86,7 @@ struct EditSetup {
 
 EditSetup prepareEdit(const EditOptions& o) {
     if (o.shapeOnly && o.colourOnly)
-        throw InputError("--shape-only and --colour-only exclude each other");
+        throw UsageError("--shape-only and --colour-only exclude each other");
     if (!o.batch.out.empty() && !oiio::canWriteFormat(o.batch.out))
         throw InputError(o.batch.out + ": no image writer for this extension");
     EditSetup e;

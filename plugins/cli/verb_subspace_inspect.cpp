@@ -16,6 +16,7 @@
 #include <appear/subspace/subspace_render.h>
 
 #include "subspace_verbs.h"
+#include "validators.h"
 
 namespace appear::cli {
 namespace {
@@ -173,7 +174,7 @@ void addSubspaceInspect(CLI::App* verb, ExitCode& exit) {
         "alignment tree) and alignment.png (the alignments, coloured by SSIM) here");
     cmd->add_option("--directions", o->directions, "Directions in basis.png")
         ->capture_default_str()
-        ->check(CLI::Range(1, 50));
+        ->check(inRange(1, 50));
     cmd->add_flag("--json", o->json, "Report as JSON on stdout");
     cmd->footer("Example:\n  appear subspace inspect fish.subspace --out-dir fish-inspect");
     cmd->callback([o, &exit] { exit.value = runInspect(*o); });

@@ -18,6 +18,7 @@
 #include "batch.h"
 #include "subspace_placement.h"
 #include "subspace_verbs.h"
+#include "usage_error.h"
 
 namespace appear::cli {
 namespace {
@@ -29,7 +30,7 @@ TransferParams transferFor(const std::string& what) {
     else if (what == "shape")
         tp.applyColour = false;
     else if (what != "both")
-        throw InputError("--what '" + what + "': expected colour, shape or both");
+        throw UsageError("--what '" + what + "': expected colour, shape or both");
     return tp;
 }
 

@@ -25,6 +25,8 @@
 #include "batch.h"
 #include "class_mask.h"
 #include "input_list.h"
+#include "usage_error.h"
+#include "validators.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -40,7 +42,7 @@ ClassSpec parseClass(const std::string& text) {
     const size_t eq = text.find('=');
     ClassSpec c{text.substr(0, eq), eq == std::string::npos ? "auto" : text.substr(eq + 1)};
     if (c.cmf.empty() || c.masks.empty())
-        throw InputError("--class '" + text + "': expected M.cmf or M.cmf=MASKS");
+        throw UsageError("--class '" + text + "': expected M.cmf or M.cmf=MASKS");
     return c;
 }
 
@@ -74,7 +76,8 @@ int runWb(const WbOptions& o) {
     params.baseline = parseBaselineMethod(params.onManifold ? o.fallback : o.method);
     if (o.prior == "locus") params.prior = lightLocusRec709(o.priorWeight);
     if (params.onManifold && o.classes.empty())
-        throw InputError("--method on-manifold needs at least one --class M.cmf");
+        throw UsageError(
+            "--method on-manifold needs at least one --class M.cmf (or --method grey-world)");
     const int threads = o.batch.threadsPerJob();
     std::vector<ClassSpec> specs;
     std::vector<std::unique_ptr<OnManifoldClass>> tables;
@@ -249,8 +252,7 @@ void addWbEvaluate(CLI::App* cmd, ExitCode& exit) {
         "photographs with known casts");
     ev->add_option("--spectra", e->spectra,
                    "Folder of the psychtoolbox .mat files (sur_vrhel, spd_houser, T_DCS200...)")
-        ->required()
-        ->check(CLI::ExistingDirectory);
+        ->required();
     ev->add_option("--label", e->label,
                    "Class: sur_vrhel spectra whose label contains this (case-insensitive)")
         ->capture_default_str();
@@ -259,29 +261,26 @@ void addWbEvaluate(CLI::App* cmd, ExitCode& exit) {
     ev->add_option("--camera", e->camera, "Camera sensitivities")->capture_default_str();
     ev->add_option("--canonical", e->canonical, "Illuminant the class manifold is learnt under")
         ->capture_default_str();
-    ev->add_option("--scenes", e->scenes, "Test scenes")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
+    ev->add_option("--scenes", e->scenes, "Test scenes")->check(positive())->capture_default_str();
     ev->add_option("--dim", e->dim, "Manifold dimension")
-        ->check(CLI::Range(1, 2))
+        ->check(inRange(1, 2))
         ->capture_default_str();
     ev->add_option("--seed", e->seed, "Seed of the split, illuminants and scenes")
         ->capture_default_str();
     ev->add_option("--prior-weight", e->priorWeight,
                    "Weight of the blackbody-locus prior (the camera's locus) in the extra row "
                    "'on-manifold + prior'; 0: no such row")
-        ->check(CLI::NonNegativeNumber)
+        ->check(nonNegative())
         ->capture_default_str();
     ev->add_option("--photos", e->photos,
                    "Evaluate on class photographs with alpha instead (a folder or @list): the "
                    "even-numbered train the class manifold, the odd-numbered are cast by the "
                    "--illuminants as the --camera sees them and balanced again");
     ev->add_option("--casts", e->castsPerPhoto, "--photos: casts per tested photograph")
-        ->check(CLI::Range(1, 1000))
+        ->check(inRange(1, 1000))
         ->capture_default_str();
     ev->add_option("--csv", e->csv, "Write the table as CSV");
-    ev->add_option("--threads", e->threads, "Threads (0 = all cores)")
-        ->check(CLI::NonNegativeNumber);
+    ev->add_option("--threads", e->threads, "Threads (0 = all cores)")->check(nonNegative());
     ev->add_flag("--json", e->json, "Print a JSON report");
     ev->footer(
         "Examples:\n  appear wb evaluate --spectra SPECTRA --label skin --scenes 200 --json\n"
@@ -325,7 +324,7 @@ void addWbVerb(CLI::App& app, ExitCode& exit) {
         ->capture_default_str();
     cmd->add_option("--prior-weight", o->priorWeight,
                     "Weight of the prior (cost per squared log-chromaticity unit)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(nonNegative())
         ->capture_default_str();
     cmd->add_option(
            "--type", o->dataType,

@@ -25,7 +25,7 @@ for case in "truncated:truncated" "magic:not an .apc file" "future:format versio
   run 1 "$APPEAR" decompress "$T/$name.apc" -o "$T/dest/x.png"; stderr_has "$T/$name.apc"; stderr_has "$msg"
 done
 run 1 "$APPEAR" decompress "$T/missing.apc" -o "$T/dest/x.png"; stderr_has "$T/missing.apc"
-run 1 "$APPEAR" decompress "$T/good.apc" -o "$T/dest/x.png" --ext .nosuchformat; stderr_has "nosuchformat"
+run 2 "$APPEAR" decompress "$T/good.apc" -o "$T/dest/x.png" --ext .nosuchformat; stderr_has "nosuchformat"
 : >"$T/plainfile"  # a folder that cannot be made: its parent is a regular file
 run 1 "$APPEAR" decompress "$T/good.apc" -o "$T/plainfile/x.png"; stderr_has "plainfile exists and is not a folder"
 empty_out
@@ -35,7 +35,7 @@ pass "decompress names every damaged .apc and writes nothing"
 run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --t-bits 0 -o "$T/dest/a.apc"; stderr_has "t1 needs at least one bit"
 run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --t-bits 17 -o "$T/dest/a.apc"; stderr_has "[0, 16]"
 run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --t2-bits 3 -o "$T/dest/a.apc"; stderr_has "a curve has no t2"
-run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --residual-bits 1,2,3 -o "$T/dest/a.apc"; stderr_has "one or two widths"
+run 2 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --residual-bits 1,2,3 -o "$T/dest/a.apc"; stderr_has "one or two widths"
 run 1 "$APPEAR" compress "$lemon" --class "$T/lemon.cmf" --lightness-bits 20 -o "$T/dest/a.apc"; stderr_has "lightness"
 cp "$T/good.apc" "$T/notcmf.cmf"
 run 1 "$APPEAR" compress "$lemon" --class "$T/notcmf.cmf" -o "$T/dest/a.apc"; stderr_has "$T/notcmf.cmf"

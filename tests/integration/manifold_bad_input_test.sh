@@ -18,6 +18,13 @@ run 1 "$APPEAR" manifold build "$T/missing.png" --class x -o "$out/m.cmf"; stder
 mkdir "$T/empty"; run 1 "$APPEAR" manifold build "$T/empty" --class x -o "$out/m.cmf"; stderr_has "holds no image files"; check_clean
 : >"$T/none.txt"; run 1 "$APPEAR" manifold build "$T/none.txt" --class x -o "$out/m.cmf"; stderr_has "names no inputs"; check_clean
 echo "not a png" >"$T/text.png"; run 1 "$APPEAR" manifold build "$T/text.png" --class x -o "$out/m.cmf"; stderr_has "$T/text.png"; check_clean
+# A 1x1 image: the background mask removes its only pixel; the message names it and the way out.
+oiiotool --pattern constant:color=0.8,0.6,0.2 1x1 3 -d uint8 -o "$T/one.png"
+run 1 "$APPEAR" manifold build "$T/one.png" --class x -o "$out/m.cmf"
+stderr_has "no colours to learn from: $T/one.png (mask background kept 0 of 1 pixel)"
+stderr_has "try --mask none"; check_clean
+run 0 "$APPEAR" manifold histogram "$T/one.png" -o "$T/one.cmh"
+stderr_has "warning: no colours to learn from"; stdout_has "1 input, 0 samples"
 head -c 100 "$T/good.cmf" >"$T/cut.cmf"
 run 1 "$APPEAR" manifold inspect "$T/cut.cmf"; stderr_has "$T/cut.cmf: truncated"
 run 1 "$APPEAR" manifold palette "$T/cut.cmf" -o "$out/p.gpl"; stderr_has "$T/cut.cmf"; check_clean
@@ -32,7 +39,7 @@ run 1 "$APPEAR" manifold merge "$T/good.cmh" "$T/other.cmh" -o "$out/m.cmh"; std
 printf 'L,a,b\n50,x,3\n' >"$T/bad.csv"; run 1 "$APPEAR" manifold build "$T/bad.csv" --class x -o "$out/m.cmf"; stderr_has "$T/bad.csv:2"; check_clean
 printf 'name,value\n' >"$T/nohdr.csv"; run 1 "$APPEAR" manifold build "$T/nohdr.csv" --class x -o "$out/m.cmf"; stderr_has "header"; check_clean
 echo "junk" >"$T/junk.mat"; run 1 "$APPEAR" manifold build "$T/junk.mat" --class x -o "$out/m.cmf"; stderr_has "$T/junk.mat"; check_clean
-run 1 "$APPEAR" manifold family --class x --member "$T/lemon.png" -o "$out/f.json"; stderr_has "expected T:INPUT"; check_clean
+run 2 "$APPEAR" manifold family --class x --member "$T/lemon.png" -o "$out/f.json"; stderr_has "expected T:INPUT"; check_clean
 run 1 "$APPEAR" manifold family --class x --member "0:$T/lemon.png" --member "1:$T/missing.png" -o "$out/f.json"; stderr_has "$T/missing.png"; check_clean
 run 1 "$APPEAR" manifold family --class x --member "0:$T/lemon.png" -o "$out/f.txt"; stderr_has "must end in .json"; check_clean
 echo '{}' >"$T/fam.json"; run 1 "$APPEAR" manifold family-at "$T/fam.json" --at 0 -o "$out/m.cmf"; stderr_has "$T/fam.json"; check_clean

@@ -37,7 +37,11 @@ for m in pca mds som; do
     /usr/bin/python3 -c "
 import json, math, sys; q = json.load(open('$T/out'))['quality']
 assert all(math.isfinite(v) for v in q.values()), q
-assert q['coverage_mean_de00'] < 30, q" || fail "$m $d: $(cat "$T/out")"
+assert q['coverage_mean_de00'] < 30, q
+p = json.load(open('$T/out'))['parameters']
+assert isinstance(p['nodes' if '$m' != 'som' else 'h'], int), p   # numbers as numbers
+assert all(not isinstance(v, str) or not v.replace('.', '').isdigit() for v in p.values()), p" \
+      || fail "$m $d: $(cat "$T/out")"
     iinfo "$T/$m$d.png" | grep -q "$([[ $d == 1 ]] && echo '512 x   64' || echo '256 x  256')" || fail "$m$d strip: $(iinfo "$T/$m$d.png")"
     iinfo "$T/$m$d-cube.png" | grep -q "512 x  512" || fail "$m$d cube picture"
   done
@@ -87,5 +91,9 @@ run 0 "$APPEAR" manifold family-at "$T/sky.json" --at 0.6 -o "$T/sky06.cmf"
 run 0 "$APPEAR" manifold inspect "$T/sky06.cmf" --json
 [[ $(json_get "$T/out" "['class']") == sky ]] || fail "family member class"
 iinfo "$T/sky.png" | grep -q "256 x  128" || fail "family picture"
+# Beyond the members (t from 0 to 0.75) there is nothing to interpolate: refused, not clamped.
+run 2 "$APPEAR" manifold family-at "$T/sky.json" --at 1.5 -o "$T/sky15.cmf"
+stderr_has "--at 1.5: outside the family's members, t from 0 to 0.75"
+[[ ! -e "$T/sky15.cmf" ]] || fail "family-at wrote a manifold for an out-of-range t"
 pass "family"
 no_temporaries "$T"

@@ -49,7 +49,8 @@ read -r w h < <(iinfo "$apple" | sed -E 's/.*: +([0-9]+) x +([0-9]+),.*/\1 \2/')
 [[ $(json_get "$T/out" "['images'][0]['region_pixels']") == $((w * h)) ]] \
   || fail "--mask none is not every pixel ($w x $h): $(cat "$T/out")"
 run 2 "$APPEAR" suggest "$apple" --class "$T/fruit.cmf" -n 0 --out-dir "$T/bad"
-run 2 "$APPEAR" suggest "$apple" --class "$T/missing.cmf" --out-dir "$T/bad"
+run 1 "$APPEAR" suggest "$apple" --class "$T/missing.cmf" --out-dir "$T/bad"
+stderr_has "$T/missing.cmf: no such file"  # a missing input is bad input (exit 1), not usage
 cp "$apple" "$T/notcmf.cmf"
 run 1 "$APPEAR" suggest "$apple" --class "$T/notcmf.cmf" --out-dir "$T/bad"; stderr_has "$T/notcmf.cmf"
 oiiotool --pattern constant:color=0 4x4 1 -d uint8 -o "$T/labels/lemon.png"

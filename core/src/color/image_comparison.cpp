@@ -12,9 +12,12 @@ namespace appear {
 
 const char* toString(AlphaPolicy policy) {
     switch (policy) {
-        case AlphaPolicy::Covered: return "covered";
-        case AlphaPolicy::Composite: return "composite";
-        case AlphaPolicy::Ignore: return "ignore";
+        case AlphaPolicy::Covered:
+            return "covered";
+        case AlphaPolicy::Composite:
+            return "composite";
+        case AlphaPolicy::Ignore:
+            return "ignore";
     }
     return "?";
 }
