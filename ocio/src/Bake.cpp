@@ -42,7 +42,7 @@ LookTable TabulateTransform(const ManifoldTransform& t, const BakeOptions& optio
     options.validate();
     t.validate();
     const ManifoldLook look(t.getManifold(), t.resolvedParams());
-    return tabulateLook(look, options.shaper, options.size, options.nthreads);
+    return tabulateLook(look, options.shaper, options.size, options.nthreads, options.progress);
 }
 
 OCIO::GroupTransformRcPtr TableToTransforms(const LookTable& table, const BakeOptions& options,

@@ -12,10 +12,12 @@
 #include <appear/files/output_guard.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
+#include <appear/util/timer.h>
 
 #include "batch_outputs.h"
 #include "counted.h"
 #include "input_list.h"
+#include "progress_bar.h"
 #include "usage_error.h"
 #include "validators.h"
 
@@ -78,6 +80,7 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
     std::vector<std::string> failures;
     nlohmann::json report = nlohmann::json::array();
     std::atomic<int> done{0};
+    const Timer timer;
     parallelFor(
         0, int64_t(inputs.size()),
         [&](int64_t k) {
@@ -90,8 +93,15 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
                 const int n = ++done;
                 std::lock_guard lock(mutex);
                 report.push_back(r.row);
-                fmt::print(stderr, "{}: [{}/{}] {} -> {}{}\n", verb, n, inputs.size(), in, out,
-                           r.summary.empty() ? "" : " (" + r.summary + ")");
+                // The time left at the rate so far, once there is one.
+                const std::string left =
+                    size_t(n) < inputs.size()
+                        ? fmt::format(", about {} left",
+                                      clockTime(timer.seconds() *
+                                                double(inputs.size() - size_t(n)) / double(n)))
+                        : "";
+                fmt::print(stderr, "{}: [{}/{}] {} -> {}{}{}\n", verb, n, inputs.size(), in, out,
+                           r.summary.empty() ? "" : " (" + r.summary + ")", left);
             } catch (const InputError& e) {
                 // Only bad input skips an image; a broken invariant (InvariantError) or any
                 // other exception is a bug and stops the whole batch through main's handler.

@@ -9,6 +9,7 @@
 #include <appear/util/build_info.h>
 #include <appear/util/error.h>
 
+#include "progress_bar.h"
 #include "usage_error.h"
 #include "verbs.h"
 
@@ -20,6 +21,12 @@ int main(int argc, char** argv) {
         "Run `appear VERB --help` for a verb's options and examples.",
         "appear"};
     app.set_version_flag("--version", appear::appearVersion());
+    // Anywhere on the line (`appear wb ... --quiet`): verbs take their parent's options.
+    app.fallthrough();
+    app.add_flag_callback(
+           "-q,--quiet", [] { appear::cli::setQuietProgress(true); },
+           "No progress bars (they are drawn only when stdout and stderr are terminals)")
+        ->trigger_on_parse();
     app.require_subcommand(1);
     app.footer(
         "Examples:\n"

@@ -26,6 +26,7 @@
 #include "batch.h"
 #include "counted.h"
 #include "option_spelling.h"
+#include "progress_bar.h"
 #include "usage_error.h"
 #include "validators.h"
 #include "verbs.h"
@@ -109,6 +110,7 @@ int runBake(const BakeVerbOptions& o, bool withBase) {
     ls.bake.interpolation =
         o.interp == "trilinear" ? OCIO::INTERP_LINEAR : OCIO::INTERP_TETRAHEDRAL;
     ls.bake.nthreads = o.threads;
+    if (!o.json) ls.bake.progress = terminalProgress();
     ls.cube = std::find(o.formats.begin(), o.formats.end(), "cube") != o.formats.end();
     ocioCall("bake", [&] { ls.bake.validate(); });
     if (withBase) {
@@ -165,6 +167,7 @@ int runApply(const ApplyVerbOptions& o) {
             o.tableSize);
     });
     // A table's nodes evaluated by earlier runs are kept between processes, checked on reading.
+    const Timer timer;
     const files::LookNodeCache cache(o.quality == "table" && !o.noCache);
     if (auto kept = cache.read(processor->getCacheID())) processor->adoptTableNodes(*kept);
     const size_t keptNodes = processor->tableNodesEvaluated();
@@ -182,6 +185,12 @@ int runApply(const ApplyVerbOptions& o) {
         });
     if (processor->tableNodesEvaluated() > keptNodes)
         cache.write(processor->getCacheID(), processor->tableNodes());
+    // The exact look is the reference, ~45x slower than the table: say so when it was slow.
+    if (o.quality == "exact" && timer.seconds() > 5 && !quietProgress())
+        fmt::print(stderr,
+                   "apply: the exact look took {:.0f} s; --quality table applies it within ~0.1 "
+                   "CIEDE2000 (mean, 65^3) in a small fraction of that (docs/ocio.md)\n",
+                   timer.seconds());
     return rc;
 }
 

@@ -25,6 +25,7 @@
 #include "batch.h"
 #include "class_mask.h"
 #include "input_list.h"
+#include "progress_bar.h"
 #include "usage_error.h"
 #include "validators.h"
 #include "verbs.h"
@@ -182,7 +183,8 @@ int runSpectralEvaluation(const EvalOptions& o) {
     Timer timer;
     const Evaluation ev =
         evaluateWhiteBalance(cls, readSpectra(o, o.background), readSpectra(o, o.illuminants),
-                             readSpectra(o, o.canonical), readSpectra(o, o.camera), ep, o.threads);
+                             readSpectra(o, o.canonical), readSpectra(o, o.camera), ep, o.threads,
+                             o.json ? ProgressCallback{} : terminalProgress());
     return reportEvaluation(
         ev, o,
         {{"class", o.label},
@@ -213,9 +215,9 @@ int runPhotoEvaluation(const EvalOptions& o) {
     p.reduction.dim = o.dim;
     p.priorWeight = o.priorWeight;
     Timer timer;
-    const ClassPhotoEvaluation r =
-        evaluateOnClassPhotographs({photos.begin(), photos.end()}, readSpectra(o, o.illuminants),
-                                   readSpectra(o, o.camera), p, o.threads);
+    const ClassPhotoEvaluation r = evaluateOnClassPhotographs(
+        {photos.begin(), photos.end()}, readSpectra(o, o.illuminants), readSpectra(o, o.camera), p,
+        o.threads, o.json ? ProgressCallback{} : terminalProgress());
     nlohmann::json train = nlohmann::json::array(), test = nlohmann::json::array(),
                    casts = nlohmann::json::array();
     for (size_t i : r.train) train.push_back(files[i]);

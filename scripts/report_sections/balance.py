@@ -118,13 +118,14 @@ def compression(ctx, cmf, train_list, fruit):
     plot = os.path.join(ctx.bench_dir, "compression_rd.png")
     if os.path.exists(plot):
         shutil.copyfile(plot, ctx.path("compression_rd.png"))
-        for name in ("compression_rd.csv", "compression_rd_best.csv"):
-            if os.path.exists(os.path.join(ctx.bench_dir, name)):
+        links = []
+        for name, words in (("compression_rd_best.csv", "best allocation per rate"),
+                            ("compression_rd.csv", "every one")):
+            if os.path.exists(os.path.join(ctx.bench_dir, name)):  # only what scripts/bench wrote
                 shutil.copyfile(os.path.join(ctx.bench_dir, name), ctx.path(name))
+                links.append(f'<a href="{esc(ctx.rel(ctx.path(name)))}">{words}</a>')
         rd = ("<p>Rate-distortion against uniform CIELAB and sRGB (<code>appear_sweep_compression"
-              "</code>; the <a href=\"" + esc(ctx.rel(ctx.path("compression_rd_best.csv"))) +
-              "\">best allocation per rate</a> and <a href=\"" +
-              esc(ctx.rel(ctx.path("compression_rd.csv"))) + "\">every one</a>):</p>\n" +
+              "</code>" + ("; the " + " and ".join(links) if links else "") + "):</p>\n" +
               figure(ctx.rel(ctx.path("compression_rd.png")), "", "wide"))
     else:
         rd = "<p>The rate-distortion curves appear here after <code>scripts/bench</code>.</p>\n"

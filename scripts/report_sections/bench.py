@@ -20,8 +20,10 @@ def run(ctx):
         listed.append(name)
         stem = os.path.splitext(name)[0]
         if name.endswith(".png"):
-            csv = f'<a href="{esc(ctx.rel(ctx.path(stem + ".csv")))}">CSV</a>'
-            html += figure(ctx.rel(dst), f"{esc(stem)} ({csv})", "wide") + "\n"
+            # Its data only where scripts/bench wrote them (a link must never dangle).
+            has_csv = os.path.exists(os.path.join(ctx.bench_dir, stem + ".csv"))
+            csv = f' (<a href="{esc(ctx.rel(ctx.path(stem + ".csv")))}">CSV</a>)' if has_csv else ""
+            html += figure(ctx.rel(dst), f"{esc(stem)}{csv}", "wide") + "\n"
     ctx.numbers = {"files": listed}
     return (f"<p>{len(listed)} files of <code>scripts/bench</code> from {esc(ctx.bench_dir)}: "
             "error against a reference as a function of time, one curve per method.</p>\n" + html)

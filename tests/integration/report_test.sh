@@ -11,6 +11,19 @@ run 1 report --out "$T/file/report"
 stderr_has "$T/file/report"
 pass "bad options and an unwritable report folder are refused with the reason"
 
+# Sweep results without their data files (a partial scripts/bench run): no link may dangle.
+mkdir "$T/partial-bench"
+oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d uint8 -o "$T/partial-bench/sweep_x.png"
+run 0 report --only bench --out "$T/rb" --bench "$T/partial-bench"
+python3 -c "
+import re, os
+html = open('$T/rb/index.html').read()
+refs = set(re.findall(r'(?:src|href)=\"([^\"#]+)\"', html))
+missing = [r for r in refs if not os.path.exists(os.path.join('$T/rb', r))]
+assert 'sweep_x.png' in ' '.join(refs) and not missing, (refs, missing)" \
+  || fail "a partial bench folder gave dangling links"
+pass "a partial bench folder links only what exists"
+
 run 0 report --quick --out "$T/report" --bench "$T/no-bench"
 stdout_has "$T/report/index.html"
 [[ -f "$T/report/index.html" && -f "$T/report/report.json" ]] || fail "report files missing"

@@ -14,7 +14,7 @@ ClassPhotoEvaluation evaluateOnClassPhotographs(const std::vector<ConstImageView
                                                 const SpectralSet& illuminants,
                                                 const SpectralSet& camera,
                                                 const ClassPhotoEvaluationParams& params,
-                                                int nthreads) {
+                                                int nthreads, const ProgressCallback& progress) {
     if (rgbaPhotos.size() < 2)
         throw InputError(
             "photograph evaluation: need at least two photographs (one trains the "
@@ -48,7 +48,8 @@ ClassPhotoEvaluation evaluateOnClassPhotographs(const std::vector<ConstImageView
     for (size_t i = 0; i < cam.illuminants(); ++i) out.casts.push_back(cam.illuminant(i));
     PhotoEvaluationParams pp = params.photos;
     if (params.priorWeight > 0) pp.prior = blackbodyLocusForCamera(camera, params.priorWeight);
-    out.evaluation = evaluateOnPhotographs(test, testMasks, manifold, out.casts, pp, nthreads);
+    out.evaluation =
+        evaluateOnPhotographs(test, testMasks, manifold, out.casts, pp, nthreads, progress);
     return out;
 }
 

@@ -40,8 +40,8 @@ std::vector<Rgb> estimateWithEveryMethod(ConstImageView img, const std::vector<u
 
 Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg,
                                 const SpectralSet& illuminants, const SpectralSet& canonical,
-                                const SpectralSet& camera, const EvaluationParams& p,
-                                int nthreads) {
+                                const SpectralSet& camera, const EvaluationParams& p, int nthreads,
+                                const ProgressCallback& progress) {
     if (cls.spectra.size() < 2)
         throw InputError("white-balance evaluation: need at least two class reflectances");
     if (!(p.trainFraction > 0 && p.trainFraction < 1))
@@ -88,6 +88,7 @@ Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg,
         ev.methods[m].method = names[m], ev.methods[m].errors.resize(size_t(p.scenes));
     std::vector<size_t> sceneIlluminant(size_t(p.scenes));
     for (size_t& i : sceneIlluminant) i = rng.uniformInt(uint32_t(illuminants.spectra.size()));
+    ProgressCounter done(progress, "white balance scenes", p.scenes);
     parallelFor(
         0, p.scenes,
         [&](int64_t s) {
@@ -98,8 +99,10 @@ Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg,
             const std::vector<Rgb> e = estimateWithEveryMethod(scene.image, scene.mask, om, prior);
             for (size_t m = 0; m < e.size(); ++m)
                 ev.methods[m].errors[size_t(s)] = angularErrorDegrees(e[m], scene.illuminant);
+            done.add();
         },
         nthreads);
+    done.finish();
     for (MethodErrors& m : ev.methods) m.stats = summarizeAngularErrors(m.errors);
     ev.scenes = p.scenes;
     return ev;
@@ -108,7 +111,8 @@ Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg,
 Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
                                  const std::vector<std::vector<uint8_t>>& masks,
                                  const Manifold& manifold, const std::vector<Rgb>& casts,
-                                 const PhotoEvaluationParams& p, int nthreads) {
+                                 const PhotoEvaluationParams& p, int nthreads,
+                                 const ProgressCallback& progress) {
     if (photos.empty()) throw InputError("photograph evaluation: no photographs");
     APPEAR_CHECK_EQ(masks.size(), photos.size());  // one mask per photograph
     if (casts.empty()) throw InputError("photograph evaluation: need at least one cast");
@@ -128,6 +132,7 @@ Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
     Rng rng(p.seed);
     std::vector<size_t> castOf(runs);
     for (size_t& c : castOf) c = rng.uniformInt(uint32_t(casts.size()));
+    ProgressCounter done(progress, "white balance casts", int64_t(runs));
     parallelFor(
         0, int64_t(runs),
         [&](int64_t r) {
@@ -145,8 +150,10 @@ Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
                 img, masks[size_t(r) / size_t(p.castsPerPhoto)], om, p.prior);
             for (size_t m = 0; m < e.size(); ++m)
                 ev.methods[m].errors[size_t(r)] = angularErrorDegrees(e[m], cast);
+            done.add();
         },
         nthreads);
+    done.finish();
     for (MethodErrors& m : ev.methods) m.stats = summarizeAngularErrors(m.errors);
     ev.scenes = int(runs);
     ev.testReflectances = int(photos.size());

@@ -266,11 +266,19 @@ Rgb lookTableNode(const ManifoldLook& look, const LookTable& t, const Rgb& node)
     return t.shaperOut ? Rgb{s.encode(y.r), s.encode(y.g), s.encode(y.b)} : y;
 }
 
-LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int size, int nthreads) {
+LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int size, int nthreads,
+                       const ProgressCallback& progress) {
     LookTable t = untabulatedLook(look, shaper, size);
+    ProgressCounter done(progress, "look table", int64_t(size) * size * size);
     t.table = Lut3D::fromFunction(
-        size, [&](const Rgb& node) { return lookTableNode(look, t, node); }, t.table.domainMin(),
-        t.table.domainMax(), nthreads);
+        size,
+        [&](const Rgb& node) {
+            const Rgb v = lookTableNode(look, t, node);
+            done.add();
+            return v;
+        },
+        t.table.domainMin(), t.table.domainMax(), nthreads);
+    done.finish();
     return t;
 }
 

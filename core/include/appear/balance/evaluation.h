@@ -9,6 +9,7 @@
 #include <appear/balance/on_manifold.h>
 #include <appear/color/spectral.h>
 #include <appear/manifold/reduce.h>
+#include <appear/util/progress.h>
 
 namespace appear {
 
@@ -54,7 +55,8 @@ Evaluation evaluateWhiteBalance(const SpectralSet& classReflectances,
                                 const SpectralSet& backgroundReflectances,
                                 const SpectralSet& illuminants,
                                 const SpectralSet& canonicalIlluminant, const SpectralSet& camera,
-                                const EvaluationParams& params, int nthreads = 0);
+                                const EvaluationParams& params, int nthreads = 0,
+                                const ProgressCallback& progress = {});
 
 // Real photographs with known casts (issue 5): each photograph (linear RGB, taken as white-
 // balanced; its class mask, e.g. its alpha) is multiplied channel-wise by `castsPerPhoto` casts
@@ -69,7 +71,8 @@ struct PhotoEvaluationParams {
 Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
                                  const std::vector<std::vector<uint8_t>>& masks,
                                  const Manifold& manifold, const std::vector<Rgb>& casts,
-                                 const PhotoEvaluationParams& params, int nthreads = 0);
+                                 const PhotoEvaluationParams& params, int nthreads = 0,
+                                 const ProgressCallback& progress = {});
 
 // Class photographs with known casts, end to end (`appear wb evaluate --photos`): of the
 // photographs (linear RGBA, taken as white-balanced, alpha the class mask), the even-numbered
@@ -92,6 +95,7 @@ ClassPhotoEvaluation evaluateOnClassPhotographs(const std::vector<ConstImageView
                                                 const SpectralSet& illuminants,
                                                 const SpectralSet& camera,
                                                 const ClassPhotoEvaluationParams& params,
-                                                int nthreads = 0);
+                                                int nthreads = 0,
+                                                const ProgressCallback& progress = {});
 
 }  // namespace appear

@@ -8,6 +8,7 @@
 #include <appear/color/lut3d.h>
 #include <appear/color/shaper.h>
 #include <appear/manifold/look.h>
+#include <appear/util/progress.h>
 
 namespace appear {
 
@@ -99,7 +100,7 @@ void decodeDomain(int manifoldDim, Rgb& lo, Rgb& hi);
 // Evaluates the look at every node (size in [3, 129], in parallel). The shaper's display-range
 // fraction is rounded so that linear 1.0 falls on a node (table.shaper holds the one used).
 LookTable tabulateLook(const ManifoldLook& look, const HdrShaper& shaper, int size,
-                       int nthreads = 0);
+                       int nthreads = 0, const ProgressCallback& progress = {});
 
 // tabulateLook's table with no node evaluated yet (every entry the identity), and the value of
 // one node: what tabulateLook computes node by node.

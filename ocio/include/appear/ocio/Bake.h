@@ -12,6 +12,7 @@
 #include <appear/color/shaper.h>
 #include <appear/manifold/look_table.h>
 #include <appear/ocio/ManifoldTransform.h>
+#include <appear/util/progress.h>
 
 namespace appear::ocio {
 
@@ -21,7 +22,8 @@ struct BakeOptions {
     HdrShaper shaper;       // scene-linear range of the table
     int shaperSize = 4096;  // 1D shaper entries
     int nthreads = 0;
-    void validate() const;  // throws OCIO::Exception
+    ProgressCallback progress;  // the tabulation's progress, per look ("look table")
+    void validate() const;      // throws OCIO::Exception
 };
 
 // The tabulated look (the science, from core) for the transform.
