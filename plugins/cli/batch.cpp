@@ -36,7 +36,10 @@ int BatchOptions::threadsPerJob() const {
 }
 
 void addBatchOptions(CLI::App* cmd, BatchOptions& o, bool inputsRequired) {
-    auto* inputs = cmd->add_option("inputs", o.inputs, "Images, folders or @lists");
+    auto* inputs = cmd->add_option(
+        "inputs", o.inputs,
+        "Images, folders or @lists (an image with NaN or infinite pixels fails, the batch goes "
+        "on; values beyond 0..1 are kept)");
     if (inputsRequired) inputs->required();
     cmd->add_option("-o,--out", o.out, "Output file (one input)");
     cmd->add_option("--out-dir", o.outDir, "Output folder (same names)");

@@ -36,7 +36,9 @@ int main(int argc, char** argv) {
         "  appear manifold build fruit/ --class fruit --dim 1 -o fruit.cmf\n"
         "  appear ocio bake fruit.cmf --strength 0.7 --out-dir looks/\n"
         "Exit codes: 0 ok, 1 failure (bad input, unwritable output), 2 usage error, 3 internal\n"
-        "error (a bug in appear).");
+        "error (a bug in appear).\n"
+        "Pixels: NaN or infinite values make an image bad input in every verb (nothing NaN is\n"
+        "ever written); HDR and negative values pass through (docs/ocio.md for baked LUTs).");
     ExitCode exit;
     addVersionVerb(app, exit);
     addColorVerb(app, exit);

@@ -174,9 +174,9 @@ int runApply(const ApplyVerbOptions& o) {
     const int threadsPerJob = o.batch.threadsPerJob();
     const int rc =
         runBatch("apply", o.batch, "", [&](const std::string& in, const std::string& out) {
-            oiio::ReadOptions ro;
-            ro.allowNonFinite = true;  // the transform's finite-input policy handles them
-            oiio::LoadedImage img = oiio::readImage(in, ro);
+            // NaN and Inf are refused, as in every verb (the transform would map them to finite
+            // values, silently).
+            oiio::LoadedImage img = oiio::readImage(in);
             OCIO::PackedImageDesc desc(img.image.data(), img.image.width(), img.image.height(),
                                        img.image.channels());
             ocioCall(in, [&] { processor->apply(desc, threadsPerJob); });

@@ -43,7 +43,9 @@ PackedLookTable::PackedLookTable(LookTable table, LutInterpolation interpolation
     : m_table(std::move(table)),
       m_interpolation(interpolation),
       m_forward(m_table.shaper, false, shaperEntries),
-      m_inverse(m_table.shaper, true, shaperEntries) {}
+      m_inverse(m_table.shaper, true, shaperEntries),
+      m_colourRange(m_table.shaperIn && m_table.shaperOut),
+      m_maxLinear(float(m_table.shaper.maxLinear())) {}
 
 PackedLookTable::~PackedLookTable() = default;
 PackedLookTable::PackedLookTable(PackedLookTable&&) noexcept = default;
@@ -140,9 +142,17 @@ void PackedLookTable::shape(const float* p, float in[3]) const {
 }
 
 void PackedLookTable::interpolate(const Lut3D::Cell& cell, float* p) const {
+    // Beyond the table's range (colour styles): the look's change at the nearest colour in range,
+    // carried to the value itself, so HDR and negative values pass through as the exact look
+    // passes them (an identity stays an identity everywhere). Non-finite values add nothing: NaN
+    // reads as 0 and infinity as the range's end, so the output stays finite.
+    float beyond[3] = {0, 0, 0};
+    if (m_colourRange)
+        for (int k = 0; k < 3; ++k)
+            if (std::isfinite(p[k])) beyond[k] = p[k] - std::clamp(p[k], 0.0f, m_maxLinear);
     m_table.table.interpolate(cell, p, m_interpolation);
     if (m_table.shaperOut)
-        for (int k = 0; k < 3; ++k) p[k] = m_inverse(p[k]);
+        for (int k = 0; k < 3; ++k) p[k] = m_inverse(p[k]) + beyond[k];
 }
 
 void PackedLookTable::evaluateCells(const std::vector<uint8_t>& cells, int nthreads) const {
@@ -189,8 +199,8 @@ void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthrea
             nthreads, 4096);
         return;
     }
-    // One pass: pixels whose cell is ready are done; the others keep their shaper output and
-    // are deferred (as runs, at most one range long) until their cells' corners are evaluated.
+    // One pass: pixels whose cell is ready are done; the others are left as they are and
+    // deferred (as runs, at most one range long) until their cells' corners are evaluated.
     const Lut3D& lut = m_table.table;
     std::mutex deferredMutex;
     std::vector<PixelRun> deferred;
@@ -210,7 +220,6 @@ void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthrea
                     interpolate(cell, at(i));
                     continue;
                 }
-                std::copy(in, in + 3, at(i));
                 std::atomic_ref<uint8_t>(cells[cell.node]).store(1, std::memory_order_relaxed);
                 if (!mine.empty() && mine.back().end == i)
                     ++mine.back().end;
@@ -228,7 +237,9 @@ void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthrea
         0, int64_t(deferred.size()),
         [&](int64_t r) {
             for (int64_t i = deferred[size_t(r)].begin; i < deferred[size_t(r)].end; ++i) {
-                interpolate(lut.cellOf(at(i)), at(i));
+                float in[3];
+                shape(at(i), in);
+                interpolate(lut.cellOf(in), at(i));
             }
         },
         nthreads, 1);

@@ -120,7 +120,8 @@ LoadedImage readImage(const std::string& path, const ReadOptions& options) {
         const std::ptrdiff_t bad = options.allowNonFinite ? 0 : countNonFinite(img);
         if (bad > 0)
             throw InputError(path + ": " + std::to_string(bad) +
-                             " pixel values are NaN or infinite (not a valid image here)");
+                             " pixel values are NaN or infinite; appear refuses them in every "
+                             "verb (repair first, e.g. oiiotool IN --fixnan black -o FIXED)");
         if (srgb) srgbDecodeImage(img, img);
     }
     out.decodedFromSrgb = srgb;

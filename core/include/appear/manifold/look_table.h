@@ -41,8 +41,12 @@ struct LookTableNodes {
 
 // A LookTable prepared for bulk float work, as a host applying the baked pieces does: the shaper
 // and its inverse as 1D tables with linear interpolation (`shaperEntries`, like the baked
-// Lut1D), the 3D table in float. Applies in place to packed RGB / RGBA floats, in parallel;
-// NaN reads as 0 and values clamp to the table's range, so every output is finite.
+// Lut1D), the 3D table in float. Applies in place to packed RGB / RGBA floats, in parallel.
+// Colour styles carry values beyond the table's range (negative, above shaper.maxLinear()): the
+// output is the table at the nearest colour in range plus the value's distance from it, so HDR
+// and negative values pass through a look as the exact look passes them, where baked pieces in
+// a stock host clamp (docs/ocio.md). NaN reads as 0 and infinity as the range's end, so every
+// output is finite. Coordinates (encode, decode) clamp to the table's range.
 class PackedLookTable {
   public:
     explicit PackedLookTable(LookTable table,
@@ -89,6 +93,8 @@ class PackedLookTable {
     mutable LookTable m_table;  // on demand: nodes are filled in by apply, under OnDemand::fill
     LutInterpolation m_interpolation;
     ShaperTable m_forward, m_inverse;
+    bool m_colourRange;  // colour in and out: values beyond [0, m_maxLinear] are carried
+    float m_maxLinear;
     struct OnDemand;
     std::unique_ptr<OnDemand> m_onDemand;  // null for a table built whole (so move-only)
 };
