@@ -76,10 +76,12 @@ AcquisitionParams acquisitionParams(const AcquireOptions& o) {
     p.background = o.background;
     p.topHalfOnly = o.region == "top";
     p.autoExposure = o.exposure == "auto";
+    p.skipBadInputs = true;  // as a batch goes on past a bad image (the verb exits 1)
     return p;
 }
 
 nlohmann::json reportRow(const std::string& path, const InputAcquired& in) {
+    if (!in.error.empty()) return {{"path", path}, {"error", in.error}};
     if (in.kind != "image")
         return {{"path", path},
                 {"kind", in.kind},
@@ -116,8 +118,19 @@ AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
     for (size_t j = 0; j < mine.size(); ++j) {
         result.file.inputs.push_back(all[mine[j]]);
         result.perImage.push_back(reportRow(all[mine[j]], a.inputs[j]));
+        if (!a.inputs[j].error.empty()) {
+            result.skipped.push_back(a.inputs[j].error);
+            fmt::print(stderr, "{} (skipped)\n", a.inputs[j].error);
+        }
     }
     return result;
+}
+
+int skippedInputs(const char* verb, size_t skipped, size_t inputs) {
+    if (skipped == 0) return 0;
+    fmt::print(stderr, "{}: {} of {} skipped (bad input, named above); exit 1\n", verb,
+               counted(skipped, "input"), inputs);
+    return 1;
 }
 
 std::string whyNoSamples(const AcquireResult& r) {
@@ -126,6 +139,10 @@ std::string whyNoSamples(const AcquireResult& r) {
     size_t empty = 0;
     bool background = false, transparent = false;
     for (const nlohmann::json& row : r.perImage) {
+        if (row.contains("error")) {  // said when it was skipped
+            ++empty;
+            continue;
+        }
         const bool image = !row.contains("kind");
         if ((image ? row["kept"] : row["colours"]).get<int64_t>() > 0) continue;
         const std::string mask = image ? row["mask"].get<std::string>() : "";
@@ -145,7 +162,8 @@ std::string whyNoSamples(const AcquireResult& r) {
         hint +=
             "; the background mask removed every pixel: for a small or background-free "
             "image, try --mask none";
-    return "no colours to learn from: " + (named.empty() ? "every input is empty" : named) + hint;
+    if (named.empty()) named = r.skipped.empty() ? "every input is empty" : "every input was bad";
+    return "no colours to learn from: " + named + hint;
 }
 
 }  // namespace appear::cli

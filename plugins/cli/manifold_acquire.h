@@ -39,6 +39,8 @@ struct AcquireOptions {
 struct AcquireResult {
     files::HistogramFile file;
     nlohmann::json perImage = nlohmann::json::array();
+    // Bad inputs, said on stderr and left out (a batch goes on; the verb exits 1 at the end).
+    std::vector<std::string> skipped;
 };
 
 void addAcquireOptions(CLI::App* cmd, AcquireOptions& o);
@@ -46,6 +48,9 @@ AcquireResult acquire(const AcquireOptions& o, bool showProgress);
 // Why an acquisition holds no samples, naming the inputs that gave none and what to try (a tiny
 // or flat image whose every pixel the background mask removed: --mask none); "" if it has some.
 std::string whyNoSamples(const AcquireResult& r);
+// The verb's exit code once its output is written: 0, or 1 (with a line saying how many) when
+// bad inputs were skipped.
+int skippedInputs(const char* verb, size_t skipped, size_t inputs);
 // The output file's folder and --masks-out, made and proven writable before the images are read.
 void prepareAcquireOutputs(const std::string& out, const AcquireOptions& o);
 

@@ -79,7 +79,7 @@ int runHistogram(const HistogramOptions& o) {
         fmt::print("{}: {}, {:.0f} samples\n", o.out, counted(size_t(r.file.images), "input"),
                    r.file.histogram.totalWeight());
     }
-    return 0;
+    return skippedInputs("manifold histogram", r.skipped.size(), r.perImage.size());
 }
 
 struct MergeOptions {
@@ -119,6 +119,7 @@ int runBuild(const BuildOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     files::HistogramFile hist;
     nlohmann::json perImage = nlohmann::json::array();  // none for merged histograms
+    size_t skipped = 0;
     const bool fromHistograms =
         std::all_of(o.acquire.inputs.begin(), o.acquire.inputs.end(), isHistogramFile);
     if (fromHistograms) {
@@ -129,6 +130,7 @@ int runBuild(const BuildOptions& o) {
         AcquireResult r = acquire(o.acquire, !o.json);
         if (const std::string why = whyNoSamples(r); !why.empty()) throw InputError(why);
         hist = std::move(r.file);
+        skipped = r.skipped.size();
         perImage = std::move(r.perImage);
     }
     size_t kept = 0;
@@ -155,7 +157,7 @@ int runBuild(const BuildOptions& o) {
                    counted(size_t(hist.images), "input"), counted(size_t(kept), "colour"), bytes,
                    seconds);
     }
-    return 0;
+    return skippedInputs("manifold build", skipped, perImage.size());
 }
 
 }  // namespace

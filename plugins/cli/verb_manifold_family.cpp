@@ -15,6 +15,7 @@
 #include <appear/util/error.h>
 
 #include "all_or_nothing.h"
+#include "counted.h"
 #include "manifold_acquire.h"
 #include "manifold_verbs.h"
 #include "option_spelling.h"
@@ -55,6 +56,7 @@ struct Members {
     std::vector<files::FamilyMemberEntry> entries;
     std::vector<double> ts;
     std::vector<Manifold> manifolds;
+    size_t inputs = 0, skipped = 0;  // over every member
 };
 
 // Every member's manifold, built before anything is written.
@@ -66,6 +68,9 @@ Members buildMembers(const FamilyOptions& o, const std::filesystem::path& index)
         a.inputs = inputs;
         files::requireNotAnInput(o.out, expandInputs(a.inputs), false);
         const AcquireResult r = acquire(a, false);
+        if (const std::string why = whyNoSamples(r); !why.empty())
+            throw InputError(fmt::format("member t = {}: {}", t, why));
+        out.inputs += r.perImage.size(), out.skipped += r.skipped.size();
         Manifold m = reduceHistogram(r.file, o.reduce, a.seed, a.threads, false);
         m.info().provenance.push_back(fmt::format("family member t = {}", t));
         files::FamilyMemberEntry e;
@@ -109,9 +114,9 @@ int runFamily(const FamilyOptions& o) {
             members.push_back({{"t", e.t}, {"file", e.file}, {"inputs", e.inputs.size()}});
         fmt::print("{}\n", nlohmann::json({{"output", o.out}, {"members", members}}).dump(2));
     } else {
-        fmt::print("{}: family of {} members\n", o.out, m.entries.size());
+        fmt::print("{}: family of {}\n", o.out, counted(m.entries.size(), "member"));
     }
-    return 0;
+    return skippedInputs("manifold family", m.skipped, m.inputs);
 }
 
 struct AtOptions {

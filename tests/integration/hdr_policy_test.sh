@@ -43,6 +43,15 @@ for verb in "wb --method grey-world" "ocio apply $T/f.cmf" "compress --class $T/
   stdout_has "1 of 2 images done, 1 failed"
   [[ $(ls "$T/o-${words[0]}") == ok.* ]] || fail "$verb wrote $(ls "$T/o-${words[0]}")"
 done
+# The manifold verbs go on past a bad image too: the manifold is built from the others, the bad
+# one is named, and the exit code says one was skipped.
+cp "$T/a.png" "$T/batch/"
+run 1 "$APPEAR" manifold build "$T/batch" --class fruit --dim 1 --mask none -o "$T/b.cmf" --json
+stderr_has "nan.exr: 64 pixel values are NaN or infinite"
+stderr_has "manifold build: 1 input of 3 skipped"
+[[ -s "$T/b.cmf" ]] || fail "manifold build wrote nothing"
+[[ $(json_get "$T/out" "['per_image'][1]['error']") == *"NaN or infinite"* ]] \
+  || fail "per_image does not name the skipped input: $(cat "$T/out")"
 run 1 "$APPEAR" diff "$T/nan.exr" "$T/ok.exr"
 stderr_has "NaN or infinite"
 pass "every verb refuses NaN and Inf with the count, and a batch goes on"

@@ -114,7 +114,13 @@ Acquisition acquireCollection(size_t collectionSize, const std::vector<size_t>& 
             },
             nthreads, 1);
         for (size_t j = 0; j < count; ++j) {
-            if (!errors[j].empty()) throw InputError(errors[j]);
+            if (!errors[j].empty()) {
+                if (!p.skipBadInputs) throw InputError(errors[j]);
+                InputAcquired bad;
+                bad.error = errors[j];
+                result.inputs.push_back(bad);
+                continue;
+            }
             result.histogram.merge(parts[j]);
             result.inputs.push_back(acquired[j]);
         }

@@ -60,6 +60,26 @@ TEST(Acquisition, ShardsMergedGiveTheWholeRunsHistogram) {
         ASSERT_NEAR(even.histogram.weights()[b], whole.histogram.weights()[b], 1e-9) << b;
 }
 
+// A bad input stops the run, or with skipBadInputs is recorded and left out: the others give
+// exactly the histogram they give without it (each input's share is of the whole collection).
+TEST(Acquisition, ABadInputStopsTheRunOrIsSkippedLeavingTheOthersAsTheyWere) {
+    const InputReader withABadOne = [](size_t i) {
+        if (i == 3) throw InputError("input3: 64 pixel values are NaN or infinite");
+        return input(i);
+    };
+    EXPECT_THROW(acquireCollection(7, {0, 1, 2, 3, 4, 5, 6}, withABadOne, params(), 2), InputError);
+    AcquisitionParams p = params();
+    p.skipBadInputs = true;
+    const Acquisition skipped = acquireCollection(7, {0, 1, 2, 3, 4, 5, 6}, withABadOne, p, 2);
+    const Acquisition without = acquireCollection(7, {0, 1, 2, 4, 5, 6}, input, params(), 2);
+    ASSERT_EQ(skipped.inputs.size(), 7u);
+    EXPECT_EQ(skipped.inputs[3].error, "input3: 64 pixel values are NaN or infinite");
+    for (size_t i : {0, 1, 2, 4, 5, 6}) EXPECT_TRUE(skipped.inputs[i].error.empty()) << i;
+    EXPECT_EQ(skipped.histogram.weights(), without.histogram.weights());
+    EXPECT_EQ(skipped.histogram.sums(), without.histogram.sums());
+    EXPECT_EQ(p.toString(7), params().toString(7));  // not a setting: shards still merge
+}
+
 TEST(Acquisition, AutoMaskUsesAlphaOrRemovesTheBackgroundAndExposesHdr) {
     const Acquisition a = acquireCollection(3, {0, 1, 2}, input, params(), 2);
     EXPECT_EQ(a.inputs[0].mask, MaskChoice::Alpha);

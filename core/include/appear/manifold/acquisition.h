@@ -35,6 +35,10 @@ struct AcquisitionParams {
     BackgroundParams background;
     bool topHalfOnly = false;  // the sky of an equirectangular environment map
     bool autoExposure = true;  // float (HDR) images scaled so their 99th percentile is 1
+    // A bad input (unreadable, NaN pixels...) is recorded and contributes nothing, as a batch
+    // goes on past a bad image; false: the first one stops the run. Not part of the settings:
+    // the others' samples are the same either way.
+    bool skipBadInputs = false;
 
     void validate() const;
     // The settings as stored with a histogram, so shards made alike can be told apart.
@@ -59,6 +63,7 @@ struct InputAcquired {
     MaskChoice mask = MaskChoice::None;  // the mask used (images)
     ImageSamples samples;
     double exposureScale = 1.0;
+    std::string error;  // skipBadInputs: why the input contributed nothing ("" = it did)
 };
 
 struct Acquisition {
@@ -75,7 +80,8 @@ using MaskObserver =
 
 // Samples the inputs `indices` of a collection of `collectionSize` (all of them, or one shard):
 // each gets samples / collectionSize samples seeded by (seed, index), so shards merged give the
-// whole run's histogram. The first failing input (in order) stops the run with its InputError.
+// whole run's histogram. The first failing input (in order) stops the run with its InputError,
+// unless params.skipBadInputs (then each is recorded in its InputAcquired::error).
 Acquisition acquireCollection(size_t collectionSize, const std::vector<size_t>& indices,
                               const InputReader& read, const AcquisitionParams& params,
                               int nthreads = 0, const ProgressCallback& progress = {},
