@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     addWbVerb(app, exit);
 #endif
     // The report left the shipped command: say where it went instead of "unexpected argument".
-    app.add_subcommand("demo")->group("")->allow_extras()->callback([&exit] {
+    app.add_subcommand("demo")->group("")->allow_extras()->fallthrough(false)->callback([&exit] {
         std::fprintf(stderr,
                      "appear demo: the report is no longer part of appear: run scripts/report in "
                      "the source tree (scripts/demo sets up, builds and runs it)\n");
