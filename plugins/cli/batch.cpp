@@ -103,8 +103,10 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
                                       clockTime(timer.seconds() *
                                                 double(inputs.size() - size_t(n)) / double(n)))
                         : "";
-                fmt::print(stderr, "{}: [{}/{}] {} -> {}{}{}\n", verb, n, inputs.size(), in, out,
-                           r.summary.empty() ? "" : " (" + r.summary + ")", left);
+                // --quiet: only failures and the summary.
+                if (!quietProgress())
+                    fmt::print(stderr, "{}: [{}/{}] {} -> {}{}{}\n", verb, n, inputs.size(), in,
+                               out, r.summary.empty() ? "" : " (" + r.summary + ")", left);
             } catch (const InputError& e) {
                 // Only bad input skips an image; a broken invariant (InvariantError) or any
                 // other exception is a bug and stops the whole batch through main's handler.

@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
     app.fallthrough();
     app.add_flag_callback(
            "-q,--quiet", [] { appear::cli::setQuietProgress(true); },
-           "No progress bars (they are drawn only when stdout and stderr are terminals)")
+           "No progress bars (drawn only when stdout and stderr are terminals) and no per-image "
+           "lines; failures and summaries stay")
         ->trigger_on_parse();
     app.require_subcommand(1);
     app.footer(

@@ -31,7 +31,10 @@ run 0 "$APPEAR" wb "$T/many" --method grey-world --out-dir "$T/wb"
 stderr_has "wb: [1/3] "
 grep -q "\[1/3\] .*, about [0-9]*:[0-9][0-9] left" "$T/err" || fail "no time left: $(cat "$T/err")"
 if grep -q "\[3/3\] .* left" "$T/err"; then fail "the last image has nothing left: $(cat "$T/err")"; fi
-pass "batch lines carry counts and the time left"
+run 0 "$APPEAR" wb "$T/many" --method grey-world --out-dir "$T/wb2" --quiet
+if grep -q "\[1/3\]" "$T/err"; then fail "--quiet printed per-image lines: $(cat "$T/err")"; fi
+stdout_has "wb: 3 of 3 images done, 0 failed"
+pass "batch lines carry counts and the time left; --quiet keeps only the summary"
 
 # The exact look on a 5 Mpixel image takes seconds: the hint names the table.
 oiiotool "$apple" --resize 2600x2000 -o "$T/big.png"

@@ -1,11 +1,11 @@
 #include <appear/files/look_node_cache.h>
 
+#include <cinttypes>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-
-#include <fmt/format.h>
 
 #include <appear/files/atomic_file.h>
 #include <appear/files/histogram_file.h>
@@ -92,7 +92,9 @@ LookNodeCache LookNodeCache::inFolder(std::string folder) {
 }
 
 std::string LookNodeCache::fileFor(const std::string& cacheId) const {
-    return fmt::format("{}/{:016x}.nodes", m_folder, nameHash(cacheId));
+    char name[32];
+    std::snprintf(name, sizeof name, "%016" PRIx64 ".nodes", nameHash(cacheId));
+    return m_folder + "/" + name;
 }
 
 std::optional<LookTableNodes> LookNodeCache::read(const std::string& cacheId) const {
