@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <mutex>
 #include <new>
+#include <numeric>
 #include <set>
 
 #include <fmt/core.h>
@@ -70,7 +71,7 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
     const std::vector<std::string> names =
         outputPaths(all, {o.out, o.outDir, o.suffix, extension, o.keepFolders});
     std::vector<size_t> mine(all.size());
-    for (size_t i = 0; i < all.size(); ++i) mine[i] = i;
+    std::iota(mine.begin(), mine.end(), size_t(0));
     if (!o.shard.empty()) mine = shardIndices(all.size(), parseShard(o.shard));
     // The folders are made and proven writable before the first image is read.
     std::set<std::string> folders;
@@ -96,17 +97,16 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
                 const int n = ++done;
                 std::lock_guard lock(mutex);
                 report.push_back(r.row);
-                // The time left at the rate so far, once there is one.
-                const std::string left =
-                    size_t(n) < inputs.size()
-                        ? fmt::format(", about {} left",
-                                      clockTime(timer.seconds() *
-                                                double(inputs.size() - size_t(n)) / double(n)))
-                        : "";
-                // --quiet: only failures and the summary.
-                if (!quietProgress())
+                // --quiet: only failures and the summary. Else the time left at the rate so far.
+                if (!quietProgress()) {
+                    const size_t rest = inputs.size() - size_t(n);
+                    const std::string left =
+                        rest > 0 ? fmt::format(", about {} left",
+                                               clockTime(timer.seconds() * double(rest) / n))
+                                 : "";
                     fmt::print(stderr, "{}: [{}/{}] {} -> {}{}{}\n", verb, n, inputs.size(), in,
                                out, r.summary.empty() ? "" : " (" + r.summary + ")", left);
+                }
             } catch (const InputError& e) {
                 // Only bad input skips an image; a broken invariant (InvariantError) or any
                 // other exception is a bug and stops the whole batch through main's handler.

@@ -41,12 +41,6 @@ bool isFloatFormat(const std::string& path) {
     return ext == ".exr" || ext == ".hdr" || ext == ".pfm";
 }
 
-AlphaPolicy alphaPolicy(const std::string& name) {
-    if (name == "composite") return AlphaPolicy::Composite;
-    if (name == "ignore") return AlphaPolicy::Ignore;
-    return AlphaPolicy::Covered;
-}
-
 // What was compared, in words, for the report.
 std::string comparedWhat(const ImageComparison& c, const std::vector<double>& bg) {
     const std::string over =
@@ -80,7 +74,7 @@ int runDiff(const DiffOptions& o) {
             throw UsageError("--background: the colour must be three finite numbers, got " +
                              fmt::format("{}", fmt::join(o.background, ",")));
     ComparisonParams params;
-    params.alpha = alphaPolicy(o.alpha);
+    params.alpha = parseAlphaPolicy(o.alpha, "--alpha");
     params.background = {o.background[0], o.background[1], o.background[2]};
     params.nthreads = o.threads;
     const ImageComparison c = compareImages(a.image, b.image, params);

@@ -22,6 +22,13 @@ const char* toString(AlphaPolicy policy) {
     return "?";
 }
 
+AlphaPolicy parseAlphaPolicy(const std::string& name, const std::string& what) {
+    for (AlphaPolicy p : {AlphaPolicy::Covered, AlphaPolicy::Composite, AlphaPolicy::Ignore})
+        if (name == toString(p)) return p;
+    throw InputError(what + ": unknown alpha policy '" + name +
+                     "' (expected covered, composite or ignore)");
+}
+
 namespace {
 
 float alphaOf(ConstImageView img, int x, int y) {

@@ -1,6 +1,7 @@
 #include <appear/manifold/look_table.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -28,6 +29,22 @@ Rgb LookTable::apply(const Rgb& input, LutInterpolation interpolation) const {
     const Rgb out = table.apply(in, interpolation);
     return shaperOut ? Rgb{shaper.decode(out.r), shaper.decode(out.g), shaper.decode(out.b)} : out;
 }
+
+namespace {
+
+// A table node's indices from its offset r + n (g + n b), red fastest as Lut3D stores them.
+void nodeCoordinates(size_t node, int n, int& r, int& g, int& b) {
+    const size_t dg = size_t(n), db = size_t(n) * size_t(n);
+    r = int(node % dg), g = int((node / dg) % dg), b = int(node / db);
+}
+
+// Offsets of a cell's 8 corners from its lowest one, in a table of n nodes per axis.
+std::array<size_t, 8> cellCorners(int n) {
+    const size_t dg = size_t(n), db = size_t(n) * size_t(n);
+    return {0, 1, dg, dg + 1, db, db + 1, db + dg, db + dg + 1};
+}
+
+}  // namespace
 
 struct PackedLookTable::OnDemand {
     const ManifoldLook* look = nullptr;
@@ -96,17 +113,14 @@ bool PackedLookTable::adoptNodes(const LookTableNodes& nodes, int spotChecks) co
     if (!std::all_of(nodes.value.begin(), nodes.value.end(),
                      [](float v) { return std::isfinite(v); }))
         return false;
-    const size_t dg = size_t(n), db = size_t(n) * size_t(n);
-    auto nodeAt = [&](size_t i, int& r, int& g, int& b) {
-        r = int(i % dg), g = int((i / dg) % dg), b = int(i / db);
-    };
+    const std::array<size_t, 8> corners = cellCorners(n);
     // Spot checks spread evenly over the set: each is evaluated as an apply would and must
     // match bit for bit.
     const size_t checks = std::min(count, size_t(std::max(spotChecks, 0)));
     for (size_t c = 0; c < checks; ++c) {
         const size_t k = (c * count) / checks;
         int r, g, b;
-        nodeAt(nodes.index[k], r, g, b);
+        nodeCoordinates(nodes.index[k], n, r, g, b);
         const Rgb v = lookTableNode(*m_onDemand->look, m_table, lut.nodeInput(r, g, b));
         const float expect[3] = {float(v.r), float(v.g), float(v.b)};
         for (int ch = 0; ch < 3; ++ch)
@@ -117,7 +131,7 @@ bool PackedLookTable::adoptNodes(const LookTableNodes& nodes, int spotChecks) co
     std::vector<uint8_t>& done = m_onDemand->evaluated;
     for (size_t k = 0; k < count; ++k) {
         int r, g, b;
-        nodeAt(nodes.index[k], r, g, b);
+        nodeCoordinates(nodes.index[k], n, r, g, b);
         const float* v = &nodes.value[3 * k];
         if (!done[nodes.index[k]]) ++m_onDemand->count;
         done[nodes.index[k]] = 1;
@@ -126,12 +140,11 @@ bool PackedLookTable::adoptNodes(const LookTableNodes& nodes, int spotChecks) co
     // A cell is ready when its 8 corners are (cells are indexed by their lowest corner).
     for (size_t c = 0; c < all; ++c) {
         int r, g, b;
-        nodeAt(c, r, g, b);
+        nodeCoordinates(c, n, r, g, b);
         if (r == n - 1 || g == n - 1 || b == n - 1) continue;
-        bool corners = true;
-        for (size_t corner : {size_t(0), size_t(1), dg, dg + 1, db, db + 1, db + dg, db + dg + 1})
-            corners = corners && done[c + corner];
-        if (corners)
+        bool all8 = true;
+        for (size_t corner : corners) all8 = all8 && done[c + corner];
+        if (all8)
             std::atomic_ref<uint8_t>(m_onDemand->ready[c]).store(1, std::memory_order_release);
     }
     return true;
@@ -162,17 +175,17 @@ void PackedLookTable::evaluateCells(const std::vector<uint8_t>& cells, int nthre
     std::lock_guard lock(m_onDemand->fill);
     std::vector<uint8_t>& done = m_onDemand->evaluated;
     std::vector<size_t> todo;
-    const size_t dg = size_t(n), db = size_t(n) * size_t(n);
+    const std::array<size_t, 8> corners = cellCorners(n);
     for (size_t c = 0; c < nodes; ++c) {
         if (!cells[c]) continue;
-        for (size_t corner : {size_t(0), size_t(1), dg, dg + 1, db, db + 1, db + dg, db + dg + 1})
+        for (size_t corner : corners)
             if (!done[c + corner]) done[c + corner] = 1, todo.push_back(c + corner);
     }
     parallelFor(
         0, int64_t(todo.size()),
         [&](int64_t k) {
-            const size_t i = todo[size_t(k)];
-            const int r = int(i % dg), g = int((i / dg) % dg), b = int(i / db);
+            int r, g, b;
+            nodeCoordinates(todo[size_t(k)], n, r, g, b);
             m_table.table.setEntry(
                 r, g, b, lookTableNode(*m_onDemand->look, m_table, lut.nodeInput(r, g, b)));
         },

@@ -6,6 +6,7 @@
 #include <appear/files/atomic_file.h>
 #include <appear/files/cmf_format.h>
 #include <appear/files/histogram_file.h>
+#include <appear/files/storage_type.h>
 #include <appear/util/error.h>
 
 #include "byte_io.h"
@@ -29,10 +30,10 @@ constexpr uint16_t kSourceTypeMask = 3 << kSourceTypeShift;
 constexpr const char* kSourceTypes[4] = {"uint8", "uint16", "half", "float"};
 
 uint16_t sourceTypeCode(const std::string& t) {
-    if (t == "uint16" || t == "int16" || t == "uint32" || t == "int32") return 1;
-    if (t == "half") return 2;
-    if (t == "float" || t == "double") return 3;
-    return 0;
+    const std::string kept = writtenStorage(t);
+    for (uint16_t k = 1; k < 4; ++k)
+        if (kept == kSourceTypes[k]) return k;
+    return 0;  // uint8, or unknown
 }
 constexpr size_t kMaxCodebookLevels = size_t(1) << 22;  // 32 MB of levels
 constexpr uint32_t kMaxSide = 65536;

@@ -14,6 +14,7 @@
 #include <appear/color/convert_image.h>
 #include <appear/color/srgb.h>
 #include <appear/files/atomic_file.h>
+#include <appear/files/storage_type.h>
 #include <appear/util/error.h>
 #include <appear/util/memory.h>
 
@@ -173,35 +174,12 @@ TypeDesc formatDefaultType(const std::string& formatName) {
     return TypeDesc::UINT8;
 }
 
-// The input's storage as one of the four written types (int16, uint32 -> uint16; double ->
-// float); UNKNOWN for none.
-TypeDesc keptType(const std::string& stored) {
-    if (stored.empty()) return TypeDesc::UNKNOWN;
-    const TypeDesc t(stored);
-    switch (t.basetype) {
-        case TypeDesc::UINT8:
-        case TypeDesc::INT8:
-            return TypeDesc::UINT8;
-        case TypeDesc::UINT16:
-        case TypeDesc::INT16:
-        case TypeDesc::UINT32:
-        case TypeDesc::INT32:
-            return TypeDesc::UINT16;
-        case TypeDesc::HALF:
-            return TypeDesc::HALF;
-        case TypeDesc::FLOAT:
-        case TypeDesc::DOUBLE:
-            return TypeDesc::FLOAT;
-        default:
-            return TypeDesc::UNKNOWN;
-    }
-}
-
 TypeDesc chooseDataType(const std::string& formatName, const WriteOptions& options,
                         const std::string& path) {
     if (!options.dataType.empty()) return requestedType(options.dataType, path);
-    const TypeDesc keep = keptType(options.keepType);
-    if (keep == TypeDesc::UNKNOWN) return formatDefaultType(formatName);
+    const std::string kept = files::writtenStorage(options.keepType);
+    if (kept.empty()) return formatDefaultType(formatName);
+    const TypeDesc keep = requestedType(kept, path);
     if (formatStores(formatName, keep)) return keep;
     // Deeper than 8 bits into a format of 8 or 16: 16, not the format's usual 8.
     if (keep != TypeDesc::UINT8 && formatStores(formatName, TypeDesc::UINT16))

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 #include <appear/color/delta_e_image.h>
 #include <appear/color/types.h>
@@ -20,6 +21,8 @@ enum class AlphaPolicy {
     Ignore,     // the colour channels as stored, alpha unread
 };
 const char* toString(AlphaPolicy policy);
+// "covered", "composite" or "ignore"; throws InputError naming `what` for anything else.
+AlphaPolicy parseAlphaPolicy(const std::string& name, const std::string& what);
 
 struct ComparisonParams {
     AlphaPolicy alpha = AlphaPolicy::Covered;
