@@ -12,6 +12,8 @@ option(APPEAR_WITH_BENCH    "Build the benchmarks and accuracy-vs-time sweeps" O
 option(APPEAR_WERROR        "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(APPEAR_SANITIZE      "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(APPEAR_FUZZ          "Build the libFuzzer targets (needs Clang; scripts/fuzz)" OFF)
+# Shared libraries, so that other tools (and the OIIO plugin) link one copy (docs/install.md).
+option(BUILD_SHARED_LIBS    "Build appear's libraries as shared libraries" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -35,6 +37,7 @@ set(APPEAR_SAMPLES_DIR "${_samples_default}" CACHE PATH "Folder with the fetched
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AppearWarnings)
 include(AppearDependencies)
+include(AppearInstall)
 
 add_subdirectory(core)
 if(APPEAR_WITH_OCIO)
@@ -44,6 +47,9 @@ add_subdirectory(plugins)
 if(APPEAR_WITH_VTK)
   add_subdirectory(vtk)
 endif()
+
+appear_install_package()
+include(AppearPackaging)
 
 if(APPEAR_WITH_TESTS OR APPEAR_WITH_BENCH)
   enable_testing()

@@ -7,6 +7,9 @@ target_compile_options(appear_build_flags INTERFACE
   -Wformat=2 -Wimplicit-fallthrough
   # GCC 12 reports false -Wrestrict positives inside libstdc++ for "literal" + std::string (PR 105329).
   -Wno-restrict)
+# Shared libraries built with -fPIC may otherwise not inline or call directly their own exported
+# functions (ELF lets another library interpose them); appear never relies on interposition.
+target_compile_options(appear_build_flags INTERFACE -fno-semantic-interposition)
 if(APPEAR_WERROR)
   target_compile_options(appear_build_flags INTERFACE -Werror)
 endif()

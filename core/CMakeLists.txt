@@ -5,9 +5,9 @@ function(appear_core_component name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_library(appear_${name} ${ARG_SOURCES})
   add_library(appear::${name} ALIAS appear_${name})
-  target_include_directories(appear_${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  appear_public_headers(appear_${name} ${CMAKE_CURRENT_SOURCE_DIR}/include appear/${name})
   target_link_libraries(appear_${name} PUBLIC ${ARG_DEPENDS} PRIVATE appear::build_flags)
+  appear_install_library(appear_${name} core)
 endfunction()
 
 appear_core_component(util

@@ -24,7 +24,7 @@ import subprocess
 import sys
 
 TOOLS = ("appear", "ocioconvert", "oiiotool", "ociocheck", "idiff", "iinfo", "OCIO=", "scripts/",
-         "sbatch", "blender", "cmake")
+         "sbatch", "blender", "cmake", "cpack", "apt-get", "c++", "export", ". ")
 FENCE = re.compile(r"^```([^\n`]*)\n(.*?)^```", re.S | re.M)
 TAG = re.compile(r"#\s*tier:\s*(\S+)")
 

@@ -24,6 +24,8 @@ endforeach()
 # The report runs every verb on the samples: its quick mode takes ~1.5 min on an idle 2-core
 # machine, so a loaded one has room.
 set_tests_properties(integration.report_test PROPERTIES TIMEOUT 900)
+# The .deb tier: debootstrap, apt and a compiler in a chroot (opt-in: scripts/test --deb).
+set_tests_properties(integration.deb_chroot_test PROPERTIES LABELS "integration;deb" TIMEOUT 1800)
 
 add_executable(appear_integration_oiio oiio_io_test.cpp oiio_wb_test.cpp oiio_filters_test.cpp oiio_subspace_test.cpp)
 target_include_directories(appear_integration_oiio PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/support)

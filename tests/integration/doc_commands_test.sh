@@ -11,7 +11,8 @@ summary=$(grep "^doc commands:" "$T/out") || fail "no summary: $(tail -5 "$T/out
 ran=$(sed -E 's/^doc commands: ([0-9]+) run.*/\1/' <<<"$summary")
 (( ran >= 20 )) || fail "only $ran commands found: $summary"
 [[ $summary == *"0 failed"* ]] || fail "$summary"
-[[ $summary == *"2 skipped (2 need tier 'setup')"* ]] || fail "the quick start is not tagged: $summary"
+[[ $summary == *"2 need tier 'setup'"* ]] || fail "the quick start is not tagged: $summary"
+[[ $summary == *"6 need tier 'install'"* ]] || fail "the install commands of docs/install.md are not all tagged: $summary"
 grep -q "^ok: docs/ocio.md: OCIO=looks/config.ocio ocioconvert" "$T/out" \
   || fail "the documented ocioconvert did not run: $(cat "$T/out")"
 pass "$summary"
