@@ -11,8 +11,8 @@ int main(int argc, char** argv) {
     if (argc != 2) return 2;
     try {
         const appear::Manifold m = appear::files::readCmf(argv[1]);
-        std::printf("class %s, %dD, %d x %d nodes\n", m.info().className.c_str(), m.dim(), m.width(),
-                    m.height());
+        std::printf("class %s, %dD, %d x %d nodes\n", m.info().className.c_str(), m.dim(),
+                    m.width(), m.height());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "pkgconfig_consumer: %s\n", e.what());
         return 1;

@@ -23,7 +23,8 @@ int fail(const char* what, const std::string& why) {
 
 int main(int argc, char** argv) {
     if (argc != 6) {
-        std::fprintf(stderr, "usage: balance_and_look CLASS.cmf IN BALANCED_OUT LOOK_OUT STRENGTH\n");
+        std::fprintf(stderr,
+                     "usage: balance_and_look CLASS.cmf IN BALANCED_OUT LOOK_OUT STRENGTH\n");
         return 2;
     }
     try {
