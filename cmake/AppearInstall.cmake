@@ -46,6 +46,8 @@ function(appear_install_library target export_set)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
     FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
   set_property(GLOBAL APPEND PROPERTY APPEAR_EXPORT_SETS ${export_set})
+  # The package config and pkg-config files are written from these (one list of components).
+  set_property(GLOBAL APPEND PROPERTY APPEAR_EXPORT_${export_set}_TARGETS ${target})
 endfunction()
 
 function(appear_install_command target)
@@ -84,7 +86,19 @@ function(appear_install_package)
       DESTINATION ${APPEAR_INSTALL_CMAKEDIR} COMPONENT development)
   endforeach()
 
+  # For appearConfig.cmake: each component with its export set.
   set(APPEAR_INSTALLED_SETS "${_sets}")
+  set(APPEAR_COMPONENT_SETS "")
+  set(APPEAR_COMPONENTS "")
+  foreach(_set ${_sets})
+    get_property(_targets GLOBAL PROPERTY APPEAR_EXPORT_${_set}_TARGETS)
+    foreach(_target ${_targets})
+      string(REGEX REPLACE "^appear_" "" _name "${_target}")
+      string(APPEND APPEAR_COMPONENT_SETS "set(_appear_set_of_${_name} ${_set})\n")
+      list(APPEND APPEAR_COMPONENTS ${_name})
+    endforeach()
+  endforeach()
+  list(JOIN APPEAR_COMPONENTS ", " APPEAR_COMPONENTS)
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/appearConfig.cmake.in
     ${PROJECT_BINARY_DIR}/cmake/appearConfig.cmake
     INSTALL_DESTINATION ${APPEAR_INSTALL_CMAKEDIR}
@@ -95,8 +109,11 @@ function(appear_install_package)
     ${PROJECT_BINARY_DIR}/cmake/appearConfigVersion.cmake
     DESTINATION ${APPEAR_INSTALL_CMAKEDIR} COMPONENT development)
 
+  # Dependents before their dependencies, as a static link line wants them.
+  get_property(_core GLOBAL PROPERTY APPEAR_EXPORT_core_TARGETS)
+  list(REVERSE _core)
   appear_install_pkgconfig(appear "appear core: colour manifolds, subspaces, white balance, file formats"
-    "eigen3 tbb" "appear_files;appear_balance;appear_subspace;appear_manifold;appear_color;appear_image;appear_util")
+    "eigen3 tbb" "${_core}")
   if("oiio" IN_LIST _sets)
     appear_install_pkgconfig(appear-oiio "appear's OpenImageIO filters and image I/O"
       "appear = ${PROJECT_VERSION}, OpenImageIO" "appear_oiio")

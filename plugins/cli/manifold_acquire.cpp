@@ -1,5 +1,7 @@
 #include "manifold_acquire.h"
 
+#include <algorithm>
+
 #include <CLI/CLI.hpp>
 
 #include <fmt/format.h>
@@ -117,13 +119,22 @@ AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
     result.file.images = int64_t(mine.size());
     for (size_t j = 0; j < mine.size(); ++j) {
         result.file.inputs.push_back(all[mine[j]]);
-        result.perImage.push_back(reportRow(all[mine[j]], a.inputs[j]));
-        if (!a.inputs[j].error.empty()) {
-            result.skipped.push_back(a.inputs[j].error);
-            fmt::print(stderr, "{} (skipped)\n", a.inputs[j].error);
-        }
+        if (!a.inputs[j].error.empty()) fmt::print(stderr, "{} (skipped)\n", a.inputs[j].error);
     }
+    result.acquired = a.inputs;
     return result;
+}
+
+size_t AcquireResult::skipped() const {
+    return size_t(std::count_if(acquired.begin(), acquired.end(),
+                                [](const InputAcquired& in) { return !in.error.empty(); }));
+}
+
+nlohmann::json AcquireResult::perImageRows() const {
+    nlohmann::json rows = nlohmann::json::array();
+    for (size_t j = 0; j < acquired.size(); ++j)
+        rows.push_back(reportRow(file.inputs[j], acquired[j]));
+    return rows;
 }
 
 int skippedInputs(const char* verb, size_t skipped, size_t inputs) {
@@ -138,22 +149,21 @@ std::string whyNoSamples(const AcquireResult& r) {
     std::string named;
     size_t empty = 0;
     bool background = false, transparent = false;
-    for (const nlohmann::json& row : r.perImage) {
-        if (row.contains("error")) {  // said when it was skipped
+    for (size_t j = 0; j < r.acquired.size(); ++j) {
+        const InputAcquired& in = r.acquired[j];
+        if (!in.error.empty()) {  // said when it was skipped
             ++empty;
             continue;
         }
-        const bool image = !row.contains("kind");
-        if ((image ? row["kept"] : row["colours"]).get<int64_t>() > 0) continue;
-        const std::string mask = image ? row["mask"].get<std::string>() : "";
+        if (in.samples.kept > 0) continue;
+        const bool image = in.kind == "image";
         if (++empty <= 3)
-            named +=
-                fmt::format("{}{}", named.empty() ? "" : ", ", row["path"].get<std::string>()) +
-                (image ? fmt::format(" (mask {} kept 0 of {})", mask,
-                                     counted(row["pixels"].get<size_t>(), "pixel"))
-                       : " (no colours)");
-        background = background || mask == "background";
-        transparent = transparent || mask == "alpha";
+            named += fmt::format("{}{}", named.empty() ? "" : ", ", r.file.inputs[j]) +
+                     (image ? fmt::format(" (mask {} kept 0 of {})", toString(in.mask),
+                                          counted(size_t(in.samples.pixels), "pixel"))
+                            : " (no colours)");
+        background = background || (image && in.mask == MaskChoice::Background);
+        transparent = transparent || (image && in.mask == MaskChoice::Alpha);
     }
     if (empty > 3) named += fmt::format(" and {} more", empty - 3);
     std::string hint;
@@ -162,7 +172,7 @@ std::string whyNoSamples(const AcquireResult& r) {
         hint +=
             "; the background mask removed every pixel: for a small or background-free "
             "image, try --mask none";
-    if (named.empty()) named = r.skipped.empty() ? "every input is empty" : "every input was bad";
+    if (named.empty()) named = r.skipped() == 0 ? "every input is empty" : "every input was bad";
     return "no colours to learn from: " + named + hint;
 }
 

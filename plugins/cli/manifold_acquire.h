@@ -12,6 +12,7 @@
 
 #include <appear/files/histogram_file.h>
 #include <appear/manifold/acquire.h>
+#include <appear/manifold/acquisition.h>
 
 #include "input_list.h"
 
@@ -38,9 +39,11 @@ struct AcquireOptions {
 
 struct AcquireResult {
     files::HistogramFile file;
-    nlohmann::json perImage = nlohmann::json::array();
-    // Bad inputs, said on stderr and left out (a batch goes on; the verb exits 1 at the end).
-    std::vector<std::string> skipped;
+    // What each input of file.inputs gave, in the same order; a bad one carries its error (said
+    // on stderr and left out: a batch goes on, and the verb exits 1 at the end).
+    std::vector<InputAcquired> acquired;
+    size_t skipped() const;               // the bad inputs
+    nlohmann::json perImageRows() const;  // the --json report's per_image rows
 };
 
 void addAcquireOptions(CLI::App* cmd, AcquireOptions& o);

@@ -73,13 +73,13 @@ int runHistogram(const HistogramOptions& o) {
                                    {"images", r.file.images},
                                    {"total_weight", r.file.histogram.totalWeight()},
                                    {"out_of_range_weight", r.file.histogram.outOfRangeWeight()},
-                                   {"per_image", r.perImage}})
+                                   {"per_image", r.perImageRows()}})
                        .dump(2));
     } else {
         fmt::print("{}: {}, {:.0f} samples\n", o.out, counted(size_t(r.file.images), "input"),
                    r.file.histogram.totalWeight());
     }
-    return skippedInputs("manifold histogram", r.skipped.size(), r.perImage.size());
+    return skippedInputs("manifold histogram", r.skipped(), r.acquired.size());
 }
 
 struct MergeOptions {
@@ -118,8 +118,7 @@ int runBuild(const BuildOptions& o) {
     prepareAcquireOutputs(o.out, o.acquire);
     const auto t0 = std::chrono::steady_clock::now();
     files::HistogramFile hist;
-    nlohmann::json perImage = nlohmann::json::array();  // none for merged histograms
-    size_t skipped = 0;
+    AcquireResult acquired;  // none for merged histograms
     const bool fromHistograms =
         std::all_of(o.acquire.inputs.begin(), o.acquire.inputs.end(), isHistogramFile);
     if (fromHistograms) {
@@ -127,11 +126,9 @@ int runBuild(const BuildOptions& o) {
         hist = mergeHistograms(o.acquire.inputs);
     } else {
         files::requireNotAnInput(o.out, expandInputs(o.acquire.inputs), false);
-        AcquireResult r = acquire(o.acquire, !o.json);
-        if (const std::string why = whyNoSamples(r); !why.empty()) throw InputError(why);
-        hist = std::move(r.file);
-        skipped = r.skipped.size();
-        perImage = std::move(r.perImage);
+        acquired = acquire(o.acquire, !o.json);
+        if (const std::string why = whyNoSamples(acquired); !why.empty()) throw InputError(why);
+        hist = acquired.file;
     }
     size_t kept = 0;
     const Manifold m =
@@ -149,7 +146,7 @@ int runBuild(const BuildOptions& o) {
                                            {"kept_colours", kept},
                                            {"bytes", bytes},
                                            {"seconds", seconds},
-                                           {"per_image", perImage}})
+                                           {"per_image", acquired.perImageRows()}})
                                .dump(2));
     } else {
         fmt::print("{}: {} {}D manifold of '{}' from {} ({} kept), {} bytes, {:.2f} s\n", o.out,
@@ -157,7 +154,7 @@ int runBuild(const BuildOptions& o) {
                    counted(size_t(hist.images), "input"), counted(size_t(kept), "colour"), bytes,
                    seconds);
     }
-    return skippedInputs("manifold build", skipped, perImage.size());
+    return skippedInputs("manifold build", acquired.skipped(), acquired.acquired.size());
 }
 
 }  // namespace

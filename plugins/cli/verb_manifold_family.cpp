@@ -70,7 +70,7 @@ Members buildMembers(const FamilyOptions& o, const std::filesystem::path& index)
         const AcquireResult r = acquire(a, false);
         if (const std::string why = whyNoSamples(r); !why.empty())
             throw InputError(fmt::format("member t = {}: {}", t, why));
-        out.inputs += r.perImage.size(), out.skipped += r.skipped.size();
+        out.inputs += r.acquired.size(), out.skipped += r.skipped();
         Manifold m = reduceHistogram(r.file, o.reduce, a.seed, a.threads, false);
         m.info().provenance.push_back(fmt::format("family member t = {}", t));
         files::FamilyMemberEntry e;

@@ -168,6 +168,12 @@ void PackedLookTable::interpolate(const Lut3D::Cell& cell, float* p) const {
         for (int k = 0; k < 3; ++k) p[k] = m_inverse(p[k]) + beyond[k];
 }
 
+void PackedLookTable::applyPixel(float* p) const {
+    float in[3];
+    shape(p, in);
+    interpolate(m_table.table.cellOf(in), p);
+}
+
 void PackedLookTable::evaluateCells(const std::vector<uint8_t>& cells, int nthreads) const {
     const Lut3D& lut = m_table.table;
     const int n = lut.size();
@@ -203,11 +209,7 @@ void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthrea
         parallelForRange(
             0, int64_t(pixels),
             [&](int64_t b, int64_t e) {
-                for (int64_t i = b; i < e; ++i) {
-                    float in[3];
-                    shape(at(i), in);
-                    interpolate(m_table.table.cellOf(in), at(i));
-                }
+                for (int64_t i = b; i < e; ++i) applyPixel(at(i));
             },
             nthreads, 4096);
         return;
@@ -249,11 +251,8 @@ void PackedLookTable::apply(float* data, size_t pixels, int channels, int nthrea
     parallelFor(
         0, int64_t(deferred.size()),
         [&](int64_t r) {
-            for (int64_t i = deferred[size_t(r)].begin; i < deferred[size_t(r)].end; ++i) {
-                float in[3];
-                shape(at(i), in);
-                interpolate(lut.cellOf(in), at(i));
-            }
+            for (int64_t i = deferred[size_t(r)].begin; i < deferred[size_t(r)].end; ++i)
+                applyPixel(at(i));
         },
         nthreads, 1);
 }

@@ -86,6 +86,9 @@ class PackedLookTable {
     // p = the table at a cell (Lut3D::cellOf the table's input), through the inverse shaper
     // for colour looks.
     void interpolate(const Lut3D::Cell& cell, float* p) const;
+    // Pixel p through the table, in place: shape, then interpolate at its cell (every node of
+    // which must be evaluated).
+    void applyPixel(float* p) const;
     // Evaluates the missing corners of the cells marked in `cells` (one byte per cell) and
     // marks those cells ready.
     void evaluateCells(const std::vector<uint8_t>& cells, int nthreads) const;
