@@ -8,6 +8,7 @@ find_package(PkgConfig REQUIRED)
 # plugins/files (always built): the manifold and histogram file formats.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(zstd 1.4 CONFIG REQUIRED)  # .apc's entropy coder
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 

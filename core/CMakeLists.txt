@@ -23,7 +23,7 @@ appear_core_component(image
   SOURCES src/image/image.cpp src/image/sample.cpp src/image/resize.cpp
           src/image/gaussian_blur.cpp src/image/bilateral_exact.cpp src/image/bilateral_lattice.cpp src/image/permutohedral.cpp
           src/image/bilateral.cpp src/image/colormap.cpp src/image/components.cpp src/image/metrics.cpp
-          src/image/tonemap.cpp src/image/domain_transform.cpp src/image/draw.cpp src/image/fill_holes.cpp src/image/mask.cpp src/image/compose.cpp src/image/contact_sheet.cpp
+          src/image/tonemap.cpp src/image/domain_transform.cpp src/image/draw.cpp src/image/fill_holes.cpp src/image/mask.cpp src/image/compose.cpp src/image/contact_sheet.cpp src/image/plane_prediction.cpp
   DEPENDS appear::util)
 
 appear_core_component(color

@@ -21,6 +21,7 @@
 #include "counted.h"
 #include "input_list.h"
 #include "usage_error.h"
+#include "validators.h"
 #include "verbs.h"
 
 namespace appear::cli {
@@ -32,8 +33,9 @@ struct CompressOptions {
     BatchOptions batch;
     std::string manifold;
     std::vector<std::string> train;  // class photographs for trained codebooks (none: image ranges)
-    int tBits = 6, t2Bits = 0, lightnessBits = 0;
-    std::vector<int> residualBits = {4, 0};
+    int tBits = 8, t2Bits = 0, lightnessBits = 8, chromaStep = 2,
+        zstdLevel = files::kDefaultZstdLevel;
+    std::vector<int> residualBits = {5, 4};
 };
 
 ChromaBits bitsOf(const CompressOptions& o) {
@@ -43,6 +45,7 @@ ChromaBits bitsOf(const CompressOptions& o) {
     b.lightness = o.lightnessBits, b.t[0] = o.tBits, b.t[1] = o.t2Bits;
     b.residual[0] = o.residualBits.empty() ? 0 : o.residualBits[0];
     b.residual[1] = o.residualBits.size() > 1 ? o.residualBits[1] : 0;
+    b.chromaStep = o.chromaStep;
     return b;
 }
 
@@ -82,10 +85,12 @@ int runCompress(const CompressOptions& o) {
           {"t1", bits.t[0]},
           {"t2", bits.t[1]},
           {"residual", {bits.residual[0], bits.residual[1]}}}},
+        {"chroma_step", bits.chromaStep},
+        {"zstd_level", o.zstdLevel},
         {"quantisers",
          codebooks.empty() ? "uniform over each image's ranges" : "codebooks trained on the class"},
-        {"chroma_bits_per_pixel", bits.chromaBits()},
-        {"bits_per_pixel", bits.totalBits()}};
+        {"chroma_bits_per_sample", bits.chromaBits()},
+        {"nominal_bits_per_pixel", bits.nominalBitsPerPixel()}};
     return runBatch(
         "compress", o.batch, ".apc",
         [&](const std::string& in, const std::string& out) {
@@ -101,7 +106,7 @@ int runCompress(const CompressOptions& o) {
             if (img.hasAlpha) f.alpha = channelBytes(img.image, 3);
             f.sourceType = img.storedType;
             const double seconds = timer.seconds();
-            files::writeChromaFile(out, f);
+            files::writeChromaFile(out, f, o.zstdLevel);
             // What the decoder will see, against the input (over the opaque pixels): the price of
             // these bits.
             const DeltaEStats s = summarizeDeltaE(
@@ -169,7 +174,17 @@ void addCompressVerbs(CLI::App& app, ExitCode& exit) {
         ->delimiter(',')
         ->capture_default_str();
     c->add_option("--lightness-bits", o->lightnessBits,
-                  "Bits of CIELAB L, 1..16; 0 keeps it exactly (32-bit float)")
+                  "Bits of CIELAB L over the image's range, 1..16; 0 keeps it exactly (32-bit "
+                  "float)")
+        ->capture_default_str();
+    c->add_option("--chroma-step", o->chromaStep,
+                  "Code the chroma once per NxN block of pixels, 1..4 (lightness stays per pixel "
+                  "and guides the chroma's edges)")
+        ->check(inRange(1, 4))
+        ->capture_default_str();
+    c->add_option("--zstd-level", o->zstdLevel,
+                  "Effort of the entropy coder (zstd's level), 1..22: higher is smaller and slower")
+        ->check(inRange(1, files::kMaxZstdLevel))
         ->capture_default_str();
     c->add_option("--train", o->train,
                   "Class photographs (files, folders, @lists; alpha masks the class) to train the "
@@ -179,13 +194,15 @@ void addCompressVerbs(CLI::App& app, ExitCode& exit) {
                   "image's own ranges are quantised uniformly")
         ->expected(1, -1);
     c->footer(
-        "Examples:\n  appear compress banana.png --class fruit.cmf --t-bits 6 --residual-bits 4 -o "
-        "banana.apc\n"
+        "Examples:\n  appear compress banana.png --class fruit.cmf -o banana.apc\n"
         "  appear compress shots/ --class fruit.cmf --t-bits 8 --residual-bits 0 --out-dir small/ "
         "--jobs 2 --json\n"
         "  appear compress new/ --class fruit.cmf --train fruit-photos/ --t-bits 4 --residual-bits "
         "1,1 --out-dir small/\n"
         "  appear decompress small/ --out-dir back/ --ext .exr\n"
+        "The defaults are a codec (docs/apc.md): about half the bits of PNG at a mean CIEDE2000 "
+        "under 0.5 on\nclass photographs; JPEG and WebP are smaller at that error "
+        "(docs/benchmarks.md).\n"
         "Reports the bits per pixel on disk and the round trip's CIEDE2000 per image. Continues "
         "past a bad image\n"
         "and exits 1 if any failed. Inputs are never overwritten.");

@@ -12,7 +12,9 @@ before=$(sha256sum "$T"/in/*)
   --json >"$T/c.json" 2>"$T/c.err" || fail "compress: $(cat "$T/c.err")"
 [[ $(sha256sum "$T"/in/*) == "$before" ]] || fail "an input was modified"
 [[ $(ls "$T/apc" | wc -l) == 4 ]] || fail "expected 4 .apc files: $(ls "$T/apc")"
-[[ $(json_get "$T/c.json" "['bits_per_pixel']") == 20 ]] || fail "nominal bits: $(cat "$T/c.json")"
+# 10 bits of lightness per pixel and 6 + 4 bits of chroma per 2x2 block (the default step):
+# 12.5 bits before entropy coding.
+[[ $(json_get "$T/c.json" "['nominal_bits_per_pixel']") == 12.5 ]] || fail "nominal bits: $(cat "$T/c.json")"
 "$APPEAR" decompress "$T/apc" --out-dir "$T/back" --ext .png >/dev/null 2>&1 || fail "decompress"
 # Alpha survives (4 channels), and the decoded image differs from the original by what compress
 # reported over the opaque pixels: both composited over black (so transparent pixels agree), the
@@ -72,3 +74,16 @@ stderr_has "broken.png"; stdout_has "1 of 2 images done, 1 failed"
 [[ -s "$T/mixed-out/lemon.apc" && ! -e "$T/mixed-out/broken.apc" ]] || fail "batch outputs: $(ls "$T/mixed-out")"
 no_temporaries "$T/mixed-out"
 pass "compress never overwrites an input and continues past a bad file"
+
+# The defaults are a codec: on a real photograph (opencv's orange, 512x512, no alpha) the .apc is
+# smaller than the PNG of the same pixels and the report's bits per pixel are the file's.
+orange=$(need_sample orange.jpg)
+oiiotool "$orange" --resize 512x512 -d uint8 -o "$T/orange.png"
+"$APPEAR" compress "$T/orange.png" --class "$T/fruit.cmf" -o "$T/orange.apc" --json >"$T/o.json" 2>/dev/null ||
+  fail "compress the orange at the defaults"
+png=$(stat -c %s "$T/orange.png") apc=$(stat -c %s "$T/orange.apc")
+((apc * 3 < png * 2)) || fail "the default .apc ($apc bytes) is not under two thirds of the PNG ($png bytes)"
+bpp=$(json_get "$T/o.json" "['images'][0]['file_bits_per_pixel']")
+/usr/bin/python3 -c "import sys; sys.exit(0 if abs($bpp - $apc * 8 / (512 * 512)) < 1e-6 else 1)" ||
+  fail "reported $bpp bits per pixel for a file of $apc bytes"
+pass "the default .apc of a 512x512 photograph is $apc bytes against the PNG's $png ($bpp bits per pixel)"

@@ -81,6 +81,23 @@ struct Span2 {
     }
 };
 
+// A quantiser covering [lo, hi] that has 0 as one of its levels: what a residual needs, whose
+// values gather around 0. An end-point quantiser over a lopsided range can put its levels on
+// either side of 0 and add half a step of error to most pixels; here the step is the smallest
+// that covers the range with 0 on the grid, k steps below it and 2^bits - 1 - k above (k chosen
+// for the smallest step). A range not straddling 0 is returned as it is.
+inline Quantizer zeroAnchored(const Quantizer& q) {
+    const int steps = (1 << q.bits) - 1;
+    if (!(q.lo < 0 && q.hi > 0) || steps < 2) return q;
+    double best = 1e300;
+    int bestK = 1;
+    for (int k = 1; k < steps; ++k) {
+        const double step = std::max(-q.lo / k, q.hi / (steps - k));
+        if (step < best) best = step, bestK = k;
+    }
+    return {-bestK * best, (steps - bestK) * best, q.bits};
+}
+
 // Spans of the five coordinates, merged over the chunks of a parallel loop.
 struct Spans {
     Span2 of[kChromaCoordinates];

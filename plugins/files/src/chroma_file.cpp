@@ -7,9 +7,11 @@
 #include <appear/files/cmf_format.h>
 #include <appear/files/histogram_file.h>
 #include <appear/files/storage_type.h>
+#include <appear/image/plane_prediction.h>
 #include <appear/util/error.h>
 
 #include "byte_io.h"
+#include "zstd_bytes.h"
 
 namespace appear::files {
 
@@ -40,18 +42,7 @@ constexpr uint32_t kMaxSide = 65536;
 constexpr uint64_t kMaxPixels = uint64_t(1) << 28;  // 268 MPixel
 constexpr size_t kMaxFile = size_t(4) << 30;
 
-// Bits of the codes, LSB first, each code `bits` wide, the stream padded to a whole byte.
-void packCodes(std::string& out, const std::vector<uint16_t>& codes, int bits) {
-    uint64_t acc = 0;
-    int have = 0;
-    for (uint16_t c : codes) {
-        acc |= uint64_t(c) << have;
-        have += bits;
-        while (have >= 8) out.push_back(char(acc & 0xff)), acc >>= 8, have -= 8;
-    }
-    if (have > 0) out.push_back(char(acc & 0xff));
-}
-
+// Versions 1-3: bits of the codes, LSB first, each code `bits` wide, padded to a whole byte.
 void unpackCodes(std::string_view in, size_t& pos, std::vector<uint16_t>& codes, size_t n,
                  int bits) {
     codes.resize(n);
@@ -82,19 +73,58 @@ size_t codebookLevels(const ChromaBits& bits) {
     return n;
 }
 
+// Bytes of one coordinate's codes in the payload: version 4 stores each code (its prediction
+// residual) in one byte up to 8 bits and two above; versions 1-3 bit-pack them.
+size_t codeBytes(const ChromaCodes& c, int k, int version) {
+    const size_t n = c.samplesOf(k);
+    return version >= 4 ? n * (c.bitsOf(k) <= 8 ? 1 : 2) : packedBytes(n, c.bitsOf(k));
+}
+
 // The payload's exact size for these settings: lightness floats, codebook levels (doubles),
-// packed codes, alpha bytes.
-size_t payloadSize(size_t n, const ChromaBits& bits, bool alpha, bool codebooks) {
-    size_t s = bits.lightness == 0 ? 4 * n : 0;
-    if (codebooks) s += 8 * codebookLevels(bits);
+// codes, alpha bytes.
+size_t payloadSize(const ChromaCodes& c, bool alpha, bool codebooks, int version) {
+    const size_t n = size_t(c.width) * size_t(c.height);
+    size_t s = c.bits.lightness == 0 ? 4 * n : 0;
+    if (codebooks) s += 8 * codebookLevels(c.bits);
     for (int k = 0; k < kChromaCoordinates; ++k)
-        if (bits.of(k) > 0) s += packedBytes(n, bits.of(k));
+        if (c.bitsOf(k) > 0) s += codeBytes(c, k, version);
     return s + (alpha ? n : 0);
+}
+
+// Version 4's plane of one coordinate: the prediction residuals (plane_prediction.h) over its
+// grid, low bytes first, then the high bytes if the codes are wider than 8 bits. Grouping the
+// bytes by significance keeps each run's statistics apart for the entropy coder.
+void putPlane(std::string& out, const ChromaCodes& c, int k) {
+    const int w = k == kCodeLightness ? c.width : c.chromaWidth();
+    const int h = k == kCodeLightness ? c.height : c.chromaHeight();
+    const std::vector<uint16_t> r = predictionResiduals(c.codes[k], w, h, c.bitsOf(k));
+    for (uint16_t v : r) out.push_back(char(v & 0xff));
+    if (c.bitsOf(k) > 8)
+        for (uint16_t v : r) out.push_back(char(v >> 8));
+}
+
+// The inverse; false when a residual does not fit the coordinate's bits (damage).
+bool takePlane(std::string_view in, size_t& pos, ChromaCodes& c, int k) {
+    const int w = k == kCodeLightness ? c.width : c.chromaWidth();
+    const int h = k == kCodeLightness ? c.height : c.chromaHeight();
+    const size_t n = c.samplesOf(k);
+    std::vector<uint16_t> r(n);
+    for (size_t i = 0; i < n; ++i) r[i] = uint8_t(in[pos + i]);
+    pos += n;
+    if (c.bitsOf(k) > 8) {
+        for (size_t i = 0; i < n; ++i) r[i] = uint16_t(r[i] | (uint8_t(in[pos + i]) << 8));
+        pos += n;
+    }
+    const uint32_t limit = uint32_t(1) << c.bitsOf(k);
+    for (uint16_t v : r)
+        if (v >= limit) return false;
+    c.codes[k] = codesFromResiduals(r, w, h, c.bitsOf(k));
+    return true;
 }
 
 }  // namespace
 
-std::string encodeChromaFile(const ChromaFile& f) {
+std::string encodeChromaFile(const ChromaFile& f, int zstdLevel) {
     const ChromaCodes& c = f.codes;
     const size_t n = size_t(c.width) * size_t(c.height);
     if (c.width <= 0 || c.height <= 0 || uint32_t(c.width) > kMaxSide ||
@@ -109,7 +139,7 @@ std::string encodeChromaFile(const ChromaFile& f) {
         throw InputError("apc: trained codebooks of " + std::to_string(codebookLevels(c.bits)) +
                          " levels are more than a file holds");
     std::string raw;
-    raw.reserve(payloadSize(n, c.bits, !f.alpha.empty(), trained));
+    raw.reserve(payloadSize(c, !f.alpha.empty(), trained, kApcVersion));
     if (c.bits.lightness == 0) {
         if (c.lightness.size() != n)
             throw InputError("apc: the lightness does not match the image size");
@@ -131,12 +161,16 @@ std::string encodeChromaFile(const ChromaFile& f) {
     }
     for (int k = 0; k < kChromaCoordinates; ++k) {
         if (c.bitsOf(k) == 0) continue;
-        if (c.codes[k].size() != n) throw InputError("apc: the codes do not match the image size");
-        packCodes(raw, c.codes[k], c.bitsOf(k));
+        if (c.codes[k].size() != c.samplesOf(k))
+            throw InputError("apc: the codes do not match the image size");
+        putPlane(raw, c, k);
     }
     raw.append(reinterpret_cast<const char*>(f.alpha.data()), f.alpha.size());
 
-    const std::string packed = detail::deflateBytes(raw, 6, "apc");
+    if (zstdLevel < 1 || zstdLevel > kMaxZstdLevel)
+        throw InputError("apc: the zstd level must be 1.." + std::to_string(kMaxZstdLevel) +
+                         ", got " + std::to_string(zstdLevel));
+    const std::string packed = detail::zstdBytes(raw, zstdLevel, "apc");
 
     const std::string cmf = encodeCmf(f.manifold);
     const uint16_t flags =
@@ -146,6 +180,7 @@ std::string encodeChromaFile(const ChromaFile& f) {
         detail::openedFile(std::string_view(kMagic, sizeof kMagic), uint16_t(kApcVersion), flags);
     putU32(out, uint32_t(c.width)), putU32(out, uint32_t(c.height));
     for (int k = 0; k < kChromaCoordinates; ++k) out.push_back(char(c.bitsOf(k)));
+    out.push_back(char(c.bits.chromaStep));
     for (int k = 0; k < kChromaCoordinates; ++k)
         putF64(out, c.ranges.lo[k]), putF64(out, c.ranges.hi[k]);
     putU32(out, uint32_t(cmf.size()));
@@ -177,6 +212,7 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     c.bits.lightness = bits[kCodeLightness], c.bits.t[0] = bits[kCodeT1],
     c.bits.t[1] = bits[kCodeT2];
     c.bits.residual[0] = bits[kCodeResidual0], c.bits.residual[1] = bits[kCodeResidual1];
+    if (version >= 4) c.bits.chromaStep = r.u8("chroma step");
     for (int k = 0; k < kChromaCoordinates; ++k) {
         c.ranges.lo[k] = r.f64("range"), c.ranges.hi[k] = r.f64("range");
         if (bits[k] > 0 && !(std::isfinite(c.ranges.lo[k]) && std::isfinite(c.ranges.hi[k]) &&
@@ -197,18 +233,21 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
 
     const size_t n = size_t(w) * size_t(h);
     const bool alpha = flags & kFlagAlpha;
-    // Deflate never shrinks data more than ~1032:1: a payload too short for the size the header
-    // claims is damage, refused before allocating for it.
     if (trained && codebookLevels(c.bits) > kMaxCodebookLevels)
         r.fail("trained codebooks of more than 2^22 levels");
-    const size_t expected = payloadSize(n, c.bits, alpha, trained);
-    if (expected > 1100 * size_t(packed.size()) + 1024)
+    // Deflate never shrinks data more than ~1032:1, zstd 32768:1: a payload too short for the
+    // size the header claims is damage, refused before allocating for it.
+    const size_t expected = payloadSize(c, alpha, trained, version);
+    const bool deflated = version < 4;
+    if (deflated && expected > 1100 * size_t(packed.size()) + 1024)
         r.fail("the payload is too short for a " + std::to_string(w) + "x" + std::to_string(h) +
                " image");
     std::string raw;
-    if (!detail::inflateExact(packed, expected, raw))
-        r.fail("the payload does not inflate to the codes of a " + std::to_string(w) + "x" +
-               std::to_string(h) + " image");
+    const bool unpacked = deflated ? detail::inflateExact(packed, expected, raw)
+                                   : detail::unzstdExact(packed, expected, raw);
+    if (!unpacked)
+        r.fail("the payload does not " + std::string(deflated ? "inflate" : "decompress") +
+               " to the codes of a " + std::to_string(w) + "x" + std::to_string(h) + " image");
     size_t pos = 0;
     if (c.bits.lightness == 0) {
         c.lightness.resize(n);
@@ -241,14 +280,20 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
                 c.codebooks.given[g].push_back(take(b));
         }
     }
-    for (int k = 0; k < kChromaCoordinates; ++k)
-        if (c.bitsOf(k) > 0) unpackCodes(raw, pos, c.codes[k], n, c.bitsOf(k));
+    for (int k = 0; k < kChromaCoordinates; ++k) {
+        if (c.bitsOf(k) == 0) continue;
+        if (deflated)
+            unpackCodes(raw, pos, c.codes[k], n, c.bitsOf(k));
+        else if (!takePlane(raw, pos, c, k))
+            r.fail("a code of coordinate " + std::to_string(k) + " does not fit its " +
+                   std::to_string(c.bitsOf(k)) + " bits");
+    }
     if (alpha) f.alpha.assign(raw.begin() + std::ptrdiff_t(pos), raw.end());
     return f;
 }
 
-void writeChromaFile(const std::string& path, const ChromaFile& f) {
-    writeFileAtomic(path, encodeChromaFile(f));
+void writeChromaFile(const std::string& path, const ChromaFile& f, int zstdLevel) {
+    writeFileAtomic(path, encodeChromaFile(f, zstdLevel));
 }
 
 ChromaFile readChromaFile(const std::string& path) {

@@ -245,6 +245,85 @@ TEST(Compression, TrainedCodebooksStayFiniteOnHardInputAndMustMatchTheBits) {
                  InputError);
 }
 
+// With chroma coded per block, lightness is still per pixel: an image of one hue under a sharp
+// shading edge (and a ramp) decodes as at full chroma resolution, because the relative chroma
+// (a, b) / (L + 16) that the blocks carry is the same on both sides of the edge.
+TEST(Compression, ChromaBlocksKeepEveryPixelsLightnessAndTheirCodeCount) {
+    const Manifold manifold = test::warmRampManifold();
+    const ChromaCoordinates coords(manifold);
+    Image img(37, 23, 3);  // odd sizes: partial blocks at the right and bottom
+    for (int y = 0; y < 23; ++y)
+        for (int x = 0; x < 37; ++x) {
+            const Rgb c = warmRampColour(0.4, x < 18 ? 0.35 : 0.9 - 0.01 * y);
+            float* px = img.data() + 3 * (size_t(y) * 37 + size_t(x));
+            px[0] = float(c.r), px[1] = float(c.g), px[2] = float(c.b);
+        }
+    ChromaBits bits;
+    bits.lightness = 10, bits.t[0] = 8, bits.residual[0] = 5, bits.residual[1] = 4;
+    const Image full = decodeChroma(encodeChroma(img, coords, bits, {}, 1), coords, 1);
+    for (int step : {2, 3, 4}) {
+        bits.chromaStep = step;
+        const ChromaCodes codes = encodeChroma(img, coords, bits, {}, 2);
+        const size_t blocks = size_t((37 + step - 1) / step) * size_t((23 + step - 1) / step);
+        EXPECT_EQ(codes.codes[kCodeT1].size(), blocks) << step;
+        EXPECT_EQ(codes.codes[kCodeResidual1].size(), blocks) << step;
+        EXPECT_EQ(codes.codes[kCodeLightness].size(), size_t(37 * 23)) << step;
+        const Image back = decodeChroma(codes, coords, 2);
+        EXPECT_LT(meanDeltaE(back, full), 0.05) << "step " << step;
+        for (int64_t i = 0; i < img.pixelCount(); i += 7)
+            EXPECT_NEAR(lightnessAt(back, i), lightnessAt(img, i), 0.1) << i;
+    }
+}
+
+// Where the chroma changes inside a block the blocks average it, and a pixel takes the blocks on
+// its own side of a lightness edge: two hues meeting at a shading edge keep their colours
+// within a few units even on the edge, at half and at a quarter of the chroma resolution.
+TEST(Compression, ChromaBlocksFollowTheLightnessEdgesOfTwoHues) {
+    const Manifold manifold = test::warmRampManifold();
+    const ChromaCoordinates coords(manifold);
+    Image img(40, 16, 3);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 40; ++x) {
+            const Rgb c = x < 21 ? warmRampColour(0.05, 0.4) : warmRampColour(0.95, 0.95);
+            float* px = img.data() + 3 * (size_t(y) * 40 + size_t(x));
+            px[0] = float(c.r), px[1] = float(c.g), px[2] = float(c.b);
+        }
+    ChromaBits bits;
+    bits.lightness = 10, bits.t[0] = 8, bits.residual[0] = 5, bits.residual[1] = 4;
+    for (int step : {2, 4}) {
+        bits.chromaStep = step;
+        const Image back = decodeChroma(encodeChroma(img, coords, bits, {}, 1), coords, 1);
+        double worst = 0;
+        for (int64_t i = 0; i < img.pixelCount(); ++i) {
+            const float* p = back.data() + 3 * i;
+            const float* q = img.data() + 3 * i;
+            worst = std::max(worst, deltaE2000(linearRgbToLab({p[0], p[1], p[2]}),
+                                               linearRgbToLab({q[0], q[1], q[2]})));
+        }
+        EXPECT_LT(worst, 3.0) << "step " << step;
+    }
+}
+
+// A residual's quantiser keeps 0 on its grid: colours on the manifold decode on it even when
+// one far outlier sets a lopsided residual range and the residual has only 2 bits.
+TEST(Compression, ResidualQuantisersKeepZeroOnTheirGrid) {
+    Fixture f;
+    const ChromaCoordinates coords(f.manifold);
+    Image img = f.image;
+    img.data()[0] = 0.05f, img.data()[1] = 0.4f, img.data()[2] = 0.9f;  // a blue pixel
+    ChromaBits bits;
+    bits.t[0] = 10, bits.residual[0] = 2, bits.residual[1] = 2;
+    const ChromaCodes codes = encodeChroma(img, coords, bits, {}, 1);
+    for (int k : {kCodeResidual0, kCodeResidual1}) {
+        const double lo = codes.ranges.lo[k], hi = codes.ranges.hi[k];
+        ASSERT_LT(lo, 0.0);
+        ASSERT_GT(hi, 0.0);
+        const double level = -lo / ((hi - lo) / 3.0);  // 0's position among the 4 levels
+        EXPECT_NEAR(level, std::round(level), 1e-9) << k;
+    }
+    EXPECT_LT(meanDeltaE(decodeChroma(codes, coords, 1), img), 1.0);
+}
+
 TEST(Compression, HardInputsStayFiniteAndBadInputIsRefused) {
     Fixture f;
     Image img(4, 2, 3);
@@ -259,6 +338,12 @@ TEST(Compression, HardInputsStayFiniteAndBadInputIsRefused) {
         bits.lightness = lightness, bits.residual[0] = 4, bits.residual[1] = 2;
         const Image back = decodeChroma(encodeChroma(img, coords, bits, {}, 1), coords, 1);
         for (float v : back.values()) EXPECT_TRUE(std::isfinite(v));
+        for (int step : {2, 4}) {  // blocks mixing every kind of hard pixel, and a partial one
+            ChromaBits blocky = bits;
+            blocky.chromaStep = step;
+            const Image b = decodeChroma(encodeChroma(img, coords, blocky, {}, 1), coords, 1);
+            for (float v : b.values()) EXPECT_TRUE(std::isfinite(v)) << "step " << step;
+        }
         // Lightness kept exactly (0 bits), or within half a 6-bit step of the image's range of
         // L (0 to the HDR white's 276), on the finite pixels: black, white, HDR white, out of
         // gamut, the class colour, near black.
@@ -287,6 +372,11 @@ TEST(Compression, HardInputsStayFiniteAndBadInputIsRefused) {
     bad = ChromaBits{};
     bad.t[0] = 0;
     EXPECT_THROW(encodeChroma(img, coords, bad), InputError);
+    for (int step : {0, 5}) {
+        bad = ChromaBits{};
+        bad.chromaStep = step;
+        EXPECT_THROW(encodeChroma(img, coords, bad), InputError);
+    }
     const std::vector<uint8_t> shortMask(3, 1);
     EXPECT_THROW(encodeChroma(img, coords, ChromaBits{}, shortMask), InputError);
     EXPECT_THROW(quantizeLabChroma(img, 0, 3, 3, shortMask), InputError);

@@ -34,15 +34,25 @@ enum ChromaCoordinate {
     kChromaCoordinates
 };
 
+// The coder's settings: each coordinate's bits, and the chroma's sampling. With chromaStep s > 1
+// the chroma coordinates are coded once per s x s block of pixels (the block's relative chroma
+// averaged with the weights (L + 16)^2, i.e. in CIELAB units), lightness still per pixel; the
+// decoder interpolates the blocks' relative chroma bilinearly and scales it by each pixel's own
+// L + 16, so chroma edges follow the full-resolution lightness where it has them.
 struct ChromaBits {
     int lightness = 0;         // 0: kept as is (float); 1..16: uniform over the image's range
     int t[2] = {6, 0};         // t1 (and t2 for a patch); t1 >= 1
     int residual[2] = {4, 0};  // curve: across, along; patch: a, b
+    int chromaStep = 1;        // 1..4
     void validate(int manifoldDim) const;  // throws InputError
     int chromaBits() const { return t[0] + t[1] + residual[0] + residual[1]; }
     int of(int coordinate) const;  // bits of a ChromaCoordinate
-    // Bits per pixel of the codes (a kept lightness counts as 32, a float).
-    int totalBits() const { return chromaBits() + (lightness > 0 ? lightness : 32); }
+    // Bits per pixel of the codes before entropy coding (a kept lightness counts as 32, a float;
+    // the chroma's bits are shared by a block's pixels).
+    double nominalBitsPerPixel() const {
+        return double(chromaBits()) / double(chromaStep * chromaStep) +
+               (lightness > 0 ? lightness : 32);
+    }
 };
 
 // The quantisers' ranges, per coordinate (ChromaCoordinate order).
@@ -57,11 +67,21 @@ struct ChromaCodes {
     int width = 0, height = 0;
     ChromaBits bits;
     std::vector<float> lightness;  // CIELAB L per pixel when bits.lightness == 0
+    // Lightness codes per pixel, the chroma coordinates' per block (chromaWidth x chromaHeight,
+    // row by row).
     std::vector<uint16_t> codes[kChromaCoordinates];
     ChromaRanges
         ranges;  // of lightness always; of the chroma coordinates when `codebooks` is empty
     ConditionalCodebooks codebooks;  // a class's trained quantisers (fitChromaCodebooks), or empty
     int bitsOf(int coordinate) const { return bits.of(coordinate); }
+    int chromaWidth() const { return (width + bits.chromaStep - 1) / bits.chromaStep; }
+    int chromaHeight() const { return (height + bits.chromaStep - 1) / bits.chromaStep; }
+    // How many codes the coordinate has: pixels for lightness, blocks for the others (whatever
+    // its bits).
+    size_t samplesOf(int coordinate) const {
+        return coordinate == kCodeLightness ? size_t(width) * size_t(height)
+                                            : size_t(chromaWidth()) * size_t(chromaHeight());
+    }
 };
 
 // Encodes a linear RGB image (first three channels). The quantisers' ranges are either the
