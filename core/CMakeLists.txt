@@ -56,5 +56,5 @@ set_source_files_properties(src/color/spectra_matching.cpp
   PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 appear_core_component(balance
-  SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/illuminant_prior.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp src/balance/evaluation.cpp src/balance/class_photo_evaluation.cpp src/balance/white_balance.cpp
+  SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/illuminant_prior.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp src/balance/evaluation.cpp src/balance/class_photo_evaluation.cpp src/balance/white_balance.cpp src/balance/confidence_calibration.cpp
   DEPENDS appear::manifold appear::color appear::image appear::util)

@@ -50,8 +50,9 @@ ClassSpec parseClass(const std::string& text) {
 struct WbOptions {
     BatchOptions batch;
     std::vector<std::string> classes;
-    std::string method = "on-manifold", fallback = "grey-world", dataType, prior = "none";
+    std::string method = "on-manifold", fallback = "white-patch", dataType, prior = "none";
     double priorWeight = IlluminantPrior::kDefaultWeight;
+    double minConfidence = WhiteBalanceParams::kCalibratedMinConfidence;
     bool clf = false;
 };
 
@@ -76,6 +77,7 @@ int runWb(const WbOptions& o) {
     params.onManifold = o.method == "on-manifold";
     params.baseline = parseBaselineMethod(params.onManifold ? o.fallback : o.method);
     if (o.prior == "locus") params.prior = lightLocusRec709(o.priorWeight);
+    params.minConfidence = o.minConfidence;
     if (params.onManifold && o.classes.empty())
         throw UsageError(
             "--method on-manifold needs at least one --class M.cmf (or --method grey-world)");
@@ -107,8 +109,8 @@ int runWb(const WbOptions& o) {
         if (params.onManifold) {
             r.row["prior"] = params.prior.active() ? o.prior : "none";
             r.row["class_pixels"] = wb.classPixels;
-            if (wb.method == "on-manifold")
-                r.row["confidence"] = wb.confidence, r.row["cost"] = wb.cost;
+            r.row["confidence"] = wb.confidence, r.row["cost"] = wb.cost;
+            r.row["min_confidence"] = params.minConfidence;
         }
         if (o.clf) {
             const std::string clf = fs::path(out).replace_extension(".wb.clf").string();
@@ -129,6 +131,7 @@ struct EvalOptions {
                          canonical = "spd_D65.mat", csv, photos;
     int scenes = 200, dim = 1, threads = 0, castsPerPhoto = 4;
     double priorWeight = IlluminantPrior::kDefaultWeight;
+    double minConfidence = WhiteBalanceParams::kCalibratedMinConfidence;
     uint64_t seed = 1;
     bool json = false;
 };
@@ -152,18 +155,38 @@ int reportEvaluation(const Evaluation& ev, const EvalOptions& o, nlohmann::json 
                            {"max", s.max}});
     }
     if (!o.csv.empty()) files::writeFileAtomic(o.csv, csv);
+    if (ev.calibrated)
+        header["confidence_calibration"] = {
+            {"threshold", ev.calibration.threshold},
+            {"fallback", ev.fallbackMethod},
+            {"good_degrees", ev.calibration.goodDegrees},
+            {"separation_j", ev.calibration.separation},
+            {"good_estimates", ev.calibration.good},
+            {"bad_estimates", ev.calibration.bad},
+            {"calibration_scenes",
+             {{"mean_on_manifold", ev.calibration.meanOnManifold},
+              {"mean_with_fallback", ev.calibration.meanWithFallback},
+              {"mean_fallback_method", ev.calibration.meanBaseline},
+              {"fallback_share", ev.calibration.fallbackShare}}}};
     if (o.json) {
         header["methods"] = methods;
         fmt::print("{}\n", header.dump(2));
         return 0;
     }
     fmt::print("{}\n", title);
-    fmt::print("  {:<22} {:>7} {:>7} {:>7} {:>7} {:>8} {:>7}\n", "method", "mean", "median",
+    fmt::print("  {:<36} {:>7} {:>7} {:>7} {:>7} {:>8} {:>7}\n", "method", "mean", "median",
                "trimean", "best25", "worst25", "max");
     for (const MethodErrors& m : ev.methods)
-        fmt::print("  {:<22} {:7.2f} {:7.2f} {:7.2f} {:7.2f} {:8.2f} {:7.2f}\n", m.method,
+        fmt::print("  {:<36} {:7.2f} {:7.2f} {:7.2f} {:7.2f} {:8.2f} {:7.2f}\n", m.method,
                    m.stats.mean, m.stats.median, m.stats.trimean, m.stats.best25, m.stats.worst25,
                    m.stats.max);
+    if (ev.calibrated)
+        fmt::print(
+            "confidence calibrated on {} scenes of the training reflectances: below {:.3f} the "
+            "{} estimate answers ({:.0f}% of them; mean {:.2f} -> {:.2f} degrees there)\n",
+            ev.scenes, ev.calibration.threshold, ev.fallbackMethod,
+            100 * ev.calibration.fallbackShare, ev.calibration.meanOnManifold,
+            ev.calibration.meanWithFallback);
     return 0;
 }
 
@@ -211,6 +234,8 @@ int runPhotoEvaluation(const EvalOptions& o) {
     }
     ClassPhotoEvaluationParams p;
     p.photos.castsPerPhoto = o.castsPerPhoto;
+    // The row `appear wb` would give: on-manifold, white patch below the calibrated confidence.
+    p.photos.minConfidence = o.minConfidence;
     p.photos.seed = o.seed;
     p.reduction.dim = o.dim;
     p.priorWeight = o.priorWeight;
@@ -281,6 +306,11 @@ void addWbEvaluate(CLI::App* cmd, ExitCode& exit) {
     ev->add_option("--casts", e->castsPerPhoto, "--photos: casts per tested photograph")
         ->check(inRange(1, 1000))
         ->capture_default_str();
+    ev->add_option("--min-confidence", e->minConfidence,
+                   "--photos: the threshold of the row 'on-manifold, white-patch below T' (the "
+                   "spectral evaluation calibrates its own)")
+        ->check(inRange(0, 1))
+        ->capture_default_str();
     ev->add_option("--csv", e->csv, "Write the table as CSV");
     ev->add_option("--threads", e->threads, "Threads (0 = all cores)")->check(nonNegative());
     ev->add_flag("--json", e->json, "Print a JSON report");
@@ -311,9 +341,16 @@ void addWbVerb(CLI::App& app, ExitCode& exit) {
                                "shades-of-grey", "grey-edge-1", "grey-edge-2"}))
         ->capture_default_str();
     cmd->add_option("--fallback", o->fallback,
-                    "The method used when an image has no usable class pixel")
+                    "The method used when an image has no usable class pixel, only grey ones, "
+                    "or the on-manifold confidence is below --min-confidence")
         ->check(CLI::IsMember({"grey-world", "white-patch", "robust-white-patch", "shades-of-grey",
                                "grey-edge-1", "grey-edge-2"}))
+        ->capture_default_str();
+    cmd->add_option("--min-confidence", o->minConfidence,
+                    "Below this on-manifold confidence (0..1) the --fallback method answers; "
+                    "calibrated on spectral ground truth (docs/balance.md); 0 always trusts "
+                    "the class")
+        ->check(inRange(0, 1))
         ->capture_default_str();
     cmd->add_option(
            "--prior", o->prior,

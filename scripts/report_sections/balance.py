@@ -31,6 +31,21 @@ def angle_deg(a, b):
     return math.degrees(math.acos(max(-1.0, min(1.0, dot / (na * nb)))))
 
 
+def calibration(e):
+    c = e.get("confidence_calibration")
+    if not c:
+        return ""
+    cal = c["calibration_scenes"]
+    return (f"<p>Confidence calibrated on {e['scenes']} scenes of the training reflectances: "
+            f"an estimate within {c['good_degrees']:g}° is good ({c['good_estimates']} good, "
+            f"{c['bad_estimates']} bad); below {c['threshold']:.3f} (Youden's J "
+            f"{c['separation_j']:.2f}) {esc(c['fallback'])} answers instead, "
+            f"{100 * cal['fallback_share']:.0f}% of those scenes, their mean "
+            f"{cal['mean_on_manifold']:.2f}° → {cal['mean_with_fallback']:.2f}°. The row "
+            f"“on-manifold, {esc(c['fallback'])} below …” is that rule on the test scenes "
+            "(<code>appear wb</code> uses 0.33, skin's, by default).</p>\n")
+
+
 def spectral(ctx, spectra):
     scenes = 20 if ctx.quick else 40
     html, illuminants = "", 0
@@ -45,7 +60,7 @@ def spectral(ctx, spectra):
         html += (f"<h4>{esc(label)} ({e['train']} train / {e['test']} test reflectances, "
                  f"{e['scenes']} scenes)</h4>\n" + stats_table(e["methods"]) +
                  f"<p>On the class pixels, the on-manifold median is {om / max(gw, 1e-9):.2f}× "
-                 f"grey world's ({om:.2f}° against {gw:.2f}°).</p>\n")
+                 f"grey world's ({om:.2f}° against {gw:.2f}°).</p>\n" + calibration(e))
     return ("<h3>White balance on spectral ground truth</h3>\n<p>Camera RGB = Σ reflectance × "
             "illuminant × sensitivity, from psychtoolbox's measured spectra: Vrhel's reflectances "
             "of the class (half train the class manifold under D65, half make the test scenes), "
@@ -105,16 +120,31 @@ def compression(ctx, cmf, train_list, fruit):
         return ""
     shown, records = [figure(ctx.rel(ctx.path("compress-original.png")), "original")], {}
     ctx.tool("oiiotool", photo, "-o", ctx.path("compress-original.png"))
-    for name, extra, caption in (("trained", ["--train", "@" + train_list],
+    few = ["--t-bits", 4, "--residual-bits", 0]
+    for name, extra, caption in (("defaults", [], "the defaults"),
+                                 ("trained", ["--train", "@" + train_list] + few,
                                   "codebooks trained on the class, t 4 bits"),
-                                 ("image", [], "the image's own ranges, t 4 bits")):
+                                 ("image", few, "the image's own ranges, t 4 bits")):
         apc, png = ctx.path(f"compress-{name}.apc"), ctx.path(f"compress-{name}.png")
-        r = ctx.appear("compress", photo, "--class", cmf, *extra, "--t-bits", 4,
-                       "--residual-bits", 0, "-o", apc)["images"][0]
+        r = ctx.appear("compress", photo, "--class", cmf, *extra, "-o", apc)["images"][0]
         ctx.appear("decompress", apc, "-o", png)
-        records[name] = r["mean_de00"]
-        shown.append(figure(ctx.rel(png), f"{caption}: ΔE00 {r['mean_de00']:.2f}"))
+        records[name] = {"mean_de00": r["mean_de00"], "bits_per_pixel": r["file_bits_per_pixel"]}
+        shown.append(figure(ctx.rel(png), f"{caption}: {r['file_bits_per_pixel']:.2f} bits per "
+                            f"pixel, ΔE00 {r['mean_de00']:.2f}"))
     ctx.numbers["compression_example"] = records
+    against = ""
+    users = os.path.join(ctx.bench_dir, "compress_rd.png")
+    if os.path.exists(users):  # tests/bench/compress_rd_bench.sh, in scripts/bench
+        for name in ("compress_rd.png", "compress_rd_p95.png", "compress_rd_medians.csv"):
+            if os.path.exists(os.path.join(ctx.bench_dir, name)):
+                shutil.copyfile(os.path.join(ctx.bench_dir, name), ctx.path(name))
+        against = ("<p>Against what users would keep instead: JPEG and WebP through oiiotool, "
+                   "PNG, on six held-out fruit photographs (<a href=\"" +
+                   esc(ctx.rel(ctx.path("compress_rd_medians.csv"))) + "\">medians</a>). JPEG "
+                   "and WebP are smaller at every mean error; the .apc has the lower tail "
+                   "(95th percentile) from 2.5 bits per pixel on:</p>\n" +
+                   figure(ctx.rel(ctx.path("compress_rd.png")), "", "wide") +
+                   figure(ctx.rel(ctx.path("compress_rd_p95.png")), "", "wide"))
     plot = os.path.join(ctx.bench_dir, "compression_rd.png")
     if os.path.exists(plot):
         shutil.copyfile(plot, ctx.path("compression_rd.png"))
@@ -129,11 +159,12 @@ def compression(ctx, cmf, train_list, fruit):
               figure(ctx.rel(ctx.path("compression_rd.png")), "", "wide"))
     else:
         rd = "<p>The rate-distortion curves appear here after <code>scripts/bench</code>.</p>\n"
-    return ("<h3>Compression in manifold coordinates</h3>\n<p>Lightness kept; chroma as the "
-            "manifold position t and a residual across the curve, each quantised to a few bits "
-            "(<code>appear compress</code>). mandarine.png (not among the photographs the "
-            "manifold and the codebooks were trained on) at 4 chroma bits per pixel:</p>\n" +
-            thumbs(shown) + rd)
+    return ("<h3>Compression in manifold coordinates</h3>\n<p>Lightness quantised per pixel; "
+            "chroma as the manifold position t and a residual, each quantised to a few bits "
+            "(per 2x2 block at the defaults), predicted and zstd-compressed "
+            "(<code>appear compress</code>, docs/apc.md). mandarine.png (not among the "
+            "photographs the manifold and the codebooks were trained on) at the defaults and at "
+            "4 chroma bits:</p>\n" + thumbs(shown) + against + rd)
 
 
 def recolouring(ctx, cmf, fruit):

@@ -49,8 +49,10 @@ env -u LD_LIBRARY_PATH ldd "$consumer" | grep -F libappear_oiio | grep -qF "$P/l
 oiiotool "$lemon" --resize 160x160 --pattern constant:color=0.55,0.5,0.42,1 160x160 4 --over \
   --ch R,G,B --colorconvert sRGB linear -d float -o "$T/shot.exr"
 run 0 env -u LD_LIBRARY_PATH "$consumer" "$T/lemon.cmf" "$T/shot.exr" "$T/balanced.exr" "$T/graded.exr" 0.7
-stdout_has "by on-manifold"
-run 0 "$P/bin/appear" wb "$T/shot.exr" --class "$T/lemon.cmf=none" --type float -o "$T/cli-balanced.exr"
+consumer_method=$(sed -n 's/^illuminant .* by //p' "$T/out")
+run 0 "$P/bin/appear" wb "$T/shot.exr" --class "$T/lemon.cmf=none" --type float -o "$T/cli-balanced.exr" --json
+[[ -n "$consumer_method" && $(json_get "$T/out" "['images'][0]['method']") == "$consumer_method" ]] ||
+  fail "the consumer's method ($consumer_method) is not the command's: $(cat "$T/out")"
 run 0 "$P/bin/appear" ocio apply "$T/lemon.cmf" "$T/cli-balanced.exr" --strength 0.7 --type float -o "$T/cli-graded.exr"
 idiff -fail 1e-6 "$T/balanced.exr" "$T/cli-balanced.exr" >"$T/idiff.txt" || fail "the consumer's white balance differs from appear wb: $(cat "$T/idiff.txt")"
 idiff -fail 1e-6 "$T/graded.exr" "$T/cli-graded.exr" >"$T/idiff.txt" || fail "the consumer's look differs from appear ocio apply: $(cat "$T/idiff.txt")"

@@ -105,13 +105,15 @@ TEST(OiioWhiteBalance, TheOnManifoldEstimateTakesThePriorAndReportsABadOne) {
 }
 
 TEST(OiioWhiteBalance, ThePipelineFallsBackToTheBaselineWhereNoClassPixelIsUsable) {
-    // What `appear wb` does, as one filter: the class answers where its pixels are, and grey
-    // world takes over, saying why, where the mask leaves none.
+    // What `appear wb` does, as one filter: the class answers where its pixels are (trusted
+    // whatever its confidence here), and white patch takes over, saying why, where the mask leaves
+    // none, or where the confidence is below the calibrated threshold.
     const OnManifoldClass cls(test::warmRampManifold(), OnManifoldParams{}, 2);
     const Rgb cast{1.15, 1.0, 0.8};
     const OIIO::ImageBuf src = classUnder(cast);
     WhiteBalanceParams params;
-    WhiteBalanceResult onClass, fellBack;
+    params.minConfidence = 0;
+    WhiteBalanceResult onClass, fellBack, doubted;
     const OIIO::ImageBuf balanced = whiteBalance(src, {{&cls, nullptr}}, params, &onClass, {}, 2);
     ASSERT_FALSE(balanced.has_error()) << balanced.geterror();
     EXPECT_EQ(onClass.method, "on-manifold");
@@ -130,11 +132,18 @@ TEST(OiioWhiteBalance, ThePipelineFallsBackToTheBaselineWhereNoClassPixelIsUsabl
     OIIO::ImageBuf dst;
     ASSERT_TRUE(whiteBalance(dst, src, {{&cls, &empty}}, params, &fellBack, {}, 2))
         << dst.geterror();
-    EXPECT_EQ(fellBack.method, "grey-world");
+    EXPECT_EQ(fellBack.method, "white-patch");
     EXPECT_FALSE(fellBack.fallbackReason.empty());
-    IlluminantEstimate grey;
-    ASSERT_TRUE(estimateIlluminant(grey, src, nullptr, BaselineMethod::GreyWorld));
-    EXPECT_LT(angularErrorDegrees(fellBack.illuminant, grey.illuminant), 1e-6);
+    IlluminantEstimate patch;
+    ASSERT_TRUE(estimateIlluminant(patch, src, nullptr, BaselineMethod::WhitePatch));
+    EXPECT_LT(angularErrorDegrees(fellBack.illuminant, patch.illuminant), 1e-6);
+    // The calibrated threshold doubts this class (a 1D ramp: casts along it cost little), and
+    // says so with the confidence.
+    WhiteBalanceParams calibrated;
+    ASSERT_LT(onClass.confidence, calibrated.minConfidence);
+    ASSERT_TRUE(whiteBalance(dst, src, {{&cls, nullptr}}, calibrated, &doubted, {}, 2));
+    EXPECT_EQ(doubted.method, "white-patch");
+    EXPECT_NE(doubted.fallbackReason.find("low confidence"), std::string::npos);
 
     // On-manifold without a class is a usage error on dst.
     OIIO::ImageBuf none;

@@ -11,7 +11,8 @@ tty() { script -qec "$(printf '%q ' "$@")" /dev/null | tr '\r' '\n' >"$T/tty"; }
 
 tty "$APPEAR" wb evaluate --spectra "$spectra" --label skin --scenes 24
 grep -aq "white balance scenes .*100% .* in all" "$T/tty" || fail "no finished bar: $(cat "$T/tty")"
-[[ $(grep -ac "100%" "$T/tty") == 1 ]] || fail "the finished bar is drawn once: $(cat "$T/tty")"
+grep -aq "calibration scenes .*100% .* in all" "$T/tty" || fail "no calibration bar: $(cat "$T/tty")"
+[[ $(grep -ac "100%" "$T/tty") == 2 ]] || fail "each finished bar (scenes, calibration) is drawn once: $(cat "$T/tty")"
 grep -aq "white balance on spectral ground truth" "$T/tty" || fail "the report is missing"
 tty "$APPEAR" wb evaluate --spectra "$spectra" --label skin --scenes 24 --quiet
 if grep -aq "\[#" "$T/tty"; then fail "--quiet drew a bar: $(cat "$T/tty")"; fi

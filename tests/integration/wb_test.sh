@@ -9,7 +9,9 @@ oiiotool "$lemon" -d float --colorconvert sRGB linear -o "$T/lin.exr" 2>/dev/nul
 oiiotool "$T/lin.exr" --mulc 1.3,1,0.6,1 -o "$T/cast.exr"
 before=$(sha256sum "$T/cast.exr")
 mkdir "$T/result"
-"$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf" --out-dir "$T/result" --clf --json >"$T/wb.json" 2>/dev/null
+# (--min-confidence 0: this one-stamp manifold's confidence, 0.08, is below the calibrated
+# threshold, where white patch would answer; the on-manifold path is what is tested here.)
+"$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf" --min-confidence 0 --out-dir "$T/result" --clf --json >"$T/wb.json" 2>/dev/null
 [[ -s "$T/result/cast.exr" && -s "$T/result/cast.wb.clf" ]] || fail "wb did not write the image and the CLF"
 [[ $(sha256sum "$T/cast.exr") == "$before" ]] || fail "the input was modified"
 method=$(json_get "$T/wb.json" "['images'][0]['method']")
@@ -28,14 +30,14 @@ cp "$T/cast.exr" "$T/cut/lemon.exr"
 "$APPEAR" manifold build "$lemon" --class lemon --keep 1 -o "$T/lemon2.cmf" --masks-out "$T/ownmasks" \
   >/dev/null 2>&1 || fail "manifold build --masks-out failed"
 [[ -f "$T/ownmasks/lemon.mask.png" ]] || fail "--masks-out wrote: $(ls "$T/ownmasks")"
-run 0 "$APPEAR" wb "$T/cut/lemon.exr" --class "$T/lemon.cmf=$T/ownmasks" --out-dir "$T/masked" --json
+run 0 "$APPEAR" wb "$T/cut/lemon.exr" --class "$T/lemon.cmf=$T/ownmasks" --min-confidence 0 --out-dir "$T/masked" --json
 [[ $(json_get "$T/out" "['images'][0]['method']") == on-manifold ]] || fail "masks: $(cat "$T/out")"
 pass "wb takes the masks manifold build --masks-out writes"
 
 # No prior by default (the thesis's search), reported; --prior locus adds the light locus. The
 # warm cast (1.3, 1, 0.6) lies near the locus: both find it within a few degrees.
 [[ $(json_get "$T/wb.json" "['images'][0]['prior']") == none ]] || fail "prior: $(cat "$T/wb.json")"
-"$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf" --prior locus -o "$T/locus.exr" --json >"$T/locus.json" 2>/dev/null
+"$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf" --min-confidence 0 --prior locus -o "$T/locus.exr" --json >"$T/locus.json" 2>/dev/null
 [[ $(json_get "$T/locus.json" "['images'][0]['prior']") == locus ]] || fail "prior locus: $(cat "$T/locus.json")"
 for f in wb locus; do
   read -r r g b < <(json_get "$T/$f.json" "['images'][0]['illuminant']" | tr -d '[],')
@@ -58,14 +60,27 @@ mkdir "$T/masks"
 w=$(iinfo "$T/cast.exr" | sed 's/.*: *\([0-9]*\) x *\([0-9]*\).*/\1x\2/')
 oiiotool --pattern constant:color=0 "$w" 1 -d uint8 -o "$T/masks/cast.png"
 "$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf=$T/masks" -o "$T/fb.exr" --json >"$T/fb.json" 2>/dev/null
-[[ $(json_get "$T/fb.json" "['images'][0]['method']") == grey-world ]] || fail "no fallback: $(cat "$T/fb.json")"
-pass "an empty class mask falls back to grey world"
+[[ $(json_get "$T/fb.json" "['images'][0]['method']") == white-patch ]] || fail "no fallback: $(cat "$T/fb.json")"
+pass "an empty class mask falls back to white patch"
 
 "$APPEAR" wb evaluate --spectra "$(dirname "$vrhel")" --label skin --scenes 6 --csv "$T/eval.csv" >"$T/eval.txt"
 grep -q "on-manifold" "$T/eval.txt" || fail "evaluation table: $(cat "$T/eval.txt")"
-[[ $(wc -l <"$T/eval.csv") == 10 ]] || fail "evaluation CSV (8 methods + the prior's row): $(cat "$T/eval.csv")"
+[[ $(wc -l <"$T/eval.csv") == 11 ]] || fail "evaluation CSV (8 methods, the prior's row, the fallback's): $(cat "$T/eval.csv")"
 grep -q "^on-manifold + prior," "$T/eval.csv" || fail "no prior row: $(cat "$T/eval.csv")"
-pass "the spectral ground-truth evaluation runs"
+grep -q "^on-manifold, white-patch below " "$T/eval.csv" || fail "no fallback row: $(cat "$T/eval.csv")"
+grep -q "confidence calibrated on 6 scenes of the training reflectances" "$T/eval.txt" || fail "no calibration line: $(cat "$T/eval.txt")"
+pass "the spectral ground-truth evaluation runs and calibrates the confidence"
+
+# White balance that knows its limits: a greyscale photograph of the class is no evidence (left
+# as it is, the reason said), and below --min-confidence the fallback answers, reporting both.
+oiiotool "$T/lin.exr" --ch R,R,R,A --chnames R,G,B,A -o "$T/grey.exr"
+"$APPEAR" wb "$T/grey.exr" --class "$T/lemon.cmf" -o "$T/grey-wb.exr" --json >"$T/grey.json" 2>/dev/null || fail "wb of a greyscale image"
+json_get "$T/grey.json" "['images'][0]['fallback_reason']" | grep -q "achromatic" || fail "greyscale: $(cat "$T/grey.json")"
+idiff -fail 1e-6 "$T/grey.exr" "$T/grey-wb.exr" >/dev/null || fail "the greyscale image was changed"
+"$APPEAR" wb "$T/cast.exr" --class "$T/lemon.cmf" --min-confidence 1 -o "$T/low.exr" --json >"$T/low.json" 2>/dev/null
+[[ $(json_get "$T/low.json" "['images'][0]['method']") == white-patch ]] || fail "low confidence: $(cat "$T/low.json")"
+json_get "$T/low.json" "['images'][0]['fallback_reason']" | grep -q "low confidence" || fail "no reason: $(cat "$T/low.json")"
+pass "a greyscale image is left as it is; below --min-confidence white patch answers, with the reason"
 
 # Bad input: a message naming it, exit 1, nothing written; a bad file among good ones is reported.
 mkdir "$T/bad"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include <appear/balance/baselines.h>
@@ -23,20 +24,69 @@ std::vector<std::string> evaluatedMethods(bool withPrior) {
     return names;
 }
 
-std::vector<Rgb> estimateWithEveryMethod(ConstImageView img, const std::vector<uint8_t>& mask,
-                                         const OnManifoldClass& om, const IlluminantPrior& prior) {
-    std::vector<Rgb> e = {
-        estimateBaseline(img, {}, BaselineMethod::GreyWorld, {}, 1).illuminant,
-        estimateBaseline(img, mask, BaselineMethod::GreyWorld, {}, 1).illuminant,
-        estimateBaseline(img, {}, BaselineMethod::WhitePatch, {}, 1).illuminant,
-        estimateBaseline(img, {}, BaselineMethod::RobustWhitePatch, {}, 1).illuminant,
-        estimateBaseline(img, {}, BaselineMethod::ShadesOfGrey, {}, 1).illuminant,
-        estimateBaseline(img, {}, BaselineMethod::GreyEdge1, {}, 1).illuminant,
-        estimateBaseline(img, {}, BaselineMethod::GreyEdge2, {}, 1).illuminant,
-        estimateOnManifold(img, {{&om, mask}}, 1).illuminant};
-    if (prior.active()) e.push_back(estimateOnManifold(img, {{&om, mask}}, 1, prior).illuminant);
+EveryMethodEstimate estimateWithEveryMethod(ConstImageView img, const std::vector<uint8_t>& mask,
+                                            const OnManifoldClass& om,
+                                            const IlluminantPrior& prior) {
+    const OnManifoldEstimate plain = estimateOnManifold(img, {{&om, mask}}, 1);
+    EveryMethodEstimate e;
+    e.illuminants = {estimateBaseline(img, {}, BaselineMethod::GreyWorld, {}, 1).illuminant,
+                     estimateBaseline(img, mask, BaselineMethod::GreyWorld, {}, 1).illuminant,
+                     estimateBaseline(img, {}, BaselineMethod::WhitePatch, {}, 1).illuminant,
+                     estimateBaseline(img, {}, BaselineMethod::RobustWhitePatch, {}, 1).illuminant,
+                     estimateBaseline(img, {}, BaselineMethod::ShadesOfGrey, {}, 1).illuminant,
+                     estimateBaseline(img, {}, BaselineMethod::GreyEdge1, {}, 1).illuminant,
+                     estimateBaseline(img, {}, BaselineMethod::GreyEdge2, {}, 1).illuminant,
+                     plain.illuminant};
+    e.confidence = plain.fallback ? 0.0 : plain.confidence;
+    if (prior.active()) {
+        const OnManifoldEstimate withPrior = estimateOnManifold(img, {{&om, mask}}, 1, prior);
+        e.illuminants.push_back(withPrior.illuminant);
+        e.priorConfidence = withPrior.fallback ? 0.0 : withPrior.confidence;
+    }
     return e;
 }
+
+namespace {
+
+// The rows' per-scene errors (and the on-manifold rows' confidences) of one scene's estimates.
+void record(Evaluation& ev, size_t scene, const EveryMethodEstimate& e, const Rgb& truth) {
+    for (size_t m = 0; m < e.illuminants.size(); ++m) {
+        MethodErrors& row = ev.methods[m];
+        row.errors[scene] = angularErrorDegrees(e.illuminants[m], truth);
+        if (row.method == "on-manifold") row.confidence[scene] = e.confidence;
+        if (row.method == "on-manifold + prior") row.confidence[scene] = e.priorConfidence;
+    }
+}
+
+void sizeRows(Evaluation& ev, const std::vector<std::string>& names, size_t scenes) {
+    ev.methods.assign(names.size(), {});
+    for (size_t m = 0; m < names.size(); ++m) {
+        MethodErrors& row = ev.methods[m];
+        row.method = names[m], row.errors.resize(scenes);
+        if (row.method.rfind("on-manifold", 0) == 0) row.confidence.resize(scenes);
+    }
+}
+
+const MethodErrors& rowNamed(const Evaluation& ev, const std::string& name) {
+    for (const MethodErrors& m : ev.methods)
+        if (m.method == name) return m;
+    throw InputError("white-balance evaluation: no row '" + name + "'");
+}
+
+// The row "on-manifold, fallback below T": on-manifold's errors, the fallback's where the
+// confidence is below the threshold.
+MethodErrors fallbackRow(const Evaluation& ev, double threshold, const std::string& fallback) {
+    const MethodErrors& om = rowNamed(ev, "on-manifold");
+    const MethodErrors& base = rowNamed(ev, fallback);
+    MethodErrors row;
+    char label[96];
+    std::snprintf(label, sizeof label, "on-manifold, %s below %.3f", fallback.c_str(), threshold);
+    row.method = label;
+    row.errors = errorsWithFallback(om.confidence, om.errors, base.errors, threshold);
+    return row;
+}
+
+}  // namespace
 
 Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg,
                                 const SpectralSet& illuminants, const SpectralSet& canonical,
@@ -83,26 +133,42 @@ Evaluation evaluateWhiteBalance(const SpectralSet& cls, const SpectralSet& bg,
     const IlluminantPrior prior =
         p.priorWeight > 0 ? blackbodyLocusForCamera(camera, p.priorWeight) : IlluminantPrior{};
     const std::vector<std::string> names = evaluatedMethods(prior.active());
-    ev.methods.resize(names.size());
-    for (size_t m = 0; m < names.size(); ++m)
-        ev.methods[m].method = names[m], ev.methods[m].errors.resize(size_t(p.scenes));
-    std::vector<size_t> sceneIlluminant(size_t(p.scenes));
-    for (size_t& i : sceneIlluminant) i = rng.uniformInt(uint32_t(illuminants.spectra.size()));
-    ProgressCounter done(progress, "white balance scenes", p.scenes);
-    parallelFor(
-        0, p.scenes,
-        [&](int64_t s) {
-            SceneParams sp = p.scene;
-            sp.seed = p.seed * 1000003 + uint64_t(s);
-            const GroundTruthScene scene =
-                composeScene(classCam, test, bgCam, bgIdx, sceneIlluminant[size_t(s)], sp);
-            const std::vector<Rgb> e = estimateWithEveryMethod(scene.image, scene.mask, om, prior);
-            for (size_t m = 0; m < e.size(); ++m)
-                ev.methods[m].errors[size_t(s)] = angularErrorDegrees(e[m], scene.illuminant);
-            done.add();
-        },
-        nthreads);
-    done.finish();
+    // Scenes of the given reflectances, each under a random illuminant, into `into`'s rows.
+    // The illuminants come from `pick`, the scenes' seeds from `seed`.
+    auto runScenes = [&](Evaluation& into, const std::vector<size_t>& reflectances, Rng& pick,
+                         uint64_t seed, const char* what) {
+        sizeRows(into, names, size_t(p.scenes));
+        std::vector<size_t> sceneIlluminant(size_t(p.scenes));
+        for (size_t& i : sceneIlluminant) i = pick.uniformInt(uint32_t(illuminants.spectra.size()));
+        ProgressCounter done(progress, what, p.scenes);
+        parallelFor(
+            0, p.scenes,
+            [&](int64_t s) {
+                SceneParams sp = p.scene;
+                sp.seed = seed * 1000003 + uint64_t(s);
+                const GroundTruthScene scene = composeScene(classCam, reflectances, bgCam, bgIdx,
+                                                            sceneIlluminant[size_t(s)], sp);
+                record(into, size_t(s), estimateWithEveryMethod(scene.image, scene.mask, om, prior),
+                       scene.illuminant);
+                done.add();
+            },
+            nthreads);
+        done.finish();
+    };
+    runScenes(ev, test, rng, p.seed, "white balance scenes");
+    if (p.calibrate) {
+        // Calibration scenes from the training reflectances, other illuminants and shadings.
+        Evaluation cal;
+        const uint64_t calSeed = p.seed * 7919 + 17;
+        Rng calPick(calSeed);
+        runScenes(cal, train, calPick, calSeed, "calibration scenes");
+        const MethodErrors& calibrated = rowNamed(cal, "on-manifold");
+        ev.fallbackMethod = toString(p.fallback);
+        ev.calibration = calibrateConfidence(calibrated.confidence, calibrated.errors,
+                                             rowNamed(cal, ev.fallbackMethod).errors);
+        ev.calibrated = true;
+        ev.methods.push_back(fallbackRow(ev, ev.calibration.threshold, ev.fallbackMethod));
+    }
     for (MethodErrors& m : ev.methods) m.stats = summarizeAngularErrors(m.errors);
     ev.scenes = p.scenes;
     return ev;
@@ -125,10 +191,7 @@ Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
     Evaluation ev;
     ev.illuminants = int(casts.size());
     const size_t runs = photos.size() * size_t(p.castsPerPhoto);
-    const std::vector<std::string> names = evaluatedMethods(p.prior.active());
-    ev.methods.resize(names.size());
-    for (size_t m = 0; m < names.size(); ++m)
-        ev.methods[m].method = names[m], ev.methods[m].errors.resize(runs);
+    sizeRows(ev, evaluatedMethods(p.prior.active()), runs);
     Rng rng(p.seed);
     std::vector<size_t> castOf(runs);
     for (size_t& c : castOf) c = rng.uniformInt(uint32_t(casts.size()));
@@ -146,14 +209,18 @@ Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
                     d[0] = float(s[0] * cast.r), d[1] = float(s[1] * cast.g),
                     d[2] = float(s[2] * cast.b);
                 }
-            const std::vector<Rgb> e = estimateWithEveryMethod(
-                img, masks[size_t(r) / size_t(p.castsPerPhoto)], om, p.prior);
-            for (size_t m = 0; m < e.size(); ++m)
-                ev.methods[m].errors[size_t(r)] = angularErrorDegrees(e[m], cast);
+            record(ev, size_t(r),
+                   estimateWithEveryMethod(img, masks[size_t(r) / size_t(p.castsPerPhoto)], om,
+                                           p.prior),
+                   cast);
             done.add();
         },
         nthreads);
     done.finish();
+    if (p.minConfidence > 0) {  // the product's fallback, at its threshold
+        ev.fallbackMethod = toString(p.fallback);
+        ev.methods.push_back(fallbackRow(ev, p.minConfidence, ev.fallbackMethod));
+    }
     for (MethodErrors& m : ev.methods) m.stats = summarizeAngularErrors(m.errors);
     ev.scenes = int(runs);
     ev.testReflectances = int(photos.size());

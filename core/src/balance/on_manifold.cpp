@@ -31,6 +31,8 @@ void OnManifoldParams::validate() const {
     if (!(cap > 0)) throw InputError("on-manifold white balance: the distance cap must be > 0");
     if (!(clip > dark && dark >= 0))
         throw InputError("on-manifold white balance: need 0 <= dark < clip");
+    if (!(achromatic >= 0 && achromatic < 1))
+        throw InputError("on-manifold white balance: the achromatic tolerance must be in [0, 1)");
 }
 
 // The distance to the manifold over the shaper-encoded cube, trilinear, and the shaper as a
@@ -161,6 +163,21 @@ double cost(const std::vector<Sampled>& classes, const Rgb& l, double cap, size_
     return n ? sum / double(n) : 0.0;
 }
 
+// The share of sampled pixels within `tolerance` of grey (|log r/g| and |log b/g|); pixels with
+// a zero channel are chromatic.
+constexpr double kAchromaticShare = 0.95;
+double achromaticShare(const std::vector<Sampled>& classes, double tolerance) {
+    size_t grey = 0, all = 0;
+    for (const Sampled& s : classes)
+        for (size_t i = 0; i + 2 < s.px.size(); i += 3, ++all) {
+            const double r = s.px[i], g = s.px[i + 1], b = s.px[i + 2];
+            if (r > 0 && g > 0 && b > 0 && std::abs(std::log(r / g)) <= tolerance &&
+                std::abs(std::log(b / g)) <= tolerance)
+                ++grey;
+        }
+    return all ? double(grey) / double(all) : 0.0;
+}
+
 }  // namespace
 
 OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<ClassPixels>& classes,
@@ -188,6 +205,11 @@ OnManifoldEstimate estimateOnManifold(ConstImageView img, const std::vector<Clas
     if (sampled.empty()) {
         out.fallback = true,
         out.reason = "no usable class pixel (empty mask, or all saturated or black)";
+        return out;
+    }
+    if (achromaticShare(sampled, p.achromatic) >= kAchromaticShare) {
+        out.fallback = true,
+        out.reason = "no colour evidence: the class pixels are achromatic (grey)";
         return out;
     }
     // The exhaustive coarse grid.

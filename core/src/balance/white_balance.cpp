@@ -1,5 +1,7 @@
 #include <appear/balance/white_balance.h>
 
+#include <cstdio>
+
 #include <appear/util/error.h>
 
 namespace appear {
@@ -9,17 +11,24 @@ WhiteBalanceResult estimateWhiteBalance(ConstImageView linear,
                                         const WhiteBalanceParams& params, int nthreads) {
     if (params.onManifold && classes.empty())
         throw InputError("white balance: the on-manifold method needs at least one class manifold");
+    if (!(params.minConfidence >= 0 && params.minConfidence <= 1))
+        throw InputError("white balance: the minimum confidence must be in [0, 1]");
     WhiteBalanceResult r;
     if (params.onManifold) {
         const OnManifoldEstimate e = estimateOnManifold(linear, classes, nthreads, params.prior);
         r.classPixels = e.usedPixels;
-        if (!e.fallback) {
+        r.confidence = e.confidence, r.cost = e.cost;
+        if (!e.fallback && e.confidence >= params.minConfidence) {
             r.illuminant = normaliseIlluminant(e.illuminant);
             r.method = "on-manifold";
-            r.confidence = e.confidence, r.cost = e.cost;
             return r;
         }
-        r.fallbackReason = e.reason;
+        char low[160];
+        std::snprintf(low, sizeof low,
+                      "low confidence %.3f (below %.3f): the class's colours do not pin the "
+                      "illuminant down",
+                      e.confidence, params.minConfidence);
+        r.fallbackReason = e.fallback ? e.reason : std::string(low);
     }
     const IlluminantEstimate e = estimateBaseline(linear, {}, params.baseline, {}, nthreads);
     r.illuminant = normaliseIlluminant(e.illuminant);

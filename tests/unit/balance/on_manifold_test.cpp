@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <appear/balance/baselines.h>
+#include <appear/balance/white_balance.h>
 #include <appear/color/angular_error.h>
 #include <appear/manifold/reduce.h>
 #include <appear/util/error.h>
@@ -106,6 +107,56 @@ TEST(OnManifold, APriorOfWeightZeroChangesNothingAndAStrongOneKeepsTheEstimateOn
     IlluminantPrior bad;
     bad.weight = -1;
     EXPECT_THROW(estimateOnManifold(img, {{&classTable(), mask}}, 2, bad), InputError);
+}
+
+// A greyscale photograph of the class carries no colour evidence: the estimate falls back (and
+// says why) instead of casting the grey towards the class's colours. A greyscale image with a
+// few coloured pixels (5% or more) still estimates; so does the class under a faint cast.
+TEST(OnManifold, AchromaticClassPixelsAreNoEvidence) {
+    std::vector<uint8_t> mask;
+    const Image colour = scene({1.0, 1.0, 1.0}, mask);
+    Image grey = colour;
+    for (int64_t i = 0; i < grey.pixelCount(); ++i) {
+        float* p = grey.data() + 3 * i;
+        const float y = 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+        p[0] = p[1] = p[2] = y;
+    }
+    const OnManifoldEstimate e = estimateOnManifold(grey, {{&classTable(), mask}}, 2);
+    EXPECT_TRUE(e.fallback);
+    EXPECT_NE(e.reason.find("achromatic"), std::string::npos) << e.reason;
+    EXPECT_DOUBLE_EQ(e.illuminant.r, 1.0);
+    EXPECT_DOUBLE_EQ(e.illuminant.b, 1.0);
+    // One class pixel in ten keeps its colour: evidence again.
+    Image some = grey;
+    for (int64_t i = 0; i < some.pixelCount(); i += 10)
+        std::copy(colour.data() + 3 * i, colour.data() + 3 * i + 3, some.data() + 3 * i);
+    EXPECT_FALSE(estimateOnManifold(some, {{&classTable(), mask}}, 2).fallback);
+    // The tolerance is a parameter, validated.
+    OnManifoldParams bad;
+    bad.achromatic = 1.5;
+    EXPECT_THROW(bad.validate(), InputError);
+}
+
+// The host's policy (estimateWhiteBalance): below the minimum confidence the baseline answers,
+// and the reason carries the confidence; 0 always trusts the class; out of range is refused.
+TEST(OnManifold, LowConfidenceHandsTheImageToTheBaseline) {
+    std::vector<uint8_t> mask;
+    const Image img = scene({1.2, 1.0, 0.7}, mask);
+    WhiteBalanceParams params;
+    params.minConfidence = 0;
+    const WhiteBalanceResult trusted =
+        estimateWhiteBalance(img, {{&classTable(), mask}}, params, 2);
+    EXPECT_EQ(trusted.method, "on-manifold");
+    EXPECT_TRUE(trusted.fallbackReason.empty());
+    ASSERT_LT(trusted.confidence, 1.0);
+    params.minConfidence = 1.0;  // above any estimate's confidence
+    const WhiteBalanceResult handed = estimateWhiteBalance(img, {{&classTable(), mask}}, params, 2);
+    EXPECT_EQ(handed.method, "white-patch");
+    EXPECT_NE(handed.fallbackReason.find("low confidence"), std::string::npos)
+        << handed.fallbackReason;
+    EXPECT_DOUBLE_EQ(handed.confidence, trusted.confidence);
+    params.minConfidence = 1.5;
+    EXPECT_THROW(estimateWhiteBalance(img, {{&classTable(), mask}}, params, 2), InputError);
 }
 
 TEST(OnManifold, HardCasesFallBackOrStayFinite) {

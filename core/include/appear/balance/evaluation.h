@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <appear/balance/baselines.h>
+#include <appear/balance/confidence_calibration.h>
 #include <appear/balance/error_stats.h>
 #include <appear/balance/ground_truth.h>
 #include <appear/balance/on_manifold.h>
@@ -29,11 +31,19 @@ struct EvaluationParams {
     double priorWeight = IlluminantPrior::kDefaultWeight;
     int histogramBins = 16;
     uint64_t seed = 1;
+    // The confidence's calibration: as many scenes again, composed from the *training*
+    // reflectances under other random illuminants, choose the threshold below which `fallback`
+    // answers instead (calibrateConfidence); the test scenes then get the row "on-manifold,
+    // fallback below T". false: no calibration, no row.
+    bool calibrate = true;
+    BaselineMethod fallback = BaselineMethod::WhitePatch;  // as `appear wb`'s --fallback
 };
 
 struct MethodErrors {
     std::string method;  // "grey-world", ..., "on-manifold"; "(mask)" when given the class mask
     std::vector<double> errors;  // degrees, per scene
+    // Per scene, for the on-manifold rows: the estimate's confidence (0 when it fell back).
+    std::vector<double> confidence;
     AngularErrorStats stats;
 };
 
@@ -41,15 +51,25 @@ struct Evaluation {
     std::vector<MethodErrors> methods;
     int trainReflectances = 0, testReflectances = 0, illuminants = 0, scenes = 0;
     Manifold manifold;  // the learnt class manifold
+    // When calibrated: the threshold and its effect on the calibration scenes, and the baseline
+    // it falls back to.
+    bool calibrated = false;
+    ConfidenceThreshold calibration;
+    std::string fallbackMethod;
 };
 
 // The methods every evaluation runs, in this order (the last only with an active prior), and
 // their estimates for one image (mask: the class pixels, for the masked grey world and the
 // on-manifold estimates).
 std::vector<std::string> evaluatedMethods(bool withPrior = false);
-std::vector<Rgb> estimateWithEveryMethod(ConstImageView linear, const std::vector<uint8_t>& mask,
-                                         const OnManifoldClass& cls,
-                                         const IlluminantPrior& prior = {});
+struct EveryMethodEstimate {
+    std::vector<Rgb> illuminants;  // in evaluatedMethods' order
+    double confidence = 0;         // the on-manifold estimate's (0 when it fell back)
+    double priorConfidence = 0;    // the same with the prior, when run
+};
+EveryMethodEstimate estimateWithEveryMethod(ConstImageView linear, const std::vector<uint8_t>& mask,
+                                            const OnManifoldClass& cls,
+                                            const IlluminantPrior& prior = {});
 
 Evaluation evaluateWhiteBalance(const SpectralSet& classReflectances,
                                 const SpectralSet& backgroundReflectances,
@@ -67,6 +87,9 @@ struct PhotoEvaluationParams {
     uint64_t seed = 1;
     OnManifoldParams onManifold;
     IlluminantPrior prior;  // in the casts' RGB; when active, an extra row "on-manifold + prior"
+    // > 0: the extra row "on-manifold, <fallback> below <minConfidence>", as `appear wb` runs.
+    double minConfidence = 0;
+    BaselineMethod fallback = BaselineMethod::WhitePatch;
 };
 Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
                                  const std::vector<std::vector<uint8_t>>& masks,

@@ -36,6 +36,10 @@ struct OnManifoldParams {
     double cap = 20.0;   // CIEDE2000 cap of a pixel's distance
     double clip = 0.98;  // saturated pixels (any channel >= clip) are left out
     double dark = 1e-3;  // and black ones (all channels <= dark)
+    // Class pixels within this of grey (|log r/g| and |log b/g|, 0.02 = 2%) carry no colour
+    // evidence: when 95% of them are, the estimate falls back instead of pulling grey onto the
+    // class's colours (a greyscale photograph of a fruit came out orange).
+    double achromatic = 0.02;
     uint64_t seed = 1;
     void validate() const;  // throws InputError naming the parameter
 };

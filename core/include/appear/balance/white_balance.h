@@ -16,11 +16,21 @@
 namespace appear {
 
 struct WhiteBalanceParams {
-    // true: on-manifold from the classes, `baseline` where none has a usable pixel; false: the
+    // true: on-manifold from the classes, `baseline` where none has a usable pixel, where they
+    // are achromatic, or where the estimate's confidence is below `minConfidence`; false: the
     // `baseline` method alone (the classes are ignored).
     bool onManifold = true;
-    BaselineMethod baseline = BaselineMethod::GreyWorld;
+    // White patch: the best baseline of every evaluation in docs/balance.md (spectral skin and
+    // leaves, class photographs), where grey world fails on images one class fills.
+    BaselineMethod baseline = BaselineMethod::WhitePatch;
     IlluminantPrior prior;  // on-manifold only; none by default (the thesis's search)
+    // The confidence (OnManifoldEstimate) below which the baseline answers instead: calibrated on
+    // the spectral ground truth's training reflectances (`appear wb evaluate`, skin, 200 scenes,
+    // seed 1: the threshold that best separates estimates within 3 degrees from the others,
+    // 0.330; calibrateConfidence). On the class photographs it takes the mean error from 25.7 to
+    // 7.7 degrees (docs/balance.md). 0: always trust the class.
+    static constexpr double kCalibratedMinConfidence = 0.33;
+    double minConfidence = kCalibratedMinConfidence;
 };
 
 struct WhiteBalanceResult {
@@ -29,8 +39,9 @@ struct WhiteBalanceResult {
     // Set when the first choice could not answer: why the baseline took over, or why the image
     // was left as it is (the baseline had no usable pixel either).
     std::string fallbackReason;
-    int64_t classPixels = 0;          // on-manifold: the class pixels used
-    double confidence = 0, cost = 0;  // on-manifold: see OnManifoldEstimate
+    int64_t classPixels = 0;  // on-manifold: the class pixels used
+    // on-manifold: see OnManifoldEstimate; also when a low confidence handed over to the baseline.
+    double confidence = 0, cost = 0;
 };
 
 // The illuminant of a linear RGB(A) image. `classes` may be empty only when !onManifold.
