@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Background removal against true masks (issue 16, point 3, the measurement before any change):
+# the samples' fruit cut-outs, whose alpha is the true mask, composited over real photographs
+# (Blender's studio-light worlds, tone-mapped, and opencv's baboon and butterfly) at two scales
+# and positions; `appear manifold build --mask background --masks-out` finds each composite's
+# mask, and its IoU with the true one is reported, with the share of the image it keeps. The
+# even-numbered cut-outs are the set a method may be tuned on, the odd-numbered are held out.
+# Usage: background_iou_bench.sh APPEAR OUT_DIR       Writes OUT_DIR/background_iou.csv.
+set -euo pipefail
+appear=$1 out=$2
+samples=${APPEAR_SAMPLES:-$HOME/.cache/appear/samples}
+dir=$(dirname "$(find "$samples" -name apple_red.png | head -1)")
+[[ -d "$dir" && "$dir" != "." ]] || { echo "background iou bench: the fruit samples are not fetched, skipped"; exit 0; }
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+mkdir -p "$work/bg" "$work/comp" "$work/truth" "$work/masks"
+mapfile -t worlds < <(find "$samples" -path '*studiolights/world/*.exr' | sort)
+mapfile -t photos < <(find "$samples" \( -name baboon.jpg -o -name butterfly.jpg \) | sort)
+b=0
+for w in "${worlds[@]}"; do
+  oiiotool "$w" --resize 512x256 --colorconvert linear sRGB --ch R,G,B -d uint8 -o "$work/bg/$b.png"; b=$((b + 1))
+done
+for p in "${photos[@]}"; do
+  oiiotool "$p" --resize 512x256 --ch R,G,B -d uint8 -o "$work/bg/$b.png"; b=$((b + 1))
+done
+((b > 0)) || { echo "background iou bench: no background photographs, skipped"; exit 0; }
+mapfile -t fruits < <(find "$dir" -maxdepth 1 -name '*.png' | sort)
+n=0
+for ((i = 0; i < ${#fruits[@]}; ++i)); do
+  set_name=$([[ $((i % 2)) == 0 ]] && echo tune || echo held-out)
+  for k in 0 1; do
+    bg=$(((2 * i + k) % b))
+    height=$((k == 0 ? 96 : 192)) x=$((40 + 150 * k + 7 * i % 100)) y=$((k == 0 ? 120 : 40))
+    name="$set_name-$n"
+    oiiotool "${fruits[$i]}" --resize "0x$height" --origin "+$x+$y" -o "$work/fg.exr"
+    oiiotool "$work/bg/$bg.png" --ch R,G,B,A=1.0 "$work/fg.exr" --swap --over --crop 512x256+0+0 \
+      --ch R,G,B -d uint8 -o "$work/comp/$name.png"
+    oiiotool "$work/fg.exr" --ch A --fullsize 512x256+0+0 --crop 512x256+0+0 -d uint8 -o "$work/truth/$name.png"
+    n=$((n + 1))
+  done
+done
+"$appear" --quiet manifold build "$work/comp" --class composites --mask background \
+  --masks-out "$work/masks" -o "$work/x.cmf" >/dev/null 2>&1 || true
+avg() { oiiotool "$@" --printstats 2>/dev/null | sed -n 's/.*Stats Avg: \([0-9.e+-]*\).*/\1/p' | head -1; }
+binary() { oiiotool "$1" --subc 0.5 --mulc 1000 --clamp:min=0:max=1 -o "$2"; }
+echo "composite,set,iou,kept_share,true_share" >"$out/background_iou.csv"
+for c in "$work"/comp/*.png; do
+  name=$(basename "$c" .png)
+  binary "$work/truth/$name.png" "$work/t.exr"
+  if [[ -f "$work/masks/$name.mask.png" ]]; then binary "$work/masks/$name.mask.png" "$work/p.exr"
+  else oiiotool --pattern constant:color=0 512x256 1 -o "$work/p.exr"; fi
+  inter=$(avg "$work/p.exr" "$work/t.exr" --mul) union=$(avg "$work/p.exr" "$work/t.exr" --max)
+  kept=$(avg "$work/p.exr") truth=$(avg "$work/t.exr")
+  python3 -c "print('$name,${name%-*},%.4f,%.4f,%.4f' % ($inter / max($union, 1e-9), $kept, $truth))" >>"$out/background_iou.csv"
+done
+python3 - "$out/background_iou.csv" <<'PY'
+import csv, statistics, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+for s in ("tune", "held-out"):
+    iou = sorted(float(r["iou"]) for r in rows if r["set"] == s)
+    kept = [float(r["kept_share"]) for r in rows if r["set"] == s]
+    if not iou:
+        continue
+    decile = iou[: max(1, len(iou) // 10)]
+    print("background iou (%s, %d composites): median IoU %.3f, worst decile %.3f (mean of its %d),"
+          " median share kept %.2f" % (s, len(iou), statistics.median(iou), statistics.mean(decile),
+                                       len(decile), statistics.median(kept)))
+PY
