@@ -381,7 +381,10 @@ void addWbVerb(CLI::App& app, ExitCode& exit) {
         "the light\n"
         "  appear wb evaluate --spectra ~/.cache/appear/samples/.../PsychColorimetricMatFiles "
         "--label skin\n"
-        "Continues past a bad image and exits 1 if any failed.");
+        "Where the class pixels are grey, or the on-manifold confidence is below --min-confidence "
+        "(0.33,\ncalibrated on spectral ground truth; docs/balance.md), the --fallback method "
+        "answers and the report\nsays why, per image. Continues past a bad image and exits 1 if "
+        "any failed.");
     cmd->callback([o, cmd, &exit] {
         if (cmd->get_subcommands().empty()) exit.value = runWb(*o);
     });
