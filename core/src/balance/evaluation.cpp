@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <iomanip>
 #include <numeric>
+#include <sstream>
 
 #include <appear/balance/baselines.h>
 #include <appear/balance/illuminant_prior.h>
@@ -79,9 +80,10 @@ MethodErrors fallbackRow(const Evaluation& ev, double threshold, const std::stri
     const MethodErrors& om = rowNamed(ev, "on-manifold");
     const MethodErrors& base = rowNamed(ev, fallback);
     MethodErrors row;
-    char label[96];
-    std::snprintf(label, sizeof label, "on-manifold, %s below %.3f", fallback.c_str(), threshold);
-    row.method = label;
+    std::ostringstream label;
+    label << "on-manifold, " << fallback << " below " << std::fixed << std::setprecision(3)
+          << threshold;
+    row.method = label.str();
     row.errors = errorsWithFallback(om.confidence, om.errors, base.errors, threshold);
     return row;
 }

@@ -1,6 +1,7 @@
 #include <appear/balance/white_balance.h>
 
-#include <cstdio>
+#include <iomanip>
+#include <sstream>
 
 #include <appear/util/error.h>
 
@@ -23,12 +24,10 @@ WhiteBalanceResult estimateWhiteBalance(ConstImageView linear,
             r.method = "on-manifold";
             return r;
         }
-        char low[160];
-        std::snprintf(low, sizeof low,
-                      "low confidence %.3f (below %.3f): the class's colours do not pin the "
-                      "illuminant down",
-                      e.confidence, params.minConfidence);
-        r.fallbackReason = e.fallback ? e.reason : std::string(low);
+        std::ostringstream low;
+        low << std::fixed << std::setprecision(3) << "low confidence " << e.confidence << " (below "
+            << params.minConfidence << "): the class's colours do not pin the illuminant down";
+        r.fallbackReason = e.fallback ? e.reason : low.str();
     }
     const IlluminantEstimate e = estimateBaseline(linear, {}, params.baseline, {}, nthreads);
     r.illuminant = normaliseIlluminant(e.illuminant);
