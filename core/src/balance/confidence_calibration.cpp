@@ -18,7 +18,7 @@ void checkScenes(std::span<const double> c, std::span<const double> om,
             throw InputError("confidence calibration: a confidence or an error is not finite");
 }
 
-double mean(const std::vector<double>& v) {
+double mean(std::span<const double> v) {
     return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
 }
 
@@ -58,8 +58,7 @@ ConfidenceThreshold calibrateConfidence(std::span<const double> c, std::span<con
             }
         }
     const std::vector<double> with = errorsWithFallback(c, om, base, best.threshold);
-    best.meanOnManifold = std::accumulate(om.begin(), om.end(), 0.0) / double(c.size());
-    best.meanBaseline = std::accumulate(base.begin(), base.end(), 0.0) / double(c.size());
+    best.meanOnManifold = mean(om), best.meanBaseline = mean(base);
     best.meanWithFallback = mean(with);
     best.fallbackShare =
         double(std::count_if(c.begin(), c.end(), [&](double v) { return v < best.threshold; })) /

@@ -95,18 +95,16 @@ size_t payloadSize(const ChromaCodes& c, bool alpha, bool codebooks, int version
 // grid, low bytes first, then the high bytes if the codes are wider than 8 bits. Grouping the
 // bytes by significance keeps each run's statistics apart for the entropy coder.
 void putPlane(std::string& out, const ChromaCodes& c, int k) {
-    const int w = k == kCodeLightness ? c.width : c.chromaWidth();
-    const int h = k == kCodeLightness ? c.height : c.chromaHeight();
-    const std::vector<uint16_t> r = predictionResiduals(c.codes[k], w, h, c.bitsOf(k));
+    const std::vector<uint16_t> r =
+        predictionResiduals(c.codes[k], c.gridWidthOf(k), c.gridHeightOf(k), c.bitsOf(k));
     for (uint16_t v : r) out.push_back(char(v & 0xff));
     if (c.bitsOf(k) > 8)
         for (uint16_t v : r) out.push_back(char(v >> 8));
 }
 
-// The inverse; false when a residual does not fit the coordinate's bits (damage).
-bool takePlane(std::string_view in, size_t& pos, ChromaCodes& c, int k) {
-    const int w = k == kCodeLightness ? c.width : c.chromaWidth();
-    const int h = k == kCodeLightness ? c.height : c.chromaHeight();
+// The inverse; codesFromResiduals refuses a residual that does not fit the coordinate's bits
+// (damage).
+void takePlane(std::string_view in, size_t& pos, ChromaCodes& c, int k) {
     const size_t n = c.samplesOf(k);
     std::vector<uint16_t> r(n);
     for (size_t i = 0; i < n; ++i) r[i] = uint8_t(in[pos + i]);
@@ -115,11 +113,7 @@ bool takePlane(std::string_view in, size_t& pos, ChromaCodes& c, int k) {
         for (size_t i = 0; i < n; ++i) r[i] = uint16_t(r[i] | (uint8_t(in[pos + i]) << 8));
         pos += n;
     }
-    const uint32_t limit = uint32_t(1) << c.bitsOf(k);
-    for (uint16_t v : r)
-        if (v >= limit) return false;
-    c.codes[k] = codesFromResiduals(r, w, h, c.bitsOf(k));
-    return true;
+    c.codes[k] = codesFromResiduals(r, c.gridWidthOf(k), c.gridHeightOf(k), c.bitsOf(k));
 }
 
 }  // namespace
@@ -282,11 +276,16 @@ ChromaFile decodeChromaFile(std::string_view bytes, const std::string& what) {
     }
     for (int k = 0; k < kChromaCoordinates; ++k) {
         if (c.bitsOf(k) == 0) continue;
-        if (deflated)
+        if (deflated) {
             unpackCodes(raw, pos, c.codes[k], n, c.bitsOf(k));
-        else if (!takePlane(raw, pos, c, k))
+            continue;
+        }
+        try {
+            takePlane(raw, pos, c, k);
+        } catch (const InputError&) {
             r.fail("a code of coordinate " + std::to_string(k) + " does not fit its " +
                    std::to_string(c.bitsOf(k)) + " bits");
+        }
     }
     if (alpha) f.alpha.assign(raw.begin() + std::ptrdiff_t(pos), raw.end());
     return f;

@@ -76,11 +76,16 @@ struct ChromaCodes {
     int bitsOf(int coordinate) const { return bits.of(coordinate); }
     int chromaWidth() const { return (width + bits.chromaStep - 1) / bits.chromaStep; }
     int chromaHeight() const { return (height + bits.chromaStep - 1) / bits.chromaStep; }
-    // How many codes the coordinate has: pixels for lightness, blocks for the others (whatever
-    // its bits).
+    // The grid of the coordinate's codes: pixels for lightness, blocks for the others (whatever
+    // its bits), and how many codes that is.
+    int gridWidthOf(int coordinate) const {
+        return coordinate == kCodeLightness ? width : chromaWidth();
+    }
+    int gridHeightOf(int coordinate) const {
+        return coordinate == kCodeLightness ? height : chromaHeight();
+    }
     size_t samplesOf(int coordinate) const {
-        return coordinate == kCodeLightness ? size_t(width) * size_t(height)
-                                            : size_t(chromaWidth()) * size_t(chromaHeight());
+        return size_t(gridWidthOf(coordinate)) * size_t(gridHeightOf(coordinate));
     }
 };
 
