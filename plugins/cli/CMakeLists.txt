@@ -4,7 +4,7 @@ add_executable(appear
   verb_version.cpp verb_color.cpp verb_diff.cpp
   input_list.cpp batch.cpp batch_outputs.cpp validators.cpp class_mask.cpp manifold_acquire.cpp manifold_reduce.cpp verb_manifold.cpp verb_manifold_view.cpp
   verb_manifold_family.cpp verb_compress.cpp verb_recolour.cpp verb_subspace.cpp verb_subspace_build.cpp verb_subspace_inspect.cpp
-  verb_subspace_edit.cpp verb_subspace_suggest.cpp subspace_placement.cpp)
+  verb_subspace_edit.cpp verb_subspace_suggest.cpp verb_subspace_evaluate.cpp subspace_placement.cpp)
 target_link_libraries(appear PRIVATE appear::oiio appear::files appear::balance appear::subspace appear::manifold appear::color appear::image appear::util
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO
   appear::build_flags)

@@ -12,5 +12,6 @@ void addSubspaceBuild(CLI::App* verb, ExitCode& exit);
 void addSubspaceInspect(CLI::App* verb, ExitCode& exit);
 void addSubspaceEdit(CLI::App* verb, ExitCode& exit);
 void addSubspaceSuggest(CLI::App* verb, ExitCode& exit);
+void addSubspaceEvaluate(CLI::App* verb, ExitCode& exit);
 
 }  // namespace appear::cli

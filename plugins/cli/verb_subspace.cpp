@@ -19,6 +19,7 @@ void addSubspaceVerb(CLI::App& app, ExitCode& exit) {
     addSubspaceBuild(verb, exit);
     addSubspaceEdit(verb, exit);
     addSubspaceSuggest(verb, exit);
+    addSubspaceEvaluate(verb, exit);
     addSubspaceInspect(verb, exit);
 }
 

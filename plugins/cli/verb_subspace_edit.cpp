@@ -196,6 +196,17 @@ void addSubspaceEdit(CLI::App* verb, ExitCode& exit) {
     cmd->add_option("--stroke-weight", o->edit.strokeWeight,
                     "Weight of stroke pixels against the rest")
         ->capture_default_str();
+    cmd->add_option("--reach", o->edit.editRadius,
+                    "How far an edit may take the image in the class, in σ of its subspace from "
+                    "the image's own projection (0: no bound)")
+        ->capture_default_str();
+    cmd->add_flag("--subspace-only{false}", o->edit.honourConstraints,
+                  "Leave out the last step, which puts what the subspace's change left of the "
+                  "strokes and moves where the user put them (strokes spread edge-aware, moves by "
+                  "rigid MLS)");
+    cmd->add_flag("--projection{false}", o->edit.keepResidual,
+                  "Replace the image by the subspace's plausible instance (the thesis's literal "
+                  "transfer) instead of applying only the change the edit asks for");
     cmd->add_flag("--colourise", o->edit.colourise,
                   "Only the strokes constrain colour (colourising a grey image)");
     cmd->add_flag("--shape-only", o->shapeOnly,

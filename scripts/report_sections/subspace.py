@@ -6,6 +6,7 @@ in a larger image, and the alignment sweep's ground-truth tables."""
 import json
 import os
 import re
+import shutil
 
 from .page import csv_table, esc, figure, table, thumbs
 
@@ -128,6 +129,38 @@ def sweeps(ctx):
     return html
 
 
+def edit_quality(ctx):
+    """The edit-quality protocol (tests/bench/edit_quality_bench.sh): the table before and after
+    issue 16's fix, and the worst case of each kind as pictures."""
+    rows = csv_table(os.path.join(ctx.bench_dir, "edit_quality.csv"))
+    if not rows:
+        return ("<p>The edit-quality tables (known answers on real classes) appear here after "
+                "<code>scripts/bench</code>.</p>\n")
+    html = ("<h3>Edit quality against known answers</h3>\n<p>Each member of a class held out "
+            "in turn (<code>appear subspace evaluate</code>): recoloured (hue turned 120° and "
+            "240°, another member's palette) or warped, then edited back from three stroke discs "
+            "of its own colours or three moves; CIEDE2000 to the real member (median and 90th "
+            "percentile), under the strokes, the share of colours beyond 10 ΔE00 of the class's "
+            "colour manifold, alpha IoU, changed pixels outside the instance, and the tasks each "
+            "method won. <i>before</i>: the thesis's literal transfer (the projection replaces "
+            "the image); <i>after</i>: the change the edit asks for, strokes and moves "
+            "honoured.</p>\n" + rows)
+    for cls in ("fish", "fruit"):
+        pics = []
+        for kind in ("colour", "shape"):
+            src = os.path.join(ctx.bench_dir, f"edit_quality_{cls}", f"worst-{kind}.png")
+            if os.path.exists(src):
+                dst = ctx.path(f"edit-quality-{cls}-worst-{kind}.png")
+                shutil.copyfile(src, dst)
+                pics.append(figure(ctx.rel(dst), f"{cls}: the hardest {kind} task for the "
+                                   "subspace edit", "wide"))
+        if pics:
+            html += (f"<p>Worst cases, {cls} (left to right: the start with the strokes or moves, "
+                     "the real member, the subspace edit, then the baselines and no edit):</p>\n"
+                     + "".join(pics))
+    return html
+
+
 def run(ctx):
     fish = ctx.samples.need_folder("stamps/animals/fish/")
     query, model, b, info = build(ctx, fish)
@@ -157,4 +190,4 @@ def run(ctx):
     html += edits(ctx, query, model)
     if not ctx.quick:
         html += in_a_photograph(ctx, query, model, fish)
-    return html + sweeps(ctx)
+    return html + edit_quality(ctx) + sweeps(ctx)

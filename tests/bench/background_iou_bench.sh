@@ -5,6 +5,9 @@
 # and positions; `appear manifold build --mask background --masks-out` finds each composite's
 # mask, and its IoU with the true one is reported, with the share of the image it keeps. The
 # even-numbered cut-outs are the set a method may be tuned on, the odd-numbered are held out.
+# The baseline on the same composites: OpenCV's GrabCut (Debian's python3-opencv, installed by
+# `scripts/deps --bench`), initialised from the border: everything but a frame of 4% of each side
+# may be foreground, 5 iterations; skipped, and said so, where cv2 is missing.
 # Usage: background_iou_bench.sh APPEAR OUT_DIR       Writes OUT_DIR/background_iou.csv.
 set -euo pipefail
 appear=$1 out=$2
@@ -40,28 +43,56 @@ for ((i = 0; i < ${#fruits[@]}; ++i)); do
 done
 "$appear" --quiet manifold build "$work/comp" --class composites --mask background \
   --masks-out "$work/masks" -o "$work/x.cmf" >/dev/null 2>&1 || true
+mkdir -p "$work/grabcut"
+methods=(appear)
+if /usr/bin/python3 -c "import cv2" 2>/dev/null; then
+  /usr/bin/python3 - "$work/comp" "$work/grabcut" <<'PY'
+import os, sys
+import cv2
+import numpy as np
+src, dst = sys.argv[1], sys.argv[2]
+for name in sorted(os.listdir(src)):
+    img = cv2.imread(os.path.join(src, name))
+    h, w = img.shape[:2]
+    mx, my = max(1, round(0.04 * w)), max(1, round(0.04 * h))
+    mask = np.zeros((h, w), np.uint8)
+    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
+    cv2.setRNGSeed(1)
+    cv2.grabCut(img, mask, (mx, my, w - 2 * mx, h - 2 * my), bgd, fgd, 5, cv2.GC_INIT_WITH_RECT)
+    keep = np.where((mask == cv2.GC_FGD) | (mask == cv2.GC_PR_FGD), 255, 0).astype(np.uint8)
+    cv2.imwrite(os.path.join(dst, os.path.splitext(name)[0] + ".mask.png"), keep)
+PY
+  methods+=(grabcut)
+else
+  echo "background iou bench: python3-opencv is missing (scripts/deps --bench), GrabCut skipped"
+fi
 avg() { oiiotool "$@" --printstats 2>/dev/null | sed -n 's/.*Stats Avg: \([0-9.e+-]*\).*/\1/p' | head -1; }
 binary() { oiiotool "$1" --subc 0.5 --mulc 1000 --clamp:min=0:max=1 -o "$2"; }
-echo "composite,set,iou,kept_share,true_share" >"$out/background_iou.csv"
+echo "composite,set,method,iou,kept_share,true_share" >"$out/background_iou.csv"
 for c in "$work"/comp/*.png; do
   name=$(basename "$c" .png)
   binary "$work/truth/$name.png" "$work/t.exr"
-  if [[ -f "$work/masks/$name.mask.png" ]]; then binary "$work/masks/$name.mask.png" "$work/p.exr"
-  else oiiotool --pattern constant:color=0 512x256 1 -o "$work/p.exr"; fi
-  inter=$(avg "$work/p.exr" "$work/t.exr" --mul) union=$(avg "$work/p.exr" "$work/t.exr" --max)
-  kept=$(avg "$work/p.exr") truth=$(avg "$work/t.exr")
-  python3 -c "print('$name,${name%-*},%.4f,%.4f,%.4f' % ($inter / max($union, 1e-9), $kept, $truth))" >>"$out/background_iou.csv"
+  for method in "${methods[@]}"; do
+    masks="$work/masks"; [[ "$method" == grabcut ]] && masks="$work/grabcut"
+    if [[ -f "$masks/$name.mask.png" ]]; then binary "$masks/$name.mask.png" "$work/p.exr"
+    else oiiotool --pattern constant:color=0 512x256 1 -o "$work/p.exr"; fi
+    inter=$(avg "$work/p.exr" "$work/t.exr" --mul) union=$(avg "$work/p.exr" "$work/t.exr" --max)
+    kept=$(avg "$work/p.exr") truth=$(avg "$work/t.exr")
+    python3 -c "print('$name,${name%-*},$method,%.4f,%.4f,%.4f' % ($inter / max($union, 1e-9), $kept, $truth))" >>"$out/background_iou.csv"
+  done
 done
 python3 - "$out/background_iou.csv" <<'PY'
 import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
-for s in ("tune", "held-out"):
-    iou = sorted(float(r["iou"]) for r in rows if r["set"] == s)
-    kept = [float(r["kept_share"]) for r in rows if r["set"] == s]
-    if not iou:
-        continue
-    decile = iou[: max(1, len(iou) // 10)]
-    print("background iou (%s, %d composites): median IoU %.3f, worst decile %.3f (mean of its %d),"
-          " median share kept %.2f" % (s, len(iou), statistics.median(iou), statistics.mean(decile),
-                                       len(decile), statistics.median(kept)))
+for m in sorted({r["method"] for r in rows}):
+    for s in ("tune", "held-out"):
+        iou = sorted(float(r["iou"]) for r in rows if r["set"] == s and r["method"] == m)
+        kept = [float(r["kept_share"]) for r in rows if r["set"] == s and r["method"] == m]
+        if not iou:
+            continue
+        decile = iou[: max(1, len(iou) // 10)]
+        print("background iou, %s (%s, %d composites): median IoU %.3f, worst decile %.3f (mean of"
+              " its %d), median share kept %.2f" % (m, s, len(iou), statistics.median(iou),
+                                                    statistics.mean(decile), len(decile),
+                                                    statistics.median(kept)))
 PY

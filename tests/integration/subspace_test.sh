@@ -119,6 +119,20 @@ n=$(json_get "$T/s.json" "['images'][0]['suggestions']")
 [[ -s "$T/ideas/stripedfish.png" && -s "$T/ideas/clownfish.png" ]] || fail "no galleries"
 pass "suggest: $n suggestions per query, a gallery each"
 
+# The edit-quality protocol on three real cut-outs: every member held out once, every method
+# measured, the worst cases drawn, and colour edits leave the outside of the instance alone.
+fruit=$(dirname "$(need_sample apple_red.png)")
+"$APPEAR" subspace evaluate "$fruit/apple_red.png" "$fruit/apple_green.png" "$fruit/lemon.png" --size 64 \
+  --out-dir "$T/quality" --json >"$T/q.json" 2>"$T/q.err" || fail "evaluate: $(cat "$T/q.err")"
+[[ $(json_get "$T/q.json" "['members']") == 3 ]] || fail "evaluate members: $(cat "$T/q.json")"
+(( $(json_get "$T/q.json" "['summary'].__len__()") == 7 )) || fail "evaluate rows: $(cat "$T/q.json")"
+(( $(wc -l <"$T/quality/edit-quality.csv") == 1 + 3 * (3 * 4 + 3) )) || fail "records: $(wc -l <"$T/quality/edit-quality.csv")"
+for k in colour shape; do iinfo "$T/quality/worst-$k.png" | grep -q "4 channel" || fail "worst-$k.png"; done
+outside=$(/usr/bin/python3 -c "import json; d = json.load(open('$T/q.json')); print([r['outside_changed'] for r in d['summary'] if r['kind'] == 'colour'])")
+[[ "$outside" == "[0, 0, 0, 0]" ]] || fail "a colour edit changed pixels outside the instance: $outside"
+grep -q "subspace edit" "$T/quality/edit-summary.csv" || fail "summary: $(cat "$T/quality/edit-summary.csv")"
+pass "evaluate: 3 members held out in turn, 7 methods-by-kind rows, worst cases drawn, outside untouched"
+
 mkdir "$T/bad"
 run 1 "$APPEAR" subspace build "$fish" --size 64 -o "$T/bad/x.cmf"; stderr_has "must end in .subspace"
 run 1 "$APPEAR" subspace build "$T/missing" -o "$T/bad/x.subspace"; stderr_has "$T/missing"
@@ -147,6 +161,12 @@ run 1 "$APPEAR" subspace edit "$T/reef.png" --mask "$T/reef-mask.png" --clone 20
 stderr_has "--clone '20'"
 run 1 "$APPEAR" subspace edit "$striped" --subspace "$T/fish.subspace" --guidance --strokes "$T/bad/none.json" -o "$T/bad/e.png"
 stderr_has "$T/bad/none.json"
+run 1 "$APPEAR" subspace evaluate "$clown" "$striped" --out-dir "$T/bad/q"; stderr_has "at least 3"
+oiiotool "$clown" --ch R,G,B -o "$T/bad/opaque.png"
+run 1 "$APPEAR" subspace evaluate "$clown" "$striped" "$T/bad/opaque.png" --out-dir "$T/bad/q"; stderr_has "$T/bad/opaque.png: no alpha"
+run 1 "$APPEAR" subspace evaluate "$clown" "$striped" "$T/bad/broken.png" --out-dir "$T/bad/q"; stderr_has "$T/bad/broken.png"
+run 1 "$APPEAR" subspace evaluate "$clown" "$striped" "$fruit/lemon.png" --out-dir "$T/bad/copy.png/q"; stderr_has "--out-dir"
+[[ ! -e "$T/bad/q/edit-quality.csv" ]] || fail "a failed evaluation wrote its tables"
 mkdir "$T/ideas2"
 run 1 "$APPEAR" subspace suggest "$striped" "$T/bad/broken.png" --subspace "$T/fish.subspace" --out-dir "$T/ideas2"; stdout_has "1 failed"
 stderr_has "$T/bad/broken.png"

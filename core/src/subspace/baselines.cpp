@@ -105,9 +105,11 @@ Image propagateStrokes(ConstImageView query, ConstImageView strokes,
     Image out(w, h, 4);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
+            const bool outside = query.pixel(x, y)[3] == 0;  // untouched, bit for bit
             for (int c = 0; c < 3; ++c) {
                 const float v = rgb.at(x, y, c);
-                out.at(x, y, c) = std::isfinite(v) ? std::max(v, 0.0f) : query.pixel(x, y)[c];
+                out.at(x, y, c) =
+                    std::isfinite(v) && !outside ? std::max(v, 0.0f) : query.pixel(x, y)[c];
             }
             out.at(x, y, 3) = query.pixel(x, y)[3];
         }

@@ -22,12 +22,16 @@ void EditParams::validate() const {
         throw InputError("edit: the move fall-off must be in (0, 1] of the canvas");
     if (!ok(moveFloor) || moveFloor > 1) throw InputError("edit: the move floor must be in [0, 1]");
     if (!ok(shapeWeight)) throw InputError("edit: the shape weight must be finite and >= 0");
+    if (!ok(editRadius))
+        throw InputError("edit: the edit radius must be finite and >= 0 (0: no bound)");
 }
 
 std::string EditParams::toString() const {
     std::ostringstream s;
     s << "mu=" << prior << " stroke_weight=" << strokeWeight << " colourise=" << colourise
-      << " falloff=" << falloff << " floor=" << moveFloor << " shape_weight=" << shapeWeight;
+      << " falloff=" << falloff << " floor=" << moveFloor << " shape_weight=" << shapeWeight
+      << " edit_radius=" << editRadius << " keep_residual=" << keepResidual
+      << " honour_constraints=" << honourConstraints;
     return s.str();
 }
 
@@ -155,7 +159,8 @@ std::vector<PointMove> movesOnCanvas(const std::vector<PointMove>& moves, int wi
     return out;
 }
 
-std::vector<float> solveEdit(const Subspace& s, const EditTarget& t, const EditParams& params) {
+std::vector<float> solveEdit(const Subspace& s, const EditTarget& t, const EditParams& params,
+                             const std::vector<float>* centre) {
     params.validate();
     const size_t d = size_t(s.dimension());
     APPEAR_CHECK_EQ(t.vector.size(), d);  // a target built for this subspace
@@ -178,13 +183,41 @@ std::vector<float> solveEdit(const Subspace& s, const EditTarget& t, const EditP
             for (int l = j; l < m; ++l) A(j, l) += bj * s.basis[size_t(l)][i];
         }
     }
-    for (int j = 0; j < m; ++j) {
+    for (int j = 0; j < m; ++j)
         for (int l = 0; l < j; ++l) A(j, l) = A(l, j);
-        A(j, j) += params.prior / std::max(s.eigenvalues[size_t(j)], 1e-300);
+    Eigen::VectorXd inverseVariance(m);
+    for (int j = 0; j < m; ++j)
+        inverseVariance(j) = 1.0 / std::max(s.eigenvalues[size_t(j)], 1e-300);
+    for (int j = 0; j < m; ++j) A(j, j) += params.prior * inverseVariance(j);
+    Eigen::VectorXd sol = A.completeOrthogonalDecomposition().solve(rhs);
+    for (int j = 0; j < m; ++j)
+        if (!std::isfinite(sol(j))) sol(j) = 0;
+    // The edit's reach: x within params.editRadius (Mahalanobis, in σ) of the centre, the query's
+    // own projection. A solve beyond it is drawn back along the line to the centre onto the
+    // boundary (an empty edit, x = centre, is left exactly as it is).
+    if (centre != nullptr && params.editRadius > 0) {
+        Eigen::VectorXd c = Eigen::VectorXd::Zero(m);
+        for (int j = 0; j < m && j < int(centre->size()); ++j) c(j) = (*centre)[size_t(j)];
+        const double distance =
+            std::sqrt(((sol - c).array().square() * inverseVariance.array()).sum());
+        if (distance > params.editRadius) sol = c + (sol - c) * (params.editRadius / distance);
     }
-    const Eigen::VectorXd sol = A.completeOrthogonalDecomposition().solve(rhs);
-    for (int j = 0; j < m; ++j) x[size_t(j)] = std::isfinite(sol(j)) ? float(sol(j)) : 0.0f;
+    for (int j = 0; j < m; ++j) x[size_t(j)] = float(sol(j));
     return x;
+}
+
+std::vector<float> editedVector(const Subspace& s, const PreparedQuery& query,
+                                const std::vector<float>& edited, const std::vector<float>& own) {
+    APPEAR_CHECK_EQ(query.vector.size(), size_t(s.dimension()));
+    APPEAR_CHECK_EQ(edited.size(), query.vector.size());
+    APPEAR_CHECK_EQ(own.size(), query.vector.size());
+    std::vector<float> v(edited.size());
+    const size_t n = size_t(s.pixels()), colourEnd = 3 * n;
+    for (size_t i = 0; i < v.size(); ++i) {
+        const bool unknown = i < colourEnd && !(query.alpha[i / 3] > 0);
+        v[i] = unknown ? edited[i] : query.vector[i] + (edited[i] - own[i]);
+    }
+    return v;
 }
 
 }  // namespace appear

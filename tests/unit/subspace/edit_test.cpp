@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <appear/subspace/edit.h>
+#include <appear/subspace/image_edit.h>
 #include <appear/subspace/subspace_render.h>
 #include <appear/subspace/transfer.h>
 #include <appear/util/error.h>
@@ -165,4 +167,49 @@ TEST(TransferEdit, MeanGuidanceRecolourKeepsShapeWhenAskedAndIsFinite) {
     const Image moved = transferEdit(c.subspace, query, Flow(48, 48), green, TransferParams{}, 2);
     EXPECT_LT(moved.at(14, 48, 3), 0.5f);
     EXPECT_GT(moved.at(60, 48, 3), 0.5f);
+}
+
+TEST(EditImage, AnEmptyEditGivesTheImageBackAndAColourEditKeepsItsOutline) {
+    const Class c = discClass();
+    // A query between the class's members, with transparent pixels of arbitrary colour.
+    Image query = disc(48, 0.6f, 0.45f, 0.2f, 0.3, 0.47);
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 48; ++x)
+            if (query.at(x, y, 3) == 0) query.at(x, y, 0) = 0.123f;
+    ImageEdit none;
+    const ImageEditResult same = editImage(c.subspace, nullptr, query.view(), none, {}, 2);
+    double worst = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 48; ++x) {
+            ASSERT_EQ(same.edited.at(x, y, 3), query.at(x, y, 3)) << x << "," << y;
+            if (query.at(x, y, 3) == 1)
+                for (int k = 0; k < 3; ++k)
+                    worst = std::max(worst,
+                                     double(std::abs(same.edited.at(x, y, k) - query.at(x, y, k))));
+        }
+    EXPECT_LT(worst, 0.02);  // the locally rigid colour transfer to the image's own colours
+    // The thesis's literal transfer replaces the image by its projection instead.
+    ImageEdit literal;
+    literal.edit.keepResidual = false;
+    EXPECT_NE(editImage(c.subspace, nullptr, query.view(), literal, {}, 2).edited.values(),
+              same.edited.values());
+    // A green stroke, colour only: alpha and the transparent pixels come back bit for bit, and
+    // the stroke's pixels take its colour (honoured after the subspace's change).
+    ImageEdit green;
+    green.strokes = Image(48, 48, 4, 0.0f);
+    for (int y = 20; y < 28; ++y)
+        for (int x = 20; x < 28; ++x)
+            green.strokes.at(x, y, 0) = 0.1f, green.strokes.at(x, y, 1) = 0.9f,
+                                   green.strokes.at(x, y, 2) = 0.2f, green.strokes.at(x, y, 3) = 1;
+    green.transfer.applyShape = false;
+    const ImageEditResult g = editImage(c.subspace, nullptr, query.view(), green, {}, 2);
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 48; ++x) {
+            ASSERT_EQ(g.edited.at(x, y, 3), query.at(x, y, 3));
+            if (query.at(x, y, 3) == 0) {
+                for (int k = 0; k < 3; ++k) ASSERT_EQ(g.edited.at(x, y, k), query.at(x, y, k));
+            }
+        }
+    EXPECT_GT(g.edited.at(24, 24, 1), g.edited.at(24, 24, 0) + 0.3f);
+    for (float v : g.edited.values()) ASSERT_TRUE(std::isfinite(v));
 }

@@ -23,7 +23,8 @@ Flow rigidMlsFlow(int width, int height, const std::vector<PointMove>& moves, in
 // domain transform (Gastal & Oliveira 2011): CIELAB chroma of the strokes, spread by the
 // recursive filter guided by the query (sRGB-encoded), divided by the spread stroke mask; the
 // query's lightness is kept. Where the spread mask is weak, the query's own chroma shows through:
-// chroma = (NC(m ab_stroke) + λ ab_query) / (NC(m) + λ).
+// chroma = (NC(m ab_stroke) + λ ab_query) / (NC(m) + λ). Pixels where the query's alpha is 0 are
+// returned unchanged.
 struct StrokePropagationParams {
     DomainTransformParams filter;
     double keep = 0.05;  // λ (0: pure colourisation)

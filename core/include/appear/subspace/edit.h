@@ -35,6 +35,26 @@ struct EditParams {
     // normalised to 1 first): small, so that colour strokes can change the shape through the
     // class's correlations (colour and shape locked together, thesis Fig. 6.16); 1 holds it.
     double shapeWeight = 0.05;
+    // What the transfer applies. true: the query's own vector plus the change the edit asks of
+    // the subspace (editedVector), so what the subspace cannot represent of the query survives
+    // and an empty edit gives the query back. false: the guidance itself, the thesis's literal
+    // transfer, which replaces the query's colour and shape by their projection (on a class of a
+    // few, varied members the projection of a new one is far from it: docs/subspace.md, "Edit
+    // quality").
+    bool keepResidual = true;
+    // How far an edit may take the instance (keepResidual): x within this Mahalanobis distance
+    // (Σ (x_j − x₀_j)² / λ_j)^½, in σ, of the query's own projection x₀; a solve that goes
+    // farther is drawn back along the line to x₀ onto that boundary. On a class of a few, varied
+    // members every direction leads to another member: a wide stroke in a colour none of them
+    // has asked for several σ and turned the whole instance into a blend of other members'
+    // colours and shapes. 0: no bound.
+    double editRadius = 1.0;
+    // What the subspace's change leaves of the user's own constraints is applied after it: the
+    // strokes' CIELAB residual spread edge-aware from them (spreadStrokeResidual) and the moves'
+    // remaining offsets by rigid MLS. The subspace decides
+    // what the class ties to an edit; the pixels the user painted and the points they moved end
+    // where the user put them. false: the subspace's result alone.
+    bool honourConstraints = true;
     void validate() const;
     std::string toString() const;
 };
@@ -81,7 +101,15 @@ EditTarget editTarget(const Subspace& subspace, const Image& query, const Flow& 
 // The coordinates x (subspace.size() values) of the closest plausible point. Solved from the
 // m x m normal equations in double by a complete orthogonal decomposition, so that μ = 0 with too
 // few constraints gives the minimum-norm x instead of a failure. Finite for any finite target.
+// centre: null, or the query's own projection x₀, from which params.editRadius bounds x.
 std::vector<float> solveEdit(const Subspace& subspace, const EditTarget& target,
-                             const EditParams& params);
+                             const EditParams& params, const std::vector<float>* centre = nullptr);
+
+// The colour the transfer carries the query to when keepResidual: v + edited − own in the colour
+// block, with v the query's own image vector, edited = reconstruct(x) and own = reconstruct(x₀)
+// its own projection (solveEdit without strokes or moves); the deformation block likewise. Where
+// the query has no colour (alpha 0 on the grid) the colour is edited's.
+std::vector<float> editedVector(const Subspace& subspace, const PreparedQuery& query,
+                                const std::vector<float>& edited, const std::vector<float>& own);
 
 }  // namespace appear

@@ -29,6 +29,7 @@ struct ImageEditResult {
     QueryAlignment alignment;
     std::vector<float> coordinates;  // the solve's x
     std::vector<float> guidance;     // reconstruct(x): the plausible instance found
+    std::vector<float> applied;      // what the transfer applied (EditParams::keepResidual)
     double alignSeconds = 0, solveSeconds = 0, transferSeconds = 0;
 };
 
