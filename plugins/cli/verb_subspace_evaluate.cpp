@@ -206,10 +206,15 @@ void addSubspaceEvaluate(CLI::App* verb, ExitCode& exit) {
                     "How far an edit may take the image in the class, in σ of its subspace from "
                     "the image's own projection (0: no bound)")
         ->capture_default_str();
+    cmd->add_flag(
+        "--fading-strokes",
+        [o](std::int64_t) { o->params.edit.strokeSpread = EditParams::StrokeSpread::Fading; },
+        "Spread the strokes' residual edge-aware and fading away from them, instead of along the "
+        "image's lightness affinities over the whole instance");
     cmd->add_flag("--subspace-only{false}", o->params.edit.honourConstraints,
                   "Leave out the last step, which puts what the subspace's change left of the "
-                  "strokes and moves where the user put them (strokes spread edge-aware, moves by "
-                  "rigid MLS)");
+                  "strokes and moves where the user put them (the strokes' residual interpolated "
+                  "along the image's lightness, the moves' by rigid MLS)");
     cmd->add_flag("--projection{false}", o->params.edit.keepResidual,
                   "Transfer the subspace's projection of each edit (the thesis's literal "
                   "transfer) instead of the change the edit asks for on the image's own colour "

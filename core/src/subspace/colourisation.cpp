@@ -13,10 +13,10 @@
 namespace appear {
 namespace {
 
-// The affinity row of pixel (x, y): its 8 neighbours' indices and normalised weights, from the
-// lightness (L / 100) of the 3x3 window.
-void affinityRow(const std::vector<double>& Y, int w, int h, int x, int y,
-                 std::vector<std::pair<int, double>>& row) {
+// The affinity row of pixel (x, y): its neighbours' indices and normalised weights, from the
+// lightness (L / 100) of the 3x3 window; neighbours outside the instance take no part.
+void affinityRow(const std::vector<double>& Y, const std::vector<bool>& inside, int w, int h, int x,
+                 int y, std::vector<std::pair<int, double>>& row) {
     row.clear();
     const double centre = Y[size_t(y) * w + x];
     double sum = centre, sum2 = centre * centre, nearest = INFINITY;
@@ -25,6 +25,7 @@ void affinityRow(const std::vector<double>& Y, int w, int h, int x, int y,
         for (int dx = -1; dx <= 1; ++dx) {
             const int nx = x + dx, ny = y + dy;
             if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+            if (!inside[size_t(ny) * w + nx]) continue;
             const double v = Y[size_t(ny) * w + nx];
             sum += v, sum2 += v * v, ++count;
             nearest = std::min(nearest, (v - centre) * (v - centre));
@@ -36,54 +37,77 @@ void affinityRow(const std::vector<double>& Y, int w, int h, int x, int y,
     const double sigma2 = std::max({0.6 * variance, nearest / std::log(100.0), 2e-6});
     double total = 0;
     for (auto& [index, v] : row) {
-        v = std::exp(-(v - centre) * (v - centre) / sigma2);  // the paper code: no factor 2
+        v = std::exp(-(v - centre) * (v - centre) / sigma2);  // the paper's code: no factor 2
         total += v;
     }
     for (auto& [index, v] : row) v = total > 0 ? v / total : 1.0 / double(row.size());
 }
 
-}  // namespace
-
-Image colouriseLevin(ConstImageView query, ConstImageView strokes, int nthreads) {
-    if (query.channels < 4 || strokes.channels < 4)
-        throw InputError("colourisation: the query and the strokes need alpha");
-    if (query.width != strokes.width || query.height != strokes.height)
-        throw InputError("colourisation: the strokes differ in size from the query");
-    const int w = query.width, h = query.height, n = w * h;
-    Image out = Image::copyOf(query);
-    Image qrgb(w, h, 3), srgb(w, h, 3), qlab(w, h, 3), slab(w, h, 3);
+struct Prepared {
+    int w = 0, h = 0;
+    Image lab, strokeLab;
+    std::vector<double> Y;
+    std::vector<bool> inside, stroke;
     bool anyStroke = false;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
+};
+
+Prepared prepare(ConstImageView image, ConstImageView strokes, const char* what, int nthreads) {
+    if (image.channels < 4 || strokes.channels < 4)
+        throw InputError(std::string(what) + ": the image and the strokes need alpha");
+    if (image.width != strokes.width || image.height != strokes.height)
+        throw InputError(std::string(what) + ": the strokes differ in size from the image");
+    Prepared p;
+    p.w = image.width, p.h = image.height;
+    const size_t n = size_t(p.w) * size_t(p.h);
+    Image rgb(p.w, p.h, 3), srgb(p.w, p.h, 3);
+    p.inside.assign(n, false), p.stroke.assign(n, false), p.Y.assign(n, 0.0);
+    for (int y = 0; y < p.h; ++y)
+        for (int x = 0; x < p.w; ++x) {
             for (int c = 0; c < 3; ++c)
-                qrgb.at(x, y, c) = query.pixel(x, y)[c], srgb.at(x, y, c) = strokes.pixel(x, y)[c];
-            anyStroke = anyStroke || strokes.pixel(x, y)[3] >= 0.5f;
+                rgb.at(x, y, c) = image.pixel(x, y)[c], srgb.at(x, y, c) = strokes.pixel(x, y)[c];
+            const size_t i = size_t(y) * p.w + x;
+            p.inside[i] = image.pixel(x, y)[3] > 0;
+            p.stroke[i] = p.inside[i] && strokes.pixel(x, y)[3] >= 0.5f;
+            p.anyStroke = p.anyStroke || p.stroke[i];
         }
-    if (!anyStroke) return out;
-    linearRgbToLabImage(qrgb.view(), qlab.view(), nthreads);
-    linearRgbToLabImage(srgb.view(), slab.view(), nthreads);
-    std::vector<double> Y(static_cast<size_t>(n));
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const double L = qlab.at(x, y, 0);
-            Y[size_t(y) * w + x] = std::isfinite(L) ? L / 100.0 : 0.0;
+    p.lab = Image(p.w, p.h, 3), p.strokeLab = Image(p.w, p.h, 3);
+    linearRgbToLabImage(rgb.view(), p.lab.view(), nthreads);
+    linearRgbToLabImage(srgb.view(), p.strokeLab.view(), nthreads);
+    for (int y = 0; y < p.h; ++y)
+        for (int x = 0; x < p.w; ++x) {
+            const double L = p.lab.at(x, y, 0);
+            p.Y[size_t(y) * p.w + x] = std::isfinite(L) ? L / 100.0 : 0.0;
         }
+    return p;
+}
+
+// A part of the instance that no stroke reaches (a detached piece) would leave the system
+// singular (constants solve it); each free pixel is held to `own` with this weight against its
+// neighbours' 1, so such a part keeps its own value and elsewhere nothing measurable changes.
+constexpr double kAnchor = 1e-8;
+
+// Solves the system for the columns of `fixed` (its rows on the stroke pixels are the fixed
+// values) and `own` (what a free pixel is anchored to): u = fixed on the strokes,
+// (1 + ε) u(r) − Σ w_rs u(s) = ε own(r) inside the instance, u = 0 outside it. Returns n x k.
+Eigen::MatrixXd solveAffinity(const Prepared& p, const Eigen::MatrixXd& fixed,
+                              const Eigen::MatrixXd& own) {
+    const int n = p.w * p.h;
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(size_t(n) * 9);
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, fixed.cols());
     std::vector<std::pair<int, double>> row;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const int i = y * w + x;
+    for (int y = 0; y < p.h; ++y)
+        for (int x = 0; x < p.w; ++x) {
+            const int i = y * p.w + x;
             entries.emplace_back(i, i, 1.0);
-            if (strokes.pixel(x, y)[3] >= 0.5f) {
-                for (int c = 0; c < 2; ++c) {
-                    const double v = slab.at(x, y, 1 + c);
-                    rhs(i, c) = std::isfinite(v) ? v : 0.0;
-                }
+            if (p.stroke[size_t(i)]) {
+                rhs.row(i) = fixed.row(i);
                 continue;
             }
-            affinityRow(Y, w, h, x, y, row);
+            if (!p.inside[size_t(i)]) continue;
+            entries.emplace_back(i, i, kAnchor);
+            rhs.row(i) = kAnchor * own.row(i);
+            affinityRow(p.Y, p.inside, p.w, p.h, x, y, row);
             for (const auto& [j, weight] : row) entries.emplace_back(i, j, -weight);
         }
     Eigen::SparseMatrix<double> A(n, n);
@@ -92,24 +116,71 @@ Image colouriseLevin(ConstImageView query, ConstImageView strokes, int nthreads)
     lu.compute(A);
     if (lu.info() != Eigen::Success)
         throw InputError("colourisation: the sparse system could not be factorised");
-    const Eigen::MatrixXd ab = lu.solve(rhs);
-    Image lab = qlab, rgb(w, h, 3);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            for (int c = 0; c < 2; ++c) {
-                const double v = ab(y * w + x, c);
-                if (std::isfinite(v)) lab.at(x, y, 1 + c) = float(v);
-            }
+    return lu.solve(rhs);
+}
+
+// The image with its CIELAB replaced by `lab` inside the instance (non-finite results keep the
+// image's colour).
+Image withLab(ConstImageView image, const Image& lab, int nthreads) {
+    Image rgb(lab.width(), lab.height(), 3), out = Image::copyOf(image);
     labToLinearRgbImage(lab.view(), rgb.view(), nthreads);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            if (query.pixel(x, y)[3] == 0) continue;  // outside the instance: untouched
+    for (int y = 0; y < lab.height(); ++y)
+        for (int x = 0; x < lab.width(); ++x) {
+            if (image.pixel(x, y)[3] == 0) continue;  // outside the instance: untouched
             for (int c = 0; c < 3; ++c) {
                 const float v = rgb.at(x, y, c);
-                out.at(x, y, c) = std::isfinite(v) ? std::max(v, 0.0f) : query.pixel(x, y)[c];
+                if (std::isfinite(v)) out.at(x, y, c) = std::max(v, 0.0f);
             }
         }
     return out;
+}
+
+double finiteOr0(double v) {
+    return std::isfinite(v) ? v : 0.0;
+}
+
+}  // namespace
+
+Image colouriseLevin(ConstImageView query, ConstImageView strokes, int nthreads) {
+    const Prepared p = prepare(query, strokes, "colourisation", nthreads);
+    if (!p.anyStroke) return Image::copyOf(query);
+    const int n = p.w * p.h;
+    Eigen::MatrixXd fixed = Eigen::MatrixXd::Zero(n, 2);
+    for (int i = 0; i < n; ++i)
+        if (p.stroke[size_t(i)])
+            for (int c = 0; c < 2; ++c)
+                fixed(i, c) = finiteOr0(p.strokeLab.data()[3 * size_t(i) + 1 + size_t(c)]);
+    Eigen::MatrixXd own(n, 2);
+    for (int i = 0; i < n; ++i)
+        for (int c = 0; c < 2; ++c)
+            own(i, c) = finiteOr0(p.lab.data()[3 * size_t(i) + 1 + size_t(c)]);
+    const Eigen::MatrixXd ab = solveAffinity(p, fixed, own);
+    Image lab = p.lab;
+    for (int i = 0; i < n; ++i)
+        if (p.inside[size_t(i)])
+            for (int c = 0; c < 2; ++c)
+                if (std::isfinite(ab(i, c)))
+                    lab.data()[3 * size_t(i) + 1 + size_t(c)] = float(ab(i, c));
+    return withLab(query, lab, nthreads);
+}
+
+Image propagateResidualLevin(ConstImageView image, ConstImageView strokes, int nthreads) {
+    const Prepared p = prepare(image, strokes, "residual propagation", nthreads);
+    if (!p.anyStroke) return Image::copyOf(image);
+    const int n = p.w * p.h;
+    Eigen::MatrixXd fixed = Eigen::MatrixXd::Zero(n, 3);
+    for (int i = 0; i < n; ++i)
+        if (p.stroke[size_t(i)])
+            for (int c = 0; c < 3; ++c)
+                fixed(i, c) = finiteOr0(double(p.strokeLab.data()[3 * size_t(i) + size_t(c)]) -
+                                        p.lab.data()[3 * size_t(i) + size_t(c)]);
+    const Eigen::MatrixXd r = solveAffinity(p, fixed, Eigen::MatrixXd::Zero(n, 3));
+    Image lab = p.lab;
+    for (int i = 0; i < n; ++i)
+        if (p.inside[size_t(i)])
+            for (int c = 0; c < 3; ++c)
+                if (std::isfinite(r(i, c))) lab.data()[3 * size_t(i) + size_t(c)] += float(r(i, c));
+    return withLab(image, lab, nthreads);
 }
 
 }  // namespace appear

@@ -5,6 +5,7 @@
 #include <appear/image/sample.h>
 #include <appear/subspace/baselines.h>
 #include <appear/subspace/canvas.h>
+#include <appear/subspace/colourisation.h>
 #include <appear/subspace/stroke_residual.h>
 #include <appear/subspace/subspace_render.h>
 #include <appear/util/error.h>
@@ -119,7 +120,9 @@ ImageEditResult editImage(const Subspace& s, const TrainingSet* training, ConstI
     if (!e.transfer.applyShape) keepOutline(r.edited, image);
     if (e.edit.honourConstraints) {
         if (!e.strokes.empty() && e.transfer.applyColour)
-            r.edited = spreadStrokeResidual(r.edited.view(), e.strokes.view(), {}, nthreads);
+            r.edited = e.edit.strokeSpread == EditParams::StrokeSpread::Affinity
+                           ? propagateResidualLevin(r.edited.view(), e.strokes.view(), nthreads)
+                           : spreadStrokeResidual(r.edited.view(), e.strokes.view(), {}, nthreads);
         if (!e.moves.empty() && e.transfer.applyShape) {
             const std::vector<PointMove> rest = movesOnImage(
                 remainingMoves(

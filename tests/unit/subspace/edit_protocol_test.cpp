@@ -181,3 +181,63 @@ TEST(EditEvaluation, EveryMemberHeldOutOnceWithEveryMethodMeasured) {
     members.pop_back(), members.pop_back();
     EXPECT_THROW(evaluateEdits(members, p), InputError);
 }
+
+TEST(PropagateResidualLevin, AStrokeCorrectsTheWholeRegionItLiesInAndNothingElse) {
+    const int w = 30, h = 16;
+    Image image(w, h, 4), strokes(w, h, 4, 0.0f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float shade = 0.3f + 0.01f * float(x % 3);  // a little texture
+            image.at(x, y, 0) = shade, image.at(x, y, 1) = 0.5f * shade,
+                           image.at(x, y, 2) = 0.2f * shade,
+                           image.at(x, y, 3) = x < 2 ? 0.0f : 1.0f;
+        }
+    EXPECT_EQ(propagateResidualLevin(image.view(), strokes.view()).values(), image.values());
+    // A stroke that agrees with the image changes nothing.
+    for (int y = 6; y < 10; ++y)
+        for (int x = 20; x < 24; ++x) {
+            for (int c = 0; c < 3; ++c) strokes.at(x, y, c) = image.at(x, y, c);
+            strokes.at(x, y, 3) = 1;
+        }
+    const Image agree = propagateResidualLevin(image.view(), strokes.view());
+    for (size_t i = 0; i < agree.values().size(); ++i)
+        ASSERT_NEAR(agree.values()[i], image.values()[i], 1e-4);
+    // A darker, bluer stroke: the whole (connected, near-uniform) instance follows, lightness
+    // too, far from the stroke as well; outside the instance nothing moves.
+    for (int y = 6; y < 10; ++y)
+        for (int x = 20; x < 24; ++x)
+            strokes.at(x, y, 0) = 0.05f, strokes.at(x, y, 1) = 0.08f, strokes.at(x, y, 2) = 0.2f;
+    const Image out = propagateResidualLevin(image.view(), strokes.view());
+    const Lab want = linearRgbToLab(Rgb{0.05, 0.08, 0.2});
+    for (int x : {3, 10, 22, 29}) {
+        const Lab got = labAt(out, x, 2), was = labAt(image, x, 2);
+        const Lab expected{was.L + want.L - labAt(image, 21, 7).L, want.a, want.b};
+        EXPECT_LT(deltaE2000(got, expected), 3) << x;
+    }
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < 2; ++x)
+            for (int c = 0; c < 4; ++c) ASSERT_EQ(out.at(x, y, c), image.at(x, y, c));
+    for (float v : out.values()) ASSERT_TRUE(std::isfinite(v));
+    EXPECT_THROW(propagateResidualLevin(image.view(), Image(w, h, 3).view()), InputError);
+}
+
+TEST(ColouriseLevin, APieceNoStrokeReachesKeepsItsColourAndTheSystemStaysSolvable) {
+    // Two blobs separated by transparent pixels (a fruit and its detached stalk); strokes on the
+    // first only. Without an anchor the second blob's rows would make the system singular.
+    const int w = 20, h = 8;
+    Image q(w, h, 4), strokes(w, h, 4, 0.0f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            q.at(x, y, 0) = 0.2f, q.at(x, y, 1) = 0.5f, q.at(x, y, 2) = 0.1f;
+            q.at(x, y, 3) = (x < 8 || x > 11) ? 1.0f : 0.0f;
+        }
+    for (int y = 2; y < 5; ++y)
+        for (int x = 2; x < 5; ++x)
+            strokes.at(x, y, 0) = 0.6f, strokes.at(x, y, 1) = 0.1f, strokes.at(x, y, 3) = 1;
+    for (const Image& out : {colouriseLevin(q.view(), strokes.view()),
+                             propagateResidualLevin(q.view(), strokes.view())}) {
+        EXPECT_LT(deltaE2000(labAt(out, 15, 4), labAt(q, 15, 4)), 0.5);  // the other piece
+        EXPECT_GT(deltaE2000(labAt(out, 6, 6), labAt(q, 6, 6)), 20);     // the stroked one
+        for (float v : out.values()) ASSERT_TRUE(std::isfinite(v));
+    }
+}

@@ -11,10 +11,21 @@ namespace appear {
 // with N(r) the 8 neighbours and w_rs ∝ exp(−(L(r) − L(s))² / σ_r²) normalised to sum 1, σ_r²
 // the variance of L over the 3x3 window (the paper's code: 0.6 x the variance, at least what
 // makes the most similar neighbour's weight 0.01, at least 2e-6 in L/100 units). Solved by a
-// sparse LU in double. Stroke pixels are those with alpha >= 0.5; without any the query is
-// returned. Pixels where the query's alpha is 0 are copied unchanged.
+// sparse LU in double. Stroke pixels are those with alpha >= 0.5 inside the instance; without any
+// the query is returned. The system spans the instance only (alpha > 0): pixels outside it are
+// copied unchanged and are nobody's neighbours, so colours do not travel through the
+// background. Each free pixel is also held to its own chroma with weight 1e-8 against its
+// neighbours' 1: a detached piece of the instance that no stroke reaches keeps its colour
+// instead of leaving the system singular.
 // query: RGBA (linear); strokes: RGBA of the same size. Returns RGBA. Throws InputError for
 // missing alpha or sizes that differ.
 Image colouriseLevin(ConstImageView query, ConstImageView strokes, int nthreads = 0);
+
+// The same system for an edit's residual: r = stroke − image in CIELAB (all three channels: a
+// stroke may be darker or lighter than the image) fixed on the strokes and interpolated over the
+// instance by the image's lightness affinities, then added. Where the strokes agree with the
+// image nothing changes; unlike a fading spread, the correction reaches every part of the
+// instance that the affinities tie to a stroke.
+Image propagateResidualLevin(ConstImageView image, ConstImageView strokes, int nthreads = 0);
 
 }  // namespace appear

@@ -55,6 +55,11 @@ struct EditParams {
     // what the class ties to an edit; the pixels the user painted and the points they moved end
     // where the user put them. false: the subspace's result alone.
     bool honourConstraints = true;
+    // How the strokes' residual reaches the rest of the instance: Affinity interpolates it
+    // everywhere along the image's lightness affinities (propagateResidualLevin), Fading spreads
+    // it edge-aware and lets it fade away from the strokes (spreadStrokeResidual).
+    enum class StrokeSpread { Affinity, Fading };
+    StrokeSpread strokeSpread = StrokeSpread::Affinity;
     void validate() const;
     std::string toString() const;
 };
