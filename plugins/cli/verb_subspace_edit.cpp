@@ -205,13 +205,15 @@ void addSubspaceEdit(CLI::App* verb, ExitCode& exit) {
         [o](std::int64_t) { o->edit.strokeSpread = EditParams::StrokeSpread::Fading; },
         "Spread the strokes' residual edge-aware and fading away from them, instead of along the "
         "image's lightness affinities over the whole instance");
-    cmd->add_flag("--subspace-only{false}", o->edit.honourConstraints,
-                  "Leave out the last step, which puts what the subspace's change left of the "
-                  "strokes and moves where the user put them (the strokes' residual interpolated "
-                  "along the image's lightness, the moves' by rigid MLS)");
-    cmd->add_flag("--projection{false}", o->edit.keepResidual,
-                  "Replace the image by the subspace's plausible instance (the thesis's literal "
-                  "transfer) instead of applying only the change the edit asks for");
+    cmd->add_flag(
+        "--subspace-only", [o](std::int64_t) { o->edit.honourConstraints = false; },
+        "Leave out the last step, which puts what the subspace's change left of the "
+        "strokes and moves where the user put them (the strokes' residual interpolated "
+        "along the image's lightness, the moves' by rigid MLS)");
+    cmd->add_flag(
+        "--projection", [o](std::int64_t) { o->edit.keepResidual = false; },
+        "Replace the image by the subspace's plausible instance (the thesis's literal "
+        "transfer) instead of applying only the change the edit asks for");
     cmd->add_flag("--colourise", o->edit.colourise,
                   "Only the strokes constrain colour (colourising a grey image)");
     cmd->add_flag("--shape-only", o->shapeOnly,

@@ -211,14 +211,16 @@ void addSubspaceEvaluate(CLI::App* verb, ExitCode& exit) {
         [o](std::int64_t) { o->params.edit.strokeSpread = EditParams::StrokeSpread::Fading; },
         "Spread the strokes' residual edge-aware and fading away from them, instead of along the "
         "image's lightness affinities over the whole instance");
-    cmd->add_flag("--subspace-only{false}", o->params.edit.honourConstraints,
-                  "Leave out the last step, which puts what the subspace's change left of the "
-                  "strokes and moves where the user put them (the strokes' residual interpolated "
-                  "along the image's lightness, the moves' by rigid MLS)");
-    cmd->add_flag("--projection{false}", o->params.edit.keepResidual,
-                  "Transfer the subspace's projection of each edit (the thesis's literal "
-                  "transfer) instead of the change the edit asks for on the image's own colour "
-                  "and shape");
+    cmd->add_flag(
+        "--subspace-only", [o](std::int64_t) { o->params.edit.honourConstraints = false; },
+        "Leave out the last step, which puts what the subspace's change left of the "
+        "strokes and moves where the user put them (the strokes' residual interpolated "
+        "along the image's lightness, the moves' by rigid MLS)");
+    cmd->add_flag(
+        "--projection", [o](std::int64_t) { o->params.edit.keepResidual = false; },
+        "Transfer the subspace's projection of each edit (the thesis's literal "
+        "transfer) instead of the change the edit asks for on the image's own colour "
+        "and shape");
     cmd->add_flag("--colourise", o->params.edit.colourise,
                   "Colour tasks: only the strokes constrain the solve's colour (the start's own "
                   "colours are not trusted)");
@@ -236,9 +238,10 @@ void addSubspaceEvaluate(CLI::App* verb, ExitCode& exit) {
     cmd->add_flag("--json", o->json, "Report as JSON on stdout");
     cmd->footer(
         "Each member is held out in turn; the class's subspace and colour manifold are built from\n"
-        "the others. Colour tasks: the member with its hue turned (120 and 240 degrees), strokes\n"
-        "sampled from the member; against the domain transform, Levin's colourisation and no "
-        "edit.\n"
+        "the others. Colour tasks: the member with its hue turned (120 and 240 degrees) and with\n"
+        "the next member's palette, strokes sampled from the member; against the domain "
+        "transform,\n"
+        "Levin's colourisation and no edit.\n"
         "Shape tasks: the member warped, moves sampled from the warp; against rigid MLS and no "
         "edit.\n"
         "Measured: CIEDE2000 to the member, under the strokes, the share of colours farther than "
