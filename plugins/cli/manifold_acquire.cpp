@@ -95,7 +95,9 @@ nlohmann::json reportRow(const std::string& path, const InputAcquired& in) {
             {"kept", in.samples.kept},
             {"removed_fraction", in.samples.removedFraction()},
             {"samples", in.samples.drawn},
-            {"exposure_scale", in.exposureScale}};
+            {"exposure_scale", in.exposureScale},
+            {"mask_warning",
+             maskWarning(in).empty() ? nlohmann::json() : nlohmann::json(maskWarning(in))}};
 }
 
 }  // namespace
@@ -120,6 +122,8 @@ AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
     for (size_t j = 0; j < mine.size(); ++j) {
         result.file.inputs.push_back(all[mine[j]]);
         if (!a.inputs[j].error.empty()) fmt::print(stderr, "{} (skipped)\n", a.inputs[j].error);
+        const std::string warning = maskWarning(a.inputs[j]);
+        if (!warning.empty()) fmt::print(stderr, "{}: warning: {}\n", all[mine[j]], warning);
     }
     result.acquired = a.inputs;
     return result;

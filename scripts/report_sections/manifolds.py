@@ -3,7 +3,10 @@ environment maps, skin and leaves from measured reflectances; PCA, geodesic MDS 
 by side as strips, patches, palettes and RGB-cube views, with the quality table; a family (the
 sky over a day); and the analytic checks of the sweeps."""
 
+import csv
 import os
+import shutil
+import statistics
 
 from .context import SectionSkipped
 from .page import csv_table, esc, figure, table, thumbs
@@ -105,6 +108,56 @@ def analytic(ctx):
             "order; meaningless on the loop, which has no first colour).</p>\n" + t)
 
 
+def background_removal(ctx):
+    """Background removal against true masks (tests/bench/background_iou_bench.sh): IoU per
+    method and half, the worst composites named."""
+    path = os.path.join(ctx.bench_dir, "background_iou.csv")
+    if not os.path.exists(path):
+        return ("<p>Background removal against true masks appears here after "
+                "<code>scripts/bench</code>.</p>\n")
+    with open(path) as f:
+        records = list(csv.DictReader(f))
+    rows, worst = [], []
+    for method in sorted({r["method"] for r in records if "method" in r}):
+        for half in ("tune", "held-out"):
+            got = sorted((float(r["iou"]), r["composite"], float(r["kept_share"]),
+                          float(r["true_share"]))
+                         for r in records if r["method"] == method and r["set"] == half)
+            if not got:
+                continue
+            decile = got[: max(1, len(got) // 10)]
+            rows.append([esc(method), half, len(got),
+                         f"{statistics.median(g[0] for g in got):.3f}",
+                         f"{statistics.mean(g[0] for g in decile):.3f}",
+                         f"{statistics.median(g[2] for g in got):.2f}"])
+            worst += [[esc(method), esc(g[1]), f"{g[0]:.3f}", f"{g[2]:.2f}", f"{g[3]:.2f}"]
+                      for g in decile]
+    return ("<h3>Background removal against true masks</h3><p>The fruit cut-outs over real "
+            "photographs (the studio-light worlds, baboon, butterfly), two scales each; the mask "
+            "of <code>appear manifold build --mask background</code> against the cut-out's alpha, "
+            "and OpenCV's GrabCut from the border as the baseline (the even-numbered cut-outs "
+            "may be tuned on, the odd-numbered are held out).</p>\n" +
+            table(["method", "half", "composites", "median IoU", "worst decile IoU",
+                   "median share kept"], rows, left=2) +
+            "<p>The worst composites (true share: the fruit's part of the image):</p>\n" +
+            table(["method", "composite", "IoU", "share kept", "true share"], worst, left=2) +
+            worst_pictures(ctx))
+
+
+def worst_pictures(ctx):
+    """The bench's pictures of the worst decile: composite, true mask, the method's mask."""
+    folder = os.path.join(ctx.bench_dir, "background_iou_worst")
+    if not os.path.isdir(folder):
+        return ""
+    figures = []
+    for name in sorted(os.listdir(folder)):
+        dst = ctx.path("background-worst-" + name)
+        shutil.copyfile(os.path.join(folder, name), dst)
+        figures.append(figure(ctx.rel(dst), esc(os.path.splitext(name)[0]) +
+                              ": composite, true mask, found mask", "wide"))
+    return "".join(figures)
+
+
 def run(ctx):
     if not ctx.samples.fetched:
         raise SectionSkipped("samples not fetched: run scripts/fetch-samples")
@@ -122,4 +175,4 @@ def run(ctx):
              "inspect --histogram</code>).</p>\n")
     return (intro + table(["class", "method", "kept colours", "coverage mean / p95 ΔE00",
                            "turning angle", "density ρ", "build ms", ".cmf bytes"], rows) +
-            pictures + sky_family(ctx) + analytic(ctx))
+            pictures + sky_family(ctx) + analytic(ctx) + background_removal(ctx))

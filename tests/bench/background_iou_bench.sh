@@ -81,6 +81,22 @@ for c in "$work"/comp/*.png; do
     python3 -c "print('$name,${name%-*},$method,%.4f,%.4f,%.4f' % ($inter / max($union, 1e-9), $kept, $truth))" >>"$out/background_iou.csv"
   done
 done
+# The worst decile of each method and half as pictures: composite | true mask | the method's.
+rm -rf "$out/background_iou_worst"; mkdir -p "$out/background_iou_worst"
+python3 - "$out/background_iou.csv" <<'PY' | while read -r method name; do
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+for m in sorted({r["method"] for r in rows}):
+    for s in ("tune", "held-out"):
+        got = sorted((float(r["iou"]), r["composite"]) for r in rows if r["method"] == m and r["set"] == s)
+        for _, name in got[: max(1, len(got) // 10)]:
+            print(m, name)
+PY
+  masks="$work/masks"; [[ "$method" == grabcut ]] && masks="$work/grabcut"
+  mask="$masks/$name.mask.png"; [[ -f "$mask" ]] || { oiiotool --pattern constant:color=0 512x256 1 -d uint8 -o "$work/empty.png"; mask="$work/empty.png"; }
+  oiiotool "$work/comp/$name.png" "$work/truth/$name.png" --ch 0,0,0 "$mask" --ch 0,0,0 --mosaic:pad=4 3x1 \
+    -d uint8 -o "$out/background_iou_worst/$method-$name.png"
+done
 python3 - "$out/background_iou.csv" <<'PY'
 import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1])))

@@ -97,3 +97,13 @@ stderr_has "--at 1.5: outside the family's members, t from 0 to 0.75"
 [[ ! -e "$T/sky15.cmf" ]] || fail "family-at wrote a manifold for an out-of-range t"
 pass "family"
 no_temporaries "$T"
+
+# A background mask that kept too little is said, per image, on stderr and in --json.
+orange=$(need_sample orange.jpg)
+"$APPEAR" manifold histogram "$orange" --mask background -o "$T/orange.cmh" --json >"$T/oj.json" 2>"$T/oj.err" \
+  || fail "histogram of orange.jpg: $(cat "$T/oj.err")"
+grep -q "orange.jpg: warning: the background mask kept 7% of the image" "$T/oj.err" || fail "no mask warning: $(cat "$T/oj.err")"
+[[ $(json_get "$T/oj.json" "['per_image'][0]['mask_warning']") == *"under 10%"* ]] || fail "no mask_warning in --json: $(cat "$T/oj.json")"
+"$APPEAR" manifold histogram "$orange" --mask none -o "$T/orange-none.cmh" 2>"$T/on.err" >/dev/null || fail "--mask none"
+! grep -q "warning" "$T/on.err" || fail "a warning without a background mask: $(cat "$T/on.err")"
+pass "a background mask that keeps 7% of orange.jpg is said (stderr and --json)"

@@ -1,5 +1,8 @@
 #include <appear/manifold/acquisition.h>
 
+#include <cmath>
+#include <sstream>
+
 #include <algorithm>
 
 #include <appear/image/mask.h>
@@ -127,6 +130,20 @@ Acquisition acquireCollection(size_t collectionSize, const std::vector<size_t>& 
     }
     counter.finish();
     return result;
+}
+
+std::string maskWarning(const InputAcquired& in) {
+    if (!in.error.empty() || in.kind != "image" || in.mask != MaskChoice::Background ||
+        in.samples.pixels <= 0)
+        return "";
+    const double kept = double(in.samples.kept) / double(in.samples.pixels);
+    if (kept >= kMinBackgroundKeptShare) return "";
+    std::ostringstream s;
+    s << "the background mask kept " << std::lround(100 * kept) << "% of the image (under "
+      << std::lround(100 * kMinBackgroundKeptShare)
+      << "%): the object may have gone with the background; look at --masks-out, or use "
+         "--mask none for an image that is mostly object";
+    return s.str();
 }
 
 }  // namespace appear

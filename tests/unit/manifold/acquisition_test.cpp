@@ -129,5 +129,22 @@ TEST(Acquisition, AFailingInputStopsTheRunWithItsName) {
     EXPECT_THROW(parseMaskChoice("alfa"), InputError);
 }
 
+TEST(MaskWarning, ABackgroundMaskThatKeptTooLittleIsSaidAndNothingElseIs) {
+    InputAcquired in;
+    in.kind = "image", in.mask = MaskChoice::Background;
+    in.samples.pixels = 1000, in.samples.kept = 70;  // opencv's orange.jpg kept 7%
+    EXPECT_NE(maskWarning(in).find("kept 7% of the image (under 10%)"), std::string::npos);
+    in.samples.kept = 100;  // the threshold itself is fine
+    EXPECT_EQ(maskWarning(in), "");
+    in.samples.kept = 10, in.mask = MaskChoice::Alpha;  // a cut-out's alpha is the truth
+    EXPECT_EQ(maskWarning(in), "");
+    in.mask = MaskChoice::Background, in.kind = "colour list";
+    EXPECT_EQ(maskWarning(in), "");
+    in.kind = "image", in.error = "unreadable";
+    EXPECT_EQ(maskWarning(in), "");
+    in.error.clear(), in.samples.pixels = 0, in.samples.kept = 0;
+    EXPECT_EQ(maskWarning(in), "");
+}
+
 }  // namespace
 }  // namespace appear

@@ -66,6 +66,16 @@ struct InputAcquired {
     std::string error;  // skipBadInputs: why the input contributed nothing ("" = it did)
 };
 
+// A background mask that keeps less than this share of an image has likely lost the object with
+// the background (opencv's orange.jpg: 7% kept, the orange gone): the colours learnt would be
+// the table's edges. Said per image, not refused: a small object on a large plain background
+// is legitimate.
+inline constexpr double kMinBackgroundKeptShare = 0.10;
+
+// "" or, for an image whose background mask kept less than kMinBackgroundKeptShare of it, why
+// its colours are suspect and what to try.
+std::string maskWarning(const InputAcquired& input);
+
 struct Acquisition {
     Histogram3 histogram;
     std::vector<InputAcquired> inputs;  // in the order of the indices given
