@@ -1,5 +1,6 @@
 #include <appear/subspace/edit_quality.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
