@@ -86,8 +86,8 @@ Prepared prepare(ConstImageView image, ConstImageView strokes, const char* what,
 // neighbours' 1, so such a part keeps its own value and elsewhere nothing measurable changes.
 constexpr double kAnchor = 1e-8;
 
-// Solves the system for the columns of `fixed` (its rows on the stroke pixels are the fixed
-// values) and `own` (what a free pixel is anchored to): u = fixed on the strokes,
+// Solves the system for the columns of `fixed` (only its rows on the stroke pixels are read) and
+// `own` (what a free pixel is anchored to): u = fixed on the strokes,
 // (1 + ε) u(r) − Σ w_rs u(s) = ε own(r) inside the instance, u = 0 outside it. Returns n x k.
 Eigen::MatrixXd solveAffinity(const Prepared& p, const Eigen::MatrixXd& fixed,
                               const Eigen::MatrixXd& own) {
@@ -135,8 +135,16 @@ Image withLab(ConstImageView image, const Image& lab, int nthreads) {
     return out;
 }
 
-double finiteOr0(double v) {
-    return std::isfinite(v) ? v : 0.0;
+// Channels [first, first + count) of a 3-channel image as an n x count matrix (non-finite: 0).
+Eigen::MatrixXd channels(const Image& im, int first, int count) {
+    const int64_t n = im.pixelCount();
+    Eigen::MatrixXd m(n, count);
+    for (int64_t i = 0; i < n; ++i)
+        for (int c = 0; c < count; ++c) {
+            const double v = im.data()[3 * i + first + c];
+            m(i, c) = std::isfinite(v) ? v : 0.0;
+        }
+    return m;
 }
 
 }  // namespace
@@ -145,16 +153,7 @@ Image colouriseLevin(ConstImageView query, ConstImageView strokes, int nthreads)
     const Prepared p = prepare(query, strokes, "colourisation", nthreads);
     if (!p.anyStroke) return Image::copyOf(query);
     const int n = p.w * p.h;
-    Eigen::MatrixXd fixed = Eigen::MatrixXd::Zero(n, 2);
-    for (int i = 0; i < n; ++i)
-        if (p.stroke[size_t(i)])
-            for (int c = 0; c < 2; ++c)
-                fixed(i, c) = finiteOr0(p.strokeLab.data()[3 * size_t(i) + 1 + size_t(c)]);
-    Eigen::MatrixXd own(n, 2);
-    for (int i = 0; i < n; ++i)
-        for (int c = 0; c < 2; ++c)
-            own(i, c) = finiteOr0(p.lab.data()[3 * size_t(i) + 1 + size_t(c)]);
-    const Eigen::MatrixXd ab = solveAffinity(p, fixed, own);
+    const Eigen::MatrixXd ab = solveAffinity(p, channels(p.strokeLab, 1, 2), channels(p.lab, 1, 2));
     Image lab = p.lab;
     for (int i = 0; i < n; ++i)
         if (p.inside[size_t(i)])
@@ -168,13 +167,8 @@ Image propagateResidualLevin(ConstImageView image, ConstImageView strokes, int n
     const Prepared p = prepare(image, strokes, "residual propagation", nthreads);
     if (!p.anyStroke) return Image::copyOf(image);
     const int n = p.w * p.h;
-    Eigen::MatrixXd fixed = Eigen::MatrixXd::Zero(n, 3);
-    for (int i = 0; i < n; ++i)
-        if (p.stroke[size_t(i)])
-            for (int c = 0; c < 3; ++c)
-                fixed(i, c) = finiteOr0(double(p.strokeLab.data()[3 * size_t(i) + size_t(c)]) -
-                                        p.lab.data()[3 * size_t(i) + size_t(c)]);
-    const Eigen::MatrixXd r = solveAffinity(p, fixed, Eigen::MatrixXd::Zero(n, 3));
+    const Eigen::MatrixXd r = solveAffinity(p, channels(p.strokeLab, 0, 3) - channels(p.lab, 0, 3),
+                                            Eigen::MatrixXd::Zero(n, 3));
     Image lab = p.lab;
     for (int i = 0; i < n; ++i)
         if (p.inside[size_t(i)])

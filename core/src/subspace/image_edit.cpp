@@ -94,10 +94,12 @@ ImageEditResult editImage(const Subspace& s, const TrainingSet* training, ConstI
     r.alignSeconds = timer.seconds();
     Timer solve;
     const PreparedQuery query = prepareQuery(s, canvas, r.alignment.toQuery, nthreads);
+    const std::vector<PointMove> canvasMoves =
+        movesOnCanvas(e.moves, image.width, image.height, s.canvasSize);
     const EditTarget target = editTarget(
         s, query,
         e.strokes.empty() ? Image() : toCanvas(e.strokes.view(), s.canvasParams(), nthreads),
-        movesOnCanvas(e.moves, image.width, image.height, s.canvasSize), e.edit, nthreads);
+        canvasMoves, e.edit, nthreads);
     std::vector<float> change;
     if (e.edit.keepResidual) {
         const std::vector<float> x0 =
@@ -124,11 +126,10 @@ ImageEditResult editImage(const Subspace& s, const TrainingSet* training, ConstI
                            ? propagateResidualLevin(r.edited.view(), e.strokes.view(), nthreads)
                            : spreadStrokeResidual(r.edited.view(), e.strokes.view(), {}, nthreads);
         if (!e.moves.empty() && e.transfer.applyShape) {
-            const std::vector<PointMove> rest = movesOnImage(
-                remainingMoves(
-                    s, query, e.edit.keepResidual ? change : r.applied, e.edit.keepResidual,
-                    movesOnCanvas(e.moves, image.width, image.height, s.canvasSize), nthreads),
-                image.width, image.height, s.canvasSize);
+            const std::vector<PointMove> rest =
+                movesOnImage(remainingMoves(s, query, e.edit.keepResidual ? change : r.applied,
+                                            e.edit.keepResidual, canvasMoves, nthreads),
+                             image.width, image.height, s.canvasSize);
             r.edited = warpRgbaByFlow(
                 r.edited.view(), rigidMlsFlow(image.width, image.height, rest, nthreads), nthreads);
         }
