@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
+find_package(Boost 1.74 REQUIRED CONFIG)  # header-only: Boost.Graph's max-flow (core/image/grid_cut)
 find_package(PkgConfig REQUIRED)
 
 # plugins/files (always built): the manifold and histogram file formats.

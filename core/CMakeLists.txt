@@ -24,7 +24,11 @@ appear_core_component(image
           src/image/gaussian_blur.cpp src/image/bilateral_exact.cpp src/image/bilateral_lattice.cpp src/image/permutohedral.cpp
           src/image/bilateral.cpp src/image/colormap.cpp src/image/components.cpp src/image/metrics.cpp
           src/image/tonemap.cpp src/image/domain_transform.cpp src/image/draw.cpp src/image/fill_holes.cpp src/image/mask.cpp src/image/compose.cpp src/image/contact_sheet.cpp src/image/plane_prediction.cpp
+          src/image/grid_cut.cpp src/image/gaussian_mixture.cpp src/image/grab_cut.cpp
   DEPENDS appear::util)
+# Boost.Graph's max-flow is header-only and private to grid_cut.cpp: installed packages of appear
+# never ask for Boost.
+target_link_libraries(appear_image PRIVATE $<BUILD_INTERFACE:Boost::headers>)
 
 appear_core_component(color
   SOURCES src/color/srgb.cpp src/color/xyz.cpp src/color/lab.cpp src/color/delta_e.cpp src/color/delta_e_fast.cpp src/color/delta_e_batch.cpp
@@ -51,6 +55,8 @@ set_source_files_properties(src/color/delta_e_batch.cpp src/manifold/soft_neares
   PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
 set_source_files_properties(src/subspace/patch_match.cpp src/subspace/alignment_graph.cpp
   PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+# GCC 12 false positives inside Boost.Graph's max-flow at -O3 (its optional edge iterators).
+set_source_files_properties(src/image/grid_cut.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 # GCC 12 false positive inside libstdc++'s std::regex under -O2 -fsanitize (see the file).
 set_source_files_properties(src/color/spectra_matching.cpp
   PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

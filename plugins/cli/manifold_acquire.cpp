@@ -43,6 +43,21 @@ void addAcquireOptions(CLI::App* cmd, AcquireOptions& o) {
                     "Background removal: working size (long side, px)")
         ->check(inRange(16, 8192))
         ->capture_default_str();
+    cmd->add_option("--bg-refine", o.background.refineRounds,
+                    "Background removal: GrabCut rounds after the flood fill (0 = the thesis's "
+                    "flood fill alone)")
+        ->check(inRange(0, 100))
+        ->capture_default_str();
+    cmd->add_option("--bg-start", o.bgStart,
+                    "Background removal: where the cut starts: auto (a plain backdrop the flood "
+                    "fill found is certain background, else the border frame) or frame")
+        ->check(CLI::IsMember({"auto", "frame"}))
+        ->capture_default_str();
+    cmd->add_option("--bg-smoothness", o.background.grabCut.smoothness,
+                    "Background removal: the cut's weight of a label change between equal colours "
+                    "(GrabCut's gamma)")
+        ->check(inRange(0, 1e4))
+        ->capture_default_str();
     cmd->add_option("--label", o.label,
                     "Spectra (.mat inputs): keep those whose label matches this regular expression "
                     "(any case), e.g. '^skin'");
@@ -76,6 +91,7 @@ AcquisitionParams acquisitionParams(const AcquireOptions& o) {
     p.seed = o.seed;
     p.mask = parseMaskChoice(o.mask);
     p.background = o.background;
+    p.background.start = o.bgStart == "frame" ? BackgroundStart::Frame : BackgroundStart::Auto;
     p.topHalfOnly = o.region == "top";
     p.autoExposure = o.exposure == "auto";
     p.skipBadInputs = true;  // as a batch goes on past a bad image (the verb exits 1)

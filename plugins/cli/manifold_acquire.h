@@ -24,8 +24,9 @@ struct AcquireOptions {
     int bins = 16;
     int64_t samples = 4000000;  // k over the whole collection (thesis: millions)
     uint64_t seed = 1;
-    std::string mask = "auto";  // auto: alpha if present, else background removal
-    std::string maskDir;        // write the masks used here (PNG), optional
+    std::string mask = "auto";     // auto: alpha if present, else background removal
+    std::string bgStart = "auto";  // where the background cut starts: auto or frame
+    std::string maskDir;           // write the masks used here (PNG), optional
     BackgroundParams background;
     std::string shard;              // "i/N" or empty
     std::string region = "all";     // all | top (the upper half: the sky of an environment map)

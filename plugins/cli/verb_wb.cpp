@@ -249,9 +249,20 @@ int runPhotoEvaluation(const EvalOptions& o) {
     for (size_t i : r.test) test.push_back(files[i]);
     for (const Rgb& c : r.casts) casts.push_back({c.r, c.g, c.b});
     const Evaluation& ev = r.evaluation;
+    // Per scene: the photograph, its cast and every method's error (the report's worst cases).
+    nlohmann::json perScene = nlohmann::json::array();
+    for (size_t s = 0; s < ev.scenePhoto.size(); ++s) {
+        nlohmann::json errors = nlohmann::json::object();
+        for (const MethodErrors& m : ev.methods) errors[m.method] = m.errors[s];
+        const Rgb& c = ev.sceneCast[s];
+        perScene.push_back({{"photo", files[r.test[ev.scenePhoto[s]]]},
+                            {"cast", {c.r, c.g, c.b}},
+                            {"errors", errors}});
+    }
     return reportEvaluation(
         ev, o,
         {{"photos", o.photos},
+         {"per_scene", perScene},
          {"train", train},
          {"test", test},
          {"casts_per_photo", o.castsPerPhoto},

@@ -84,6 +84,16 @@ def photographs(ctx, spectra, fruit):
     return html, e
 
 
+def cast_photo(ctx, photo, cast, stem):
+    """The photograph as stored and under `cast` (linear RGB multipliers), as 8-bit sRGB files."""
+    original, cast_png = ctx.path(stem + "-original.png"), ctx.path(stem + "-cast.png")
+    ctx.tool("oiiotool", photo, "-o", original)
+    ctx.tool("oiiotool", photo, "--colorconvert", "sRGB", "linear", "--mulc",
+             ",".join(f"{c:.6f}" for c in cast) + ",1", "--colorconvert", "linear", "sRGB",
+             "-d", "uint8", "-o", cast_png)
+    return original, cast_png
+
+
 def before_after(ctx, e, cmf):
     """One tested photograph under one of the evaluation's casts, balanced by `appear wb`."""
     photo = e["test"][len(e["test"]) // 2]
@@ -91,11 +101,7 @@ def before_after(ctx, e, cmf):
     luminance = 0.2126 * cast[0] + 0.7152 * cast[1] + 0.0722 * cast[2]
     cast = [c / luminance for c in cast]
     stem = os.path.splitext(os.path.basename(photo))[0]
-    original, cast_png = ctx.path("original.png"), ctx.path("cast.png")
-    ctx.tool("oiiotool", photo, "-o", original)
-    ctx.tool("oiiotool", photo, "--colorconvert", "sRGB", "linear", "--mulc",
-             ",".join(f"{c:.6f}" for c in cast) + ",1", "--colorconvert", "linear", "sRGB",
-             "-d", "uint8", "-o", cast_png)
+    original, cast_png = cast_photo(ctx, photo, cast, "before-after")
     shown, rows = [figure(ctx.rel(original), "original"),
                    figure(ctx.rel(cast_png), "with the cast")], []
     for name, args, caption in (
@@ -112,6 +118,33 @@ def before_after(ctx, e, cmf):
             "by <code>appear wb</code> with the fruit manifold of the training photographs "
             "(without a prior, with <code>--prior locus</code>, the Rec.709 light locus) and by "
             "grey world; angular error of each estimate:</p>\n" + thumbs(shown))
+
+
+def worst_scenes(ctx, e, cmf, count=3):
+    """The scenes where `appear wb`'s own row (on-manifold with its fallback) erred most, as
+    pictures: the photograph, the cast, what `appear wb` made of it."""
+    product = next((m["method"] for m in e["methods"] if m["method"].startswith("on-manifold, ")),
+                   None)
+    if not product or not e.get("per_scene"):
+        return ""
+    scenes = sorted(e["per_scene"], key=lambda s: -s["errors"][product])[:count]
+    html, rows = "", []
+    for i, s in enumerate(scenes):
+        stem = os.path.splitext(os.path.basename(s["photo"]))[0]
+        original, cast_png = cast_photo(ctx, s["photo"], s["cast"], f"worst-{i}")
+        out = ctx.path(f"worst-{i}-balanced.png")
+        r = ctx.appear("wb", cast_png, "--class", cmf, "-o", out)["images"][0]
+        err = angle_deg(r["illuminant"], s["cast"])
+        said = (f"{r['method']}: {r['fallback_reason']}" if r.get("fallback_reason") else
+                f"{r['method']}, confidence {r.get('confidence', 0):.2f}")
+        rows.append({"photo": stem, "evaluated_deg": s["errors"][product], "wb_deg": err})
+        html += thumbs([figure(ctx.rel(original), f"{esc(stem)}: original"),
+                        figure(ctx.rel(cast_png), "with the cast"),
+                        figure(ctx.rel(out), f"appear wb: {err:.1f}° ({esc(said)})")])
+    ctx.numbers["wb_worst"] = rows
+    return (f"<h4>The {count} worst scenes of “{esc(product)}”</h4><p>The scenes above where "
+            "<code>appear wb --class</code>'s own rule (on-manifold, the fallback below the "
+            "threshold) erred most, as a user would see them:</p>\n" + html)
 
 
 def compression(ctx, cmf, train_list, fruit):
@@ -195,5 +228,5 @@ def run(ctx):
     cmf = ctx.path("fruit-train.cmf")
     ctx.appear("manifold", "build", "@" + train_list, "--mask", "alpha", "--class", "fruit",
                "-o", cmf)
-    return (html + text + before_after(ctx, e, cmf) + compression(ctx, cmf, train_list, fruit) +
+    return (html + text + before_after(ctx, e, cmf) + worst_scenes(ctx, e, cmf) + compression(ctx, cmf, train_list, fruit) +
             recolouring(ctx, cmf, fruit))

@@ -134,9 +134,11 @@ def background_removal(ctx):
                       for g in decile]
     return ("<h3>Background removal against true masks</h3><p>The fruit cut-outs over real "
             "photographs (the studio-light worlds, baboon, butterfly), two scales each; the mask "
-            "of <code>appear manifold build --mask background</code> against the cut-out's alpha, "
-            "and OpenCV's GrabCut from the border as the baseline (the even-numbered cut-outs "
-            "may be tuned on, the odd-numbered are held out).</p>\n" +
+            "of <code>appear manifold build --mask background</code> against the cut-out's alpha "
+            "(appear: as shipped, the flood fill and the cut; appear-flood: the thesis's flood "
+            "fill alone, <code>--bg-refine 0</code>), and OpenCV's GrabCut from the border as the "
+            "baseline (the even-numbered cut-outs may be tuned on, the odd-numbered are held "
+            "out).</p>\n" +
             table(["method", "half", "composites", "median IoU", "worst decile IoU",
                    "median share kept"], rows, left=2) +
             "<p>The worst composites (true share: the fruit's part of the image):</p>\n" +

@@ -2,7 +2,8 @@
 # Acquisition throughput (issue 3's budget: 100 images of 1 MPixel in <= 5 s): makes 100
 # 1024x1024 JPEGs from the baboon photo (flips, rotations, exposure changes) with the real
 # oiiotool, then times `appear manifold histogram` over the folder, three runs, median; with
-# the images' own pixels (--mask none) and with the automatic background removal.
+# the images' own pixels (--mask none), with the automatic background removal as shipped (the
+# flood fill and the cut) and with the flood fill alone (--bg-refine 0), side by side.
 # Usage: acquire_bench.sh APPEAR OUT_DIR [COUNT]    Writes OUT_DIR/acquire.csv.
 set -euo pipefail
 appear=$1 out=$2 count=${3:-100}
@@ -18,15 +19,16 @@ for ((i = 0; i < count; ++i)); do
 done
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 echo "mode,images,median_seconds" >"$out/acquire.csv"
-for mode in none background; do
+for mode in none background background-flood; do
+  args=(--mask "${mode%-flood}"); [[ "$mode" == background-flood ]] && args+=(--bg-refine 0)
   times=()
   for rep in 1 2 3; do
     s=$(date +%s%N)
-    "$appear" manifold histogram "$work" --mask $mode -o "$work/h.cmh" >/dev/null
+    "$appear" manifold histogram "$work" "${args[@]}" -o "$work/h.cmh" >/dev/null
     e=$(date +%s%N)
     times+=("$(( (e - s) / 1000000 ))")
   done
   ms=$(printf '%s\n' "${times[@]}" | median)
-  printf 'acquire: %d images of 1 MPixel, --mask %s: median %d ms (runs: %s)\n' "$count" "$mode" "$ms" "${times[*]}"
+  printf 'acquire: %d images of 1 MPixel, %s: median %d ms (runs: %s)\n' "$count" "${args[*]}" "$ms" "${times[*]}"
   echo "$mode,$count,$(awk "BEGIN {print $ms / 1000}")" >>"$out/acquire.csv"
 done

@@ -98,12 +98,22 @@ stderr_has "--at 1.5: outside the family's members, t from 0 to 0.75"
 pass "family"
 no_temporaries "$T"
 
-# A background mask that kept too little is said, per image, on stderr and in --json.
+# On orange.jpg the thesis's flood fill alone (--bg-refine 0) takes the orange with the backdrop:
+# a background mask that kept too little is said, per image, on stderr and in --json. As
+# shipped, the cut keeps the orange (about half of the image), and nothing is said.
 orange=$(need_sample orange.jpg)
-"$APPEAR" manifold histogram "$orange" --mask background -o "$T/orange.cmh" --json >"$T/oj.json" 2>"$T/oj.err" \
+"$APPEAR" manifold histogram "$orange" --mask background --bg-refine 0 -o "$T/orange.cmh" --json >"$T/oj.json" 2>"$T/oj.err" \
   || fail "histogram of orange.jpg: $(cat "$T/oj.err")"
 grep -q "orange.jpg: warning: the background mask kept 7% of the image" "$T/oj.err" || fail "no mask warning: $(cat "$T/oj.err")"
 [[ $(json_get "$T/oj.json" "['per_image'][0]['mask_warning']") == *"under 10%"* ]] || fail "no mask_warning in --json: $(cat "$T/oj.json")"
+"$APPEAR" manifold histogram "$orange" --mask background -o "$T/orange-cut.cmh" --json >"$T/oc.json" 2>"$T/oc.err" \
+  || fail "histogram of orange.jpg with the cut: $(cat "$T/oc.err")"
+! grep -q "warning" "$T/oc.err" || fail "a warning although the cut kept the orange: $(cat "$T/oc.err")"
+python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1]))['per_image'][0]
+assert 0.35 < 1 - r['removed_fraction'] < 0.7, r  # the orange fills about half of the photo" "$T/oc.json" \
+  || fail "the cut did not keep the orange: $(cat "$T/oc.json")"
 "$APPEAR" manifold histogram "$orange" --mask none -o "$T/orange-none.cmh" 2>"$T/on.err" >/dev/null || fail "--mask none"
 ! grep -q "warning" "$T/on.err" || fail "a warning without a background mask: $(cat "$T/on.err")"
-pass "a background mask that keeps 7% of orange.jpg is said (stderr and --json)"
+pass "orange.jpg: the flood fill alone keeps 7% and says so (stderr and --json); the cut keeps the orange"

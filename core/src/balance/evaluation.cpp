@@ -197,12 +197,16 @@ Evaluation evaluateOnPhotographs(const std::vector<ConstImageView>& photos,
     Rng rng(p.seed);
     std::vector<size_t> castOf(runs);
     for (size_t& c : castOf) c = rng.uniformInt(uint32_t(casts.size()));
+    for (size_t r = 0; r < runs; ++r) {
+        ev.scenePhoto.push_back(r / size_t(p.castsPerPhoto));
+        ev.sceneCast.push_back(normaliseIlluminant(casts[castOf[r]]));
+    }
     ProgressCounter done(progress, "white balance casts", int64_t(runs));
     parallelFor(
         0, int64_t(runs),
         [&](int64_t r) {
             const ConstImageView src = photos[size_t(r) / size_t(p.castsPerPhoto)];
-            const Rgb cast = normaliseIlluminant(casts[castOf[size_t(r)]]);
+            const Rgb cast = ev.sceneCast[size_t(r)];
             Image img(src.width, src.height, 3);
             for (int y = 0; y < src.height; ++y)
                 for (int x = 0; x < src.width; ++x) {

@@ -9,6 +9,7 @@
 #include <appear/image/components.h>
 #include <appear/image/mask.h>
 #include <appear/image/resize.h>
+#include <appear/manifold/acquisition.h>
 #include <appear/util/check.h>
 #include <appear/util/error.h>
 #include <appear/util/rng.h>
@@ -22,14 +23,86 @@ void BackgroundParams::validate() const {
         throw InputError("background removal: bilateral sigmas must be in (0, 64] px and (0, 10]");
     if (!(threshold > 0 && threshold <= 100))
         throw InputError("background removal: threshold must be in (0, 100] CIEDE2000");
+    if (refineRounds < 0 || refineRounds > 100)
+        throw InputError("background removal: refinement rounds must be in [0, 100]");
+    if (!(frame > 0 && frame < 0.5))
+        throw InputError("background removal: the background frame must be in (0, 0.5) of a side");
+    if (refineRounds > 0) {
+        GrabCutParams g = grabCut;
+        g.iterations = refineRounds;
+        g.validate();
+    }
 }
 
 std::string BackgroundParams::toString() const {
     std::ostringstream os;
     os << "background(working=" << workingSize << "px, bilateral " << sigmaSpatial << "px/"
-       << sigmaRange << ", threshold=" << threshold << " dE00)";
+       << sigmaRange << ", threshold=" << threshold << " dE00";
+    if (refineRounds > 0)
+        os << ", then " << refineRounds << " GrabCut rounds from the "
+           << (start == BackgroundStart::Auto ? "backdrop or frame" : "frame") << ", frame "
+           << frame;
+    os << ")";
     return os.str();
 }
+
+namespace {
+
+// What the flood fill found along the border: a plain backdrop is one component that covers
+// nearly all of the border and leaves an object inside.
+struct BorderSummary {
+    int32_t backdrop = -1;     // the component covering the most border pixels
+    double backdropShare = 0;  // of the border pixels
+};
+
+BorderSummary summariseBorder(const Components& comp, int w, int h) {
+    std::vector<int64_t> hits(size_t(comp.count), 0);
+    int64_t total = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (x == 0 || y == 0 || x == w - 1 || y == h - 1) {
+                ++hits[size_t(comp.labels[size_t(y) * size_t(w) + size_t(x)])];
+                ++total;
+            }
+    BorderSummary s;
+    const auto top = std::max_element(hits.begin(), hits.end());
+    s.backdrop = int32_t(top - hits.begin());
+    s.backdropShare = double(*top) / double(std::max<int64_t>(1, total));
+    return s;
+}
+
+// A backdrop component along at least this share of the border is a plain backdrop (opencv's
+// smarties.png: 0.88, objects touching three sides; the bench's textured rooms and foliage: at
+// most 0.64).
+constexpr double kPlainBackdropBorderShare = 0.75;
+
+// The cut's start. On a plain backdrop that leaves an object (the thesis's setting: a stamp, a
+// product shot) the backdrop is certain background and everything else probably object: the
+// cut then only trims the object's outline, and objects the border cuts through stay (a frame
+// would teach the background model their colours). Otherwise GrabCut's box: a frame along the
+// border is certain background, everything inside probably object.
+std::vector<Trimap> startOfCut(const Components& comp, const std::vector<uint8_t>& flood, int w,
+                               int h, const BackgroundParams& p) {
+    const BorderSummary border = summariseBorder(comp, w, h);
+    double kept = 0;
+    for (uint8_t f : flood) kept += f;
+    const bool plain = p.start == BackgroundStart::Auto &&
+                       border.backdropShare >= kPlainBackdropBorderShare &&
+                       kept >= kMinBackgroundKeptShare * double(flood.size());
+    const int fx = std::max(1, int(std::lround(p.frame * w))),
+              fy = std::max(1, int(std::lround(p.frame * h)));
+    std::vector<Trimap> trimap(size_t(w) * size_t(h));
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const size_t i = size_t(y) * size_t(w) + size_t(x);
+            const bool background = plain ? comp.labels[i] == border.backdrop
+                                          : (x < fx || y < fy || x >= w - fx || y >= h - fy);
+            trimap[i] = background ? Trimap::Background : Trimap::ProbablyForeground;
+        }
+    return trimap;
+}
+
+}  // namespace
 
 std::vector<uint8_t> removeBackground(ConstImageView src, const BackgroundParams& p, int nthreads) {
     p.validate();
@@ -75,12 +148,18 @@ std::vector<uint8_t> removeBackground(ConstImageView src, const BackgroundParams
         border[size_t(comp.labels[size_t(y) * size_t(sw)])] = 1;
         border[size_t(comp.labels[size_t(y) * size_t(sw) + size_t(sw - 1)])] = 1;
     }
+    std::vector<uint8_t> labels(size_t(sw) * size_t(sh));
+    for (size_t i = 0; i < labels.size(); ++i) labels[i] = border[size_t(comp.labels[i])] ? 0 : 1;
+    if (p.refineRounds > 0) {
+        GrabCutParams g = p.grabCut;
+        g.iterations = p.refineRounds;
+        labels = grabCut(lab, startOfCut(comp, labels, sw, sh, p), g);
+    }
     for (int y = 0; y < h; ++y) {
         const int yy = std::min(sh - 1, int(double(y) * sh / h));
         for (int x = 0; x < w; ++x) {
             const int xx = std::min(sw - 1, int(double(x) * sw / w));
-            keep[size_t(y) * size_t(w) + size_t(x)] =
-                border[size_t(comp.labels[size_t(yy) * size_t(sw) + size_t(xx)])] ? 0 : 1;
+            keep[size_t(y) * size_t(w) + size_t(x)] = labels[size_t(yy) * size_t(sw) + size_t(xx)];
         }
     }
     return keep;

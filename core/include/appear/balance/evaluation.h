@@ -56,6 +56,11 @@ struct Evaluation {
     bool calibrated = false;
     ConfidenceThreshold calibration;
     std::string fallbackMethod;
+    // Photograph evaluations only, per scene: which of the photographs it cast (an index into
+    // those given) and the cast itself (normalised as the errors measure it), so that a report
+    // can show the worst scenes as pictures.
+    std::vector<size_t> scenePhoto;
+    std::vector<Rgb> sceneCast;
 };
 
 // The methods every evaluation runs, in this order (the last only with an active prior), and

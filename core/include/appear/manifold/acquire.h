@@ -5,15 +5,29 @@
 #include <vector>
 
 #include <appear/image/bilateral.h>
+#include <appear/image/grab_cut.h>
 #include <appear/image/image.h>
 #include <appear/manifold/histogram.h>
 
 namespace appear {
 
-// The thesis's background removal for weakly supervised images (§7.2.1): bilateral blur,
+// Background removal for weakly supervised images. First the thesis's (§7.2.1): bilateral blur,
 // neighbours connected when their CIEDE2000 difference is below a threshold, and every
-// component touching the image border is background. Conservative by design: it may drop some
-// object pixels but rarely keeps background.
+// component touching the image border is background. On a plain studio backdrop that is the
+// answer; on a textured one (a room, foliage) it keeps much of the backdrop and can lose a
+// textured object, so a GrabCut (core/image/grab_cut.h) in CIELAB follows by default: a frame
+// along the border is certainly background, the rest is revised by colour models and a
+// contrast-sensitive cut. tests/bench/background_iou_bench.sh measures both against true masks
+// (held-out composites: median IoU 0.27 for the flood fill alone, 0.91 with the cut; the
+// defaults below were chosen on the other half, docs/manifolds.md).
+enum class BackgroundStart {
+    // A plain backdrop (one flood-fill component along 75% of the border, an object left
+    // inside) is certain background; any other image starts as Frame.
+    Auto,
+    Frame,  // GrabCut's box: a frame along the border certain background, the inside probably
+            // object
+};
+
 struct BackgroundParams {
     // The image is analysed at most this many pixels on its long side (the mask is scaled back
     // by nearest neighbour): the decision is about regions, not pixels, and this keeps a
@@ -23,6 +37,13 @@ struct BackgroundParams {
     double sigmaRange = 0.1;    // bilateral, linear RGB units
     double threshold = 2.0;     // CIEDE2000 between neighbours to connect them (the thesis gives
                                 // none; docs/manifolds.md shows the fraction removed per sample)
+    int refineRounds = 5;  // GrabCut rounds after the flood fill; 0 = the thesis's method alone
+    double frame = 0.04;   // share of each side that is certainly background
+    BackgroundStart start = BackgroundStart::Auto;
+    // Its rounds are refineRounds. Gamma 100 rather than the paper's 50: at a 128 px working
+    // size a region's boundary is short against its area, and 100 kept the cut from breaking a
+    // textured backdrop into islands (the tuning half of the bench: mean IoU 0.65 against 0.58).
+    GrabCutParams grabCut{.smoothness = 100};
 
     void validate() const;
     std::string toString() const;
