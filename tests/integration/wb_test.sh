@@ -71,6 +71,22 @@ grep -q "^on-manifold, white-patch below " "$T/eval.csv" || fail "no fallback ro
 grep -q "confidence calibrated on 6 scenes of the training reflectances" "$T/eval.txt" || fail "no calibration line: $(cat "$T/eval.txt")"
 pass "the spectral ground-truth evaluation runs and calibrates the confidence"
 
+# On class photographs with known casts, every scene is listed (photograph, cast, each method's
+# error), and the listed errors are the ones the table summarises.
+fruit=$(dirname "$(need_sample apple_red.png)")
+"$APPEAR" wb evaluate --spectra "$(dirname "$vrhel")" --photos "$fruit" --casts 1 --json >"$T/photos.json" 2>/dev/null \
+  || fail "wb evaluate --photos"
+python3 -c "
+import json, statistics, sys
+e = json.load(open(sys.argv[1]))
+rows = e['per_scene']
+assert len(rows) == e['scenes'] == len(e['test']), (len(rows), e['scenes'])
+assert all(r['photo'] in e['test'] and len(r['cast']) == 3 for r in rows)
+for m in e['methods']:
+    assert abs(statistics.median(r['errors'][m['method']] for r in rows) - m['median']) < 1e-9, m
+" "$T/photos.json" || fail "per-scene rows of wb evaluate --photos: $(head -c 600 "$T/photos.json")"
+pass "wb evaluate --photos lists every scene with its photograph, cast and errors"
+
 # White balance that knows its limits: a greyscale photograph of the class is no evidence (left
 # as it is, the reason said), and below --min-confidence the fallback answers, reporting both.
 oiiotool "$T/lin.exr" --ch R,R,R,A --chnames R,G,B,A -o "$T/grey.exr"

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "disc_on_stripes.h"
+#include "mask_overlap.h"
+
 #include <cmath>
 #include <limits>
 
@@ -35,43 +38,20 @@ TEST(GaussianMixture, RecoversTwoSeparatedClustersAndStaysFiniteOnAFlatOne) {
     EXPECT_THROW(GaussianMixture3::fit({}, 2, 1), InputError);
 }
 
-// A textured orange disc on a textured backdrop of two colours in stripes (a room, foliage):
-// no flood fill separates it, colour models do.
-Image texturedScene(int w, int h, std::vector<uint8_t>& truth) {
-    Image img(w, h, 3);
-    Rng rng(9);
-    truth.assign(size_t(w) * size_t(h), 0);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const double dx = x - w / 2.0, dy = y - h / 2.0;
-            const bool inside = dx * dx + dy * dy < 0.09 * h * h;
-            truth[size_t(y) * size_t(w) + size_t(x)] = inside;
-            const bool stripe = (x / 4) % 2 == 0;
-            const float n = float(6 * rng.normal());
-            const float lab[3] = {inside ? 65.f : (stripe ? 40.f : 80.f),
-                                  inside ? 35.f : (stripe ? -20.f : 5.f),
-                                  inside ? 60.f : (stripe ? 20.f : -10.f)};
-            for (int c = 0; c < 3; ++c) img.at(x, y, c) = lab[c] + n;
-        }
-    return img;
-}
-
-double iou(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
-    double inter = 0, uni = 0;
-    for (size_t i = 0; i < a.size(); ++i) inter += a[i] && b[i], uni += a[i] || b[i];
-    return inter / std::max(1.0, uni);
+// An orange disc on blue-green and pale stripes, in CIELAB.
+test::DiscOnStripes labScene(int w, int h) {
+    return test::discOnStripes(w, h, {65, 35, 60}, {40, -20, 20}, {80, 5, -10}, 12, 9);
 }
 
 TEST(GrabCut, CutsATexturedObjectFromATexturedBackdropStartingFromTheFrame) {
-    std::vector<uint8_t> truth;
-    const Image img = texturedScene(96, 64, truth);
+    const auto [img, truth] = labScene(96, 64);
     std::vector<Trimap> trimap(truth.size(), Trimap::ProbablyForeground);
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 96; ++x)
             if (x < 4 || y < 4 || x >= 92 || y >= 60)
                 trimap[size_t(y) * 96 + size_t(x)] = Trimap::Background;
     const std::vector<uint8_t> cut = grabCut(img, trimap);
-    EXPECT_GT(iou(cut, truth), 0.95);
+    EXPECT_GT(test::intersectionOverUnion(cut, truth), 0.95);
     for (size_t i = 0; i < cut.size(); ++i)
         if (trimap[i] == Trimap::Background) {
             ASSERT_EQ(cut[i], 0) << "a certain background pixel at " << i;
@@ -79,8 +59,7 @@ TEST(GrabCut, CutsATexturedObjectFromATexturedBackdropStartingFromTheFrame) {
 }
 
 TEST(GrabCut, RefusesNonFiniteColoursAndAMismatchedTrimap) {
-    std::vector<uint8_t> truth;
-    Image img = texturedScene(16, 16, truth);
+    auto [img, truth] = labScene(16, 16);
     std::vector<Trimap> trimap(truth.size(), Trimap::ProbablyForeground);
     trimap[0] = Trimap::Background;
     EXPECT_THROW(grabCut(img, std::vector<Trimap>(3, Trimap::Background)), InputError);
@@ -88,12 +67,11 @@ TEST(GrabCut, RefusesNonFiniteColoursAndAMismatchedTrimap) {
     EXPECT_THROW(grabCut(img, trimap), InputError);
     GrabCutParams bad;
     bad.components = 0;
-    EXPECT_THROW(grabCut(texturedScene(16, 16, truth), trimap, bad), InputError);
+    EXPECT_THROW(grabCut(labScene(16, 16).image, trimap, bad), InputError);
 }
 
 TEST(GrabCut, ATrimapWithoutBackgroundReturnsItsOwnLabels) {
-    std::vector<uint8_t> truth;
-    const Image img = texturedScene(16, 16, truth);
+    const auto [img, truth] = labScene(16, 16);
     const std::vector<uint8_t> cut =
         grabCut(img, std::vector<Trimap>(truth.size(), Trimap::ProbablyForeground));
     EXPECT_EQ(cut, std::vector<uint8_t>(truth.size(), 1));

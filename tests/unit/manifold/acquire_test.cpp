@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "disc_on_stripes.h"
+#include "mask_overlap.h"
+
 #include <algorithm>
 
 #include <appear/util/error.h>
@@ -42,39 +45,14 @@ TEST(BackgroundRemoval, DropsTheBorderConnectedBackgroundAndKeepsTheObject) {
     EXPECT_EQ(keptOutside, 0);  // conservative: never background
 }
 
-// A red disc on a backdrop of green and pale stripes (foliage, a room): every stripe touches
-// the border, the disc's texture bridges to them, and the flood fill alone loses it.
-Image discOnStripes(int size, std::vector<uint8_t>& truth) {
-    Image img(size, size, 3);
-    Rng rng(5);
-    truth.assign(size_t(size) * size_t(size), 0);
-    for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-            const double dx = x - size / 2.0, dy = y - size / 2.0;
-            const bool inside = dx * dx + dy * dy < (size * 0.3) * (size * 0.3);
-            truth[size_t(y) * size_t(size) + size_t(x)] = inside;
-            const bool stripe = (x / 6 + y / 9) % 2 == 0;
-            const float n = float(0.08 * rng.uniformDouble());
-            img.at(x, y, 0) = (inside ? 0.55f : (stripe ? 0.08f : 0.6f)) + n;
-            img.at(x, y, 1) = (inside ? 0.06f : (stripe ? 0.3f : 0.6f)) + n;
-            img.at(x, y, 2) = (inside ? 0.04f : (stripe ? 0.05f : 0.5f)) + n;
-        }
-    return img;
-}
-
-double intersectionOverUnion(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
-    double inter = 0, uni = 0;
-    for (size_t i = 0; i < a.size(); ++i) inter += a[i] && b[i], uni += a[i] || b[i];
-    return inter / std::max(1.0, uni);
-}
-
 TEST(BackgroundRemoval, TheCutFindsAnObjectOnATexturedBackdropThatTheFloodFillAloneMisses) {
-    std::vector<uint8_t> truth;
-    const Image img = discOnStripes(256, truth);
+    // A red disc on green and pale stripes, in linear RGB: the disc's texture bridges to them.
+    const auto [img, truth] = test::discOnStripes(256, 256, {0.55f, 0.06f, 0.04f},
+                                                  {0.08f, 0.3f, 0.05f}, {0.6f, 0.6f, 0.5f}, 0.08f);
     BackgroundParams floodOnly;
     floodOnly.refineRounds = 0;
-    const double flood = intersectionOverUnion(removeBackground(img, floodOnly), truth);
-    const double cut = intersectionOverUnion(removeBackground(img), truth);
+    const double flood = test::intersectionOverUnion(removeBackground(img, floodOnly), truth);
+    const double cut = test::intersectionOverUnion(removeBackground(img), truth);
     EXPECT_LT(flood, 0.6);
     EXPECT_GT(cut, 0.9) << "the flood fill alone: " << flood;
     BackgroundParams bad;
