@@ -46,7 +46,7 @@ appear_core_component(manifold
 
 appear_core_component(subspace
   SOURCES src/subspace/flow.cpp src/subspace/alignment_graph.cpp src/subspace/patch_match.cpp
-          src/subspace/flow_regularize.cpp src/subspace/pairwise_alignment.cpp src/subspace/canvas.cpp src/subspace/collection_alignment.cpp src/subspace/subspace.cpp src/subspace/subspace_render.cpp src/subspace/alignment_pictures.cpp src/subspace/edit.cpp src/subspace/colour_transfer.cpp src/subspace/transfer.cpp src/subspace/suggest.cpp src/subspace/baselines.cpp src/subspace/class_subspace.cpp src/subspace/query_alignment.cpp src/subspace/image_edit.cpp src/subspace/instance.cpp src/subspace/colourisation.cpp src/subspace/edit_tasks.cpp src/subspace/edit_quality.cpp src/subspace/edit_evaluation.cpp src/subspace/stroke_residual.cpp
+          src/subspace/flow_regularize.cpp src/subspace/pairwise_alignment.cpp src/subspace/canvas.cpp src/subspace/collection_alignment.cpp src/subspace/subspace.cpp src/subspace/subspace_render.cpp src/subspace/alignment_pictures.cpp src/subspace/edit.cpp src/subspace/colour_transfer.cpp src/subspace/transfer.cpp src/subspace/suggest.cpp src/subspace/baselines.cpp src/subspace/class_subspace.cpp src/subspace/query_alignment.cpp src/subspace/image_edit.cpp src/subspace/instance.cpp src/subspace/colourisation.cpp src/subspace/edit_tasks.cpp src/subspace/edit_quality.cpp src/subspace/edit_evaluation.cpp src/subspace/stroke_residual.cpp src/subspace/stroke_folds.cpp
   DEPENDS appear::color appear::image appear::manifold appear::util Eigen3::Eigen)
 # The patch-matching kernels: vectorised square roots need no errno (inputs are sums of squares).
 # The vectorised kernels: without errno and trapping semantics GCC turns sqrt into one instruction

@@ -117,6 +117,8 @@ BatchResult editReport(const EditOptions& o, const EditSetup& e,
     const ImageEditResult& r = report.edit;
     BatchResult b;
     b.row["coordinates"] = r.coordinates;
+    b.row["change_share"] = r.changeShare;
+    b.row["colourised"] = r.colourised;
     b.row["moves"] = e.moves.size();
     b.row["strokes"] = !o.strokes.empty();
     b.row["alignment_path"] = pathNames(e.file, r.alignment.path);
@@ -205,6 +207,11 @@ void addSubspaceEdit(CLI::App* verb, ExitCode& exit) {
         [o](std::int64_t) { o->edit.strokeSpread = EditParams::StrokeSpread::Fading; },
         "Spread the strokes' residual edge-aware and fading away from them, instead of along the "
         "image's lightness affinities over the whole instance");
+    cmd->add_flag(
+        "--all-change", [o](std::int64_t) { o->edit.validateChange = false; },
+        "Apply all of the change the subspace asks for, without checking it against the "
+        "strokes (by default each stroke is predicted from the others with all, half and none "
+        "of it, and the share that predicts them best is applied)");
     cmd->add_flag(
         "--subspace-only", [o](std::int64_t) { o->edit.honourConstraints = false; },
         "Leave out the last step, which puts what the subspace's change left of the "

@@ -212,6 +212,11 @@ void addSubspaceEvaluate(CLI::App* verb, ExitCode& exit) {
         "Spread the strokes' residual edge-aware and fading away from them, instead of along the "
         "image's lightness affinities over the whole instance");
     cmd->add_flag(
+        "--all-change", [o](std::int64_t) { o->params.edit.validateChange = false; },
+        "Apply all of the change the subspace asks for, without checking it against the "
+        "strokes (by default each stroke is predicted from the others with all, half and none "
+        "of it, and the share that predicts them best is applied)");
+    cmd->add_flag(
         "--subspace-only", [o](std::int64_t) { o->params.edit.honourConstraints = false; },
         "Leave out the last step, which puts what the subspace's change left of the "
         "strokes and moves where the user put them (the strokes' residual interpolated "

@@ -22,6 +22,7 @@ import shlex
 import shutil
 import subprocess
 import sys
+import time
 
 TOOLS = ("appear", "ocioconvert", "oiiotool", "ociocheck", "idiff", "iinfo", "OCIO=", "scripts/",
          "sbatch", "blender", "cmake", "cpack", "apt-get", "c++", "export", ". ")
@@ -149,10 +150,12 @@ def main():
                 continue
             cmd = TAG.sub("", line).replace(".../PsychColorimetricMatFiles", shlex.quote(spectra))
             cmd = cmd.replace("~/.cache/appear/samples", shlex.quote(a.samples))
+            started = time.monotonic()
             r = sh(cmd, a.work, env)
             ran += 1
             status = "ok" if r.returncode == 0 else f"FAILED (exit {r.returncode})"
-            print(f"{status}: {where}: {line}")
+            # The time taken, so that a slow example is seen before it times the test out.
+            print(f"{status}: {where}: {line} ({time.monotonic() - started:.1f} s)")
             if r.returncode != 0:
                 failed.append(f"{where}: {line}\n{r.stdout[-2000:]}")
     for f in failed:

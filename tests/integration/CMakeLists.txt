@@ -24,6 +24,9 @@ endforeach()
 # The report runs every verb on the samples: its quick mode takes ~1.5 min on an idle 2-core
 # machine, so a loaded one has room.
 set_tests_properties(integration.report_test PROPERTIES TIMEOUT 900)
+# Every documented command, the README's leave-one-out `subspace evaluate` among them (about
+# 100 s on the 2-core VM: each colour edit is checked against its strokes, docs/subspace.md).
+set_tests_properties(integration.doc_commands_test PROPERTIES TIMEOUT 600)
 # The .deb tier: debootstrap, apt and a compiler in a chroot (opt-in: scripts/test --deb).
 set_tests_properties(integration.deb_chroot_test PROPERTIES LABELS "integration;deb" TIMEOUT 1800)
 

@@ -8,6 +8,7 @@
 #include <Eigen/SparseLU>
 
 #include <appear/color/convert_image.h>
+#include <appear/image/components.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -167,8 +168,20 @@ Image propagateResidualLevin(ConstImageView image, ConstImageView strokes, int n
     const Prepared p = prepare(image, strokes, "residual propagation", nthreads);
     if (!p.anyStroke) return Image::copyOf(image);
     const int n = p.w * p.h;
-    const Eigen::MatrixXd r = solveAffinity(p, channels(p.strokeLab, 0, 3) - channels(p.lab, 0, 3),
-                                            Eigen::MatrixXd::Zero(n, 3));
+    Eigen::MatrixXd fixed = channels(p.strokeLab, 0, 3) - channels(p.lab, 0, 3);
+    // A stroke is painted in one flat colour over the image's texture: its chroma is meant
+    // pixel by pixel, its lightness as the stroke's mean (the texture's light and shade stay, and
+    // do not spread from the stroke into its surroundings as a negative of themselves).
+    const Components painted =
+        ComponentLabeler(p.w, p.h).label([&](int64_t i) { return bool(p.stroke[size_t(i)]); },
+                                         [](int64_t, int64_t) { return true; });
+    std::vector<double> sum(size_t(painted.count), 0.0);
+    for (int i = 0; i < n; ++i)
+        if (painted.labels[size_t(i)] >= 0) sum[size_t(painted.labels[size_t(i)])] += fixed(i, 0);
+    for (int i = 0; i < n; ++i)
+        if (const int32_t k = painted.labels[size_t(i)]; k >= 0)
+            fixed(i, 0) = sum[size_t(k)] / double(painted.sizes[size_t(k)]);
+    const Eigen::MatrixXd r = solveAffinity(p, fixed, Eigen::MatrixXd::Zero(n, 3));
     Image lab = p.lab;
     for (int i = 0; i < n; ++i)
         if (p.inside[size_t(i)])

@@ -31,7 +31,7 @@ std::string EditParams::toString() const {
     s << "mu=" << prior << " stroke_weight=" << strokeWeight << " colourise=" << colourise
       << " falloff=" << falloff << " floor=" << moveFloor << " shape_weight=" << shapeWeight
       << " edit_radius=" << editRadius << " keep_residual=" << keepResidual
-      << " honour_constraints=" << honourConstraints;
+      << " honour_constraints=" << honourConstraints << " validate_change=" << validateChange;
     return s.str();
 }
 

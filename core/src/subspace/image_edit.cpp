@@ -1,11 +1,14 @@
 #include <appear/subspace/image_edit.h>
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include <appear/image/sample.h>
 #include <appear/subspace/baselines.h>
 #include <appear/subspace/canvas.h>
 #include <appear/subspace/colourisation.h>
+#include <appear/subspace/stroke_folds.h>
 #include <appear/subspace/stroke_residual.h>
 #include <appear/subspace/subspace_render.h>
 #include <appear/util/error.h>
@@ -48,6 +51,9 @@ std::vector<PointMove> remainingMoves(const Subspace& s, const PreparedQuery& q,
     return out;
 }
 
+// The validation's candidate that colourises instead of editing through the subspace.
+constexpr double kColourised = -1;
+
 // Canvas pixels back to the image's own (the inverse of movesOnCanvas).
 std::vector<PointMove> movesOnImage(const std::vector<PointMove>& moves, int width, int height,
                                     int canvasSize) {
@@ -72,6 +78,79 @@ void keepOutline(Image& edited, ConstImageView image) {
         }
 }
 
+// What the strokes support (EditParams::validateChange): each stroke in turn is predicted from
+// the others by every candidate, and the one with the smallest mean CIEDE2000 on the left-out
+// strokes wins; ties keep the earlier. Candidates: the edit with all, half and none of the
+// subspace's change (`pass`), and, for an image with alpha, Levin's colourisation of the image
+// from the strokes alone (share -1).
+template <class Pass>
+double validatedChangeShare(ConstImageView image, const Image& strokes, Pass&& pass, int nthreads) {
+    const std::vector<StrokeFold> folds = strokeFolds(strokes.view());
+    if (folds.empty()) return 1;
+    std::vector<double> candidates = {1.0, 0.5, 0.0};
+    if (image.channels >= 4) candidates.push_back(kColourised);
+    double best = 1, bestError = std::numeric_limits<double>::infinity();
+    for (double share : candidates) {
+        double error = 0;
+        for (const StrokeFold& f : folds) {
+            const Image predicted = share == kColourised
+                                        ? colouriseLevin(image, f.others.view(), nthreads)
+                                        : pass(f.others, share);
+            error += strokeError(predicted.view(), strokes.view(), f.pixels);
+        }
+        if (error < bestError - 1e-9) best = share, bestError = error;
+    }
+    return best;
+}
+
+// The share of the subspace's shape change the moves support (EditParams::validateChange): each
+// move in turn is left out, the subspace solved from the others, and the candidate share judged
+// by how far from the left-out move's target its source ends: the change carries the source to
+// where the transfer puts it, and rigid MLS of the other moves (as honourConstraints applies it)
+// maps the target back onto the transferred image. Share 0 is rigid MLS alone.
+struct ShapeValidation {
+    const Subspace& s;
+    const PreparedQuery& query;
+    const std::vector<float>& x0;
+    const std::vector<float>& own;
+    const EditParams& edit;
+    int width, height, nthreads;
+
+    double share(const std::vector<PointMove>& canvasMoves) const {
+        if (canvasMoves.size() < 2) return 1;
+        double best = 1, bestError = std::numeric_limits<double>::infinity();
+        std::vector<std::vector<float>> changes;
+        for (size_t k = 0; k < canvasMoves.size(); ++k) {
+            std::vector<PointMove> others = canvasMoves;
+            others.erase(others.begin() + std::ptrdiff_t(k));
+            const std::vector<float> x =
+                solveEdit(s, editTarget(s, query, Image(), others, edit, nthreads), edit, &x0);
+            const std::vector<float> guidance = reconstruct(s, x);
+            std::vector<float> change(own.size());
+            for (size_t i = 0; i < own.size(); ++i) change[i] = guidance[i] - own[i];
+            changes.push_back(std::move(change));
+        }
+        for (double candidate : {1.0, 0.5, 0.0}) {
+            double error = 0;
+            for (size_t k = 0; k < canvasMoves.size(); ++k) {
+                std::vector<float> change = changes[k];
+                for (float& c : change) c = float(candidate * c);
+                std::vector<PointMove> landed =
+                    movesOnImage(remainingMoves(s, query, change, true, canvasMoves, nthreads),
+                                 width, height, s.canvasSize);
+                const PointMove held = landed[k];
+                landed.erase(landed.begin() + std::ptrdiff_t(k));
+                const Flow mls = rigidMlsFlow(width, height, landed, nthreads);
+                float d[2];
+                sampleBilinear(mls.field.view(), held.toX, held.toY, d);
+                error += std::hypot(held.toX + d[0] - held.fromX, held.toY + d[1] - held.fromY);
+            }
+            if (error < bestError - 1e-9) best = candidate, bestError = error;
+        }
+        return best;
+    }
+};
+
 }  // namespace
 
 ImageEditResult editImage(const Subspace& s, const TrainingSet* training, ConstImageView image,
@@ -92,47 +171,70 @@ ImageEditResult editImage(const Subspace& s, const TrainingSet* training, ConstI
     Timer timer;
     r.alignment = alignImage(s, training, canvas, image, e.correspondences, alignment, nthreads);
     r.alignSeconds = timer.seconds();
-    Timer solve;
     const PreparedQuery query = prepareQuery(s, canvas, r.alignment.toQuery, nthreads);
     const std::vector<PointMove> canvasMoves =
         movesOnCanvas(e.moves, image.width, image.height, s.canvasSize);
-    const EditTarget target = editTarget(
-        s, query,
-        e.strokes.empty() ? Image() : toCanvas(e.strokes.view(), s.canvasParams(), nthreads),
-        canvasMoves, e.edit, nthreads);
-    std::vector<float> change;
+    const bool colourStrokes = !e.strokes.empty() && e.transfer.applyColour;
+    std::vector<float> x0, own;
     if (e.edit.keepResidual) {
-        const std::vector<float> x0 =
-            solveEdit(s, editTarget(s, query, Image(), {}, e.edit, nthreads), e.edit);
-        r.coordinates = solveEdit(s, target, e.edit, &x0);
-        r.guidance = reconstruct(s, r.coordinates);
-        const std::vector<float> own = reconstruct(s, x0);
-        change.resize(own.size());
-        for (size_t i = 0; i < own.size(); ++i) change[i] = r.guidance[i] - own[i];
-        r.applied = editedVector(s, query, r.guidance, own);
-    } else {
-        r.coordinates = solveEdit(s, target, e.edit);
-        r.guidance = reconstruct(s, r.coordinates);
-        r.applied = r.guidance;
+        x0 = solveEdit(s, editTarget(s, query, Image(), {}, e.edit, nthreads), e.edit);
+        own = reconstruct(s, x0);
     }
+    // One pass of the edit for a stroke layer, applying `share` of the change it asks of the
+    // subspace (keepResidual; the literal transfer applies the guidance whole).
+    std::vector<float> change;
+    auto pass = [&](const Image& strokes, double share) {
+        const EditTarget target = editTarget(
+            s, query,
+            strokes.empty() ? Image() : toCanvas(strokes.view(), s.canvasParams(), nthreads),
+            canvasMoves, e.edit, nthreads);
+        if (e.edit.keepResidual) {
+            r.coordinates = solveEdit(s, target, e.edit, &x0);
+            r.guidance = reconstruct(s, r.coordinates);
+            change.resize(own.size());
+            std::vector<float> guided(own.size());
+            for (size_t i = 0; i < own.size(); ++i) {
+                change[i] = float(share * (r.guidance[i] - own[i]));
+                guided[i] = own[i] + change[i];
+            }
+            r.applied = editedVector(s, query, guided, own);
+        } else {
+            r.coordinates = solveEdit(s, target, e.edit);
+            r.guidance = reconstruct(s, r.coordinates);
+            r.applied = r.guidance;
+        }
+        Image edited = transferToImage(s, image, r.alignment.toQuery, r.applied, e.transfer,
+                                       nthreads, e.edit.keepResidual ? &change : nullptr);
+        if (!e.transfer.applyShape) keepOutline(edited, image);
+        if (e.edit.honourConstraints && colourStrokes && !strokes.empty())
+            edited = e.edit.strokeSpread == EditParams::StrokeSpread::Affinity
+                         ? propagateResidualLevin(edited.view(), strokes.view(), nthreads)
+                         : spreadStrokeResidual(edited.view(), strokes.view(), {}, nthreads);
+        return edited;
+    };
+    Timer solve;
+    double share = 1;
+    if (e.edit.keepResidual && e.edit.honourConstraints && e.edit.validateChange && colourStrokes &&
+        e.moves.empty())
+        share = validatedChangeShare(image, e.strokes, pass, nthreads);
+    if (e.edit.keepResidual && e.edit.honourConstraints && e.edit.validateChange &&
+        e.transfer.applyShape && !colourStrokes && canvasMoves.size() >= 2)
+        share =
+            ShapeValidation{s, query, x0, own, e.edit, image.width, image.height, nthreads}.share(
+                canvasMoves);
     r.solveSeconds = solve.seconds();
     Timer transfer;
-    r.edited = transferToImage(s, image, r.alignment.toQuery, r.applied, e.transfer, nthreads,
-                               e.edit.keepResidual ? &change : nullptr);
-    if (!e.transfer.applyShape) keepOutline(r.edited, image);
-    if (e.edit.honourConstraints) {
-        if (!e.strokes.empty() && e.transfer.applyColour)
-            r.edited = e.edit.strokeSpread == EditParams::StrokeSpread::Affinity
-                           ? propagateResidualLevin(r.edited.view(), e.strokes.view(), nthreads)
-                           : spreadStrokeResidual(r.edited.view(), e.strokes.view(), {}, nthreads);
-        if (!e.moves.empty() && e.transfer.applyShape) {
-            const std::vector<PointMove> rest =
-                movesOnImage(remainingMoves(s, query, e.edit.keepResidual ? change : r.applied,
-                                            e.edit.keepResidual, canvasMoves, nthreads),
-                             image.width, image.height, s.canvasSize);
-            r.edited = warpRgbaByFlow(
-                r.edited.view(), rigidMlsFlow(image.width, image.height, rest, nthreads), nthreads);
-        }
+    r.colourised = share == kColourised;
+    r.changeShare = r.colourised ? 0 : share;
+    r.edited =
+        r.colourised ? colouriseLevin(image, e.strokes.view(), nthreads) : pass(e.strokes, share);
+    if (e.edit.honourConstraints && !e.moves.empty() && e.transfer.applyShape) {
+        const std::vector<PointMove> rest =
+            movesOnImage(remainingMoves(s, query, e.edit.keepResidual ? change : r.applied,
+                                        e.edit.keepResidual, canvasMoves, nthreads),
+                         image.width, image.height, s.canvasSize);
+        r.edited = warpRgbaByFlow(
+            r.edited.view(), rigidMlsFlow(image.width, image.height, rest, nthreads), nthreads);
     }
     r.transferSeconds = transfer.seconds();
     return r;

@@ -5,6 +5,7 @@
 
 #include <appear/subspace/edit.h>
 #include <appear/subspace/image_edit.h>
+#include <appear/subspace/stroke_folds.h>
 #include <appear/subspace/subspace_render.h>
 #include <appear/subspace/transfer.h>
 #include <appear/util/error.h>
@@ -212,4 +213,52 @@ TEST(EditImage, AnEmptyEditGivesTheImageBackAndAColourEditKeepsItsOutline) {
         }
     EXPECT_GT(g.edited.at(24, 24, 1), g.edited.at(24, 24, 0) + 0.3f);
     for (float v : g.edited.values()) ASSERT_TRUE(std::isfinite(v));
+}
+
+namespace {
+
+// Two square strokes of one colour, left and right on a 48 px disc.
+Image twoStrokes(float r, float g, float b) {
+    Image s(48, 48, 4, 0.0f);
+    for (int y = 21; y < 27; ++y)
+        for (int x : {14, 15, 16, 17, 30, 31, 32, 33})
+            s.at(x, y, 0) = r, s.at(x, y, 1) = g, s.at(x, y, 2) = b, s.at(x, y, 3) = 1;
+    return s;
+}
+
+}  // namespace
+
+TEST(StrokeFolds, OneFoldPerStrokeWithTheOthersLeftAndNoneForASingleStroke) {
+    const Image s = twoStrokes(0.1f, 0.9f, 0.2f);
+    const std::vector<StrokeFold> folds = strokeFolds(s.view());
+    ASSERT_EQ(folds.size(), 2u);
+    for (const StrokeFold& f : folds) {
+        EXPECT_EQ(f.pixels.size(), 24u);
+        for (int64_t i : f.pixels) ASSERT_EQ(f.others.at(int(i % 48), int(i / 48), 3), 0.0f);
+    }
+    EXPECT_EQ(folds[0].others.at(31, 22, 3), 1.0f);  // the right stroke stays in the left's fold
+    EXPECT_NEAR(strokeError(s.view(), s.view(), folds[0].pixels), 0.0, 1e-9);
+    Image one = s;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 24; x < 48; ++x) one.at(x, y, 3) = 0;
+    EXPECT_TRUE(strokeFolds(one.view()).empty());
+}
+
+TEST(EditImage, StrokesInAColourTheClassLacksAreNotPushedThroughTheClass) {
+    // The class runs red -> green; blue strokes ask for what no member has: each stroke is
+    // predicted better from the other without the class's change than with all of it.
+    const Class c = discClass();
+    const Image query = disc(48, 0.5f, 0.5f, 0.2f, 0.3, 0.5);
+    ImageEdit blue;
+    blue.strokes = twoStrokes(0.1f, 0.2f, 0.9f);
+    blue.transfer.applyShape = false;
+    const ImageEditResult b = editImage(c.subspace, nullptr, query.view(), blue, {}, 2);
+    EXPECT_TRUE(b.colourised || b.changeShare < 1) << "share " << b.changeShare;
+    EXPECT_GT(b.edited.at(24, 24, 2), b.edited.at(24, 24, 1) + 0.3f);  // blue between the strokes
+    // Checking can be turned off: all of the change, as the edit was.
+    blue.edit.validateChange = false;
+    const ImageEditResult all = editImage(c.subspace, nullptr, query.view(), blue, {}, 2);
+    EXPECT_EQ(all.changeShare, 1.0);
+    EXPECT_FALSE(all.colourised);
+    for (float v : b.edited.values()) ASSERT_TRUE(std::isfinite(v));
 }

@@ -21,11 +21,12 @@ namespace appear {
 // missing alpha or sizes that differ.
 Image colouriseLevin(ConstImageView query, ConstImageView strokes, int nthreads = 0);
 
-// The same system for an edit's residual: r = stroke − image in CIELAB (all three channels: a
-// stroke may be darker or lighter than the image) fixed on the strokes and interpolated over the
-// instance by the image's lightness affinities, then added. Where the strokes agree with the
-// image nothing changes; unlike a fading spread, the correction reaches every part of the
-// instance that the affinities tie to a stroke.
+// The same system for an edit's residual: r = stroke − image in CIELAB fixed on the strokes and
+// interpolated over the instance by the image's lightness affinities, then added. Chroma is
+// fixed pixel by pixel; lightness (a stroke may be darker or lighter than the image) as each
+// stroke's mean residual, so the texture under a flat stroke keeps its light and shade. Where the
+// strokes agree with the image nothing changes; unlike a fading spread, the correction reaches
+// every part of the instance that the affinities tie to a stroke.
 Image propagateResidualLevin(ConstImageView image, ConstImageView strokes, int nthreads = 0);
 
 }  // namespace appear

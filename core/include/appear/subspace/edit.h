@@ -60,6 +60,16 @@ struct EditParams {
     // it edge-aware and lets it fade away from the strokes (spreadStrokeResidual).
     enum class StrokeSpread { Affinity, Fading };
     StrokeSpread strokeSpread = StrokeSpread::Affinity;
+    // With keepResidual and honourConstraints, for colour strokes (no moves): how much the class
+    // is trusted is asked of the user's own strokes. Each stroke in turn is left out and
+    // predicted from the others with all, half and none of the subspace's change (the residual
+    // interpolated as above), and, for an image with alpha, by Levin's colourisation of the image
+    // from the strokes alone; the candidate with the smallest mean CIEDE2000 on the left-out
+    // strokes makes the edit (ImageEditResult says which). Where the strokes ask for colours the
+    // class does not tie together (a hue no member has), the class predicts them worse than the
+    // strokes' own interpolation; where they follow the class, it predicts them better. Costs one
+    // edit per stroke and candidate; fewer than two strokes: all of the change.
+    bool validateChange = true;
     void validate() const;
     std::string toString() const;
 };

@@ -30,6 +30,8 @@ struct ImageEditResult {
     std::vector<float> coordinates;  // the solve's x
     std::vector<float> guidance;     // reconstruct(x): the plausible instance found
     std::vector<float> applied;      // what the transfer applied (EditParams::keepResidual)
+    double changeShare = 1;   // of the subspace's change applied (EditParams::validateChange)
+    bool colourised = false;  // the strokes were better kept by colourising the image alone
     double alignSeconds = 0, solveSeconds = 0, transferSeconds = 0;
 };
 
