@@ -99,26 +99,24 @@ std::vector<uint8_t> grabCut(ConstImageView colour, const std::vector<Trimap>& t
     GridCut cut(smoothness(w, h, z, params.smoothness));
     const double hard = cut.hardCost();
     std::vector<double> costForeground(n), costBackground(n);
-    std::vector<Vec3d> points[2];
-    for (size_t i = 0; i < n; ++i) points[label[i]].push_back(z[i]);
-    if (points[0].empty() || points[1].empty()) return label;
-    // k-means starts each model; every round then assigns each pixel to the most likely
+    // k-means starts each model; every later round assigns each pixel to the most likely
     // component of its current label's model and re-estimates the components (the paper's
-    // step 1 and 2).
-    GaussianMixture3 models[2] = {
-        GaussianMixture3::fit(points[0], params.components, params.seed, params.regulariser),
-        GaussianMixture3::fit(points[1], params.components, params.seed + 1, params.regulariser)};
+    // steps 1 and 2).
+    std::vector<GaussianMixture3> models;
     for (int round = 0; round < params.iterations; ++round) {
-        if (round > 0) {
-            for (int l = 0; l < 2; ++l) points[l].clear();
-            for (size_t i = 0; i < n; ++i) points[label[i]].push_back(z[i]);
-            if (points[0].empty() || points[1].empty()) return label;
-            for (int l = 0; l < 2; ++l) {
-                std::vector<int> assignment(points[l].size());
-                for (size_t i = 0; i < points[l].size(); ++i)
-                    assignment[i] = models[l].mostLikely(points[l][i]);
-                models[l].refit(points[l], assignment);
+        std::vector<Vec3d> points[2];
+        for (size_t i = 0; i < n; ++i) points[label[i]].push_back(z[i]);
+        if (points[0].empty() || points[1].empty()) return label;
+        for (int l = 0; l < 2; ++l) {
+            if (round == 0) {
+                models.push_back(GaussianMixture3::fit(
+                    points[l], params.components, params.seed + uint64_t(l), params.regulariser));
+                continue;
             }
+            std::vector<int> assignment(points[l].size());
+            for (size_t i = 0; i < points[l].size(); ++i)
+                assignment[i] = models[size_t(l)].mostLikely(points[l][i]);
+            models[size_t(l)].refit(points[l], assignment);
         }
         for (size_t i = 0; i < n; ++i) {
             switch (trimap[i]) {

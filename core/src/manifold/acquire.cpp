@@ -48,27 +48,23 @@ std::string BackgroundParams::toString() const {
 
 namespace {
 
-// What the flood fill found along the border: a plain backdrop is one component that covers
-// nearly all of the border and leaves an object inside.
-struct BorderSummary {
-    int32_t backdrop = -1;     // the component covering the most border pixels
-    double backdropShare = 0;  // of the border pixels
+// Border pixels per flood-fill component (each border pixel once): a component with any is
+// background to the flood fill, and one with nearly all is a plain backdrop.
+struct BorderHits {
+    std::vector<int64_t> perComponent;
+    int64_t total = 0;
 };
 
-BorderSummary summariseBorder(const Components& comp, int w, int h) {
-    std::vector<int64_t> hits(size_t(comp.count), 0);
-    int64_t total = 0;
+BorderHits borderHits(const Components& comp, int w, int h) {
+    BorderHits b;
+    b.perComponent.assign(size_t(comp.count), 0);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
             if (x == 0 || y == 0 || x == w - 1 || y == h - 1) {
-                ++hits[size_t(comp.labels[size_t(y) * size_t(w) + size_t(x)])];
-                ++total;
+                ++b.perComponent[size_t(comp.labels[size_t(y) * size_t(w) + size_t(x)])];
+                ++b.total;
             }
-    BorderSummary s;
-    const auto top = std::max_element(hits.begin(), hits.end());
-    s.backdrop = int32_t(top - hits.begin());
-    s.backdropShare = double(*top) / double(std::max<int64_t>(1, total));
-    return s;
+    return b;
 }
 
 // A backdrop component along at least this share of the border is a plain backdrop (opencv's
@@ -81,13 +77,16 @@ constexpr double kPlainBackdropBorderShare = 0.75;
 // cut then only trims the object's outline, and objects the border cuts through stay (a frame
 // would teach the background model their colours). Otherwise GrabCut's box: a frame along the
 // border is certain background, everything inside probably object.
-std::vector<Trimap> startOfCut(const Components& comp, const std::vector<uint8_t>& flood, int w,
-                               int h, const BackgroundParams& p) {
-    const BorderSummary border = summariseBorder(comp, w, h);
+std::vector<Trimap> startOfCut(const Components& comp, const BorderHits& border,
+                               const std::vector<uint8_t>& flood, int w, int h,
+                               const BackgroundParams& p) {
+    const auto top = std::max_element(border.perComponent.begin(), border.perComponent.end());
+    const int32_t backdrop = int32_t(top - border.perComponent.begin());
+    const double backdropShare = double(*top) / double(std::max<int64_t>(1, border.total));
     double kept = 0;
     for (uint8_t f : flood) kept += f;
     const bool plain = p.start == BackgroundStart::Auto &&
-                       border.backdropShare >= kPlainBackdropBorderShare &&
+                       backdropShare >= kPlainBackdropBorderShare &&
                        kept >= kMinBackgroundKeptShare * double(flood.size());
     const int fx = std::max(1, int(std::lround(p.frame * w))),
               fy = std::max(1, int(std::lround(p.frame * h)));
@@ -95,7 +94,7 @@ std::vector<Trimap> startOfCut(const Components& comp, const std::vector<uint8_t
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const size_t i = size_t(y) * size_t(w) + size_t(x);
-            const bool background = plain ? comp.labels[i] == border.backdrop
+            const bool background = plain ? comp.labels[i] == backdrop
                                           : (x < fx || y < fy || x >= w - fx || y >= h - fy);
             trimap[i] = background ? Trimap::Background : Trimap::ProbablyForeground;
         }
@@ -139,21 +138,14 @@ std::vector<uint8_t> removeBackground(ConstImageView src, const BackgroundParams
     };
     const Components comp = connectedComponents(
         sw, sh, [&](int64_t a, int64_t b) { return deltaE2000(labAt(a), labAt(b)) < p.threshold; });
-    std::vector<uint8_t> border(size_t(comp.count), 0);
-    for (int x = 0; x < sw; ++x) {
-        border[size_t(comp.labels[size_t(x)])] = 1;
-        border[size_t(comp.labels[size_t(sh - 1) * size_t(sw) + size_t(x)])] = 1;
-    }
-    for (int y = 0; y < sh; ++y) {
-        border[size_t(comp.labels[size_t(y) * size_t(sw)])] = 1;
-        border[size_t(comp.labels[size_t(y) * size_t(sw) + size_t(sw - 1)])] = 1;
-    }
+    const BorderHits border = borderHits(comp, sw, sh);
     std::vector<uint8_t> labels(size_t(sw) * size_t(sh));
-    for (size_t i = 0; i < labels.size(); ++i) labels[i] = border[size_t(comp.labels[i])] ? 0 : 1;
+    for (size_t i = 0; i < labels.size(); ++i)
+        labels[i] = border.perComponent[size_t(comp.labels[i])] > 0 ? 0 : 1;
     if (p.refineRounds > 0) {
         GrabCutParams g = p.grabCut;
         g.iterations = p.refineRounds;
-        labels = grabCut(lab, startOfCut(comp, labels, sw, sh, p), g);
+        labels = grabCut(lab, startOfCut(comp, border, labels, sw, sh, p), g);
     }
     for (int y = 0; y < h; ++y) {
         const int yy = std::min(sh - 1, int(double(y) * sh / h));

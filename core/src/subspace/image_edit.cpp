@@ -51,6 +51,14 @@ std::vector<PointMove> remainingMoves(const Subspace& s, const PreparedQuery& q,
     return out;
 }
 
+// share x (guidance - own): the part of the subspace's change an edit applies.
+std::vector<float> scaledChange(const std::vector<float>& guidance, const std::vector<float>& own,
+                                double share) {
+    std::vector<float> change(own.size());
+    for (size_t i = 0; i < own.size(); ++i) change[i] = float(share * (guidance[i] - own[i]));
+    return change;
+}
+
 // The validation's candidate that colourises instead of editing through the subspace.
 constexpr double kColourised = -1;
 
@@ -119,24 +127,19 @@ struct ShapeValidation {
     double share(const std::vector<PointMove>& canvasMoves) const {
         if (canvasMoves.size() < 2) return 1;
         double best = 1, bestError = std::numeric_limits<double>::infinity();
-        std::vector<std::vector<float>> changes;
+        std::vector<std::vector<float>> guidance;  // per left-out move, from the others
         for (size_t k = 0; k < canvasMoves.size(); ++k) {
             std::vector<PointMove> others = canvasMoves;
             others.erase(others.begin() + std::ptrdiff_t(k));
-            const std::vector<float> x =
-                solveEdit(s, editTarget(s, query, Image(), others, edit, nthreads), edit, &x0);
-            const std::vector<float> guidance = reconstruct(s, x);
-            std::vector<float> change(own.size());
-            for (size_t i = 0; i < own.size(); ++i) change[i] = guidance[i] - own[i];
-            changes.push_back(std::move(change));
+            guidance.push_back(reconstruct(
+                s, solveEdit(s, editTarget(s, query, Image(), others, edit, nthreads), edit, &x0)));
         }
         for (double candidate : {1.0, 0.5, 0.0}) {
             double error = 0;
             for (size_t k = 0; k < canvasMoves.size(); ++k) {
-                std::vector<float> change = changes[k];
-                for (float& c : change) c = float(candidate * c);
                 std::vector<PointMove> landed =
-                    movesOnImage(remainingMoves(s, query, change, true, canvasMoves, nthreads),
+                    movesOnImage(remainingMoves(s, query, scaledChange(guidance[k], own, candidate),
+                                                true, canvasMoves, nthreads),
                                  width, height, s.canvasSize);
                 const PointMove held = landed[k];
                 landed.erase(landed.begin() + std::ptrdiff_t(k));
@@ -191,12 +194,9 @@ ImageEditResult editImage(const Subspace& s, const TrainingSet* training, ConstI
         if (e.edit.keepResidual) {
             r.coordinates = solveEdit(s, target, e.edit, &x0);
             r.guidance = reconstruct(s, r.coordinates);
-            change.resize(own.size());
+            change = scaledChange(r.guidance, own, share);
             std::vector<float> guided(own.size());
-            for (size_t i = 0; i < own.size(); ++i) {
-                change[i] = float(share * (r.guidance[i] - own[i]));
-                guided[i] = own[i] + change[i];
-            }
+            for (size_t i = 0; i < own.size(); ++i) guided[i] = own[i] + change[i];
             r.applied = editedVector(s, query, guided, own);
         } else {
             r.coordinates = solveEdit(s, target, e.edit);
@@ -214,11 +214,10 @@ ImageEditResult editImage(const Subspace& s, const TrainingSet* training, ConstI
     };
     Timer solve;
     double share = 1;
-    if (e.edit.keepResidual && e.edit.honourConstraints && e.edit.validateChange && colourStrokes &&
-        e.moves.empty())
+    const bool validate = e.edit.keepResidual && e.edit.honourConstraints && e.edit.validateChange;
+    if (validate && colourStrokes && e.moves.empty())
         share = validatedChangeShare(image, e.strokes, pass, nthreads);
-    if (e.edit.keepResidual && e.edit.honourConstraints && e.edit.validateChange &&
-        e.transfer.applyShape && !colourStrokes && canvasMoves.size() >= 2)
+    if (validate && e.transfer.applyShape && !colourStrokes && canvasMoves.size() >= 2)
         share =
             ShapeValidation{s, query, x0, own, e.edit, image.width, image.height, nthreads}.share(
                 canvasMoves);
