@@ -166,8 +166,8 @@ int runEvaluate(const EvaluateOptions& o) {
     } else {
         printTable(ev);
         fmt::print(
-            "{}: edit-quality.csv, edit-summary.csv, worst-colour.png, worst-shape.png "
-            "({:.0f} s)\n",
+            "{}: edit-quality.csv, edit-summary.csv, worst-colour.png, worst-shape.png, "
+            "worst-warp.png ({:.0f} s)\n",
             o.outDir, timer.seconds());
     }
     return 0;
@@ -187,7 +187,8 @@ void addSubspaceEvaluate(CLI::App* verb, ExitCode& exit) {
         ->required();
     cmd->add_option("--out-dir", o->outDir,
                     "Folder for edit-quality.csv (every task and method), edit-summary.csv and "
-                    "the worst cases as pictures (worst-colour.png, worst-shape.png)")
+                    "the worst cases as pictures (worst-colour.png, worst-shape.png, "
+                    "worst-warp.png)")
         ->required();
     cmd->add_option("--size", o->params.canvas.size, "Working canvas, pixels per side")
         ->capture_default_str()
@@ -231,8 +232,13 @@ void addSubspaceEvaluate(CLI::App* verb, ExitCode& exit) {
                   "colours are not trusted)");
     cmd->add_option("--strokes", o->params.tasks.strokes, "Stroke discs per colour task")
         ->capture_default_str();
-    cmd->add_option("--moves", o->params.tasks.moves, "Moves per shape task")
+    cmd->add_option("--moves", o->params.tasks.moves, "Moves per shape and warp task")
         ->capture_default_str();
+    cmd->add_option("--shape-share", o->params.tasks.classShapeShare,
+                    "Shape tasks: the share of the member's own deformation from the class's "
+                    "reference that the start undoes (1: the start on the reference's outline)")
+        ->capture_default_str()
+        ->check(inRange(0.01, 1.0));
     cmd->add_option("--keep", o->params.density.keepFraction,
                     "Share of the class's colour histogram (densest bins) its manifold is built "
                     "from, for the plausibility measure")
@@ -247,8 +253,13 @@ void addSubspaceEvaluate(CLI::App* verb, ExitCode& exit) {
         "the next member's palette, strokes sampled from the member; against the domain "
         "transform,\n"
         "Levin's colourisation and no edit.\n"
-        "Shape tasks: the member warped, moves sampled from the warp; against rigid MLS and no "
-        "edit.\n"
+        "Shape tasks: the member with half its own deformation from the class's reference "
+        "undone\n"
+        "(a real shape the class has not seen); warp tasks: the member under two Gaussian bumps "
+        "of\n"
+        "displacement (a shape no member shows); moves sampled from the start; against rigid "
+        "MLS\n"
+        "and no edit.\n"
         "Measured: CIEDE2000 to the member, under the strokes, the share of colours farther than "
         "10\n"
         "from the class's manifold, alpha IoU, changed pixels outside the instance, and the shape\n"

@@ -138,8 +138,10 @@ def edit_quality(ctx):
                 "<code>scripts/bench</code>.</p>\n")
     html = ("<h3>Edit quality against known answers</h3>\n<p>Each member of a class held out "
             "in turn (<code>appear subspace evaluate</code>): recoloured (hue turned 120° and "
-            "240°, another member's palette) or warped, then edited back from three stroke discs "
-            "of its own colours or three moves; CIEDE2000 to the real member (median and 90th "
+            "240°, another member's palette), reshaped (half its own deformation from the class's "
+            "reference undone: a real shape the class has not seen) or warped (two Gaussian bumps: "
+            "a shape no member shows), then edited back from three stroke discs of its own colours "
+            "or three moves; CIEDE2000 to the real member (median and 90th "
             "percentile), under the strokes, the share of colours beyond 10 ΔE00 of the class's "
             "colour manifold, alpha IoU, changed pixels outside the instance, and the tasks each "
             "method won. <i>before</i>: the thesis's literal transfer (the projection replaces "
@@ -147,7 +149,7 @@ def edit_quality(ctx):
             "honoured.</p>\n" + rows)
     for cls in ("fish", "fruit"):
         pics = []
-        for kind in ("colour", "shape"):
+        for kind in ("colour", "shape", "warp"):
             src = os.path.join(ctx.bench_dir, f"edit_quality_{cls}", f"worst-{kind}.png")
             if os.path.exists(src):
                 dst = ctx.path(f"edit-quality-{cls}-worst-{kind}.png")

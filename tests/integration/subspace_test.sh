@@ -125,13 +125,13 @@ fruit=$(dirname "$(need_sample apple_red.png)")
 "$APPEAR" subspace evaluate "$fruit/apple_red.png" "$fruit/apple_green.png" "$fruit/lemon.png" --size 64 \
   --out-dir "$T/quality" --json >"$T/q.json" 2>"$T/q.err" || fail "evaluate: $(cat "$T/q.err")"
 [[ $(json_get "$T/q.json" "['members']") == 3 ]] || fail "evaluate members: $(cat "$T/q.json")"
-(( $(json_get "$T/q.json" "['summary'].__len__()") == 7 )) || fail "evaluate rows: $(cat "$T/q.json")"
-(( $(wc -l <"$T/quality/edit-quality.csv") == 1 + 3 * (3 * 4 + 3) )) || fail "records: $(wc -l <"$T/quality/edit-quality.csv")"
-for k in colour shape; do iinfo "$T/quality/worst-$k.png" | grep -q "4 channel" || fail "worst-$k.png"; done
+(( $(json_get "$T/q.json" "['summary'].__len__()") == 10 )) || fail "evaluate rows: $(cat "$T/q.json")"
+(( $(wc -l <"$T/quality/edit-quality.csv") == 1 + 3 * (3 * 4 + 2 * 3) )) || fail "records: $(wc -l <"$T/quality/edit-quality.csv")"
+for k in colour shape warp; do iinfo "$T/quality/worst-$k.png" | grep -q "4 channel" || fail "worst-$k.png"; done
 outside=$(/usr/bin/python3 -c "import json; d = json.load(open('$T/q.json')); print([r['outside_changed'] for r in d['summary'] if r['kind'] == 'colour'])")
 [[ "$outside" == "[0, 0, 0, 0]" ]] || fail "a colour edit changed pixels outside the instance: $outside"
 grep -q "subspace edit" "$T/quality/edit-summary.csv" || fail "summary: $(cat "$T/quality/edit-summary.csv")"
-pass "evaluate: 3 members held out in turn, 7 methods-by-kind rows, worst cases drawn, outside untouched"
+pass "evaluate: 3 members held out in turn, 10 methods-by-kind rows, worst cases drawn, outside untouched"
 
 mkdir "$T/bad"
 run 1 "$APPEAR" subspace build "$fish" --size 64 -o "$T/bad/x.cmf"; stderr_has "must end in .subspace"

@@ -10,54 +10,73 @@
 
 namespace appear {
 
-Flow rigidMlsFlow(int width, int height, const std::vector<PointMove>& moves, int nthreads) {
-    if (width < 1 || height < 1) throw InputError("rigid MLS: the image is empty");
+namespace {
+
+using C = std::complex<double>;
+
+void requireFinite(const std::vector<PointMove>& moves) {
     for (const PointMove& m : moves)
         for (double v : {m.fromX, m.fromY, m.toX, m.toY})
             if (!std::isfinite(v))
                 throw InputError("rigid MLS: a move has a non-finite coordinate");
+}
+
+// Backward: from the output (the moves' targets p) to the source (their origins q), at v.
+// `extent`: the image's longer side, the scale of the rotation's noise threshold.
+C rigidMlsMap(const std::vector<C>& p, const std::vector<C>& q, C v, double extent) {
+    for (size_t i = 0; i < p.size(); ++i)
+        if (std::norm(p[i] - v) < 1e-12) return q[i];
+    double W = 0;
+    C ps, qs;
+    std::vector<double> w(p.size());
+    for (size_t i = 0; i < p.size(); ++i)
+        w[i] = 1.0 / std::norm(p[i] - v), W += w[i], ps += w[i] * p[i], qs += w[i] * q[i];
+    ps /= W, qs /= W;
+    C mu;
+    for (size_t i = 0; i < p.size(); ++i) mu += w[i] * (q[i] - qs) * std::conj(p[i] - ps);
+    // With one move (or moves that fix no rotation) μ is rounding noise, whose direction would
+    // be a random rotation: below a threshold on the image's scale the map is a translation.
+    const double r = std::abs(mu), scale = W * extent * extent;
+    const C rotation = r > 1e-12 * scale ? mu / r : C(1, 0);
+    return rotation * (v - ps) + qs;
+}
+
+void controlPoints(const std::vector<PointMove>& moves, std::vector<C>& p, std::vector<C>& q) {
+    for (const PointMove& m : moves) p.emplace_back(m.toX, m.toY), q.emplace_back(m.fromX, m.fromY);
+}
+
+}  // namespace
+
+Flow rigidMlsFlow(int width, int height, const std::vector<PointMove>& moves, int nthreads) {
+    if (width < 1 || height < 1) throw InputError("rigid MLS: the image is empty");
+    requireFinite(moves);
     Flow out(width, height);
     if (moves.empty()) return out;
-    using C = std::complex<double>;
-    // Backward: from the output (the moves' targets) to the source (their origins).
     std::vector<C> p, q;
-    for (const PointMove& m : moves) p.emplace_back(m.toX, m.toY), q.emplace_back(m.fromX, m.fromY);
+    controlPoints(moves, p, q);
+    const double extent = std::max(width, height);
     parallelFor(
         0, height,
         [&](int64_t yy) {
             for (int x = 0; x < width; ++x) {
                 const C v(x + 0.5, double(yy) + 0.5);
-                C mapped;
-                size_t on = p.size();
-                for (size_t i = 0; i < p.size(); ++i)
-                    if (std::norm(p[i] - v) < 1e-12) on = i;
-                if (on < p.size()) {
-                    mapped = q[on];
-                } else {
-                    double W = 0;
-                    C ps, qs;
-                    std::vector<double> w(p.size());
-                    for (size_t i = 0; i < p.size(); ++i)
-                        w[i] = 1.0 / std::norm(p[i] - v), W += w[i], ps += w[i] * p[i],
-                        qs += w[i] * q[i];
-                    ps /= W, qs /= W;
-                    C mu;
-                    for (size_t i = 0; i < p.size(); ++i)
-                        mu += w[i] * (q[i] - qs) * std::conj(p[i] - ps);
-                    // With one move (or moves that fix no rotation) μ is rounding noise, whose
-                    // direction would be a random rotation: below a threshold on the image's
-                    // scale the map is a translation.
-                    const double r = std::abs(mu), scale = W * double(std::max(width, height)) *
-                                                           double(std::max(width, height));
-                    const C rotation = r > 1e-12 * scale ? mu / r : C(1, 0);
-                    mapped = rotation * (v - ps) + qs;
-                }
+                const C mapped = rigidMlsMap(p, q, v, extent);
                 out.set(x, int(yy), float(mapped.real() - v.real()),
                         float(mapped.imag() - v.imag()));
             }
         },
         nthreads, 4);
     return out;
+}
+
+std::array<double, 2> rigidMlsSource(int width, int height, const std::vector<PointMove>& moves,
+                                     double x, double y) {
+    requireFinite(moves);
+    if (moves.empty()) return {x, y};
+    std::vector<C> p, q;
+    controlPoints(moves, p, q);
+    const C mapped = rigidMlsMap(p, q, C(x, y), std::max(width, height));
+    return {mapped.real(), mapped.imag()};
 }
 
 void StrokePropagationParams::validate() const {

@@ -11,6 +11,7 @@
 #include <appear/subspace/class_subspace.h>
 #include <appear/subspace/colourisation.h>
 #include <appear/subspace/image_edit.h>
+#include <appear/subspace/query_alignment.h>
 #include <appear/util/error.h>
 #include <appear/util/timer.h>
 
@@ -171,7 +172,7 @@ std::vector<EditSummary> summarise(const std::vector<EditRecord>& records) {
         if (it == best.end() || r.quality.deltaE < it->second.first)
             best[key] = {r.quality.deltaE, r.method};
     }
-    for (EditTaskKind kind : {EditTaskKind::Colour, EditTaskKind::Shape}) {
+    for (EditTaskKind kind : {EditTaskKind::Colour, EditTaskKind::Shape, EditTaskKind::Warp}) {
         std::vector<std::string> methods;
         for (const EditRecord& r : records)
             if (r.kind == kind &&
@@ -240,8 +241,17 @@ EditEvaluation evaluateEdits(const std::vector<Image>& members, const EditEvalua
         const double classRms = classDeformationRms(cls.subspace);
         // The palette task takes the next member's colours (also held out of nothing: its
         // statistics only, as a user's reference photograph would give them).
-        const std::vector<EditTask> tasks = makeEditTasks(members[held].view(), p.tasks, held,
-                                                          &members[(held + 1) % members.size()]);
+        // The class shape task undoes part of the held-out member's own deformation from the
+        // reference, as the class (built without it) aligns it.
+        const Image padded = paddedMember(members[held].view(), p.tasks.padding);
+        const QueryAlignment toMember = alignQuery(
+            cls.subspace, &training, toCanvas(padded.view(), cls.subspace.canvasParams(), nthreads),
+            p.alignment, nthreads);
+        const Flow classShape = classShapeWarp(toMember.toQuery, padded.width(), padded.height(),
+                                               p.tasks.classShapeShare, nthreads);
+        const std::vector<EditTask> tasks =
+            makeEditTasks(members[held].view(), p.tasks, held,
+                          &members[(held + 1) % members.size()], &classShape);
         targetSum +=
             implausibleShare(tasks.front().target.view(), colours, p.quality.implausibleBeyond);
         for (const EditTask& task : tasks) {

@@ -6,6 +6,7 @@
 
 #include <appear/color/convert_image.h>
 #include <appear/image/compose.h>
+#include <appear/subspace/canvas.h>
 #include <appear/subspace/flow.h>
 #include <appear/util/error.h>
 #include <appear/util/rng.h>
@@ -13,7 +14,15 @@
 namespace appear {
 
 const char* toString(EditTaskKind kind) {
-    return kind == EditTaskKind::Colour ? "colour" : "shape";
+    switch (kind) {
+        case EditTaskKind::Colour:
+            return "colour";
+        case EditTaskKind::Shape:
+            return "shape";
+        case EditTaskKind::Warp:
+            return "warp";
+    }
+    return "?";
 }
 
 void EditTaskParams::validate() const {
@@ -25,6 +34,8 @@ void EditTaskParams::validate() const {
         throw InputError("edit tasks: radius, amplitude and scale are fractions in (0, 1)");
     if (!(std::isfinite(padding) && padding >= 0 && padding <= 1))
         throw InputError("edit tasks: the padding must be in [0, 1]");
+    if (!(std::isfinite(classShapeShare) && classShapeShare > 0 && classShapeShare <= 1))
+        throw InputError("edit tasks: the class shape share must be in (0, 1]");
 }
 
 namespace {
@@ -56,13 +67,6 @@ std::vector<std::pair<int, int>> spreadPoints(const Image& im, int count, int ra
         if (far && discOpaque(x, y)) chosen.emplace_back(x, y);
     }
     return chosen;
-}
-
-Image padded(ConstImageView member, double fraction) {
-    const int m = int(std::lround(fraction * std::max(member.width, member.height)));
-    Image out(member.width + 2 * m, member.height + 2 * m, 4, 0.0f);
-    pasteRgba(out.view(), member, m, m);
-    return out;
 }
 
 // CIELAB mean and standard deviation per channel over the opaque pixels.
@@ -163,12 +167,8 @@ EditTask colourTask(const Image& member, Image start, std::string label, const E
     return t;
 }
 
-EditTask shapeTask(const Image& member, const EditTaskParams& p, Rng& rng) {
-    EditTask t;
-    t.kind = EditTaskKind::Shape;
-    t.label = "warp";
-    t.target = member;
-    const int w = member.width(), h = member.height();
+// start(x) = member(x + d(x)) by the two Gaussian bumps of EditTaskParams.
+Flow bumpWarp(int w, int h, const EditTaskParams& p, Rng& rng) {
     const double size = std::max(w, h), sigma = p.warpScale * size;
     const double amplitude = p.warpAmplitude * size;
     struct Bump {
@@ -181,7 +181,7 @@ EditTask shapeTask(const Image& member, const EditTaskParams& p, Rng& rng) {
                          h * (0.25 + 0.5 * rng.uniformDouble()), amplitude * std::cos(angle),
                          amplitude * std::sin(angle)});
     }
-    Flow flow(w, h);  // start(x) = member(x + d(x))
+    Flow flow(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             double dx = 0, dy = 0;
@@ -193,8 +193,20 @@ EditTask shapeTask(const Image& member, const EditTaskParams& p, Rng& rng) {
             }
             flow.set(x, y, float(dx), float(dy));
         }
+    return flow;
+}
+
+// The member as the start pulls it (start(x) = member(x + d(x))), with moves from the start's
+// points to where they lie on the member.
+EditTask shapeTask(const Image& member, const Flow& flow, EditTaskKind kind, std::string label,
+                   const EditTaskParams& p, Rng& rng) {
+    EditTask t;
+    t.kind = kind;
+    t.label = std::move(label);
+    t.target = member;
     t.start = warpRgbaByFlow(member.view(), flow);
-    const int radius = std::max(1, int(std::lround(p.strokeRadius * size)));
+    const int radius =
+        std::max(1, int(std::lround(p.strokeRadius * std::max(member.width(), member.height()))));
     for (const auto& [x, y] : spreadPoints(t.start, p.moves, radius, rng)) {
         PointMove m;
         m.fromX = x + 0.5, m.fromY = y + 0.5;
@@ -206,11 +218,38 @@ EditTask shapeTask(const Image& member, const EditTaskParams& p, Rng& rng) {
 
 }  // namespace
 
+Image paddedMember(ConstImageView member, double padding) {
+    const int m = int(std::lround(padding * std::max(member.width, member.height)));
+    Image out(member.width + 2 * m, member.height + 2 * m, 4, 0.0f);
+    pasteRgba(out.view(), member, m, m);
+    return out;
+}
+
+Flow classShapeWarp(const Flow& toMember, int width, int height, double share, int nthreads) {
+    const int N = toMember.width();
+    Flow h(N, toMember.height());
+    for (int y = 0; y < h.height(); ++y)
+        for (int x = 0; x < N; ++x)
+            h.set(x, y, float((1 - share) * toMember.dx(x, y)),
+                  float((1 - share) * toMember.dy(x, y)));
+    const Flow onCanvas = composeFlows(invertFlow(h, 30, nthreads), toMember, nthreads);
+    const CanvasRegion r = canvasRegion(width, height, N);
+    Flow cropped;
+    cropped.field = Image::copyOf(onCanvas.field.view().region(r.x, r.y, r.width, r.height));
+    return resizeFlow(cropped, width, height, nthreads);
+}
+
 std::vector<EditTask> makeEditTasks(ConstImageView member, const EditTaskParams& params,
-                                    uint64_t memberIndex, const Image* palette) {
+                                    uint64_t memberIndex, const Image* palette,
+                                    const Flow* classShape) {
     params.validate();
     if (member.channels < 4) throw InputError("edit tasks: the member needs an alpha channel");
-    const Image m = padded(member, params.padding);
+    const Image m = paddedMember(member, params.padding);
+    if (classShape && (classShape->width() != m.width() || classShape->height() != m.height()))
+        throw InputError("edit tasks: the class shape warp is " +
+                         std::to_string(classShape->width()) + "x" +
+                         std::to_string(classShape->height()) + " but the padded member is " +
+                         std::to_string(m.width()) + "x" + std::to_string(m.height()));
     bool any = false;
     for (int y = 0; y < m.height() && !any; ++y)
         for (int x = 0; x < m.width() && !any; ++x) any = opaque(m, x, y);
@@ -227,7 +266,11 @@ std::vector<EditTask> makeEditTasks(ConstImageView member, const EditTaskParams&
             throw InputError("edit tasks: the palette member needs an alpha channel");
         tasks.push_back(colourTask(m, paletteTransferred(m, *palette), "palette", params, rng));
     }
-    tasks.push_back(shapeTask(m, params, rng));
+    // The warp first, so its draws are the same with and without the class shape task.
+    tasks.push_back(shapeTask(m, bumpWarp(m.width(), m.height(), params, rng), EditTaskKind::Warp,
+                              "warp", params, rng));
+    if (classShape)
+        tasks.push_back(shapeTask(m, *classShape, EditTaskKind::Shape, "class shape", params, rng));
     return tasks;
 }
 

@@ -143,10 +143,8 @@ struct ShapeValidation {
                                  width, height, s.canvasSize);
                 const PointMove held = landed[k];
                 landed.erase(landed.begin() + std::ptrdiff_t(k));
-                const Flow mls = rigidMlsFlow(width, height, landed, nthreads);
-                float d[2];
-                sampleBilinear(mls.field.view(), held.toX, held.toY, d);
-                error += std::hypot(held.toX + d[0] - held.fromX, held.toY + d[1] - held.fromY);
+                const auto [sx, sy] = rigidMlsSource(width, height, landed, held.toX, held.toY);
+                error += std::hypot(sx - held.fromX, sy - held.fromY);
             }
             if (error < bestError - 1e-9) best = candidate, bestError = error;
         }

@@ -32,6 +32,25 @@ TEST(RigidMls, IdentityTranslationAndRotation) {
     EXPECT_THROW(rigidMlsFlow(4, 4, {{NAN, 0, 0, 0}}), InputError);
 }
 
+TEST(RigidMls, OnePointIsTheFlowsMapThere) {
+    const std::vector<PointMove> moves = {
+        {10.5, 10.5, 12.5, 9.5}, {20.5, 10.5, 11.5, 21.5}, {5.5, 25.5, 7.5, 24.5}};
+    const Flow f = rigidMlsFlow(32, 32, moves);
+    for (int y = 0; y < 32; y += 5)
+        for (int x = 0; x < 32; x += 3) {
+            const auto [sx, sy] = rigidMlsSource(32, 32, moves, x + 0.5, y + 0.5);
+            ASSERT_NEAR(sx, x + 0.5 + f.dx(x, y), 1e-4) << x << "," << y;
+            ASSERT_NEAR(sy, y + 0.5 + f.dy(x, y), 1e-4) << x << "," << y;
+        }
+    const auto [ox, oy] = rigidMlsSource(32, 32, moves, 11.5, 21.5);  // on a control point
+    EXPECT_EQ(ox, 20.5);
+    EXPECT_EQ(oy, 10.5);
+    const auto [ix, iy] = rigidMlsSource(32, 32, {}, 3.25, 4.75);  // no move: the identity
+    EXPECT_EQ(ix, 3.25);
+    EXPECT_EQ(iy, 4.75);
+    EXPECT_THROW(rigidMlsSource(4, 4, {{0, 0, INFINITY, 0}}, 1, 1), InputError);
+}
+
 TEST(PropagateStrokes, NoStrokeKeepsTheQueryAndAStrokeColoursItsRegion) {
     const int w = 48, h = 24;
     Image q(w, h, 4), strokes(w, h, 4, 0.0f);

@@ -107,7 +107,7 @@ TEST(EditTasks, StartsAreKnownTransformsOfTheMemberAndStrokesAndMovesComeFromIt)
     EXPECT_GT(discs, 3 * 10);  // three discs of radius 4
     EXPECT_EQ(tasks[2].label, "palette");
     const EditTask& warp = tasks[3];
-    ASSERT_EQ(warp.kind, EditTaskKind::Shape);
+    ASSERT_EQ(warp.kind, EditTaskKind::Warp);
     ASSERT_EQ(warp.moves.size(), 3u);
     for (const PointMove& m : warp.moves) {  // the start's point shows what the target has there
         const Lab s = labAt(warp.start, int(m.fromX), int(m.fromY));
@@ -120,6 +120,54 @@ TEST(EditTasks, StartsAreKnownTransformsOfTheMemberAndStrokesAndMovesComeFromIt)
     EXPECT_NE(makeEditTasks(member.view(), p, 1, &other)[0].strokes.values(), hue.strokes.values());
     EXPECT_THROW(makeEditTasks(Image(10, 10, 3).view(), p), InputError);
     EXPECT_THROW(makeEditTasks(Image(10, 10, 4, 0.0f).view(), p), InputError);
+}
+
+TEST(EditTasks, TheClassShapeTaskUndoesItsShareOfTheMembersOwnDeformation) {
+    // A member shifted by 8 canvas pixels from the reference (f constant): the start keeps half
+    // the shift, so its pixel x is the member's at x + 4 canvas pixels, in the member's pixels.
+    const float a[3] = {0.6f, 0.3f, 0.1f}, b[3] = {0.1f, 0.4f, 0.2f};
+    const Image member = ellipse(80, 60, a, b), other = ellipse(80, 60, b, a);
+    EditTaskParams p;
+    const Image padded = paddedMember(member.view(), p.padding);
+    const int canvas = 64;
+    Flow f(canvas, canvas);
+    for (int y = 0; y < canvas; ++y)
+        for (int x = 0; x < canvas; ++x) f.set(x, y, 8.0f, -2.0f);
+    const Flow d = classShapeWarp(f, padded.width(), padded.height(), 0.5);
+    ASSERT_EQ(d.width(), padded.width());
+    ASSERT_EQ(d.height(), padded.height());
+    const double k = double(padded.width()) / canvas;  // member pixels per canvas pixel
+    for (int y = 0; y < d.height(); y += 7)
+        for (int x = 0; x < d.width(); x += 7) {
+            ASSERT_NEAR(d.dx(x, y), 4 * k, 0.05) << x << "," << y;
+            ASSERT_NEAR(d.dy(x, y), -1 * k, 0.05) << x << "," << y;
+        }
+    const Flow whole = classShapeWarp(f, padded.width(), padded.height(), 1.0);
+    EXPECT_NEAR(whole.dx(40, 40), 8 * k, 0.05);  // all undone: the start on the reference
+    const std::vector<EditTask> tasks = makeEditTasks(member.view(), p, 0, &other, &d);
+    ASSERT_EQ(tasks.size(), 5u);  // hue +120, hue +240, palette, warp, class shape
+    EXPECT_EQ(tasks[3].label, "warp");
+    EXPECT_EQ(tasks[3].moves.size(), makeEditTasks(member.view(), p, 0, &other)[3].moves.size());
+    const EditTask& shape = tasks[4];
+    EXPECT_EQ(shape.label, "class shape");
+    ASSERT_EQ(shape.kind, EditTaskKind::Shape);
+    ASSERT_EQ(shape.moves.size(), 3u);
+    for (const PointMove& m : shape.moves) {
+        EXPECT_NEAR(m.toX - m.fromX, 4 * k, 0.05);
+        EXPECT_NEAR(m.toY - m.fromY, -k, 0.05);
+    }
+    // The start is the member moved left by the warp: its left rim lies 4k pixels left of it.
+    auto leftRim = [](const Image& im, int y) {
+        for (int x = 0; x < im.width(); ++x)
+            if (im.at(x, y, 3) >= 0.5f) return x;
+        return -1;
+    };
+    const int y = padded.height() / 2;
+    EXPECT_NEAR(leftRim(shape.target, y) - leftRim(shape.start, y + int(std::lround(k))), 4 * k,
+                1.5);
+    EXPECT_THROW(makeEditTasks(member.view(), p, 0, &other, &f), InputError);  // wrong size
+    p.classShapeShare = 0;
+    EXPECT_THROW(p.validate(), InputError);
 }
 
 TEST(EditQuality, TheTargetScoresZeroAndChangesAreCounted) {
@@ -164,9 +212,10 @@ TEST(EditEvaluation, EveryMemberHeldOutOnceWithEveryMethodMeasured) {
     p.colourSamples = 20000;
     const EditEvaluation ev = evaluateEdits(members, p, 2);
     EXPECT_EQ(ev.members, 4);
-    // Per member: 2 colour tasks (hue, palette) x 4 methods, 1 shape task x 3 methods.
-    EXPECT_EQ(ev.records.size(), 4u * (2 * 4 + 3));
-    ASSERT_EQ(ev.summary.size(), 7u);
+    // Per member: 2 colour tasks (hue, palette) x 4 methods, 2 shape tasks (warp, class shape)
+    // x 3 methods.
+    EXPECT_EQ(ev.records.size(), 4u * (2 * 4 + 2 * 3));
+    ASSERT_EQ(ev.summary.size(), 10u);  // colour 4 methods, shape and warp 3 each
     for (const EditSummary& s : ev.summary) {
         EXPECT_TRUE(std::isfinite(s.deltaE)) << s.method;
         if (s.kind == EditTaskKind::Colour) {
@@ -175,8 +224,8 @@ TEST(EditEvaluation, EveryMemberHeldOutOnceWithEveryMethodMeasured) {
     }
     int wins = 0;
     for (const EditSummary& s : ev.summary) wins += s.wins;
-    EXPECT_EQ(wins, 4 * 3);  // one winner per task
-    ASSERT_EQ(ev.worst.size(), 2u);
+    EXPECT_EQ(wins, 4 * 4);  // one winner per task
+    ASSERT_EQ(ev.worst.size(), 3u);
     EXPECT_EQ(ev.worst[0].pictures.size(), 2u + 4);  // start, target, 4 methods
     members.pop_back(), members.pop_back();
     EXPECT_THROW(evaluateEdits(members, p), InputError);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include <appear/image/domain_transform.h>
@@ -18,6 +19,9 @@ namespace appear {
 // approximate between). Returns the flow on a width x height output grid into the source. One
 // move is a translation; no move the identity; a pixel on a control point maps exactly.
 Flow rigidMlsFlow(int width, int height, const std::vector<PointMove>& moves, int nthreads = 0);
+// The same map at one output point (x, y), exactly: where rigidMlsFlow's warp takes its colour.
+std::array<double, 2> rigidMlsSource(int width, int height, const std::vector<PointMove>& moves,
+                                     double x, double y);
 
 // Colour: edge-aware stroke propagation, a colourisation by normalised convolution with the
 // domain transform (Gastal & Oliveira 2011): CIELAB chroma of the strokes, spread by the

@@ -5,8 +5,8 @@
 // others, tasks with known answers are made from the held-out member (edit_tasks.h), and the
 // subspace edit and the common approaches are run on each and measured (edit_quality.h). Colour
 // tasks compare the subspace edit (colour applied, shape kept) with an edge-aware spread of the
-// strokes (the domain transform) and a colourisation (Levin et al.); shape tasks compare it
-// (shape applied, colour kept) with a rigid MLS deformation; both with doing nothing.
+// strokes (the domain transform) and a colourisation (Levin et al.); shape and warp tasks compare
+// it (shape applied, colour kept) with a rigid MLS deformation; all with doing nothing.
 
 #include <string>
 #include <vector>
@@ -86,7 +86,7 @@ struct EditWorstCase {
 
 struct EditEvaluation {
     std::vector<EditRecord> records;
-    std::vector<EditSummary> summary;  // colour methods, then shape methods
+    std::vector<EditSummary> summary;  // colour methods, then shape, then warp methods
     double targetImplausible = 0;      // the held-out members' own share (mean): the floor
     std::vector<EditWorstCase> worst;
     int members = 0;
