@@ -2,6 +2,8 @@
 # (docs/build.md lists them). All packages come from scripts/deps.
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)  # core/scene's vectors
+find_package(embree 3 REQUIRED)  # core/render's ray casting
 find_package(TBB REQUIRED)
 find_package(Boost 1.74 REQUIRED CONFIG)  # header-only: Boost.Graph's max-flow (core/image/grid_cut)
 find_package(PkgConfig REQUIRED)
@@ -32,6 +34,8 @@ endif()
 if(APPEAR_WITH_OPENMESH)
   # No version file is shipped, so no version may be asked for.
   find_package(OpenMesh REQUIRED)
+  # OpenMesh's OBJ reader drops groups, material names and Ns: OBJ/MTL go through tinyobjloader.
+  find_package(tinyobjloader CONFIG REQUIRED)  # no version: Debian 12 calls 2.0.0rc10 "2rc10"
 endif()
 
 if(APPEAR_WITH_VTK)

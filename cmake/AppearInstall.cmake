@@ -112,8 +112,8 @@ function(appear_install_package)
   # Dependents before their dependencies, as a static link line wants them.
   get_property(_core GLOBAL PROPERTY APPEAR_EXPORT_core_TARGETS)
   list(REVERSE _core)
-  appear_install_pkgconfig(appear "appear core: colour manifolds, subspaces, white balance, file formats"
-    "eigen3 tbb" "${_core}")
+  appear_install_pkgconfig(appear "appear core: colour manifolds, subspaces, white balance, scenes, file formats"
+    "eigen3 glm tbb" "${_core}")
   if("oiio" IN_LIST _sets)
     appear_install_pkgconfig(appear-oiio "appear's OpenImageIO filters and image I/O"
       "appear = ${PROJECT_VERSION}, OpenImageIO" "appear_oiio")

@@ -22,10 +22,10 @@ set(CPACK_DEBIAN_APPEAR_PACKAGE_SHLIBDEPS ON)
 # Our own libraries are inside the package: dpkg-shlibdeps must find them there, not ask for a
 # package that provides them.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${PROJECT_BINARY_DIR}/core ${PROJECT_BINARY_DIR}/plugins/files
-  ${PROJECT_BINARY_DIR}/plugins/oiio ${PROJECT_BINARY_DIR}/ocio)
+  ${PROJECT_BINARY_DIR}/plugins/oiio ${PROJECT_BINARY_DIR}/plugins/openmesh ${PROJECT_BINARY_DIR}/ocio)
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME appear-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
-set(_dev_depends "appear (= ${PROJECT_VERSION}), libeigen3-dev, libtbb-dev, pkg-config")
+set(_dev_depends "appear (= ${PROJECT_VERSION}), libeigen3-dev, libglm-dev, libtbb-dev, pkg-config")
 if(APPEAR_WITH_OIIO)
   string(APPEND _dev_depends ", libopenimageio-dev")
 endif()

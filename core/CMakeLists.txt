@@ -61,6 +61,18 @@ set_source_files_properties(src/image/grid_cut.cpp PROPERTIES COMPILE_OPTIONS "-
 set_source_files_properties(src/color/spectra_matching.cpp
   PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
+# The 3D half (issue 17 on): scenes in the thesis's Phong model.
+appear_core_component(scene
+  SOURCES src/scene/phong.cpp src/scene/scene.cpp
+  DEPENDS appear::color appear::image appear::util glm::glm)
+
+# Rendering (issue 17): Embree ray casting. Embree is private: no Embree type in a header.
+appear_core_component(render
+  SOURCES src/render/ray_tracer.cpp src/render/camera_rays.cpp src/render/surface.cpp src/render/gbuffer.cpp
+          src/render/lights.cpp src/render/direct_light.cpp
+  DEPENDS appear::scene appear::image appear::util)
+target_link_libraries(appear_render PRIVATE embree)
+
 appear_core_component(balance
   SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/illuminant_prior.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp src/balance/evaluation.cpp src/balance/class_photo_evaluation.cpp src/balance/white_balance.cpp src/balance/confidence_calibration.cpp
   DEPENDS appear::manifold appear::color appear::image appear::util)

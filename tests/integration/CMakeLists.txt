@@ -37,3 +37,12 @@ target_link_libraries(appear_integration_oiio PRIVATE appear::oiio appear::fixtu
 gtest_discover_tests(appear_integration_oiio TEST_PREFIX "integration.oiio."
   PROPERTIES LABELS integration ENVIRONMENT "APPEAR_SAMPLES=${APPEAR_SAMPLES_DIR}"
   DISCOVERY_TIMEOUT 60)
+
+if(APPEAR_WITH_OPENMESH)
+  add_executable(appear_integration_openmesh openmesh_scene_test.cpp)
+  target_link_libraries(appear_integration_openmesh PRIVATE appear::openmesh appear::oiio appear::scene
+    GTest::gtest GTest::gtest_main appear::build_flags)
+  gtest_discover_tests(appear_integration_openmesh TEST_PREFIX "integration.openmesh."
+    PROPERTIES LABELS integration ENVIRONMENT "APPEAR_SAMPLES=${APPEAR_SAMPLES_DIR}"
+    DISCOVERY_TIMEOUT 60)
+endif()

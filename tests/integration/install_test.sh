@@ -17,12 +17,12 @@ for f in bin/appear lib/cmake/appear/appearConfig.cmake lib/cmake/appear/appearC
   include/appear/ocio/ManifoldTransform.h include/appear/files/cmf_format.h; do
   [[ -e "$P/$f" ]] || fail "the install lacks $f"
 done
-for lib in util image color manifold subspace balance files oiio ocio ocio_gpu; do
+for lib in util image color manifold subspace balance scene render files oiio ocio ocio_gpu openmesh; do
   [[ -e "$P/lib/libappear_$lib.so" ]] || fail "the install lacks libappear_$lib.so"
 done
 [[ -z "$(find "$P" -name '*.a')" ]] || fail "static archives installed: $(find "$P" -name '*.a')"
 [[ -z "$(find "$P/include" -name '*.cpp')" ]] || fail "sources installed as headers"
-pass "layout: command, 10 shared libraries, headers, CMake package, pkg-config, plugin"
+pass "layout: command, 13 shared libraries, headers, CMake package, pkg-config, plugin"
 
 # Nothing installed points back into the build tree: RUNPATHs are relative to the file.
 for f in "$P/bin/appear" "$P"/lib/libappear_*.so.*.*.* "$P/lib/appear/oiio-plugins/cmf.imageio.so"; do

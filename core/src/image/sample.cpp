@@ -23,6 +23,27 @@ double keysCubic(double t) {
     return 0.0;
 }
 
+void sampleBilinearWrapped(ConstImageView img, double x, double y, float* out) {
+    auto wrap = [](int i, int n) { return ((i % n) + n) % n; };
+    const double fx = finiteOr0(x) - 0.5, fy = finiteOr0(y) - 0.5;
+    const double x0f = std::floor(fx), y0f = std::floor(fy);
+    const double tx = fx - x0f, ty = fy - y0f;
+    // Modulo before converting: a huge coordinate must not overflow int.
+    const int x0 = int(std::fmod(x0f, double(img.width))),
+              y0 = int(std::fmod(y0f, double(img.height)));
+    const int xa = wrap(x0, img.width), xb = wrap(x0 + 1, img.width);
+    const int ya = wrap(y0, img.height), yb = wrap(y0 + 1, img.height);
+    const float* p00 = img.pixel(xa, ya);
+    const float* p10 = img.pixel(xb, ya);
+    const float* p01 = img.pixel(xa, yb);
+    const float* p11 = img.pixel(xb, yb);
+    for (int c = 0; c < img.channels; ++c) {
+        const double top = p00[c] + tx * (p10[c] - p00[c]);
+        const double bottom = p01[c] + tx * (p11[c] - p01[c]);
+        out[c] = float(top + ty * (bottom - top));
+    }
+}
+
 void sampleBilinear(ConstImageView img, double x, double y, float* out) {
     const double fx = std::clamp(finiteOr0(x) - 0.5, -1.0, double(img.width));
     const double fy = std::clamp(finiteOr0(y) - 0.5, -1.0, double(img.height));

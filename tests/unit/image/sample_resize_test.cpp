@@ -84,5 +84,26 @@ TEST(Resize, RejectsEmptyAndZeroTargets) {
     EXPECT_THROW(resize(Image(4, 4, 3), 0, 4), InputError);
 }
 
+TEST(Sample, WrappedSamplingRepeatsTheImage) {
+    Image img(4, 3, 1);
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 4; ++x) img.at(x, y, 0) = float(10 * y + x);
+    float a = 0, b = 0;
+    // Any whole number of periods away: the same value, inside and across the seam.
+    for (double x : {1.5, 0.2, 3.9})
+        for (double y : {1.5, 0.1, 2.8}) {
+            sampleBilinearWrapped(img, x, y, &a);
+            sampleBilinearWrapped(img, x + 4 * 7, y - 3 * 5, &b);
+            EXPECT_NEAR(a, b, 1e-4) << x << "," << y;
+        }
+    // Between the last column's centre (3.5) and the first's (4.5 = 0.5 + 4): halfway.
+    sampleBilinearWrapped(img, 4.0, 0.5, &a);
+    EXPECT_NEAR(a, 0.5f * (3 + 0), 1e-5);
+    sampleBilinearWrapped(img, 1e30, -1e30, &a);  // huge and finite: some pixel's value, finite
+    EXPECT_TRUE(std::isfinite(a));
+    sampleBilinearWrapped(img, NAN, 1.5, &a);
+    EXPECT_TRUE(std::isfinite(a));
+}
+
 }  // namespace
 }  // namespace appear

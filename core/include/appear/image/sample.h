@@ -11,6 +11,10 @@ namespace appear {
 // Bilinear interpolation of the four nearest pixel centres.
 void sampleBilinear(ConstImageView image, double x, double y, float* out);
 
+// The same with the image repeated in both directions (texture addressing "wrap"): x and y
+// taken modulo the width and height.
+void sampleBilinearWrapped(ConstImageView image, double x, double y, float* out);
+
 // Bicubic convolution (Keys 1981, a = -0.5: the Catmull-Rom cubic, which interpolates and
 // reproduces quadratics) over the 4x4 nearest pixel centres. May overshoot near edges, as any
 // interpolating cubic does.

@@ -1,0 +1,45 @@
+#pragma once
+
+// The scene's emitters as the renderers sample them: point lights, and area lights made of the
+// triangles whose material emits. An emitting triangle is a diffuse emitter of radiance Le on
+// its front, the side (b − a) x (c − a) points to (OBJ's counter-clockwise winding), as pbrt's
+// area lights are by default; its back emits nothing (surfaces still reflect on both sides).
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include <appear/color/types.h>
+#include <appear/scene/scene.h>
+
+namespace appear {
+
+struct EmissiveTriangle {
+    uint32_t triangle = 0;
+    glm::dvec3 a{0.0}, b{0.0}, c{0.0};
+    glm::dvec3 normal{0.0, 0.0, 1.0};  // unit, along (b − a) x (c − a): the emitting side
+    double area = 0.0;
+    Rgb radiance;
+};
+
+struct LightSet {
+    std::vector<PointLight> points;
+    std::vector<EmissiveTriangle> triangles;  // zero-area emitters left out
+    // For choosing a triangle in proportion to its power (area x mean radiance): ascending, the
+    // last entry 1. Empty without emitting triangles.
+    std::vector<double> cumulativePower;
+    bool empty() const { return points.empty() && triangles.empty(); }
+};
+
+LightSet collectLights(const Scene& scene);
+
+// The emitted radiance seen from direction `towards` (unit, from the emitter to the viewer) of a
+// surface point: Le on the front (⟨n_front, towards⟩ > 0), 0 behind. `frontNormal` is the
+// triangle's winding normal, not the two-sided normal a SurfacePoint carries.
+Rgb emittedRadiance(const Rgb& radiance, const glm::dvec3& frontNormal, const glm::dvec3& towards);
+
+// A point on a triangle, uniform over its area, from two uniforms in [0, 1).
+glm::dvec3 pointOnTriangle(const EmissiveTriangle& t, double u1, double u2);
+
+}  // namespace appear
