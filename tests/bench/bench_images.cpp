@@ -14,14 +14,14 @@
 
 namespace appear::bench {
 
-namespace {
+std::string samplesRoot() {
+    if (const char* s = std::getenv("APPEAR_SAMPLES"); s && *s) return s;
+    if (const char* h = std::getenv("HOME")) return std::string(h) + "/.cache/appear/samples";
+    return "";
+}
 
 std::string findSample(const std::string& name) {
-    std::string root;
-    if (const char* s = std::getenv("APPEAR_SAMPLES"); s && *s)
-        root = s;
-    else if (const char* h = std::getenv("HOME"))
-        root = std::string(h) + "/.cache/appear/samples";
+    const std::string root = samplesRoot();
     std::error_code ec;
     if (root.empty() || !std::filesystem::is_directory(root, ec)) return "";
     for (auto it = std::filesystem::recursive_directory_iterator(root, ec);
@@ -29,6 +29,8 @@ std::string findSample(const std::string& name) {
         if (it->path().filename() == name) return it->path().string();
     return "";
 }
+
+namespace {
 
 Image synthetic(int size) {
     Image img(size, size, 3);
@@ -78,11 +80,7 @@ Image benchPhoto12(const double gains[3]) {
 std::vector<Image> benchSampleImages(const std::string& suffix, int max, std::string* source) {
     std::vector<Image> out;
 #ifdef APPEAR_BENCH_HAVE_OIIO
-    std::string root;
-    if (const char* s = std::getenv("APPEAR_SAMPLES"); s && *s)
-        root = s;
-    else if (const char* h = std::getenv("HOME"))
-        root = std::string(h) + "/.cache/appear/samples";
+    const std::string root = samplesRoot();
     std::error_code ec;
     if (root.empty() || !std::filesystem::is_directory(root, ec)) return out;
     std::string folder;

@@ -7,6 +7,11 @@
 
 namespace appear::bench {
 
+// The fetched samples' folder: $APPEAR_SAMPLES, else ~/.cache/appear/samples ("" without HOME).
+std::string samplesRoot();
+// The first file called `name` under it, or "".
+std::string findSample(const std::string& name);
+
 // A real photograph for benchmarks, linear RGB, resized to size x size: OpenCV's baboon.jpg from
 // the fetched samples ($APPEAR_SAMPLES or ~/.cache/appear/samples) when present, otherwise a
 // deterministic synthetic texture (edges, gradients, noise). `source` says which was used.

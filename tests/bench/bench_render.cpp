@@ -26,23 +26,12 @@
 #include <appear/util/parallel.h>
 #include <appear/util/rng.h>
 
+#include "bench_images.h"
+
 namespace {
 
 using namespace appear;
-namespace fs = std::filesystem;
-
-std::string findSample(const std::string& name) {
-    const char* env = std::getenv("APPEAR_SAMPLES");
-    const std::string root = env ? env
-                                 : std::string(std::getenv("HOME") ? std::getenv("HOME") : "") +
-                                       "/.cache/appear/samples";
-    std::error_code ec;
-    if (!fs::is_directory(root, ec)) return "";
-    for (auto it = fs::recursive_directory_iterator(root, ec);
-         it != fs::recursive_directory_iterator(); it.increment(ec))
-        if (it->path().filename() == name) return it->path().string();
-    return "";
-}
+using bench::findSample;
 
 struct BenchScene {
     Scene scene;

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sample_files.h"
+
 #include <appear/color/srgb.h>
 #include <appear/oiio/image_io.h>
 #include <appear/util/error.h>
@@ -18,34 +20,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string findSample(const std::string& name) {
-    const char* root = std::getenv("APPEAR_SAMPLES");
-    std::error_code ec;
-    if (!root || !fs::is_directory(root, ec)) return "";
-    for (auto it = fs::recursive_directory_iterator(root, ec);
-         it != fs::recursive_directory_iterator(); it.increment(ec))
-        if (it->path().filename() == name) return it->path().string();
-    return "";
-}
-
-#define NEED_SAMPLE(var, name)                \
-    const std::string var = findSample(name); \
-    if (var.empty()) GTEST_SKIP() << "sample " name " not fetched (scripts/fetch-samples)"
-
 class OiioIo : public ::testing::Test {
   protected:
-    void SetUp() override {
-        m_dir = fs::temp_directory_path() /
-                ("appear-io-" + std::to_string(::getpid()) + "-" +
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
     std::string path(const std::string& name) const { return (m_dir / name).string(); }
     static int sh(const std::string& cmd) {
         return std::system((cmd + " >/dev/null 2>&1").c_str());
     }
-    fs::path m_dir;
+    test::ScratchFolder m_scratch{"appear-io"};
+    const fs::path& m_dir = m_scratch.path();
 };
 
 TEST_F(OiioIo, RgbaPhotoKeepsStraightAlphaAndRoundTripsBitExact) {

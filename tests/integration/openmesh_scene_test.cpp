@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sample_files.h"
+
 #include <appear/oiio/image_io.h>
 #include <appear/openmesh/scene_io.h>
 #include <appear/util/error.h>
@@ -22,29 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string findSample(const std::string& name) {
-    const char* root = std::getenv("APPEAR_SAMPLES");
-    std::error_code ec;
-    if (!root || !fs::is_directory(root, ec)) return "";
-    for (auto it = fs::recursive_directory_iterator(root, ec);
-         it != fs::recursive_directory_iterator(); it.increment(ec))
-        if (it->path().filename() == name) return it->path().string();
-    return "";
-}
-
-#define NEED_SAMPLE(var, name)                \
-    const std::string var = findSample(name); \
-    if (var.empty()) GTEST_SKIP() << "sample " name " not fetched (scripts/fetch-samples)"
-
 class SceneFiles : public ::testing::Test {
   protected:
-    void SetUp() override {
-        m_dir = fs::temp_directory_path() /
-                ("appear-scene-" + std::to_string(::getpid()) + "-" +
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(m_dir);
-    }
-    void TearDown() override { fs::remove_all(m_dir); }
     std::string write(const std::string& name, const std::string& text) const {
         const std::string p = (m_dir / name).string();
         std::ofstream(p) << text;
@@ -61,7 +42,8 @@ class SceneFiles : public ::testing::Test {
             EXPECT_NE(m.find(fs::path(path).filename().string()), std::string::npos) << m;
         }
     }
-    fs::path m_dir;
+    test::ScratchFolder m_scratch{"appear-scene"};
+    const fs::path& m_dir = m_scratch.path();
 };
 
 int objectNamed(const Scene& s, const std::string& name) {

@@ -13,6 +13,19 @@ inline int clampIndex(int i, int n) {
 inline double finiteOr0(double v) {
     return std::isfinite(v) ? v : 0.0;
 }
+// Bilinear blend of the pixels at columns xa, xb and rows ya, yb with weights tx, ty.
+void blend(ConstImageView img, int xa, int xb, int ya, int yb, double tx, double ty, float* out) {
+    const float* p00 = img.pixel(xa, ya);
+    const float* p10 = img.pixel(xb, ya);
+    const float* p01 = img.pixel(xa, yb);
+    const float* p11 = img.pixel(xb, yb);
+    for (int c = 0; c < img.channels; ++c) {
+        const double top = p00[c] + tx * (p10[c] - p00[c]);
+        const double bottom = p01[c] + tx * (p11[c] - p01[c]);
+        out[c] = float(top + ty * (bottom - top));
+    }
+}
+
 }  // namespace
 
 double keysCubic(double t) {
@@ -31,35 +44,16 @@ void sampleBilinearWrapped(ConstImageView img, double x, double y, float* out) {
     // Modulo before converting: a huge coordinate must not overflow int.
     const int x0 = int(std::fmod(x0f, double(img.width))),
               y0 = int(std::fmod(y0f, double(img.height)));
-    const int xa = wrap(x0, img.width), xb = wrap(x0 + 1, img.width);
-    const int ya = wrap(y0, img.height), yb = wrap(y0 + 1, img.height);
-    const float* p00 = img.pixel(xa, ya);
-    const float* p10 = img.pixel(xb, ya);
-    const float* p01 = img.pixel(xa, yb);
-    const float* p11 = img.pixel(xb, yb);
-    for (int c = 0; c < img.channels; ++c) {
-        const double top = p00[c] + tx * (p10[c] - p00[c]);
-        const double bottom = p01[c] + tx * (p11[c] - p01[c]);
-        out[c] = float(top + ty * (bottom - top));
-    }
+    blend(img, wrap(x0, img.width), wrap(x0 + 1, img.width), wrap(y0, img.height),
+          wrap(y0 + 1, img.height), tx, ty, out);
 }
 
 void sampleBilinear(ConstImageView img, double x, double y, float* out) {
     const double fx = std::clamp(finiteOr0(x) - 0.5, -1.0, double(img.width));
     const double fy = std::clamp(finiteOr0(y) - 0.5, -1.0, double(img.height));
     const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
-    const double tx = fx - x0, ty = fy - y0;
-    const int xa = clampIndex(x0, img.width), xb = clampIndex(x0 + 1, img.width);
-    const int ya = clampIndex(y0, img.height), yb = clampIndex(y0 + 1, img.height);
-    const float* p00 = img.pixel(xa, ya);
-    const float* p10 = img.pixel(xb, ya);
-    const float* p01 = img.pixel(xa, yb);
-    const float* p11 = img.pixel(xb, yb);
-    for (int c = 0; c < img.channels; ++c) {
-        const double top = p00[c] + tx * (p10[c] - p00[c]);
-        const double bottom = p01[c] + tx * (p11[c] - p01[c]);
-        out[c] = float(top + ty * (bottom - top));
-    }
+    blend(img, clampIndex(x0, img.width), clampIndex(x0 + 1, img.width), clampIndex(y0, img.height),
+          clampIndex(y0 + 1, img.height), fx - x0, fy - y0, out);
 }
 
 void sampleBicubic(ConstImageView img, double x, double y, float* out) {
