@@ -69,7 +69,7 @@ appear_core_component(scene
 # Rendering (issue 17): Embree ray casting. Embree is private: no Embree type in a header.
 appear_core_component(render
   SOURCES src/render/ray_tracer.cpp src/render/camera_rays.cpp src/render/surface.cpp src/render/gbuffer.cpp
-          src/render/lights.cpp src/render/direct_light.cpp
+          src/render/lights.cpp src/render/direct_light.cpp src/render/path_tracer.cpp
   DEPENDS appear::scene appear::image appear::util)
 target_link_libraries(appear_render PRIVATE embree)
 

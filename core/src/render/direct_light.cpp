@@ -19,34 +19,12 @@ double surfaceMargin(const glm::dvec3& p) {
     return 1e-4 * (1.0 + std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
 }
 
-Rgb scaled(const Rgb& c, double k) {
-    return {c.r * k, c.g * k, c.b * k};
-}
-void add(Rgb& a, const Rgb& b) {
-    a.r += b.r, a.g += b.g, a.b += b.b;
-}
-Rgb times(const Rgb& a, const Rgb& b) {
-    return {a.r * b.r, a.g * b.g, a.b * b.b};
-}
+}  // namespace
 
-// The light from direction wi reaches the shading frame: the geometric side must agree (no light
-// through the surface) and the shading cosine be positive.
-double cosineAt(const SurfacePoint& s, const glm::dvec3& wi) {
+double lightCosine(const SurfacePoint& s, const glm::dvec3& wi) {
     if (glm::dot(s.geometricNormal, wi) <= 0) return 0.0;
     return std::max(0.0, glm::dot(s.shadingNormal, wi));
 }
-
-size_t chooseTriangle(const LightSet& lights, double u) {
-    const auto& c = lights.cumulativePower;
-    return size_t(std::min<std::ptrdiff_t>(std::upper_bound(c.begin(), c.end(), u) - c.begin(),
-                                           std::ptrdiff_t(c.size()) - 1));
-}
-
-double choiceProbability(const LightSet& lights, size_t i) {
-    return lights.cumulativePower[i] - (i > 0 ? lights.cumulativePower[i - 1] : 0.0);
-}
-
-}  // namespace
 
 void DirectLightParams::validate() const {
     if (areaSamples < 1 || areaSamples > 4096)
@@ -80,20 +58,24 @@ Ray shadowRay(const SurfacePoint& s, const glm::dvec3& target, const glm::dvec3*
     return r;
 }
 
-Rgb directLight(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
-                const glm::dvec3& wo, const DirectLightParams& params, Rng& rng) {
+Rgb pointLightRadiance(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
+                       const glm::dvec3& wo) {
     Rgb L;
     for (const PointLight& light : lights.points) {
         const glm::dvec3 d = light.position - s.position;
         const double r2 = glm::dot(d, d);
         if (!(r2 > 0)) continue;
-        const double r = std::sqrt(r2);
-        const glm::dvec3 wi = d / r;
-        const double cosine = cosineAt(s, wi);
+        const glm::dvec3 wi = d / std::sqrt(r2);
+        const double cosine = lightCosine(s, wi);
         if (cosine <= 0 || tracer.occluded(shadowRay(s, light.position))) continue;
-        add(L, scaled(times(phongBrdf(s.lobe, s.shadingNormal, wo, wi), light.intensity),
-                      cosine / r2));
+        L += phongBrdf(s.lobe, s.shadingNormal, wo, wi) * light.intensity * (cosine / r2);
     }
+    return L;
+}
+
+Rgb directLight(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
+                const glm::dvec3& wo, const DirectLightParams& params, Rng& rng) {
+    Rgb L = pointLightRadiance(tracer, lights, s, wo);
     if (lights.triangles.empty()) return L;
     const int n = params.areaSamples;
     const int side = int(std::lround(std::sqrt(double(n))));
@@ -104,29 +86,20 @@ Rgb directLight(const RayTracer& tracer, const LightSet& lights, const SurfacePo
         const double u1 =
             grid ? (k % side + rng.uniformDouble()) / side : (k + rng.uniformDouble()) / n;
         const double u2 = grid ? (k / side + rng.uniformDouble()) / side : rng.uniformDouble();
-        // The stratum's first coordinate also picks the triangle, rescaled within the
-        // triangle's share of [0, 1): the strata then cover the lights together, not each
-        // triangle by chance.
-        const size_t i = chooseTriangle(lights, u1);
-        const double lo = i > 0 ? lights.cumulativePower[i - 1] : 0.0;
-        const double share = choiceProbability(lights, i);
-        const double v1 = share > 0 ? std::clamp((u1 - lo) / share, 0.0, 1.0) : u1;
-        const EmissiveTriangle& t = lights.triangles[i];
-        const glm::dvec3 q = pointOnTriangle(t, v1, u2);
-        const glm::dvec3 d = q - s.position;
+        const LightPoint p = sampleLightPoint(lights, u1, u2);
+        const EmissiveTriangle& t = lights.triangles[p.index];
+        const glm::dvec3 d = p.position - s.position;
         const double r2 = glm::dot(d, d);
         if (!(r2 > 0)) continue;
-        const double r = std::sqrt(r2);
-        const glm::dvec3 wi = d / r;
+        const glm::dvec3 wi = d / std::sqrt(r2);
         const double cosLight = -glm::dot(t.normal, wi);  // the light's front faces the point
-        const double cosine = cosineAt(s, wi);
+        const double cosine = lightCosine(s, wi);
         if (cosLight <= 0 || cosine <= 0) continue;
-        if (tracer.occluded(shadowRay(s, q, &t.normal))) continue;
-        // pdf over area: P(triangle) / area.
-        const double weight = cosine * cosLight / r2 * t.area / choiceProbability(lights, i);
-        add(area, scaled(times(phongBrdf(s.lobe, s.shadingNormal, wo, wi), t.radiance), weight));
+        if (tracer.occluded(shadowRay(s, p.position, &t.normal))) continue;
+        const double weight = cosine * cosLight / (r2 * p.areaPdf);
+        area += phongBrdf(s.lobe, s.shadingNormal, wo, wi) * t.radiance * weight;
     }
-    add(L, scaled(area, 1.0 / n));
+    L += area * (1.0 / n);
     return L;
 }
 
@@ -144,7 +117,7 @@ Image renderDirect(const Scene& scene, const RayTracer& tracer, const Camera& ca
             const SurfacePoint s = surfaceAt(scene, hit, ray);
             const glm::dvec3 wo = -glm::dvec3(ray.direction);
             Rgb L = directLight(tracer, lights, s, wo, params, rng);
-            add(L, emittedRadiance(s.emission, s.frontNormal, wo));
+            L += emittedRadiance(s.emission, s.frontNormal, wo);
             out.at(x, y, 0) = float(L.r), out.at(x, y, 1) = float(L.g),
                          out.at(x, y, 2) = float(L.b);
         },

@@ -15,10 +15,6 @@ void sampleTexture(const Texture& t, const glm::dvec2& uv, float* out) {
     sampleBilinearWrapped(im.view(), uv.x * im.width(), (1.0 - uv.y) * im.height(), out);
 }
 
-Rgb times(const Rgb& a, const Rgb& b) {
-    return {a.r * b.r, a.g * b.g, a.b * b.b};
-}
-
 }  // namespace
 
 Rgb textureColour(const Texture& texture, const glm::dvec2& uv) {
@@ -67,9 +63,9 @@ SurfacePoint surfaceAt(const Scene& scene, const Hit& hit, const Ray& ray) {
     s.lobe.kd = mat.kd, s.lobe.ks = mat.ks, s.lobe.g = mat.g;
     s.emission = mat.emission;
     if (mat.kdTexture != kNoTexture)
-        s.lobe.kd = times(s.lobe.kd, textureColour(scene.textures[size_t(mat.kdTexture)], s.uv));
+        s.lobe.kd = s.lobe.kd * textureColour(scene.textures[size_t(mat.kdTexture)], s.uv);
     if (mat.ksTexture != kNoTexture)
-        s.lobe.ks = times(s.lobe.ks, textureColour(scene.textures[size_t(mat.ksTexture)], s.uv));
+        s.lobe.ks = s.lobe.ks * textureColour(scene.textures[size_t(mat.ksTexture)], s.uv);
     if (mat.gTexture != kNoTexture)
         s.lobe.g = std::clamp(mat.g * textureScalar(scene.textures[size_t(mat.gTexture)], s.uv),
                               0.0, kMaxPhongExponent);

@@ -26,6 +26,25 @@ struct LCh {
     double L = 0, C = 0, h = 0;
 };
 
+// Channel-wise arithmetic on linear RGB, for radiance: products of a colour with a colour
+// (a reflectance times a radiance) or a number, and sums.
+inline Rgb operator*(const Rgb& a, const Rgb& b) {
+    return {a.r * b.r, a.g * b.g, a.b * b.b};
+}
+inline Rgb operator*(const Rgb& a, double k) {
+    return {a.r * k, a.g * k, a.b * k};
+}
+inline Rgb& operator+=(Rgb& a, const Rgb& b) {
+    a.r += b.r, a.g += b.g, a.b += b.b;
+    return a;
+}
+inline Rgb operator+(Rgb a, const Rgb& b) {
+    return a += b;
+}
+inline bool isBlack(const Rgb& c) {
+    return !(c.r > 0 || c.g > 0 || c.b > 0);
+}
+
 using Mat3 = Eigen::Matrix3d;
 
 std::ostream& operator<<(std::ostream& os, const Rgb& c);

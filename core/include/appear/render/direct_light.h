@@ -28,6 +28,14 @@ struct DirectLightParams {
 Rgb directLight(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
                 const glm::dvec3& wo, const DirectLightParams& params, Rng& rng);
 
+// The light from direction wi (unit) reaches the shading frame: 0 when wi lies below the
+// geometric surface (no light through it), else the shading normal's cosine, clamped at 0.
+double lightCosine(const SurfacePoint& s, const glm::dvec3& wi);
+
+// The radiance the point lights reflect from `s` towards `wo`, one shadow ray each.
+Rgb pointLightRadiance(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
+                       const glm::dvec3& wo);
+
 // A ray leaving a surface point towards `direction` (a bounce), its origin pushed off the
 // surface along the geometric normal on the direction's side by a margin relative to the
 // point's magnitude, so that the surface does not find itself.

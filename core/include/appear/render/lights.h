@@ -29,6 +29,7 @@ struct LightSet {
     // For choosing a triangle in proportion to its power (area x mean radiance): ascending, the
     // last entry 1. Empty without emitting triangles.
     std::vector<double> cumulativePower;
+    std::vector<int> emitterOfTriangle;  // per mesh triangle: its index in `triangles`, or -1
     bool empty() const { return points.empty() && triangles.empty(); }
 };
 
@@ -41,5 +42,23 @@ Rgb emittedRadiance(const Rgb& radiance, const glm::dvec3& frontNormal, const gl
 
 // A point on a triangle, uniform over its area, from two uniforms in [0, 1).
 glm::dvec3 pointOnTriangle(const EmissiveTriangle& t, double u1, double u2);
+
+// A sampled point on the emitting triangles as the direct-light estimators use it: the triangle
+// chosen by u1 in proportion to power (u1 then rescaled inside the triangle's share, so that
+// stratified u1 stay stratified across the emitters), the point uniform over its area.
+struct LightPoint {
+    size_t index = 0;  // into LightSet::triangles
+    glm::dvec3 position{0.0};
+    double areaPdf = 0.0;  // P(triangle) / area, per unit area
+};
+LightPoint sampleLightPoint(const LightSet& lights, double u1, double u2);
+// The area pdf sampleLightPoint gives a point on triangle `index`.
+double lightAreaPdf(const LightSet& lights, size_t index);
+// Index into LightSet::triangles of the mesh triangle `triangle`, or -1 if it does not emit.
+int emitterIndex(const LightSet& lights, uint32_t triangle);
+
+// The environment's radiance arriving from direction `towards` (unit, pointing away from the
+// scene into the sky), scaled; the map's layout as scene.h's EnvironmentLight says.
+Rgb environmentRadiance(const EnvironmentLight& environment, const glm::dvec3& towards);
 
 }  // namespace appear
