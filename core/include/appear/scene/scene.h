@@ -71,7 +71,8 @@ struct PointLight {
 
 // Light from infinitely far away, a latitude-longitude map of radiance (3 channels): the map's
 // top row looks along +y (up), its centre column along −z, its x growing towards +x at its
-// centre, as most HDR panoramas are made; `rotationDegrees` turns it about +y.
+// centre, as most HDR panoramas are made; `rotationDegrees` turns it about +y (right-handed:
+// +90 brings what was seen towards −z round to −x).
 struct EnvironmentLight {
     std::string name;
     Image radiance;
