@@ -19,6 +19,10 @@ double surfaceMargin(const glm::dvec3& p) {
     return 1e-4 * (1.0 + std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
 }
 
+glm::dvec3 pushedOff(const glm::dvec3& p, const glm::dvec3& normal, const glm::dvec3& towards) {
+    return p + surfaceMargin(p) * (glm::dot(normal, towards) >= 0 ? normal : -normal);
+}
+
 }  // namespace
 
 double lightCosine(const SurfacePoint& s, const glm::dvec3& wi) {
@@ -31,14 +35,6 @@ void DirectLightParams::validate() const {
         throw InputError("direct light: area samples must be in [1, 4096], not " +
                          std::to_string(areaSamples));
 }
-
-namespace {
-
-glm::dvec3 pushedOff(const glm::dvec3& p, const glm::dvec3& normal, const glm::dvec3& towards) {
-    return p + surfaceMargin(p) * (glm::dot(normal, towards) >= 0 ? normal : -normal);
-}
-
-}  // namespace
 
 Ray spawnRay(const SurfacePoint& s, const glm::dvec3& direction) {
     Ray r;

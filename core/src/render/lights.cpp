@@ -49,10 +49,6 @@ glm::dvec3 pointOnTriangle(const EmissiveTriangle& t, double u1, double u2) {
     return (1 - s) * t.a + s * (1 - u2) * t.b + s * u2 * t.c;
 }
 
-}  // namespace appear
-
-namespace appear {
-
 double lightAreaPdf(const LightSet& lights, size_t index) {
     const auto& c = lights.cumulativePower;
     const double share = c[index] - (index > 0 ? c[index - 1] : 0.0);

@@ -15,8 +15,9 @@ double mean(const Rgb& c) {
     return (c.r + c.g + c.b) / 3.0;
 }
 
+// The mirror direction of wo about n, 2⟨n, wo⟩n − wo (glm::reflect reflects an incoming one).
 glm::dvec3 reflect(const glm::dvec3& n, const glm::dvec3& wo) {
-    return 2.0 * glm::dot(n, wo) * n - wo;
+    return -glm::reflect(wo, n);
 }
 
 // The probability of sampling the specular part: in proportion to the albedos' means, with a
@@ -52,9 +53,9 @@ Rgb phongBrdf(const PhongLobe& lobe, const glm::dvec3& n, const glm::dvec3& wo,
               const glm::dvec3& wi) {
     if (glm::dot(n, wo) <= 0 || glm::dot(n, wi) <= 0) return {};
     // A diffuse material skips the lobe (its power is the costliest part of the BRDF).
-    const bool glossy = lobe.ks.r > 0 || lobe.ks.g > 0 || lobe.ks.b > 0;
-    const double lobeValue =
-        glossy ? phongNormalisation(lobe.g) * lobePower(glm::dot(reflect(n, wo), wi), lobe.g) : 0.0;
+    const double lobeValue = !isBlack(lobe.ks) ? phongNormalisation(lobe.g) *
+                                                     lobePower(glm::dot(reflect(n, wo), wi), lobe.g)
+                                               : 0.0;
     return {lobe.kd.r / kPi + lobe.ks.r * lobeValue, lobe.kd.g / kPi + lobe.ks.g * lobeValue,
             lobe.kd.b / kPi + lobe.ks.b * lobeValue};
 }
@@ -65,7 +66,8 @@ double phongPdf(const PhongLobe& lobe, const glm::dvec3& n, const glm::dvec3& wo
     const double cosTheta = glm::dot(n, wi);
     const double diffuse = cosTheta > 0 ? cosTheta / kPi : 0.0;
     const double specular =
-        (lobe.g + 1.0) / (2.0 * kPi) * lobePower(glm::dot(reflect(n, wo), wi), lobe.g);
+        ps > 0 ? (lobe.g + 1.0) / (2.0 * kPi) * lobePower(glm::dot(reflect(n, wo), wi), lobe.g)
+               : 0.0;
     return (1.0 - ps) * diffuse + ps * specular;
 }
 

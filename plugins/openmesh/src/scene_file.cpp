@@ -92,6 +92,8 @@ class Fields {
 };
 
 std::string readText(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot be read");
     std::ostringstream s;

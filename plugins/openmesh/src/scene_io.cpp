@@ -33,8 +33,7 @@ LoadedScene readMesh(const std::string& path) {
 }  // namespace
 
 LoadedScene readScene(const std::string& path, const SceneReadOptions& options) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such file");
+    // Each branch checks that its file exists (the scene file's meshes are read the same way).
     LoadedScene loaded =
         lowerExtension(path) == "json" ? readSceneFile(path, readMesh) : readMesh(path);
     try {

@@ -43,7 +43,7 @@ struct Material {
     int bumpTexture = kNoTexture;
     double bumpScale = 1.0;
     Rgb emission;  // emitted radiance, the same in every direction (a diffuse area light)
-    bool emits() const { return emission.r > 0 || emission.g > 0 || emission.b > 0; }
+    bool emits() const { return !isBlack(emission); }
 };
 
 // A named part of the scene (an OBJ object or group, a file of its own): what the user selects,
