@@ -72,6 +72,11 @@ appear_core_component(render
           src/render/lights.cpp src/render/direct_light.cpp src/render/path_tracer.cpp
   DEPENDS appear::scene appear::image appear::util)
 target_link_libraries(appear_render PRIVATE embree)
+# The shading loops: a square root per sample, which with errno semantics is a call guarded by a
+# branch (every argument is a sum of squares or a clamped cosine, never negative).
+set_source_files_properties(src/render/direct_light.cpp src/render/path_tracer.cpp src/render/lights.cpp
+  src/render/surface.cpp src/render/camera_rays.cpp
+  PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 
 appear_core_component(balance
   SOURCES src/balance/baselines.cpp src/balance/on_manifold.cpp src/balance/illuminant_prior.cpp src/balance/error_stats.cpp src/balance/ground_truth.cpp src/balance/evaluation.cpp src/balance/class_photo_evaluation.cpp src/balance/white_balance.cpp src/balance/confidence_calibration.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -18,6 +19,9 @@ namespace {
 double surfaceMargin(const glm::dvec3& p) {
     return 1e-4 * (1.0 + std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
 }
+
+// A shadow ray's segment is t in [0, kShadowRayEnd): it stops just short of its target.
+constexpr float kShadowRayEnd = 1.0f - 1e-4f;
 
 glm::dvec3 pushedOff(const glm::dvec3& p, const glm::dvec3& normal, const glm::dvec3& towards) {
     return p + surfaceMargin(p) * (glm::dot(normal, towards) >= 0 ? normal : -normal);
@@ -50,7 +54,7 @@ Ray shadowRay(const SurfacePoint& s, const glm::dvec3& target, const glm::dvec3*
     Ray r;
     r.origin = glm::vec3(origin);
     r.direction = glm::vec3(end - origin);  // not unit: the segment is t in [0, 1)
-    r.tfar = 1.0f - 1e-4f;
+    r.tfar = kShadowRayEnd;
     return r;
 }
 
@@ -69,34 +73,59 @@ Rgb pointLightRadiance(const RayTracer& tracer, const LightSet& lights, const Su
     return L;
 }
 
-Rgb directLight(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
-                const glm::dvec3& wo, const DirectLightParams& params, Rng& rng) {
-    Rgb L = pointLightRadiance(tracer, lights, s, wo);
-    if (lights.triangles.empty()) return L;
+Rgb areaLightRadiance(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
+                      const glm::dvec3& wo, const DirectLightParams& params, Rng& rng) {
+    // f is 0 for a view below the shading normal (phongBrdf), whatever the light.
+    if (lights.triangles.empty() || glm::dot(s.shadingNormal, wo) <= 0) return {};
+    // A diffuse lobe's f is the constant kd / π: it leaves the loop, and so does the unit
+    // direction's square root (the cosines are taken against the unnormalised d and divided by
+    // r² once more).
+    const bool glossy = !isBlack(s.lobe.ks);
     const int n = params.areaSamples;
     const int side = int(std::lround(std::sqrt(double(n))));
     const bool grid = side * side == n;
-    Rgb area;
+    const double perSide = 1.0 / side, perSample = 1.0 / n;
+    // Every accepted sample lies on the geometric normal's side (tested below), so its shadow
+    // ray leaves from one pushed-off origin (shadowRay's rule, hoisted).
+    const glm::dvec3 origin = s.position + surfaceMargin(s.position) * s.geometricNormal;
+    Rgb sum;
     for (int k = 0; k < n; ++k) {
-        // Stratified: the sample's stratum of [0, 1)², jittered inside it.
-        const double u1 =
-            grid ? (k % side + rng.uniformDouble()) / side : (k + rng.uniformDouble()) / n;
-        const double u2 = grid ? (k / side + rng.uniformDouble()) / side : rng.uniformDouble();
+        // Stratified: the sample's stratum of [0, 1)², jittered inside it. 24-bit uniforms:
+        // finer than any light's texel of area, and half the generator's serial work.
+        const double j1 = rng.uniformFloat(), j2 = rng.uniformFloat();
+        const double u1 = grid ? (k % side + j1) * perSide : (k + j1) * perSample;
+        const double u2 = grid ? (k / side + j2) * perSide : j2;
         const LightPoint p = sampleLightPoint(lights, u1, u2);
         const EmissiveTriangle& t = lights.triangles[p.index];
         const glm::dvec3 d = p.position - s.position;
         const double r2 = glm::dot(d, d);
-        if (!(r2 > 0)) continue;
-        const glm::dvec3 wi = d / std::sqrt(r2);
-        const double cosLight = -glm::dot(t.normal, wi);  // the light's front faces the point
-        const double cosine = lightCosine(s, wi);
-        if (cosLight <= 0 || cosine <= 0) continue;
-        if (tracer.occluded(shadowRay(s, p.position, &t.normal))) continue;
-        const double weight = cosine * cosLight / (r2 * p.areaPdf);
-        area += phongBrdf(s.lobe, s.shadingNormal, wo, wi) * t.radiance * weight;
+        // r cos θ_l and r cos θ; the light's front must face the point, the point's geometric
+        // side the light (lightCosine's rule).
+        const double lightSide = -glm::dot(t.normal, d);
+        const double surfaceSide = glm::dot(s.shadingNormal, d);
+        if (!(r2 > 0) || lightSide <= 0 || surfaceSide <= 0 || glm::dot(s.geometricNormal, d) <= 0)
+            continue;
+        // The target pushed off the light towards the point (its front faces the point).
+        const glm::dvec3 end = p.position + surfaceMargin(p.position) * t.normal;
+        Ray shadow;
+        shadow.origin = glm::vec3(origin);
+        shadow.direction = glm::vec3(end - origin);
+        shadow.tfar = kShadowRayEnd;
+        if (tracer.occluded(shadow)) continue;
+        const double weight = surfaceSide * lightSide / (r2 * r2 * p.areaPdf);
+        if (glossy)
+            sum += phongBrdf(s.lobe, s.shadingNormal, wo, d / std::sqrt(r2)) * t.radiance * weight;
+        else
+            sum += t.radiance * weight;
     }
-    L += area * (1.0 / n);
-    return L;
+    if (!glossy) sum = sum * (s.lobe.kd * (1.0 / std::numbers::pi));
+    return sum * perSample;
+}
+
+Rgb directLight(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
+                const glm::dvec3& wo, const DirectLightParams& params, Rng& rng) {
+    return pointLightRadiance(tracer, lights, s, wo) +
+           areaLightRadiance(tracer, lights, s, wo, params, rng);
 }
 
 Image renderDirect(const Scene& scene, const RayTracer& tracer, const Camera& camera,

@@ -35,6 +35,10 @@ LightSet collectLights(const Scene& scene) {
     }
     for (double& c : set.cumulativePower) c = total > 0 ? c / total : 1.0;
     if (!set.cumulativePower.empty()) set.cumulativePower.back() = 1.0;
+    for (size_t i = 0; i < set.triangles.size(); ++i) {
+        const double share = set.cumulativePower[i] - (i > 0 ? set.cumulativePower[i - 1] : 0.0);
+        set.triangles[i].areaPdf = share / set.triangles[i].area;
+    }
     return set;
 }
 
@@ -42,26 +46,8 @@ Rgb emittedRadiance(const Rgb& radiance, const glm::dvec3& frontNormal, const gl
     return glm::dot(frontNormal, towards) > 0 ? radiance : Rgb{};
 }
 
-glm::dvec3 pointOnTriangle(const EmissiveTriangle& t, double u1, double u2) {
-    // The square-root warp (Shirley): uniform over the triangle, continuous in (u1, u2), so
-    // stratified uniforms stay stratified on the triangle.
-    const double s = std::sqrt(u1);
-    return (1 - s) * t.a + s * (1 - u2) * t.b + s * u2 * t.c;
-}
-
 double lightAreaPdf(const LightSet& lights, size_t index) {
-    const auto& c = lights.cumulativePower;
-    const double share = c[index] - (index > 0 ? c[index - 1] : 0.0);
-    return share / lights.triangles[index].area;
-}
-
-LightPoint sampleLightPoint(const LightSet& lights, double u1, double u2) {
-    const auto& c = lights.cumulativePower;
-    const size_t i = size_t(std::min<std::ptrdiff_t>(
-        std::upper_bound(c.begin(), c.end(), u1) - c.begin(), std::ptrdiff_t(c.size()) - 1));
-    const double lo = i > 0 ? c[i - 1] : 0.0, share = c[i] - lo;
-    const double v1 = share > 0 ? std::clamp((u1 - lo) / share, 0.0, 1.0) : u1;
-    return {i, pointOnTriangle(lights.triangles[i], v1, u2), lightAreaPdf(lights, i)};
+    return lights.triangles[index].areaPdf;
 }
 
 int emitterIndex(const LightSet& lights, uint32_t triangle) {

@@ -6,30 +6,6 @@
 
 namespace appear {
 
-Rng::Rng(uint64_t seed, uint64_t stream) : m_increment((stream << 1u) | 1u) {
-    nextU32();
-    m_state += seed;
-    nextU32();
-}
-
-uint32_t Rng::nextU32() {
-    const uint64_t old = m_state;
-    m_state = old * 6364136223846793005ULL + m_increment;
-    const auto xorshifted = static_cast<uint32_t>(((old >> 18u) ^ old) >> 27u);
-    const auto rot = static_cast<uint32_t>(old >> 59u);
-    return (xorshifted >> rot) | (xorshifted << ((32u - rot) & 31u));
-}
-
-float Rng::uniformFloat() {
-    return static_cast<float>(nextU32() >> 8) * 0x1p-24f;
-}
-
-double Rng::uniformDouble() {
-    const uint64_t hi = nextU32() >> 5;  // 27 bits
-    const uint64_t lo = nextU32() >> 6;  // 26 bits
-    return static_cast<double>((hi << 26) | lo) * 0x1p-53;
-}
-
 uint32_t Rng::uniformInt(uint32_t bound) {
     APPEAR_CHECK_GT(bound, 0u);
     // Lemire-style rejection of the biased low range.

@@ -36,6 +36,11 @@ double lightCosine(const SurfacePoint& s, const glm::dvec3& wi);
 Rgb pointLightRadiance(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
                        const glm::dvec3& wo);
 
+// The radiance the area lights reflect from `s` towards `wo`: params.areaSamples stratified
+// points on the emitters, a shadow ray each.
+Rgb areaLightRadiance(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
+                      const glm::dvec3& wo, const DirectLightParams& params, Rng& rng);
+
 // A ray leaving a surface point towards `direction` (a bounce), its origin pushed off the
 // surface along the geometric normal on the direction's side by a margin relative to the
 // point's magnitude, so that the surface does not find itself.

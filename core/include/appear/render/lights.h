@@ -5,6 +5,9 @@
 // its front, the side (b − a) x (c − a) points to (OBJ's counter-clockwise winding), as pbrt's
 // area lights are by default; its back emits nothing (surfaces still reflect on both sides).
 
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -21,6 +24,7 @@ struct EmissiveTriangle {
     glm::dvec3 normal{0.0, 0.0, 1.0};  // unit, along (b − a) x (c − a): the emitting side
     double area = 0.0;
     Rgb radiance;
+    double areaPdf = 0.0;  // sampleLightPoint's pdf on it, per unit area: its power share / area
 };
 
 struct LightSet {
@@ -40,8 +44,12 @@ LightSet collectLights(const Scene& scene);
 // triangle's winding normal, not the two-sided normal a SurfacePoint carries.
 Rgb emittedRadiance(const Rgb& radiance, const glm::dvec3& frontNormal, const glm::dvec3& towards);
 
-// A point on a triangle, uniform over its area, from two uniforms in [0, 1).
-glm::dvec3 pointOnTriangle(const EmissiveTriangle& t, double u1, double u2);
+// A point on a triangle, uniform over its area, from two uniforms in [0, 1). The square-root
+// warp (Shirley): continuous in (u1, u2), so stratified uniforms stay stratified on the triangle.
+inline glm::dvec3 pointOnTriangle(const EmissiveTriangle& t, double u1, double u2) {
+    const double s = std::sqrt(u1);
+    return (1 - s) * t.a + s * (1 - u2) * t.b + s * u2 * t.c;
+}
 
 // A sampled point on the emitting triangles as the direct-light estimators use it: the triangle
 // chosen by u1 in proportion to power (u1 then rescaled inside the triangle's share, so that
@@ -51,7 +59,15 @@ struct LightPoint {
     glm::dvec3 position{0.0};
     double areaPdf = 0.0;  // P(triangle) / area, per unit area
 };
-LightPoint sampleLightPoint(const LightSet& lights, double u1, double u2);
+// Inline: it is on every area-light sample's critical path (a call cost ~10% of direct lighting).
+inline LightPoint sampleLightPoint(const LightSet& lights, double u1, double u2) {
+    const auto& c = lights.cumulativePower;
+    const size_t i = size_t(std::min<std::ptrdiff_t>(
+        std::upper_bound(c.begin(), c.end(), u1) - c.begin(), std::ptrdiff_t(c.size()) - 1));
+    const double lo = i > 0 ? c[i - 1] : 0.0, share = c[i] - lo;
+    const double v1 = share > 0 ? std::clamp((u1 - lo) / share, 0.0, 1.0) : u1;
+    return {i, pointOnTriangle(lights.triangles[i], v1, u2), lights.triangles[i].areaPdf};
+}
 // The area pdf sampleLightPoint gives a point on triangle `index`.
 double lightAreaPdf(const LightSet& lights, size_t index);
 // Index into LightSet::triangles of the mesh triangle `triangle`, or -1 if it does not emit.
