@@ -63,19 +63,20 @@ set_source_files_properties(src/color/spectra_matching.cpp
 
 # The 3D half (issue 17 on): scenes in the thesis's Phong model.
 appear_core_component(scene
-  SOURCES src/scene/phong.cpp src/scene/scene.cpp
+  SOURCES src/scene/phong.cpp src/scene/scene.cpp src/scene/cameras.cpp
   DEPENDS appear::color appear::image appear::util glm::glm)
 
 # Rendering (issue 17): Embree ray casting. Embree is private: no Embree type in a header.
 appear_core_component(render
   SOURCES src/render/ray_tracer.cpp src/render/camera_rays.cpp src/render/surface.cpp src/render/gbuffer.cpp
           src/render/lights.cpp src/render/direct_light.cpp src/render/path_tracer.cpp
+          src/render/effect_plan.cpp src/render/render_frame.cpp
   DEPENDS appear::scene appear::image appear::util)
 target_link_libraries(appear_render PRIVATE embree)
 # The shading loops: a square root per sample, which with errno semantics is a call guarded by a
 # branch (every argument is a sum of squares or a clamped cosine, never negative).
 set_source_files_properties(src/render/direct_light.cpp src/render/path_tracer.cpp src/render/lights.cpp
-  src/render/surface.cpp src/render/camera_rays.cpp
+  src/render/surface.cpp src/render/camera_rays.cpp src/render/render_frame.cpp
   PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 
 appear_core_component(balance

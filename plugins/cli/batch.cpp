@@ -60,7 +60,7 @@ void addBatchOptions(CLI::App* cmd, BatchOptions& o, bool inputsRequired) {
 int runBatch(const std::string& verb, const BatchOptions& o, const std::string& extension,
              const std::function<BatchResult(const std::string&, const std::string&)>& process,
              const nlohmann::json& extra) {
-    if (o.inputs.empty()) throw UsageError("no input images given");
+    if (o.inputs.empty()) throw UsageError("no input " + o.unit + "s given");
     if (o.out.empty() == o.outDir.empty())
         throw UsageError("give either -o FILE (one input) or --out-dir DIR");
     const std::vector<std::string> all = expandInputs(o.inputs, o.inputExtensions);
@@ -126,7 +126,7 @@ int runBatch(const std::string& verb, const BatchOptions& o, const std::string& 
         fmt::print("{}\n", j.dump(2));
     }
     fmt::print(o.json ? stderr : stdout, "{}: {} of {} done, {} failed\n", verb,
-               inputs.size() - failures.size(), counted(inputs.size(), "image"), failures.size());
+               inputs.size() - failures.size(), counted(inputs.size(), o.unit), failures.size());
     return failures.empty() ? 0 : 1;
 }
 

@@ -21,6 +21,7 @@ struct BatchOptions {
     int jobs = 1, threads = 0;
     bool json = false, keepFolders = false;
     std::vector<std::string> inputExtensions;  // what a folder gives (empty: images)
+    std::string unit = "image";                // what an input is, in messages ("scene")
     // Threads for each image's own work: --threads shared among the --jobs (0 = all cores).
     int threadsPerJob() const;
 };

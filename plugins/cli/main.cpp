@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
     addOcioVerb(app, exit);
     addWbVerb(app, exit);
 #endif
+#ifdef APPEAR_HAVE_OPENMESH
+    addRenderVerb(app, exit);
+#endif
     // The report left the shipped command: say where it went instead of "unexpected argument".
     app.add_subcommand("demo")->group("")->allow_extras()->fallthrough(false)->callback([&exit] {
         std::fprintf(stderr,

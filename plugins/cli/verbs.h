@@ -20,5 +20,6 @@ void addRecolourVerbs(CLI::App& app, ExitCode& exit);  // suggest, stylize
 void addSubspaceVerb(CLI::App& app, ExitCode& exit);   // subspace build, inspect
 void addOcioVerb(CLI::App& app, ExitCode& exit);       // only with OpenColorIO
 void addWbVerb(CLI::App& app, ExitCode& exit);         // only with OpenColorIO (writes CLF)
+void addRenderVerb(CLI::App& app, ExitCode& exit);     // only with the mesh plugin (OpenMesh)
 
 }  // namespace appear::cli

@@ -1,5 +1,5 @@
 # ImageBuf / file <-> core image. No mathematics here: colour decoding calls core.
-add_library(appear_oiio src/image_io.cpp src/image_buf_bridge.cpp src/white_balance.cpp src/manifold_filters.cpp src/subspace_filters.cpp src/imagebuf_access.cpp src/acquisition.cpp)
+add_library(appear_oiio src/image_io.cpp src/exr_layers.cpp src/image_buf_bridge.cpp src/white_balance.cpp src/manifold_filters.cpp src/subspace_filters.cpp src/imagebuf_access.cpp src/acquisition.cpp)
 add_library(appear::oiio ALIAS appear_oiio)
 appear_public_headers(appear_oiio ${CMAKE_CURRENT_SOURCE_DIR}/include appear/oiio)
 target_link_libraries(appear_oiio PUBLIC appear::image appear::files appear::balance appear::manifold appear::subspace OpenImageIO::OpenImageIO PRIVATE appear::color OpenImageIO::OpenImageIO

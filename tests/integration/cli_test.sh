@@ -4,7 +4,7 @@ source "$(dirname "$0")/lib.sh"
 run 0 "$APPEAR" --help
 stdout_has "Exit codes"
 grep -q "demo" "$T/out" && fail "appear --help still lists the demo"
-for verb in version color diff manifold compress decompress suggest stylize subspace ocio wb; do
+for verb in version color diff manifold compress decompress suggest stylize subspace ocio wb render; do
   run 0 "$APPEAR" $verb --help
   stdout_has "Example"
 done

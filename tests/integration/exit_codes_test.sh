@@ -38,6 +38,7 @@ missing=(
   "wb|$M|--method|grey-world|-o|$out/w.png|$M"
   "wb|$T/img.png|--class|$C|-o|$out/w.png|$C"
   "wb evaluate|--spectra|$T/no such folder|$T/no such folder"
+  "render|$T/no such scene.json|-o|$out/r.exr|$T/no such scene.json"
 )
 verbs=()
 for c in "${missing[@]}"; do

@@ -1,5 +1,6 @@
 #include <appear/image/tonemap.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <appear/util/error.h>
@@ -32,6 +33,16 @@ void reinhardTonemap(ImageView image, double exposure, int nthreads) {
             }
         },
         nthreads);
+}
+
+Image exposedForDisplay(ConstImageView linear, double stops) {
+    Image out(linear.width, linear.height, linear.channels);
+    const float k = float(std::exp2(stops));
+    for (int y = 0; y < linear.height; ++y)
+        for (int x = 0; x < linear.width; ++x)
+            for (int c = 0; c < linear.channels; ++c)
+                out.at(x, y, c) = std::clamp(linear.at(x, y, c) * k, 0.0f, 1.0f);
+    return out;
 }
 
 }  // namespace appear

@@ -58,17 +58,28 @@ void PathTracerParams::validate() const {
     if (rouletteDepth < 0) throw InputError("path tracer: the roulette depth must be >= 0");
 }
 
-Rgb tracePath(const Scene& scene, const RayTracer& tracer, const LightSet& lights, const Ray& ray,
-              const PathTracerParams& params, Rng& rng) {
-    Rgb L, beta{1, 1, 1};
+PathRadiance tracePathParts(const Scene& scene, const RayTracer& tracer, const LightSet& lights,
+                            const Ray& ray, const PathTracerParams& params, Rng& rng) {
+    PathRadiance parts;
+    Rgb beta{1, 1, 1};
     Ray r = ray;
     glm::dvec3 previous(0.0);
     double bsdfPdf = 0;  // of the direction that led here; 0 for the camera's ray
+    bool firstSpecular = false;
+    // Where light found at this vertex goes: emission at the camera's hit is `emitted`; light
+    // reaching the first hit (its light sample, or an emitter its bounce finds) is `direct`;
+    // everything later is indirect, by the first reflection's lobe part.
+    const auto sink = [&](int vertex) -> Rgb& {
+        if (vertex == 0) return parts.emitted;
+        if (vertex == 1) return parts.direct;
+        return firstSpecular ? parts.indirectGlossy : parts.indirectDiffuse;
+    };
     for (int bounce = 0;; ++bounce) {
         const Hit hit = tracer.intersect(r);
         const glm::dvec3 dir = glm::normalize(glm::dvec3(r.direction));
         if (!hit.hit()) {
-            if (scene.environment) L += beta * environmentRadiance(*scene.environment, dir);
+            if (scene.environment)
+                sink(bounce) += beta * environmentRadiance(*scene.environment, dir);
             break;
         }
         const SurfacePoint s = surfaceAt(scene, hit, r);
@@ -86,15 +97,16 @@ Rgb tracePath(const Scene& scene, const RayTracer& tracer, const LightSet& light
                     cosLight > 0 ? lightAreaPdf(lights, size_t(e)) * r2 / cosLight : 0.0;
                 w = powerHeuristic(bsdfPdf, lightPdf);
             }
-            L += beta * Le * w;
+            sink(bounce) += beta * Le * w;
         }
         if (bounce == params.maxBounces) break;
-        L += beta * (pointLightRadiance(tracer, lights, s, wo) +
-                     areaLightSample(tracer, lights, s, wo, rng));
+        sink(bounce + 1) += beta * (pointLightRadiance(tracer, lights, s, wo) +
+                                    areaLightSample(tracer, lights, s, wo, rng));
         const PhongSample b = samplePhong(s.lobe, s.shadingNormal, wo, rng.uniformDouble(),
                                           rng.uniformDouble(), rng.uniformDouble());
         // No continuation below the geometric surface (a shading normal may allow it).
         if (isBlack(b.weight) || glm::dot(s.geometricNormal, b.wi) <= 0) break;
+        if (bounce == 0) firstSpecular = b.specular;
         beta = beta * b.weight;
         if (params.rouletteDepth > 0 && bounce + 1 >= params.rouletteDepth) {
             const double q = std::min(0.95, maxChannel(beta));
@@ -107,8 +119,9 @@ Rgb tracePath(const Scene& scene, const RayTracer& tracer, const LightSet& light
     }
     // A path's estimate is finite by construction; this guards the image against a rounding
     // accident (a zero pdf that slipped through) rather than let a NaN reach a file.
+    const Rgb L = parts.total();
     if (!(std::isfinite(L.r) && std::isfinite(L.g) && std::isfinite(L.b))) return {};
-    return L;
+    return parts;
 }
 
 Image renderPath(const Scene& scene, const RayTracer& tracer, const Camera& camera,

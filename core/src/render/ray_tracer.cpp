@@ -41,7 +41,13 @@ void toEmbree(const Ray& r, RTCRay& e) {
     e.time = 0, e.mask = 0xffffffffu, e.id = 0, e.flags = 0;
 }
 
+thread_local uint64_t t_raysCast = 0;
+
 }  // namespace
+
+uint64_t raysCastOnThisThread() {
+    return t_raysCast;
+}
 
 void prepareThreadForTracing() {
     _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
@@ -106,6 +112,7 @@ size_t RayTracer::memoryBytes() const {
 }
 
 Hit RayTracer::intersect(const Ray& ray) const {
+    ++t_raysCast;
     Hit h;
     if (!finiteRay(ray)) return h;
     RTCIntersectContext context;
@@ -121,6 +128,7 @@ Hit RayTracer::intersect(const Ray& ray) const {
 }
 
 bool RayTracer::occluded(const Ray& ray) const {
+    ++t_raysCast;
     if (!finiteRay(ray)) return false;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -133,6 +141,7 @@ bool RayTracer::occluded(const Ray& ray) const {
 void RayTracer::intersect8(std::span<const Ray> rays, std::span<Hit> hits) const {
     APPEAR_CHECK_EQ(rays.size(), hits.size());
     APPEAR_CHECK_LE(rays.size(), size_t(8));
+    t_raysCast += rays.size();
     alignas(32) int valid[8];
     alignas(32) RTCRayHit8 rh;
     for (int i = 0; i < 8; ++i) {

@@ -76,6 +76,7 @@ PhongSample samplePhong(const PhongLobe& lobe, const glm::dvec3& n, const glm::d
     PhongSample s;
     if (glm::dot(n, wo) <= 0) return s;
     const bool specular = u1 < specularChoice(lobe);
+    s.specular = specular;
     const glm::dvec3 axis = specular ? reflect(n, wo) : n;
     // About the axis: cos α = u2^(1 / (g + 1)) for the lobe, cos θ = sqrt(u2) for the cosine.
     const double cosA = specular ? std::pow(u2, 1.0 / (lobe.g + 1.0)) : std::sqrt(u2);

@@ -104,6 +104,8 @@ void validateMesh(const Scene& s) {
     }
 }
 
+}  // namespace
+
 void validateCamera(const Camera& c) {
     const std::string where = "camera '" + c.name + "': ";
     if (!finiteVector(c.eye) || !finiteVector(c.target) || !finiteVector(c.up))
@@ -122,8 +124,6 @@ void validateCamera(const Camera& c) {
                          std::to_string(c.height) + ", each side must be in [1, " +
                          std::to_string(kMaxSide) + "]");
 }
-
-}  // namespace
 
 void Scene::validate() const {
     validateMesh(*this);

@@ -29,10 +29,22 @@ struct PathTracerParams {
     void validate() const;
 };
 
+// One path's radiance split as the AOVs are: what the first hit emits (or the environment seen
+// straight), direct light (one reflection), and indirect light (two or more reflections) split by
+// the part of the lobe the path's first reflection sampled. The parts sum to the radiance.
+struct PathRadiance {
+    Rgb emitted, direct, indirectDiffuse, indirectGlossy;
+    Rgb total() const { return emitted + direct + indirectDiffuse + indirectGlossy; }
+};
+
 // The radiance (W / (sr m²)) arriving along `ray` (from the camera or any point), estimated by one
-// path. Finite for every input.
-Rgb tracePath(const Scene& scene, const RayTracer& tracer, const LightSet& lights, const Ray& ray,
-              const PathTracerParams& params, Rng& rng);
+// path, by part. Finite for every input.
+PathRadiance tracePathParts(const Scene& scene, const RayTracer& tracer, const LightSet& lights,
+                            const Ray& ray, const PathTracerParams& params, Rng& rng);
+inline Rgb tracePath(const Scene& scene, const RayTracer& tracer, const LightSet& lights,
+                     const Ray& ray, const PathTracerParams& params, Rng& rng) {
+    return tracePathParts(scene, tracer, lights, ray, params, rng).total();
+}
 
 // The camera's image (linear RGB, 3 channels): samplesPerPixel paths per pixel, jittered within
 // the pixel (a box filter of one pixel), averaged.

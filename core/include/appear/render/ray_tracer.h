@@ -61,6 +61,11 @@ class RayTracer {
     std::unique_ptr<State> m_state;
 };
 
+// Rays every RayTracer has cast on the calling thread so far (intersect and occluded one each,
+// intersect8 one per ray): a renderer reads it before and after its work on each thread to count
+// its rays without a shared counter in the tracing loop.
+uint64_t raysCastOnThisThread();
+
 // Sets the flush-to-zero and denormals-are-zero modes of the calling thread's SSE unit, as
 // Embree asks of every thread that traces (denormals slow its traversal many times over).
 void prepareThreadForTracing();

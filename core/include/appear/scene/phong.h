@@ -38,8 +38,9 @@ Rgb phongBrdf(const PhongLobe& lobe, const glm::dvec3& n, const glm::dvec3& wo,
 // neither is starved).
 struct PhongSample {
     glm::dvec3 wi{0.0};
-    Rgb weight;        // f cos θi / pdf; 0 for a direction below the surface
-    double pdf = 0.0;  // 1/sr, of the mixture, over the sphere
+    Rgb weight;             // f cos θi / pdf; 0 for a direction below the surface
+    double pdf = 0.0;       // 1/sr, of the mixture, over the sphere
+    bool specular = false;  // drawn from the specular part (else the diffuse one)
 };
 // u1 chooses the part, (u2, u3) the direction; all uniform in [0, 1).
 PhongSample samplePhong(const PhongLobe& lobe, const glm::dvec3& n, const glm::dvec3& wo, double u1,

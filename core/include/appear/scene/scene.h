@@ -88,6 +88,10 @@ struct Camera {
     int width = 640, height = 480;
 };
 
+// Throws InputError naming the camera for non-finite or degenerate placement (eye at target, up
+// along the view), a field of view outside (0, 180) degrees, or a side outside [1, 16384].
+void validateCamera(const Camera& camera);
+
 struct Scene {
     TriangleMesh mesh;
     std::vector<SceneObject> objects;

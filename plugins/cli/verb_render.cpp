@@ -1,0 +1,235 @@
+// appear render: a scene's cameras by one of the reference renderers (issue 17): a linear OpenEXR
+// with the AOVs as layers, a display PNG beside it, and a JSON sidecar with the effect plan, the
+// timings, the rays cast and the convergence record; batch over scenes like the image verbs.
+
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <appear/files/atomic_file.h>
+#include <appear/image/tonemap.h>
+#include <appear/oiio/exr_layers.h>
+#include <appear/oiio/image_io.h>
+#include <appear/openmesh/scene_io.h>
+#include <appear/render/effect_plan.h>
+#include <appear/render/render_frame.h>
+#include <appear/scene/cameras.h>
+#include <appear/util/error.h>
+
+#include "all_or_nothing.h"
+#include "batch.h"
+#include "progress_bar.h"
+#include "usage_error.h"
+#include "validators.h"
+#include "verbs.h"
+
+namespace appear::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderOptions {
+    BatchOptions batch;
+    std::string method = "path", camera = "0", size;
+    RenderParams params;
+    double exposure = 0;
+};
+
+// --camera: an index or "all".
+std::optional<int> cameraChoice(const std::string& text) {
+    if (text == "all") return std::nullopt;
+    try {
+        size_t used = 0;
+        const int i = std::stoi(text, &used);
+        if (used == text.size() && i >= 0) return i;
+    } catch (const std::exception&) {
+    }
+    throw UsageError("--camera " + text + ": give a camera index (0, 1, ...) or all");
+}
+
+// --size WxH; 0x0 when not given (the cameras' own).
+std::pair<int, int> sizeChoice(const std::string& text) {
+    if (text.empty()) return {0, 0};
+    int w = 0, h = 0;
+    char x = 0, rest = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 1 || h < 1)
+        throw UsageError("--size " + text + ": give WIDTHxHEIGHT, e.g. 1280x720");
+    return {w, h};
+}
+
+std::vector<oiio::ExrLayer> exrLayers(const RenderLayers& l) {
+    const std::vector<std::string> rgb = {"R", "G", "B"}, xyz = {"X", "Y", "Z"};
+    return {{"", rgb, l.beauty},
+            {"emitted", rgb, l.emitted},
+            {"direct", rgb, l.direct},
+            {"indirect_diffuse", rgb, l.indirectDiffuse},
+            {"indirect_glossy", rgb, l.indirectGlossy},
+            {"albedo", rgb, l.albedo},
+            {"normal", xyz, l.normal},
+            {"object", {"id"}, l.objectId, true},
+            {"depth", {"Z"}, l.depth, true}};
+}
+
+nlohmann::json planJson(const EffectPlan& p) {
+    nlohmann::json d = nlohmann::json::array();
+    for (const EffectDecision& e : p.decisions)
+        d.push_back({{"effect", e.effect}, {"on", e.on}, {"reason", e.reason}});
+    return {{"bounces", p.bounces},
+            {"requested_bounces", p.requestedBounces},
+            {"brightest_albedo", p.brightestAlbedo},
+            {"sharpest_exponent", p.sharpestExponent},
+            {"map_exponent_limit", p.mapExponentLimit},
+            {"decisions", d}};
+}
+
+nlohmann::json statsJson(const RenderStats& s) {
+    nlohmann::json c = nlohmann::json::array();
+    for (const ConvergencePoint& p : s.convergence)
+        c.push_back({{"spp", p.samplesPerPixel},
+                     {"seconds", p.seconds},
+                     {"estimated_relative_error",
+                      p.relativeError >= 0 ? nlohmann::json(p.relativeError) : nlohmann::json()}});
+    return {{"seconds",
+             {{"bvh", s.bvhSeconds}, {"gbuffer", s.gbufferSeconds}, {"render", s.renderSeconds}}},
+            {"rays", s.rays},
+            {"mrays_per_second", s.mraysPerSecond},
+            {"memory_bytes", {{"bvh", s.bvhBytes}, {"buffers", s.bufferBytes}}},
+            {"spp", s.samplesPerPixel},
+            {"stopped_by_time_budget", s.stoppedByBudget},
+            {"convergence", c}};
+}
+
+// The plan in a few words for the progress line: what is on.
+std::string planSummary(const EffectPlan& p) {
+    std::string on;
+    for (const EffectDecision& e : p.decisions)
+        if (e.on && e.effect != "bounces") on += (on.empty() ? "" : ", ") + e.effect;
+    return fmt::format("{} bounce(s){}{}", p.bounces, on.empty() ? "" : "; ", on);
+}
+
+// Where camera k's files go: the batch's output for one camera, else NAME-camK.exr beside it.
+std::string cameraOutput(const std::string& out, size_t k, size_t cameras) {
+    if (cameras == 1) return out;
+    const fs::path p(out);
+    return (p.parent_path() /
+            fmt::format("{}-cam{}{}", p.stem().string(), k, p.extension().string()))
+        .string();
+}
+
+BatchResult renderOne(const RenderOptions& o, const std::string& in, const std::string& out) {
+    const openmesh::LoadedScene loaded = openmesh::readScene(in);
+    const auto [width, height] = sizeChoice(o.size);
+    const std::vector<Camera> cameras =
+        camerasToRender(loaded.scene, cameraChoice(o.camera), width, height);
+    std::vector<std::string> warnings = loaded.warnings;
+    const EffectPlan plan = planEffects(loaded.scene, 1);
+    if (!plan.pointLights && !plan.areaLights && !plan.environment)
+        warnings.push_back(
+            "the scene has no light (no emissive material, point light or environment map), so "
+            "it renders black: a scene file adds lights (docs/scene-file.md)");
+    for (const std::string& w : warnings) fmt::print(stderr, "render: {}: warning: {}\n", in, w);
+    AllOrNothing files;
+    BatchResult result;
+    result.row["warnings"] = warnings;
+    nlohmann::json frames = nlohmann::json::array();
+    std::string summary;
+    for (size_t k = 0; k < cameras.size(); ++k) {
+        const RenderResult r = renderFrame(loaded.scene, cameras[k], o.params, terminalProgress(),
+                                           o.batch.threadsPerJob());
+        const std::string exr = cameraOutput(out, k, cameras.size());
+        const std::string png = fs::path(exr).replace_extension(".png").string();
+        const std::string sidecar = fs::path(exr).replace_extension(".json").string();
+        const nlohmann::json frame = {{"camera", cameras[k].name},
+                                      {"width", cameras[k].width},
+                                      {"height", cameras[k].height},
+                                      {"method", renderMethodName(o.params.method)},
+                                      {"exr", exr},
+                                      {"png", png},
+                                      {"plan", planJson(r.plan)},
+                                      {"stats", statsJson(r.stats)}};
+        const std::vector<oiio::ExrLayer> layers = exrLayers(r.layers);
+        files.write(exr, [&](const std::string& p) { oiio::writeExrLayers(p, layers); });
+        files.write(png, [&](const std::string& p) {
+            oiio::writeImage(p, exposedForDisplay(r.layers.beauty, o.exposure));
+        });
+        files.write(sidecar,
+                    [&](const std::string& p) { files::writeFileAtomic(p, frame.dump(2) + "\n"); });
+        frames.push_back(frame);
+        summary =
+            fmt::format("{} spp in {:.2f} s, {:.1f} Mrays/s; plan: {}", r.stats.samplesPerPixel,
+                        r.stats.renderSeconds, r.stats.mraysPerSecond, planSummary(r.plan));
+    }
+    files.commit();
+    result.row["frames"] = frames;
+    result.summary = cameras.size() == 1 ? summary : fmt::format("{} cameras", cameras.size());
+    return result;
+}
+
+}  // namespace
+
+void addRenderVerb(CLI::App& app, ExitCode& exit) {
+    auto o = std::make_shared<RenderOptions>();
+    o->batch.inputExtensions = {".json", ".obj", ".ply", ".off", ".stl"};
+    o->batch.unit = "scene";
+    auto* cmd = app.add_subcommand("render", "Render scenes with a reference renderer");
+    cmd->footer(
+        "Writes OUT.exr (linear; layers: beauty R,G,B, emitted, direct, indirect_diffuse,\n"
+        "indirect_glossy, albedo, normal, object.id, depth.Z), OUT.png (the beauty for display:\n"
+        "times 2^exposure, clamped, sRGB) and OUT.json (the effect plan, seconds per stage, rays,\n"
+        "Mrays/s, memory, and the estimated error after each pass).\n"
+        "Methods: direct (emission + direct light), path (path tracing, the reference), gather\n"
+        "(the thesis's one-bounce gather from each pixel's centre, what the caches "
+        "approximate).\n\n"
+        "Examples:\n"
+        "  appear render cornell_box.json -o cornell.exr\n"
+        "  appear render cornell_box.json --method direct --light-samples 16 -o direct.exr\n"
+        "  appear render scenes/ --method path --spp 256 --time-budget 60 --out-dir renders/\n"
+        "  appear render bunny.off --size 1280x720 --shard 0/4 --out-dir renders/");
+    addBatchOptions(cmd, o->batch);
+    cmd->add_option("--method", o->method, "direct, path or gather")
+        ->check(CLI::IsMember({"direct", "path", "gather"}))
+        ->capture_default_str();
+    cmd->add_option("--camera", o->camera, "Camera index in the scene, or all")
+        ->capture_default_str();
+    cmd->add_option("--size", o->size, "Resolution WIDTHxHEIGHT instead of the cameras' own");
+    cmd->add_option("--spp", o->params.samplesPerPixel, "Samples per pixel (at most)")
+        ->check(CLI::Range(1, 1 << 20))
+        ->capture_default_str();
+    auto* bounces = cmd->add_option(
+        "--bounces", o->params.bounces,
+        "path: reflections per path (1 = direct light; default 8); gather: indirect "
+        "reflections after the direct one (default 1, the thesis's reference)");
+    bounces->check(CLI::Range(0, 1024));
+    cmd->add_option("--light-samples", o->params.lightSamples,
+                    "direct: area-light samples per pixel sample")
+        ->check(CLI::Range(1, 4096))
+        ->capture_default_str();
+    cmd->add_option("--time-budget", o->params.timeBudgetSeconds,
+                    "Seconds per frame; stops when no further sample fits (0 = none)")
+        ->check(nonNegative());
+    cmd->add_option("--seed", o->params.seed, "Random seed")->capture_default_str();
+    cmd->add_option("--exposure", o->exposure, "Stops of exposure for the PNG")
+        ->capture_default_str();
+    cmd->add_flag("--ignore-plan", o->params.ignorePlan,
+                  "Simulate every effect the method has, even those the plan skips");
+    cmd->callback([o, &exit, bounces] {
+        o->params.method = parseRenderMethod(o->method);
+        if (bounces->count() == 0) o->params.bounces = o->method == "gather" ? 1 : 8;
+        sizeChoice(o->size), cameraChoice(o->camera);  // usage errors before any scene is read
+        const nlohmann::json settings = {{"method", o->method},
+                                         {"spp", o->params.samplesPerPixel},
+                                         {"bounces", o->params.bounces},
+                                         {"light_samples", o->params.lightSamples},
+                                         {"time_budget_seconds", o->params.timeBudgetSeconds},
+                                         {"seed", o->params.seed}};
+        exit.value = runBatch(
+            "render", o->batch, ".exr",
+            [&](const std::string& in, const std::string& out) { return renderOne(*o, in, out); },
+            settings);
+    });
+}
+
+}  // namespace appear::cli
