@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
 #endif
 #ifdef APPEAR_HAVE_OPENMESH
     addRenderVerb(app, exit);
+    addSceneVerb(app, exit);
 #endif
     // The report left the shipped command: say where it went instead of "unexpected argument".
     app.add_subcommand("demo")->group("")->allow_extras()->fallthrough(false)->callback([&exit] {

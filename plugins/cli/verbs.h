@@ -21,5 +21,6 @@ void addSubspaceVerb(CLI::App& app, ExitCode& exit);   // subspace build, inspec
 void addOcioVerb(CLI::App& app, ExitCode& exit);       // only with OpenColorIO
 void addWbVerb(CLI::App& app, ExitCode& exit);         // only with OpenColorIO (writes CLF)
 void addRenderVerb(CLI::App& app, ExitCode& exit);     // only with the mesh plugin (OpenMesh)
+void addSceneVerb(CLI::App& app, ExitCode& exit);      // scene inspect, export (mesh plugin)
 
 }  // namespace appear::cli

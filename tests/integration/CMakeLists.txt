@@ -39,7 +39,7 @@ gtest_discover_tests(appear_integration_oiio TEST_PREFIX "integration.oiio."
   DISCOVERY_TIMEOUT 60)
 
 if(APPEAR_WITH_OPENMESH)
-  add_executable(appear_integration_openmesh openmesh_scene_test.cpp)
+  add_executable(appear_integration_openmesh openmesh_scene_test.cpp openmesh_export_test.cpp)
   target_include_directories(appear_integration_openmesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/support)
   target_link_libraries(appear_integration_openmesh PRIVATE appear::openmesh appear::oiio appear::scene
     GTest::gtest GTest::gtest_main appear::build_flags)

@@ -4,8 +4,9 @@ source "$(dirname "$0")/lib.sh"
 run 0 "$APPEAR" --help
 stdout_has "Exit codes"
 grep -q "demo" "$T/out" && fail "appear --help still lists the demo"
-for verb in version color diff manifold compress decompress suggest stylize subspace ocio wb render; do
-  run 0 "$APPEAR" $verb --help
+for verb in version color diff manifold compress decompress suggest stylize subspace ocio wb render "scene inspect" "scene export"; do
+  read -r -a words <<<"$verb"
+  run 0 "$APPEAR" "${words[@]}" --help
   stdout_has "Example"
 done
 pass "help for every verb, with examples"

@@ -39,6 +39,8 @@ missing=(
   "wb|$T/img.png|--class|$C|-o|$out/w.png|$C"
   "wb evaluate|--spectra|$T/no such folder|$T/no such folder"
   "render|$T/no such scene.json|-o|$out/r.exr|$T/no such scene.json"
+  "scene inspect|$T/no such scene.json|$T/no such scene.json"
+  "scene export|$T/no such scene.json|-o|$out/s.obj|$T/no such scene.json"
 )
 verbs=()
 for c in "${missing[@]}"; do

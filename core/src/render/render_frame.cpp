@@ -91,16 +91,29 @@ void storeGBufferLayers(const GBuffer& gb, RenderLayers& l) {
         }
 }
 
-// The frame's state across passes: every pixel's sums and random stream.
+// The frame's state across passes: every pixel's sums, random stream and the random offset of its
+// jitter sequence.
 struct Accumulation {
     std::vector<PixelSums> sums;
     std::vector<Rng> rngs;
+    std::vector<std::array<double, 2>> jitterOffsets;
 };
+
+// Sample k's point in its pixel: the R2 sequence (Roberts 2018, additive recurrence by the
+// powers of the plastic number's inverse), rotated by the pixel's own random offset (Cranley and
+// Patterson 1976). Low-discrepancy for every prefix, so it suits progressive passes; against
+// independent jitter it cut the Cornell box's error at 1024 spp, set by the light's edge pixels,
+// several times (docs/rendering.md).
+std::array<double, 2> pixelJitter(const std::array<double, 2>& offset, int k) {
+    constexpr double a1 = 0.75487766624669276005, a2 = 0.56984029099805326591;
+    const double x = offset[0] + a1 * k, y = offset[1] + a2 * k;
+    return {x - std::floor(x), y - std::floor(y)};
+}
 
 // `count` more samples for every pixel by `method`.
 void renderPass(const Scene& scene, const RayTracer& tracer, const LightSet& lights,
-                const CameraFrame& frame, const RenderParams& params, int reflections, int count,
-                Accumulation& acc, ProgressCounter& progress, int nthreads) {
+                const CameraFrame& frame, const RenderParams& params, int reflections, int first,
+                int count, Accumulation& acc, ProgressCounter& progress, int nthreads) {
     const int w = frame.width, h = frame.height;
     if (params.method == RenderMethod::Direct) {
         DirectLightParams dp;
@@ -142,8 +155,10 @@ void renderPass(const Scene& scene, const RayTracer& tracer, const LightSet& lig
                 Rng& rng = acc.rngs[p];
                 const uint64_t before = raysCastOnThisThread();
                 for (int k = 0; k < count; ++k) {
-                    const double px = jitter ? x + rng.uniformDouble() : x + 0.5;
-                    const double py = jitter ? y + rng.uniformDouble() : y + 0.5;
+                    const std::array<double, 2> j =
+                        jitter ? pixelJitter(acc.jitterOffsets[p], first + k)
+                               : std::array<double, 2>{0.5, 0.5};
+                    const double px = x + j[0], py = y + j[1];
                     acc.sums[p].add(
                         tracePathParts(scene, tracer, lights, primaryRay(frame, px, py), pp, rng));
                 }
@@ -217,7 +232,13 @@ RenderResult renderFrame(const Scene& scene, const Camera& camera, const RenderP
     Accumulation acc;
     acc.sums.assign(pixels, PixelSums{});
     acc.rngs.reserve(pixels);
-    for (size_t p = 0; p < pixels; ++p) acc.rngs.emplace_back(params.seed, uint64_t(p));
+    acc.jitterOffsets.resize(pixels);
+    for (size_t p = 0; p < pixels; ++p) {
+        acc.rngs.emplace_back(params.seed, uint64_t(p));
+        // From a stream of its own, so the shading streams stay those of renderDirect.
+        Rng offsets(params.seed ^ 0x9e3779b97f4a7c15ULL, uint64_t(p));
+        acc.jitterOffsets[p] = {offsets.uniformDouble(), offsets.uniformDouble()};
+    }
     stats.bufferBytes =
         pixels * (sizeof(PixelSums) + sizeof(Rng)) + size_t(w) * size_t(h) * 25 * sizeof(float);
 
@@ -241,7 +262,7 @@ RenderResult renderFrame(const Scene& scene, const Camera& camera, const RenderP
             }
             count = std::min(count, fits);
         }
-        renderPass(scene, tracer, lights, frame, params, reflections, count, acc, counter,
+        renderPass(scene, tracer, lights, frame, params, reflections, done, count, acc, counter,
                    nthreads);
         done += count;
         next = done;  // passes of 1, 1, 2, 4, ...: the estimate doubles its samples each time

@@ -43,4 +43,15 @@ struct LoadedScene {
 // MTL or texture that cannot be read, and every fault Scene::validate finds.
 LoadedScene readScene(const std::string& path, const SceneReadOptions& options = {});
 
+// Writes `scene` (valid) as X.obj (objects as `o`, materials by `usemtl`, shared v/vt/vn), X.mtl
+// (Kd, Ks, Ns, Ke, map_Kd / map_Ks / map_Ns / bump -bm), its textures as X_textureN.exr (linear
+// float) and the environment as X_environment.exr, and X.json, a scene file (docs/scene-file.md)
+// of X.obj with the point lights, the environment and the cameras: reading X.json gives the same
+// scene back (positions, normals, uvs and albedos to float precision). Deterministic: the same
+// scene writes the same bytes. `path` is X.obj; X.mtl and X.json go beside it. Each file is
+// written atomically, and a failure removes the ones already written. Returns warnings (names
+// with spaces, which OBJ cannot carry, written with underscores). Throws InputError naming the
+// file for a path that is not .obj or cannot be written.
+std::vector<std::string> writeObjScene(const std::string& path, const Scene& scene);
+
 }  // namespace appear::openmesh
