@@ -21,6 +21,7 @@
 #include <appear/render/direct_light.h>
 #include <appear/render/lights.h>
 #include <appear/render/ray_tracer.h>
+#include <appear/render/render_frame.h>
 #include <appear/render/surface.h>
 #include <appear/scene/phong.h>
 #include <appear/util/parallel.h>
@@ -347,6 +348,44 @@ void BM_CornellDirect720pEmbreeAlone(benchmark::State& state) {
         benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CornellDirect720pEmbreeAlone)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The effect plan's saving (issue 17, point 6): the path tracer asked for 64 reflections on a
+// sample scene, with the plan (which keeps those whose light can still carry 10^-3 of the
+// emitted: 27 for the Cornell box's brightest albedo 0.78) and with --ignore-plan, side by side.
+// Counter: the reflections simulated. That the skipped ones change the image by less than the
+// plan's tolerance is tests/unit/render/effect_plan_test.cpp's business.
+const Scene* planScene(const std::string& name) {
+    static std::map<std::string, std::unique_ptr<Scene>> cache;
+    if (auto it = cache.find(name); it != cache.end()) return it->second.get();
+    const std::string path = findSample(name);
+    if (path.empty()) return nullptr;
+    auto s = std::make_unique<Scene>(openmesh::readScene(path).scene);
+    s->cameras[0].width = 160, s->cameras[0].height = 120;
+    return (cache[name] = std::move(s)).get();
+}
+
+void planBench(benchmark::State& state, const char* file, bool ignorePlan) {
+    const Scene* s = planScene(file);
+    if (!s) return state.SkipWithError("sample scene not fetched (scripts/fetch-samples)");
+    RenderParams p;
+    p.method = RenderMethod::Path, p.samplesPerPixel = 16, p.bounces = 64;
+    p.ignorePlan = ignorePlan;
+    RenderResult r;
+    for (auto _ : state) r = renderFrame(*s, s->cameras[0], p, {}, int(state.range(0)));
+    state.counters["reflections"] = ignorePlan ? 64 : r.plan.bounces;
+    state.counters["Mrays/s"] = r.stats.mraysPerSecond;
+}
+
+#define APPEAR_PLAN_BENCH(name, file, ignore) \
+    void name(benchmark::State& state) {      \
+        planBench(state, file, ignore);       \
+    }                                         \
+    BENCHMARK(name)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()
+
+APPEAR_PLAN_BENCH(BM_PlanCornellPath64, "cornell_box.json", false);
+APPEAR_PLAN_BENCH(BM_PlanCornellPath64IgnoringThePlan, "cornell_box.json", true);
+APPEAR_PLAN_BENCH(BM_PlanBunnyPath64, "bunny_glossy_floor.json", false);
+APPEAR_PLAN_BENCH(BM_PlanBunnyPath64IgnoringThePlan, "bunny_glossy_floor.json", true);
 
 void BM_SmokeRays(benchmark::State& state) {
     run(state, "cornell_box.obj", true, Kind::Packets);

@@ -11,17 +11,11 @@
 
 using namespace appear;
 using appear::test::furnace;
+using appear::test::meanOf;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-double meanOf(const Image& im, int channel) {
-    double sum = 0;
-    for (int y = 0; y < im.height(); ++y)
-        for (int x = 0; x < im.width(); ++x) sum += im.at(x, y, channel);
-    return sum / (double(im.width()) * im.height());
-}
 
 }  // namespace
 

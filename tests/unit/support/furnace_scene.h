@@ -3,6 +3,7 @@
 // The white furnace of the render tests: a closed cube seen from inside, every face the same
 // emitting diffuse material, so the radiance is known everywhere for any albedo and bounce count.
 
+#include <appear/image/image.h>
 #include <appear/scene/scene.h>
 
 namespace appear::test {
@@ -35,6 +36,14 @@ inline Scene furnace(double rho, double Le) {
     s.cameras = {c};
     s.validate();
     return s;
+}
+
+// The mean of one channel over the image.
+inline double meanOf(const Image& im, int channel) {
+    double sum = 0;
+    for (int y = 0; y < im.height(); ++y)
+        for (int x = 0; x < im.width(); ++x) sum += im.at(x, y, channel);
+    return sum / (double(im.width()) * im.height());
 }
 
 }  // namespace appear::test
