@@ -70,7 +70,7 @@ appear_core_component(scene
 appear_core_component(render
   SOURCES src/render/ray_tracer.cpp src/render/camera_rays.cpp src/render/surface.cpp src/render/gbuffer.cpp
           src/render/lights.cpp src/render/direct_light.cpp src/render/path_tracer.cpp
-          src/render/effect_plan.cpp src/render/render_frame.cpp
+          src/render/effect_plan.cpp src/render/render_frame.cpp src/render/environment_sampling.cpp
   DEPENDS appear::scene appear::image appear::util)
 target_link_libraries(appear_render PRIVATE embree)
 # The shading loops: a square root per sample, which with errno semantics is a call guarded by a

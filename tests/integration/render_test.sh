@@ -78,6 +78,18 @@ run 0 "$APPEAR" render "$bunny" --method direct "${R[@]}" --camera all -o "$T/bu
 [[ -s "$T/bunny.exr" ]] || fail "the bunny (no cameras in an OFF file) was not framed"
 pass "scenes without cameras are framed; --shard and --out-dir over a folder of scenes"
 
+# An environment-lit scene (blender-data's sunset over the bunny), when it was fetched: its
+# panorama's negative values are said, and the plan names the environment.
+sunset=$(find "$APPEAR_SAMPLES/scenes" -name bunny_sunset.json | head -1)
+if [[ -n "$sunset" ]]; then
+  run 0 "$APPEAR" render "$sunset" --spp 2 "${R[@]}" -o "$T/sunset.exr"
+  stderr_has "negative values"
+  /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); \
+assert [e for e in d['plan']['decisions'] if e['effect'] == 'environment'][0]['on']" "$T/sunset.json" \
+    || fail "the plan does not name the environment"
+  pass "the sunset scene: an environment map, its negative texels said"
+fi
+
 # Bad input: named, exit 1 (2 for usage), nothing written.
 mkdir "$T/dest"
 empty_out() { [[ -z "$(ls -A "$T/dest")" ]] || fail "partial output: $(ls -A "$T/dest")"; }

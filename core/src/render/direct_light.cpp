@@ -122,10 +122,41 @@ Rgb areaLightRadiance(const RayTracer& tracer, const LightSet& lights, const Sur
     return sum * perSample;
 }
 
+Rgb environmentLightRadiance(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
+                             const glm::dvec3& wo, const DirectLightParams& params, Rng& rng) {
+    if (lights.environmentSampling.empty() || glm::dot(s.shadingNormal, wo) <= 0) return {};
+    const EnvironmentDistribution& d = lights.environmentSampling;
+    const int n = params.areaSamples;
+    const int side = int(std::lround(std::sqrt(double(n))));
+    const bool grid = side * side == n;
+    Rgb sum;
+    // The light from direction wi, weighted by the power heuristic between the environment's pdf
+    // and the lobe's (each of the two samples below takes its own side).
+    const auto light = [&](const glm::dvec3& wi, double ownPdf, double otherPdf) -> Rgb {
+        const double cosine = lightCosine(s, wi);
+        if (!(ownPdf > 0) || cosine <= 0 || tracer.occluded(spawnRay(s, wi))) return {};
+        const double a = ownPdf * ownPdf, b = otherPdf * otherPdf;
+        return phongBrdf(s.lobe, s.shadingNormal, wo, wi) *
+               environmentRadiance(*lights.environment, wi) * (cosine * a / ((a + b) * ownPdf));
+    };
+    for (int k = 0; k < n; ++k) {
+        const double j1 = rng.uniformDouble(), j2 = rng.uniformDouble();
+        const double u1 = grid ? (k % side + j1) / side : (k + j1) / n;
+        const double u2 = grid ? (k / side + j2) / side : j2;
+        const EnvironmentSample e = sampleEnvironment(d, u1, u2);
+        sum += light(e.direction, e.pdf, phongPdf(s.lobe, s.shadingNormal, wo, e.direction));
+        const PhongSample b = samplePhong(s.lobe, s.shadingNormal, wo, rng.uniformDouble(),
+                                          rng.uniformDouble(), rng.uniformDouble());
+        if (b.pdf > 0) sum += light(b.wi, b.pdf, environmentPdf(d, b.wi));
+    }
+    return sum * (1.0 / n);
+}
+
 Rgb directLight(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
                 const glm::dvec3& wo, const DirectLightParams& params, Rng& rng) {
     return pointLightRadiance(tracer, lights, s, wo) +
-           areaLightRadiance(tracer, lights, s, wo, params, rng);
+           areaLightRadiance(tracer, lights, s, wo, params, rng) +
+           environmentLightRadiance(tracer, lights, s, wo, params, rng);
 }
 
 Image renderDirect(const Scene& scene, const RayTracer& tracer, const Camera& camera,

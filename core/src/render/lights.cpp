@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -39,6 +38,10 @@ LightSet collectLights(const Scene& scene) {
         const double share = set.cumulativePower[i] - (i > 0 ? set.cumulativePower[i - 1] : 0.0);
         set.triangles[i].areaPdf = share / set.triangles[i].area;
     }
+    if (scene.environment) {
+        set.environment = &*scene.environment;
+        set.environmentSampling = environmentDistribution(*scene.environment);
+    }
     return set;
 }
 
@@ -55,15 +58,11 @@ int emitterIndex(const LightSet& lights, uint32_t triangle) {
 }
 
 Rgb environmentRadiance(const EnvironmentLight& e, const glm::dvec3& towards) {
-    const double turn = e.rotationDegrees * std::numbers::pi / 180.0;
-    // Turning the map by +θ about +y looks the direction up turned by −θ.
-    const double c = std::cos(turn), s = std::sin(turn);
-    const double x = c * towards.x - s * towards.z, z = s * towards.x + c * towards.z;
-    const double u = 0.5 + std::atan2(x, -z) / (2.0 * std::numbers::pi);
-    const double v = std::acos(std::clamp(towards.y, -1.0, 1.0)) / std::numbers::pi;
+    const glm::dvec2 uv = environmentMapPoint(e.rotationDegrees, towards);
     float rgb[4] = {0, 0, 0, 0};
-    sampleBilinearWrapped(e.radiance.view(), u * e.radiance.width(),
-                          std::clamp(v * e.radiance.height(), 0.5, e.radiance.height() - 0.5), rgb);
+    sampleBilinearWrapped(e.radiance.view(), uv.x * e.radiance.width(),
+                          std::clamp(uv.y * e.radiance.height(), 0.5, e.radiance.height() - 0.5),
+                          rgb);
     return {e.scale * rgb[0], e.scale * rgb[1], e.scale * rgb[2]};
 }
 

@@ -46,6 +46,20 @@ Rgb areaLightSample(const RayTracer& tracer, const LightSet& lights, const Surfa
     return phongBrdf(s.lobe, s.shadingNormal, wo, wi) * t.radiance * (cosine * w / lightPdf);
 }
 
+// One light sample from the environment, weighted against the BSDF's sampling of the same
+// direction (the escape below takes the complementary weight).
+Rgb environmentLightSample(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
+                           const glm::dvec3& wo, Rng& rng) {
+    if (lights.environmentSampling.empty()) return {};
+    const double u1 = rng.uniformDouble(), u2 = rng.uniformDouble();
+    const EnvironmentSample e = sampleEnvironment(lights.environmentSampling, u1, u2);
+    const double cosine = lightCosine(s, e.direction);
+    if (!(e.pdf > 0) || cosine <= 0 || tracer.occluded(spawnRay(s, e.direction))) return {};
+    const double w = powerHeuristic(e.pdf, phongPdf(s.lobe, s.shadingNormal, wo, e.direction));
+    return phongBrdf(s.lobe, s.shadingNormal, wo, e.direction) *
+           environmentRadiance(*lights.environment, e.direction) * (cosine * w / e.pdf);
+}
+
 }  // namespace
 
 void PathTracerParams::validate() const {
@@ -78,8 +92,15 @@ PathRadiance tracePathParts(const Scene& scene, const RayTracer& tracer, const L
         const Hit hit = tracer.intersect(r);
         const glm::dvec3 dir = glm::normalize(glm::dvec3(r.direction));
         if (!hit.hit()) {
-            if (scene.environment)
-                sink(bounce) += beta * environmentRadiance(*scene.environment, dir);
+            if (scene.environment) {
+                // Seen by the camera: all of it; found by a BSDF sample: weighted against the
+                // environment sample that could have found it.
+                const double w =
+                    bounce > 0 && !lights.environmentSampling.empty()
+                        ? powerHeuristic(bsdfPdf, environmentPdf(lights.environmentSampling, dir))
+                        : 1.0;
+                sink(bounce) += beta * environmentRadiance(*scene.environment, dir) * w;
+            }
             break;
         }
         const SurfacePoint s = surfaceAt(scene, hit, r);
@@ -101,7 +122,8 @@ PathRadiance tracePathParts(const Scene& scene, const RayTracer& tracer, const L
         }
         if (bounce == params.maxBounces) break;
         sink(bounce + 1) += beta * (pointLightRadiance(tracer, lights, s, wo) +
-                                    areaLightSample(tracer, lights, s, wo, rng));
+                                    areaLightSample(tracer, lights, s, wo, rng) +
+                                    environmentLightSample(tracer, lights, s, wo, rng));
         const PhongSample b = samplePhong(s.lobe, s.shadingNormal, wo, rng.uniformDouble(),
                                           rng.uniformDouble(), rng.uniformDouble());
         // No continuation below the geometric surface (a shading normal may allow it).

@@ -147,6 +147,17 @@ void Scene::validate() const {
     for (const Camera& c : cameras) validateCamera(c);
 }
 
+NegativeRadiance clampNegativeRadiance(Image& radiance) {
+    NegativeRadiance n;
+    for (float& v : radiance.values())
+        if (v < 0) {
+            ++n.values;
+            n.mostNegative = std::min(n.mostNegative, double(v));
+            v = 0;
+        }
+    return n;
+}
+
 bool conserveEnergy(Material& m) {
     const double sum = std::max({m.kd.r + m.ks.r, m.kd.g + m.ks.g, m.kd.b + m.ks.b});
     if (!(sum > 1)) return false;

@@ -257,6 +257,11 @@ LoadedScene readSceneFile(const std::string& path, const MeshReader& readMesh) {
             e.radiance = oiio::readImage(file, read).image;
             e.scale = f.number("scale", 1.0);
             e.rotationDegrees = f.number("rotation_degrees", 0.0);
+            if (const NegativeRadiance n = clampNegativeRadiance(e.radiance); n.values > 0)
+                loaded.warnings.push_back("environment " + file + ": " + std::to_string(n.values) +
+                                          " negative values (down to " +
+                                          std::to_string(n.mostNegative) +
+                                          ", the ringing of a filtered HDR) set to 0");
             scene.environment = std::move(e);
         }
         if (top.has("cameras")) {

@@ -122,3 +122,14 @@ TEST(Scene, ConservingEnergyKeepsTheMaterialsLook) {
     EXPECT_FALSE(conserveEnergy(fine));
     EXPECT_EQ(fine.kd.r, 0.5);
 }
+
+TEST(Scene, NegativeRadianceInAPanoramaIsClampedAndCounted) {
+    Image map(4, 2, 3, 0.5f);
+    map.at(1, 0, 2) = -0.003f, map.at(3, 1, 0) = -0.0001f;
+    const NegativeRadiance n = clampNegativeRadiance(map);
+    EXPECT_EQ(n.values, 2u);
+    EXPECT_FLOAT_EQ(float(n.mostNegative), -0.003f);
+    EXPECT_EQ(map.at(1, 0, 2), 0.0f);
+    EXPECT_EQ(map.at(0, 0, 0), 0.5f);
+    EXPECT_EQ(clampNegativeRadiance(map).values, 0u);
+}

@@ -4,6 +4,7 @@
 // from the emitters, with shadow rays. Point lights: I cos θ / r² each, one shadow ray. Area
 // lights: `samples` points per shading point, stratified over the chosen triangle's area, each
 // triangle chosen in proportion to its power; the estimator of ∫ f Le cos θ cos θ_l / r² dA.
+// The environment: as many directions drawn from the map and from the lobe, combined by MIS.
 
 #include <glm/vec3.hpp>
 
@@ -40,6 +41,12 @@ Rgb pointLightRadiance(const RayTracer& tracer, const LightSet& lights, const Su
 // points on the emitters, a shadow ray each.
 Rgb areaLightRadiance(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
                       const glm::dvec3& wo, const DirectLightParams& params, Rng& rng);
+
+// The radiance the environment reflects from `s` towards `wo`: per sample one direction drawn
+// from the environment (stratified) and one from the lobe, each weighted by the power heuristic
+// against the other's pdf (multiple importance sampling), a shadow ray each.
+Rgb environmentLightRadiance(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
+                             const glm::dvec3& wo, const DirectLightParams& params, Rng& rng);
 
 // A ray leaving a surface point towards `direction` (a bounce), its origin pushed off the
 // surface along the geometric normal on the direction's side by a margin relative to the

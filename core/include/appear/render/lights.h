@@ -14,6 +14,7 @@
 #include <glm/vec3.hpp>
 
 #include <appear/color/types.h>
+#include <appear/render/environment_sampling.h>
 #include <appear/scene/scene.h>
 
 namespace appear {
@@ -34,9 +35,13 @@ struct LightSet {
     // last entry 1. Empty without emitting triangles.
     std::vector<double> cumulativePower;
     std::vector<int> emitterOfTriangle;  // per mesh triangle: its index in `triangles`, or -1
-    bool empty() const { return points.empty() && triangles.empty(); }
+    // The scene's environment (null without one; it lives in the scene) and its sampling.
+    const EnvironmentLight* environment = nullptr;
+    EnvironmentDistribution environmentSampling;
+    bool empty() const { return points.empty() && triangles.empty() && !environment; }
 };
 
+// The scene's emitters; the set refers to the scene's environment, so the scene must outlive it.
 LightSet collectLights(const Scene& scene);
 
 // The emitted radiance seen from direction `towards` (unit, from the emitter to the viewer) of a

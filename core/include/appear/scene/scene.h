@@ -110,6 +110,15 @@ struct Scene {
     void validate() const;
 };
 
+// Radiance maps from HDR panoramas often carry small negative values (the ringing of the filters
+// that resampled them: Blender's own studio lights reach −0.004), which no light can emit. Sets
+// them to 0 and says how many there were and the most negative one, for the reader's warning.
+struct NegativeRadiance {
+    size_t values = 0;
+    double mostNegative = 0;
+};
+NegativeRadiance clampNegativeRadiance(Image& radiance);
+
 // A material's albedos scaled so that kd + ks ≤ 1 in every channel (the energy-conservation
 // bound of phong.h): kd and ks by one factor, 1 / max over the channels of kd + ks, so their
 // hues and their ratio (the material's look) are kept. Returns whether it had to scale.
