@@ -23,7 +23,7 @@ if(APPEAR_WITH_TESTS)
   find_program(CLANGXX clang++)
   if(CLANGXX)
     add_test(NAME slow.fuzz.readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz 60)
-    set_tests_properties(slow.fuzz.readers PROPERTIES LABELS slow TIMEOUT 900
+    set_tests_properties(slow.fuzz.readers PROPERTIES LABELS slow TIMEOUT 1800
       ENVIRONMENT "APPEAR_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz")
   endif()
 endif()

@@ -258,5 +258,40 @@ TEST_F(SceneFiles, EveryFaultIsNamed) {
     expectRejected(write("broken.off", "OFF\n3 1 0\n0 0 0\n"), "off");
 }
 
+// What the fuzz target found OpenMesh 9 doing with damaged headers (a crash, endless loops, 41 GB
+// reserved): each is refused before OpenMesh sees it, naming the file.
+TEST_F(SceneFiles, DamagedHeadersAreRefusedBeforeOpenMeshReadsThem) {
+    const std::string body = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    expectRejected(write("misspelt.ply",
+                         "ply\nformat ascii 1.0\nelemement face 1\nproperty list uchar int "
+                         "vertex_indices\nend_header\n" +
+                             body),
+                   "unknown 'elemement'");
+    expectRejected(write("orphan.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n"),
+                   "a property before any element");
+    expectRejected(write("format.ply",
+                         "ply\nformat ascii ).0\nelement vertex 3\nproperty float x\n"
+                         "end_header\n" +
+                             body),
+                   "the format must be");
+    expectRejected(write("type.ply",
+                         "ply\nformat ascii 1.0\nelement vertex 3\nproperty flot x\n"
+                         "end_header\n" +
+                             body),
+                   "a known type");
+    expectRejected(write("many.ply",
+                         "ply\nformat ascii 1.0\nelement vertex 900000\nproperty float x\n"
+                         "end_header\n" +
+                             body),
+                   "the file can hold");
+    expectRejected(write("huge.off", "OFF\n4294967295 1 0\n" + body), "the file can hold");
+    expectRejected(write("words.off", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n"),
+                   "'zero' is not a finite number");
+    expectRejected(write("binary.off", "OFF BINARY\n"), "binary OFF");
+    std::string stl(84, '\0');
+    stl[80] = '\xff', stl[81] = '\xff', stl[82] = '\xff', stl[83] = '\x0f';
+    expectRejected(write("short.stl", stl), "more than the file holds");
+}
+
 }  // namespace
 }  // namespace appear::openmesh

@@ -50,7 +50,7 @@ if [[ $(status samples) == ok ]]; then
   [[ $(wc -l < "$T/images") -ge 30 ]] || fail "expected pictures, found $(wc -l < "$T/images")"
   grep -q "tuxpaint-stamps-default" "$T/report/index.html" || fail "samples table"
   grep -q "GPL-2.0-or-later" "$T/report/index.html" || fail "licences"
-  for s in diff manifolds ocio balance subspace; do
+  for s in diff manifolds ocio balance subspace rendering; do
     [[ $(status $s) == ok ]] || fail "section $s: $(status $s)"
   done
   python3 -c "
@@ -67,6 +67,10 @@ for p in s['ocio']['photos']:  # the stock ocioconvert's baked look matches the 
 assert s['diff']['mean'] > 1, s['diff']  # a visible cast is measured as one
 med = {m['method']: m['median'] for m in s['balance']['spectral']['skin']}
 assert med['on-manifold'] < med['grey-world (mask)'], med  # the on-manifold assumption on skin
+f = s['rendering']['frames']  # every method rendered the Cornell box, at real speed
+assert {'Cornell box: direct light', 'Cornell box: path traced', 'Cornell box: one-bounce gather'} <= set(f), f
+assert all(x['mrays_per_second'] > 0.1 for x in f.values()), f
+assert 'cycles' in s['rendering'], s['rendering']  # shown, or why not
 v = s['subspace']['variance_explained']
 assert v[0]['m'] == 1 and 0 < v[0]['colour'] < v[-1]['colour'] <= 1 + 1e-9, v" \
     || fail "figures: $(head -c 600 "$T/report/report.json")"

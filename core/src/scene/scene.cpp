@@ -27,6 +27,17 @@ bool finiteVector(const V& v) {
     return true;
 }
 
+// Positions, eyes and lights within ±1e15: beyond, a float keeps no fraction of a scene unit and
+// Embree's traversal overflows (Debian's Embree asserts on a vertex at 1.8e36, found by the fuzz
+// target).
+constexpr double kMaxCoordinate = 1e15;
+template <class V>
+bool withinReach(const V& v) {
+    for (int i = 0; i < int(V::length()); ++i)
+        if (!(std::abs(double(v[i])) <= kMaxCoordinate)) return false;
+    return true;
+}
+
 void requireTexture(const Scene& s, const Material& m, int index, const char* what,
                     std::initializer_list<int> channels) {
     if (index == kNoTexture) return;
@@ -81,6 +92,10 @@ void validateMesh(const Scene& s) {
         if (!finiteVector(m.positions[i]))
             throw InputError("scene: vertex " + std::to_string(i) +
                              " has a position that is not finite");
+        if (!withinReach(m.positions[i]))
+            throw InputError("scene: vertex " + std::to_string(i) +
+                             " lies beyond 1e15 scene units of the origin (float arithmetic "
+                             "and Embree's traversal break down there)");
         if (!m.normals.empty() && !finiteVector(m.normals[i]))
             throw InputError("scene: vertex " + std::to_string(i) +
                              " has a normal that is not finite");
@@ -110,6 +125,8 @@ void validateCamera(const Camera& c) {
     const std::string where = "camera '" + c.name + "': ";
     if (!finiteVector(c.eye) || !finiteVector(c.target) || !finiteVector(c.up))
         throw InputError(where + "eye, target and up must be finite");
+    if (!withinReach(c.eye) || !withinReach(c.target))
+        throw InputError(where + "eye and target must lie within 1e15 scene units of the origin");
     const glm::dvec3 view = c.target - c.eye;
     if (!(glm::length(view) > 0)) throw InputError(where + "the eye is at the target");
     if (!(glm::length(glm::cross(glm::normalize(view), c.up)) > 1e-9 * glm::length(c.up)) ||
@@ -129,7 +146,7 @@ void Scene::validate() const {
     validateMesh(*this);
     for (const Material& m : materials) validateMaterial(*this, m);
     for (const PointLight& l : pointLights)
-        if (!finiteVector(l.position) || !nonNegative(l.intensity))
+        if (!finiteVector(l.position) || !withinReach(l.position) || !nonNegative(l.intensity))
             throw InputError("point light '" + l.name + "': position and intensity " +
                              rgbText(l.intensity) + " must be finite, the intensity >= 0");
     if (environment) {

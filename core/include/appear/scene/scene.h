@@ -103,7 +103,8 @@ struct Scene {
 
     // Throws InputError naming the first problem and where it is ("triangle 17: vertex 120 of
     // 100", "material 'wall': Phong exponent -1, must be in [0, 10000]"): indices out of range,
-    // arrays of the wrong length, values that are not finite, negative albedos, radiances or
+    // arrays of the wrong length, values that are not finite, positions, eyes and lights beyond
+    // 1e15 scene units of the origin, negative albedos, radiances or
     // intensities, exponents out of range, textures of the wrong channel count, degenerate
     // cameras, and a scene with nothing to render (no triangle). Zero-area triangles are allowed
     // (renderers skip them); a scene without light is valid and renders black.
