@@ -14,7 +14,6 @@
 #include <appear/oiio/exr_layers.h>
 #include <appear/oiio/image_io.h>
 #include <appear/openmesh/scene_io.h>
-#include <appear/render/effect_plan.h>
 #include <appear/render/render_frame.h>
 #include <appear/scene/cameras.h>
 #include <appear/util/error.h>
@@ -125,8 +124,7 @@ BatchResult renderOne(const RenderOptions& o, const std::string& in, const std::
     const std::vector<Camera> cameras =
         camerasToRender(loaded.scene, cameraChoice(o.camera), width, height);
     std::vector<std::string> warnings = loaded.warnings;
-    const EffectPlan plan = planEffects(loaded.scene, 1);
-    if (!plan.pointLights && !plan.areaLights && !plan.environment)
+    if (!hasLight(loaded.scene))
         warnings.push_back(
             "the scene has no light (no emissive material, point light or environment map), so "
             "it renders black: a scene file adds lights (docs/scene-file.md)");

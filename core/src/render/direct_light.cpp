@@ -9,6 +9,7 @@
 
 #include <appear/render/camera_rays.h>
 #include <appear/render/primary_rays.h>
+#include <appear/render/sample_points.h>
 #include <appear/util/error.h>
 
 namespace appear {
@@ -81,21 +82,16 @@ Rgb areaLightRadiance(const RayTracer& tracer, const LightSet& lights, const Sur
     // direction's square root (the cosines are taken against the unnormalised d and divided by
     // r² once more).
     const bool glossy = !isBlack(s.lobe.ks);
-    const int n = params.areaSamples;
-    const int side = int(std::lround(std::sqrt(double(n))));
-    const bool grid = side * side == n;
-    const double perSide = 1.0 / side, perSample = 1.0 / n;
+    const Strata strata(params.areaSamples);
     // Every accepted sample lies on the geometric normal's side (tested below), so its shadow
     // ray leaves from one pushed-off origin (shadowRay's rule, hoisted).
     const glm::dvec3 origin = s.position + surfaceMargin(s.position) * s.geometricNormal;
     Rgb sum;
-    for (int k = 0; k < n; ++k) {
-        // Stratified: the sample's stratum of [0, 1)², jittered inside it. 24-bit uniforms:
-        // finer than any light's texel of area, and half the generator's serial work.
+    for (int k = 0; k < strata.n; ++k) {
+        // Stratified, with 24-bit uniforms: finer than any light's texel of area, and half the
+        // generator's serial work.
         const double j1 = rng.uniformFloat(), j2 = rng.uniformFloat();
-        const double u1 = grid ? (k % side + j1) * perSide : (k + j1) * perSample;
-        const double u2 = grid ? (k / side + j2) * perSide : j2;
-        const LightPoint p = sampleLightPoint(lights, u1, u2);
+        const LightPoint p = sampleLightPoint(lights, strata.u1(k, j1), strata.u2(k, j2));
         const EmissiveTriangle& t = lights.triangles[p.index];
         const glm::dvec3 d = p.position - s.position;
         const double r2 = glm::dot(d, d);
@@ -119,37 +115,33 @@ Rgb areaLightRadiance(const RayTracer& tracer, const LightSet& lights, const Sur
             sum += t.radiance * weight;
     }
     if (!glossy) sum = sum * (s.lobe.kd * (1.0 / std::numbers::pi));
-    return sum * perSample;
+    return sum * strata.perSample;
 }
 
 Rgb environmentLightRadiance(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,
                              const glm::dvec3& wo, const DirectLightParams& params, Rng& rng) {
     if (lights.environmentSampling.empty() || glm::dot(s.shadingNormal, wo) <= 0) return {};
     const EnvironmentDistribution& d = lights.environmentSampling;
-    const int n = params.areaSamples;
-    const int side = int(std::lround(std::sqrt(double(n))));
-    const bool grid = side * side == n;
+    const Strata strata(params.areaSamples);
     Rgb sum;
     // The light from direction wi, weighted by the power heuristic between the environment's pdf
     // and the lobe's (each of the two samples below takes its own side).
     const auto light = [&](const glm::dvec3& wi, double ownPdf, double otherPdf) -> Rgb {
         const double cosine = lightCosine(s, wi);
         if (!(ownPdf > 0) || cosine <= 0 || tracer.occluded(spawnRay(s, wi))) return {};
-        const double a = ownPdf * ownPdf, b = otherPdf * otherPdf;
         return phongBrdf(s.lobe, s.shadingNormal, wo, wi) *
-               environmentRadiance(*lights.environment, wi) * (cosine * a / ((a + b) * ownPdf));
+               environmentRadiance(*lights.environment, wi) *
+               (cosine * powerHeuristic(ownPdf, otherPdf) / ownPdf);
     };
-    for (int k = 0; k < n; ++k) {
+    for (int k = 0; k < strata.n; ++k) {
         const double j1 = rng.uniformDouble(), j2 = rng.uniformDouble();
-        const double u1 = grid ? (k % side + j1) / side : (k + j1) / n;
-        const double u2 = grid ? (k / side + j2) / side : j2;
-        const EnvironmentSample e = sampleEnvironment(d, u1, u2);
+        const EnvironmentSample e = sampleEnvironment(d, strata.u1(k, j1), strata.u2(k, j2));
         sum += light(e.direction, e.pdf, phongPdf(s.lobe, s.shadingNormal, wo, e.direction));
         const PhongSample b = samplePhong(s.lobe, s.shadingNormal, wo, rng.uniformDouble(),
                                           rng.uniformDouble(), rng.uniformDouble());
         if (b.pdf > 0) sum += light(b.wi, b.pdf, environmentPdf(d, b.wi));
     }
-    return sum * (1.0 / n);
+    return sum * strata.perSample;
 }
 
 Rgb directLight(const RayTracer& tracer, const LightSet& lights, const SurfacePoint& s,

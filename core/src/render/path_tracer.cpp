@@ -8,6 +8,7 @@
 
 #include <appear/render/camera_rays.h>
 #include <appear/render/direct_light.h>
+#include <appear/render/sample_points.h>
 #include <appear/render/surface.h>
 #include <appear/scene/phong.h>
 #include <appear/util/error.h>
@@ -15,12 +16,6 @@
 
 namespace appear {
 namespace {
-
-// The power heuristic (Veach): a's weight against b, both pdfs of one direction.
-double powerHeuristic(double a, double b) {
-    const double a2 = a * a, b2 = b * b;
-    return a2 + b2 > 0 ? a2 / (a2 + b2) : 0.0;
-}
 
 double maxChannel(const Rgb& c) {
     return std::max({c.r, c.g, c.b});

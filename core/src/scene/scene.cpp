@@ -164,6 +164,13 @@ void Scene::validate() const {
     for (const Camera& c : cameras) validateCamera(c);
 }
 
+bool hasLight(const Scene& scene) {
+    if (!scene.pointLights.empty() || scene.environment) return true;
+    for (int id : scene.mesh.materialIds)
+        if (scene.materials[size_t(id)].emits()) return true;
+    return false;
+}
+
 NegativeRadiance clampNegativeRadiance(Image& radiance) {
     NegativeRadiance n;
     for (float& v : radiance.values())

@@ -111,6 +111,10 @@ struct Scene {
     void validate() const;
 };
 
+// Whether anything in the scene emits: a point light, an environment map, or a material some
+// triangle uses with emission. A scene without renders black.
+bool hasLight(const Scene& scene);
+
 // Radiance maps from HDR panoramas often carry small negative values (the ringing of the filters
 // that resampled them: Blender's own studio lights reach −0.004), which no light can emit. Sets
 // them to 0 and says how many there were and the most negative one, for the reader's warning.
