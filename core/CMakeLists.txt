@@ -63,7 +63,7 @@ set_source_files_properties(src/color/spectra_matching.cpp
 
 # The 3D half (issue 17 on): scenes in the thesis's Phong model.
 appear_core_component(scene
-  SOURCES src/scene/phong.cpp src/scene/scene.cpp src/scene/cameras.cpp
+  SOURCES src/scene/phong.cpp src/scene/scene.cpp src/scene/cameras.cpp src/scene/texture_coverage.cpp
   DEPENDS appear::color appear::image appear::util glm::glm)
 
 # Rendering (issue 17): Embree ray casting. Embree is private: no Embree type in a header.

@@ -18,12 +18,8 @@ namespace {
 
 bool isImageName(const fs::path& p, const std::vector<std::string>& extensions) {
     const std::string e = files::lowerExtension(p.string());
-    if (!extensions.empty())
-        return std::find(extensions.begin(), extensions.end(), e) != extensions.end();
-    for (const char* x : {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".hdr", ".bmp", ".tga",
-                          ".ppm", ".pfm", ".webp", ".gif", ".dpx", ".psd"})
-        if (e == x) return true;
-    return false;
+    const std::vector<std::string>& wanted = extensions.empty() ? imageExtensions() : extensions;
+    return std::find(wanted.begin(), wanted.end(), e) != wanted.end();
 }
 
 void readList(const fs::path& list, std::vector<std::string>& out) {
@@ -43,7 +39,25 @@ void readList(const fs::path& list, std::vector<std::string>& out) {
     if (out.size() == before) throw InputError(list.string() + ": the list file names no inputs");
 }
 
+// "image files", or the extensions asked for ("files ending in .apc").
+std::string describe(const std::vector<std::string>& extensions) {
+    if (extensions.empty()) return "image files";
+    std::string text = "files ending in ";
+    for (size_t i = 0; i < extensions.size(); ++i) {
+        if (i == 6) return text + ", ...";
+        text += (i ? ", " : "") + extensions[i];
+    }
+    return text;
+}
+
 }  // namespace
+
+const std::vector<std::string>& imageExtensions() {
+    static const std::vector<std::string> extensions = {".png", ".jpg",  ".jpeg", ".tif", ".tiff",
+                                                        ".exr", ".hdr",  ".bmp",  ".tga", ".ppm",
+                                                        ".pfm", ".webp", ".gif",  ".dpx", ".psd"};
+    return extensions;
+}
 
 std::vector<std::string> expandInputs(const std::vector<std::string>& args,
                                       const std::vector<std::string>& extensions) {
@@ -61,7 +75,8 @@ std::vector<std::string> expandInputs(const std::vector<std::string>& args,
             for (const auto& e : fs::directory_iterator(p))
                 if (e.is_regular_file() && isImageName(e.path(), extensions))
                     files.push_back(e.path().string());
-            if (files.empty()) throw InputError(a + ": the folder holds no image files");
+            if (files.empty())
+                throw InputError(a + ": the folder holds no " + describe(extensions));
             std::sort(files.begin(), files.end());
             out.insert(out.end(), files.begin(), files.end());
             continue;

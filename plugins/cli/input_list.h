@@ -10,6 +10,9 @@ namespace appear::cli {
 // path per line (blank lines and # comments skipped, relative paths taken from the list's
 // folder). `extensions` (lower case, with the dot) replaces the image extensions a folder is
 // filtered by, e.g. {".apc"}. Throws InputError naming anything missing or empty.
+// What a folder gives by default: the image files, by extension (lower case, with the dot).
+const std::vector<std::string>& imageExtensions();
+
 std::vector<std::string> expandInputs(const std::vector<std::string>& args,
                                       const std::vector<std::string>& extensions = {});
 

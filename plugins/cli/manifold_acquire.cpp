@@ -1,13 +1,20 @@
 #include "manifold_acquire.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include <CLI/CLI.hpp>
 
 #include <fmt/format.h>
 
+#include <appear/files/file_name.h>
 #include <appear/files/output_folder.h>
 #include <appear/oiio/acquisition.h>
+#if APPEAR_HAVE_OPENMESH
+#include <appear/openmesh/model_acquisition.h>
+#else
+#define APPEAR_HAVE_OPENMESH 0
+#endif
 
 #include "counted.h"
 #include "progress_bar.h"
@@ -100,6 +107,12 @@ AcquisitionParams acquisitionParams(const AcquireOptions& o) {
 
 nlohmann::json reportRow(const std::string& path, const InputAcquired& in) {
     if (!in.error.empty()) return {{"path", path}, {"error", in.error}};
+    if (in.kind == "model")
+        return {{"path", path},
+                {"kind", in.kind},
+                {"mask", toString(in.mask)},
+                {"covered_texels", in.samples.kept},
+                {"samples", in.samples.drawn}};
     if (in.kind != "image")
         return {{"path", path},
                 {"kind", in.kind},
@@ -123,14 +136,49 @@ void prepareAcquireOutputs(const std::string& out, const AcquireOptions& o) {
     if (!o.maskDir.empty()) files::prepareOutputFolder(o.maskDir, "--masks-out " + o.maskDir);
 }
 
+namespace {
+
+// Whether a command-line input is a folder holding .obj models.
+bool isModelFolder(const std::string& arg) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(arg, ec)) return false;
+    for (const auto& e : std::filesystem::directory_iterator(arg, ec))
+        if (e.is_regular_file() && files::lowerExtension(e.path().string()) == ".obj") return true;
+    return false;
+}
+
+}  // namespace
+
+std::vector<std::string> acquisitionInputs(const std::vector<std::string>& args) {
+    std::vector<std::string> all;
+    for (const std::string& arg : args) {
+        // A folder of models gives its models only: the images beside them are their textures,
+        // which the models sample where their surfaces show them.
+        const bool models = APPEAR_HAVE_OPENMESH && isModelFolder(arg);
+        const std::vector<std::string> some =
+            models ? expandInputs({arg}, {".obj"}) : expandInputs({arg});
+        all.insert(all.end(), some.begin(), some.end());
+    }
+    if (all.empty()) return expandInputs(args);  // no inputs: its message
+    return all;
+}
+
 AcquireResult acquire(const AcquireOptions& o, bool showProgress) {
-    const std::vector<std::string> all = expandInputs(o.inputs);
+    const std::vector<std::string> all = acquisitionInputs(o.inputs);
     const std::vector<size_t> mine =
         shardIndices(all.size(), o.shard.empty() ? Shard{} : parseShard(o.shard));
     const AcquisitionParams params = acquisitionParams(o);
+    const oiio::SpectraLighting lighting{o.label, o.illuminant, o.observer};
+    const oiio::AcquisitionFileReader read = [lighting](const std::string& path) {
+#if APPEAR_HAVE_OPENMESH
+        return openmesh::readAcquisitionInput(path, lighting);
+#else
+        return oiio::readAcquisitionInput(path, lighting);
+#endif
+    };
     const Acquisition a =
-        oiio::acquireFiles(all, mine, params, {o.label, o.illuminant, o.observer}, o.maskDir,
-                           o.threads, showProgress ? terminalProgress() : ProgressCallback{});
+        oiio::acquireFiles(all, mine, params, read, o.maskDir, o.threads,
+                           showProgress ? terminalProgress() : ProgressCallback{});
     AcquireResult result;
     result.file.histogram = a.histogram;
     result.file.settings = params.toString(all.size());

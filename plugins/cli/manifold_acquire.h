@@ -48,6 +48,9 @@ struct AcquireResult {
 };
 
 void addAcquireOptions(CLI::App* cmd, AcquireOptions& o);
+// The inputs as files: expandInputs, except that a folder holding .obj models (with the mesh
+// adapter) gives those, not the images beside them (their textures).
+std::vector<std::string> acquisitionInputs(const std::vector<std::string>& args);
 AcquireResult acquire(const AcquireOptions& o, bool showProgress);
 // Why an acquisition holds no samples, naming the inputs that gave none and what to try (a tiny
 // or flat image whose every pixel the background mask removed: --mask none); "" if it has some.

@@ -60,7 +60,7 @@ struct HistogramOptions {
 
 int runHistogram(const HistogramOptions& o) {
     requireExtension(o.out, ".cmh", "the histogram output");
-    files::requireNotAnInput(o.out, expandInputs(o.acquire.inputs), false);
+    files::requireNotAnInput(o.out, acquisitionInputs(o.acquire.inputs), false);
     prepareAcquireOutputs(o.out, o.acquire);
     const AcquireResult r = acquire(o.acquire, !o.json);
     // A shard may hold nothing (merged with others it still counts), so this is a warning here.
@@ -125,7 +125,7 @@ int runBuild(const BuildOptions& o) {
         files::requireNotAnInput(o.out, o.acquire.inputs, false);
         hist = mergeHistograms(o.acquire.inputs);
     } else {
-        files::requireNotAnInput(o.out, expandInputs(o.acquire.inputs), false);
+        files::requireNotAnInput(o.out, acquisitionInputs(o.acquire.inputs), false);
         acquired = acquire(o.acquire, !o.json);
         if (const std::string why = whyNoSamples(acquired); !why.empty()) throw InputError(why);
         hist = acquired.file;
@@ -177,7 +177,9 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
         auto* cmd = verb->add_subcommand(
             "histogram",
             "Sample images into a histogram file (.cmh), e.g. one shard of a collection");
-        cmd->add_option("inputs", o->acquire.inputs, "Images, folders or list files (@list.txt)")
+        cmd->add_option("inputs", o->acquire.inputs,
+                        "Images, textured 3D models (.obj with its .mtl, scene .json), folders or "
+                        "list files (@list.txt)")
             ->required();
         cmd->add_option("-o,--out", o->out, "Histogram file to write (.cmh)")->required();
         refuseOption(cmd, "--output", "use -o/--out (one spelling in every verb)");
@@ -204,7 +206,8 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
         auto* cmd =
             verb->add_subcommand("build", "Build a manifold (.cmf) from images or histogram files");
         cmd->add_option("inputs", o->acquire.inputs,
-                        "Images, folders, list files, or .cmh histograms")
+                        "Images, textured 3D models (.obj with its .mtl, scene .json: the texels "
+                        "their UVs cover), folders, list files, or .cmh histograms")
             ->required();
         addReduceOptions(cmd, o->reduce);
         cmd->add_option("-o,--out", o->out, "Manifold file to write (.cmf)")->required();
@@ -215,7 +218,9 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
             "Examples:\n  appear manifold build bananas/ --class banana -o banana.cmf\n"
             "  appear manifold build skin/*.png --class skin --dim 2 --method mds --space lab -o "
             "skin.cmf\n"
-            "  appear manifold build all.cmh --class sky --method pca -o sky-pca.cmf");
+            "  appear manifold build all.cmh --class sky --method pca -o sky-pca.cmf\n"
+            "  appear manifold build models/*.obj --class wood --masks-out coverage/ -o "
+            "wood.cmf");
         cmd->callback([o, &exit] { exit.value = runBuild(*o); });
     }
     addManifoldViewVerbs(*verb, exit);

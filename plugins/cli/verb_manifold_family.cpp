@@ -66,7 +66,7 @@ Members buildMembers(const FamilyOptions& o, const std::filesystem::path& index)
         const auto [t, inputs] = parseMember(o.members[i]);
         AcquireOptions a = o.acquire;
         a.inputs = inputs;
-        files::requireNotAnInput(o.out, expandInputs(a.inputs), false);
+        files::requireNotAnInput(o.out, acquisitionInputs(a.inputs), false);
         const AcquireResult r = acquire(a, false);
         if (const std::string why = whyNoSamples(r); !why.empty())
             throw InputError(fmt::format("member t = {}: {}", t, why));

@@ -99,6 +99,10 @@ void printScene(const nlohmann::json& j) {
             c("kd"), c("ks"), m["g"].get<double>(),
             m["emission"] != nlohmann::json({0.0, 0.0, 0.0}) ? "  emits " + c("emission") : "",
             m["triangles"].get<size_t>());
+        for (const char* map : {"kd_texture", "ks_texture", "g_texture", "bump_texture"})
+            if (!m[map].is_null())
+                fmt::print("  {:<24} {} {}\n", "", map,
+                           std::filesystem::path(m[map].get<std::string>()).filename().string());
     }
     fmt::print("point lights: {}; environment: {}; cameras: {}\n", j["point_lights"].size(),
                j["environment"].is_null() ? "none" : j["environment"].get<std::string>(),

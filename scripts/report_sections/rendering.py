@@ -131,7 +131,8 @@ def run(ctx):
               render(ctx, "Cornell box: one-bounce gather", cornell, "gather", spp // 2, box,
                      "cornell_gather")]
     for name, label in (("bunny_glossy_floor.json", "bunny on a glossy floor"),
-                        ("bunny_sunset.json", "bunny under the sunset panorama")):
+                        ("bunny_sunset.json", "bunny under the sunset panorama"),
+                        ("spider_forest.json", "textured spider under the forest panorama")):
         p = os.path.join(ctx.samples.root, "scenes", name)
         if os.path.exists(p):
             frames.append(render(ctx, label, p, "path", spp, wide, os.path.splitext(name)[0]))

@@ -31,6 +31,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SCENES = [  # name, scene file under samples/scenes, size, reflections
     ("cornell_box", "cornell_box.json", (128, 128), 8),
     ("bunny_glossy_floor", "bunny_glossy_floor.json", (160, 120), 8),
+    ("bunny_sunset", "bunny_sunset.json", (160, 120), 8),  # the environment map's mapping
+    ("spider_forest", "spider_forest.json", (160, 120), 8),  # textures, under a panorama
 ]
 
 

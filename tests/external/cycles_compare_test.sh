@@ -1,5 +1,6 @@
 # appear's path tracer against Blender's Cycles (issue 17, point 5), quick: 16..256 spp, both
-# converged at 1024, on the Cornell box (diffuse) and the bunny on a glossy floor. The bias
+# converged at 1024, on the Cornell box (diffuse), the bunny on a glossy floor, the bunny under
+# the sunset panorama and the textured spider under the forest panorama. The bias
 # between the converged images (their difference less what their noise accounts for) and the
 # display images' mean CIEDE2000 must stay within what the model mapping allows
 # (docs/rendering.md), and each renderer's error against the other's converged image must fall
@@ -7,6 +8,7 @@
 source "$APPEAR_SOURCE/tests/integration/lib.sh"
 command -v blender >/dev/null || skip "blender is not installed (apt-get install blender)"
 need_sample cornell_box.json >/dev/null
+need_sample spider_forest.json >/dev/null
 run 0 /usr/bin/python3 "$APPEAR_SOURCE/tests/external/compare_cycles.py" --appear "$APPEAR" \
   --samples "$APPEAR_SAMPLES" --out "$T/cycles" --quick
 cat "$T/err" | grep "compare_cycles: .*bias" || true
@@ -25,6 +27,17 @@ assert c["mean_de00_display"] < 1.0, c
 b = s["bunny_glossy_floor"]
 assert abs(b["mean_relative_difference"]) < 0.10, b
 assert b["mean_de00_display"] < 2.0, b
+# The environment map (importance sampled, its layout and rotation mapped to Cycles' world) and
+# kd textures (bilinear, repeat, times kd) under it: the spider is diffuse, so it maps exactly.
+t = s["spider_forest"]
+assert t["bias_rel_rmse"] < 0.03, t
+assert abs(t["mean_relative_difference"]) < 0.01, t
+assert t["mean_de00_display"] < 1.0, t
+# The bunny under the sunset stands on a slightly glossy ground (ks 0.08, g 30): the Phong and
+# Beckmann lobes again, a little.
+u = s["bunny_sunset"]
+assert abs(u["mean_relative_difference"]) < 0.05, u
+assert u["mean_de00_display"] < 1.5, u
 rows = list(csv.DictReader(open(f"{out}/cycles.csv")))
 for scene in s:
     for who in ("appear", "cycles"):
@@ -32,4 +45,4 @@ for scene in s:
              if r["scene"] == scene and r["renderer"] == who and int(r["spp"]) < 1024]
         assert all(a > b for a, b in zip(e, e[1:])), (scene, who, e)
 PY
-pass "$(grep -c . "$T/cycles/cycles.csv") renders: Cornell box and bunny within the mapping's bounds"
+pass "$(grep -c . "$T/cycles/cycles.csv") renders: four scenes within the mapping's bounds"

@@ -3,11 +3,15 @@
 Run by Blender: blender -b --factory-startup --python cycles_render.py -- SCENE.json OUT.exr
     --spp N --bounces B [--camera K] [--size WxH] [--seed S]
 
-SCENE.json is a scene file written by `appear scene export` (its OBJ, its MTL, cameras and
-point lights). The mapping between the two models, documented in docs/rendering.md:
+SCENE.json is a scene file written by `appear scene export` (its OBJ, its MTL with kd textures,
+cameras, point lights and the environment map). The mapping between the two models, documented
+in docs/rendering.md:
 - kd -> a Diffuse BSDF of roughness 0 (Lambertian), ks and g -> a Glossy BSDF (Beckmann,
   Cycles roughness r = (2 / (g + 2))^(1/4), so that its alpha r² matches the Phong lobe's width;
   the lobe shapes still differ), added; no Fresnel on either side;
+- map_Kd -> an Image Texture (linear, bilinear, repeat) times kd into the diffuse colour;
+- the environment -> the world's Environment Texture (equirectangular, linear), turned to
+  appear's layout (build_world), its scale as the Background strength;
 - emission Ke -> an Emission shader of strength 1 (radiance), on the front face only as
   appear's area lights (Geometry.Backfacing selects the diffuse part alone behind);
 - point lights -> Blender point lights of radius 0 and power 4π² I (Cycles divides a point
@@ -54,14 +58,49 @@ def read_mtl(path):
             current[words[0]] = [float(v) for v in words[1:4]]
         elif current is not None and words[0] == "Ns":
             current["Ns"] = float(words[1])
+        elif current is not None and words[0] == "map_Kd":
+            # appear scene export writes linear EXR textures, named with no options or spaces.
+            current["map_Kd"] = os.path.join(os.path.dirname(path), words[-1])
         elif current is not None and words[0].startswith("map_") or words[0] == "bump":
-            raise SystemExit(f"cycles_render.py: textures are not mapped yet ({line.strip()})")
+            raise SystemExit(f"cycles_render.py: only map_Kd is mapped ({line.strip()})")
     return materials
 
 
 def to_blender(v):
     """OBJ's (x, y, z), y up, as the OBJ importer (forward -Z, up Y) places it: (x, -z, y)."""
     return Vector((v[0], -v[2], v[1]))
+
+
+def linear_image(path):
+    image = bpy.data.images.load(path)
+    image.colorspace_settings.name = "Non-Color"  # appear's values are linear Rec.709 already
+    return image
+
+
+def build_world(environment, folder):
+    """appear's latitude-longitude map: its centre column looks along appear's -z (Blender's +Y),
+    x growing towards +x (Blender's +X), the top row up; Blender's equirectangular lookup
+    (u = 1/2 - atan2(y, x) / 2 pi) has its centre along +X with u growing towards -Y, so the lookup
+    direction is turned -90 degrees about +Z, and by appear's rotation about its +y (Blender's
+    +Z, the same sense) the other way."""
+    world = bpy.data.worlds.new("environment")
+    world.use_nodes = True
+    nodes, links = world.node_tree.nodes, world.node_tree.links
+    background = nodes["Background"]
+    background.inputs["Strength"].default_value = environment.get("scale", 1.0)
+    texture = nodes.new("ShaderNodeTexEnvironment")
+    texture.image = linear_image(os.path.join(folder, environment["file"]))
+    texture.interpolation = "Linear"
+    texture.projection = "EQUIRECTANGULAR"
+    coordinates = nodes.new("ShaderNodeTexCoord")
+    mapping = nodes.new("ShaderNodeMapping")
+    mapping.vector_type = "POINT"
+    mapping.inputs["Rotation"].default_value = (
+        0.0, 0.0, math.radians(-90.0 - environment.get("rotation_degrees", 0.0)))
+    links.new(coordinates.outputs["Generated"], mapping.inputs["Vector"])
+    links.new(mapping.outputs["Vector"], texture.inputs["Vector"])
+    links.new(texture.outputs["Color"], background.inputs["Color"])
+    return world
 
 
 def build_material(name, m):
@@ -73,6 +112,19 @@ def build_material(name, m):
     diffuse = nodes.new("ShaderNodeBsdfDiffuse")
     diffuse.inputs["Color"].default_value = (*m["Kd"], 1.0)
     diffuse.inputs["Roughness"].default_value = 0.0
+    if "map_Kd" in m:
+        # kd times the texture (linear values, so no colour transform), bilinear and repeated
+        # as appear samples it, on the OBJ's uvs.
+        texture = nodes.new("ShaderNodeTexImage")
+        texture.image = linear_image(m["map_Kd"])
+        texture.interpolation = "Linear"
+        texture.extension = "REPEAT"
+        times = nodes.new("ShaderNodeMixRGB")
+        times.blend_type = "MULTIPLY"
+        times.inputs["Fac"].default_value = 1.0
+        links.new(texture.outputs["Color"], times.inputs["Color1"])
+        times.inputs["Color2"].default_value = (*m["Kd"], 1.0)
+        links.new(times.outputs["Color"], diffuse.inputs["Color"])
     surface = diffuse.outputs["BSDF"]
     if any(c > 0 for c in m["Ks"]):
         glossy = nodes.new("ShaderNodeBsdfGlossy")
@@ -146,10 +198,13 @@ def main():
     scene.collection.objects.link(camera)
     scene.camera = camera
 
-    world = bpy.data.worlds.new("black")
-    world.use_nodes = True
-    world.node_tree.nodes["Background"].inputs["Strength"].default_value = 0.0
-    scene.world = world
+    if scene_file.get("environment"):
+        scene.world = build_world(scene_file["environment"], folder)
+    else:
+        world = bpy.data.worlds.new("black")
+        world.use_nodes = True
+        world.node_tree.nodes["Background"].inputs["Strength"].default_value = 0.0
+        scene.world = world
 
     width, height = cam.get("width", 640), cam.get("height", 480)
     if a.size:

@@ -15,6 +15,7 @@
 #include <appear/openmesh/scene_io.h>
 #include <appear/render/render_frame.h>
 #include <appear/scene/cameras.h>
+#include <appear/scene/texture_coverage.h>
 #include <appear/util/error.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -37,6 +38,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const appear::RenderResult r = appear::renderFrame(loaded.scene, cameras[0], p, {}, 1);
         for (float v : r.layers.beauty.values())
             if (!std::isfinite(v)) __builtin_trap();
+        // Whatever has uvs gives every material a texture's coverage (the manifold acquisition
+        // of textured models): the rasteriser on fuzzed uvs, in bounds, 0 or 1 everywhere.
+        if (!loaded.scene.mesh.uvs.empty()) {
+            appear::Scene textured = loaded.scene;
+            textured.textures.push_back({"fuzz", appear::Image(16, 8, 3, 0.5f)});
+            for (appear::Material& m : textured.materials)
+                m.kdTexture = int(textured.textures.size()) - 1;
+            const appear::ReflectanceAtlas atlas = appear::reflectanceAtlas(textured);
+            for (size_t i = 3; i < atlas.rgba.values().size(); i += 4)
+                if (atlas.rgba.values()[i] != 0.0f && atlas.rgba.values()[i] != 1.0f)
+                    __builtin_trap();
+        }
     } catch (const appear::InputError&) {
     }
     std::remove(path.c_str());

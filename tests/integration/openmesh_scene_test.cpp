@@ -288,6 +288,12 @@ TEST_F(SceneFiles, DamagedHeadersAreRefusedBeforeOpenMeshReadsThem) {
     expectRejected(write("words.off", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n"),
                    "'zero' is not a finite number");
     expectRejected(write("binary.off", "OFF BINARY\n"), "binary OFF");
+    // Counts on the magic's line, which OpenMesh skips (it took the next line's damaged count of
+    // 10^80 faces, under the fuzz target, and ran out of memory).
+    expectRejected(write("oneline.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+                   "the counts are on the OFF line");
+    expectRejected(write("fuzzed.off", "OFF 0 0\n1 0" + std::string(80, '6') + " 0\n1\n4\n"),
+                   "the counts are on the OFF line");
     std::string stl(84, '\0');
     stl[80] = '\xff', stl[81] = '\xff', stl[82] = '\xff', stl[83] = '\x0f';
     expectRejected(write("short.stl", stl), "more than the file holds");

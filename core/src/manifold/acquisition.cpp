@@ -31,6 +31,8 @@ const char* toString(MaskChoice m) {
             return "background";
         case MaskChoice::None:
             return "none";
+        case MaskChoice::Coverage:
+            return "coverage";
     }
     return "?";
 }
@@ -60,6 +62,13 @@ InputAcquired sampleInput(Histogram3& h, AcquisitionInput& in, const Acquisition
     out.kind = in.kind;
     if (in.image.pixelCount() == 0) {
         out.samples = addColourSamples(h, in.colours, in.weights, share);
+        return out;
+    }
+    if (in.alphaIsCoverage) {
+        const std::vector<uint8_t> covered = alphaMask(in.image);
+        out.mask = MaskChoice::Coverage;
+        out.samples = addImageSamples(h, in.image, covered, share, p.seed, index);
+        if (onMask) onMask(index, covered, in.image.width(), in.image.height());
         return out;
     }
     if (p.autoExposure && in.floatStorage) out.exposureScale = exposeToPercentile(in.image, 0.99);

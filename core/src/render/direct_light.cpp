@@ -160,7 +160,14 @@ Image renderDirect(const Scene& scene, const RayTracer& tracer, const Camera& ca
     forEachPrimaryRay(
         tracer, frame, camera.width, camera.height, 1.0,
         [&](int x, int y, const Ray& ray, const Hit& hit) {
-            if (!hit.hit()) return;
+            if (!hit.hit()) {  // the environment seen directly
+                if (!scene.environment) return;
+                const Rgb L = environmentRadiance(*scene.environment,
+                                                  glm::normalize(glm::dvec3(ray.direction)));
+                out.at(x, y, 0) = float(L.r), out.at(x, y, 1) = float(L.g),
+                             out.at(x, y, 2) = float(L.b);
+                return;
+            }
             Rng rng(seed, uint64_t(y) * uint64_t(camera.width) + uint64_t(x));
             const SurfacePoint s = surfaceAt(scene, hit, ray);
             const glm::dvec3 wo = -glm::dvec3(ray.direction);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include <glm/geometric.hpp>
+
 #include <appear/render/camera_rays.h>
 #include <appear/render/direct_light.h>
 #include <appear/render/gbuffer.h>
@@ -123,9 +125,14 @@ void renderPass(const Scene& scene, const RayTracer& tracer, const LightSet& lig
             [&](int x, int y, const Ray& ray, const Hit& hit) {
                 const size_t p = size_t(y) * size_t(w) + size_t(x);
                 PixelSums& sums = acc.sums[p];
-                sums.rays += 1;  // its share of the packet
-                if (!hit.hit()) {
-                    for (int k = 0; k < count; ++k) sums.add({});
+                sums.rays += 1;    // its share of the packet
+                if (!hit.hit()) {  // the environment seen directly, as the path tracer sees it
+                    const Rgb seen =
+                        scene.environment
+                            ? environmentRadiance(*scene.environment,
+                                                  glm::normalize(glm::dvec3(ray.direction)))
+                            : Rgb{};
+                    for (int k = 0; k < count; ++k) sums.add({seen, {}, {}, {}});
                     return;
                 }
                 const uint64_t before = raysCastOnThisThread();

@@ -89,12 +89,12 @@ AcquisitionInput readAcquisitionInput(const std::string& path, const SpectraLigh
 }
 
 Acquisition acquireFiles(const std::vector<std::string>& files, const std::vector<size_t>& indices,
-                         const AcquisitionParams& params, const SpectraLighting& lighting,
+                         const AcquisitionParams& params, const AcquisitionFileReader& readFile,
                          const std::string& masksDir, int nthreads,
                          const ProgressCallback& progress) {
     if (!masksDir.empty() && !fs::is_directory(masksDir))
         throw InputError(masksDir + ": the masks folder does not exist");
-    const auto read = [&](size_t i) { return readAcquisitionInput(files[i], lighting); };
+    const auto read = [&](size_t i) { return readFile(files[i]); };
     MaskObserver save;
     if (!masksDir.empty())
         save = [&](size_t i, const std::vector<uint8_t>& mask, int w, int h) {

@@ -26,8 +26,7 @@ class TextureTable {
     // sRGB-encoded (OIIO's Auto policy); scalar maps (exponent, bump) are linear data.
     int add(const std::string& name, bool colour, const std::string& material) {
         if (name.empty()) return kNoTexture;
-        const std::string path =
-            (std::filesystem::path(m_folder) / name).lexically_normal().string();
+        const std::string path = resolve(name);
         const auto key = std::make_pair(path, colour);
         if (auto it = m_index.find(key); it != m_index.end()) return it->second;
         oiio::ReadOptions read;
@@ -45,6 +44,20 @@ class TextureTable {
     }
 
   private:
+    // The MTL's folder joined with the name; a name written on Windows (".\\wood.jpg",
+    // "maps\\wood.jpg", as many exporters do) that names no file here is tried with '/'.
+    std::string resolve(const std::string& name) const {
+        const auto inFolder = [&](const std::string& n) {
+            return (std::filesystem::path(m_folder) / n).lexically_normal().string();
+        };
+        const std::string path = inFolder(name);
+        std::error_code ec;
+        if (name.find('\\') == std::string::npos || std::filesystem::exists(path, ec)) return path;
+        std::string slashed = name;
+        std::replace(slashed.begin(), slashed.end(), '\\', '/');
+        return std::filesystem::exists(inFolder(slashed), ec) ? inFolder(slashed) : path;
+    }
+
     Scene& m_scene;
     std::string m_folder;
     std::map<std::pair<std::string, bool>, int> m_index;

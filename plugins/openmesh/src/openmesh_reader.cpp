@@ -115,8 +115,10 @@ void requirePlyHeaderStructure(const std::string& path) {
 void requireOffCounts(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     const auto fileBytes = static_cast<long long>(std::filesystem::file_size(path));
-    // The header as OpenMesh reads it: the magic on the first line (the counts may follow on it),
-    // else the counts on the next line that is not a comment; printable ASCII only.
+    // The header as OpenMesh reads it: the magic alone on the first line, the counts on the next
+    // line that is not a comment; printable ASCII only. (OpenMesh 9 skips the rest of the magic's
+    // line: "OFF 3 1 0" had it take the first vertex for the counts, and a damaged one there hid
+    // a count of 10^80 from this check.)
     const auto words = [&](const std::string& line) {
         for (char c : line)
             if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') ||
@@ -137,7 +139,13 @@ void requireOffCounts(const std::string& path) {
     if (off == std::string::npos || off + 3 != magic.size() ||
         magic.find_first_not_of("STCN4n") < off)
         throw InputError(path + ": not an OFF file (its first word is not OFF, COFF, NOFF, ...)");
-    std::vector<std::string> counts(first.begin() + 1, first.end());
+    if (first.size() > 1 && first[1] == "BINARY")
+        throw InputError(path + ": binary OFF files are not read");
+    if (first.size() > 1)
+        throw InputError(path + ": '" + line.substr(0, 40) +
+                         "': the counts are on the OFF line, where OpenMesh's reader does not "
+                         "look: put them on the next line");
+    std::vector<std::string> counts;
     while (counts.empty() && std::getline(in, line)) {
         std::vector<std::string> w = words(line);
         if (!w.empty() && w[0][0] != '#') counts = w;

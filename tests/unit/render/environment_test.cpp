@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <array>
 #include <cmath>
 #include <map>
@@ -188,23 +190,34 @@ TEST(Environment, ASphereUnderAUniformSkyIsRhoTimesTheSky) {
     e.radiance = Image(16, 8, 3, 1.0f);
     e.scale = 1.5;
     const double rho = 0.6;
-    const Scene s = sphereUnder(e, rho);
-    for (RenderMethod m : {RenderMethod::Direct, RenderMethod::Path}) {
+    Scene s = sphereUnder(e, rho);
+    s.cameras[0].verticalFovDegrees = 40;  // the sphere (14.5 degrees each way) and sky round it
+    // Pixels whose neighbours are all sky, or all sphere: no jittered sample crosses the rim.
+    const auto only = [](const Image& id, int x, int y, bool sky) {
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int xx = std::clamp(x + dx, 0, 31), yy = std::clamp(y + dy, 0, 31);
+                if ((id.at(xx, yy, 0) < 0) != sky) return false;
+            }
+        return true;
+    };
+    for (RenderMethod m : {RenderMethod::Direct, RenderMethod::Path, RenderMethod::Gather}) {
         RenderParams p;
         p.method = m, p.samplesPerPixel = 64, p.bounces = 4;
         const RenderResult r = renderFrame(s, s.cameras[0], p);
-        double onSphere = 0, n = 0;
+        double onSphere = 0, n = 0, skies = 0;
         for (int y = 0; y < 32; ++y)
             for (int x = 0; x < 32; ++x) {
-                if (r.layers.objectId.at(x, y, 0) < 0) {
-                    if (m == RenderMethod::Direct) {  // the sky seen straight
-                        ASSERT_NEAR(r.layers.beauty.at(x, y, 0), 1.5, 1e-5);
-                    }
-                    continue;
+                if (only(r.layers.objectId, x, y, true)) {  // the sky seen straight, by all
+                    ASSERT_NEAR(r.layers.beauty.at(x, y, 0), 1.5, 1e-5) << renderMethodName(m);
+                    ++skies;
                 }
-                onSphere += r.layers.beauty.at(x, y, 1), ++n;
+                if (only(r.layers.objectId, x, y, false))
+                    onSphere += r.layers.beauty.at(x, y, 1), ++n;
             }
-        ASSERT_GT(n, 200);
+        ASSERT_GT(n, 100);
+        ASSERT_GT(skies, 300);
+        if (m == RenderMethod::Gather) continue;  // one bounce: not the furnace's sum
         EXPECT_NEAR(onSphere / n, rho * 1.5, 0.01 * rho * 1.5) << renderMethodName(m);
     }
 }

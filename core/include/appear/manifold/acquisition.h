@@ -22,7 +22,9 @@
 namespace appear {
 
 // Which pixels of an image count. Auto: its alpha if it has one, else background removal.
-enum class MaskChoice { Auto, Alpha, Background, None };
+// Coverage is not a user's choice: a model's textures are always masked by the texels its
+// surface shows (AcquisitionInput::alphaIsCoverage).
+enum class MaskChoice { Auto, Alpha, Background, None, Coverage };
 MaskChoice parseMaskChoice(const std::string& text);  // auto | alpha | background | none
 const char* toString(MaskChoice m);
 
@@ -53,7 +55,11 @@ struct AcquisitionInput {
     bool floatStorage = false;  // half/float files: HDR, exposed when autoExposure
     std::vector<Rgb> colours;   // linear Rec.709, for a colour list
     std::vector<double> weights;
-    std::string kind = "image";  // "image", "colour list", "spectra": for reports
+    // A 3D model's textures (core/scene's reflectanceAtlas): the alpha is the texels the surface
+    // shows, the mask whatever AcquisitionParams::mask says (a texture has no background to
+    // remove, and its unmapped texels are not the model's reflectance); no exposure, no region.
+    bool alphaIsCoverage = false;
+    std::string kind = "image";  // "image", "colour list", "spectra", "model": for reports
     std::string name;            // e.g. its path: messages about it start with it
 };
 

@@ -62,8 +62,9 @@ Ray shadowRay(const SurfacePoint& s, const glm::dvec3& target,
               const glm::dvec3* targetNormal = nullptr);
 
 // One image of the camera (linear RGB, 3 channels): per pixel one primary ray through its
-// centre, the emission seen there plus directLight. Every pixel's random numbers come from its
-// own stream of `seed`, so the image does not depend on the thread count.
+// centre, the emission seen there plus directLight (where it hits nothing, the environment map
+// seen straight, or black). Every pixel's random numbers come from its own stream of `seed`, so
+// the image does not depend on the thread count.
 Image renderDirect(const Scene& scene, const RayTracer& tracer, const Camera& camera,
                    const DirectLightParams& params, uint64_t seed = 1, int nthreads = 0);
 

@@ -5,6 +5,7 @@
 // reflectances rendered under a light) and handed to core's acquireCollection, which masks,
 // exposes and samples it.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,10 +28,15 @@ struct SpectraLighting {
 // lighting, otherwise an image. Throws InputError naming the file.
 AcquisitionInput readAcquisitionInput(const std::string& path, const SpectraLighting& lighting);
 
-// Samples `indices` of `files` (all of them, or one shard's). With a `masksDir`, each image's
-// mask is written there as NAME.mask.png (8-bit, white = kept); the folder must exist.
+// Reads one file of a collection; throws InputError naming it. readAcquisitionInput above, or a
+// reader that knows more kinds (plugins/openmesh's, which adds 3D models).
+using AcquisitionFileReader = std::function<AcquisitionInput(const std::string& path)>;
+
+// Samples `indices` of `files` (all of them, or one shard's), each read by `read`. With a
+// `masksDir`, each image's mask is written there as NAME.mask.png (8-bit, white = kept); the
+// folder must exist.
 Acquisition acquireFiles(const std::vector<std::string>& files, const std::vector<size_t>& indices,
-                         const AcquisitionParams& params, const SpectraLighting& lighting,
+                         const AcquisitionParams& params, const AcquisitionFileReader& read,
                          const std::string& masksDir = "", int nthreads = 0,
                          const ProgressCallback& progress = {});
 
