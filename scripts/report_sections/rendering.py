@@ -93,7 +93,7 @@ def cycles_part(ctx):
                 "section shows it live once it is there (docs/rendering.md has the figures of "
                 "the last run).</p>\n"), {"cycles": "blender not installed"}
     if ctx.quick:
-        return ("<p>The comparison with Blender's Cycles runs in the full report (about two "
+        return ("<p>The comparison with Blender's Cycles runs in the full report (about three "
                 "minutes), not in quick mode.</p>\n"), {"cycles": "skipped in quick mode"}
     out = ctx.folder("cycles")
     ctx.run(["python3", os.path.abspath(COMPARE), "--appear", ctx.binary("plugins/cli/appear"),
