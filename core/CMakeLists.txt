@@ -73,6 +73,13 @@ appear_core_component(render
           src/render/effect_plan.cpp src/render/render_frame.cpp src/render/environment_sampling.cpp
   DEPENDS appear::scene appear::image appear::util)
 target_link_libraries(appear_render PRIVATE embree)
+# Radiance caching (issue 18, thesis ch. 3): paraboloid maps of incident light at points on the
+# surfaces, pre-convolved into MIP chains, and the baselines (irradiance caching, SH radiance
+# caching) on the same caches.
+appear_core_component(radiance
+  SOURCES src/radiance/paraboloid.cpp src/radiance/cache_placement.cpp
+  DEPENDS appear::render appear::scene appear::util glm::glm)
+
 # The shading loops: a square root per sample, which with errno semantics is a call guarded by a
 # branch (every argument is a sum of squares or a clamped cosine, never negative).
 set_source_files_properties(src/render/direct_light.cpp src/render/path_tracer.cpp src/render/lights.cpp
