@@ -87,7 +87,9 @@ void linkNeighbours(std::vector<Candidate>& cands, double reach) {
     };
     struct CellHash {
         size_t operator()(const Cell& c) const {
-            return size_t(c.x * 73856093) ^ size_t(c.y * 19349663) ^ size_t(c.z * 83492791);
+            // Unsigned products: they wrap, where signed ones would overflow.
+            return size_t(uint64_t(c.x) * 73856093u) ^ size_t(uint64_t(c.y) * 19349663u) ^
+                   size_t(uint64_t(c.z) * 83492791u);
         }
     };
     const auto cellOf = [&](const glm::dvec3& p) {
