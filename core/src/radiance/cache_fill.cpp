@@ -1,0 +1,106 @@
+#include <appear/radiance/cache_fill.h>
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include <appear/render/direct_light.h>
+#include <appear/render/surface.h>
+#include <appear/scene/phong.h>
+#include <appear/util/error.h>
+#include <appear/util/parallel.h>
+#include <appear/util/rng.h>
+#include <appear/util/timer.h>
+
+namespace appear {
+
+void CacheFillParams::validate() const {
+    if (width < 4 || width > 256)
+        throw InputError("cache filling: width " + std::to_string(width) + ", must be in [4, 256]");
+    if (lightSamples < 1 || lightSamples > 64)
+        throw InputError("cache filling: " + std::to_string(lightSamples) +
+                         " light samples, must be in [1, 64]");
+}
+
+namespace {
+
+// Non-negative and finite, as the caches promise (a NaN from a degenerate hit never spreads).
+float clean(double v) {
+    return std::isfinite(v) && v > 0 ? float(std::min(v, double(std::numeric_limits<float>::max())))
+                                     : 0.0f;
+}
+
+}  // namespace
+
+RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const LightSet& lights,
+                          const std::vector<CachePoint>& points, const ParaboloidGrid& grid,
+                          const CacheFillParams& params, int nthreads,
+                          const ProgressCallback& progress, CacheFillStats* stats) {
+    params.validate();
+    if (grid.width != params.width)
+        throw InputError("cache filling: a paraboloid grid of width " + std::to_string(grid.width) +
+                         " for caches of width " + std::to_string(params.width));
+    const Timer timer;
+    RadianceCaches c;
+    c.width = params.width;
+    c.points = points;
+    const size_t n = points.size(), texels = c.texelsPerCache();
+    c.tangents.resize(n), c.bitangents.resize(n);
+    c.radiance.assign(n * texels * 3, 0.0f);
+    c.distance.assign(n * texels, std::numeric_limits<float>::infinity());
+    DirectLightParams direct;
+    direct.areaSamples = params.lightSamples;
+    std::atomic<uint64_t> rays{0};
+    ProgressCounter counter(progress, "filling caches", int64_t(n));
+    parallelFor(
+        0, int64_t(n),
+        [&](int64_t ii) {
+            const size_t i = size_t(ii);
+            const uint64_t before = raysCastOnThisThread();
+            const CachePoint& p = points[i];
+            orthonormalBasis(p.normal, c.tangents[i], c.bitangents[i]);
+            // The cache as a surface point, for pushing its rays off the surface it sits on.
+            SurfacePoint origin;
+            origin.position = p.position;
+            origin.geometricNormal = origin.shadingNormal = origin.frontNormal = p.normal;
+            Rng rng(params.seed, uint64_t(i));
+            float* L = c.radiance.data() + i * texels * 3;
+            float* d = c.distance.data() + i * texels;
+            for (size_t t = 0; t < texels; ++t) {
+                if (!grid.inside(int(t))) continue;
+                const glm::dvec3 local = grid.directions[t];
+                const glm::dvec3 dir =
+                    local.x * c.tangents[i] + local.y * c.bitangents[i] + local.z * p.normal;
+                const Ray ray = spawnRay(origin, dir);
+                const Hit hit = tracer.intersect(ray);
+                Rgb in;
+                if (!hit.hit()) {
+                    if (scene.environment) in = environmentRadiance(*scene.environment, dir);
+                } else {
+                    const SurfacePoint s = surfaceAt(scene, hit, ray);
+                    const glm::dvec3 wo = -dir;
+                    in = emittedRadiance(s.emission, s.frontNormal, wo) +
+                         directLight(tracer, lights, s, wo, direct, rng);
+                    d[t] = float(glm::length(s.position - p.position));
+                }
+                L[3 * t] = clean(in.r), L[3 * t + 1] = clean(in.g), L[3 * t + 2] = clean(in.b);
+            }
+            for (size_t t = 0; t < texels; ++t) {  // outside the disk: the nearest inside texel
+                const size_t s = size_t(grid.source[t]);
+                if (s == t) continue;
+                for (int k = 0; k < 3; ++k) L[3 * t + size_t(k)] = L[3 * s + size_t(k)];
+                d[t] = d[s];
+            }
+            rays += raysCastOnThisThread() - before;
+            counter.add();
+        },
+        nthreads);
+    counter.finish();
+    if (stats) stats->rays = rays.load(), stats->seconds = timer.seconds();
+    return c;
+}
+
+}  // namespace appear
