@@ -77,7 +77,7 @@ target_link_libraries(appear_render PRIVATE embree)
 # surfaces, pre-convolved into MIP chains, and the baselines (irradiance caching, SH radiance
 # caching) on the same caches.
 appear_core_component(radiance
-  SOURCES src/radiance/paraboloid.cpp src/radiance/cache_placement.cpp src/radiance/cache_fill.cpp
+  SOURCES src/radiance/paraboloid.cpp src/radiance/cache_placement.cpp src/radiance/cache_fill.cpp src/radiance/preconvolution.cpp
   DEPENDS appear::render appear::scene appear::util glm::glm)
 
 # The shading loops: a square root per sample, which with errno semantics is a call guarded by a

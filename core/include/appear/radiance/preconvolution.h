@@ -1,0 +1,72 @@
+#pragma once
+
+// Pre-convolution of the radiance caches (thesis §3.2.1; issue 18, point 3): per cache a
+// specular chain of its paraboloid map, each level from the one below by a binomial filter
+// (1 3 3 1) / 8 per axis weighted by the texels' solid angles (repeated, it approaches a
+// Gaussian; `boxFilter` gives the plain 2 x 2 MIP map), and a diffuse lattice holding the
+// irradiance D(n) = ∫ L ⟨n, ω⟩⁺ dω. A pixel then costs two lookups: D at its normal, and the
+// lobe-weighted mean radiance at the reflected direction from the level whose filter spreads as
+// far as its Phong lobe (phongLevel), which times the lobe's integral 2π / (g + 1) is S(ωr, g).
+// With `solidAngleWeights` off, the thesis's version: unweighted means and equal texel solid
+// angles.
+
+#include <cstddef>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include <appear/color/types.h>
+#include <appear/radiance/cache_fill.h>
+#include <appear/radiance/paraboloid.h>
+
+namespace appear {
+
+struct PreconvolutionParams {
+    bool solidAngleWeights = true;  // the paraboloid's Jacobian in every sum (false: the thesis)
+    // The irradiance is summed from this level of the MIP chain (the thesis: "a suitable higher
+    // MIP level, e.g. 8 x 8"), or from the full map when it is not coarser.
+    int diffuseSourceWidth = 8;
+    // Cells per side of the diffuse lattice, in [1, 64]. The thesis's 4 x 4 ("similar to nine SH
+    // coefficients") interpolates a sky with a sun 13% off at worst; 8 x 8 4% (tests/unit/
+    // radiance/preconvolution_test.cpp), at the same lookup cost.
+    int diffuseWidth = 8;
+    // Each level from the one below by a 2 x 2 box (the plain MIP map) instead of the binomial
+    // 4 x 4 (1 3 3 1) / 8 per axis, whose repeated use approaches a Gaussian.
+    bool boxFilter = false;
+};
+
+struct PreconvolvedCaches {
+    int width = 0;   // of level 0
+    int levels = 0;  // width, width / 2, ..., 1
+    int diffuseWidth = 8;
+    bool solidAngleWeights = true;
+    bool boxFilter = false;
+    std::vector<size_t> levelOffsets;  // floats from a cache's first to each level's first
+    size_t floatsPerCache = 0;         // the chain's, 3 per texel
+    std::vector<float> specular;       // count x floatsPerCache
+    // count x (d + 1)² x 3: D(n) for the normal through each vertex of a d x d lattice over the
+    // map (the centre, the cache's own normal, among them: a 4 x 4 lattice of texel centres has
+    // none there, and interpolating four normals 39° off cost 11% of a uniform sky's D).
+    std::vector<float> diffuse;
+    size_t count() const { return width > 0 ? specular.size() / floatsPerCache : 0; }
+    size_t bytes() const { return (specular.size() + diffuse.size()) * sizeof(float); }
+};
+
+// The caches' chains and diffuse levels; `grid` is the caches' own (paraboloidGrid(width)).
+PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGrid& grid,
+                               const PreconvolutionParams& params = {}, int nthreads = 0);
+
+// The MIP level (fractional, clamped to the chain) whose texels span the solid angle of a Phong
+// lobe of exponent g, 2π / (g + 1), at the point of the map the lobe's axis falls on: a texel of
+// level 0 there spans (2 / w)² times the Jacobian 4 / (1 + r²)², or, without solid-angle
+// weights, the disk's mean (the hemisphere's 2π over its π w² / 4 texels).
+double phongLevel(const PreconvolvedCaches& caches, double g, const glm::dvec3& localDirection);
+
+// The mean radiance over the directions round `localDirection` (unit, in the cache's frame) a
+// texel of `level` spans: bilinear within the two nearest levels, linear between them.
+Rgb lookupSpecular(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localDirection,
+                   double level);
+// D(n) for a normal in the cache's frame, bilinear in the diffuse level.
+Rgb lookupDiffuse(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localNormal);
+
+}  // namespace appear
