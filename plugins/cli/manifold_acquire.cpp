@@ -36,7 +36,8 @@ void addAcquireOptions(CLI::App* cmd, AcquireOptions& o) {
     cmd->add_option(
            "--mask", o.mask,
            "Which pixels count: auto (alpha if the image has one, else background removal), "
-           "alpha, background (always remove the background), none")
+           "alpha, background (always remove the background), none; a 3D model's textures "
+           "always count where its UVs cover them")
         ->check(CLI::IsMember({"auto", "alpha", "background", "none"}))
         ->capture_default_str();
     cmd->add_flag_function(

@@ -203,8 +203,8 @@ void addManifoldVerb(CLI::App& app, ExitCode& exit) {
     }
     {
         auto o = std::make_shared<BuildOptions>();
-        auto* cmd =
-            verb->add_subcommand("build", "Build a manifold (.cmf) from images or histogram files");
+        auto* cmd = verb->add_subcommand(
+            "build", "Build a manifold (.cmf) from images, textured models or histogram files");
         cmd->add_option("inputs", o->acquire.inputs,
                         "Images, textured 3D models (.obj with its .mtl, scene .json: the texels "
                         "their UVs cover), folders, list files, or .cmh histograms")
