@@ -77,8 +77,9 @@ void rasterise(glm::dvec2 p[3], CoverageMask& mask, int width, int height) {
         xl -= shift, xr -= shift;
         any = mask.markSpan(int64_t(std::ceil(xl - 0.5)), int64_t(std::floor(xr - 0.5)), j) || any;
     }
-    if (!any) {
-        const glm::dvec2 centroid = (p[0] + p[1] + p[2]) / 3.0;
+    if (!any) {  // wrapped before the cast: a far sliver's centroid is far too
+        glm::dvec2 centroid = (p[0] + p[1] + p[2]) / 3.0;
+        centroid -= glm::floor(centroid / size) * size;
         mask.mark(int64_t(std::floor(centroid.x)), int64_t(std::floor(centroid.y)));
     }
 }

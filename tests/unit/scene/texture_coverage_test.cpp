@@ -183,4 +183,8 @@ TEST(TextureCoverage, UvsFarFromTheOriginStayFiniteAndWrap) {
         kdTextureCoverage(texturedTriangles({{{0, 0.5f}, {1e15f, 0.5f}, {1e15f, 0.6f}}}, 8, 4), 0);
     EXPECT_EQ(sliver.size(), 32u);
     EXPECT_GT(std::count(sliver.begin(), sliver.end(), uint8_t(1)), 0) << picture(sliver, 8);
+    // A sliver between row centres reaching 10^35 tiles away: its centroid, wrapped, counts.
+    const std::vector<uint8_t> between = kdTextureCoverage(
+        texturedTriangles({{{0, 0.55f}, {1e35f, 0.55f}, {1e35f, 0.6f}}}, 8, 4), 0);
+    EXPECT_EQ(std::count(between.begin(), between.end(), uint8_t(1)), 1) << picture(between, 8);
 }
