@@ -49,6 +49,12 @@ double sky(const glm::dvec3& w) {
     return 0.5 + 0.4 * w.x + 20 * std::pow(std::max(0.0, glm::dot(w, sun)), 60);
 }
 
+// Smooth light, as indirect light mostly is: a gradient and a broad bright region.
+double smoothSky(const glm::dvec3& w) {
+    const glm::dvec3 bright = glm::normalize(glm::dvec3(-0.3, 0.5, 0.7));
+    return 0.5 + 0.4 * w.x + 2 * std::pow(std::max(0.0, glm::dot(w, bright)), 4);
+}
+
 }  // namespace
 
 TEST(Preconvolution, AConstantSkyIsConstantAtEveryLevelAndItsIrradianceIsPi) {
@@ -129,6 +135,29 @@ TEST(Preconvolution, TheLevelOfAnExponentMatchesTheLobeByBruteForce) {
         // shape against a Gaussian-like filter still costs up to half on the sun at g = 4.
         EXPECT_LT(worst, 0.55) << "g " << g;
         EXPECT_LT(mean, 0.25) << "g " << g;
+    }
+}
+
+// The same on smooth light: the chain's filter and the lobe differ in shape, which a smooth
+// signal hardly sees.
+TEST(Preconvolution, OnSmoothLightTheLookupIsCloseToTheLobe) {
+    const int w = 32;
+    const ParaboloidGrid grid = paraboloidGrid(w), fine = paraboloidGrid(128, 4);
+    const PreconvolvedCaches p = preconvolve(cacheOf(w, grid, smoothSky), grid);
+    for (double g : {4.0, 16.0, 64.0, 256.0}) {
+        double worst = 0;
+        for (const glm::dvec3 axis :
+             {glm::dvec3(0, 0, 1), glm::normalize(glm::dvec3(-0.3, 0.5, 0.7)),
+              glm::normalize(glm::dvec3(0.6, 0.3, 0.5)),
+              glm::normalize(glm::dvec3(0.7, -0.5, 0.3))}) {
+            const double truth = lobeMean(fine, smoothSky, axis, g);
+            const double got = lookupSpecular(p, 0, axis, phongLevel(p, g, axis)).r;
+            worst = std::max(worst, std::abs(got - truth) / truth);
+        }
+        recordMeasured(("smooth_specular_relative_error_worst_g" + std::to_string(int(g))).c_str(),
+                       worst);
+        // g = 4's lobe reaches past the horizon from the rim axis (11% measured).
+        EXPECT_LT(worst, g > 4 ? 0.05 : 0.15) << "g " << g;
     }
 }
 
