@@ -8,6 +8,7 @@
 #include <appear/radiance/cache_fill.h>
 #include <appear/util/error.h>
 
+#include "floor_scene.h"
 #include "furnace_scene.h"
 
 using namespace appear;
@@ -22,14 +23,7 @@ CachePoint at(const glm::dvec3& position, const glm::dvec3& normal) {
 
 // A diffuse floor y = 0 (20 x 20, albedo kd), wound to face +y.
 Scene floorScene(double kd) {
-    Scene s;
-    s.mesh.positions = {{-10, 0, -10}, {10, 0, -10}, {10, 0, 10}, {-10, 0, 10}};
-    s.mesh.triangles = {{0, 2, 1}, {0, 3, 2}};
-    s.mesh.objectIds = {0, 0}, s.mesh.materialIds = {0, 0};
-    s.objects = {{"floor"}};
-    Material m;
-    m.name = "grey", m.kd = {kd, kd, kd};
-    s.materials = {m};
+    Scene s = test::diffuseFloor(10, kd);
     s.validate();
     return s;
 }

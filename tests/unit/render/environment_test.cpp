@@ -16,6 +16,7 @@
 #include <appear/render/render_frame.h>
 #include <appear/util/rng.h>
 
+#include "floor_scene.h"
 #include "furnace_scene.h"
 
 using namespace appear;
@@ -229,15 +230,7 @@ TEST(Environment, AFloorUnderTheSunIsItsIrradiance) {
     const double rho = 0.5;
     const double irradiance = overTheSphere(
         [&](const glm::dvec3& w) { return w.y > 0 ? environmentRadiance(e, w).g * w.y : 0.0; });
-    Scene s;
-    s.mesh.positions = {{-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}};
-    s.mesh.triangles = {{0, 2, 1}, {0, 3, 2}};
-    s.mesh.objectIds = {0, 0}, s.mesh.materialIds = {0, 0};
-    s.objects = {{"floor"}};
-    Material m;
-    m.name = "floor";
-    m.kd = {rho, rho, rho};
-    s.materials = {m};
+    Scene s = test::diffuseFloor(1, rho);
     s.environment = e;
     Camera c;
     c.eye = {0, 2, 0.01}, c.target = {0, 0, 0}, c.width = 16, c.height = 16;

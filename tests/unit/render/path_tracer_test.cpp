@@ -7,6 +7,7 @@
 #include <appear/render/path_tracer.h>
 #include <appear/util/error.h>
 
+#include "floor_scene.h"
 #include "furnace_scene.h"
 
 using namespace appear;
@@ -80,15 +81,7 @@ TEST(PathTracer, DeterministicFiniteAndValidated) {
 TEST(PathTracer, APointLightOverADiffusePlaneIsItsClosedForm) {
     // A 200 x 200 plane at y = 0 (kd 0.4), a point light of 50 W/sr at height 3: radiance
     // kd / π I cos θ / r² wherever the eye looks (the plane sees nothing else to reflect).
-    Scene s;
-    s.mesh.positions = {{-100, 0, -100}, {100, 0, -100}, {100, 0, 100}, {-100, 0, 100}};
-    s.mesh.triangles = {{0, 2, 1}, {0, 3, 2}};
-    s.mesh.objectIds = {0, 0}, s.mesh.materialIds = {0, 0};
-    s.objects = {{"plane"}};
-    Material m;
-    m.name = "grey";
-    m.kd = {0.4, 0.4, 0.4};
-    s.materials = {m};
+    Scene s = test::diffuseFloor(100, 0.4);
     s.pointLights = {{"bulb", {0.5, 3, -0.5}, {50, 50, 50}}};
     s.validate();
     const RayTracer tracer(s.mesh);
