@@ -78,7 +78,7 @@ target_link_libraries(appear_render PRIVATE embree)
 # caching) on the same caches.
 appear_core_component(radiance
   SOURCES src/radiance/paraboloid.cpp src/radiance/cache_placement.cpp src/radiance/cache_fill.cpp src/radiance/preconvolution.cpp
-  DEPENDS appear::render appear::scene appear::util glm::glm)
+  DEPENDS appear::render appear::scene appear::image appear::util glm::glm)
 
 # The shading loops: a square root per sample, which with errno semantics is a call guarded by a
 # branch (every argument is a sum of squares or a clamped cosine, never negative).

@@ -78,7 +78,7 @@ RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const Lig
                 const Hit hit = tracer.intersect(ray);
                 Rgb in;
                 if (!hit.hit()) {
-                    if (scene.environment) in = environmentRadiance(*scene.environment, dir);
+                    in = escapedRadiance(scene, dir);
                 } else {
                     const SurfacePoint s = surfaceAt(scene, hit, ray);
                     const glm::dvec3 wo = -dir;

@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <appear/image/sample.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -17,21 +18,15 @@ bool powerOfTwo(int w) {
     return w > 0 && (w & (w - 1)) == 0;
 }
 
-// Bilinear in a w x w RGB level at the paraboloid point of `direction` (texel centres at
-// ((i + ½) 2/w − 1); clamped at the edges, where the outside texels hold their neighbours').
-Rgb bilinear(const float* level, int w, const glm::dvec3& direction) {
+// Bilinear in an n x n RGB grid of values at (i + ½) / n of [−1, 1]² (a level's texel centres,
+// or with `vertices` the (d + 1)² vertices of a d-cell lattice, at i / d), at the paraboloid
+// point of `direction`; clamped at the edges, where the outside texels hold their neighbours'.
+Rgb bilinear(const float* values, int n, const glm::dvec3& direction, bool vertices = false) {
     const glm::dvec2 p = paraboloidPoint(direction);
-    const double u = std::clamp((p.x + 1) / 2 * w - 0.5, 0.0, double(w - 1));
-    const double v = std::clamp((p.y + 1) / 2 * w - 0.5, 0.0, double(w - 1));
-    const int i0 = int(u), j0 = int(v), i1 = std::min(i0 + 1, w - 1), j1 = std::min(j0 + 1, w - 1);
-    const double fx = u - i0, fy = v - j0;
-    const auto at = [&](int i, int j, int c) {
-        return double(level[3 * (size_t(j) * size_t(w) + size_t(i)) + size_t(c)]);
-    };
-    double out[3];
-    for (int c = 0; c < 3; ++c)
-        out[c] = (1 - fy) * ((1 - fx) * at(i0, j0, c) + fx * at(i1, j0, c)) +
-                 fy * ((1 - fx) * at(i0, j1, c) + fx * at(i1, j1, c));
+    const double cells = vertices ? n - 1 : n, offset = vertices ? 0.5 : 0.0;
+    float out[3];
+    sampleBilinear(ConstImageView::packed(values, n, n, 3), (p.x + 1) / 2 * cells + offset,
+                   (p.y + 1) / 2 * cells + offset, out);
     return {out[0], out[1], out[2]};
 }
 
@@ -185,21 +180,9 @@ Rgb lookupSpecular(const PreconvolvedCaches& caches, size_t cache, const glm::dv
 }
 
 Rgb lookupDiffuse(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localNormal) {
-    const int d = caches.diffuseWidth, dv = d + 1;
-    const float* D = caches.diffuse.data() + cache * size_t(dv) * size_t(dv) * 3;
-    const glm::dvec2 p = paraboloidPoint(localNormal);
-    const double u = std::clamp((p.x + 1) / 2 * d, 0.0, double(d));
-    const double v = std::clamp((p.y + 1) / 2 * d, 0.0, double(d));
-    const int i0 = std::min(int(u), d - 1), j0 = std::min(int(v), d - 1);
-    const double fx = u - i0, fy = v - j0;
-    const auto at = [&](int i, int j, int c) {
-        return double(D[3 * (size_t(j) * size_t(dv) + size_t(i)) + size_t(c)]);
-    };
-    double out[3];
-    for (int c = 0; c < 3; ++c)
-        out[c] = (1 - fy) * ((1 - fx) * at(i0, j0, c) + fx * at(i0 + 1, j0, c)) +
-                 fy * ((1 - fx) * at(i0, j0 + 1, c) + fx * at(i0 + 1, j0 + 1, c));
-    return {out[0], out[1], out[2]};
+    const int dv = caches.diffuseWidth + 1;
+    return bilinear(caches.diffuse.data() + cache * size_t(dv) * size_t(dv) * 3, dv, localNormal,
+                    true);
 }
 
 }  // namespace appear

@@ -161,9 +161,7 @@ Image renderDirect(const Scene& scene, const RayTracer& tracer, const Camera& ca
         tracer, frame, camera.width, camera.height, 1.0,
         [&](int x, int y, const Ray& ray, const Hit& hit) {
             if (!hit.hit()) {  // the environment seen directly
-                if (!scene.environment) return;
-                const Rgb L = environmentRadiance(*scene.environment,
-                                                  glm::normalize(glm::dvec3(ray.direction)));
+                const Rgb L = escapedRadiance(scene, glm::normalize(glm::dvec3(ray.direction)));
                 out.at(x, y, 0) = float(L.r), out.at(x, y, 1) = float(L.g),
                              out.at(x, y, 2) = float(L.b);
                 return;

@@ -57,6 +57,10 @@ int emitterIndex(const LightSet& lights, uint32_t triangle) {
     return triangle < lights.emitterOfTriangle.size() ? lights.emitterOfTriangle[triangle] : -1;
 }
 
+Rgb escapedRadiance(const Scene& scene, const glm::dvec3& towards) {
+    return scene.environment ? environmentRadiance(*scene.environment, towards) : Rgb{};
+}
+
 Rgb environmentRadiance(const EnvironmentLight& e, const glm::dvec3& towards) {
     const glm::dvec2 uv = environmentMapPoint(e.rotationDegrees, towards);
     float rgb[4] = {0, 0, 0, 0};

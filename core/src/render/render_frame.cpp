@@ -128,10 +128,7 @@ void renderPass(const Scene& scene, const RayTracer& tracer, const LightSet& lig
                 sums.rays += 1;    // its share of the packet
                 if (!hit.hit()) {  // the environment seen directly, as the path tracer sees it
                     const Rgb seen =
-                        scene.environment
-                            ? environmentRadiance(*scene.environment,
-                                                  glm::normalize(glm::dvec3(ray.direction)))
-                            : Rgb{};
+                        escapedRadiance(scene, glm::normalize(glm::dvec3(ray.direction)));
                     for (int k = 0; k < count; ++k) sums.add({seen, {}, {}, {}});
                     return;
                 }

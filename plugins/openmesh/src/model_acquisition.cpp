@@ -1,9 +1,6 @@
 #include <appear/openmesh/model_acquisition.h>
 
-#include <algorithm>
-#include <cctype>
-#include <filesystem>
-
+#include <appear/files/file_name.h>
 #include <appear/openmesh/scene_io.h>
 #include <appear/scene/texture_coverage.h>
 #include <appear/util/error.h>
@@ -11,8 +8,7 @@
 namespace appear::openmesh {
 
 bool isSceneFileName(const std::string& path) {
-    std::string e = std::filesystem::path(path).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+    const std::string e = files::lowerExtension(path);
     return e == ".obj" || e == ".ply" || e == ".off" || e == ".stl" || e == ".json";
 }
 

@@ -81,5 +81,7 @@ int emitterIndex(const LightSet& lights, uint32_t triangle);
 // The environment's radiance arriving from direction `towards` (unit, pointing away from the
 // scene into the sky), scaled; the map's layout as scene.h's EnvironmentLight says.
 Rgb environmentRadiance(const EnvironmentLight& environment, const glm::dvec3& towards);
+// What a ray that hits nothing sees towards `towards` (unit): the scene's environment, or black.
+Rgb escapedRadiance(const Scene& scene, const glm::dvec3& towards);
 
 }  // namespace appear
