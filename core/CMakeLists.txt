@@ -78,12 +78,16 @@ target_link_libraries(appear_render PRIVATE embree)
 # caching) on the same caches.
 appear_core_component(radiance
   SOURCES src/radiance/paraboloid.cpp src/radiance/cache_placement.cpp src/radiance/cache_fill.cpp src/radiance/preconvolution.cpp
+          src/radiance/spherical_harmonics.cpp src/radiance/sh_caches.cpp src/radiance/cache_index.cpp
+          src/radiance/cache_shading.cpp src/radiance/cached_render.cpp
   DEPENDS appear::render appear::scene appear::image appear::util glm::glm)
 
 # The shading loops: a square root per sample, which with errno semantics is a call guarded by a
 # branch (every argument is a sum of squares or a clamped cosine, never negative).
 set_source_files_properties(src/render/direct_light.cpp src/render/path_tracer.cpp src/render/lights.cpp
   src/render/surface.cpp src/render/camera_rays.cpp src/render/render_frame.cpp
+  src/radiance/cache_shading.cpp src/radiance/sh_caches.cpp src/radiance/spherical_harmonics.cpp
+  src/radiance/preconvolution.cpp
   PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 
 appear_core_component(balance

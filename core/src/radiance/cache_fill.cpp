@@ -78,12 +78,12 @@ RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const Lig
                 const Hit hit = tracer.intersect(ray);
                 Rgb in;
                 if (!hit.hit()) {
-                    in = escapedRadiance(scene, dir);
+                    if (!params.reflectedOnly) in = escapedRadiance(scene, dir);
                 } else {
                     const SurfacePoint s = surfaceAt(scene, hit, ray);
                     const glm::dvec3 wo = -dir;
-                    in = emittedRadiance(s.emission, s.frontNormal, wo) +
-                         directLight(tracer, lights, s, wo, direct, rng);
+                    in = directLight(tracer, lights, s, wo, direct, rng);
+                    if (!params.reflectedOnly) in += emittedRadiance(s.emission, s.frontNormal, wo);
                     d[t] = float(glm::length(s.position - p.position));
                 }
                 L[3 * t] = clean(in.r), L[3 * t + 1] = clean(in.g), L[3 * t + 2] = clean(in.b);

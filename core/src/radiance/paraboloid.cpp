@@ -1,5 +1,6 @@
 #include <appear/radiance/paraboloid.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -27,6 +28,30 @@ glm::dvec3 paraboloidDirection(const glm::dvec2& p) {
 double paraboloidJacobian(const glm::dvec2& p) {
     const double s = 1 + p.x * p.x + p.y * p.y;
     return 4 / (s * s);
+}
+
+int32_t rimTexel(const ParaboloidGrid& grid, double azimuth) {
+    const int w = grid.width;
+    const double r = 1 - 1e-9;
+    const int i = std::clamp(int(std::floor((r * std::cos(azimuth) + 1) / 2 * w)), 0, w - 1);
+    const int j = std::clamp(int(std::floor((r * std::sin(azimuth) + 1) / 2 * w)), 0, w - 1);
+    return grid.source[size_t(j) * size_t(w) + size_t(i)];
+}
+
+std::vector<BelowHorizonCell> belowHorizonCells(const ParaboloidGrid& grid, int azimuths,
+                                                int rings) {
+    std::vector<BelowHorizonCell> cells;
+    cells.reserve(size_t(azimuths) * size_t(rings));
+    const double omega = 2 * std::numbers::pi / (double(azimuths) * rings);
+    for (int a = 0; a < azimuths; ++a) {
+        const double phi = (a + 0.5) * 2 * std::numbers::pi / azimuths;
+        const int32_t texel = rimTexel(grid, phi);
+        for (int r = 0; r < rings; ++r) {
+            const double z = -(r + 0.5) / rings, s = std::sqrt(1 - z * z);
+            cells.push_back({{s * std::cos(phi), s * std::sin(phi), z}, omega, texel});
+        }
+    }
+    return cells;
 }
 
 ParaboloidGrid paraboloidGrid(int w, int subdivisions) {

@@ -30,6 +30,117 @@ Rgb bilinear(const float* values, int n, const glm::dvec3& direction, bool verti
     return {out[0], out[1], out[2]};
 }
 
+// W(n, t) = ∫ ⟨n, ω⟩⁺ dω over texel t's part of the disk, for each lattice normal n (row-major,
+// normals x texels): the cosine integrated over the texel rather than taken at its centre, whose
+// error at an 8 x 8 source level is 0.9% of a constant sky's π. Midpoint rule on 16² points per
+// texel, 4 times finer where the rim crosses it. Without solid-angle weights, the thesis's
+// ⟨n, ω_t⟩⁺ times the equal solid angle. With `belowHorizon`, the directions below the horizon
+// add to the rim texels they read.
+std::vector<double> irradianceWeights(const ParaboloidGrid& g,
+                                      const std::vector<glm::dvec3>& normals,
+                                      bool solidAngleWeights, bool belowHorizon) {
+    const int w = g.width;
+    const size_t texels = size_t(w) * size_t(w);
+    std::vector<double> W(normals.size() * texels, 0.0);
+    const double texel = 2.0 / w;
+    for (size_t t = 0; t < texels; ++t) {
+        if (!solidAngleWeights) {
+            for (size_t d = 0; d < normals.size(); ++d)
+                W[d * texels + t] =
+                    std::max(0.0, glm::dot(normals[d], g.directions[t])) * g.equalSolidAngles[t];
+            continue;
+        }
+        const glm::dvec2 c((double(t % size_t(w)) + 0.5) * texel - 1,
+                           (double(t / size_t(w)) + 0.5) * texel - 1);
+        const double far = std::hypot(std::abs(c.x) + texel / 2, std::abs(c.y) + texel / 2);
+        const double near = std::hypot(std::max(0.0, std::abs(c.x) - texel / 2),
+                                       std::max(0.0, std::abs(c.y) - texel / 2));
+        if (near > 1.0) continue;
+        const int k = far > 1.0 ? 64 : 16;
+        const double h = texel / k;
+        for (int b = 0; b < k; ++b)
+            for (int a = 0; a < k; ++a) {
+                const glm::dvec2 p(c.x - texel / 2 + (a + 0.5) * h,
+                                   c.y - texel / 2 + (b + 0.5) * h);
+                if (p.x * p.x + p.y * p.y > 1.0) continue;
+                const glm::dvec3 omega = paraboloidDirection(p);
+                const double area = paraboloidJacobian(p) * h * h;
+                for (size_t d = 0; d < normals.size(); ++d)
+                    W[d * texels + t] += std::max(0.0, glm::dot(normals[d], omega)) * area;
+            }
+    }
+    if (belowHorizon)
+        for (const BelowHorizonCell& c : belowHorizonCells(g, 256, 64))
+            for (size_t d = 0; d < normals.size(); ++d)
+                W[d * texels + size_t(c.texel)] +=
+                    std::max(0.0, glm::dot(normals[d], c.direction)) * c.solidAngle;
+    return W;
+}
+
+// bilinear's one-channel twin, for the distance chain.
+double bilinear1(const float* values, int n, const glm::dvec3& direction) {
+    const glm::dvec2 p = paraboloidPoint(direction);
+    float out = 0;
+    sampleBilinear(ConstImageView::packed(values, n, n, 1), (p.x + 1) / 2 * n, (p.y + 1) / 2 * n,
+                   &out);
+    return out;
+}
+
+// Levels 1 .. levels − 1 of a chain whose level 0 (w x w texels of `channels` floats, levels
+// packed one after the other) is filled: each parent from the 4 x 4 children round it.
+void downsampleChain(float* chain, int channels, int w, int levels,
+                     const std::vector<ParaboloidGrid>& grids, const PreconvolutionParams& params) {
+    const auto offset = [&](int l) {
+        size_t o = 0;
+        for (int k = 0; k < l; ++k) o += size_t(w >> k) * size_t(w >> k) * size_t(channels);
+        return o;
+    };
+    for (int l = 0; l + 1 < levels; ++l) {
+        const int lw = w >> l, pw = lw / 2;
+        const float* below = chain + offset(l);
+        float* level = chain + offset(l + 1);
+        // The thesis's plain mean of four where the weights are equal or absent.
+        const std::vector<double>* omega =
+            params.solidAngleWeights ? &grids[size_t(l)].solidAngles : nullptr;
+        std::vector<bool> defined(size_t(pw) * size_t(pw), true);
+        // Each parent from the 4 x 4 children round it with binomial weights (1 3 3 1) / 8
+        // per axis (a box of 2 x 2 when `boxFilter`), times their solid angles.
+        static const double kBinomial[4] = {1, 3, 3, 1}, kBox[4] = {0, 1, 1, 0};
+        const double* taps = params.boxFilter ? kBox : kBinomial;
+        for (int j = 0; j < pw; ++j)
+            for (int i2 = 0; i2 < pw; ++i2) {
+                double sum[3] = {0, 0, 0}, total = 0;
+                for (int dj = 0; dj < 4; ++dj)
+                    for (int di = 0; di < 4; ++di) {
+                        const int cx = std::clamp(2 * i2 - 1 + di, 0, lw - 1);
+                        const int cy = std::clamp(2 * j - 1 + dj, 0, lw - 1);
+                        const size_t c = size_t(cy) * size_t(lw) + size_t(cx);
+                        const double a = taps[di] * taps[dj] * (omega ? (*omega)[c] : 1.0);
+                        if (a == 0) continue;
+                        for (int k = 0; k < channels; ++k)
+                            sum[k] += a * below[size_t(channels) * c + size_t(k)];
+                        total += a;
+                    }
+                const size_t p = size_t(j) * size_t(pw) + size_t(i2);
+                if (!(total > 0)) {
+                    defined[p] = false;
+                    continue;
+                }
+                for (int k = 0; k < channels; ++k)
+                    level[size_t(channels) * p + size_t(k)] = float(sum[k] / total);
+            }
+        // A texel wholly outside the disk takes its level's nearest inside one.
+        if (pw >= 2)
+            for (size_t p = 0; p < defined.size(); ++p)
+                if (!defined[p]) {
+                    const size_t s = size_t(grids[size_t(l) + 1].source[p]);
+                    for (int k = 0; k < channels; ++k)
+                        level[size_t(channels) * p + size_t(k)] =
+                            level[size_t(channels) * s + size_t(k)];
+                }
+    }
+}
+
 }  // namespace
 
 PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGrid& grid,
@@ -60,10 +171,6 @@ PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGri
     std::vector<ParaboloidGrid> grids;
     grids.push_back(grid);
     for (int lw = w / 2; lw >= 2; lw /= 2) grids.push_back(paraboloidGrid(lw));
-    const auto weights = [&](int level) -> const std::vector<double>& {
-        return params.solidAngleWeights ? grids[size_t(level)].solidAngles
-                                        : grids[size_t(level)].equalSolidAngles;
-    };
     const int diffuseLevel =
         std::clamp(int(std::lround(std::log2(double(w) / std::min(w, params.diffuseSourceWidth)))),
                    0, int(grids.size()) - 1);
@@ -75,70 +182,37 @@ PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGri
         for (int i = 0; i < dv; ++i)
             latticeNormals[size_t(j * dv + i)] = paraboloidDirection(
                 {-1 + 2.0 * i / out.diffuseWidth, -1 + 2.0 * j / out.diffuseWidth});
+    const std::vector<double> cosineWeights = irradianceWeights(
+        grids[size_t(diffuseLevel)], latticeNormals, params.solidAngleWeights, params.belowHorizon);
     out.specular.assign(n * out.floatsPerCache, 0.0f);
     out.diffuse.assign(n * dVertices * 3, 0.0f);
+    if (params.distances) out.inverseDistance.assign(n * (out.floatsPerCache / 3), 0.0f);
     parallelFor(
         0, int64_t(n),
         [&](int64_t ii) {
             const size_t i = size_t(ii);
             float* chain = out.specular.data() + i * out.floatsPerCache;
             std::copy_n(caches.radianceOf(i), caches.texelsPerCache() * 3, chain);
-            for (int l = 0; l + 1 < out.levels; ++l) {
-                const int lw = w >> l, pw = lw / 2;
-                const float* below = chain + out.levelOffsets[size_t(l)];
-                float* level = chain + out.levelOffsets[size_t(l) + 1];
-                // The thesis's plain mean of four where the weights are equal or absent.
-                const std::vector<double>* omega = params.solidAngleWeights ? &weights(l) : nullptr;
-                std::vector<bool> defined(size_t(pw) * size_t(pw), true);
-                // Each parent from the 4 x 4 children round it with binomial weights (1 3 3 1) / 8
-                // per axis (a box of 2 x 2 when `boxFilter`), times their solid angles.
-                static const double kBinomial[4] = {1, 3, 3, 1}, kBox[4] = {0, 1, 1, 0};
-                const double* taps = params.boxFilter ? kBox : kBinomial;
-                for (int j = 0; j < pw; ++j)
-                    for (int i2 = 0; i2 < pw; ++i2) {
-                        double sum[3] = {0, 0, 0}, total = 0;
-                        for (int dj = 0; dj < 4; ++dj)
-                            for (int di = 0; di < 4; ++di) {
-                                const int cx = std::clamp(2 * i2 - 1 + di, 0, lw - 1);
-                                const int cy = std::clamp(2 * j - 1 + dj, 0, lw - 1);
-                                const size_t c = size_t(cy) * size_t(lw) + size_t(cx);
-                                const double a = taps[di] * taps[dj] * (omega ? (*omega)[c] : 1.0);
-                                if (a == 0) continue;
-                                for (int k = 0; k < 3; ++k) sum[k] += a * below[3 * c + size_t(k)];
-                                total += a;
-                            }
-                        const size_t p = size_t(j) * size_t(pw) + size_t(i2);
-                        if (!(total > 0)) {
-                            defined[p] = false;
-                            continue;
-                        }
-                        for (int k = 0; k < 3; ++k)
-                            level[3 * p + size_t(k)] = float(sum[k] / total);
-                    }
-                // A texel wholly outside the disk takes its level's nearest inside one.
-                if (pw >= 2)
-                    for (size_t p = 0; p < defined.size(); ++p)
-                        if (!defined[p]) {
-                            const size_t s = size_t(grids[size_t(l) + 1].source[p]);
-                            for (int k = 0; k < 3; ++k)
-                                level[3 * p + size_t(k)] = level[3 * s + size_t(k)];
-                        }
+            downsampleChain(chain, 3, w, out.levels, grids, params);
+            if (params.distances) {
+                // 1 / distance, 0 for what lies at infinity: its mean over a texel is the
+                // harmonic mean of the distances, which a texel seeing the sky does not spoil.
+                float* inv = out.inverseDistance.data() + i * (out.floatsPerCache / 3);
+                const float* d = caches.distance.data() + i * caches.texelsPerCache();
+                for (size_t t = 0; t < caches.texelsPerCache(); ++t)
+                    inv[t] = std::isfinite(d[t]) && d[t] > 0 ? 1.0f / d[t] : 0.0f;
+                downsampleChain(inv, 1, w, out.levels, grids, params);
             }
-            // D(n) = Σ L ⟨n, ω⟩⁺ Ω over the source level, for the normal through each vertex of
-            // the diffuse lattice (so the cache's own normal, the map's centre, is a sample).
+            // D(n) = Σ_t W(n, t) L_t over the source level's texels.
             const int sw = w >> diffuseLevel;
+            const size_t st = size_t(sw) * size_t(sw);
             const float* source = chain + out.levelOffsets[size_t(diffuseLevel)];
-            const ParaboloidGrid& sg = grids[size_t(diffuseLevel)];
-            const std::vector<double>& sa =
-                params.solidAngleWeights ? sg.solidAngles : sg.equalSolidAngles;
             float* D = out.diffuse.data() + i * dVertices * 3;
             for (size_t d = 0; d < dVertices; ++d) {
-                const glm::dvec3& normal = latticeNormals[d];
+                const double* row = cosineWeights.data() + d * st;
                 double sum[3] = {0, 0, 0};
-                for (size_t t = 0; t < size_t(sw) * size_t(sw); ++t) {
-                    const double c = std::max(0.0, glm::dot(normal, sg.directions[t])) * sa[t];
-                    for (int k = 0; k < 3; ++k) sum[k] += c * source[3 * t + size_t(k)];
-                }
+                for (size_t t = 0; t < st; ++t)
+                    for (int k = 0; k < 3; ++k) sum[k] += row[t] * source[3 * t + size_t(k)];
                 for (int k = 0; k < 3; ++k) D[3 * d + size_t(k)] = float(sum[k]);
             }
         },
@@ -177,6 +251,19 @@ Rgb lookupSpecular(const PreconvolvedCaches& caches, size_t cache, const glm::dv
     const Rgb b =
         bilinear(chain + caches.levelOffsets[size_t(l1)], caches.width >> l1, localDirection);
     return a * (1 - f) + b * f;
+}
+
+double lookupInverseDistance(const PreconvolvedCaches& caches, size_t cache,
+                             const glm::dvec3& localDirection, double level) {
+    const float* chain = caches.inverseDistance.data() + cache * (caches.floatsPerCache / 3);
+    const double l = std::clamp(level, 0.0, double(caches.levels - 1));
+    const int l0 = int(l), l1 = std::min(l0 + 1, caches.levels - 1);
+    const double f = l - l0;
+    const double a =
+        bilinear1(chain + caches.levelOffsets[size_t(l0)] / 3, caches.width >> l0, localDirection);
+    if (f == 0 || l1 == l0) return a;
+    return a * (1 - f) + f * bilinear1(chain + caches.levelOffsets[size_t(l1)] / 3,
+                                       caches.width >> l1, localDirection);
 }
 
 Rgb lookupDiffuse(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localNormal) {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -211,11 +212,21 @@ void RenderParams::validate() const {
 RenderResult renderFrame(const Scene& scene, const Camera& camera, const RenderParams& params,
                          const ProgressCallback& progress, int nthreads) {
     params.validate();
+    Timer timer;
+    const RayTracer tracer(scene.mesh);
+    const double bvhSeconds = timer.seconds();
+    RenderResult result = renderFrame(scene, tracer, camera, params, progress, nthreads, nullptr);
+    result.stats.bvhSeconds = bvhSeconds;
+    return result;
+}
+
+RenderResult renderFrame(const Scene& scene, const RayTracer& tracer, const Camera& camera,
+                         const RenderParams& params, const ProgressCallback& progress, int nthreads,
+                         GBuffer* gbuffer) {
+    params.validate();
     RenderResult result;
     RenderStats& stats = result.stats;
     Timer timer;
-    const RayTracer tracer(scene.mesh);
-    stats.bvhSeconds = timer.seconds();
     stats.bvhBytes = tracer.memoryBytes();
 
     const int requested = requestedReflections(params);
@@ -229,7 +240,9 @@ RenderResult renderFrame(const Scene& scene, const Camera& camera, const RenderP
         *im = Image(w, h, 3, 0.0f);
     l.objectId = Image(w, h, 1, -1.0f), l.depth = Image(w, h, 1, 0.0f);
     timer.restart();
-    storeGBufferLayers(renderGBuffer(scene, tracer, camera, {}, nthreads), l);
+    GBuffer frameBuffer = renderGBuffer(scene, tracer, camera, {}, nthreads);
+    storeGBufferLayers(frameBuffer, l);
+    if (gbuffer) *gbuffer = std::move(frameBuffer);
     stats.gbufferSeconds = timer.seconds();
 
     const size_t pixels = size_t(w) * size_t(h);

@@ -81,6 +81,7 @@ TEST(Preconvolution, AConstantSkyIsConstantAtEveryLevelAndItsIrradianceIsPi) {
     EXPECT_LT(equalPole, 0.85 * 2 * std::numbers::pi);
 }
 
+// The irradiance with the light below the horizon continuing the rim's (preconvolution.h).
 TEST(Preconvolution, TheDiffuseLevelIsTheIrradianceByBruteForce) {
     const int w = 32;
     const ParaboloidGrid grid = paraboloidGrid(w), fine = paraboloidGrid(128, 4);
@@ -95,6 +96,16 @@ TEST(Preconvolution, TheDiffuseLevelIsTheIrradianceByBruteForce) {
         for (size_t t = 0; t < fine.directions.size(); ++t)
             E += sky(fine.directions[t]) * std::max(0.0, glm::dot(n, fine.directions[t])) *
                  fine.solidAngles[t];
+        // Below the horizon, the light continues the rim's of the same azimuth.
+        const int na = 512, nz = 128;
+        for (int a = 0; a < na; ++a)
+            for (int k = 0; k < nz; ++k) {
+                const double phi = (a + 0.5) * 2 * std::numbers::pi / na, z = -(k + 0.5) / nz;
+                const glm::dvec3 d(std::sqrt(1 - z * z) * std::cos(phi),
+                                   std::sqrt(1 - z * z) * std::sin(phi), z);
+                E += sky({std::cos(phi), std::sin(phi), 0}) * std::max(0.0, glm::dot(n, d)) * 2 *
+                     std::numbers::pi / (na * nz);
+            }
         worst = std::max(worst, std::abs(lookupDiffuse(p, 0, n).r - E) / E);
         worstThesis = std::max(worstThesis, std::abs(lookupDiffuse(q, 0, n).r - E) / E);
     }

@@ -3,6 +3,8 @@
 // The white furnace of the render tests: a closed cube seen from inside, every face the same
 // emitting diffuse material, so the radiance is known everywhere for any albedo and bounce count.
 
+#include <cmath>
+
 #include <appear/image/image.h>
 #include <appear/scene/scene.h>
 
@@ -32,6 +34,46 @@ inline Scene furnace(double rho, double Le) {
     s.materials = {m};
     Camera c;
     c.eye = {0.1, -0.2, 0.3}, c.target = {1, 0.5, -0.2};
+    c.width = 16, c.height = 12, c.verticalFovDegrees = 90;
+    s.cameras = {c};
+    s.validate();
+    return s;
+}
+
+// The same furnace as a closed sphere of radius 1 (a latitude-longitude mesh, `rings` x 2 rings
+// quads, wound inwards), seen from near its centre. Inside a sphere cos θ cos θ' / r² is the
+// same for every pair of points, so sampling the emitters by area has (almost, the mesh being
+// flat-faceted) no variance: unlike the cube, whose edges put emitters next to receivers and give
+// light sampling a heavy tail, its one-bounce closed forms hold at a few samples.
+inline Scene furnaceSphere(double rho, double Le, int rings = 24) {
+    Scene s;
+    const double pi = 3.14159265358979323846;
+    const int segments = 2 * rings;
+    for (int i = 0; i <= rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+            const double theta = pi * i / rings, phi = 2 * pi * j / segments;
+            s.mesh.positions.push_back({float(std::sin(theta) * std::cos(phi)),
+                                        float(std::sin(theta) * std::sin(phi)),
+                                        float(std::cos(theta))});
+        }
+    const auto at = [&](int i, int j) { return unsigned(i * segments + (j % segments)); };
+    for (int i = 0; i < rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+            // Outward would be (a, b, c) counter-clockwise seen from outside; reversed: inward.
+            const unsigned a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+            if (i > 0) s.mesh.triangles.push_back({a, d, b});
+            if (i + 1 < rings) s.mesh.triangles.push_back({b, d, c});
+        }
+    s.mesh.objectIds.assign(s.mesh.triangles.size(), 0);
+    s.mesh.materialIds.assign(s.mesh.triangles.size(), 0);
+    s.objects = {{"sphere"}};
+    Material m;
+    m.name = "furnace";
+    m.kd = {rho, rho, rho};
+    m.emission = {Le, Le, Le};
+    s.materials = {m};
+    Camera c;
+    c.eye = {0.1, -0.2, 0.15}, c.target = {1, 0.5, -0.2};
     c.width = 16, c.height = 12, c.verticalFovDegrees = 90;
     s.cameras = {c};
     s.validate();

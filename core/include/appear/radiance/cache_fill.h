@@ -26,6 +26,10 @@ namespace appear {
 struct CacheFillParams {
     int width = 32;        // w, texels per side of each map, in [4, 256]
     int lightSamples = 1;  // area-light samples (shadow rays) per hit, in [1, 64]
+    // Only the light the surfaces a texel sees reflect (their direct light): no emission and no
+    // environment, which a renderer's direct term samples per pixel itself (cached_render.h).
+    // Off, a texel holds all the radiance arriving through it.
+    bool reflectedOnly = false;
     uint64_t seed = 1;
     void validate() const;
 };

@@ -45,6 +45,22 @@ struct ParaboloidGrid {
     bool inside(int texel) const { return source[size_t(texel)] == texel; }
 };
 
+// The texel a direction below the horizon (ωz < 0) reads, as the lookups map it to the rim point
+// of its azimuth φ: the value of the texel there (its source). The radiance below a cache's
+// horizon is unknown; continuing the rim's is what a bilinear lookup there does.
+int32_t rimTexel(const ParaboloidGrid& grid, double azimuth);
+
+// The hemisphere below the horizon in `azimuths` x `rings` cells of equal solid angle (uniform
+// in ωz), for integrals over the rim's continuation: each cell's centre direction, solid angle
+// and the rim texel it reads.
+struct BelowHorizonCell {
+    glm::dvec3 direction{0.0, 0.0, -1.0};
+    double solidAngle = 0;
+    int32_t texel = 0;
+};
+std::vector<BelowHorizonCell> belowHorizonCells(const ParaboloidGrid& grid, int azimuths,
+                                                int rings);
+
 // The grid of a w x w map, w in [2, 1024]; solid angles by the midpoint rule on `subdivisions`²
 // points per texel (8 times finer in texels the rim crosses), then scaled to sum to 2π exactly
 // (the scale differs from 1 by under 1e-4 at w = 8 with the default).

@@ -33,6 +33,13 @@ struct PreconvolutionParams {
     // Each level from the one below by a 2 x 2 box (the plain MIP map) instead of the binomial
     // 4 x 4 (1 3 3 1) / 8 per axis, whose repeated use approaches a Gaussian.
     bool boxFilter = false;
+    // The irradiance of a normal tilted from the cache's takes in the directions below the
+    // cache's horizon, continuing the rim's radiance there (paraboloid.h's rimTexel): without it
+    // a pixel on a curved surface loses the sliver its hemisphere has beyond the cache's (2.5%
+    // of a furnace sphere's bounce at 256 caches; tests/unit/radiance/cache_shading_test.cpp).
+    bool belowHorizon = true;
+    // The distance chain for the recursive lookups (cache_shading.h); off when nothing recurses.
+    bool distances = true;
 };
 
 struct PreconvolvedCaches {
@@ -48,8 +55,14 @@ struct PreconvolvedCaches {
     // map (the centre, the cache's own normal, among them: a 4 x 4 lattice of texel centres has
     // none there, and interpolating four normals 39° off cost 11% of a uniform sky's D).
     std::vector<float> diffuse;
+    // count x floatsPerCache / 3 (empty without `distances`): the chain of 1 / distance to what
+    // each texel sees (0 for the environment), filtered like the radiance, so that a level holds
+    // the harmonic mean distance over the directions its texels span.
+    std::vector<float> inverseDistance;
     size_t count() const { return width > 0 ? specular.size() / floatsPerCache : 0; }
-    size_t bytes() const { return (specular.size() + diffuse.size()) * sizeof(float); }
+    size_t bytes() const {
+        return (specular.size() + diffuse.size() + inverseDistance.size()) * sizeof(float);
+    }
 };
 
 // The caches' chains and diffuse levels; `grid` is the caches' own (paraboloidGrid(width)).
@@ -66,6 +79,10 @@ double phongLevel(const PreconvolvedCaches& caches, double g, const glm::dvec3& 
 // texel of `level` spans: bilinear within the two nearest levels, linear between them.
 Rgb lookupSpecular(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localDirection,
                    double level);
+// 1 / distance to what the cache sees round `localDirection` at `level` (0: infinitely far), as
+// lookupSpecular interpolates; the caches must have their distance chain.
+double lookupInverseDistance(const PreconvolvedCaches& caches, size_t cache,
+                             const glm::dvec3& localDirection, double level);
 // D(n) for a normal in the cache's frame, bilinear in the diffuse level.
 Rgb lookupDiffuse(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localNormal);
 

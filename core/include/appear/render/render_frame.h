@@ -30,6 +30,8 @@
 
 #include <appear/image/image.h>
 #include <appear/render/effect_plan.h>
+#include <appear/render/gbuffer.h>
+#include <appear/render/ray_tracer.h>
 #include <appear/scene/scene.h>
 #include <appear/util/progress.h>
 
@@ -95,5 +97,10 @@ struct RenderResult {
 // thread count.
 RenderResult renderFrame(const Scene& scene, const Camera& camera, const RenderParams& params,
                          const ProgressCallback& progress = {}, int nthreads = 0);
+// The same with the caller's tracer of the scene (shared with other passes; bvhSeconds is then
+// 0), keeping the frame's G-buffer in *gbuffer when it is not null.
+RenderResult renderFrame(const Scene& scene, const RayTracer& tracer, const Camera& camera,
+                         const RenderParams& params, const ProgressCallback& progress, int nthreads,
+                         GBuffer* gbuffer);
 
 }  // namespace appear

@@ -1,0 +1,56 @@
+#pragma once
+
+// A frame by radiance caching (issue 18, `appear render --method prc|ic|rc`): the direct term
+// (emission and direct light, the `direct` reference method with its samples) plus one bounce of
+// indirect light from caches placed on the scene's surfaces, filled by ray casting, then
+// pre-convolved (prc, ic) or projected onto spherical harmonics (rc), and gathered per pixel
+// from the frame's G-buffer (cache_shading.h). The caches are view-independent: a caller
+// rendering several cameras can keep them (`keepCaches`).
+
+#include <cstddef>
+#include <cstdint>
+
+#include <appear/radiance/cache_fill.h>
+#include <appear/radiance/cache_placement.h>
+#include <appear/radiance/cache_shading.h>
+#include <appear/radiance/preconvolution.h>
+#include <appear/render/render_frame.h>
+
+namespace appear {
+
+struct CachedRenderParams {
+    CacheMethod method = CacheMethod::Preconvolved;
+    // The direct term's: samples per pixel, light samples, seed, time budget, plan (its method
+    // and bounces are set here: direct, one reflection).
+    RenderParams direct;
+    CachePlacementParams placement;
+    CacheFillParams fill;
+    PreconvolutionParams preconvolution;
+    int shOrder = 8;  // rc: bands n (n² coefficients), in [1, 24]
+    // α = alphaRadii × r, r the placement's packing radius (neighbouring caches lie about 2r
+    // apart, so 3 reaches about 8 caches on a flat surface); the shading's own alpha is ignored.
+    double alphaRadii = 3.0;
+    CacheShadingParams shading;
+    void validate() const;
+};
+
+struct CacheRenderStats {
+    double placeSeconds = 0, fillSeconds = 0, convolveSeconds = 0, shadeSeconds = 0;
+    uint64_t fillRays = 0;
+    size_t cacheCount = 0, cacheBytes = 0, convolvedBytes = 0;  // maps; chains or SH
+    double placementRadius = 0, alpha = 0;
+    CacheShadingStats shading;
+};
+
+struct CachedRenderResult {
+    RenderResult render;  // beauty = emitted + direct + the caches' indirect diffuse and glossy
+    CacheRenderStats caches;
+    RadianceCaches filled;  // the filled caches when asked to keep them, else empty
+};
+
+CachedRenderResult renderWithCaches(const Scene& scene, const Camera& camera,
+                                    const CachedRenderParams& params,
+                                    const ProgressCallback& progress = {}, int nthreads = 0,
+                                    bool keepCaches = false);
+
+}  // namespace appear
