@@ -10,10 +10,14 @@
 #include <nlohmann/json.hpp>
 
 #include <appear/files/atomic_file.h>
+#include <appear/files/cache_file.h>
 #include <appear/image/tonemap.h>
 #include <appear/oiio/exr_layers.h>
 #include <appear/oiio/image_io.h>
 #include <appear/openmesh/scene_io.h>
+#include <appear/radiance/cached_render.h>
+#include <appear/radiance/spherical_harmonics.h>
+#include <appear/render/ray_tracer.h>
 #include <appear/render/render_frame.h>
 #include <appear/scene/cameras.h>
 #include <appear/util/error.h>
@@ -34,7 +38,10 @@ struct RenderOptions {
     BatchOptions batch;
     std::string method = "path", camera = "0", size;
     RenderParams params;
+    CachedRenderParams caches;  // prc, ic, rc
+    bool cachesOut = false, equalSolidAngles = false;
     double exposure = 0;
+    bool cached() const { return method == "prc" || method == "ic" || method == "rc"; }
 };
 
 // --camera: an index or "all".
@@ -101,6 +108,33 @@ nlohmann::json statsJson(const RenderStats& s) {
             {"convergence", c}};
 }
 
+nlohmann::json cacheStatsJson(const CacheRenderStats& c, const CachedRenderParams& p) {
+    const CacheShadingStats& s = c.shading;
+    return {
+        {"count", c.cacheCount},
+        {"width", p.fill.width},
+        {"placement_radius", c.placementRadius},
+        {"alpha", c.alpha},
+        {"beta_degrees", p.shading.betaDegrees},
+        {"recursion_steps", p.shading.recursionSteps},
+        {"sh_order", p.method == CacheMethod::SphericalHarmonics ? nlohmann::json(p.shOrder)
+                                                                 : nlohmann::json()},
+        {"solid_angle_weights", p.preconvolution.solidAngleWeights},
+        {"seconds",
+         {{"place", c.placeSeconds},
+          {"fill", c.fillSeconds},
+          {"convolve", c.convolveSeconds},
+          {"shade", c.shadeSeconds}}},
+        {"fill_rays", c.fillRays},
+        {"memory_bytes", {{"maps", c.cacheBytes}, {"convolved", c.convolvedBytes}}},
+        {"bytes_per_cache",
+         c.cacheCount > 0 ? double(c.cacheBytes + c.convolvedBytes) / double(c.cacheCount) : 0.0},
+        {"mean_caches_per_pixel", s.meanCachesPerSample()},
+        {"pixels_widened", s.widenedSamples},
+        {"pixels_without_cache", s.uncachedSamples},
+        {"negative_values_clamped", s.negativeClamped}};
+}
+
 // The plan in a few words for the progress line: what is on.
 std::string planSummary(const EffectPlan& p) {
     std::string on;
@@ -134,20 +168,45 @@ BatchResult renderOne(const RenderOptions& o, const std::string& in, const std::
     result.row["warnings"] = warnings;
     nlohmann::json frames = nlohmann::json::array();
     std::string summary;
+    // The cache methods build the scene's caches once for all its cameras.
+    std::optional<RayTracer> tracer;
+    std::optional<SceneCaches> caches;
+    if (o.cached()) {
+        tracer.emplace(loaded.scene.mesh);
+        caches.emplace(buildSceneCaches(loaded.scene, *tracer, o.caches, terminalProgress(),
+                                        o.batch.threadsPerJob()));
+        if (o.cachesOut) {
+            const std::string arc = fs::path(out).replace_extension(".arc").string();
+            files.write(
+                arc, [&](const std::string& p) { files::writeRadianceCaches(p, caches->filled); });
+            result.row["caches_file"] = arc;
+        }
+    }
     for (size_t k = 0; k < cameras.size(); ++k) {
-        const RenderResult r = renderFrame(loaded.scene, cameras[k], o.params, terminalProgress(),
-                                           o.batch.threadsPerJob());
+        RenderResult r;
+        std::optional<CacheRenderStats> cacheStats;
+        if (o.cached()) {
+            CachedRenderResult c =
+                renderWithCaches(loaded.scene, *tracer, cameras[k], *caches, o.caches,
+                                 terminalProgress(), o.batch.threadsPerJob());
+            r = std::move(c.render);
+            cacheStats = c.caches;
+        } else {
+            r = renderFrame(loaded.scene, cameras[k], o.params, terminalProgress(),
+                            o.batch.threadsPerJob());
+        }
         const std::string exr = cameraOutput(out, k, cameras.size());
         const std::string png = fs::path(exr).replace_extension(".png").string();
         const std::string sidecar = fs::path(exr).replace_extension(".json").string();
-        const nlohmann::json frame = {{"camera", cameras[k].name},
-                                      {"width", cameras[k].width},
-                                      {"height", cameras[k].height},
-                                      {"method", renderMethodName(o.params.method)},
-                                      {"exr", exr},
-                                      {"png", png},
-                                      {"plan", planJson(r.plan)},
-                                      {"stats", statsJson(r.stats)}};
+        nlohmann::json frame = {{"camera", cameras[k].name},
+                                {"width", cameras[k].width},
+                                {"height", cameras[k].height},
+                                {"method", o.method},
+                                {"exr", exr},
+                                {"png", png},
+                                {"plan", planJson(r.plan)},
+                                {"stats", statsJson(r.stats)}};
+        if (cacheStats) frame["caches"] = cacheStatsJson(*cacheStats, o.caches);
         const std::vector<oiio::ExrLayer> layers = exrLayers(r.layers);
         files.write(exr, [&](const std::string& p) { oiio::writeExrLayers(p, layers); });
         files.write(png, [&](const std::string& p) {
@@ -159,6 +218,11 @@ BatchResult renderOne(const RenderOptions& o, const std::string& in, const std::
         summary =
             fmt::format("{} spp in {:.2f} s, {:.1f} Mrays/s; plan: {}", r.stats.samplesPerPixel,
                         r.stats.renderSeconds, r.stats.mraysPerSecond, planSummary(r.plan));
+        if (cacheStats)
+            summary +=
+                fmt::format("; {} caches of {}²: fill {:.2f} s, convolve {:.2f} s, shade {:.2f} s",
+                            cacheStats->cacheCount, o.caches.fill.width, cacheStats->fillSeconds,
+                            cacheStats->convolveSeconds, cacheStats->shadeSeconds);
     }
     files.commit();
     result.row["frames"] = frames;
@@ -180,22 +244,31 @@ void addRenderVerb(CLI::App& app, ExitCode& exit) {
         "Mrays/s, memory, and the estimated error after each pass).\n"
         "Methods: direct (emission + direct light), path (path tracing, the reference), gather\n"
         "(the thesis's one-bounce gather from each pixel's centre, what the caches "
-        "approximate).\n\n"
+        "approximate),\n"
+        "and radiance caching (the direct term plus one bounce from caches on the surfaces,\n"
+        "docs/radiance.md): prc (pre-convolved, the thesis's), ic (irradiance caching, diffuse\n"
+        "only), rc (SH radiance caching of --sh-order n). Their OUT.json adds a \"caches\" block\n"
+        "(seconds to place, fill, convolve and shade; memory; caches per pixel; fallbacks).\n\n"
         "Examples:\n"
         "  appear render cornell_box.json -o cornell.exr\n"
         "  appear render cornell_box.json --method direct --light-samples 16 -o direct.exr\n"
         "  appear render scenes/ --method path --spp 256 --time-budget 60 --out-dir renders/\n"
-        "  appear render bunny.off --size 1280x720 --shard 0/4 --out-dir renders/");
+        "  appear render bunny.off --size 1280x720 --shard 0/4 --out-dir renders/\n"
+        "  appear render cornell_box.json --method prc --size 1280x720 -o prc.exr\n"
+        "  appear render bunny_glossy_floor.json --method rc --sh-order 15 --caches 2048 -o "
+        "rc.exr\n"
+        "  appear render cornell_box.json --method prc --recursion 2 --caches-out -o prc.exr");
     addBatchOptions(cmd, o->batch);
-    cmd->add_option("--method", o->method, "direct, path or gather")
-        ->check(CLI::IsMember({"direct", "path", "gather"}))
+    cmd->add_option("--method", o->method, "direct, path, gather, prc, ic or rc")
+        ->check(CLI::IsMember({"direct", "path", "gather", "prc", "ic", "rc"}))
         ->capture_default_str();
     cmd->add_option("--camera", o->camera, "Camera index in the scene, or all")
         ->capture_default_str();
     cmd->add_option("--size", o->size, "Resolution WIDTHxHEIGHT instead of the cameras' own");
-    cmd->add_option("--spp", o->params.samplesPerPixel, "Samples per pixel (at most)")
-        ->check(CLI::Range(1, 1 << 20))
-        ->capture_default_str();
+    auto* spp = cmd->add_option("--spp", o->params.samplesPerPixel,
+                                "Samples per pixel (at most; default 64, prc/ic/rc 4: their "
+                                "direct term's)");
+    spp->check(CLI::Range(1, 1 << 20));
     auto* bounces = cmd->add_option(
         "--bounces", o->params.bounces,
         "path: reflections per path (1 = direct light; default 8); gather: indirect "
@@ -211,18 +284,72 @@ void addRenderVerb(CLI::App& app, ExitCode& exit) {
     cmd->add_option("--seed", o->params.seed, "Random seed")->capture_default_str();
     cmd->add_option("--exposure", o->exposure, "Stops of exposure for the PNG")
         ->capture_default_str();
+    CachedRenderParams& c = o->caches;
+    cmd->add_option("--caches", c.placement.count, "prc/ic/rc: number of caches")
+        ->check(CLI::Range(1, 1000000))
+        ->capture_default_str();
+    cmd->add_option("--cache-width", c.fill.width,
+                    "prc/ic/rc: texels per side of each cache's paraboloid map (a power of two)")
+        ->check(CLI::IsMember({4, 8, 16, 32, 64, 128, 256}))
+        ->capture_default_str();
+    cmd->add_option("--alpha", c.alphaRadii,
+                    "prc/ic/rc: search radius in cache radii (neighbours lie about 2 apart)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--beta", c.shading.betaDegrees,
+                    "prc/ic/rc: widest angle between a pixel's and a cache's normal (degrees)")
+        ->check(CLI::Range(1.0, 90.0))
+        ->capture_default_str();
+    cmd->add_option("--recursion", c.shading.recursionSteps,
+                    "prc: recursive distance-impostor lookup steps")
+        ->check(CLI::Range(0, 8))
+        ->capture_default_str();
+    cmd->add_option("--sh-order", c.shOrder, "rc: SH bands n (n² coefficients)")
+        ->check(CLI::Range(1, kMaxShOrder))
+        ->capture_default_str();
+    cmd->add_option("--fill-light-samples", c.fill.lightSamples,
+                    "prc/ic/rc: shadow rays per cache texel's hit")
+        ->check(CLI::Range(1, 64))
+        ->capture_default_str();
+    cmd->add_flag("--equal-solid-angles", o->equalSolidAngles,
+                  "prc/ic/rc: weigh every texel the same, as the thesis (no Jacobian)");
+    cmd->add_flag(
+        "--caches-out", o->cachesOut,
+        "prc/ic/rc: also write the filled caches as OUT.arc (docs/radiance-cache-file.md)");
     cmd->add_flag("--ignore-plan", o->params.ignorePlan,
                   "Simulate every effect the method has, even those the plan skips");
-    cmd->callback([o, &exit, bounces] {
-        o->params.method = parseRenderMethod(o->method);
+    cmd->callback([o, &exit, bounces, spp] {
+        if (o->cached()) {
+            if (bounces->count() > 0)
+                throw UsageError("--bounces: " + o->method +
+                                 " simulates one cached bounce after the direct light");
+            if (spp->count() == 0) o->params.samplesPerPixel = 4;
+            o->caches.method = parseCacheMethod(o->method);
+            o->caches.direct = o->params;
+            o->caches.placement.seed = o->caches.fill.seed = o->params.seed;
+            o->caches.preconvolution.solidAngleWeights = !o->equalSolidAngles;
+        } else {
+            o->params.method = parseRenderMethod(o->method);
+        }
         if (bounces->count() == 0) o->params.bounces = o->method == "gather" ? 1 : 8;
         sizeChoice(o->size), cameraChoice(o->camera);  // usage errors before any scene is read
-        const nlohmann::json settings = {{"method", o->method},
-                                         {"spp", o->params.samplesPerPixel},
-                                         {"bounces", o->params.bounces},
-                                         {"light_samples", o->params.lightSamples},
-                                         {"time_budget_seconds", o->params.timeBudgetSeconds},
-                                         {"seed", o->params.seed}};
+        nlohmann::json settings = {{"method", o->method},
+                                   {"spp", o->params.samplesPerPixel},
+                                   {"bounces", o->params.bounces},
+                                   {"light_samples", o->params.lightSamples},
+                                   {"time_budget_seconds", o->params.timeBudgetSeconds},
+                                   {"seed", o->params.seed}};
+        if (o->cached()) {
+            const CachedRenderParams& cp = o->caches;
+            settings["caches"] = {{"count", cp.placement.count},
+                                  {"width", cp.fill.width},
+                                  {"alpha", cp.alphaRadii},
+                                  {"beta", cp.shading.betaDegrees},
+                                  {"recursion", cp.shading.recursionSteps},
+                                  {"sh_order", cp.shOrder},
+                                  {"fill_light_samples", cp.fill.lightSamples},
+                                  {"solid_angle_weights", cp.preconvolution.solidAngleWeights}};
+        }
         exit.value = runBatch(
             "render", o->batch, ".exr",
             [&](const std::string& in, const std::string& out) { return renderOne(*o, in, out); },

@@ -1,5 +1,6 @@
 #include <appear/radiance/cache_fill.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -11,6 +12,7 @@
 #include <appear/render/surface.h>
 #include <appear/scene/phong.h>
 #include <appear/util/error.h>
+#include <appear/util/memory.h>
 #include <appear/util/parallel.h>
 #include <appear/util/rng.h>
 #include <appear/util/timer.h>
@@ -49,8 +51,11 @@ RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const Lig
     c.points = points;
     const size_t n = points.size(), texels = c.texelsPerCache();
     c.tangents.resize(n), c.bitangents.resize(n);
-    c.radiance.assign(n * texels * 3, 0.0f);
-    c.distance.assign(n * texels, std::numeric_limits<float>::infinity());
+    // Every texel is written below (inside ones traced, outside ones copied), by the thread
+    // that fills its cache: no serial zero-fill of the tens of MB first.
+    c.radiance.resize(n * texels * 3);
+    c.distance.resize(n * texels);
+    adviseHugePages(c.radiance.data(), c.radiance.size() * sizeof(float));
     DirectLightParams direct;
     direct.areaSamples = params.lightSamples;
     std::atomic<uint64_t> rays{0};
@@ -77,6 +82,7 @@ RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const Lig
                 const Ray ray = spawnRay(origin, dir);
                 const Hit hit = tracer.intersect(ray);
                 Rgb in;
+                d[t] = std::numeric_limits<float>::infinity();
                 if (!hit.hit()) {
                     if (!params.reflectedOnly) in = escapedRadiance(scene, dir);
                 } else {
@@ -84,7 +90,9 @@ RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const Lig
                     const glm::dvec3 wo = -dir;
                     in = directLight(tracer, lights, s, wo, direct, rng);
                     if (!params.reflectedOnly) in += emittedRadiance(s.emission, s.frontNormal, wo);
-                    d[t] = float(glm::length(s.position - p.position));
+                    // Positive, as the caches promise, even for a hit at the origin's rounding.
+                    d[t] = std::max(float(glm::length(s.position - p.position)),
+                                    std::numeric_limits<float>::min());
                 }
                 L[3 * t] = clean(in.r), L[3 * t + 1] = clean(in.g), L[3 * t + 2] = clean(in.b);
             }

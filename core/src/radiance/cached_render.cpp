@@ -1,7 +1,6 @@
 #include <appear/radiance/cached_render.h>
 
 #include <cmath>
-#include <utility>
 
 #include <appear/radiance/paraboloid.h>
 #include <appear/radiance/sh_caches.h>
@@ -46,68 +45,85 @@ void CachedRenderParams::validate() const {
                    alphaRadii));
 }
 
-CachedRenderResult renderWithCaches(const Scene& scene, const Camera& camera,
-                                    const CachedRenderParams& params,
-                                    const ProgressCallback& progress, int nthreads,
-                                    bool keepCaches) {
+SceneCaches buildSceneCaches(const Scene& scene, const RayTracer& tracer,
+                             const CachedRenderParams& params, const ProgressCallback& progress,
+                             int nthreads) {
     params.validate();
-    CachedRenderResult out;
-    CacheRenderStats& cs = out.caches;
+    SceneCaches out;
+    out.method = params.method;
+    CacheRenderStats& cs = out.stats;
     Timer timer;
-    const RayTracer tracer(scene.mesh);
-    const double bvhSeconds = timer.seconds();
-
-    RenderParams direct = params.direct;
-    direct.method = RenderMethod::Direct;
-    GBuffer gbuffer;
-    out.render = renderFrame(scene, tracer, camera, direct, progress, nthreads, &gbuffer);
-    out.render.stats.bvhSeconds = bvhSeconds;
-
-    timer.restart();
     const CachePlacement placement = placeCaches(scene, params.placement);
     cs.placeSeconds = timer.seconds();
     cs.placementRadius = placement.radius;
     cs.cacheCount = placement.points.size();
+    // A scene without area has no caches: any positive radius then finds none.
+    cs.alpha = placement.radius > 0 ? params.alphaRadii * placement.radius : 1.0;
 
     const LightSet lights = collectLights(scene);
     const ParaboloidGrid grid = paraboloidGrid(params.fill.width);
     CacheFillStats fillStats;
     CacheFillParams fill = params.fill;
     fill.reflectedOnly = true;  // emitters and the environment are the direct term's
-    RadianceCaches caches = fillCaches(scene, tracer, lights, placement.points, grid, fill,
-                                       nthreads, progress, &fillStats);
+    out.filled = fillCaches(scene, tracer, lights, placement.points, grid, fill, nthreads, progress,
+                            &fillStats);
     cs.fillSeconds = fillStats.seconds, cs.fillRays = fillStats.rays;
-    cs.cacheBytes = caches.bytes();
+    cs.cacheBytes = out.filled.bytes();
 
     timer.restart();
-    PreconvolvedCaches preconvolved;
-    ShCaches sh;
-    CacheShadingInput input;
-    input.caches = &caches;
     if (params.method == CacheMethod::SphericalHarmonics) {
-        sh = projectCaches(caches, grid, params.shOrder, params.preconvolution.solidAngleWeights,
-                           params.preconvolution.belowHorizon, nthreads);
-        cs.convolvedBytes = sh.bytes();
-        input.sh = &sh;
+        out.sh =
+            projectCaches(out.filled, grid, params.shOrder, params.preconvolution.solidAngleWeights,
+                          params.preconvolution.belowHorizon, nthreads);
+        cs.convolvedBytes = out.sh.bytes();
     } else {
         PreconvolutionParams pp = params.preconvolution;
         pp.distances =
             params.method == CacheMethod::Preconvolved && params.shading.recursionSteps > 0;
-        preconvolved = preconvolve(caches, grid, pp, nthreads);
-        cs.convolvedBytes = preconvolved.bytes();
-        input.preconvolved = &preconvolved;
+        out.preconvolved = preconvolve(out.filled, grid, pp, nthreads);
+        cs.convolvedBytes = out.preconvolved.bytes();
     }
     cs.convolveSeconds = timer.seconds();
+    return out;
+}
 
+CachedRenderResult renderWithCaches(const Scene& scene, const RayTracer& tracer,
+                                    const Camera& camera, const SceneCaches& caches,
+                                    const CachedRenderParams& params,
+                                    const ProgressCallback& progress, int nthreads) {
+    params.validate();
+    if (caches.method != params.method)
+        throw InputError("radiance caching: caches built for " + cacheMethodName(caches.method) +
+                         ", asked to shade by " + cacheMethodName(params.method));
+    CachedRenderResult out;
+    RenderParams direct = params.direct;
+    direct.method = RenderMethod::Direct;
+    GBuffer gbuffer;
+    out.render = renderFrame(scene, tracer, camera, direct, progress, nthreads, &gbuffer);
+
+    CacheRenderStats& cs = out.caches;
+    cs = caches.stats;
     CacheShadingParams shading = params.shading;
-    // A scene of one point has no area to place caches on: any positive radius finds none.
-    shading.alpha = placement.radius > 0 ? params.alphaRadii * placement.radius : 1.0;
-    cs.alpha = shading.alpha;
+    shading.alpha = cs.alpha;
+    const CacheShadingInput input{&caches.filled, &caches.preconvolved, &caches.sh};
     const IndirectLight light =
         shadeFromCaches(gbuffer, camera.eye, params.method, input, shading, nthreads, &cs.shading);
     cs.shadeSeconds = cs.shading.seconds;
     addIndirect(light, out.render.layers);
-    if (keepCaches) out.filled = std::move(caches);
+    return out;
+}
+
+CachedRenderResult renderWithCaches(const Scene& scene, const Camera& camera,
+                                    const CachedRenderParams& params,
+                                    const ProgressCallback& progress, int nthreads) {
+    params.validate();
+    Timer timer;
+    const RayTracer tracer(scene.mesh);
+    const double bvhSeconds = timer.seconds();
+    const SceneCaches caches = buildSceneCaches(scene, tracer, params, progress, nthreads);
+    CachedRenderResult out =
+        renderWithCaches(scene, tracer, camera, caches, params, progress, nthreads);
+    out.render.stats.bvhSeconds = bvhSeconds;
     return out;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -32,7 +33,7 @@ Rgb bilinear(const float* values, int n, const glm::dvec3& direction, bool verti
 
 // W(n, t) = ∫ ⟨n, ω⟩⁺ dω over texel t's part of the disk, for each lattice normal n (row-major,
 // normals x texels): the cosine integrated over the texel rather than taken at its centre, whose
-// error at an 8 x 8 source level is 0.9% of a constant sky's π. Midpoint rule on 16² points per
+// error at an 8 x 8 source level is 0.9% of a constant sky's π. Midpoint rule on 8² points per
 // texel, 4 times finer where the rim crosses it. Without solid-angle weights, the thesis's
 // ⟨n, ω_t⟩⁺ times the equal solid angle. With `belowHorizon`, the directions below the horizon
 // add to the rim texels they read.
@@ -56,7 +57,7 @@ std::vector<double> irradianceWeights(const ParaboloidGrid& g,
         const double near = std::hypot(std::max(0.0, std::abs(c.x) - texel / 2),
                                        std::max(0.0, std::abs(c.y) - texel / 2));
         if (near > 1.0) continue;
-        const int k = far > 1.0 ? 64 : 16;
+        const int k = far > 1.0 ? 32 : 8;
         const double h = texel / k;
         for (int b = 0; b < k; ++b)
             for (int a = 0; a < k; ++a) {
@@ -86,57 +87,94 @@ double bilinear1(const float* values, int n, const glm::dvec3& direction) {
     return out;
 }
 
-// Levels 1 .. levels − 1 of a chain whose level 0 (w x w texels of `channels` floats, levels
-// packed one after the other) is filled: each parent from the 4 x 4 children round it.
-void downsampleChain(float* chain, int channels, int w, int levels,
-                     const std::vector<ParaboloidGrid>& grids, const PreconvolutionParams& params) {
-    const auto offset = [&](int l) {
-        size_t o = 0;
-        for (int k = 0; k < l; ++k) o += size_t(w >> k) * size_t(w >> k) * size_t(channels);
-        return o;
-    };
+// The 4 taps per axis of a parent over its children 2i − 1 .. 2i + 2 (clamped at the edges):
+// binomial (1 3 3 1), or the 2 x 2 box.
+const double* filterTaps(bool box) {
+    static const double kBinomial[4] = {1, 3, 3, 1}, kBox[4] = {0, 1, 1, 0};
+    return box ? kBox : kBinomial;
+}
+
+// Each parent = Σ t_i t_j ω_c L_c / Σ t_i t_j ω_c over the 4 x 4 children c round it. The
+// numerator is the separable filter t ⊗ t of ω L, two passes of 4 taps; the denominator is the
+// same for every cache, so it is computed once per level (ChainFilter).
+struct ChainFilter {
+    std::vector<std::vector<double>> inverseTotals;  // per level l + 1: 1 / Σ t t ω, 0 where none
+    std::vector<std::vector<double>> omega;          // per level l: the children's weights
+};
+
+ChainFilter chainFilter(int w, int levels, const std::vector<ParaboloidGrid>& grids,
+                        const PreconvolutionParams& params) {
+    ChainFilter f;
+    const double* taps = filterTaps(params.boxFilter);
     for (int l = 0; l + 1 < levels; ++l) {
         const int lw = w >> l, pw = lw / 2;
-        const float* below = chain + offset(l);
-        float* level = chain + offset(l + 1);
-        // The thesis's plain mean of four where the weights are equal or absent.
-        const std::vector<double>* omega =
-            params.solidAngleWeights ? &grids[size_t(l)].solidAngles : nullptr;
-        std::vector<bool> defined(size_t(pw) * size_t(pw), true);
-        // Each parent from the 4 x 4 children round it with binomial weights (1 3 3 1) / 8
-        // per axis (a box of 2 x 2 when `boxFilter`), times their solid angles.
-        static const double kBinomial[4] = {1, 3, 3, 1}, kBox[4] = {0, 1, 1, 0};
-        const double* taps = params.boxFilter ? kBox : kBinomial;
+        std::vector<double> omega(size_t(lw) * size_t(lw), 1.0);
+        if (params.solidAngleWeights) omega = grids[size_t(l)].solidAngles;
+        std::vector<double> inv(size_t(pw) * size_t(pw), 0.0);
         for (int j = 0; j < pw; ++j)
-            for (int i2 = 0; i2 < pw; ++i2) {
-                double sum[3] = {0, 0, 0}, total = 0;
+            for (int i = 0; i < pw; ++i) {
+                double total = 0;
                 for (int dj = 0; dj < 4; ++dj)
                     for (int di = 0; di < 4; ++di) {
-                        const int cx = std::clamp(2 * i2 - 1 + di, 0, lw - 1);
+                        const int cx = std::clamp(2 * i - 1 + di, 0, lw - 1);
                         const int cy = std::clamp(2 * j - 1 + dj, 0, lw - 1);
-                        const size_t c = size_t(cy) * size_t(lw) + size_t(cx);
-                        const double a = taps[di] * taps[dj] * (omega ? (*omega)[c] : 1.0);
-                        if (a == 0) continue;
-                        for (int k = 0; k < channels; ++k)
-                            sum[k] += a * below[size_t(channels) * c + size_t(k)];
-                        total += a;
+                        total += taps[di] * taps[dj] * omega[size_t(cy) * size_t(lw) + size_t(cx)];
                     }
-                const size_t p = size_t(j) * size_t(pw) + size_t(i2);
-                if (!(total > 0)) {
-                    defined[p] = false;
-                    continue;
-                }
-                for (int k = 0; k < channels; ++k)
-                    level[size_t(channels) * p + size_t(k)] = float(sum[k] / total);
+                inv[size_t(j) * size_t(pw) + size_t(i)] = total > 0 ? 1 / total : 0.0;
             }
-        // A texel wholly outside the disk takes its level's nearest inside one.
+        f.omega.push_back(std::move(omega));
+        f.inverseTotals.push_back(std::move(inv));
+    }
+    return f;
+}
+
+// Levels 1 .. levels − 1 of a chain whose level 0 (w x w texels of `channels` floats, levels
+// packed one after the other) is filled. A parent wholly outside the disk (no weight) takes its
+// level's nearest inside texel's value.
+void downsampleChain(float* chain, int channels, int w, int levels,
+                     const std::vector<ParaboloidGrid>& grids, const ChainFilter& filter,
+                     const PreconvolutionParams& params, std::vector<double>& scratch) {
+    const double* taps = filterTaps(params.boxFilter);
+    const size_t ch = size_t(channels);
+    size_t offset = 0;
+    for (int l = 0; l + 1 < levels; ++l) {
+        const int lw = w >> l, pw = lw / 2;
+        const float* below = chain + offset;
+        offset += size_t(lw) * size_t(lw) * ch;
+        float* level = chain + offset;
+        const std::vector<double>& omega = filter.omega[size_t(l)];
+        // Horizontal pass over ω L: lw rows x pw parents.
+        scratch.assign(size_t(lw) * size_t(pw) * ch, 0.0);
+        for (int y = 0; y < lw; ++y)
+            for (int i = 0; i < pw; ++i) {
+                double* h = scratch.data() + (size_t(y) * size_t(pw) + size_t(i)) * ch;
+                for (int di = 0; di < 4; ++di) {
+                    if (taps[di] == 0) continue;
+                    const size_t c =
+                        size_t(y) * size_t(lw) + size_t(std::clamp(2 * i - 1 + di, 0, lw - 1));
+                    const double a = taps[di] * omega[c];
+                    for (size_t k = 0; k < ch; ++k) h[k] += a * below[ch * c + k];
+                }
+            }
+        // Vertical pass, then the division by the level's weight.
+        const std::vector<double>& inv = filter.inverseTotals[size_t(l)];
+        for (int j = 0; j < pw; ++j)
+            for (int i = 0; i < pw; ++i) {
+                double sum[3] = {0, 0, 0};
+                for (int dj = 0; dj < 4; ++dj) {
+                    if (taps[dj] == 0) continue;
+                    const int y = std::clamp(2 * j - 1 + dj, 0, lw - 1);
+                    const double* h = scratch.data() + (size_t(y) * size_t(pw) + size_t(i)) * ch;
+                    for (size_t k = 0; k < ch; ++k) sum[k] += taps[dj] * h[k];
+                }
+                const size_t p = size_t(j) * size_t(pw) + size_t(i);
+                for (size_t k = 0; k < ch; ++k) level[ch * p + k] = float(sum[k] * inv[p]);
+            }
         if (pw >= 2)
-            for (size_t p = 0; p < defined.size(); ++p)
-                if (!defined[p]) {
+            for (size_t p = 0; p < inv.size(); ++p)
+                if (inv[p] == 0) {
                     const size_t s = size_t(grids[size_t(l) + 1].source[p]);
-                    for (int k = 0; k < channels; ++k)
-                        level[size_t(channels) * p + size_t(k)] =
-                            level[size_t(channels) * s + size_t(k)];
+                    for (size_t k = 0; k < ch; ++k) level[ch * p + k] = level[ch * s + k];
                 }
     }
 }
@@ -182,18 +220,22 @@ PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGri
         for (int i = 0; i < dv; ++i)
             latticeNormals[size_t(j * dv + i)] = paraboloidDirection(
                 {-1 + 2.0 * i / out.diffuseWidth, -1 + 2.0 * j / out.diffuseWidth});
+    const ChainFilter filter = chainFilter(w, out.levels, grids, params);
     const std::vector<double> cosineWeights = irradianceWeights(
         grids[size_t(diffuseLevel)], latticeNormals, params.solidAngleWeights, params.belowHorizon);
-    out.specular.assign(n * out.floatsPerCache, 0.0f);
-    out.diffuse.assign(n * dVertices * 3, 0.0f);
-    if (params.distances) out.inverseDistance.assign(n * (out.floatsPerCache / 3), 0.0f);
+    // Every element is written by the thread that fills its cache (util/memory.h).
+    out.specular.resize(n * out.floatsPerCache);
+    out.diffuse.resize(n * dVertices * 3);
+    if (params.distances) out.inverseDistance.resize(n * (out.floatsPerCache / 3));
+    adviseHugePages(out.specular.data(), out.specular.size() * sizeof(float));
     parallelFor(
         0, int64_t(n),
         [&](int64_t ii) {
             const size_t i = size_t(ii);
             float* chain = out.specular.data() + i * out.floatsPerCache;
             std::copy_n(caches.radianceOf(i), caches.texelsPerCache() * 3, chain);
-            downsampleChain(chain, 3, w, out.levels, grids, params);
+            std::vector<double> scratch;
+            downsampleChain(chain, 3, w, out.levels, grids, filter, params, scratch);
             if (params.distances) {
                 // 1 / distance, 0 for what lies at infinity: its mean over a texel is the
                 // harmonic mean of the distances, which a texel seeing the sky does not spoil.
@@ -201,7 +243,7 @@ PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGri
                 const float* d = caches.distance.data() + i * caches.texelsPerCache();
                 for (size_t t = 0; t < caches.texelsPerCache(); ++t)
                     inv[t] = std::isfinite(d[t]) && d[t] > 0 ? 1.0f / d[t] : 0.0f;
-                downsampleChain(inv, 1, w, out.levels, grids, params);
+                downsampleChain(inv, 1, w, out.levels, grids, filter, params, scratch);
             }
             // D(n) = Σ_t W(n, t) L_t over the source level's texels.
             const int sw = w >> diffuseLevel;

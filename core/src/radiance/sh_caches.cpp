@@ -12,7 +12,7 @@ ShCaches projectCaches(const RadianceCaches& caches, const ParaboloidGrid& grid,
     ShCaches out;
     out.order = order;
     const size_t nc = out.coefficientsPerCache(), texels = caches.texelsPerCache();
-    out.coefficients.assign(caches.count() * nc * 3, 0.0f);
+    out.coefficients.resize(caches.count() * nc * 3);  // each cache's written whole below
     const std::vector<double>& omega = solidAngleWeights ? grid.solidAngles : grid.equalSolidAngles;
     const std::vector<BelowHorizonCell> below =
         belowHorizon ? belowHorizonCells(grid, 64, 8) : std::vector<BelowHorizonCell>{};

@@ -14,6 +14,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <appear/util/memory.h>
+
 #include <appear/radiance/cache_placement.h>
 #include <appear/radiance/paraboloid.h>
 #include <appear/render/lights.h>
@@ -41,10 +43,10 @@ struct RadianceCaches {
     // Per cache width² texels in ParaboloidGrid order, 3 floats each (linear RGB, W / (sr m²)):
     // the radiance arriving from the texel's direction; texels outside the disk hold their
     // source's value. Finite and non-negative.
-    std::vector<float> radiance;
+    BulkVector<float> radiance;
     // Per cache width² floats: the distance along the texel's ray to what it sees, +infinity
     // where it sees the environment or nothing.
-    std::vector<float> distance;
+    BulkVector<float> distance;
 
     size_t count() const { return points.size(); }
     size_t texelsPerCache() const { return size_t(width) * size_t(width); }

@@ -5,7 +5,7 @@
 // indirect light from caches placed on the scene's surfaces, filled by ray casting, then
 // pre-convolved (prc, ic) or projected onto spherical harmonics (rc), and gathered per pixel
 // from the frame's G-buffer (cache_shading.h). The caches are view-independent: a caller
-// rendering several cameras can keep them (`keepCaches`).
+// rendering several cameras builds them once (buildSceneCaches).
 
 #include <cstddef>
 #include <cstdint>
@@ -42,15 +42,36 @@ struct CacheRenderStats {
     CacheShadingStats shading;
 };
 
+// A scene's caches, view-independent: placed, filled (with the light the surfaces reflect only:
+// emitters and the environment are the direct term's) and pre-convolved or projected as the
+// method needs.
+struct SceneCaches {
+    CacheMethod method = CacheMethod::Preconvolved;
+    RadianceCaches filled;
+    PreconvolvedCaches preconvolved;  // prc, ic
+    ShCaches sh;                      // rc
+    CacheRenderStats stats;           // the building stages'
+};
+
 struct CachedRenderResult {
     RenderResult render;  // beauty = emitted + direct + the caches' indirect diffuse and glossy
     CacheRenderStats caches;
-    RadianceCaches filled;  // the filled caches when asked to keep them, else empty
 };
 
+// The caches of `scene` for params.method; `tracer` is the scene's.
+SceneCaches buildSceneCaches(const Scene& scene, const RayTracer& tracer,
+                             const CachedRenderParams& params,
+                             const ProgressCallback& progress = {}, int nthreads = 0);
+
+// One camera's frame from caches built for the scene by the same parameters.
+CachedRenderResult renderWithCaches(const Scene& scene, const RayTracer& tracer,
+                                    const Camera& camera, const SceneCaches& caches,
+                                    const CachedRenderParams& params,
+                                    const ProgressCallback& progress = {}, int nthreads = 0);
+
+// The same, building the tracer and the caches for this frame alone.
 CachedRenderResult renderWithCaches(const Scene& scene, const Camera& camera,
                                     const CachedRenderParams& params,
-                                    const ProgressCallback& progress = {}, int nthreads = 0,
-                                    bool keepCaches = false);
+                                    const ProgressCallback& progress = {}, int nthreads = 0);
 
 }  // namespace appear

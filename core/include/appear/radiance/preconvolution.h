@@ -15,6 +15,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <appear/util/memory.h>
+
 #include <appear/color/types.h>
 #include <appear/radiance/cache_fill.h>
 #include <appear/radiance/paraboloid.h>
@@ -50,15 +52,15 @@ struct PreconvolvedCaches {
     bool boxFilter = false;
     std::vector<size_t> levelOffsets;  // floats from a cache's first to each level's first
     size_t floatsPerCache = 0;         // the chain's, 3 per texel
-    std::vector<float> specular;       // count x floatsPerCache
+    BulkVector<float> specular;        // count x floatsPerCache
     // count x (d + 1)² x 3: D(n) for the normal through each vertex of a d x d lattice over the
     // map (the centre, the cache's own normal, among them: a 4 x 4 lattice of texel centres has
     // none there, and interpolating four normals 39° off cost 11% of a uniform sky's D).
-    std::vector<float> diffuse;
+    BulkVector<float> diffuse;
     // count x floatsPerCache / 3 (empty without `distances`): the chain of 1 / distance to what
     // each texel sees (0 for the environment), filtered like the radiance, so that a level holds
     // the harmonic mean distance over the directions its texels span.
-    std::vector<float> inverseDistance;
+    BulkVector<float> inverseDistance;
     size_t count() const { return width > 0 ? specular.size() / floatsPerCache : 0; }
     size_t bytes() const {
         return (specular.size() + diffuse.size() + inverseDistance.size()) * sizeof(float);

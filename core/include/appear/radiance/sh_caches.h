@@ -11,14 +11,16 @@
 #include <cstddef>
 #include <vector>
 
+#include <appear/util/memory.h>
+
 #include <appear/radiance/cache_fill.h>
 #include <appear/radiance/paraboloid.h>
 
 namespace appear {
 
 struct ShCaches {
-    int order = 0;                    // n: bands l < n
-    std::vector<float> coefficients;  // count x n² x 3, coefficient-major (L_lm's r, g, b)
+    int order = 0;                   // n: bands l < n
+    BulkVector<float> coefficients;  // count x n² x 3, coefficient-major (L_lm's r, g, b)
     size_t coefficientsPerCache() const { return size_t(order) * size_t(order); }
     const float* of(size_t cache) const {
         return coefficients.data() + cache * coefficientsPerCache() * 3;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <new>
 #include <utility>
+#include <vector>
 
 namespace appear {
 
@@ -36,5 +37,12 @@ struct DefaultInitAllocator : std::allocator<T> {
         ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
     }
 };
+
+// A vector of such elements: for the large buffers a parallel loop fills completely (the
+// radiance caches' maps and chains, tens of MB, where the serial zero-fill and its page faults
+// took 2/3 of the pre-convolution's time at 4096 caches of 32²). Every element must be written
+// before it is read.
+template <class T>
+using BulkVector = std::vector<T, DefaultInitAllocator<T>>;
 
 }  // namespace appear
