@@ -73,12 +73,9 @@ Means preconvolvedMeans(const CacheShadingInput& in, const Query& q,
         if (q.diffuse) m.D += lookupDiffuse(pc, i, toLocal(c, i, q.n)) * w.weight;
         if (q.glossy) {
             glm::dvec3 r = toLocal(c, i, q.wr);
-            double level = phongLevel(pc, q.g, r);
-            if (steps > 0) {
-                r = toLocal(c, i, recursiveDirection(c, pc, i, q, level, steps));
-                level = phongLevel(pc, q.g, r);
-            }
-            m.S += lookupSpecular(pc, i, r, level) * w.weight;
+            if (steps > 0)
+                r = toLocal(c, i, recursiveDirection(c, pc, i, q, phongLevel(pc, q.g, r), steps));
+            m.S += lookupPhong(pc, i, r, q.g) * w.weight;
         }
     }
     m.S = m.S * (2 * kPi / (q.g + 1));  // the lobe's mean radiance times its integral

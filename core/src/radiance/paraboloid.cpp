@@ -10,12 +10,6 @@
 
 namespace appear {
 
-glm::dvec2 paraboloidPoint(const glm::dvec3& d) {
-    if (d.z >= 0) return glm::dvec2(d.x, d.y) / (1.0 + d.z);
-    const double r = std::hypot(d.x, d.y);  // below the horizon: its azimuth on the rim
-    return r > 0 ? glm::dvec2(d.x, d.y) / r : glm::dvec2(1.0, 0.0);
-}
-
 glm::dvec3 paraboloidDirection(const glm::dvec2& p) {
     const double r2 = p.x * p.x + p.y * p.y;
     if (r2 > 1.0) {

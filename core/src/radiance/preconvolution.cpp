@@ -6,9 +6,9 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/Core>
 #include <glm/geometric.hpp>
 
-#include <appear/image/sample.h>
 #include <appear/util/error.h>
 #include <appear/util/parallel.h>
 
@@ -19,16 +19,55 @@ bool powerOfTwo(int w) {
     return w > 0 && (w & (w - 1)) == 0;
 }
 
-// Bilinear in an n x n RGB grid of values at (i + ½) / n of [−1, 1]² (a level's texel centres,
-// or with `vertices` the (d + 1)² vertices of a d-cell lattice, at i / d), at the paraboloid
-// point of `direction`; clamped at the edges, where the outside texels hold their neighbours'.
-Rgb bilinear(const float* values, int n, const glm::dvec3& direction, bool vertices = false) {
-    const glm::dvec2 p = paraboloidPoint(direction);
-    const double cells = vertices ? n - 1 : n, offset = vertices ? 0.5 : 0.0;
-    float out[3];
-    sampleBilinear(ConstImageView::packed(values, n, n, 3), (p.x + 1) / 2 * cells + offset,
-                   (p.y + 1) / 2 * cells + offset, out);
-    return {out[0], out[1], out[2]};
+// Bilinear in an n x n grid of `C`-channel texels at continuous coordinates (u, v), texel i
+// spanning [i, i + 1) (its centre at i + ½), clamped to the edge texels' centres, where the
+// outside texels hold their neighbours'. The inner loop of every per-pixel lookup, so written for
+// packed floats here rather than through core/image's general sampleBilinear (a third of a
+// lookup's time went to its view and channel loop).
+template <int C>
+inline void bilinearTexels(const float* t, int n, double u, double v, double out[C]) {
+    const double hi = n - 1;
+    const double x = std::isfinite(u) ? std::clamp(u - 0.5, 0.0, hi) : 0.0;
+    const double y = std::isfinite(v) ? std::clamp(v - 0.5, 0.0, hi) : 0.0;
+    const int i0 = int(x), j0 = int(y), i1 = std::min(i0 + 1, n - 1), j1 = std::min(j0 + 1, n - 1);
+    const double fx = x - i0, fy = y - j0;
+    const float *a = t + C * (j0 * n + i0), *b = t + C * (j0 * n + i1), *c = t + C * (j1 * n + i0),
+                *d = t + C * (j1 * n + i1);
+    for (int k = 0; k < C; ++k) {
+        const double top = a[k] + fx * (b[k] - a[k]), bottom = c[k] + fx * (d[k] - c[k]);
+        out[k] = top + fy * (bottom - top);
+    }
+}
+
+// A level's texel-centred lookup at paraboloid point p (of [−1, 1]²).
+template <int C>
+inline void levelAt(const float* t, int n, const glm::dvec2& p, double out[C]) {
+    bilinearTexels<C>(t, n, (p.x + 1) / 2 * n, (p.y + 1) / 2 * n, out);
+}
+
+// The level (fractional, clamped) of a Phong exponent at a point of the map with |p|² = r2
+// (phongLevel's derivation).
+double levelOf(const PreconvolvedCaches& caches, double g, double r2) {
+    const double w = caches.width;
+    const double a0 = caches.solidAngleWeights ? (2 / w) * 2 / (1 + r2) : std::sqrt(8.0) / w;
+    const double spread = 1 / ((std::max(0.0, g) + 3) * a0 * a0);
+    const double fourToL = caches.boxFilter ? 4 * spread : (spread + 0.25) * 12.0 / 5.0;
+    const double level = 0.5 * std::log2(fourToL);
+    return std::clamp(std::isfinite(level) ? level : 0.0, 0.0, double(caches.levels - 1));
+}
+
+// Trilinear over a chain of `C`-channel levels, levelData(l) giving level l's texels.
+template <int C, class LevelData>
+void chainAt(const PreconvolvedCaches& caches, const LevelData& levelData, const glm::dvec2& p,
+             double level, double out[C]) {
+    const double l = std::clamp(level, 0.0, double(caches.levels - 1));
+    const int l0 = int(l), l1 = std::min(l0 + 1, caches.levels - 1);
+    const double f = l - l0;
+    levelAt<C>(levelData(l0), caches.width >> l0, p, out);
+    if (f == 0 || l1 == l0) return;
+    double b[C];
+    levelAt<C>(levelData(l1), caches.width >> l1, p, b);
+    for (int k = 0; k < C; ++k) out[k] += f * (b[k] - out[k]);
 }
 
 // W(n, t) = ∫ ⟨n, ω⟩⁺ dω over texel t's part of the disk, for each lattice normal n (row-major,
@@ -78,15 +117,6 @@ std::vector<double> irradianceWeights(const ParaboloidGrid& g,
     return W;
 }
 
-// bilinear's one-channel twin, for the distance chain.
-double bilinear1(const float* values, int n, const glm::dvec3& direction) {
-    const glm::dvec2 p = paraboloidPoint(direction);
-    float out = 0;
-    sampleBilinear(ConstImageView::packed(values, n, n, 1), (p.x + 1) / 2 * n, (p.y + 1) / 2 * n,
-                   &out);
-    return out;
-}
-
 // The 4 taps per axis of a parent over its children 2i − 1 .. 2i + 2 (clamped at the edges):
 // binomial (1 3 3 1), or the 2 x 2 box.
 const double* filterTaps(bool box) {
@@ -128,20 +158,19 @@ ChainFilter chainFilter(int w, int levels, const std::vector<ParaboloidGrid>& gr
     return f;
 }
 
-// Levels 1 .. levels − 1 of a chain whose level 0 (w x w texels of `channels` floats, levels
-// packed one after the other) is filled. A parent wholly outside the disk (no weight) takes its
-// level's nearest inside texel's value.
-void downsampleChain(float* chain, int channels, int w, int levels,
+// Levels 1 .. levels − 1 (into `upper`, packed one after the other) of a chain whose level 0 is
+// `level0` (w x w texels of `channels` floats). A parent wholly outside the disk (no weight)
+// takes its level's nearest inside texel's value.
+void downsampleChain(const float* level0, float* upper, int channels, int w, int levels,
                      const std::vector<ParaboloidGrid>& grids, const ChainFilter& filter,
                      const PreconvolutionParams& params, std::vector<double>& scratch) {
     const double* taps = filterTaps(params.boxFilter);
     const size_t ch = size_t(channels);
-    size_t offset = 0;
+    const float* below = level0;
+    float* level = upper;
     for (int l = 0; l + 1 < levels; ++l) {
         const int lw = w >> l, pw = lw / 2;
-        const float* below = chain + offset;
-        offset += size_t(lw) * size_t(lw) * ch;
-        float* level = chain + offset;
+        if (l > 0) below = level, level += size_t(lw) * size_t(lw) * ch;
         const std::vector<double>& omega = filter.omega[size_t(l)];
         // Horizontal pass over ω L: lw rows x pw parents.
         scratch.assign(size_t(lw) * size_t(pw) * ch, 0.0);
@@ -223,8 +252,15 @@ PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGri
     const ChainFilter filter = chainFilter(w, out.levels, grids, params);
     const std::vector<double> cosineWeights = irradianceWeights(
         grids[size_t(diffuseLevel)], latticeNormals, params.solidAngleWeights, params.belowHorizon);
+    const Eigen::Index sourceTexels =
+        Eigen::Index(grids[size_t(diffuseLevel)].width) * grids[size_t(diffuseLevel)].width;
+    const Eigen::MatrixXf W =
+        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            cosineWeights.data(), Eigen::Index(dVertices), sourceTexels)
+            .cast<float>();
     // Every element is written by the thread that fills its cache (util/memory.h).
-    out.specular.resize(n * out.floatsPerCache);
+    out.caches = n, out.maps = caches.radiance.data();
+    out.specular.resize(n * out.upperFloatsPerCache());
     out.diffuse.resize(n * dVertices * 3);
     if (params.distances) out.inverseDistance.resize(n * (out.floatsPerCache / 3));
     adviseHugePages(out.specular.data(), out.specular.size() * sizeof(float));
@@ -232,10 +268,10 @@ PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGri
         0, int64_t(n),
         [&](int64_t ii) {
             const size_t i = size_t(ii);
-            float* chain = out.specular.data() + i * out.floatsPerCache;
-            std::copy_n(caches.radianceOf(i), caches.texelsPerCache() * 3, chain);
             std::vector<double> scratch;
-            downsampleChain(chain, 3, w, out.levels, grids, filter, params, scratch);
+            downsampleChain(caches.radianceOf(i),
+                            out.specular.data() + i * out.upperFloatsPerCache(), 3, w, out.levels,
+                            grids, filter, params, scratch);
             if (params.distances) {
                 // 1 / distance, 0 for what lies at infinity: its mean over a texel is the
                 // harmonic mean of the distances, which a texel seeing the sky does not spoil.
@@ -243,20 +279,15 @@ PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGri
                 const float* d = caches.distance.data() + i * caches.texelsPerCache();
                 for (size_t t = 0; t < caches.texelsPerCache(); ++t)
                     inv[t] = std::isfinite(d[t]) && d[t] > 0 ? 1.0f / d[t] : 0.0f;
-                downsampleChain(inv, 1, w, out.levels, grids, filter, params, scratch);
+                downsampleChain(inv, inv + caches.texelsPerCache(), 1, w, out.levels, grids, filter,
+                                params, scratch);
             }
-            // D(n) = Σ_t W(n, t) L_t over the source level's texels.
-            const int sw = w >> diffuseLevel;
-            const size_t st = size_t(sw) * size_t(sw);
-            const float* source = chain + out.levelOffsets[size_t(diffuseLevel)];
-            float* D = out.diffuse.data() + i * dVertices * 3;
-            for (size_t d = 0; d < dVertices; ++d) {
-                const double* row = cosineWeights.data() + d * st;
-                double sum[3] = {0, 0, 0};
-                for (size_t t = 0; t < st; ++t)
-                    for (int k = 0; k < 3; ++k) sum[k] += row[t] * source[3 * t + size_t(k)];
-                for (int k = 0; k < 3; ++k) D[3 * d + size_t(k)] = float(sum[k]);
-            }
+            // D(n) = Σ_t W(n, t) L_t over the source level's texels: (vertices x texels) times
+            // (texels x 3), a small matrix product (Eigen's kernel: 4x the plain loop's speed).
+            const float* source = out.level(i, diffuseLevel);
+            using Rgbs = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
+            Eigen::Map<Rgbs>(out.diffuse.data() + i * dVertices * 3, Eigen::Index(dVertices), 3)
+                .noalias() = W * Eigen::Map<const Rgbs>(source, W.cols(), 3);
         },
         nthreads);
     return out;
@@ -269,49 +300,49 @@ double phongLevel(const PreconvolvedCaches& caches, double g, const glm::dvec3& 
     // level l spreads V(l) a0², V(l) = (4^l − 1) / 4 + 4^l / 6 for the binomial pyramid (its
     // (1 3 3 1) / 8 steps add 3/4 of the finer texel² each, the bilinear lookup a sixth of the
     // level's texel²), 4^l / 4 for the box MIP map.
-    const double w = caches.width;
-    const double a0 =
-        caches.solidAngleWeights
-            ? (2 / w) * 2 /
-                  (1 + glm::dot(paraboloidPoint(localDirection), paraboloidPoint(localDirection)))
-            : std::sqrt(8.0) / w;  // the thesis: every texel the disk's mean solid angle
-    const double spread = 1 / ((std::max(0.0, g) + 3) * a0 * a0);
-    const double fourToL = caches.boxFilter ? 4 * spread : (spread + 0.25) * 12.0 / 5.0;
-    const double level = 0.5 * std::log2(fourToL);
-    return std::clamp(std::isfinite(level) ? level : 0.0, 0.0, double(caches.levels - 1));
+    const glm::dvec2 p = paraboloidPoint(localDirection);
+    return levelOf(caches, g, p.x * p.x + p.y * p.y);
 }
 
 Rgb lookupSpecular(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localDirection,
                    double level) {
-    const float* chain = caches.specular.data() + cache * caches.floatsPerCache;
-    const double l = std::clamp(level, 0.0, double(caches.levels - 1));
-    const int l0 = int(l), l1 = std::min(l0 + 1, caches.levels - 1);
-    const double f = l - l0;
-    const Rgb a =
-        bilinear(chain + caches.levelOffsets[size_t(l0)], caches.width >> l0, localDirection);
-    if (f == 0 || l1 == l0) return a;
-    const Rgb b =
-        bilinear(chain + caches.levelOffsets[size_t(l1)], caches.width >> l1, localDirection);
-    return a * (1 - f) + b * f;
+    double v[3];
+    chainAt<3>(
+        caches, [&](int l) { return caches.level(cache, l); }, paraboloidPoint(localDirection),
+        level, v);
+    return {v[0], v[1], v[2]};
+}
+
+Rgb lookupPhong(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localDirection,
+                double g) {
+    const glm::dvec2 p = paraboloidPoint(localDirection);
+    double v[3];
+    chainAt<3>(
+        caches, [&](int l) { return caches.level(cache, l); }, p,
+        levelOf(caches, g, p.x * p.x + p.y * p.y), v);
+    return {v[0], v[1], v[2]};
 }
 
 double lookupInverseDistance(const PreconvolvedCaches& caches, size_t cache,
                              const glm::dvec3& localDirection, double level) {
     const float* chain = caches.inverseDistance.data() + cache * (caches.floatsPerCache / 3);
-    const double l = std::clamp(level, 0.0, double(caches.levels - 1));
-    const int l0 = int(l), l1 = std::min(l0 + 1, caches.levels - 1);
-    const double f = l - l0;
-    const double a =
-        bilinear1(chain + caches.levelOffsets[size_t(l0)] / 3, caches.width >> l0, localDirection);
-    if (f == 0 || l1 == l0) return a;
-    return a * (1 - f) + f * bilinear1(chain + caches.levelOffsets[size_t(l1)] / 3,
-                                       caches.width >> l1, localDirection);
+    double v[1];
+    chainAt<1>(
+        caches, [&](int l) { return chain + caches.levelOffsets[size_t(l)] / 3; },
+        paraboloidPoint(localDirection), level, v);
+    return v[0];
 }
 
 Rgb lookupDiffuse(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localNormal) {
+    // The lattice's vertices sit at i / d of [−1, 1]²: vertex i's "centre" at continuous
+    // coordinate i + ½ of a (d + 1)-texel grid.
     const int dv = caches.diffuseWidth + 1;
-    return bilinear(caches.diffuse.data() + cache * size_t(dv) * size_t(dv) * 3, dv, localNormal,
-                    true);
+    const glm::dvec2 p = paraboloidPoint(localNormal);
+    double v[3];
+    bilinearTexels<3>(caches.diffuse.data() + cache * size_t(dv) * size_t(dv) * 3, dv,
+                      (p.x + 1) / 2 * caches.diffuseWidth + 0.5,
+                      (p.y + 1) / 2 * caches.diffuseWidth + 0.5, v);
+    return {v[0], v[1], v[2]};
 }
 
 }  // namespace appear

@@ -154,7 +154,8 @@ TEST(Preconvolution, TheLevelOfAnExponentMatchesTheLobeByBruteForce) {
 TEST(Preconvolution, OnSmoothLightTheLookupIsCloseToTheLobe) {
     const int w = 32;
     const ParaboloidGrid grid = paraboloidGrid(w), fine = paraboloidGrid(128, 4);
-    const PreconvolvedCaches p = preconvolve(cacheOf(w, grid, smoothSky), grid);
+    const RadianceCaches c = cacheOf(w, grid, smoothSky);  // level 0 of the chain: must outlive it
+    const PreconvolvedCaches p = preconvolve(c, grid);
     for (double g : {4.0, 16.0, 64.0, 256.0}) {
         double worst = 0;
         for (const glm::dvec3 axis :
@@ -175,13 +176,14 @@ TEST(Preconvolution, OnSmoothLightTheLookupIsCloseToTheLobe) {
 TEST(Preconvolution, TheLevelFollowsTheJacobianAndBadWidthsAreRefused) {
     const int w = 32;
     const ParaboloidGrid grid = paraboloidGrid(w);
-    const PreconvolvedCaches p = preconvolve(cacheOf(w, grid, sky), grid);
+    const RadianceCaches c = cacheOf(w, grid, sky);
+    const PreconvolvedCaches p = preconvolve(c, grid);
     // At the rim a texel spans half the centre's angle: the box chain's level is one higher, the
     // binomial one's a little less (its filter's own spread at level 0 weighs in).
     const glm::dvec3 rimward = glm::normalize(glm::dvec3(1, 0, 0.01));
     PreconvolutionParams box;
     box.boxFilter = true;
-    const PreconvolvedCaches m = preconvolve(cacheOf(w, grid, sky), grid, box);
+    const PreconvolvedCaches m = preconvolve(c, grid, box);
     EXPECT_NEAR(phongLevel(m, 64, rimward) - phongLevel(m, 64, {0, 0, 1}), 1.0, 0.02);
     EXPECT_GT(phongLevel(p, 64, rimward), phongLevel(p, 64, {0, 0, 1}) + 0.5);
     for (double g : {1.0, 4.0, 16.0, 64.0, 256.0})  // sharper lobes, finer levels

@@ -52,10 +52,12 @@ std::string cacheMethodName(CacheMethod method);
 CacheMethod parseCacheMethod(const std::string& name);
 
 struct CacheShadingParams {
-    double alpha = 1.0;       // the search radius (scene units), > 0
-    double betaDegrees = 30;  // the widest normal angle, in (0, 90]
-    int widenings = 2;        // searches at 2α, 4α, ... before giving up, in [0, 8]
-    int recursionSteps = 0;   // PRC's recursive lookups, in [0, 8]
+    double alpha = 1.0;  // the search radius (scene units), > 0
+    // The widest normal angle, in (0, 90]: 45 rather than a tighter 30, which on the glossy bunny
+    // scene raised the relative RMSE from 0.017 to 0.025 (sweep_radiance, family prc-beta).
+    double betaDegrees = 45;
+    int widenings = 2;       // searches at 2α, 4α, ... before giving up, in [0, 8]
+    int recursionSteps = 0;  // PRC's recursive lookups, in [0, 8]
     void validate() const;
 };
 

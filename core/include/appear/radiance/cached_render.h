@@ -46,6 +46,13 @@ struct CacheRenderStats {
 // emitters and the environment are the direct term's) and pre-convolved or projected as the
 // method needs.
 struct SceneCaches {
+    SceneCaches() = default;
+    // Movable, not copyable: the pre-convolution reads level 0 from `filled`'s buffer, which a
+    // move keeps and a copy would not.
+    SceneCaches(SceneCaches&&) = default;
+    SceneCaches& operator=(SceneCaches&&) = default;
+    SceneCaches(const SceneCaches&) = delete;
+    SceneCaches& operator=(const SceneCaches&) = delete;
     CacheMethod method = CacheMethod::Preconvolved;
     RadianceCaches filled;
     PreconvolvedCaches preconvolved;  // prc, ic

@@ -13,6 +13,7 @@
 // own and takes the value of the nearest texel whose centre is inside, so that bilinear filters
 // and MIP levels never read undefined data.
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -23,7 +24,12 @@ namespace appear {
 
 // The point of the disk a direction maps to; a direction below the horizon (ωz < 0) maps to the
 // rim point of its azimuth. `direction` must be a unit vector; a zero one maps to the centre.
-glm::dvec2 paraboloidPoint(const glm::dvec3& direction);
+// Inline: every cache lookup starts with it.
+inline glm::dvec2 paraboloidPoint(const glm::dvec3& d) {
+    if (d.z >= 0) return glm::dvec2(d.x, d.y) / (1.0 + d.z);
+    const double r = std::sqrt(d.x * d.x + d.y * d.y);  // below the horizon: its azimuth's rim
+    return r > 0 ? glm::dvec2(d.x, d.y) / r : glm::dvec2(1.0, 0.0);
+}
 // The unit direction (ωz ≥ 0) a point of the disk maps to; a point beyond the rim gives the
 // rim's direction of its azimuth (on the horizon).
 glm::dvec3 paraboloidDirection(const glm::dvec2& point);

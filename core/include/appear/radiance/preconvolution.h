@@ -26,8 +26,11 @@ namespace appear {
 struct PreconvolutionParams {
     bool solidAngleWeights = true;  // the paraboloid's Jacobian in every sum (false: the thesis)
     // The irradiance is summed from this level of the MIP chain (the thesis: "a suitable higher
-    // MIP level, e.g. 8 x 8"), or from the full map when it is not coarser.
-    int diffuseSourceWidth = 8;
+    // MIP level, e.g. 8 x 8"), or from the full map when it is not coarser. 16 x 16: against the
+    // gather on the Cornell box 8 x 8 added 0.0035 to PRC's relative RMSE of 0.0225 (the chain's
+    // blur, integrated against the cosine), 32 x 32 saves 0.0004 more at 4 times the cost
+    // (tests/bench/sweep_radiance.cpp, family prc-diffuse-source).
+    int diffuseSourceWidth = 16;
     // Cells per side of the diffuse lattice, in [1, 64]. The thesis's 4 x 4 ("similar to nine SH
     // coefficients") interpolates a sky with a sun 13% off at worst; 8 x 8 4% (tests/unit/
     // radiance/preconvolution_test.cpp), at the same lookup cost.
@@ -50,24 +53,42 @@ struct PreconvolvedCaches {
     int diffuseWidth = 8;
     bool solidAngleWeights = true;
     bool boxFilter = false;
-    std::vector<size_t> levelOffsets;  // floats from a cache's first to each level's first
-    size_t floatsPerCache = 0;         // the chain's, 3 per texel
-    BulkVector<float> specular;        // count x floatsPerCache
+    size_t caches = 0;
+    // Floats from level 0's first to each level's first in a whole chain of 3 per texel
+    // (level 0 at 0), and a whole chain's floats.
+    std::vector<size_t> levelOffsets;
+    size_t floatsPerCache = 0;
+    // Level 0 is the caches' own maps (RadianceCaches::radiance, count x width² x 3), which must
+    // outlive these: the chain adds a third to them (the MIP map's 1/4 + 1/16 + ...), not
+    // another copy. `specular` holds levels 1 .. levels − 1, count x (floatsPerCache − width² x 3).
+    const float* maps = nullptr;
+    BulkVector<float> specular;
     // count x (d + 1)² x 3: D(n) for the normal through each vertex of a d x d lattice over the
     // map (the centre, the cache's own normal, among them: a 4 x 4 lattice of texel centres has
     // none there, and interpolating four normals 39° off cost 11% of a uniform sky's D).
     BulkVector<float> diffuse;
-    // count x floatsPerCache / 3 (empty without `distances`): the chain of 1 / distance to what
+    // count x floatsPerCache / 3 (empty without `distances`), whole chains of levels 0 .. : the
+    // chain of 1 / distance to what
     // each texel sees (0 for the environment), filtered like the radiance, so that a level holds
     // the harmonic mean distance over the directions its texels span.
     BulkVector<float> inverseDistance;
-    size_t count() const { return width > 0 ? specular.size() / floatsPerCache : 0; }
+    size_t count() const { return caches; }
+    size_t upperFloatsPerCache() const {
+        return floatsPerCache - size_t(width) * size_t(width) * 3;
+    }
+    // Level `level` of cache `cache`'s chain, texels of 3 floats.
+    const float* level(size_t cache, int level) const {
+        return level == 0 ? maps + cache * size_t(width) * size_t(width) * 3
+                          : specular.data() + cache * upperFloatsPerCache() +
+                                (levelOffsets[size_t(level)] - levelOffsets[1]);
+    }
     size_t bytes() const {
         return (specular.size() + diffuse.size() + inverseDistance.size()) * sizeof(float);
     }
 };
 
-// The caches' chains and diffuse levels; `grid` is the caches' own (paraboloidGrid(width)).
+// The caches' chains and diffuse levels; `grid` is the caches' own (paraboloidGrid(width)). The
+// result reads level 0 from `caches`, which must outlive it.
 PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGrid& grid,
                                const PreconvolutionParams& params = {}, int nthreads = 0);
 
@@ -81,6 +102,9 @@ double phongLevel(const PreconvolvedCaches& caches, double g, const glm::dvec3& 
 // texel of `level` spans: bilinear within the two nearest levels, linear between them.
 Rgb lookupSpecular(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localDirection,
                    double level);
+// lookupSpecular at phongLevel(g) of the same direction, mapping it once: the per-pixel PRC call.
+Rgb lookupPhong(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localDirection,
+                double g);
 // 1 / distance to what the cache sees round `localDirection` at `level` (0: infinitely far), as
 // lookupSpecular interpolates; the caches must have their distance chain.
 double lookupInverseDistance(const PreconvolvedCaches& caches, size_t cache,
