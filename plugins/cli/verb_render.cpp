@@ -112,7 +112,8 @@ nlohmann::json cacheStatsJson(const CacheRenderStats& c, const CachedRenderParam
     const CacheShadingStats& s = c.shading;
     return {
         {"count", c.cacheCount},
-        {"width", p.fill.width},
+        {"width", c.width},
+        {"bounces", c.bounces},
         {"placement_radius", c.placementRadius},
         {"alpha", c.alpha},
         {"beta_degrees", p.shading.betaDegrees},
@@ -124,7 +125,8 @@ nlohmann::json cacheStatsJson(const CacheRenderStats& c, const CachedRenderParam
          {{"place", c.placeSeconds},
           {"fill", c.fillSeconds},
           {"convolve", c.convolveSeconds},
-          {"shade", c.shadeSeconds}}},
+          {"shade", c.shadeSeconds},
+          {"bounces_after_the_first", c.bounceSeconds}}},
         {"fill_rays", c.fillRays},
         {"memory_bytes", {{"maps", c.cacheBytes}, {"convolved", c.convolvedBytes}}},
         {"bytes_per_cache",
@@ -221,7 +223,7 @@ BatchResult renderOne(const RenderOptions& o, const std::string& in, const std::
         if (cacheStats)
             summary +=
                 fmt::format("; {} caches of {}²: fill {:.2f} s, convolve {:.2f} s, shade {:.2f} s",
-                            cacheStats->cacheCount, o.caches.fill.width, cacheStats->fillSeconds,
+                            cacheStats->cacheCount, cacheStats->width, cacheStats->fillSeconds,
                             cacheStats->convolveSeconds, cacheStats->shadeSeconds);
     }
     files.commit();
@@ -272,7 +274,8 @@ void addRenderVerb(CLI::App& app, ExitCode& exit) {
     auto* bounces = cmd->add_option(
         "--bounces", o->params.bounces,
         "path: reflections per path (1 = direct light; default 8); gather: indirect "
-        "reflections after the direct one (default 1, the thesis's reference)");
+        "reflections after the direct one (default 1, the thesis's reference); prc/ic/rc: "
+        "bounces through the caches (default 1, at most 16)");
     bounces->check(CLI::Range(0, 1024));
     cmd->add_option("--light-samples", o->params.lightSamples,
                     "direct: area-light samples per pixel sample")
@@ -289,9 +292,9 @@ void addRenderVerb(CLI::App& app, ExitCode& exit) {
         ->check(CLI::Range(1, 1000000))
         ->capture_default_str();
     cmd->add_option("--cache-width", c.fill.width,
-                    "prc/ic/rc: texels per side of each cache's paraboloid map (a power of two)")
-        ->check(CLI::IsMember({4, 8, 16, 32, 64, 128, 256}))
-        ->capture_default_str();
+                    "prc/ic/rc: texels per side of each cache's paraboloid map (a power of two; "
+                    "default from the scene: 32, or 64 for Phong lobes sharper than g = 128)")
+        ->check(CLI::IsMember({4, 8, 16, 32, 64, 128, 256}));
     cmd->add_option("--alpha", c.alphaRadii,
                     "prc/ic/rc: search radius in cache radii (neighbours lie about 2 apart)")
         ->check(CLI::PositiveNumber)
@@ -320,9 +323,10 @@ void addRenderVerb(CLI::App& app, ExitCode& exit) {
                   "Simulate every effect the method has, even those the plan skips");
     cmd->callback([o, &exit, bounces, spp] {
         if (o->cached()) {
-            if (bounces->count() > 0)
-                throw UsageError("--bounces: " + o->method +
-                                 " simulates one cached bounce after the direct light");
+            if (bounces->count() > 0 && (o->params.bounces < 1 || o->params.bounces > 16))
+                throw UsageError("--bounces " + std::to_string(o->params.bounces) + ": " +
+                                 o->method + " takes 1 to 16 bounces through the caches");
+            o->caches.bounces = bounces->count() > 0 ? o->params.bounces : 1;
             if (spp->count() == 0) o->params.samplesPerPixel = 4;
             o->caches.method = parseCacheMethod(o->method);
             o->caches.direct = o->params;
@@ -332,6 +336,7 @@ void addRenderVerb(CLI::App& app, ExitCode& exit) {
             o->params.method = parseRenderMethod(o->method);
         }
         if (bounces->count() == 0) o->params.bounces = o->method == "gather" ? 1 : 8;
+        if (o->cached()) o->params.bounces = o->caches.bounces;
         sizeChoice(o->size), cameraChoice(o->camera);  // usage errors before any scene is read
         nlohmann::json settings = {{"method", o->method},
                                    {"spp", o->params.samplesPerPixel},
@@ -342,6 +347,7 @@ void addRenderVerb(CLI::App& app, ExitCode& exit) {
         if (o->cached()) {
             const CachedRenderParams& cp = o->caches;
             settings["caches"] = {{"count", cp.placement.count},
+                                  {"bounces", cp.bounces},
                                   {"width", cp.fill.width},
                                   {"alpha", cp.alphaRadii},
                                   {"beta", cp.shading.betaDegrees},

@@ -226,6 +226,7 @@ class RadianceSweep {
 CachedRenderParams defaults(const bench::SweepOptions& o) {
     CachedRenderParams p;
     p.placement.count = o.smoke ? 128 : 4096;
+    p.fill.width = 32;  // the sweeps vary it themselves; the plan would pick 64 for g = 200
     return p;
 }
 

@@ -40,7 +40,8 @@ float clean(double v) {
 RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const LightSet& lights,
                           const std::vector<CachePoint>& points, const ParaboloidGrid& grid,
                           const CacheFillParams& params, int nthreads,
-                          const ProgressCallback& progress, CacheFillStats* stats) {
+                          const ProgressCallback& progress, CacheFillStats* stats,
+                          std::vector<Hit>* hits) {
     params.validate();
     if (grid.width != params.width)
         throw InputError("cache filling: a paraboloid grid of width " + std::to_string(grid.width) +
@@ -56,6 +57,7 @@ RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const Lig
     c.radiance.resize(n * texels * 3);
     c.distance.resize(n * texels);
     adviseHugePages(c.radiance.data(), c.radiance.size() * sizeof(float));
+    if (hits) hits->assign(n * texels, Hit{});
     DirectLightParams direct;
     direct.areaSamples = params.lightSamples;
     std::atomic<uint64_t> rays{0};
@@ -67,20 +69,15 @@ RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const Lig
             const uint64_t before = raysCastOnThisThread();
             const CachePoint& p = points[i];
             orthonormalBasis(p.normal, c.tangents[i], c.bitangents[i]);
-            // The cache as a surface point, for pushing its rays off the surface it sits on.
-            SurfacePoint origin;
-            origin.position = p.position;
-            origin.geometricNormal = origin.shadingNormal = origin.frontNormal = p.normal;
             Rng rng(params.seed, uint64_t(i));
             float* L = c.radiance.data() + i * texels * 3;
             float* d = c.distance.data() + i * texels;
             for (size_t t = 0; t < texels; ++t) {
                 if (!grid.inside(int(t))) continue;
-                const glm::dvec3 local = grid.directions[t];
-                const glm::dvec3 dir =
-                    local.x * c.tangents[i] + local.y * c.bitangents[i] + local.z * p.normal;
-                const Ray ray = spawnRay(origin, dir);
+                const Ray ray = texelRay(c, grid, i, t);
+                const glm::dvec3 dir = glm::normalize(glm::dvec3(ray.direction));
                 const Hit hit = tracer.intersect(ray);
+                if (hits) (*hits)[i * texels + t] = hit;
                 Rgb in;
                 d[t] = std::numeric_limits<float>::infinity();
                 if (!hit.hit()) {
@@ -109,6 +106,17 @@ RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const Lig
     counter.finish();
     if (stats) stats->rays = rays.load(), stats->seconds = timer.seconds();
     return c;
+}
+
+Ray texelRay(const RadianceCaches& c, const ParaboloidGrid& grid, size_t cache, size_t texel) {
+    const CachePoint& p = c.points[cache];
+    // The cache as a surface point, for pushing its rays off the surface it sits on.
+    SurfacePoint origin;
+    origin.position = p.position;
+    origin.geometricNormal = origin.shadingNormal = origin.frontNormal = p.normal;
+    const glm::dvec3& local = grid.directions[texel];
+    return spawnRay(
+        origin, local.x * c.tangents[cache] + local.y * c.bitangents[cache] + local.z * p.normal);
 }
 
 }  // namespace appear

@@ -168,9 +168,13 @@ void CacheShadingParams::validate() const {
             concat("cache shading: recursion steps must be in [0, 8], not ", recursionSteps));
 }
 
-IndirectLight shadeFromCaches(const GBuffer& gb, const glm::dvec3& eye, CacheMethod method,
-                              const CacheShadingInput& in, const CacheShadingParams& params,
-                              int nthreads, CacheShadingStats* stats) {
+namespace {
+
+// The shading loop; viewerOf(p) is where sample p is seen from.
+template <class ViewerOf>
+IndirectLight shade(const GBuffer& gb, const ViewerOf& viewerOf, CacheMethod method,
+                    const CacheShadingInput& in, const CacheShadingParams& params, int nthreads,
+                    CacheShadingStats* stats) {
     params.validate();
     if (!in.caches) throw InputError("cache shading: no caches");
     const RadianceCaches& caches = *in.caches;
@@ -212,7 +216,7 @@ IndirectLight shadeFromCaches(const GBuffer& gb, const glm::dvec3& eye, CacheMet
                     Query q;
                     q.x = glm::dvec3(gb.position[p]), q.n = glm::dvec3(gb.normal[p]);
                     const double nl = glm::length(q.n);
-                    glm::dvec3 wo = eye - q.x;
+                    glm::dvec3 wo = viewerOf(p) - q.x;
                     const double wl = glm::length(wo);
                     if (!(nl > 0.5) || !(wl > 0) || !std::isfinite(nl + wl)) {
                         ++un;  // a degenerate normal or a point at the eye: direct light only
@@ -224,8 +228,10 @@ IndirectLight shadeFromCaches(const GBuffer& gb, const glm::dvec3& eye, CacheMet
                     q.g = std::max(0.0, double(gb.g[p]));
                     const Rgb kd = gb.kd[p], ks = gb.ks[p];
                     q.diffuse = kd.r > 0 || kd.g > 0 || kd.b > 0;
-                    q.glossy = method != CacheMethod::Irradiance && cosO > 0 &&
-                               (ks.r > 0 || ks.g > 0 || ks.b > 0);
+                    q.glossy =
+                        method != CacheMethod::Irradiance && cosO > 0 &&
+                        (ks.r > 0 || ks.g > 0 || ks.b > 0) &&
+                        (method != CacheMethod::Preconvolved || in.preconvolved->hasSpecular);
                     if (!q.diffuse && !q.glossy) continue;
                     double radius = params.alpha, total = 0;
                     for (int attempt = 0; attempt <= params.widenings; ++attempt) {
@@ -273,6 +279,26 @@ IndirectLight shadeFromCaches(const GBuffer& gb, const glm::dvec3& eye, CacheMet
         stats->negativeClamped = clamped;
     }
     return out;
+}
+
+}  // namespace
+
+IndirectLight shadeFromCaches(const GBuffer& gb, const glm::dvec3& eye, CacheMethod method,
+                              const CacheShadingInput& in, const CacheShadingParams& params,
+                              int nthreads, CacheShadingStats* stats) {
+    return shade(
+        gb, [&](size_t) { return eye; }, method, in, params, nthreads, stats);
+}
+
+IndirectLight shadeFromCaches(const GBuffer& gb, const std::vector<glm::vec3>& viewers,
+                              CacheMethod method, const CacheShadingInput& in,
+                              const CacheShadingParams& params, int nthreads,
+                              CacheShadingStats* stats) {
+    if (viewers.size() != gb.position.size())
+        throw InputError(concat("cache shading: ", viewers.size(), " viewers for ",
+                                gb.position.size(), " samples"));
+    return shade(
+        gb, [&](size_t p) { return glm::dvec3(viewers[p]); }, method, in, params, nthreads, stats);
 }
 
 }  // namespace appear

@@ -1,7 +1,9 @@
 #include <appear/radiance/cached_render.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include <appear/radiance/cache_bounces.h>
 #include <appear/radiance/paraboloid.h>
 #include <appear/radiance/sh_caches.h>
 #include <appear/radiance/spherical_harmonics.h>
@@ -34,7 +36,9 @@ void addIndirect(const IndirectLight& light, RenderLayers& l) {
 void CachedRenderParams::validate() const {
     direct.validate();
     placement.validate();
-    fill.validate();
+    if (fill.width != 0) fill.validate();
+    if (bounces < 1 || bounces > 16)
+        throw InputError(concat("radiance caching: bounces must be in [1, 16], not ", bounces));
     shading.validate();
     if (shOrder < 1 || shOrder > kMaxShOrder)
         throw InputError(concat("radiance caching: the SH order must be in [1, ", kMaxShOrder,
@@ -52,6 +56,22 @@ SceneCaches buildSceneCaches(const Scene& scene, const RayTracer& tracer,
     SceneCaches out;
     out.method = params.method;
     CacheRenderStats& cs = out.stats;
+    // The plan: one direct reflection, then the cached bounces while energy remains; the map
+    // resolution from the sharpest lobe; no specular chain for a diffuse scene.
+    EffectPlanParams planParams = params.direct.plan;
+    CacheFillParams fill = params.fill;
+    if (fill.width == 0) {
+        planParams.mapResolution = 32;
+        const EffectPlan probe = planEffects(scene, 1 + params.bounces, planParams);
+        fill.width = probe.sharperThanMaps ? 64 : 32;
+    }
+    planParams.mapResolution = fill.width;
+    out.plan = planEffects(scene, 1 + params.bounces, planParams);
+    const bool all = params.direct.ignorePlan;
+    const int bounces = all ? params.bounces : std::max(1, out.plan.bounces - 1);
+    const bool specular = all || out.plan.glossy;
+    cs.width = fill.width, cs.bounces = bounces;
+
     Timer timer;
     const CachePlacement placement = placeCaches(scene, params.placement);
     cs.placeSeconds = timer.seconds();
@@ -61,29 +81,50 @@ SceneCaches buildSceneCaches(const Scene& scene, const RayTracer& tracer,
     cs.alpha = placement.radius > 0 ? params.alphaRadii * placement.radius : 1.0;
 
     const LightSet lights = collectLights(scene);
-    const ParaboloidGrid grid = paraboloidGrid(params.fill.width);
+    const ParaboloidGrid grid = paraboloidGrid(fill.width);
     CacheFillStats fillStats;
-    CacheFillParams fill = params.fill;
     fill.reflectedOnly = true;  // emitters and the environment are the direct term's
+    std::vector<Hit> hits;
     out.filled = fillCaches(scene, tracer, lights, placement.points, grid, fill, nthreads, progress,
-                            &fillStats);
+                            &fillStats, bounces > 1 ? &hits : nullptr);
     cs.fillSeconds = fillStats.seconds, cs.fillRays = fillStats.rays;
     cs.cacheBytes = out.filled.bytes();
 
+    // Pre-convolution or SH projection of the caches as they are.
+    const auto convolve = [&] {
+        if (params.method == CacheMethod::SphericalHarmonics) {
+            out.sh = projectCaches(out.filled, grid, params.shOrder,
+                                   params.preconvolution.solidAngleWeights,
+                                   params.preconvolution.belowHorizon, nthreads);
+            cs.convolvedBytes = out.sh.bytes();
+        } else {
+            PreconvolutionParams pp = params.preconvolution;
+            pp.distances =
+                params.method == CacheMethod::Preconvolved && params.shading.recursionSteps > 0;
+            pp.specular = specular && params.method == CacheMethod::Preconvolved;
+            out.preconvolved = preconvolve(out.filled, grid, pp, nthreads);
+            cs.convolvedBytes = out.preconvolved.bytes();
+        }
+    };
     timer.restart();
-    if (params.method == CacheMethod::SphericalHarmonics) {
-        out.sh =
-            projectCaches(out.filled, grid, params.shOrder, params.preconvolution.solidAngleWeights,
-                          params.preconvolution.belowHorizon, nthreads);
-        cs.convolvedBytes = out.sh.bytes();
-    } else {
-        PreconvolutionParams pp = params.preconvolution;
-        pp.distances =
-            params.method == CacheMethod::Preconvolved && params.shading.recursionSteps > 0;
-        out.preconvolved = preconvolve(out.filled, grid, pp, nthreads);
-        cs.convolvedBytes = out.preconvolved.bytes();
-    }
+    convolve();
     cs.convolveSeconds = timer.seconds();
+
+    if (bounces > 1) {
+        const TexelSurfaces surfaces = texelSurfaces(scene, out.filled, grid, hits);
+        const BulkVector<float> first = out.filled.radiance;
+        CacheShadingParams shading = params.shading;
+        shading.alpha = cs.alpha;
+        for (int b = 2; b <= bounces; ++b) {
+            timer.restart();
+            const CacheShadingInput input{&out.filled, &out.preconvolved, &out.sh};
+            const IndirectLight light = shadeFromCaches(surfaces.points, surfaces.viewers,
+                                                        params.method, input, shading, nthreads);
+            out.filled.radiance = nextBounce(first, surfaces, light, grid, out.filled.count());
+            convolve();
+            cs.bounceSeconds.push_back(timer.seconds());
+        }
+    }
     return out;
 }
 
@@ -110,6 +151,7 @@ CachedRenderResult renderWithCaches(const Scene& scene, const RayTracer& tracer,
         shadeFromCaches(gbuffer, camera.eye, params.method, input, shading, nthreads, &cs.shading);
     cs.shadeSeconds = cs.shading.seconds;
     addIndirect(light, out.render.layers);
+    out.render.plan = caches.plan;  // the cached bounces and the maps, not the direct pass's
     return out;
 }
 

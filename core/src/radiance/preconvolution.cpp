@@ -260,7 +260,15 @@ PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGri
             .cast<float>();
     // Every element is written by the thread that fills its cache (util/memory.h).
     out.caches = n, out.maps = caches.radiance.data();
-    out.specular.resize(n * out.upperFloatsPerCache());
+    out.hasSpecular = params.specular;
+    // Without the specular chain, each cache's levels up to the irradiance's source in a scratch.
+    const int computedLevels = params.specular ? out.levels : diffuseLevel + 1;
+    const size_t scratchFloats =
+        params.specular || diffuseLevel == 0
+            ? 0
+            : out.levelOffsets[size_t(diffuseLevel)] - out.levelOffsets[1] +
+                  size_t(w >> diffuseLevel) * size_t(w >> diffuseLevel) * 3;
+    if (params.specular) out.specular.resize(n * out.upperFloatsPerCache());
     out.diffuse.resize(n * dVertices * 3);
     if (params.distances) out.inverseDistance.resize(n * (out.floatsPerCache / 3));
     adviseHugePages(out.specular.data(), out.specular.size() * sizeof(float));
@@ -269,9 +277,11 @@ PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGri
         [&](int64_t ii) {
             const size_t i = size_t(ii);
             std::vector<double> scratch;
-            downsampleChain(caches.radianceOf(i),
-                            out.specular.data() + i * out.upperFloatsPerCache(), 3, w, out.levels,
-                            grids, filter, params, scratch);
+            std::vector<float> ownLevels(scratchFloats);
+            float* upper = params.specular ? out.specular.data() + i * out.upperFloatsPerCache()
+                                           : ownLevels.data();
+            downsampleChain(caches.radianceOf(i), upper, 3, w, computedLevels, grids, filter,
+                            params, scratch);
             if (params.distances) {
                 // 1 / distance, 0 for what lies at infinity: its mean over a texel is the
                 // harmonic mean of the distances, which a texel seeing the sky does not spoil.
@@ -284,7 +294,10 @@ PreconvolvedCaches preconvolve(const RadianceCaches& caches, const ParaboloidGri
             }
             // D(n) = Σ_t W(n, t) L_t over the source level's texels: (vertices x texels) times
             // (texels x 3), a small matrix product (Eigen's kernel: 4x the plain loop's speed).
-            const float* source = out.level(i, diffuseLevel);
+            const float* source =
+                params.specular || diffuseLevel == 0
+                    ? out.level(i, diffuseLevel)
+                    : upper + (out.levelOffsets[size_t(diffuseLevel)] - out.levelOffsets[1]);
             using Rgbs = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
             Eigen::Map<Rgbs>(out.diffuse.data() + i * dVertices * 3, Eigen::Index(dVertices), 3)
                 .noalias() = W * Eigen::Map<const Rgbs>(source, W.cols(), 3);

@@ -239,3 +239,66 @@ TEST(CachedRender, TheFurnaceGetsItsOneBounceClosedFormByEveryMethod) {
         recordMeasured(("furnace_indirect_" + cacheMethodName(m)).c_str(), indirect);
     }
 }
+
+TEST(CachedRender, FurtherBouncesIterateOverTheCachesToTheFurnacesClosedForm) {
+    // Three bounces through the caches: indirect light Le (ρ² + ρ³ + ρ⁴), each bounce timed.
+    const double rho = 0.5, Le = 1.0;
+    const Scene s = test::furnaceSphere(rho, Le);
+    CachedRenderParams p;
+    p.direct.samplesPerPixel = 16, p.direct.lightSamples = 4;
+    p.placement.count = 256;
+    p.fill.width = 16, p.fill.lightSamples = 4;
+    p.bounces = 3;
+    const double expected = Le * (rho * rho + rho * rho * rho + rho * rho * rho * rho);
+    for (CacheMethod m :
+         {CacheMethod::Preconvolved, CacheMethod::Irradiance, CacheMethod::SphericalHarmonics}) {
+        p.method = m;
+        const CachedRenderResult r = renderWithCaches(s, s.cameras[0], p, {}, 2);
+        const double indirect = test::meanOf(r.render.layers.indirectDiffuse, 1);
+        EXPECT_NEAR(indirect, expected, 0.03 * expected) << cacheMethodName(m);
+        EXPECT_EQ(r.caches.bounces, 3);
+        EXPECT_EQ(r.caches.bounceSeconds.size(), 2u);
+        recordMeasured(("furnace_three_bounces_" + cacheMethodName(m)).c_str(), indirect);
+    }
+}
+
+TEST(CachedRender, ThePlansSkipsChangeNothingBeyondTolerance) {
+    // A dark furnace (ρ = 0.02): the plan keeps one cached bounce of three asked; what the two
+    // it drops carry is ρ of the first, far below the tolerance.
+    const Scene dark = test::furnaceSphere(0.02, 1.0);
+    CachedRenderParams p;
+    p.direct.samplesPerPixel = 4, p.direct.lightSamples = 4;
+    p.placement.count = 256, p.fill.width = 16;
+    p.bounces = 3;
+    const CachedRenderResult planned = renderWithCaches(dark, dark.cameras[0], p, {}, 2);
+    p.direct.ignorePlan = true;
+    const CachedRenderResult forced = renderWithCaches(dark, dark.cameras[0], p, {}, 2);
+    EXPECT_EQ(planned.caches.bounces, 1);
+    EXPECT_EQ(forced.caches.bounces, 3);
+    const double a = test::meanOf(planned.render.layers.beauty, 1);
+    const double b = test::meanOf(forced.render.layers.beauty, 1);
+    EXPECT_NEAR(a, b, 1e-3 * b);
+
+    // A diffuse scene builds no specular chain, and its image is the same to the bit.
+    const Scene white = test::furnaceSphere(0.5, 1.0);
+    p = {};
+    p.direct.samplesPerPixel = 2, p.placement.count = 256, p.fill.width = 16;
+    const CachedRenderResult lean = renderWithCaches(white, white.cameras[0], p, {}, 2);
+    p.direct.ignorePlan = true;
+    const CachedRenderResult full = renderWithCaches(white, white.cameras[0], p, {}, 2);
+    EXPECT_LT(lean.caches.convolvedBytes, full.caches.convolvedBytes);
+    const Image &x = lean.render.layers.beauty, &y = full.render.layers.beauty;
+    for (int j = 0; j < x.height(); ++j)
+        for (int i = 0; i < x.width(); ++i) ASSERT_EQ(x.at(i, j, 1), y.at(i, j, 1));
+}
+
+TEST(CachedRender, TheMapResolutionFollowsTheSharpestLobe) {
+    Scene s = test::furnaceSphere(0.4, 1.0);
+    CachedRenderParams p;
+    p.direct.samplesPerPixel = 1, p.placement.count = 64;
+    EXPECT_EQ(renderWithCaches(s, s.cameras[0], p, {}, 2).caches.width, 32);
+    s.materials[0].ks = {0.3, 0.3, 0.3}, s.materials[0].g = 300;  // beyond 32²'s g ≤ 128
+    EXPECT_EQ(renderWithCaches(s, s.cameras[0], p, {}, 2).caches.width, 64);
+    p.fill.width = 16;  // a width asked for is kept
+    EXPECT_EQ(renderWithCaches(s, s.cameras[0], p, {}, 2).caches.width, 16);
+}

@@ -64,10 +64,17 @@ struct CacheFillStats {
 };
 
 // Fills a cache at each point. `grid` must be paraboloidGrid(params.width). Per cache its own
-// random stream of the seed, so the result does not depend on the thread count.
+// random stream of the seed, so the result does not depend on the thread count. With `hits`,
+// what each texel's ray hit (count x width², kNoHit for a miss or a texel outside the disk), for
+// the further bounces (cache_bounces.h).
 RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const LightSet& lights,
                           const std::vector<CachePoint>& points, const ParaboloidGrid& grid,
                           const CacheFillParams& params, int nthreads = 0,
-                          const ProgressCallback& progress = {}, CacheFillStats* stats = nullptr);
+                          const ProgressCallback& progress = {}, CacheFillStats* stats = nullptr,
+                          std::vector<Hit>* hits = nullptr);
+
+// The ray cache `cache`'s texel `texel` casts (its direction from the grid, in the cache's frame),
+// as fillCaches casts it.
+Ray texelRay(const RadianceCaches& caches, const ParaboloidGrid& grid, size_t cache, size_t texel);
 
 }  // namespace appear

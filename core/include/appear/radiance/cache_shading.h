@@ -23,7 +23,8 @@
 // D̄ and S̄ the weighted means of the caches' D(n) and S(ωr, g) = ∫ L cos^g(ωr, ω) dω; the cosine
 // of the incident direction, which the lobe's integral leaves out, is taken at the lobe's axis,
 // where it is ⟨n, ωr⟩ = ⟨n, ωo⟩ (Heidrich and Seidel 1999). Negative values (SH ringing) are
-// clamped to zero and counted; every output is finite.
+// clamped to zero and counted; every output is finite. Caches pre-convolved without their
+// specular chain (a scene the plan found diffuse) give no glossy light.
 //
 // Recursive lookups (§3.2.3, after Szirmay-Kalos et al. 2005's distance impostors): a cache at
 // x_c seeing the pixel's reflected ray x + t ωr should be asked for the direction towards where
@@ -91,5 +92,11 @@ struct CacheShadingInput {
 IndirectLight shadeFromCaches(const GBuffer& gbuffer, const glm::dvec3& eye, CacheMethod method,
                               const CacheShadingInput& input, const CacheShadingParams& params,
                               int nthreads = 0, CacheShadingStats* stats = nullptr);
+// The same with each sample seen from its own viewer (the surfaces the caches' texels see, each
+// seen from its cache: the further bounces).
+IndirectLight shadeFromCaches(const GBuffer& gbuffer, const std::vector<glm::vec3>& viewers,
+                              CacheMethod method, const CacheShadingInput& input,
+                              const CacheShadingParams& params, int nthreads = 0,
+                              CacheShadingStats* stats = nullptr);
 
 }  // namespace appear

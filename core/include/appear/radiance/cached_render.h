@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include <appear/radiance/cache_fill.h>
 #include <appear/radiance/cache_placement.h>
@@ -23,8 +24,13 @@ struct CachedRenderParams {
     // The direct term's: samples per pixel, light samples, seed, time budget, plan (its method
     // and bounces are set here: direct, one reflection).
     RenderParams direct;
+    // Indirect bounces through the caches, [1, 16]; the effect plan keeps fewer where the
+    // scene's albedo leaves no energy for them (effect_plan.h; direct.ignorePlan keeps all).
+    int bounces = 1;
     CachePlacementParams placement;
-    CacheFillParams fill;
+    // fill.width 0: from the plan, 32, or 64 where a lobe is sharper than 32² maps resolve
+    // (g > 128); a width given is kept.
+    CacheFillParams fill{0};
     PreconvolutionParams preconvolution;
     int shOrder = 8;  // rc: bands n (n² coefficients), in [1, 24]
     // α = alphaRadii × r, r the placement's packing radius (neighbouring caches lie about 2r
@@ -36,6 +42,9 @@ struct CachedRenderParams {
 
 struct CacheRenderStats {
     double placeSeconds = 0, fillSeconds = 0, convolveSeconds = 0, shadeSeconds = 0;
+    // Per bounce after the first: shading the texels' surfaces from the caches and re-filtering.
+    std::vector<double> bounceSeconds;
+    int width = 0, bounces = 1;  // the maps' resolution and the bounces, as built
     uint64_t fillRays = 0;
     size_t cacheCount = 0, cacheBytes = 0, convolvedBytes = 0;  // maps; chains or SH
     double placementRadius = 0, alpha = 0;
@@ -58,6 +67,7 @@ struct SceneCaches {
     PreconvolvedCaches preconvolved;  // prc, ic
     ShCaches sh;                      // rc
     CacheRenderStats stats;           // the building stages'
+    EffectPlan plan;                  // for the direct reflection and the cached bounces
 };
 
 struct CachedRenderResult {

@@ -45,6 +45,9 @@ struct PreconvolutionParams {
     bool belowHorizon = true;
     // The distance chain for the recursive lookups (cache_shading.h); off when nothing recurses.
     bool distances = true;
+    // The specular chain; off for a scene without glossy materials (the effect plan's call):
+    // only the levels the irradiance is summed from are computed, and not kept.
+    bool specular = true;
 };
 
 struct PreconvolvedCaches {
@@ -62,6 +65,7 @@ struct PreconvolvedCaches {
     // outlive these: the chain adds a third to them (the MIP map's 1/4 + 1/16 + ...), not
     // another copy. `specular` holds levels 1 .. levels − 1, count x (floatsPerCache − width² x 3).
     const float* maps = nullptr;
+    bool hasSpecular = true;  // false: built without the chain (no glossy lookups possible)
     BulkVector<float> specular;
     // count x (d + 1)² x 3: D(n) for the normal through each vertex of a d x d lattice over the
     // map (the centre, the cache's own normal, among them: a 4 x 4 lattice of texel centres has
