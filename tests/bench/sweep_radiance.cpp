@@ -19,6 +19,7 @@
 // and prints the equal-error comparison of prc against rc of order 15.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -33,9 +34,13 @@
 #include <appear/oiio/image_io.h>
 #include <appear/openmesh/scene_io.h>
 #include <appear/radiance/cached_render.h>
+#include <appear/render/direct_light.h>
 #include <appear/render/gbuffer.h>
+#include <appear/render/lights.h>
 #include <appear/render/ray_tracer.h>
 #include <appear/render/render_frame.h>
+#include <appear/util/parallel.h>
+#include <appear/util/rng.h>
 #include <appear/util/timer.h>
 
 #include "bench_images.h"
@@ -371,6 +376,62 @@ void sweepScene(const std::string& name, const std::string& file, const bench::S
     }
 }
 
+// Filling 4096 caches of 32² against Embree alone casting the same rays: each inside texel's
+// ray, and from each hit one shadow ray towards a point on the lights (the fill's one light
+// sample), with nothing else done. Both timed in this process, medians.
+void fillAgainstRaysAlone(const std::string& name, const std::string& file,
+                          const bench::SweepOptions& o) {
+    const Scene scene = openmesh::readScene(file).scene;
+    const RayTracer tracer(scene.mesh);
+    const LightSet lights = collectLights(scene);
+    CachePlacementParams placement;
+    placement.count = o.smoke ? 64 : 4096;
+    const std::vector<CachePoint> points = placeCaches(scene, placement).points;
+    CacheFillParams fill;
+    fill.width = 32, fill.reflectedOnly = true;
+    const ParaboloidGrid grid = paraboloidGrid(fill.width);
+    RadianceCaches caches;
+    CacheFillStats stats;
+    const double fillSeconds = bench::timeMedian(
+        [&] { caches = fillCaches(scene, tracer, lights, points, grid, fill, 2, {}, &stats); }, o);
+    uint64_t rays = 0;
+    const double aloneSeconds = bench::timeMedian(
+        [&] {
+            std::atomic<uint64_t> cast{0};
+            parallelFor(
+                0, int64_t(caches.count()),
+                [&](int64_t i) {
+                    prepareThreadForTracing();
+                    Rng rng(7, uint64_t(i));
+                    uint64_t n = 0;
+                    for (size_t t = 0; t < caches.texelsPerCache(); ++t) {
+                        if (!grid.inside(int(t))) continue;
+                        const Ray ray = texelRay(caches, grid, size_t(i), t);
+                        const Hit hit = tracer.intersect(ray);
+                        ++n;
+                        if (!hit.hit() || lights.triangles.empty()) continue;
+                        const LightPoint lp =
+                            sampleLightPoint(lights, rng.uniformDouble(), rng.uniformDouble());
+                        Ray shadow;
+                        shadow.origin = ray.origin + hit.t * 0.9999f * ray.direction;
+                        shadow.direction = glm::vec3(lp.position) - shadow.origin;
+                        shadow.tfar = 0.9999f;
+                        (void)tracer.occluded(shadow);
+                        ++n;
+                    }
+                    cast += n;
+                },
+                2);
+            rays = cast.load();
+        },
+        o);
+    std::printf(
+        "fill (%s, %zu caches of 32²): %.3f s, %.1f M rays; Embree alone casting the "
+        "same rays: %.3f s, %.1f M rays; ratio %.2f\n",
+        name.c_str(), caches.count(), fillSeconds, double(stats.rays) * 1e-6, aloneSeconds,
+        double(rays) * 1e-6, fillSeconds / aloneSeconds);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -389,6 +450,7 @@ int main(int argc, char** argv) {
         }
         sweepScene(name, path, o);
         any = true;
+        if (name == "cornell" || o.smoke) fillAgainstRaysAlone(name, path, o);
         if (o.smoke) break;
     }
     return any ? 0 : 77;  // skipped (ctest's SKIP_RETURN_CODE) without the samples

@@ -50,7 +50,7 @@ if [[ $(status samples) == ok ]]; then
   [[ $(wc -l < "$T/images") -ge 30 ]] || fail "expected pictures, found $(wc -l < "$T/images")"
   grep -q "tuxpaint-stamps-default" "$T/report/index.html" || fail "samples table"
   grep -q "GPL-2.0-or-later" "$T/report/index.html" || fail "licences"
-  for s in diff manifolds ocio balance subspace rendering; do
+  for s in diff manifolds ocio balance subspace rendering radiance; do
     [[ $(status $s) == ok ]] || fail "section $s: $(status $s)"
   done
   python3 -c "
@@ -71,6 +71,9 @@ f = s['rendering']['frames']  # every method rendered the Cornell box, at real s
 assert {'Cornell box: direct light', 'Cornell box: path traced', 'Cornell box: one-bounce gather'} <= set(f), f
 assert all(x['mrays_per_second'] > 0.1 for x in f.values()), f
 assert 'cycles' in s['rendering'], s['rendering']  # shown, or why not
+r = s['radiance']  # prc sees the glossy bounce ic leaves out; no pixel without a cache
+assert r['prc']['mean_de00_vs_gather'] < r['ic']['mean_de00_vs_gather'], r
+assert r['prc']['caches']['pixels_without_cache'] == 0, r['prc']
 v = s['subspace']['variance_explained']
 assert v[0]['m'] == 1 and 0 < v[0]['colour'] < v[-1]['colour'] <= 1 + 1e-9, v" \
     || fail "figures: $(head -c 600 "$T/report/report.json")"

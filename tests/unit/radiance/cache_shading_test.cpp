@@ -302,3 +302,38 @@ TEST(CachedRender, TheMapResolutionFollowsTheSharpestLobe) {
     p.fill.width = 16;  // a width asked for is kept
     EXPECT_EQ(renderWithCaches(s, s.cameras[0], p, {}, 2).caches.width, 16);
 }
+
+TEST(CacheShading, GrazingViewsNearMirrorsAndACacheOnAHighlightStayFiniteAndNonNegative) {
+    // One texel of each cache a million times brighter than the rest (a cache on a highlight),
+    // viewed from nearly along the surface, at exponents up to 10^4, by every method.
+    const RadianceCaches c = planeCaches(32, 4, 0.5, [](auto&, const glm::dvec3& d) {
+        return d.x > 0.6 && d.x < 0.65 && d.z > 0.7 ? 1e6 : 0.1;
+    });
+    const ParaboloidGrid grid = paraboloidGrid(32);
+    const PreconvolvedCaches pc = preconvolve(c, grid);
+    const ShCaches sh = projectCaches(c, grid, 15);
+    for (double g : {0.0, 1.0, 100.0, 1e4}) {
+        const GBuffer gb = rowOfSamples(9, -0.7, 0.7, {{0.3, 0.3, 0.3}, {0.6, 0.6, 0.6}, g});
+        for (const glm::dvec3 eye :
+             {glm::dvec3(0.1, 0.2, 3), glm::dvec3(50, 0, 1e-3), glm::dvec3(-50, 3, 1e-6)}) {
+            for (CacheMethod m : {CacheMethod::Preconvolved, CacheMethod::Irradiance,
+                                  CacheMethod::SphericalHarmonics}) {
+                CacheShadingParams p;
+                p.alpha = 0.8;
+                p.recursionSteps = m == CacheMethod::Preconvolved ? 2 : 0;
+                Shaded s;
+                s.light = shadeFromCaches(gb, eye, m, {&c, &pc, &sh}, p, 1, &s.stats);
+                ASSERT_TRUE(finiteAndNonNegative(s.light)) << cacheMethodName(m) << " g " << g;
+                // A mean of the caches' radiance is at most the brightest texel: the glossy part
+                // is at most ks (g + 2) / (g + 1) ⟨n, ωo⟩ 10^6, which vanishes at grazing (SH's
+                // ringing may overshoot: prc and ic only).
+                if (m == CacheMethod::SphericalHarmonics) continue;
+                for (size_t i = 0; i < gb.position.size(); ++i) {
+                    const double cosO = glm::normalize(eye - glm::dvec3(gb.position[i])).z;
+                    ASSERT_LE(s.light.glossy[i].r, 0.6 * (g + 2) / (g + 1) * cosO * 1e6 * 1.001)
+                        << cacheMethodName(m) << " g " << g;
+                }
+            }
+        }
+    }
+}
