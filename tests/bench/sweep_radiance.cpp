@@ -62,6 +62,7 @@ struct Frame {
     // not explain (without it every method below the noise reads the same).
     double noise = 0;
     std::vector<uint8_t> measured;  // pixels compared: not an emitter seen directly
+    Image path;                     // the path tracer's beauty (2 reflections), for the columns
 };
 
 // base + the indirect light, as an image.
@@ -146,6 +147,8 @@ class RadianceSweep {
         bench::SweepRow& row = m_sweep.rowsMutable().back();
         row.extra = {
             {"mean_delta_e00", compareImages(image, m_frame.reference).stats.mean},
+            {"relative_rmse_vs_path", relativeRmse(image, m_frame.path, m_frame.measured)},
+            {"mean_delta_e00_vs_path", compareImages(image, m_frame.path).stats.mean},
             {"raw_relative_rmse", relativeRmse(image, m_frame.reference, m_frame.measured)},
             {"fill_seconds", caches.stats.fillSeconds},
             {"convolve_seconds", caches.stats.convolveSeconds},
@@ -181,7 +184,7 @@ class RadianceSweep {
         const char* families[] = {"prc", "rc", "ic"};
         for (int i = 0; i < 3; ++i)
             gp << (i ? ", " : "") << "'" << base << ".csv' skip 1 using (strcol(1) eq '"
-               << families[i] << "' ? $13 : 1/0):9 with linespoints pt 7 title '" << families[i]
+               << families[i] << "' ? $15 : 1/0):11 with linespoints pt 7 title '" << families[i]
                << "'";
         gp << "\n";
         const std::string script = base + "_cost.gp";
@@ -293,6 +296,14 @@ void sweepScene(const std::string& name, const std::string& file, const bench::S
         "%.4f\n",
         name.c_str(), width, height, ref.samplesPerPixel, timer.seconds(), f.noise);
 
+    // The path tracer (its pixels jittered over their area, unlike the gather's and the caches'
+    // centre rays: edges differ by their antialiasing).
+    RenderParams path;
+    path.method = RenderMethod::Path, path.bounces = 2, path.seed = 11;
+    path.samplesPerPixel = o.smoke ? 2 : o.quick ? 256 : 1024;
+    const RenderResult traced = renderFrame(f.scene, *f.tracer, f.camera, path, {}, 2, nullptr);
+    f.path = traced.layers.beauty;
+
     RadianceSweep sweep(f, o, name);
     const std::vector<int> widths =
         o.smoke ? std::vector<int>{8, 16} : std::vector<int>{8, 16, 32, 64};
@@ -353,10 +364,6 @@ void sweepScene(const std::string& name, const std::string& file, const bench::S
     }
     sweep.write();
     if (prc32 && rc15 && ic) {
-        RenderParams path;
-        path.method = RenderMethod::Path, path.bounces = 2, path.seed = 11;
-        path.samplesPerPixel = o.quick ? 256 : 1024;
-        const RenderResult traced = renderFrame(f.scene, *f.tracer, f.camera, path, {}, 2, nullptr);
         const Image prc = withIndirect(f.base, *prc32);
         std::printf(
             "%s: prc w=32 against the path tracer (%d spp, 2 bounces, estimated relative "
