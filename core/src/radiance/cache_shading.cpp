@@ -202,76 +202,75 @@ IndirectLight shade(const GBuffer& gb, const ViewerOf& viewerOf, CacheMethod met
     }
     const double cosBeta = std::cos(params.betaDegrees * kPi / 180);
     std::atomic<uint64_t> evaluations{0}, shaded{0}, widened{0}, uncached{0}, clamped{0};
+    // Over the samples in runs of 256 (not rows: the texels' surfaces are one long row).
     parallelForRange(
-        0, int64_t(gb.height),
-        [&](int64_t y0, int64_t y1) {
+        0, int64_t(samples),
+        [&](int64_t p0, int64_t p1) {
             std::vector<Weighted> near;
             ShScratch scratch;
             uint64_t ev = 0, sh = 0, wi = 0, un = 0, cl = 0;
-            for (int64_t y = y0; y < y1; ++y)
-                for (int x = 0; x < gb.width; ++x) {
-                    const size_t p = gb.index(x, int(y));
-                    if (gb.object[p] < 0) continue;
-                    ++sh;
-                    Query q;
-                    q.x = glm::dvec3(gb.position[p]), q.n = glm::dvec3(gb.normal[p]);
-                    const double nl = glm::length(q.n);
-                    glm::dvec3 wo = viewerOf(p) - q.x;
-                    const double wl = glm::length(wo);
-                    if (!(nl > 0.5) || !(wl > 0) || !std::isfinite(nl + wl)) {
-                        ++un;  // a degenerate normal or a point at the eye: direct light only
-                        continue;
-                    }
-                    q.n /= nl, wo /= wl;
-                    const double cosO = std::max(0.0, glm::dot(q.n, wo));
-                    q.wr = 2 * glm::dot(q.n, wo) * q.n - wo;
-                    q.g = std::max(0.0, double(gb.g[p]));
-                    const Rgb kd = gb.kd[p], ks = gb.ks[p];
-                    q.diffuse = kd.r > 0 || kd.g > 0 || kd.b > 0;
-                    q.glossy =
-                        method != CacheMethod::Irradiance && cosO > 0 &&
-                        (ks.r > 0 || ks.g > 0 || ks.b > 0) &&
-                        (method != CacheMethod::Preconvolved || in.preconvolved->hasSpecular);
-                    if (!q.diffuse && !q.glossy) continue;
-                    double radius = params.alpha, total = 0;
-                    for (int attempt = 0; attempt <= params.widenings; ++attempt) {
-                        near.clear(), total = 0;
-                        index.forEachWithin(q.x, radius, [&](uint32_t i, double d) {
-                            const double c = glm::dot(q.n, caches.points[i].normal);
-                            if (c <= cosBeta) return;
-                            const double w = (1 - d / radius) * (c - cosBeta) / (1 - cosBeta);
-                            if (w > 0) near.push_back({i, w}), total += w;
-                        });
-                        if (total > 0) {
-                            if (attempt > 0) ++wi;
-                            break;
-                        }
-                        radius *= 2;
-                    }
-                    if (!(total > 0)) {
-                        ++un;
-                        continue;
-                    }
-                    for (Weighted& w : near) w.weight /= total;
-                    ev += near.size();
-                    Means m;
-                    if (method == CacheMethod::Preconvolved)
-                        m = preconvolvedMeans(in, q, near, params.recursionSteps);
-                    else if (method == CacheMethod::Irradiance)
-                        m = irradianceMeans(irradiance, q, near);
-                    else
-                        m = shMeans(*in.sh, q, near, scratch);
-                    const double spec = phongNormalisation(q.g) * cosO;
-                    const Rgb d = kd * (1 / kPi), s = ks * spec;
-                    out.diffuse[p] = {nonNegative(d.r * m.D.r, cl), nonNegative(d.g * m.D.g, cl),
-                                      nonNegative(d.b * m.D.b, cl)};
-                    if (q.glossy)
-                        out.glossy[p] = {nonNegative(s.r * m.S.r, cl), nonNegative(s.g * m.S.g, cl),
-                                         nonNegative(s.b * m.S.b, cl)};
+            for (int64_t pp = p0; pp < p1; ++pp) {
+                const size_t p = size_t(pp);
+                if (gb.object[p] < 0) continue;
+                ++sh;
+                Query q;
+                q.x = glm::dvec3(gb.position[p]), q.n = glm::dvec3(gb.normal[p]);
+                const double nl = glm::length(q.n);
+                glm::dvec3 wo = viewerOf(p) - q.x;
+                const double wl = glm::length(wo);
+                if (!(nl > 0.5) || !(wl > 0) || !std::isfinite(nl + wl)) {
+                    ++un;  // a degenerate normal or a point at the eye: direct light only
+                    continue;
                 }
+                q.n /= nl, wo /= wl;
+                const double cosO = std::max(0.0, glm::dot(q.n, wo));
+                q.wr = 2 * glm::dot(q.n, wo) * q.n - wo;
+                q.g = std::max(0.0, double(gb.g[p]));
+                const Rgb kd = gb.kd[p], ks = gb.ks[p];
+                q.diffuse = kd.r > 0 || kd.g > 0 || kd.b > 0;
+                q.glossy = method != CacheMethod::Irradiance && cosO > 0 &&
+                           (ks.r > 0 || ks.g > 0 || ks.b > 0) &&
+                           (method != CacheMethod::Preconvolved || in.preconvolved->hasSpecular);
+                if (!q.diffuse && !q.glossy) continue;
+                double radius = params.alpha, total = 0;
+                for (int attempt = 0; attempt <= params.widenings; ++attempt) {
+                    near.clear(), total = 0;
+                    index.forEachWithin(q.x, radius, [&](uint32_t i, double d) {
+                        const double c = glm::dot(q.n, caches.points[i].normal);
+                        if (c <= cosBeta) return;
+                        const double w = (1 - d / radius) * (c - cosBeta) / (1 - cosBeta);
+                        if (w > 0) near.push_back({i, w}), total += w;
+                    });
+                    if (total > 0) {
+                        if (attempt > 0) ++wi;
+                        break;
+                    }
+                    radius *= 2;
+                }
+                if (!(total > 0)) {
+                    ++un;
+                    continue;
+                }
+                for (Weighted& w : near) w.weight /= total;
+                ev += near.size();
+                Means m;
+                if (method == CacheMethod::Preconvolved)
+                    m = preconvolvedMeans(in, q, near, params.recursionSteps);
+                else if (method == CacheMethod::Irradiance)
+                    m = irradianceMeans(irradiance, q, near);
+                else
+                    m = shMeans(*in.sh, q, near, scratch);
+                const double spec = phongNormalisation(q.g) * cosO;
+                const Rgb d = kd * (1 / kPi), s = ks * spec;
+                out.diffuse[p] = {nonNegative(d.r * m.D.r, cl), nonNegative(d.g * m.D.g, cl),
+                                  nonNegative(d.b * m.D.b, cl)};
+                if (q.glossy)
+                    out.glossy[p] = {nonNegative(s.r * m.S.r, cl), nonNegative(s.g * m.S.g, cl),
+                                     nonNegative(s.b * m.S.b, cl)};
+            }
             evaluations += ev, shaded += sh, widened += wi, uncached += un, clamped += cl;
         },
-        nthreads, 4);
+        nthreads, 256);
     if (stats) {
         stats->seconds = timer.seconds();
         stats->cacheEvaluations = evaluations, stats->shadedSamples = shaded;
