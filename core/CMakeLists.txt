@@ -79,7 +79,8 @@ target_link_libraries(appear_render PRIVATE embree)
 appear_core_component(radiance
   SOURCES src/radiance/paraboloid.cpp src/radiance/cache_placement.cpp src/radiance/cache_fill.cpp src/radiance/preconvolution.cpp
           src/radiance/spherical_harmonics.cpp src/radiance/sh_caches.cpp src/radiance/cache_index.cpp
-          src/radiance/cache_shading.cpp src/radiance/cache_bounces.cpp src/radiance/cached_render.cpp
+          src/radiance/cache_shading.cpp src/radiance/cache_bounces.cpp src/radiance/cache_densify.cpp
+          src/radiance/cached_render.cpp
   DEPENDS appear::render appear::scene appear::image appear::util glm::glm Eigen3::Eigen)
 
 # The shading loops: a square root per sample, which with errno semantics is a call guarded by a

@@ -112,6 +112,7 @@ nlohmann::json cacheStatsJson(const CacheRenderStats& c, const CachedRenderParam
     const CacheShadingStats& s = c.shading;
     return {
         {"count", c.cacheCount},
+        {"densified", c.densifiedCount},
         {"width", c.width},
         {"bounces", c.bounces},
         {"placement_radius", c.placementRadius},
@@ -176,7 +177,7 @@ BatchResult renderOne(const RenderOptions& o, const std::string& in, const std::
     if (o.cached()) {
         tracer.emplace(loaded.scene.mesh);
         caches.emplace(buildSceneCaches(loaded.scene, *tracer, o.caches, terminalProgress(),
-                                        o.batch.threadsPerJob()));
+                                        o.batch.threadsPerJob(), cameras));
         if (o.cachesOut) {
             const std::string arc = fs::path(out).replace_extension(".arc").string();
             files.write(
@@ -291,6 +292,11 @@ void addRenderVerb(CLI::App& app, ExitCode& exit) {
     cmd->add_option("--caches", c.placement.count, "prc/ic/rc: number of caches")
         ->check(CLI::Range(1, 1000000))
         ->capture_default_str();
+    cmd->add_option("--densify", c.densify.extra,
+                    "prc/ic/rc: add up to N caches where the cameras' views show creases, tight "
+                    "curves and silhouettes")
+        ->check(CLI::Range(0, 1000000))
+        ->capture_default_str();
     cmd->add_option("--cache-width", c.fill.width,
                     "prc/ic/rc: texels per side of each cache's paraboloid map (a power of two; "
                     "default from the scene: 32, or 64 for Phong lobes sharper than g = 128)")
@@ -348,6 +354,7 @@ void addRenderVerb(CLI::App& app, ExitCode& exit) {
             const CachedRenderParams& cp = o->caches;
             settings["caches"] = {{"count", cp.placement.count},
                                   {"bounces", cp.bounces},
+                                  {"densify", cp.densify.extra},
                                   {"width", cp.fill.width},
                                   {"alpha", cp.alphaRadii},
                                   {"beta", cp.shading.betaDegrees},

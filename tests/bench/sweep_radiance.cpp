@@ -12,7 +12,8 @@
 //
 // Families: prc over the map width w = 8 .. 64 (and with the thesis's equal solid angles: the
 // Jacobian correction off), rc over SH orders 2 .. 15, ic, prc with 0 .. 2 recursive lookups,
-// and prc over the cache count N, the search radius α and the normal angle β. Writes per scene
+// and prc over the cache count N, the caches added where the view shows detail, the search
+// radius α and the normal angle β. Writes per scene
 // radiance_<scene>.csv and .png (error against shading time) and radiance_cost_<scene>.png (Fig.
 // 3.4: nanoseconds per pixel against the directional detail, texels w² or coefficients n²), the
 // images side by side (radiance_<scene>_images.png: the path tracer, the gather, prc, rc, ic),
@@ -124,7 +125,8 @@ class RadianceSweep {
                   "relative RMSE vs gather", o) {}
 
     IndirectLight run(const Config& c) {
-        const SceneCaches caches = buildSceneCaches(m_frame.scene, *m_frame.tracer, c.params);
+        const SceneCaches caches =
+            buildSceneCaches(m_frame.scene, *m_frame.tracer, c.params, {}, 2, {m_frame.camera});
         CacheShadingParams shading = c.params.shading;
         shading.alpha = caches.stats.alpha;
         const CacheShadingInput input{&caches.filled, &caches.preconvolved, &caches.sh};
@@ -345,6 +347,11 @@ void sweepScene(const std::string& name, const std::string& file, const bench::S
                              : std::vector<int>{1024, 2048, 4096, 8192, 16384}) {
             Config c{"prc-count", "N=" + std::to_string(n), defaults(o), 32 * 32};
             c.params.placement.count = n;
+            sweep.run(c);
+        }
+        for (int extra : {1024, 4096}) {
+            Config c{"prc-densify", "extra=" + std::to_string(extra), defaults(o), 32 * 32};
+            c.params.densify.extra = extra;
             sweep.run(c);
         }
         for (double alpha : {1.5, 2.0, 3.0, 4.0, 6.0}) {

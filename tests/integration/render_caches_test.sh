@@ -56,6 +56,13 @@ assert all(a > 1.2 * b for a, b in zip(three, one)), (three, one)
 PY
 pass "further bounces iterate over the caches"
 
+# Caches added where the view shows detail (the boxes' edges and silhouettes).
+run 0 "$APPEAR" render "$cornell" --method prc "${R[@]}" --densify 300 -o "$T/dn.exr"
+added=$(json_get "$T/dn.json" '["caches"]["densified"]')
+(( added > 20 && added <= 300 )) || fail "--densify 300 added $added caches"
+[[ $(json_get "$T/dn.json" '["caches"]["count"]') == $((1024 + added)) ]] || fail "the count leaves out the added caches"
+pass "--densify adds caches where the view turns"
+
 # Close to the gather reference: the indirect light's mean within 10%, the images within a mean
 # CIEDE2000 the noise of 4 direct samples per pixel allows.
 run 0 "$APPEAR" render "$cornell" --method gather --spp 256 --size 64x64 -o "$T/g.exr"

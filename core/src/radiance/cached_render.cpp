@@ -36,6 +36,7 @@ void addIndirect(const IndirectLight& light, RenderLayers& l) {
 void CachedRenderParams::validate() const {
     direct.validate();
     placement.validate();
+    densify.validate();
     if (fill.width != 0) fill.validate();
     if (bounces < 1 || bounces > 16)
         throw InputError(concat("radiance caching: bounces must be in [1, 16], not ", bounces));
@@ -51,7 +52,7 @@ void CachedRenderParams::validate() const {
 
 SceneCaches buildSceneCaches(const Scene& scene, const RayTracer& tracer,
                              const CachedRenderParams& params, const ProgressCallback& progress,
-                             int nthreads) {
+                             int nthreads, const std::vector<Camera>& cameras) {
     params.validate();
     SceneCaches out;
     out.method = params.method;
@@ -73,7 +74,16 @@ SceneCaches buildSceneCaches(const Scene& scene, const RayTracer& tracer,
     cs.width = fill.width, cs.bounces = bounces;
 
     Timer timer;
-    const CachePlacement placement = placeCaches(scene, params.placement);
+    CachePlacement placement = placeCaches(scene, params.placement);
+    if (params.densify.extra > 0) {
+        std::vector<GBuffer> views;
+        for (const Camera& camera : cameras)
+            views.push_back(renderGBuffer(scene, tracer, camera, {}, nthreads));
+        const std::vector<CachePoint> added =
+            densifyCaches(scene, views, placement, params.densify);
+        placement.points.insert(placement.points.end(), added.begin(), added.end());
+        cs.densifiedCount = added.size();
+    }
     cs.placeSeconds = timer.seconds();
     cs.placementRadius = placement.radius;
     cs.cacheCount = placement.points.size();
@@ -162,7 +172,8 @@ CachedRenderResult renderWithCaches(const Scene& scene, const Camera& camera,
     Timer timer;
     const RayTracer tracer(scene.mesh);
     const double bvhSeconds = timer.seconds();
-    const SceneCaches caches = buildSceneCaches(scene, tracer, params, progress, nthreads);
+    const SceneCaches caches =
+        buildSceneCaches(scene, tracer, params, progress, nthreads, {camera});
     CachedRenderResult out =
         renderWithCaches(scene, tracer, camera, caches, params, progress, nthreads);
     out.render.stats.bvhSeconds = bvhSeconds;

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <appear/radiance/cache_densify.h>
 #include <appear/radiance/cache_shading.h>
 #include <appear/radiance/cached_render.h>
 #include <appear/scene/phong.h>
@@ -336,4 +337,41 @@ TEST(CacheShading, GrazingViewsNearMirrorsAndACacheOnAHighlightStayFiniteAndNonN
             }
         }
     }
+}
+
+TEST(CacheDensify, AddsCachesWhereTheViewTurnsSpacedAndOnTheSideTheyFace) {
+    // The furnace cube from inside: its edges turn the normal by 90 degrees, its faces not at all.
+    const Scene s = test::furnace(0.5, 1.0);
+    Camera camera = s.cameras[0];
+    camera.width = 64, camera.height = 48;
+    const RayTracer tracer(s.mesh);
+    const GBuffer gb = renderGBuffer(s, tracer, camera);
+    CachePlacementParams pp;
+    pp.count = 64;
+    const CachePlacement base = placeCaches(s, pp);
+    CacheDensifyParams dp;
+    dp.extra = 40;
+    const std::vector<CachePoint> added = densifyCaches(s, {gb}, base, dp);
+    ASSERT_GT(added.size(), 5u);
+    ASSERT_LE(added.size(), 40u);
+    for (size_t i = 0; i < added.size(); ++i) {
+        const CachePoint& c = added[i];
+        // On an edge of the cube: two coordinates near ±1 (within a few pixels' footprint).
+        int near = 0;
+        for (int a = 0; a < 3; ++a) near += std::abs(std::abs(c.position[a]) - 1) < 0.15;
+        EXPECT_GE(near, 2) << c.position.x << " " << c.position.y << " " << c.position.z;
+        // Facing into the cube (the faces are wound inwards) and spaced from every other cache.
+        EXPECT_LT(glm::dot(c.normal, c.position), 0);
+        for (const CachePoint& b : base.points)
+            EXPECT_GE(glm::length(b.position - c.position), dp.spacing * base.radius);
+        for (size_t j = 0; j < i; ++j)
+            EXPECT_GE(glm::length(added[j].position - c.position), dp.spacing * base.radius);
+    }
+    const std::vector<CachePoint> again = densifyCaches(s, {gb}, base, dp);
+    ASSERT_EQ(again.size(), added.size());
+    for (size_t i = 0; i < added.size(); ++i) EXPECT_EQ(again[i].position, added[i].position);
+    dp.extra = 0;
+    EXPECT_TRUE(densifyCaches(s, {gb}, base, dp).empty());
+    dp.angleDegrees = 95;
+    EXPECT_THROW(densifyCaches(s, {gb}, base, dp), InputError);
 }

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <appear/radiance/cache_densify.h>
 #include <appear/radiance/cache_fill.h>
 #include <appear/radiance/cache_placement.h>
 #include <appear/radiance/cache_shading.h>
@@ -28,6 +29,9 @@ struct CachedRenderParams {
     // scene's albedo leaves no energy for them (effect_plan.h; direct.ignorePlan keeps all).
     int bounces = 1;
     CachePlacementParams placement;
+    // Extra caches where the cameras' G-buffers show geometric detail (cache_densify.h); off
+    // by default (extra 0).
+    CacheDensifyParams densify;
     // fill.width 0: from the plan, 32, or 64 where a lobe is sharper than 32² maps resolve
     // (g > 128); a width given is kept.
     CacheFillParams fill{0};
@@ -47,6 +51,7 @@ struct CacheRenderStats {
     int width = 0, bounces = 1;  // the maps' resolution and the bounces, as built
     uint64_t fillRays = 0;
     size_t cacheCount = 0, cacheBytes = 0, convolvedBytes = 0;  // maps; chains or SH
+    size_t densifiedCount = 0;  // of cacheCount, added where the G-buffers show detail
     double placementRadius = 0, alpha = 0;
     CacheShadingStats shading;
 };
@@ -75,10 +80,12 @@ struct CachedRenderResult {
     CacheRenderStats caches;
 };
 
-// The caches of `scene` for params.method; `tracer` is the scene's.
+// The caches of `scene` for params.method; `tracer` is the scene's. With densification, the
+// `cameras` whose G-buffers say where (the caches then depend on them).
 SceneCaches buildSceneCaches(const Scene& scene, const RayTracer& tracer,
                              const CachedRenderParams& params,
-                             const ProgressCallback& progress = {}, int nthreads = 0);
+                             const ProgressCallback& progress = {}, int nthreads = 0,
+                             const std::vector<Camera>& cameras = {});
 
 // One camera's frame from caches built for the scene by the same parameters.
 CachedRenderResult renderWithCaches(const Scene& scene, const RayTracer& tracer,
