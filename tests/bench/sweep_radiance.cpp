@@ -14,8 +14,9 @@
 // Jacobian correction off), rc over SH orders 2 .. 15, ic, prc with 0 .. 2 recursive lookups,
 // and prc over the cache count N, the caches added where the view shows detail, the search
 // radius α and the normal angle β. Writes per scene
-// radiance_<scene>.csv and .png (error against shading time) and radiance_cost_<scene>.png (Fig.
-// 3.4: nanoseconds per pixel against the directional detail, texels w² or coefficients n²), the
+// radiance_<scene>.csv and .png (the methods' error against shading time), radiance_params_
+// <scene>.csv and .png (prc's parameters), radiance_cost_<scene>.png (Fig. 3.4: nanoseconds per
+// pixel against the directional detail, texels w² or coefficients n²), the
 // images side by side (radiance_<scene>_images.png: the path tracer, the gather, prc, rc, ic),
 // and prints the equal-error comparison of prc against rc of order 15.
 
@@ -105,8 +106,10 @@ Image indirectOf(const RenderLayers& l) {
     return out;
 }
 
+// Floored at 1e-4: a method the reference's noise explains entirely reads as 1e-4 (so that the
+// log-scale plots keep it), far below every error measured.
 double beyondNoise(double error, double noise) {
-    return std::sqrt(std::max(0.0, error * error - noise * noise));
+    return std::max(1e-4, std::sqrt(std::max(0.0, error * error - noise * noise)));
 }
 
 struct Config {
@@ -121,8 +124,12 @@ class RadianceSweep {
         : m_frame(f),
           m_options(o),
           m_name(name),
-          m_sweep("radiance_" + name, "Radiance caching, " + name + ": error vs shading time",
-                  "relative RMSE vs gather", o) {}
+          m_methods("radiance_" + name,
+                    "Radiance caching, " + name + ": the methods, error vs shading time",
+                    "relative RMSE vs gather", o),
+          m_params("radiance_params_" + name,
+                   "Radiance caching, " + name + ": prc's parameters, error vs shading time",
+                   "relative RMSE vs gather", o) {}
 
     IndirectLight run(const Config& c) {
         const SceneCaches caches =
@@ -132,7 +139,12 @@ class RadianceSweep {
         const CacheShadingInput input{&caches.filled, &caches.preconvolved, &caches.sh};
         IndirectLight light;
         CacheShadingStats stats;
-        m_sweep.measure(
+        // The methods on one plot, prc's parameter sweeps on another (one plot of all is a tangle).
+        bench::Sweep& sweep = c.family == "prc" || c.family == "rc" || c.family == "ic" ||
+                                      c.family == "prc-equal-solid-angles"
+                                  ? m_methods
+                                  : m_params;
+        sweep.measure(
             c.family, c.variant,
             [&] {
                 light = shadeFromCaches(m_frame.gbuffer, m_frame.camera.eye, c.params.method, input,
@@ -146,7 +158,7 @@ class RadianceSweep {
             {});
         const Image image = withIndirect(m_frame.base, light);
         const double pixels = double(m_frame.gbuffer.width) * m_frame.gbuffer.height;
-        bench::SweepRow& row = m_sweep.rowsMutable().back();
+        bench::SweepRow& row = sweep.rowsMutable().back();
         row.extra = {
             {"mean_delta_e00", compareImages(image, m_frame.reference).stats.mean},
             {"relative_rmse_vs_path", relativeRmse(image, m_frame.path, m_frame.measured)},
@@ -167,7 +179,8 @@ class RadianceSweep {
     }
 
     void write() {
-        m_sweep.write();
+        m_methods.write();
+        m_params.write();
         writeCostPlot();
         equalErrorSummary();
     }
@@ -199,13 +212,16 @@ class RadianceSweep {
     // The cheapest prc at least as accurate as rc of order 15, and the ratio of their times.
     void equalErrorSummary() const {
         const bench::SweepRow* rc15 = nullptr;
-        for (const auto& r : m_sweep.rows())
+        for (const auto& r : m_methods.rows())
             if (r.family == "rc" && r.variant == "n=15") rc15 = &r;
         if (!rc15) return;
         const bench::SweepRow* best = nullptr;
-        for (const auto& r : m_sweep.rows())
-            if (r.family == "prc" && r.error <= rc15->error && (!best || r.seconds < best->seconds))
-                best = &r;
+        // Any prc configuration with its Jacobian correction (the parameter sweeps included).
+        for (const bench::Sweep* sweep : {&m_methods, &m_params})
+            for (const auto& r : sweep->rows())
+                if (r.family.rfind("prc", 0) == 0 && r.family != "prc-equal-solid-angles" &&
+                    r.error <= rc15->error && (!best || r.seconds < best->seconds))
+                    best = &r;
         const auto extra = [](const bench::SweepRow& r, const std::string& k) {
             for (const auto& [name, v] : r.extra)
                 if (name == k) return v;
@@ -220,17 +236,17 @@ class RadianceSweep {
         const double prcTotal = best->seconds + extra(*best, "convolve_seconds");
         std::printf(
             "equal error (%s): rc n=15 relative RMSE %.4f, shading %.4f s (+ projection %.3f s); "
-            "prc %s relative RMSE %.4f, shading %.4f s (+ pre-convolution %.3f s): shading "
+            "%s %s relative RMSE %.4f, shading %.4f s (+ pre-convolution %.3f s): shading "
             "ratio prc/rc %.3f, with the per-cache stage %.3f\n",
             m_name.c_str(), rc15->error, rc15->seconds, extra(*rc15, "convolve_seconds"),
-            best->variant.c_str(), best->error, best->seconds, extra(*best, "convolve_seconds"),
-            best->seconds / rc15->seconds, prcTotal / rcTotal);
+            best->family.c_str(), best->variant.c_str(), best->error, best->seconds,
+            extra(*best, "convolve_seconds"), best->seconds / rc15->seconds, prcTotal / rcTotal);
     }
 
     Frame& m_frame;
     bench::SweepOptions m_options;
     std::string m_name;
-    bench::Sweep m_sweep;
+    bench::Sweep m_methods, m_params;
 };
 
 CachedRenderParams defaults(const bench::SweepOptions& o) {
