@@ -128,7 +128,7 @@ class RadianceSweep {
                     "Radiance caching, " + name + ": the methods, error vs shading time",
                     "relative RMSE vs gather", o),
           m_params("radiance_params_" + name,
-                   "Radiance caching, " + name + ": prc's parameters, error vs shading time",
+                   "Radiance caching, " + name + ": prc, by parameter, error vs shading time",
                    "relative RMSE vs gather", o) {}
 
     IndirectLight run(const Config& c) {
