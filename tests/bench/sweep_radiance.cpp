@@ -353,7 +353,7 @@ void sweepScene(const std::string& name, const std::string& file, const bench::S
         c.params.preconvolution.diffuseSourceWidth = d;
         sweep.run(c);
     }
-    for (int k : {0, 1, 2}) {
+    for (int k : o.smoke ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 1, 2, 3, 4}) {
         Config c{"prc-recursion", "steps=" + std::to_string(k), defaults(o), 32 * 32};
         c.params.shading.recursionSteps = k;
         sweep.run(c);

@@ -43,22 +43,38 @@ glm::dvec3 toLocal(const RadianceCaches& c, size_t i, const glm::dvec3& v) {
 }
 
 // PRC: the direction cache i is asked for the pixel's reflected ray, refined `steps` times (the
-// header's fixed-point iteration).
+// header's iteration): fixed-point steps, then from the third on secant steps on the distance
+// mismatch f(t) = |x + t ωr − x_c| − 1 / ρ(r(t)) through the last two estimates.
 glm::dvec3 recursiveDirection(const RadianceCaches& c, const PreconvolvedCaches& pc, size_t i,
                               const Query& q, double level, int steps) {
-    glm::dvec3 r = q.wr;
     const glm::dvec3& xc = c.points[i].position;
-    for (int s = 0; s < steps; ++s) {
-        const double rho = lookupInverseDistance(pc, i, toLocal(c, i, r), level);
-        if (!(rho > 0)) break;
-        const double t = glm::dot(xc + r / rho - q.x, q.wr);
-        if (!(t > 0) || !std::isfinite(t)) break;
+    const glm::dvec3& nc = c.points[i].normal;
+    const auto directionAt = [&](double t, glm::dvec3& r) {
         const glm::dvec3 towards = q.x + t * q.wr - xc;
         const double len = glm::length(towards);
-        if (!(len > 0)) break;
-        const glm::dvec3 next = towards / len;
-        if (glm::dot(next, c.points[i].normal) <= 0) break;
-        r = next;
+        if (!(len > 0) || !std::isfinite(len)) return false;
+        r = towards / len;
+        return glm::dot(r, nc) > 0;  // inside the cache's hemisphere
+    };
+    glm::dvec3 r = q.wr;
+    double tPrev = 0, fPrev = 0, t = 0;
+    for (int s = 0; s < steps; ++s) {
+        const double rho = lookupInverseDistance(pc, i, toLocal(c, i, r), level);
+        if (!(rho > 0)) break;  // the cache sees infinity: every point sees that direction
+        // The point the cache sees along r, projected onto the pixel's ray.
+        double next = glm::dot(xc + r / rho - q.x, q.wr);
+        if (s >= 1) {
+            const double f = glm::length(q.x + t * q.wr - xc) - 1 / rho;
+            if (s >= 2 && std::abs(f - fPrev) > 1e-12 * (std::abs(f) + std::abs(fPrev))) {
+                const double secant = t - f * (t - tPrev) / (f - fPrev);
+                if (secant > 0 && std::isfinite(secant)) next = secant;
+            }
+            tPrev = t, fPrev = f;
+        }
+        if (!(next > 0) || !std::isfinite(next)) break;
+        glm::dvec3 candidate;
+        if (!directionAt(next, candidate)) break;
+        t = next, r = candidate;
     }
     return r;
 }

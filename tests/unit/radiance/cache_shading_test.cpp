@@ -24,7 +24,8 @@ using LightFn = std::function<double(const glm::dvec3& position, const glm::dvec
 
 // Caches on a k x k grid of spacing h in the plane z = 0, facing +z with the frame (x, y, z),
 // holding L(cache position, direction) and seeing a plane at height `ceiling` (distance).
-RadianceCaches planeCaches(int w, int k, double h, const LightFn& L, double ceiling = 1.0) {
+RadianceCaches planeCaches(int w, int k, double h, const LightFn& L, double ceiling = 1.0,
+                           const LightFn& distance = {}) {
     const ParaboloidGrid grid = paraboloidGrid(w);
     RadianceCaches c;
     c.width = w;
@@ -37,7 +38,8 @@ RadianceCaches planeCaches(int w, int k, double h, const LightFn& L, double ceil
             for (size_t t = 0; t < c.texelsPerCache(); ++t) {
                 const glm::dvec3& d = grid.directions[t];
                 for (int ch = 0; ch < 3; ++ch) c.radiance.push_back(float(L(p.position, d)));
-                c.distance.push_back(float(ceiling / std::max(d.z, 1e-3)));
+                c.distance.push_back(
+                    float(distance ? distance(p.position, d) : ceiling / std::max(d.z, 1e-3)));
             }
         }
     return c;
@@ -176,6 +178,39 @@ TEST(CacheShading, RecursiveLookupsFindWhatThePixelsReflectedRaySees) {
     EXPECT_LT(flat, 0.05 * bright);
     EXPECT_NEAR(one, bright, 0.05 * bright);
     EXPECT_NEAR(three, bright, 0.05 * bright);
+}
+
+TEST(CacheShading, RecursionConvergesOnATiltedCeilingAndItsSecantStepsHelp) {
+    // A ceiling z = 1 + 0.5 x whose radiance is the x of the point seen: a near mirror at
+    // x = 0.8 looking straight up sees 0.8; the cache at x = 0 looking up sees 0.
+    const auto hitX = [](const glm::dvec3& x, const glm::dvec3& d) {
+        const double s = (1 + 0.5 * x.x - x.z) / std::max(d.z - 0.5 * d.x, 1e-3);
+        return x.x + s * d.x;
+    };
+    const auto hitDistance = [](const glm::dvec3& x, const glm::dvec3& d) {
+        return (1 + 0.5 * x.x - x.z) / std::max(d.z - 0.5 * d.x, 1e-3);
+    };
+    const RadianceCaches c = planeCaches(64, 3, 2.0, hitX, 1.0, hitDistance);
+    const GBuffer gb = rowOfSamples(1, 0.8, 0.8, {{0, 0, 0}, {1, 1, 1}, 5000});
+    CacheShadingParams p;
+    p.alpha = 1.0;  // the middle cache only
+    const glm::dvec3 eye(0.8, 0, 3);
+    std::vector<double> error;
+    for (int k = 0; k <= 4; ++k) {
+        p.recursionSteps = k;
+        const double seen =
+            shade(CacheMethod::Preconvolved, c, gb, eye, p).light.glossy[0].r / (5002.0 / 5001.0);
+        error.push_back(std::abs(seen - 0.8));
+        recordMeasured(("tilted_ceiling_error_steps" + std::to_string(k)).c_str(), error.back());
+    }
+    // No recursion: the cache's own view (0.8 off). The first fixed-point step overshoots on a
+    // tilted surface (measured 0.54 off), the second lands closer (0.17); the secant steps then
+    // converge (0.042, 0.0046).
+    EXPECT_GT(error[0], 0.7);
+    EXPECT_LT(error[1], error[0]);
+    EXPECT_LT(error[2], 0.3 * error[0]);
+    EXPECT_LT(error[3], 0.1);
+    EXPECT_LT(error[4], 0.02);
 }
 
 TEST(CacheShading, SphericalHarmonicsRingOnHighContrastLightWhileThePreconvolutionStaysPositive) {

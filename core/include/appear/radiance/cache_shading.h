@@ -28,12 +28,13 @@
 //
 // Recursive lookups (§3.2.3, after Szirmay-Kalos et al. 2005's distance impostors): a cache at
 // x_c seeing the pixel's reflected ray x + t ωr should be asked for the direction towards where
-// that ray hits, not for ωr. With `recursionSteps` k, the direction r is refined k times by the
-// fixed-point iteration r ← normalize(x + t ωr − x_c), t = ⟨x_c + r / ρ(r) − x, ωr⟩, ρ the
-// cache's mean inverse distance at the lookup's level (preconvolution.h): the point the cache
-// sees along r, projected onto the pixel's ray. It stops where the cache sees infinity (ρ = 0:
-// every point sees the same direction there), where t ≤ 0, or where r leaves the cache's
-// hemisphere.
+// that ray hits, not for ωr. With `recursionSteps` k, the direction r is refined k times:
+// r ← normalize(x + t ωr − x_c), the first two steps by the fixed-point update t = ⟨x_c +
+// r / ρ(r) − x, ωr⟩ (ρ the cache's mean inverse distance at the lookup's level, preconvolution.h:
+// the point the cache sees along r, projected onto the pixel's ray), later ones by the secant
+// through the last two estimates on the distance mismatch f(t) = |x + t ωr − x_c| − 1 / ρ(r(t))
+// (Szirmay-Kalos et al.'s refinement). It stops where the cache sees infinity (ρ = 0: every
+// point sees the same direction there), where t ≤ 0, or where r leaves the cache's hemisphere.
 
 #include <cstdint>
 #include <string>
