@@ -10,8 +10,9 @@
 // (the gathering and the lookups, median of the runs); the building stages (filling, the
 // pre-convolution or SH projection) are columns of their own.
 //
-// Families: prc over the map width w = 8 .. 64 (and with the thesis's equal solid angles: the
-// Jacobian correction off), rc over SH orders 2 .. 15, ic, prc with 0 .. 2 recursive lookups,
+// Families: prc over the map width w = 8 .. 64 (with 2 recursive lookups, and with the thesis's
+// equal solid angles: the Jacobian correction off), rc over SH orders 2 .. 15, ic, prc with
+// 0 .. 4 recursive lookups,
 // and prc over the cache count N, the caches added where the view shows detail, the search
 // radius α and the normal angle β. Writes per scene
 // radiance_<scene>.csv and .png (the methods' error against shading time), radiance_params_
@@ -141,7 +142,8 @@ class RadianceSweep {
         CacheShadingStats stats;
         // The methods on one plot, prc's parameter sweeps on another (one plot of all is a tangle).
         bench::Sweep& sweep = c.family == "prc" || c.family == "rc" || c.family == "ic" ||
-                                      c.family == "prc-equal-solid-angles"
+                                      c.family == "prc-equal-solid-angles" ||
+                                      c.family == "prc-recursion-2"
                                   ? m_methods
                                   : m_params;
         sweep.measure(
@@ -333,7 +335,11 @@ void sweepScene(const std::string& name, const std::string& file, const bench::S
         c.params.fill.width = w;
         IndirectLight l = sweep.run(c);
         if (w == 32) prc32 = std::move(l);
+        c.family = "prc-recursion-2";
+        c.params.shading.recursionSteps = 2;
+        sweep.run(c);
         c.family = "prc-equal-solid-angles";
+        c.params.shading.recursionSteps = 0;
         c.params.preconvolution.solidAngleWeights = false;
         sweep.run(c);
     }
