@@ -239,7 +239,8 @@ void addRenderVerb(CLI::App& app, ExitCode& exit) {
     auto o = std::make_shared<RenderOptions>();
     o->batch.inputExtensions = {".json", ".obj", ".ply", ".off", ".stl"};
     o->batch.unit = "scene";
-    auto* cmd = app.add_subcommand("render", "Render scenes with a reference renderer");
+    auto* cmd = app.add_subcommand(
+        "render", "Render scenes: reference renderers and radiance caching (prc, ic, rc)");
     cmd->footer(
         "Writes OUT.exr (linear; layers: beauty R,G,B, emitted, direct, indirect_diffuse,\n"
         "indirect_glossy, albedo, normal, object.id, depth.Z), OUT.png (the beauty for display:\n"
