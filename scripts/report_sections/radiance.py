@@ -51,13 +51,13 @@ def run(ctx):
         s = f["frame"]["stats"]["seconds"]
         if c:
             cs = c["seconds"]
-            rows.append([esc(f["label"]), c["count"], f"{c['width']}²", number(cs["fill"]),
-                         number(cs["convolve"]), number(cs["shade"]),
+            rows.append([esc(f["label"]), number(s["render"]), c["count"], f"{c['width']}²",
+                         number(cs["fill"]), number(cs["convolve"]), number(cs["shade"]),
                          number(c["bytes_per_cache"] / 1024), number(c["mean_caches_per_pixel"]),
                          c["pixels_without_cache"], c["negative_values_clamped"], number(de)])
         else:
-            rows.append([esc(f["label"]), "", "", "", "", number(s["render"]), "", "", "", "",
-                         number(de)])
+            rows.append([esc(f["label"]), number(s["render"]), "", "", "", "", "", "", "", "",
+                         "", number(de)])
         numbers[f["label"]] = {"mean_de00_vs_gather": de, "caches": c}
     sweeps = []
     if os.path.isdir(ctx.bench_dir):
@@ -80,6 +80,10 @@ def run(ctx):
             "CIEDE2000 map against the gather (pixel filters differ at the light's edge: the "
             "path tracer jitters, the others shoot through pixel centres).</p>\n" +
             thumbs(pictures) +
-            table(["frame", "caches", "map", "fill s", "convolve s", "shade s", "KiB / cache",
-                   "caches / pixel", "no cache", "clamped", "mean ΔE00 vs gather"], rows) +
+            "<p>Seconds: <em>render</em> is the reference's whole frame, or the cache methods' "
+            "direct term; their caches' stages follow (the map width is the plan's: 64² for "
+            "this scene's g = 200).</p>\n" +
+            table(["frame", "render s", "caches", "map", "fill s", "convolve s", "shade s",
+                   "KiB / cache", "caches / pixel", "no cache", "clamped",
+                   "mean ΔE00 vs gather"], rows) +
             sweep_html)
