@@ -110,32 +110,30 @@ nlohmann::json statsJson(const RenderStats& s) {
 
 nlohmann::json cacheStatsJson(const CacheRenderStats& c, const CachedRenderParams& p) {
     const CacheShadingStats& s = c.shading;
-    return {
-        {"count", c.cacheCount},
-        {"densified", c.densifiedCount},
-        {"width", c.width},
-        {"bounces", c.bounces},
-        {"placement_radius", c.placementRadius},
-        {"alpha", c.alpha},
-        {"beta_degrees", p.shading.betaDegrees},
-        {"recursion_steps", p.shading.recursionSteps},
-        {"sh_order", p.method == CacheMethod::SphericalHarmonics ? nlohmann::json(p.shOrder)
-                                                                 : nlohmann::json()},
-        {"solid_angle_weights", p.preconvolution.solidAngleWeights},
-        {"seconds",
-         {{"place", c.placeSeconds},
-          {"fill", c.fillSeconds},
-          {"convolve", c.convolveSeconds},
-          {"shade", c.shadeSeconds},
-          {"bounces_after_the_first", c.bounceSeconds}}},
-        {"fill_rays", c.fillRays},
-        {"memory_bytes", {{"maps", c.cacheBytes}, {"convolved", c.convolvedBytes}}},
-        {"bytes_per_cache",
-         c.cacheCount > 0 ? double(c.cacheBytes + c.convolvedBytes) / double(c.cacheCount) : 0.0},
-        {"mean_caches_per_pixel", s.meanCachesPerSample()},
-        {"pixels_widened", s.widenedSamples},
-        {"pixels_without_cache", s.uncachedSamples},
-        {"negative_values_clamped", s.negativeClamped}};
+    return {{"count", c.cacheCount},
+            {"densified", c.densifiedCount},
+            {"width", c.width},
+            {"bounces", c.bounces},
+            {"placement_radius", c.placementRadius},
+            {"alpha", c.alpha},
+            {"beta_degrees", p.shading.betaDegrees},
+            {"recursion_steps", p.shading.recursionSteps},
+            {"sh_order", p.method == CacheMethod::SphericalHarmonics ? nlohmann::json(p.shOrder)
+                                                                     : nlohmann::json()},
+            {"solid_angle_weights", p.preconvolution.solidAngleWeights},
+            {"seconds",
+             {{"place", c.placeSeconds},
+              {"fill", c.fillSeconds},
+              {"convolve", c.convolveSeconds},
+              {"shade", c.shadeSeconds},
+              {"bounces_after_the_first", c.bounceSeconds}}},
+            {"fill_rays", c.fillRays},
+            {"memory_bytes", {{"maps", c.cacheBytes}, {"convolved", c.convolvedBytes}}},
+            {"bytes_per_cache", c.bytesPerCache()},
+            {"mean_caches_per_pixel", s.meanCachesPerSample()},
+            {"pixels_widened", s.widenedSamples},
+            {"pixels_without_cache", s.uncachedSamples},
+            {"negative_values_clamped", s.negativeClamped}};
 }
 
 // The plan in a few words for the progress line: what is on.
@@ -339,11 +337,11 @@ void addRenderVerb(CLI::App& app, ExitCode& exit) {
             o->caches.direct = o->params;
             o->caches.placement.seed = o->caches.fill.seed = o->params.seed;
             o->caches.preconvolution.solidAngleWeights = !o->equalSolidAngles;
+            o->params.bounces = o->caches.bounces;  // as the settings record it
         } else {
             o->params.method = parseRenderMethod(o->method);
+            if (bounces->count() == 0) o->params.bounces = o->method == "gather" ? 1 : 8;
         }
-        if (bounces->count() == 0) o->params.bounces = o->method == "gather" ? 1 : 8;
-        if (o->cached()) o->params.bounces = o->caches.bounces;
         sizeChoice(o->size), cameraChoice(o->camera);  // usage errors before any scene is read
         nlohmann::json settings = {{"method", o->method},
                                    {"spp", o->params.samplesPerPixel},

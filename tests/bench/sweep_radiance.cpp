@@ -172,8 +172,7 @@ class RadianceSweep {
             {"ns_per_cache_evaluation",
              stats.cacheEvaluations > 0 ? row.seconds / double(stats.cacheEvaluations) * 1e9 : 0},
             {"caches_per_pixel", stats.meanCachesPerSample()},
-            {"bytes_per_cache", double(caches.stats.cacheBytes + caches.stats.convolvedBytes) /
-                                    double(std::max<size_t>(1, caches.stats.cacheCount))},
+            {"bytes_per_cache", caches.stats.bytesPerCache()},
             {"directional_detail", c.detail},
             {"negative_clamped", double(stats.negativeClamped)},
             {"pixels_without_cache", double(stats.uncachedSamples)}};

@@ -1,7 +1,5 @@
 #include <appear/radiance/cache_bounces.h>
 
-#include <cmath>
-
 #include <appear/render/surface.h>
 
 namespace appear {
@@ -36,17 +34,11 @@ BulkVector<float> nextBounce(const BulkVector<float>& first, const TexelSurfaces
     for (size_t k = 0; k < surfaces.texel.size(); ++k) {
         const Rgb add = light.diffuse[k] + light.glossy[k];
         float* L = out.data() + 3 * surfaces.texel[k];
-        const double v[3] = {L[0] + add.r, L[1] + add.g, L[2] + add.b};
-        for (int c = 0; c < 3; ++c) L[c] = std::isfinite(v[c]) && v[c] > 0 ? float(v[c]) : 0.0f;
+        L[0] = storedRadiance(L[0] + add.r), L[1] = storedRadiance(L[1] + add.g),
+        L[2] = storedRadiance(L[2] + add.b);
     }
     const size_t texels = size_t(grid.width) * size_t(grid.width);
-    for (size_t i = 0; i < caches; ++i)
-        for (size_t t = 0; t < texels; ++t) {
-            const size_t s = size_t(grid.source[t]);
-            if (s == t) continue;
-            for (int c = 0; c < 3; ++c)
-                out[3 * (i * texels + t) + size_t(c)] = out[3 * (i * texels + s) + size_t(c)];
-        }
+    for (size_t i = 0; i < caches; ++i) copyFromSources(grid, out.data() + 3 * i * texels, 3);
     return out;
 }
 

@@ -4,12 +4,13 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
-#include <unordered_map>
 
 #include <glm/geometric.hpp>
 
 #include <appear/util/error.h>
 #include <appear/util/text.h>
+
+#include "point_hash_grid.h"
 
 namespace appear {
 namespace {
@@ -17,34 +18,6 @@ namespace {
 struct Candidate {
     double turn = 0;  // 1 − cos of the largest turn to a neighbour
     size_t gbuffer = 0, sample = 0;
-};
-
-// A hash grid of points for "is any within d?" queries, cell d.
-class PointGrid {
-  public:
-    explicit PointGrid(double d) : m_d(d) {}
-    void add(const glm::dvec3& p) { m_cells[key(cell(p))].push_back(p); }
-    bool anyWithin(const glm::dvec3& p) const {
-        const glm::ivec3 c = cell(p);
-        for (int z = -1; z <= 1; ++z)
-            for (int y = -1; y <= 1; ++y)
-                for (int x = -1; x <= 1; ++x) {
-                    const auto it = m_cells.find(key(c + glm::ivec3(x, y, z)));
-                    if (it == m_cells.end()) continue;
-                    for (const glm::dvec3& q : it->second)
-                        if (glm::length(q - p) < m_d) return true;
-                }
-        return false;
-    }
-
-  private:
-    glm::ivec3 cell(const glm::dvec3& p) const { return glm::ivec3(glm::floor(p / m_d)); }
-    static uint64_t key(const glm::ivec3& c) {
-        return (uint64_t(uint32_t(c.x)) * 73856093u) ^ (uint64_t(uint32_t(c.y)) * 19349663u) ^
-               (uint64_t(uint32_t(c.z)) * 83492791u);
-    }
-    double m_d;
-    std::unordered_map<uint64_t, std::vector<glm::dvec3>> m_cells;
 };
 
 }  // namespace
@@ -92,15 +65,27 @@ std::vector<CachePoint> densifyCaches(const Scene& scene, const std::vector<GBuf
         if (a.gbuffer != b.gbuffer) return a.gbuffer < b.gbuffer;
         return a.sample < b.sample;
     });
+    // Every cache so far, for the spacing test.
     const double spacing = params.spacing * placement.radius;
-    PointGrid taken(spacing);
-    for (const CachePoint& c : placement.points) taken.add(c.position);
+    detail::PointHashGrid grid(spacing);
+    std::vector<glm::dvec3> taken;
+    const auto add = [&](const glm::dvec3& p) {
+        grid.add(p, uint32_t(taken.size()));
+        taken.push_back(p);
+    };
+    const auto anyWithin = [&](const glm::dvec3& p) {
+        bool found = false;
+        grid.forEachNear(p,
+                         [&](uint32_t i) { found = found || glm::length(taken[i] - p) < spacing; });
+        return found;
+    };
+    for (const CachePoint& c : placement.points) add(c.position);
     const TriangleMesh& mesh = scene.mesh;
     for (const Candidate& c : candidates) {
         if (int(out.size()) >= params.extra) break;
         const GBuffer& gb = gbuffers[c.gbuffer];
         const glm::dvec3 position(gb.position[c.sample]);
-        if (taken.anyWithin(position)) continue;
+        if (anyWithin(position)) continue;
         const uint32_t tri = gb.triangle[c.sample];
         const glm::uvec3 v = mesh.triangles[tri];
         const glm::dvec3 a(mesh.positions[v.x]), b(mesh.positions[v.y]), d(mesh.positions[v.z]);
@@ -111,7 +96,7 @@ std::vector<CachePoint> densifyCaches(const Scene& scene, const std::vector<GBuf
         point.position = position, point.normal = glm::normalize(n);
         point.triangle = tri, point.object = gb.object[c.sample];
         out.push_back(point);
-        taken.add(position);
+        add(position);
     }
     return out;
 }

@@ -27,15 +27,10 @@ void CacheFillParams::validate() const {
                          " light samples, must be in [1, 64]");
 }
 
-namespace {
-
-// Non-negative and finite, as the caches promise (a NaN from a degenerate hit never spreads).
-float clean(double v) {
+float storedRadiance(double v) {
     return std::isfinite(v) && v > 0 ? float(std::min(v, double(std::numeric_limits<float>::max())))
                                      : 0.0f;
 }
-
-}  // namespace
 
 RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const LightSet& lights,
                           const std::vector<CachePoint>& points, const ParaboloidGrid& grid,
@@ -91,14 +86,10 @@ RadianceCaches fillCaches(const Scene& scene, const RayTracer& tracer, const Lig
                     d[t] = std::max(float(glm::length(s.position - p.position)),
                                     std::numeric_limits<float>::min());
                 }
-                L[3 * t] = clean(in.r), L[3 * t + 1] = clean(in.g), L[3 * t + 2] = clean(in.b);
+                L[3 * t] = storedRadiance(in.r), L[3 * t + 1] = storedRadiance(in.g),
+                      L[3 * t + 2] = storedRadiance(in.b);
             }
-            for (size_t t = 0; t < texels; ++t) {  // outside the disk: the nearest inside texel
-                const size_t s = size_t(grid.source[t]);
-                if (s == t) continue;
-                for (int k = 0; k < 3; ++k) L[3 * t + size_t(k)] = L[3 * s + size_t(k)];
-                d[t] = d[s];
-            }
+            copyFromSources(grid, L, 3), copyFromSources(grid, d, 1);
             rays += raysCastOnThisThread() - before;
             counter.add();
         },

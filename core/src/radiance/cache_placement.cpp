@@ -4,12 +4,13 @@
 #include <cmath>
 #include <queue>
 #include <string>
-#include <unordered_map>
 
 #include <glm/geometric.hpp>
 
 #include <appear/util/error.h>
 #include <appear/util/rng.h>
+
+#include "point_hash_grid.h"
 
 namespace appear {
 
@@ -81,40 +82,17 @@ std::vector<Candidate> drawCandidates(const TriangleMesh& mesh, size_t count, ui
 // Each candidate's neighbours within `reach` whose normals do not face apart, by a hash grid of
 // cells `reach` wide (a neighbour lies in one of the 27 cells round a point's own).
 void linkNeighbours(std::vector<Candidate>& cands, double reach) {
-    struct Cell {
-        int64_t x, y, z;
-        bool operator==(const Cell&) const = default;
-    };
-    struct CellHash {
-        size_t operator()(const Cell& c) const {
-            // Unsigned products: they wrap, where signed ones would overflow.
-            return size_t(uint64_t(c.x) * 73856093u) ^ size_t(uint64_t(c.y) * 19349663u) ^
-                   size_t(uint64_t(c.z) * 83492791u);
-        }
-    };
-    const auto cellOf = [&](const glm::dvec3& p) {
-        return Cell{int64_t(std::floor(p.x / reach)), int64_t(std::floor(p.y / reach)),
-                    int64_t(std::floor(p.z / reach))};
-    };
-    std::unordered_map<Cell, std::vector<uint32_t>, CellHash> grid;
-    for (size_t i = 0; i < cands.size(); ++i)
-        grid[cellOf(cands[i].point.position)].push_back(uint32_t(i));
+    detail::PointHashGrid grid(reach);
+    for (size_t i = 0; i < cands.size(); ++i) grid.add(cands[i].point.position, uint32_t(i));
     const double reach2 = reach * reach;
     for (size_t i = 0; i < cands.size(); ++i) {
-        const Cell c = cellOf(cands[i].point.position);
-        for (int64_t dz = -1; dz <= 1; ++dz)
-            for (int64_t dy = -1; dy <= 1; ++dy)
-                for (int64_t dx = -1; dx <= 1; ++dx) {
-                    const auto it = grid.find({c.x + dx, c.y + dy, c.z + dz});
-                    if (it == grid.end()) continue;
-                    for (uint32_t j : it->second) {
-                        if (j == i) continue;
-                        const glm::dvec3 d = cands[j].point.position - cands[i].point.position;
-                        if (glm::dot(d, d) >= reach2) continue;
-                        if (glm::dot(cands[i].point.normal, cands[j].point.normal) < 0) continue;
-                        cands[i].neighbours.push_back(j);
-                    }
-                }
+        grid.forEachNear(cands[i].point.position, [&](uint32_t j) {
+            if (j == i) return;
+            const glm::dvec3 d = cands[j].point.position - cands[i].point.position;
+            if (glm::dot(d, d) >= reach2) return;
+            if (glm::dot(cands[i].point.normal, cands[j].point.normal) < 0) return;
+            cands[i].neighbours.push_back(j);
+        });
         std::sort(cands[i].neighbours.begin(), cands[i].neighbours.end());  // a fixed order
     }
 }

@@ -144,6 +144,29 @@ Means shMeans(const ShCaches& sh, const Query& q, const std::vector<Weighted>& n
     return m;
 }
 
+// The caches in reach of q into `near` with their weights (the header's rule), normalised: within
+// α, else 2α, 4α, ... (`widenings` times). Returns the attempt that found some (0: within α), or
+// −1 when none did.
+int gatherCaches(const CacheIndex& index, const RadianceCaches& caches, const Query& q,
+                 const CacheShadingParams& params, double cosBeta, std::vector<Weighted>& near) {
+    double radius = params.alpha;
+    for (int attempt = 0; attempt <= params.widenings; ++attempt, radius *= 2) {
+        near.clear();
+        double total = 0;
+        index.forEachWithin(q.x, radius, [&](uint32_t i, double d) {
+            const double c = glm::dot(q.n, caches.points[i].normal);
+            if (c <= cosBeta) return;
+            const double w = (1 - d / radius) * (c - cosBeta) / (1 - cosBeta);
+            if (w > 0) near.push_back({i, w}), total += w;
+        });
+        if (total > 0) {
+            for (Weighted& w : near) w.weight /= total;
+            return attempt;
+        }
+    }
+    return -1;
+}
+
 // A channel clamped to [0, ∞) and finite; counts what was negative.
 double nonNegative(double v, uint64_t& clamped) {
     if (v < 0) ++clamped;
@@ -248,26 +271,12 @@ IndirectLight shade(const GBuffer& gb, const ViewerOf& viewerOf, CacheMethod met
                            (ks.r > 0 || ks.g > 0 || ks.b > 0) &&
                            (method != CacheMethod::Preconvolved || in.preconvolved->hasSpecular);
                 if (!q.diffuse && !q.glossy) continue;
-                double radius = params.alpha, total = 0;
-                for (int attempt = 0; attempt <= params.widenings; ++attempt) {
-                    near.clear(), total = 0;
-                    index.forEachWithin(q.x, radius, [&](uint32_t i, double d) {
-                        const double c = glm::dot(q.n, caches.points[i].normal);
-                        if (c <= cosBeta) return;
-                        const double w = (1 - d / radius) * (c - cosBeta) / (1 - cosBeta);
-                        if (w > 0) near.push_back({i, w}), total += w;
-                    });
-                    if (total > 0) {
-                        if (attempt > 0) ++wi;
-                        break;
-                    }
-                    radius *= 2;
-                }
-                if (!(total > 0)) {
+                const int attempt = gatherCaches(index, caches, q, params, cosBeta, near);
+                if (attempt < 0) {
                     ++un;
                     continue;
                 }
-                for (Weighted& w : near) w.weight /= total;
+                if (attempt > 0) ++wi;
                 ev += near.size();
                 Means m;
                 if (method == CacheMethod::Preconvolved)

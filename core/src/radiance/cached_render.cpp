@@ -31,6 +31,47 @@ void addIndirect(const IndirectLight& light, RenderLayers& l) {
         }
 }
 
+// What the effect plan makes of a request: one direct reflection, then the cached bounces while
+// energy remains; the map resolution from the sharpest lobe (unless one is asked for); no
+// specular chain for a diffuse scene.
+struct CacheChoices {
+    EffectPlan plan;
+    int width = 32, bounces = 1;
+    bool specular = true;
+};
+
+CacheChoices chooseCaches(const Scene& scene, const CachedRenderParams& params) {
+    CacheChoices c;
+    EffectPlanParams planParams = params.direct.plan;
+    c.width = params.fill.width;
+    if (c.width == 0) {
+        planParams.mapResolution = 32;
+        c.width = planEffects(scene, 1 + params.bounces, planParams).sharperThanMaps ? 64 : 32;
+    }
+    planParams.mapResolution = c.width;
+    c.plan = planEffects(scene, 1 + params.bounces, planParams);
+    const bool all = params.direct.ignorePlan;
+    c.bounces = all ? params.bounces : std::max(1, c.plan.bounces - 1);
+    c.specular = all || c.plan.glossy;
+    return c;
+}
+
+// The blue-noise placement and the caches densification adds for the cameras' views (`added`).
+CachePlacement placeSceneCaches(const Scene& scene, const RayTracer& tracer,
+                                const CachedRenderParams& params,
+                                const std::vector<Camera>& cameras, int nthreads, size_t& added) {
+    CachePlacement placement = placeCaches(scene, params.placement);
+    added = 0;
+    if (params.densify.extra == 0) return placement;
+    std::vector<GBuffer> views;
+    for (const Camera& camera : cameras)
+        views.push_back(renderGBuffer(scene, tracer, camera, {}, nthreads));
+    const std::vector<CachePoint> more = densifyCaches(scene, views, placement, params.densify);
+    placement.points.insert(placement.points.end(), more.begin(), more.end());
+    added = more.size();
+    return placement;
+}
+
 }  // namespace
 
 void CachedRenderParams::validate() const {
@@ -57,33 +98,14 @@ SceneCaches buildSceneCaches(const Scene& scene, const RayTracer& tracer,
     SceneCaches out;
     out.method = params.method;
     CacheRenderStats& cs = out.stats;
-    // The plan: one direct reflection, then the cached bounces while energy remains; the map
-    // resolution from the sharpest lobe; no specular chain for a diffuse scene.
-    EffectPlanParams planParams = params.direct.plan;
-    CacheFillParams fill = params.fill;
-    if (fill.width == 0) {
-        planParams.mapResolution = 32;
-        const EffectPlan probe = planEffects(scene, 1 + params.bounces, planParams);
-        fill.width = probe.sharperThanMaps ? 64 : 32;
-    }
-    planParams.mapResolution = fill.width;
-    out.plan = planEffects(scene, 1 + params.bounces, planParams);
-    const bool all = params.direct.ignorePlan;
-    const int bounces = all ? params.bounces : std::max(1, out.plan.bounces - 1);
-    const bool specular = all || out.plan.glossy;
-    cs.width = fill.width, cs.bounces = bounces;
+    const CacheChoices choice = chooseCaches(scene, params);
+    out.plan = choice.plan;
+    const int bounces = choice.bounces;
+    cs.width = choice.width, cs.bounces = bounces;
 
     Timer timer;
-    CachePlacement placement = placeCaches(scene, params.placement);
-    if (params.densify.extra > 0) {
-        std::vector<GBuffer> views;
-        for (const Camera& camera : cameras)
-            views.push_back(renderGBuffer(scene, tracer, camera, {}, nthreads));
-        const std::vector<CachePoint> added =
-            densifyCaches(scene, views, placement, params.densify);
-        placement.points.insert(placement.points.end(), added.begin(), added.end());
-        cs.densifiedCount = added.size();
-    }
+    const CachePlacement placement =
+        placeSceneCaches(scene, tracer, params, cameras, nthreads, cs.densifiedCount);
     cs.placeSeconds = timer.seconds();
     cs.placementRadius = placement.radius;
     cs.cacheCount = placement.points.size();
@@ -91,8 +113,10 @@ SceneCaches buildSceneCaches(const Scene& scene, const RayTracer& tracer,
     cs.alpha = placement.radius > 0 ? params.alphaRadii * placement.radius : 1.0;
 
     const LightSet lights = collectLights(scene);
-    const ParaboloidGrid grid = paraboloidGrid(fill.width);
+    const ParaboloidGrid grid = paraboloidGrid(choice.width);
     CacheFillStats fillStats;
+    CacheFillParams fill = params.fill;
+    fill.width = choice.width;
     fill.reflectedOnly = true;  // emitters and the environment are the direct term's
     std::vector<Hit> hits;
     out.filled = fillCaches(scene, tracer, lights, placement.points, grid, fill, nthreads, progress,
@@ -111,7 +135,7 @@ SceneCaches buildSceneCaches(const Scene& scene, const RayTracer& tracer,
             PreconvolutionParams pp = params.preconvolution;
             pp.distances =
                 params.method == CacheMethod::Preconvolved && params.shading.recursionSteps > 0;
-            pp.specular = specular && params.method == CacheMethod::Preconvolved;
+            pp.specular = choice.specular && params.method == CacheMethod::Preconvolved;
             out.preconvolved = preconvolve(out.filled, grid, pp, nthreads);
             cs.convolvedBytes = out.preconvolved.bytes();
         }

@@ -48,6 +48,14 @@ std::vector<BelowHorizonCell> belowHorizonCells(const ParaboloidGrid& grid, int 
     return cells;
 }
 
+void copyFromSources(const ParaboloidGrid& grid, float* map, int channels) {
+    const size_t ch = size_t(channels);
+    for (size_t t = 0; t < grid.source.size(); ++t) {
+        const size_t s = size_t(grid.source[t]);
+        if (s != t) std::copy_n(map + ch * s, ch, map + ch * t);
+    }
+}
+
 ParaboloidGrid paraboloidGrid(int w, int subdivisions) {
     if (w < 2 || w > 1024)
         throw InputError("paraboloid map: width " + std::to_string(w) + ", must be in [2, 1024]");
@@ -70,22 +78,11 @@ ParaboloidGrid paraboloidGrid(int w, int subdivisions) {
             const size_t t = size_t(j) * size_t(w) + size_t(i);
             const glm::dvec2 c(centre(i), centre(j));
             if (c.x * c.x + c.y * c.y <= 1.0) g.source[t] = int32_t(t), ++insideCount;
-            // ∫ Jacobian over the texel's part of the disk, by the midpoint rule; 8 times finer
-            // where the rim crosses the texel (the disk's edge is where the rule errs).
-            const double far = std::hypot(std::abs(c.x) + texel / 2, std::abs(c.y) + texel / 2);
-            const double near = std::hypot(std::max(0.0, std::abs(c.x) - texel / 2),
-                                           std::max(0.0, std::abs(c.y) - texel / 2));
-            if (near > 1.0) continue;
-            const int k = far > 1.0 ? 8 * subdivisions : subdivisions;
-            const double h = texel / k;
+            // ∫ Jacobian over the texel's part of the disk, 8 times finer where the rim crosses it.
             double sum = 0;
-            for (int b = 0; b < k; ++b)
-                for (int a = 0; a < k; ++a) {
-                    const glm::dvec2 p(c.x - texel / 2 + (a + 0.5) * h,
-                                       c.y - texel / 2 + (b + 0.5) * h);
-                    if (p.x * p.x + p.y * p.y <= 1.0) sum += paraboloidJacobian(p);
-                }
-            g.solidAngles[t] = sum * h * h;
+            forEachTexelPoint(w, i, j, subdivisions, 8,
+                              [&](const glm::dvec2&, double omega) { sum += omega; });
+            g.solidAngles[t] = sum;
             total += g.solidAngles[t];
         }
     // Texels whose centre is outside take the nearest inside one's value. The nearest lies on

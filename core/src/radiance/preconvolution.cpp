@@ -70,6 +70,14 @@ void chainAt(const PreconvolvedCaches& caches, const LevelData& levelData, const
     for (int k = 0; k < C; ++k) out[k] += f * (b[k] - out[k]);
 }
 
+// The specular chain of `cache` at paraboloid point p and a (fractional) level.
+Rgb specularAt(const PreconvolvedCaches& caches, size_t cache, const glm::dvec2& p, double level) {
+    double v[3];
+    chainAt<3>(
+        caches, [&](int l) { return caches.level(cache, l); }, p, level, v);
+    return {v[0], v[1], v[2]};
+}
+
 // W(n, t) = ∫ ⟨n, ω⟩⁺ dω over texel t's part of the disk, for each lattice normal n (row-major,
 // normals x texels): the cosine integrated over the texel rather than taken at its centre, whose
 // error at an 8 x 8 source level is 0.9% of a constant sky's π. Midpoint rule on 8² points per
@@ -82,7 +90,6 @@ std::vector<double> irradianceWeights(const ParaboloidGrid& g,
     const int w = g.width;
     const size_t texels = size_t(w) * size_t(w);
     std::vector<double> W(normals.size() * texels, 0.0);
-    const double texel = 2.0 / w;
     for (size_t t = 0; t < texels; ++t) {
         if (!solidAngleWeights) {
             for (size_t d = 0; d < normals.size(); ++d)
@@ -90,24 +97,13 @@ std::vector<double> irradianceWeights(const ParaboloidGrid& g,
                     std::max(0.0, glm::dot(normals[d], g.directions[t])) * g.equalSolidAngles[t];
             continue;
         }
-        const glm::dvec2 c((double(t % size_t(w)) + 0.5) * texel - 1,
-                           (double(t / size_t(w)) + 0.5) * texel - 1);
-        const double far = std::hypot(std::abs(c.x) + texel / 2, std::abs(c.y) + texel / 2);
-        const double near = std::hypot(std::max(0.0, std::abs(c.x) - texel / 2),
-                                       std::max(0.0, std::abs(c.y) - texel / 2));
-        if (near > 1.0) continue;
-        const int k = far > 1.0 ? 32 : 8;
-        const double h = texel / k;
-        for (int b = 0; b < k; ++b)
-            for (int a = 0; a < k; ++a) {
-                const glm::dvec2 p(c.x - texel / 2 + (a + 0.5) * h,
-                                   c.y - texel / 2 + (b + 0.5) * h);
-                if (p.x * p.x + p.y * p.y > 1.0) continue;
-                const glm::dvec3 omega = paraboloidDirection(p);
-                const double area = paraboloidJacobian(p) * h * h;
-                for (size_t d = 0; d < normals.size(); ++d)
-                    W[d * texels + t] += std::max(0.0, glm::dot(normals[d], omega)) * area;
-            }
+        forEachTexelPoint(w, int(t % size_t(w)), int(t / size_t(w)), 8, 4,
+                          [&](const glm::dvec2& p, double omega) {
+                              const glm::dvec3 direction = paraboloidDirection(p);
+                              for (size_t d = 0; d < normals.size(); ++d)
+                                  W[d * texels + t] +=
+                                      std::max(0.0, glm::dot(normals[d], direction)) * omega;
+                          });
     }
     if (belowHorizon)
         for (const BelowHorizonCell& c : belowHorizonCells(g, 256, 64))
@@ -319,21 +315,13 @@ double phongLevel(const PreconvolvedCaches& caches, double g, const glm::dvec3& 
 
 Rgb lookupSpecular(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localDirection,
                    double level) {
-    double v[3];
-    chainAt<3>(
-        caches, [&](int l) { return caches.level(cache, l); }, paraboloidPoint(localDirection),
-        level, v);
-    return {v[0], v[1], v[2]};
+    return specularAt(caches, cache, paraboloidPoint(localDirection), level);
 }
 
 Rgb lookupPhong(const PreconvolvedCaches& caches, size_t cache, const glm::dvec3& localDirection,
                 double g) {
     const glm::dvec2 p = paraboloidPoint(localDirection);
-    double v[3];
-    chainAt<3>(
-        caches, [&](int l) { return caches.level(cache, l); }, p,
-        levelOf(caches, g, p.x * p.x + p.y * p.y), v);
-    return {v[0], v[1], v[2]};
+    return specularAt(caches, cache, p, levelOf(caches, g, p.x * p.x + p.y * p.y));
 }
 
 double lookupInverseDistance(const PreconvolvedCaches& caches, size_t cache,

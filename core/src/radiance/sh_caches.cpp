@@ -24,24 +24,17 @@ ShCaches projectCaches(const RadianceCaches& caches, const ParaboloidGrid& grid,
                              &n = caches.points[i].normal;
             const float* L = caches.radianceOf(i);
             std::vector<double> sum(nc * 3, 0.0), y(nc);
-            for (size_t k = 0; k < texels; ++k) {
-                if (!grid.inside(int(k))) continue;
-                const glm::dvec3& d = grid.directions[k];
-                evaluateSh(order, d.x * t + d.y * b + d.z * n, y.data());
-                for (size_t c = 0; c < nc; ++c) {
-                    const double a = y[c] * omega[k];
-                    for (size_t ch = 0; ch < 3; ++ch) sum[3 * c + ch] += a * L[3 * k + ch];
-                }
-            }
-            for (const BelowHorizonCell& cell : below) {
-                const glm::dvec3& d = cell.direction;
-                evaluateSh(order, d.x * t + d.y * b + d.z * n, y.data());
-                const size_t k = size_t(cell.texel);
-                for (size_t c = 0; c < nc; ++c) {
-                    const double a = y[c] * cell.solidAngle;
-                    for (size_t ch = 0; ch < 3; ++ch) sum[3 * c + ch] += a * L[3 * k + ch];
-                }
-            }
+            // L of texel k, seen along `local` (the cache's frame) over solid angle `solid`.
+            const auto add = [&](const glm::dvec3& local, double solid, size_t k) {
+                evaluateSh(order, local.x * t + local.y * b + local.z * n, y.data());
+                for (size_t c = 0; c < nc; ++c)
+                    for (size_t ch = 0; ch < 3; ++ch)
+                        sum[3 * c + ch] += y[c] * solid * L[3 * k + ch];
+            };
+            for (size_t k = 0; k < texels; ++k)
+                if (grid.inside(int(k))) add(grid.directions[k], omega[k], k);
+            for (const BelowHorizonCell& cell : below)
+                add(cell.direction, cell.solidAngle, size_t(cell.texel));
             float* out_i = out.coefficients.data() + i * nc * 3;
             for (size_t c = 0; c < nc * 3; ++c) out_i[c] = float(sum[c]);
         },

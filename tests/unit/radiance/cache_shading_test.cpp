@@ -76,6 +76,15 @@ Shaded shade(CacheMethod m, const RadianceCaches& c, const GBuffer& gb, const gl
     return s;
 }
 
+// The furnace tests' caches: 256 of 16², 4 light samples at each pixel and each texel's hit.
+CachedRenderParams furnaceParams() {
+    CachedRenderParams p;
+    p.direct.samplesPerPixel = 16, p.direct.lightSamples = 4;
+    p.placement.count = 256;
+    p.fill.width = 16, p.fill.lightSamples = 4;
+    return p;
+}
+
 bool finiteAndNonNegative(const IndirectLight& l) {
     for (const auto* v : {&l.diffuse, &l.glossy})
         for (const Rgb& c : *v)
@@ -256,10 +265,7 @@ TEST(CachedRender, TheFurnaceGetsItsOneBounceClosedFormByEveryMethod) {
     // bounce from the caches sum to Le (1 + ρ + ρ²) everywhere.
     const double rho = 0.5, Le = 1.0;
     const Scene s = test::furnaceSphere(rho, Le);
-    CachedRenderParams p;
-    p.direct.samplesPerPixel = 16, p.direct.lightSamples = 4;
-    p.placement.count = 256;
-    p.fill.width = 16, p.fill.lightSamples = 4;
+    CachedRenderParams p = furnaceParams();
     p.shOrder = 8;
     for (CacheMethod m :
          {CacheMethod::Preconvolved, CacheMethod::Irradiance, CacheMethod::SphericalHarmonics}) {
@@ -280,10 +286,7 @@ TEST(CachedRender, FurtherBouncesIterateOverTheCachesToTheFurnacesClosedForm) {
     // Three bounces through the caches: indirect light Le (ρ² + ρ³ + ρ⁴), each bounce timed.
     const double rho = 0.5, Le = 1.0;
     const Scene s = test::furnaceSphere(rho, Le);
-    CachedRenderParams p;
-    p.direct.samplesPerPixel = 16, p.direct.lightSamples = 4;
-    p.placement.count = 256;
-    p.fill.width = 16, p.fill.lightSamples = 4;
+    CachedRenderParams p = furnaceParams();
     p.bounces = 3;
     const double expected = Le * (rho * rho + rho * rho * rho + rho * rho * rho * rho);
     for (CacheMethod m :

@@ -4,11 +4,31 @@
 // emitting diffuse material, so the radiance is known everywhere for any albedo and bounce count.
 
 #include <cmath>
+#include <utility>
 
 #include <appear/image/image.h>
 #include <appear/scene/scene.h>
 
 namespace appear::test {
+
+// A closed mesh as a furnace: one object of one emitting diffuse material (albedo rho, emission
+// Le), and a 16 x 12 camera at `eye` with a 90° view.
+inline Scene furnaceOf(Scene s, const char* object, double rho, double Le, glm::dvec3 eye) {
+    s.mesh.objectIds.assign(s.mesh.triangles.size(), 0);
+    s.mesh.materialIds.assign(s.mesh.triangles.size(), 0);
+    s.objects = {{object}};
+    Material m;
+    m.name = "furnace";
+    m.kd = {rho, rho, rho};
+    m.emission = {Le, Le, Le};
+    s.materials = {m};
+    Camera c;
+    c.eye = eye, c.target = {1, 0.5, -0.2};
+    c.width = 16, c.height = 12, c.verticalFovDegrees = 90;
+    s.cameras = {c};
+    s.validate();
+    return s;
+}
 
 // A closed cube [-1, 1]³ seen from inside: every face wound to face inwards, all of one material
 // (albedo rho, emission Le). Radiance inside is the same everywhere and in every direction:
@@ -24,20 +44,7 @@ inline Scene furnace(double rho, double Le) {
         s.mesh.triangles.push_back({q[0], q[2], q[1]});
         s.mesh.triangles.push_back({q[0], q[3], q[2]});
     }
-    s.mesh.objectIds.assign(12, 0);
-    s.mesh.materialIds.assign(12, 0);
-    s.objects = {{"box"}};
-    Material m;
-    m.name = "furnace";
-    m.kd = {rho, rho, rho};
-    m.emission = {Le, Le, Le};
-    s.materials = {m};
-    Camera c;
-    c.eye = {0.1, -0.2, 0.3}, c.target = {1, 0.5, -0.2};
-    c.width = 16, c.height = 12, c.verticalFovDegrees = 90;
-    s.cameras = {c};
-    s.validate();
-    return s;
+    return furnaceOf(std::move(s), "box", rho, Le, {0.1, -0.2, 0.3});
 }
 
 // The same furnace as a closed sphere of radius 1 (a latitude-longitude mesh, `rings` x 2 rings
@@ -64,20 +71,7 @@ inline Scene furnaceSphere(double rho, double Le, int rings = 24) {
             if (i > 0) s.mesh.triangles.push_back({a, d, b});
             if (i + 1 < rings) s.mesh.triangles.push_back({b, d, c});
         }
-    s.mesh.objectIds.assign(s.mesh.triangles.size(), 0);
-    s.mesh.materialIds.assign(s.mesh.triangles.size(), 0);
-    s.objects = {{"sphere"}};
-    Material m;
-    m.name = "furnace";
-    m.kd = {rho, rho, rho};
-    m.emission = {Le, Le, Le};
-    s.materials = {m};
-    Camera c;
-    c.eye = {0.1, -0.2, 0.15}, c.target = {1, 0.5, -0.2};
-    c.width = 16, c.height = 12, c.verticalFovDegrees = 90;
-    s.cameras = {c};
-    s.validate();
-    return s;
+    return furnaceOf(std::move(s), "sphere", rho, Le, {0.1, -0.2, 0.15});
 }
 
 // The mean of one channel over the image.

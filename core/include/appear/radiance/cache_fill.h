@@ -58,6 +58,10 @@ struct RadianceCaches {
     }
 };
 
+// A radiance as the caches store it: finite, non-negative, within float's range (a NaN from a
+// degenerate hit never spreads).
+float storedRadiance(double v);
+
 struct CacheFillStats {
     uint64_t rays = 0;  // cast, texel rays and shadow rays
     double seconds = 0;

@@ -54,6 +54,9 @@ struct CacheRenderStats {
     size_t densifiedCount = 0;  // of cacheCount, added where the G-buffers show detail
     double placementRadius = 0, alpha = 0;
     CacheShadingStats shading;
+    double bytesPerCache() const {
+        return cacheCount > 0 ? double(cacheBytes + convolvedBytes) / double(cacheCount) : 0.0;
+    }
 };
 
 // A scene's caches, view-independent: placed, filled (with the light the surfaces reflect only:

@@ -13,6 +13,7 @@
 // own and takes the value of the nearest texel whose centre is inside, so that bilinear filters
 // and MIP levels never read undefined data.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -35,6 +36,28 @@ inline glm::dvec2 paraboloidPoint(const glm::dvec3& d) {
 glm::dvec3 paraboloidDirection(const glm::dvec2& point);
 // dω / (dpx dpy) at a point of the disk, 4 / (1 + |p|²)²: 4 at the centre, 1 at the rim.
 double paraboloidJacobian(const glm::dvec2& point);
+
+// The midpoint rule over the part of texel (i, j) of a w x w map that lies in the disk:
+// visit(point, dω) for each of k² points inside, k = subdivisions, or rimFactor times that where
+// the rim crosses the texel (the disk's edge is where the rule errs); dω is the Jacobian times the
+// point's area. A texel wholly outside the disk has none.
+template <class Visit>
+void forEachTexelPoint(int w, int i, int j, int subdivisions, int rimFactor, Visit&& visit) {
+    const double texel = 2.0 / w;
+    const double cx = (i + 0.5) * texel - 1.0, cy = (j + 0.5) * texel - 1.0;
+    const double far = std::hypot(std::abs(cx) + texel / 2, std::abs(cy) + texel / 2);
+    const double near = std::hypot(std::max(0.0, std::abs(cx) - texel / 2),
+                                   std::max(0.0, std::abs(cy) - texel / 2));
+    if (near > 1.0) return;
+    const int k = far > 1.0 ? rimFactor * subdivisions : subdivisions;
+    const double h = texel / k;
+    for (int b = 0; b < k; ++b)
+        for (int a = 0; a < k; ++a) {
+            const glm::dvec2 p(cx - texel / 2 + (a + 0.5) * h, cy - texel / 2 + (b + 0.5) * h);
+            if (p.x * p.x + p.y * p.y > 1.0) continue;
+            visit(p, paraboloidJacobian(p) * h * h);
+        }
+}
 
 // The texels of a w x w paraboloid map (row j, column i at j w + i).
 struct ParaboloidGrid {
@@ -66,6 +89,10 @@ struct BelowHorizonCell {
 };
 std::vector<BelowHorizonCell> belowHorizonCells(const ParaboloidGrid& grid, int azimuths,
                                                 int rings);
+
+// Gives each texel whose centre is outside the disk its source's value, in one map of `channels`
+// floats per texel (ParaboloidGrid order).
+void copyFromSources(const ParaboloidGrid& grid, float* map, int channels);
 
 // The grid of a w x w map, w in [2, 1024]; solid angles by the midpoint rule on `subdivisions`²
 // points per texel (8 times finer in texels the rim crosses), then scaled to sum to 2π exactly

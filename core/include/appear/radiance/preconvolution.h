@@ -71,10 +71,9 @@ struct PreconvolvedCaches {
     // map (the centre, the cache's own normal, among them: a 4 x 4 lattice of texel centres has
     // none there, and interpolating four normals 39° off cost 11% of a uniform sky's D).
     BulkVector<float> diffuse;
-    // count x floatsPerCache / 3 (empty without `distances`), whole chains of levels 0 .. : the
-    // chain of 1 / distance to what
-    // each texel sees (0 for the environment), filtered like the radiance, so that a level holds
-    // the harmonic mean distance over the directions its texels span.
+    // count x floatsPerCache / 3 (empty without `distances`), whole chains from level 0: 1 /
+    // distance to what each texel sees (0 for the environment), filtered like the radiance, so
+    // that a level holds the harmonic mean distance over the directions its texels span.
     BulkVector<float> inverseDistance;
     size_t count() const { return caches; }
     size_t upperFloatsPerCache() const {
